@@ -1,0 +1,59 @@
+# swh: builds animated conversational characters from recordings of human performance.
+cmake_minimum_required(VERSION 3.25)
+project(swh VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+
+option(SWH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SWH_FUZZ "Build the fuzz targets with libFuzzer (needs clang)" OFF)
+option(SWH_BENCH "Build the benchmarks" ON)
+
+add_compile_options(-Wall -Wextra -Werror -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+if(SWH_FUZZ)
+  # Coverage instrumentation for every library the fuzz targets reach.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(SWH_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# Every library includes its headers as "core/timecode.hpp", from the repository root.
+set(SWH_SOURCE_ROOT ${CMAKE_CURRENT_SOURCE_DIR})
+
+# swh_add_library(name SOURCES ... [PUBLIC_DEPS ...] [PRIVATE_DEPS ...])
+function(swh_add_library name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;PUBLIC_DEPS;PRIVATE_DEPS" ${ARGN})
+  add_library(${name} STATIC ${ARG_SOURCES})
+  target_include_directories(${name} PUBLIC ${SWH_SOURCE_ROOT})
+  target_link_libraries(${name} PUBLIC ${ARG_PUBLIC_DEPS} PRIVATE ${ARG_PRIVATE_DEPS})
+endfunction()
+
+find_package(PkgConfig REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+find_package(SQLite3 REQUIRED)
+find_package(GTest REQUIRED)
+
+add_subdirectory(core)
+add_subdirectory(author)
+add_subdirectory(ingest)
+add_subdirectory(align)
+add_subdirectory(prosody)
+add_subdirectory(db)
+add_subdirectory(synth)
+add_subdirectory(apps)
+
+enable_testing()
+add_subdirectory(tests)
+if(SWH_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

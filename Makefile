@@ -1,0 +1,52 @@
+# swh: the README's commands. Every target installs what it needs (scripts/bootstrap), then
+# configures once and builds with ccache into build/ (build-asan/ for the sanitizer run).
+.PHONY: all bootstrap build test test-asan bench demo fuzz format clean
+
+JOBS ?= 2
+CMAKE_FLAGS = -G Ninja -DCMAKE_C_COMPILER_LAUNCHER=ccache -DCMAKE_CXX_COMPILER_LAUNCHER=ccache
+# ccache hits across checkouts in different folders (CI clones elsewhere).
+export CCACHE_BASEDIR := $(CURDIR)
+export CCACHE_NOHASHDIR := true
+
+all: build
+
+bootstrap:
+	@scripts/bootstrap
+
+build/build.ninja: | bootstrap
+	cmake -S . -B build $(CMAKE_FLAGS) -DCMAKE_BUILD_TYPE=RelWithDebInfo
+
+build-asan/build.ninja: | bootstrap
+	cmake -S . -B build-asan $(CMAKE_FLAGS) -DCMAKE_BUILD_TYPE=Debug -DSWH_SANITIZE=ON -DSWH_BENCH=OFF
+
+build-fuzz/build.ninja: | bootstrap
+	cmake -S . -B build-fuzz $(CMAKE_FLAGS) -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+	  -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DSWH_FUZZ=ON -DSWH_BENCH=OFF
+
+build: bootstrap build/build.ninja
+	cmake --build build -j $(JOBS)
+
+test: build
+	ctest --test-dir build -j $(JOBS) --output-on-failure
+
+test-asan: bootstrap build-asan/build.ninja
+	cmake --build build-asan -j $(JOBS)
+	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
+	  ctest --test-dir build-asan -j $(JOBS) --output-on-failure
+
+bench: build
+	build/bench/swh_bench
+
+demo: build
+	scripts/demo build
+
+# Builds the libFuzzer targets with clang; run one with e.g.
+#   build-fuzz/tests/fuzz/timecode_fuzz -max_total_time=60 tests/fuzz/corpus/timecode_fuzz
+fuzz: bootstrap build-fuzz/build.ninja
+	cmake --build build-fuzz -j $(JOBS) --target timecode_fuzz
+
+format:
+	find core author ingest align prosody db synth apps tests bench -name '*.[ch]pp' | xargs clang-format -i
+
+clean:
+	rm -rf build build-asan build-fuzz out

@@ -1,0 +1,6 @@
+add_executable(swh
+  swh/main.cpp
+  swh/timecode_command.cpp
+)
+target_compile_definitions(swh PRIVATE SWH_VERSION="${PROJECT_VERSION}")
+target_link_libraries(swh PRIVATE swh_core CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -1,0 +1,95 @@
+// The swh command line: parses arguments, runs one subcommand, turns errors into exit codes.
+#include <cstdio>
+#include <iostream>
+
+#include <nlohmann/json.hpp>
+
+#include "apps/swh/cli.hpp"
+#include "core/error.hpp"
+
+namespace {
+
+// Exit codes, documented in docs/cli.md.
+enum ExitCode {
+  kOk = 0,
+  kInvalidInput = 1,  // the input is malformed or out of range
+  kUsage = 2,         // unknown option, missing argument
+  kNotFound = 3,
+  kIoError = 4,
+  kConflict = 5,
+  kUnsupported = 6,
+  kInternal = 70,  // a bug in swh (sysexits EX_SOFTWARE)
+};
+
+int exit_code_for(swh::Errc code) {
+  switch (code) {
+    case swh::Errc::invalid_argument:
+    case swh::Errc::parse_error:
+    case swh::Errc::format_error:
+      return kInvalidInput;
+    case swh::Errc::not_found:
+      return kNotFound;
+    case swh::Errc::io_error:
+      return kIoError;
+    case swh::Errc::conflict:
+      return kConflict;
+    case swh::Errc::unsupported:
+      return kUnsupported;
+  }
+  return kInternal;
+}
+
+void print_error(const swh::Error& e, bool json) {
+  if (json) {
+    nlohmann::json where = nlohmann::json::object();
+    const swh::ErrorPosition& at = e.where();
+    if (!at.source.empty()) where["source"] = at.source;
+    if (at.byte_offset) where["byte_offset"] = *at.byte_offset;
+    if (at.line) where["line"] = *at.line;
+    if (at.column) where["column"] = *at.column;
+    if (at.frame) where["frame"] = *at.frame;
+    if (at.time_s) where["time_s"] = *at.time_s;
+    nlohmann::json error = {{"code", swh::errc_name(e.code())},
+                            {"message", e.message()},
+                            {"where", where},
+                            {"hint", e.hint()}};
+    std::cerr << nlohmann::json{{"error", error}}.dump() << "\n";
+    return;
+  }
+  std::cerr << "swh: error: " << e.what() << "\n";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "swh builds animated conversational characters from recordings of human "
+      "performance: grammar to script, capture ingest and sync, alignment, analysis, "
+      "unit database and synthesis.",
+      "swh"};
+  app.set_version_flag("--version", "swh " SWH_VERSION);
+  app.require_subcommand(1);
+  app.footer(
+      "Examples:\n"
+      "  swh timecode 01:00:00;00 --rate 29.97df --to frames\n"
+      "  swh timecode 107892 --rate 29.97df --json\n"
+      "\nRun 'swh COMMAND --help' for a command's options. Exit codes: docs/cli.md.");
+
+  swh::cli::GlobalOptions options;
+  swh::cli::add_timecode_command(app, options);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    int code = app.exit(e);
+    return code == 0 ? kOk : kUsage;
+  } catch (const swh::Error& e) {
+    print_error(e, options.json);
+    return exit_code_for(e.code());
+  } catch (const std::exception& e) {
+    std::cerr << "swh: internal error: " << e.what()
+              << " (this is a bug in swh; please report it with the command you ran)\n";
+    return kInternal;
+  }
+  return kOk;
+}

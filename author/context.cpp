@@ -1,0 +1,95 @@
+// Feature lookup and literal comparison for application contexts.
+#include "author/context.hpp"
+
+#include <charconv>
+
+#include "core/error.hpp"
+
+namespace swh::author {
+namespace {
+
+// Line and column (1-based) of byte `offset` in `text`.
+ErrorPosition position_of(std::string_view text, std::size_t offset, std::string_view source) {
+  ErrorPosition where;
+  where.source = std::string(source);
+  where.byte_offset = offset;
+  int line = 1, column = 1;
+  for (std::size_t i = 0; i < offset && i < text.size(); ++i) {
+    if (text[i] == '\n') {
+      ++line;
+      column = 1;
+    } else {
+      ++column;
+    }
+  }
+  where.line = line;
+  where.column = column;
+  return where;
+}
+
+std::optional<double> as_number(std::string_view literal) {
+  double value = 0;
+  auto [end, ec] = std::from_chars(literal.data(), literal.data() + literal.size(), value);
+  if (ec != std::errc() || end != literal.data() + literal.size()) return std::nullopt;
+  return value;
+}
+
+}  // namespace
+
+Context Context::parse(std::string_view json_text, std::string_view source) {
+  nlohmann::json value;
+  try {
+    value = nlohmann::json::parse(json_text);
+  } catch (const nlohmann::json::parse_error& e) {
+    // nlohmann reports the byte just past the offending one.
+    std::size_t offset = e.byte > 0 ? e.byte - 1 : 0;
+    throw Error(Errc::parse_error, "the context is not valid JSON",
+                position_of(json_text, offset, source),
+                "write a JSON object of features, e.g. {\"type\": \"action-error\"}");
+  }
+  return from_json(std::move(value), source);
+}
+
+Context Context::from_json(nlohmann::json object, std::string_view source) {
+  if (!object.is_object()) {
+    ErrorPosition where;
+    where.source = std::string(source);
+    throw Error(Errc::parse_error,
+                std::string("the context is a JSON ") + object.type_name() + ", not an object",
+                where, "write a JSON object of features, e.g. {\"type\": \"action-error\"}");
+  }
+  return Context(std::move(object));
+}
+
+const nlohmann::json* Context::find(std::string_view feature) const {
+  auto it = features_.find(std::string(feature));
+  return it == features_.end() ? nullptr : &*it;
+}
+
+bool Context::has(std::string_view feature) const {
+  return find(feature) != nullptr;
+}
+
+bool Context::truthy(std::string_view feature) const {
+  const nlohmann::json* value = find(feature);
+  if (value == nullptr) return false;
+  if (value->is_boolean()) return value->get<bool>();
+  if (value->is_string()) return !value->get_ref<const std::string&>().empty();
+  if (value->is_number()) return value->get<double>() != 0.0;
+  if (value->is_array() || value->is_object()) return !value->empty();
+  return false;  // null
+}
+
+bool Context::equals(std::string_view feature, std::string_view literal) const {
+  const nlohmann::json* value = find(feature);
+  if (value == nullptr) return false;
+  if (value->is_string()) return value->get_ref<const std::string&>() == literal;
+  if (value->is_boolean()) return literal == (value->get<bool>() ? "true" : "false");
+  if (value->is_number()) {
+    std::optional<double> number = as_number(literal);
+    return number && *number == value->get<double>();
+  }
+  return false;
+}
+
+}  // namespace swh::author

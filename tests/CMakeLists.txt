@@ -1,0 +1,41 @@
+include(GoogleTest)
+
+# Real recordings shared between projects live beside the checkout; tests that read them skip,
+# saying so, where the folder is absent.
+set(SWH_SHARED_FIXTURES "${SWH_SOURCE_ROOT}/../shared/fixtures")
+
+# swh_add_test(name SOURCES ... LIBS ...)
+function(swh_add_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${SWH_SOURCE_ROOT})
+  target_compile_definitions(${name} PRIVATE
+    SWH_SHARED_FIXTURES="${SWH_SHARED_FIXTURES}"
+    SWH_PROJECT_FIXTURES="${SWH_SOURCE_ROOT}/fixtures")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+swh_add_test(core_tests LIBS swh_core SOURCES
+  core/rational_test.cpp
+  core/frame_rate_test.cpp
+  core/timecode_test.cpp
+  core/media_time_test.cpp
+  core/time_conversion_test.cpp
+  core/error_test.cpp
+)
+swh_add_test(author_tests LIBS swh_author SOURCES author/context_test.cpp)
+swh_add_test(ingest_tests LIBS swh_ingest SOURCES ingest/byte_reader_test.cpp)
+swh_add_test(align_tests LIBS swh_align SOURCES align/script_words_test.cpp)
+swh_add_test(prosody_tests LIBS swh_prosody SOURCES prosody/zero_phase_filter_test.cpp)
+swh_add_test(db_tests LIBS swh_db SQLite::SQLite3 SOURCES db/sqlite_test.cpp)
+# Linked against swh_synth alone, so that its link-closure test sees what a game would load.
+swh_add_test(synth_tests LIBS swh_synth SOURCES
+  synth/time_warp_test.cpp
+  synth/link_closure_test.cpp
+)
+swh_add_test(cli_tests LIBS nlohmann_json::nlohmann_json SOURCES apps/cli_test.cpp)
+target_compile_definitions(cli_tests PRIVATE SWH_BINARY="$<TARGET_FILE:swh>")
+add_dependencies(cli_tests swh)
+
+add_subdirectory(fuzz)

@@ -1,0 +1,19 @@
+# Fuzz targets for every parser of outside data. With SWH_FUZZ (clang) each links libFuzzer;
+# otherwise each links replay_main.cpp and ctest replays its seed corpus, so every build checks
+# that the corpus (and any crash once found and added to it) still passes.
+function(swh_add_fuzz_target name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  if(SWH_FUZZ)
+    add_executable(${name} ${ARG_SOURCES})
+    target_compile_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
+    target_link_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
+    set(replay_only -runs=0)
+  else()
+    add_executable(${name} ${ARG_SOURCES} replay_main.cpp)
+  endif()
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS})
+  add_test(NAME ${name}.corpus
+           COMMAND ${name} ${replay_only} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name})
+endfunction()
+
+swh_add_fuzz_target(timecode_fuzz SOURCES timecode_fuzz.cpp LIBS swh_core)

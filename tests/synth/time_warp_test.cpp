@@ -1,0 +1,49 @@
+// Piecewise-linear time warps between motion and speech landmarks.
+#include "synth/time_warp.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/error.hpp"
+
+namespace swh::synth {
+namespace {
+
+TEST(TimeWarp, MapsLandmarksAndInterpolatesBetween) {
+  TimeWarp warp = TimeWarp::through({0.0, 0.4, 1.0}, {0.0, 0.5, 1.0});
+  EXPECT_DOUBLE_EQ(warp.to_target(0.4), 0.5);
+  EXPECT_DOUBLE_EQ(warp.to_target(0.2), 0.25);
+  EXPECT_DOUBLE_EQ(warp.to_target(0.7), 0.75);
+  EXPECT_DOUBLE_EQ(warp.to_source(0.75), 0.7);
+  for (double t = -0.5; t < 1.5; t += 0.01) {
+    EXPECT_NEAR(warp.to_source(warp.to_target(t)), t, 1e-12) << t;
+  }
+}
+
+TEST(TimeWarp, ExtendsEndSegmentsOutside) {
+  TimeWarp warp = TimeWarp::through({1.0, 2.0}, {0.0, 2.0});
+  EXPECT_DOUBLE_EQ(warp.to_target(0.0), -2.0);
+  EXPECT_DOUBLE_EQ(warp.to_target(3.0), 4.0);
+}
+
+TEST(TimeWarp, LogRatesAreTheDeliveryTerms) {
+  TimeWarp warp = TimeWarp::through({0.0, 0.4, 1.0}, {0.0, 0.5, 1.0});
+  std::vector<double> rates = warp.log_rates();
+  ASSERT_EQ(rates.size(), 2u);
+  EXPECT_NEAR(rates[0], std::log(0.5 / 0.4), 1e-12);
+  EXPECT_NEAR(rates[1], std::log(0.5 / 0.6), 1e-12);
+  TimeWarp identity = TimeWarp::through({0, 1, 2}, {5, 6, 7});
+  for (double r : identity.log_rates()) EXPECT_DOUBLE_EQ(r, 0.0);
+}
+
+TEST(TimeWarp, RefusesNonMonotoneOrMismatchedLandmarks) {
+  EXPECT_THROW(TimeWarp::through({0.0}, {0.0}), Error);
+  EXPECT_THROW(TimeWarp::through({0.0, 1.0}, {0.0, 1.0, 2.0}), Error);
+  EXPECT_THROW(TimeWarp::through({0.0, 1.0, 1.0}, {0.0, 1.0, 2.0}), Error);
+  EXPECT_THROW(TimeWarp::through({0.0, 1.0}, {1.0, 0.5}), Error);
+  EXPECT_THROW(TimeWarp::through({0.0, NAN}, {0.0, 1.0}), Error);
+}
+
+}  // namespace
+}  // namespace swh::synth
