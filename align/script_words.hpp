@@ -13,10 +13,8 @@ struct ScriptWord {
   std::string token;    // for alignment: "ow"  "dude"  "don't"
 };
 
-// Splits at white space. Leading and trailing punctuation is stripped from the token;
-// apostrophes and hyphens inside a word stay ("don't", "x-ray"). ASCII letters are lowered;
-// other UTF-8 bytes are kept as they are. Pieces with nothing left to say ("—", "...") are not
-// words and are dropped.
+// Splits at white space; each token is the piece's spoken_form() (core/text.hpp). Pieces with
+// nothing left to say ("—", "...") are not words and are dropped.
 std::vector<ScriptWord> split_script_words(std::string_view line);
 
 }  // namespace swh::align

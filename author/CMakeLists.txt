@@ -1,4 +1,10 @@
 swh_add_library(swh_author SOURCES
+  condition.cpp
   context.cpp
+  generator.cpp
+  grammar.cpp
+  network.cpp
+  path_count.cpp
+  script.cpp
   PUBLIC_DEPS swh_core nlohmann_json::nlohmann_json
 )

@@ -1,9 +1,11 @@
 // Feature lookup and literal comparison for application contexts.
 #include "author/context.hpp"
 
+#include <algorithm>
 #include <charconv>
 
 #include "core/error.hpp"
+#include "core/text.hpp"
 
 namespace swh::author {
 namespace {
@@ -13,17 +15,11 @@ ErrorPosition position_of(std::string_view text, std::size_t offset, std::string
   ErrorPosition where;
   where.source = std::string(source);
   where.byte_offset = offset;
-  int line = 1, column = 1;
-  for (std::size_t i = 0; i < offset && i < text.size(); ++i) {
-    if (text[i] == '\n') {
-      ++line;
-      column = 1;
-    } else {
-      ++column;
-    }
-  }
-  where.line = line;
-  where.column = column;
+  std::string_view before = text.substr(0, std::min(offset, text.size()));
+  std::size_t line_start = before.rfind('\n');
+  line_start = line_start == std::string_view::npos ? 0 : line_start + 1;
+  where.line = 1 + static_cast<int>(std::count(before.begin(), before.end(), '\n'));
+  where.column = column_after(before.substr(line_start));
   return where;
 }
 
@@ -90,6 +86,19 @@ bool Context::equals(std::string_view feature, std::string_view literal) const {
     return number && *number == value->get<double>();
   }
   return false;
+}
+
+bool Context::same(std::string_view feature_a, std::string_view feature_b) const {
+  const nlohmann::json* a = find(feature_a);
+  const nlohmann::json* b = find(feature_b);
+  if (a == nullptr || b == nullptr) return false;
+  if (a->is_number() && b->is_number()) return a->get<double>() == b->get<double>();
+  return *a == *b;
+}
+
+std::string Context::describe(std::string_view feature) const {
+  const nlohmann::json* value = find(feature);
+  return value == nullptr ? "missing" : value->dump();
 }
 
 }  // namespace swh::author

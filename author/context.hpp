@@ -25,6 +25,11 @@ class Context {
   // numerically (1 = 1.0), booleans with the literals true and false.
   bool equals(std::string_view feature, std::string_view literal) const;
 
+  // `a(cxt) = b(cxt)`: both present and equal (numbers numerically, 1 = 1.0).
+  bool same(std::string_view feature_a, std::string_view feature_b) const;
+  // The feature's value as JSON text for messages ("\"late\"", "3"), or "missing".
+  std::string describe(std::string_view feature) const;
+
   const nlohmann::json& features() const { return features_; }
 
  private:

@@ -1,8 +1,11 @@
 swh_add_library(swh_core SOURCES
   error.cpp
+  file.cpp
   frame_rate.cpp
   media_time.cpp
   rational.cpp
+  sha256.cpp
+  text.cpp
   time_conversion.cpp
   timecode.cpp
 )

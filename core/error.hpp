@@ -28,7 +28,7 @@ struct ErrorPosition {
   std::string source;  // file path or other name of the input; empty for in-memory text
   std::optional<std::uint64_t> byte_offset;
   std::optional<int> line;    // 1-based
-  std::optional<int> column;  // 1-based, in bytes
+  std::optional<int> column;  // 1-based, in characters (UTF-8 code points)
   std::optional<std::int64_t> frame;
   std::optional<double> time_s;
 

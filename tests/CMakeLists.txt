@@ -23,6 +23,8 @@ swh_add_test(core_tests LIBS swh_core SOURCES
   core/media_time_test.cpp
   core/time_conversion_test.cpp
   core/error_test.cpp
+  core/sha256_test.cpp
+  core/text_test.cpp
 )
 swh_add_test(author_tests LIBS swh_author SOURCES author/context_test.cpp)
 swh_add_test(ingest_tests LIBS swh_ingest SOURCES ingest/byte_reader_test.cpp)

@@ -1,0 +1,35 @@
+// Whole-file reads.
+#include "core/file.hpp"
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "core/error.hpp"
+
+namespace swh {
+
+std::string read_file(const std::string& path) {
+  ErrorPosition where;
+  where.source = path;
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) {
+    throw Error(Errc::not_found, "no such file", where, "check the path");
+  }
+  if (std::filesystem::is_directory(path, ec)) {
+    throw Error(Errc::io_error, "is a folder, not a file", where, "name a file inside it");
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    throw Error(Errc::io_error, std::string("cannot open: ") + std::strerror(errno), where,
+                "check the file's permissions");
+  }
+  std::ostringstream bytes;
+  bytes << in.rdbuf();
+  if (in.bad()) throw Error(Errc::io_error, "read failed", where, "check the disk");
+  return bytes.str();
+}
+
+}  // namespace swh

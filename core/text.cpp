@@ -1,0 +1,79 @@
+// Spoken forms of written words.
+#include "core/text.hpp"
+
+namespace swh {
+namespace {
+
+struct CodePoint {
+  char32_t value;
+  std::size_t size;  // bytes in the UTF-8 text
+};
+
+// Decodes one UTF-8 sequence; a malformed byte counts as one code point of its own value, so
+// that text in another encoding still splits into words instead of failing.
+CodePoint decode(std::string_view text, std::size_t pos) {
+  unsigned char lead = static_cast<unsigned char>(text[pos]);
+  std::size_t size = lead < 0x80         ? 1
+                     : lead >> 5 == 0x6  ? 2
+                     : lead >> 4 == 0xe  ? 3
+                     : lead >> 3 == 0x1e ? 4
+                                         : 0;
+  if (size == 0 || pos + size > text.size()) return {lead, 1};
+  char32_t value = size == 1 ? lead : lead & (0x7f >> size);
+  for (std::size_t i = 1; i < size; ++i) {
+    unsigned char next = static_cast<unsigned char>(text[pos + i]);
+    if (next >> 6 != 0x2) return {lead, 1};
+    value = (value << 6) | (next & 0x3f);
+  }
+  return {value, size};
+}
+
+// Letters and digits of any script count; ASCII punctuation, Latin-1 signs (« ¿ ·), general
+// punctuation (— … “ ”) and CJK punctuation do not.
+bool is_word_char(char32_t c) {
+  if (c < 0x80) return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9');
+  if (c >= 0xa0 && c <= 0xbf) return false;
+  if (c == 0xd7 || c == 0xf7) return false;
+  if (c >= 0x2000 && c <= 0x206f) return false;
+  if (c >= 0x3000 && c <= 0x303f) return false;
+  return true;
+}
+
+}  // namespace
+
+std::string spoken_form(std::string_view piece) {
+  // Find the first and last word characters; everything between them is kept.
+  std::size_t begin = piece.size(), end = 0;
+  for (std::size_t pos = 0; pos < piece.size();) {
+    CodePoint cp = decode(piece, pos);
+    if (is_word_char(cp.value)) {
+      if (begin == piece.size()) begin = pos;
+      end = pos + cp.size;
+    }
+    pos += cp.size;
+  }
+  if (begin >= end) return {};
+  std::string token;
+  for (std::size_t pos = begin; pos < end;) {
+    CodePoint cp = decode(piece, pos);
+    if (cp.value == U'\u2019') {
+      token += '\'';  // the typographic apostrophe of "don’t" is CMUdict's "don't"
+    } else if (cp.value >= 'A' && cp.value <= 'Z') {
+      token += static_cast<char>(cp.value - 'A' + 'a');
+    } else {
+      token.append(piece.substr(pos, cp.size));
+    }
+    pos += cp.size;
+  }
+  return token;
+}
+
+int column_after(std::string_view line_prefix) {
+  int column = 1;
+  for (char c : line_prefix) {
+    if ((static_cast<unsigned char>(c) & 0xc0) != 0x80) ++column;
+  }
+  return column;
+}
+
+}  // namespace swh

@@ -1,0 +1,20 @@
+// The spoken form of a written word, shared by authoring (content keys of phrases) and
+// alignment (dictionary look-up): "Ow," and "ow" say the same thing.
+#pragma once
+
+#include <string>
+#include <string_view>
+
+namespace swh {
+
+// Lower-cases ASCII letters, strips leading and trailing punctuation (ASCII, Latin-1 signs such
+// as « ¿, general punctuation such as — … “ ”), keeps apostrophes and hyphens inside the word,
+// and writes the typographic apostrophe ’ as '. Other UTF-8 letters are kept as they are; bytes
+// that are not UTF-8 count as letters. Empty when nothing is left ("—", "...").
+std::string spoken_form(std::string_view word);
+
+// The 1-based column, in characters (UTF-8 code points), just after `line_prefix`: where an
+// editor puts the cursor for an error found at the end of that prefix.
+int column_after(std::string_view line_prefix);
+
+}  // namespace swh
