@@ -13,7 +13,8 @@ bool is_keyword(std::string_view word) { return word == "and" || word == "or" ||
 
 bool is_bare_char(std::string_view text, std::size_t pos) {
   char c = text[pos];
-  if (c == ' ' || c == '\t' || c == '(' || c == ')' || c == '"' || c == '=') return false;
+  // '#' would start a comment in a grammar file, so a literal holding it must be quoted.
+  if (c == ' ' || c == '\t' || c == '(' || c == ')' || c == '"' || c == '=' || c == '#') return false;
   return !(c == '!' && pos + 1 < text.size() && text[pos + 1] == '=');
 }
 

@@ -5,6 +5,7 @@
 #include <charconv>
 
 #include "core/error.hpp"
+#include "core/file.hpp"
 #include "core/text.hpp"
 
 namespace swh::author {
@@ -99,6 +100,53 @@ bool Context::same(std::string_view feature_a, std::string_view feature_b) const
 std::string Context::describe(std::string_view feature) const {
   const nlohmann::json* value = find(feature);
   return value == nullptr ? "missing" : value->dump();
+}
+
+std::vector<Context> parse_contexts(std::string_view text, std::string_view source) {
+  std::vector<Context> contexts;
+  nlohmann::json value = nlohmann::json::parse(text, nullptr, /*allow_exceptions=*/false);
+  if (value.is_discarded()) {
+    // Not one JSON document: JSON Lines, one object per non-blank line.
+    std::size_t line_start = 0;
+    while (line_start < text.size()) {
+      std::size_t end = std::min(text.find('\n', line_start), text.size());
+      std::string_view line = text.substr(line_start, end - line_start);
+      if (line.find_first_not_of(" \t\r") != std::string_view::npos) {
+        try {
+          contexts.push_back(Context::parse(line, source));
+        } catch (const Error& e) {
+          // A single multi-line object with a syntax error is likelier than JSON Lines with a
+          // bad first line: report the whole document's error then.
+          if (contexts.empty()) Context::parse(text, source);
+          ErrorPosition where =
+              position_of(text, line_start + e.where().byte_offset.value_or(0), source);
+          throw Error(e.code(), e.message(), where, e.hint());
+        }
+      }
+      line_start = end + 1;
+    }
+    if (contexts.empty()) contexts.push_back(Context::parse(text, source));  // reports the error
+    return contexts;
+  }
+  if (value.is_array()) {
+    for (std::size_t i = 0; i < value.size(); ++i) {
+      try {
+        contexts.push_back(Context::from_json(value[i], source));
+      } catch (const Error& e) {
+        ErrorPosition where;
+        where.source = std::string(source);
+        throw Error(e.code(), "context " + std::to_string(i + 1) + " of the array: " + e.message(),
+                    where, e.hint());
+      }
+    }
+    return contexts;
+  }
+  contexts.push_back(Context::from_json(std::move(value), source));
+  return contexts;
+}
+
+std::vector<Context> load_contexts(const std::string& path) {
+  return parse_contexts(read_file(path), path);
 }
 
 }  // namespace swh::author

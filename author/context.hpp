@@ -5,6 +5,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -38,5 +39,10 @@ class Context {
 
   nlohmann::json features_;
 };
+
+// Reads one context (a JSON object), several (a JSON array of objects, or JSON Lines: one
+// object per line) from a file. Throws swh::Error naming the file, line and column.
+std::vector<Context> load_contexts(const std::string& path);
+std::vector<Context> parse_contexts(std::string_view text, std::string_view source);
 
 }  // namespace swh::author

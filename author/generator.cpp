@@ -10,12 +10,21 @@ namespace swh::author {
 Generator::Generator(Network network) : network_(std::move(network)) {}
 
 Lattice Generator::lattice(const Context& context) const {
+  std::vector<char> holds(network_.conditions.size());
+  for (std::size_t c = 0; c < network_.conditions.size(); ++c) {
+    holds[c] = network_.conditions[c].condition.evaluate(context) ? 1 : 0;
+  }
+  return build(std::move(holds));
+}
+
+Lattice Generator::unconstrained() const {
+  return build(std::vector<char>(network_.conditions.size(), 1));
+}
+
+Lattice Generator::build(std::vector<char> holds) const {
   Lattice lattice;
   lattice.network_ = &network_;
-  lattice.holds_.resize(network_.conditions.size());
-  for (std::size_t c = 0; c < network_.conditions.size(); ++c) {
-    lattice.holds_[c] = network_.conditions[c].condition.evaluate(context) ? 1 : 0;
-  }
+  lattice.holds_ = std::move(holds);
   lattice.allowed_.resize(network_.edges.size());
   for (std::size_t e = 0; e < network_.edges.size(); ++e) {
     const Edge& edge = network_.edges[e];

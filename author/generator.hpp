@@ -61,8 +61,11 @@ class Generator {
   const Network& network() const { return network_; }
   // The lattice borrows the generator's network: keep the generator alive while it is used.
   Lattice lattice(const Context& context) const;
+  // Every complete path, as if every condition held: what the script and database range over.
+  Lattice unconstrained() const;
 
  private:
+  Lattice build(std::vector<char> holds) const;
   Network network_;
 };
 

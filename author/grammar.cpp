@@ -31,6 +31,7 @@ struct Token {
 struct Clause {
   bool is_condition;  // IF: (else AS:)
   std::string text;   // after the marker
+  int line;
   int marker_column;
   int text_column;
 };
@@ -231,7 +232,7 @@ class GrammarReader {
       std::size_t trimmed_end = end;
       while (trimmed_end > begin && is_space(line[trimmed_end - 1])) --trimmed_end;
       Clause clause{line.substr(markers[i], 3) == "IF:",
-                    std::string(line.substr(begin, trimmed_end - begin)),
+                    std::string(line.substr(begin, trimmed_end - begin)), number,
                     column_after(line.substr(0, markers[i])), column_after(line.substr(0, begin))};
       std::optional<Clause>& slot = clause.is_condition ? production.condition : production.functions;
       if (slot) {
@@ -298,22 +299,22 @@ class GrammarReader {
       }
       if (raw.condition) {
         if (raw.condition->text.empty()) {
-          error(raw.line, raw.condition->marker_column, "IF: needs a condition",
+          error(raw.condition->line, raw.condition->marker_column, "IF: needs a condition",
                 "write e.g. IF: type(cxt) = action-error");
         } else {
           ErrorPosition where;
           where.source = grammar_.source;
-          where.line = raw.line;
+          where.line = raw.condition->line;
           where.column = raw.condition->text_column;
           try {
             p.condition = Condition::parse(raw.condition->text, where);
           } catch (const Error& e) {
-            error(raw.line, e.where().column.value_or(raw.condition->text_column), e.message(),
-                  e.hint());
+            error(raw.condition->line, e.where().column.value_or(raw.condition->text_column),
+                  e.message(), e.hint());
           }
         }
       }
-      if (raw.functions) read_functions(*raw.functions, raw.line, p);
+      if (raw.functions) read_functions(*raw.functions, p);
       grammar_.alternatives[static_cast<std::size_t>(p.lhs)].push_back(
           static_cast<int>(grammar_.productions.size()));
       grammar_.productions.push_back(std::move(p));
@@ -330,7 +331,8 @@ class GrammarReader {
     return {};
   }
 
-  void read_functions(const Clause& clause, int line, Production& p) {
+  void read_functions(const Clause& clause, Production& p) {
+    int line = clause.line;
     std::set<std::string> labels;
     std::size_t pos = 0;
     const std::string& text = clause.text;

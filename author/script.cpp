@@ -238,7 +238,8 @@ Script write_script(const Network& network, const ScriptOptions& options) {
   }
   Script script;
   script.options = options;
-  if (network.phrase_count() == 0) return script;
+  script.recordings.assign(network.edges.size(), 0);
+  if (network.phrase_count() == 0) return script;  // nothing to record
 
   FlowSolver solver(network, options.renditions);
   Flow flow = solver.minimum_flow();

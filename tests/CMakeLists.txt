@@ -26,7 +26,14 @@ swh_add_test(core_tests LIBS swh_core SOURCES
   core/sha256_test.cpp
   core/text_test.cpp
 )
-swh_add_test(author_tests LIBS swh_author SOURCES author/context_test.cpp)
+swh_add_test(author_tests LIBS swh_author SOURCES
+  author/condition_test.cpp
+  author/context_test.cpp
+  author/generator_test.cpp
+  author/grammar_test.cpp
+  author/network_test.cpp
+  author/script_test.cpp
+)
 swh_add_test(ingest_tests LIBS swh_ingest SOURCES ingest/byte_reader_test.cpp)
 swh_add_test(align_tests LIBS swh_align SOURCES align/script_words_test.cpp)
 swh_add_test(prosody_tests LIBS swh_prosody SOURCES prosody/zero_phase_filter_test.cpp)

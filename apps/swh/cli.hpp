@@ -3,15 +3,21 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 
 namespace swh::cli {
 
 // Options every command shares; --json switches both results and errors to JSON.
 struct GlobalOptions {
   bool json = false;
+  int exit_code = 0;  // a command that reports problems itself sets this (docs/cli.md)
 };
+
+// Pretty-printed JSON on standard output.
+void print_json(const nlohmann::json& value);
 
 // One registration function per library's group of commands.
 void add_timecode_command(CLI::App& app, GlobalOptions& options);  // swh_core
+void add_grammar_command(CLI::App& app, GlobalOptions& options);   // swh_author
 
 }  // namespace swh::cli

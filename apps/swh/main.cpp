@@ -73,10 +73,13 @@ int main(int argc, char** argv) {
       "Examples:\n"
       "  swh timecode 01:00:00;00 --rate 29.97df --to frames\n"
       "  swh timecode 107892 --rate 29.97df --json\n"
+      "  swh grammar script fixtures/grammars/tutor.grammar\n"
+      "  swh grammar generate tutor.grammar --context cxt.json\n"
       "\nRun 'swh COMMAND --help' for a command's options. Exit codes: docs/cli.md.");
 
   swh::cli::GlobalOptions options;
   swh::cli::add_timecode_command(app, options);
+  swh::cli::add_grammar_command(app, options);
 
   try {
     app.parse(argc, argv);
@@ -91,5 +94,7 @@ int main(int argc, char** argv) {
               << " (this is a bug in swh; please report it with the command you ran)\n";
     return kInternal;
   }
-  return kOk;
+  return options.exit_code;
 }
+
+void swh::cli::print_json(const nlohmann::json& value) { std::cout << value.dump(2) << "\n"; }

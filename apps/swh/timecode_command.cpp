@@ -65,7 +65,7 @@ void add_timecode_command(CLI::App& app, GlobalOptions& options) {
           {"sample_rate", args->sample_rate},
           {"samples", t.samples},
       };
-      std::cout << out.dump(2) << "\n";
+      print_json(out);
       return;
     }
     if (args->to == "timecode") {
