@@ -43,7 +43,7 @@ demo: build
 # Builds the libFuzzer targets with clang; run one with e.g.
 #   build-fuzz/tests/fuzz/timecode_fuzz -max_total_time=60 tests/fuzz/corpus/timecode_fuzz
 fuzz: bootstrap build-fuzz/build.ninja
-	cmake --build build-fuzz -j $(JOBS) --target timecode_fuzz
+	cmake --build build-fuzz -j $(JOBS) --target timecode_fuzz grammar_fuzz
 
 format:
 	find core author ingest align prosody db synth apps tests bench -name '*.[ch]pp' | xargs clang-format -i

@@ -123,3 +123,121 @@ TEST(Cli, HelpHasExamplesAndVersionPrints) {
 }
 
 }  // namespace
+
+namespace {
+
+const std::string kTutor = SWH_PROJECT_FIXTURES "/grammars/tutor.grammar";
+const std::string kKitchen = SWH_PROJECT_FIXTURES "/grammars/kitchen.grammar";
+const std::string kKitchenContexts = SWH_PROJECT_FIXTURES "/grammars/kitchen-contexts.jsonl";
+
+// A file in a fresh temporary folder, removed with the fixture.
+class CliFiles : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = std::filesystem::temp_directory_path() /
+           ("swh_cli_files_" + std::to_string(::getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    std::filesystem::create_directories(dir_);
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+  std::string write(const std::string& name, const std::string& text) {
+    std::filesystem::path path = dir_ / name;
+    std::ofstream(path) << text;
+    return path.string();
+  }
+  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+  std::filesystem::path dir_;
+};
+
+TEST_F(CliFiles, GrammarCheckReportsOkOrEveryProblem) {
+  CommandResult ok = swh({"grammar", "check", kTutor});
+  EXPECT_EQ(ok.exit_code, 0) << ok.err;
+  EXPECT_NE(ok.out.find("ok: 12 productions, 8 nonterminals, 16 utterances, 7 phrases"),
+            std::string::npos)
+      << ok.out;
+  std::string bad = write("bad.grammar", "Start -> A\nA -> b C\nC -> A d\nLost -> x\n");
+  CommandResult r = swh({"grammar", "check", bad});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.out.find(bad + ":3:6: error: recursion: A -> C -> A"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find(bad + ":4:1: warning: 'Lost' is never used"), std::string::npos) << r.out;
+  nlohmann::json j = nlohmann::json::parse(swh({"grammar", "check", bad, "--json"}).out);
+  EXPECT_EQ(j["ok"], false);
+  EXPECT_GE(j["errors"].get<int>(), 1);
+  EXPECT_EQ(j["diagnostics"][0]["line"], 1);
+}
+
+TEST_F(CliFiles, GrammarNetworkAsTableJsonDotAndSvg) {
+  CommandResult table = swh({"grammar", "network", kTutor});
+  EXPECT_EQ(table.exit_code, 0) << table.err;
+  EXPECT_NE(table.out.find("4 states, 7 phrases, 1 empty edge(s)"), std::string::npos);
+  EXPECT_NE(table.out.find("you still were too quick"), std::string::npos);
+  nlohmann::json j = nlohmann::json::parse(swh({"grammar", "network", kTutor, "--json"}).out);
+  EXPECT_EQ(j["edges"].size(), 8u);
+  EXPECT_EQ(j["states"], 4);
+  CommandResult dot = swh({"grammar", "network", kTutor, "--dot"});
+  EXPECT_EQ(dot.out.rfind("digraph network {", 0), 0u);
+  EXPECT_NE(dot.out.find("POINT-SIZE"), std::string::npos) << "functions in a smaller font";
+  if (std::system("command -v dot >/dev/null 2>&1") != 0) GTEST_SKIP() << "Graphviz is not installed";
+  CommandResult svg = swh({"grammar", "network", kTutor, "--svg", path("tutor.svg")});
+  EXPECT_EQ(svg.exit_code, 0) << svg.err;
+  EXPECT_NE(slurp(path("tutor.svg")).find("<svg"), std::string::npos);
+}
+
+TEST_F(CliFiles, GrammarCountWithContexts) {
+  CommandResult r = swh({"grammar", "count", kKitchen, "--context", kKitchenContexts, "--json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["utterances"], "68544");
+  EXPECT_EQ(j["phrases"], 47);
+  EXPECT_EQ(j["contexts"].size(), 57u);
+  CommandResult text = swh({"grammar", "count", kTutor});
+  EXPECT_NE(text.out.find("utterances         16"), std::string::npos) << text.out;
+}
+
+TEST_F(CliFiles, GrammarScriptForPerformerAndUnitSpec) {
+  CommandResult r = swh({"grammar", "script", kTutor});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  for (const char* number : {"\n  1  on that run | ", "\n  4  on that run | "}) {
+    EXPECT_NE(r.out.find(number), std::string::npos) << r.out;
+  }
+  EXPECT_EQ(r.out.find("\n  5  "), std::string::npos) << r.out;
+  CommandResult csv = swh({"grammar", "script", kTutor, "-k", "2", "--format", "csv", "-o", path("spec.csv")});
+  EXPECT_EQ(csv.exit_code, 0) << csv.err;
+  std::string spec = slurp(path("spec.csv"));
+  EXPECT_EQ(std::count(spec.begin(), spec.end(), '\n'), 1 + 8 * 3) << spec;
+  nlohmann::json j = nlohmann::json::parse(swh({"grammar", "script", kTutor, "--json", "--seed", "5"}).out);
+  EXPECT_EQ(j["line_count"], 4);
+  EXPECT_EQ(j["seed"], 5);
+  EXPECT_EQ(swh({"grammar", "script", kTutor, "-k", "0"}).exit_code, 2);
+}
+
+TEST_F(CliFiles, GrammarGenerateListsSamplesAndExplains) {
+  std::string early = write("early.json", R"({"contrastive": true, "type": "action-error",
+    "error-type": "early", "error-action": "grab", "info": "a", "prev-info": "a"})");
+  CommandResult r = swh({"grammar", "generate", kTutor, "-c", early});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find(": 4 utterance(s)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("  on that run | you still were too quick | to grab the board\n"), std::string::npos);
+  nlohmann::json sampled = nlohmann::json::parse(
+      swh({"grammar", "generate", kTutor, "-c", early, "--sample", "3", "--seed", "2", "--json"}).out);
+  EXPECT_EQ(sampled["utterances"].size(), 3u);
+  EXPECT_EQ(sampled["count"], "4");
+  std::string sideways = write("sideways.json", R"({"type": "action-error", "error-type": "sideways", "error-action": "grab"})");
+  CommandResult none = swh({"grammar", "generate", kTutor, "-c", sideways});
+  EXPECT_EQ(none.exit_code, 1);
+  EXPECT_NE(none.out.find("fails error-type(cxt) = late (line 16): error-type is \"sideways\""),
+            std::string::npos)
+      << none.out;
+  std::string broken = write("broken.json", "{\"type\": \n  \"late\",, }");
+  CommandResult bad = swh({"grammar", "generate", kTutor, "-c", broken});
+  EXPECT_EQ(bad.exit_code, 1);
+  EXPECT_NE(bad.err.find(broken + ": line 2"), std::string::npos) << bad.err;
+}
+
+TEST(Cli, GrammarFileMissingIsExitThree) {
+  CommandResult r = swh({"grammar", "count", "/nonexistent.grammar"});
+  EXPECT_EQ(r.exit_code, 3);
+  EXPECT_NE(r.err.find("/nonexistent.grammar: no such file"), std::string::npos) << r.err;
+}
+
+}  // namespace

@@ -17,3 +17,4 @@ function(swh_add_fuzz_target name)
 endfunction()
 
 swh_add_fuzz_target(timecode_fuzz SOURCES timecode_fuzz.cpp LIBS swh_core)
+swh_add_fuzz_target(grammar_fuzz SOURCES grammar_fuzz.cpp LIBS swh_author)
