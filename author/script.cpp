@@ -5,6 +5,7 @@
 #include <deque>
 #include <limits>
 #include <map>
+#include <set>
 
 #include <nlohmann/json.hpp>
 
@@ -226,6 +227,135 @@ std::vector<Path> split_into_lines(const Network& n, Flow flow, std::uint64_t se
   return paths;
 }
 
+// What a condition says about single features, when it is a conjunction of simple tests
+// (f, not f, f = v, f != v); anything else says nothing checkable here.
+struct FeatureTest {
+  enum class Kind { truthy, falsy, equals, differs };
+  std::string feature;
+  Kind kind;
+  std::string literal;
+};
+
+void collect_tests(const Condition& c, int node, std::vector<FeatureTest>& tests) {
+  const Condition::Node& n = c.nodes()[static_cast<std::size_t>(node)];
+  bool left_feature = n.left.kind == Operand::Kind::feature;
+  bool right_feature = n.right.kind == Operand::Kind::feature;
+  const Operand& feature = left_feature ? n.left : n.right;
+  const Operand& literal = left_feature ? n.right : n.left;
+  switch (n.op) {
+    case Condition::Op::truthy: tests.push_back({n.left.text, FeatureTest::Kind::truthy, {}}); break;
+    case Condition::Op::equal:
+    case Condition::Op::not_equal:
+      if (left_feature != right_feature) {
+        tests.push_back({feature.text,
+                         n.op == Condition::Op::equal ? FeatureTest::Kind::equals : FeatureTest::Kind::differs,
+                         literal.text});
+      }
+      break;
+    case Condition::Op::negate: {
+      const Condition::Node& inner = c.nodes()[static_cast<std::size_t>(n.children[0])];
+      if (inner.op == Condition::Op::truthy) tests.push_back({inner.left.text, FeatureTest::Kind::falsy, {}});
+      break;
+    }
+    case Condition::Op::all_of:
+      for (int child : n.children) collect_tests(c, child, tests);
+      break;
+    case Condition::Op::any_of: break;
+  }
+}
+
+// Whether some context could satisfy every simple test at once: a feature cannot equal two
+// values, equal a value it must differ from, or be falsy and equal a truthy literal.
+bool satisfiable(const std::vector<FeatureTest>& tests) {
+  for (std::size_t i = 0; i < tests.size(); ++i) {
+    for (std::size_t j = i + 1; j < tests.size(); ++j) {
+      const FeatureTest& a = tests[i];
+      const FeatureTest& b = tests[j];
+      if (a.feature != b.feature) continue;
+      auto is = [&](FeatureTest::Kind x, FeatureTest::Kind y) {
+        return (a.kind == x && b.kind == y) || (a.kind == y && b.kind == x);
+      };
+      using K = FeatureTest::Kind;
+      if (is(K::truthy, K::falsy)) return false;
+      if (a.kind == K::equals && b.kind == K::equals && a.literal != b.literal) return false;
+      if (is(K::equals, K::differs) && a.literal == b.literal) return false;
+      const FeatureTest& equal = a.kind == K::equals ? a : b;
+      bool falsy_literal = equal.literal.empty() || equal.literal == "0" || equal.literal == "false";
+      if (is(K::equals, K::falsy) && !falsy_literal) return false;
+    }
+  }
+  return true;
+}
+
+class LineChecker {
+ public:
+  explicit LineChecker(const Network& n) : n_(n) {
+    for (const NetworkCondition& c : n.conditions) {
+      std::vector<FeatureTest> tests;
+      collect_tests(c.condition, c.condition.root(), tests);
+      tests_.push_back(std::move(tests));
+    }
+  }
+  bool possible(const Path& path) const {
+    std::vector<FeatureTest> all;
+    for (int e : path) {
+      for (int c : n_.edges[static_cast<std::size_t>(e)].conditions) {
+        const std::vector<FeatureTest>& t = tests_[static_cast<std::size_t>(c)];
+        all.insert(all.end(), t.begin(), t.end());
+      }
+    }
+    return satisfiable(all);
+  }
+
+ private:
+  const Network& n_;
+  std::vector<std::vector<FeatureTest>> tests_;
+};
+
+// Lines that no context allows ("welcome back | shall we start a new run?" when the two halves
+// test `returning` both ways) are awkward to perform. Exchanging the tails of two lines after a
+// state both pass keeps every edge's count, so the script keeps its size and coverage; such
+// exchanges are made while they leave fewer impossible lines, or as many and fewer repeats.
+void make_lines_possible(const Network& n, std::vector<Path>& lines) {
+  LineChecker checker(n);
+  auto impossible = [&](const Path& p) { return checker.possible(p) ? 0 : 1; };
+  auto repeats = [&](const std::vector<Path>& all) {
+    std::set<Path> distinct(all.begin(), all.end());
+    return all.size() - distinct.size();
+  };
+  for (int pass = 0; pass < 50; ++pass) {
+    bool improved = false;
+    for (std::size_t a = 0; a < lines.size(); ++a) {
+      if (!impossible(lines[a])) continue;
+      for (std::size_t b = 0; b < lines.size() && impossible(lines[a]); ++b) {
+        if (a == b) continue;
+        for (std::size_t i = 0; i + 1 < lines[a].size(); ++i) {
+          int state = n.edges[static_cast<std::size_t>(lines[a][i])].to;
+          for (std::size_t j = 0; j + 1 < lines[b].size(); ++j) {
+            if (n.edges[static_cast<std::size_t>(lines[b][j])].to != state) continue;
+            Path new_a(lines[a].begin(), lines[a].begin() + static_cast<std::ptrdiff_t>(i + 1));
+            new_a.insert(new_a.end(), lines[b].begin() + static_cast<std::ptrdiff_t>(j + 1), lines[b].end());
+            Path new_b(lines[b].begin(), lines[b].begin() + static_cast<std::ptrdiff_t>(j + 1));
+            new_b.insert(new_b.end(), lines[a].begin() + static_cast<std::ptrdiff_t>(i + 1), lines[a].end());
+            int before = impossible(lines[a]) + impossible(lines[b]);
+            int after = impossible(new_a) + impossible(new_b);
+            if (after > before) continue;
+            std::vector<Path> trial = lines;
+            trial[a] = new_a;
+            trial[b] = new_b;
+            if (after == before && repeats(trial) >= repeats(lines)) continue;
+            lines = std::move(trial);
+            improved = true;
+            break;
+          }
+          if (!impossible(lines[a])) break;
+        }
+      }
+    }
+    if (!improved) return;
+  }
+}
+
 std::string line_text(const Network& n, const Path& path) { return path_text(n, path, " | "); }
 
 }  // namespace
@@ -247,14 +377,18 @@ Script write_script(const Network& network, const ScriptOptions& options) {
   solver.spread_evenly(flow);
   script.recordings.assign(flow.begin(), flow.end());
 
+  std::vector<Path> paths = split_into_lines(network, flow, options.seed);
+  make_lines_possible(network, paths);
+  LineChecker checker(network);
   std::map<std::string, int> seen;
-  for (Path& path : split_into_lines(network, flow, options.seed)) {
+  for (Path& path : paths) {
     ScriptLine line;
     line.number = static_cast<int>(script.lines.size()) + 1;
     std::string content;
     for (int e : path) content += network.edges[static_cast<std::size_t>(e)].id + ' ';
     int repeat = seen[content]++;
     line.id = "s" + sha256_hex(repeat == 0 ? content : content + "#" + std::to_string(repeat)).substr(0, 12);
+    line.possible = checker.possible(path);
     line.edges = std::move(path);
     script.lines.push_back(std::move(line));
   }
@@ -272,7 +406,13 @@ std::string script_text(const Network& network, const Script& script) {
   for (const ScriptLine& line : script.lines) {
     std::string number = std::to_string(line.number);
     text += std::string(static_cast<std::size_t>(width) - number.size() + 2, ' ') + number + "  " +
-            line_text(network, line.edges) + "\n";
+            line_text(network, line.edges) + (line.possible ? "" : "   (*)") + "\n";
+  }
+  bool any_impossible = std::any_of(script.lines.begin(), script.lines.end(),
+                                    [](const ScriptLine& l) { return !l.possible; });
+  if (any_impossible) {
+    text += "# (*) no single context allows this line: it joins phrases whose conditions\n"
+            "#     contradict; read it as a sequence of separate phrases.\n";
   }
   return text;
 }
@@ -289,6 +429,7 @@ std::string script_json(const Network& network, const Script& script) {
     lines.push_back({{"number", line.number},
                      {"id", line.id},
                      {"text", line_text(network, line.edges)},
+                     {"possible", line.possible},
                      {"phrases", phrases}});
   }
   nlohmann::json edges = nlohmann::json::array();

@@ -6,7 +6,8 @@
 // a maximum flow from final back to start); its value is the true minimum number of lines, and
 // the minimum cut gives a certificate: phrases no two of which fit in one line. (2) At that
 // value, a convex-cost circulation spreads the renditions evenly over alternative phrases and
-// avoids skipping optional ones. (3) The flow is split into lines, seeded.
+// avoids skipping optional ones. (3) The flow is split into lines, seeded, and lines that no
+// context could allow exchange tails with others where that helps.
 #pragma once
 
 #include <cstdint>
@@ -27,6 +28,9 @@ struct ScriptLine {
   int number = 0;   // 1-based, as the performer reads it
   std::string id;   // "s" + 12 hex digits of the line's edge ids: stable for the same line
   Path edges;
+  // Some context could allow the whole line (judged from the simple feature tests of its
+  // conditions). The writer exchanges line tails to make as many lines possible as it can.
+  bool possible = true;
 };
 
 struct Script {

@@ -159,6 +159,37 @@ TEST(Script, OutputsForThePerformerAndTheUnitSpec) {
   EXPECT_EQ(ids.size(), 4u);
 }
 
+TEST(Script, LinesAreUtterancesSomeContextAllows) {
+  // Each greeting goes with one offer only: a careless pairing would ask the performer for
+  // "welcome back | shall we start a new run?", which no context allows.
+  Network n = compile_network(parse_grammar(
+      "Start -> Greeting Offer Sign\n"
+      "Greeting -> hello there %  IF: not returning(cxt)\n"
+      "Greeting -> welcome back %  IF: returning(cxt)\n"
+      "Greeting -> hi again %  IF: returning(cxt) and mode(cxt) = fast\n"
+      "Offer -> shall we start a new run? %  IF: not returning(cxt)\n"
+      "Offer -> ready to pick up where you left off? %  IF: returning(cxt)\n"
+      "Offer -> jump right in %  IF: mode(cxt) = fast\n"
+      "Sign -> see you  IF: mode(cxt) != fast\nSign -> bye  IF: mode(cxt) = fast\n",
+      "g"));
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    Script s = write_script(n, {1, seed});
+    EXPECT_EQ(s.lines.size(), 3u);
+    expect_covers(n, s, 1);
+    for (const ScriptLine& line : s.lines) {
+      EXPECT_TRUE(line.possible) << "seed " << seed << ": " << path_text(n, line.edges);
+    }
+  }
+  // When the flow forces a contradiction, the line is kept and marked.
+  Network forced = compile_network(parse_grammar(
+      "Start -> A B\nA -> x %  IF: f(cxt)\nB -> y  IF: not f(cxt)\n", "g"));
+  Script s = write_script(forced);
+  ASSERT_EQ(s.lines.size(), 1u);
+  EXPECT_FALSE(s.lines[0].possible);
+  EXPECT_NE(script_text(forced, s).find("(*) no single context allows this line"), std::string::npos);
+  EXPECT_EQ(nlohmann::json::parse(script_json(forced, s))["lines"][0]["possible"], false);
+}
+
 TEST(Script, RefusesSillyRenditions) {
   Network n = compile_network(load_grammar(kTutor));
   EXPECT_THROW(write_script(n, {0, 1}), Error);
