@@ -34,7 +34,10 @@ swh_add_test(author_tests LIBS swh_author SOURCES
   author/network_test.cpp
   author/script_test.cpp
 )
-swh_add_test(ingest_tests LIBS swh_ingest SOURCES ingest/byte_reader_test.cpp)
+swh_add_test(ingest_tests LIBS swh_ingest SOURCES
+  ingest/byte_reader_test.cpp
+  ingest/c3d_test.cpp
+)
 swh_add_test(align_tests LIBS swh_align SOURCES align/script_words_test.cpp)
 swh_add_test(prosody_tests LIBS swh_prosody SOURCES prosody/zero_phase_filter_test.cpp)
 swh_add_test(db_tests LIBS swh_db SQLite::SQLite3 SOURCES db/sqlite_test.cpp)
