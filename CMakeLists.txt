@@ -17,7 +17,8 @@ option(SWH_BENCH "Build the benchmarks" ON)
 add_compile_options(-Wall -Wextra -Werror -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 if(SWH_FUZZ)
   # Coverage instrumentation for every library the fuzz targets reach.
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
 if(SWH_SANITIZE)
@@ -40,6 +41,7 @@ find_package(PkgConfig REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(SQLite3 REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(GTest REQUIRED)
 
 add_subdirectory(core)

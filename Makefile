@@ -41,9 +41,9 @@ demo: build
 	scripts/demo build
 
 # Builds the libFuzzer targets with clang; run one with e.g.
-#   build-fuzz/tests/fuzz/timecode_fuzz -max_total_time=60 tests/fuzz/corpus/timecode_fuzz
+#   build-fuzz/tests/fuzz/c3d_fuzz -max_total_time=60 /tmp/c3d-corpus fixtures/fuzz/c3d_fuzz
 fuzz: bootstrap build-fuzz/build.ninja
-	cmake --build build-fuzz -j $(JOBS) --target timecode_fuzz grammar_fuzz
+	cmake --build build-fuzz -j $(JOBS) --target timecode_fuzz grammar_fuzz c3d_fuzz
 
 format:
 	find core author ingest align prosody db synth apps tests bench -name '*.[ch]pp' | xargs clang-format -i

@@ -65,6 +65,13 @@ class FileSource : public ByteSource {
   std::uint64_t size_ = 0;
 };
 
+// The fourth word of a float-stored point is an integer written as a float: anything negative
+// or not a number marks the point invalid, and values past 16 bits are damage, clamped.
+int residual_word(float stored) {
+  if (!(stored >= 0)) return -1;
+  return stored > 32767.0f ? 32767 : static_cast<int>(stored);
+}
+
 std::string trim_right(std::string text) {
   while (!text.empty() && (text.back() == ' ' || text.back() == '\0')) text.pop_back();
   return text;
@@ -500,7 +507,7 @@ class C3dReader {
       for (std::size_t m = 0; m < points; ++m, p += 4 * width) {
         // The fourth word: camera mask in the high byte, residual (in |scale| units) in the low
         // byte; negative means the point is invalid. Float files store the same word as a float.
-        int word = kReal ? static_cast<int>(load_float(p + 3 * width, processor))
+        int word = kReal ? residual_word(load_float(p + 3 * width, processor))
                          : static_cast<int>(load_i16(p + 3 * width, processor));
         bool invalid = word < 0;
         position[3 * m] = value(p) * coordinate_scale;

@@ -1,6 +1,6 @@
 # Fuzz targets for every parser of outside data. With SWH_FUZZ (clang) each links libFuzzer;
-# otherwise each links replay_main.cpp and ctest replays its seed corpus, so every build checks
-# that the corpus (and any crash once found and added to it) still passes.
+# otherwise each links replay_main.cpp and ctest replays its seed corpus, fixtures/fuzz/NAME/,
+# so every build checks that the corpus (and any crash once found and added to it) still passes.
 function(swh_add_fuzz_target name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
   if(SWH_FUZZ)
@@ -13,8 +13,9 @@ function(swh_add_fuzz_target name)
   endif()
   target_link_libraries(${name} PRIVATE ${ARG_LIBS})
   add_test(NAME ${name}.corpus
-           COMMAND ${name} ${replay_only} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name})
+           COMMAND ${name} ${replay_only} ${SWH_SOURCE_ROOT}/fixtures/fuzz/${name})
 endfunction()
 
 swh_add_fuzz_target(timecode_fuzz SOURCES timecode_fuzz.cpp LIBS swh_core)
 swh_add_fuzz_target(grammar_fuzz SOURCES grammar_fuzz.cpp LIBS swh_author)
+swh_add_fuzz_target(c3d_fuzz SOURCES c3d_fuzz.cpp LIBS swh_ingest)

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <filesystem>
 
@@ -287,6 +288,24 @@ TEST(C3d, OversizedCountIsCheckedBeforeAnythingIsAllocated) {
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("of the 10 the file declares"), std::string::npos) << e.what();
   }
+}
+
+TEST(C3d, FloatResidualWordsOutOfRangeMarkOrClampTheirPoint) {
+  // Found by c3d_fuzz: a float fourth word of 3.3e9 (or NaN) must not be converted to int
+  // unchecked. fixtures/fuzz/c3d_fuzz/residual_overflow.c3d is this file.
+  C3dFile f = synthetic(2, 2, 1);
+  std::vector<std::uint8_t> bytes = write_c3d(f, {C3dProcessor::intel, C3dStorage::real, 0});
+  std::size_t data = bytes.size() - 512;  // 2 frames × 2 points × 16 bytes fit in the last block
+  auto put = [&](std::size_t at, float value) {
+    std::uint32_t bits = std::bit_cast<std::uint32_t>(value);
+    for (int i = 0; i < 4; ++i) bytes[at + static_cast<std::size_t>(i)] = static_cast<std::uint8_t>(bits >> (8 * i));
+  };
+  put(data + 12, 3.3e9f);
+  put(data + 28, std::nanf(""));
+  C3dFile read = parse_c3d(bytes, "residuals.c3d");
+  EXPECT_TRUE(read.valid(0, 0));
+  EXPECT_EQ(read.camera_masks[0], 0x7f);
+  EXPECT_FALSE(read.valid(0, 1));
 }
 
 TEST(C3d, MissingFileIsNotFound) {
