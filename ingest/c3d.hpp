@@ -68,10 +68,11 @@ struct C3dFile {
   std::vector<std::string> point_labels;
   std::vector<std::string> point_descriptions;
 
-  // Per frame and point, struct of arrays: positions (x, y, z), residual (negative: invalid
-  // point), and the mask of cameras that saw it.
+  // Per frame and point, struct of arrays: positions (x, y, z); the residual as C3D stores it,
+  // a byte in units of |point_scale| (-1: the point is invalid); the mask of cameras that saw
+  // it. Both storages hold the residual as that byte, so keeping it so loses nothing.
   std::vector<float> positions;
-  std::vector<float> residuals;
+  std::vector<std::int16_t> residuals;
   std::vector<std::uint8_t> camera_masks;
 
   double analog_rate = 0;
@@ -95,6 +96,8 @@ struct C3dFile {
   std::size_t analog_sample_count() const { return static_cast<std::size_t>(frame_count) * static_cast<std::size_t>(analog_samples_per_frame); }
   std::array<float, 3> point(std::int64_t frame, std::size_t marker) const;
   bool valid(std::int64_t frame, std::size_t marker) const;
+  // The residual in POINT:UNITS, or -1 for an invalid point.
+  float residual(std::int64_t frame, std::size_t marker) const;
   float analog_value(std::size_t sample, std::size_t channel) const;
   const C3dParameter* parameter(const std::string& group, const std::string& name) const;
   int point_index(const std::string& label) const;  // -1 if absent

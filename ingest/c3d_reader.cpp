@@ -469,28 +469,39 @@ class C3dReader {
     file_.residuals.resize(frames * points);
     file_.camera_masks.resize(frames * points);
     file_.analog.resize(frames * samples * channels);
-    std::size_t chunk_frames = std::max<std::size_t>(1, (1u << 20) / frame_bytes);
+    std::size_t chunk_frames = std::max<std::size_t>(1, (256u << 10) / frame_bytes);
     std::vector<std::uint8_t> chunk(chunk_frames * frame_bytes);
     for (std::uint64_t frame = 0; frame < frames; frame += chunk_frames) {
       std::size_t count = static_cast<std::size_t>(std::min<std::uint64_t>(chunk_frames, frames - frame));
       source_.read(offset + frame * frame_bytes, count * frame_bytes, chunk.data());
-      if (file_.storage == C3dStorage::real) {
-        decode<true>(chunk.data(), static_cast<std::size_t>(frame), count, frame_bytes);
-      } else {
-        decode<false>(chunk.data(), static_cast<std::size_t>(frame), count, frame_bytes);
-      }
+      decode_chunk(chunk.data(), static_cast<std::size_t>(frame), count, frame_bytes);
     }
   }
 
-  template <bool kReal>
+  // One instantiation per processor and storage, so that the inner loops hold no branch on
+  // either.
+  void decode_chunk(const std::uint8_t* bytes, std::size_t first, std::size_t count, std::size_t frame_bytes) {
+    bool real = file_.storage == C3dStorage::real;
+    switch (file_.processor) {
+      case C3dProcessor::intel:
+        return real ? decode<true, C3dProcessor::intel>(bytes, first, count, frame_bytes)
+                    : decode<false, C3dProcessor::intel>(bytes, first, count, frame_bytes);
+      case C3dProcessor::dec:
+        return real ? decode<true, C3dProcessor::dec>(bytes, first, count, frame_bytes)
+                    : decode<false, C3dProcessor::dec>(bytes, first, count, frame_bytes);
+      case C3dProcessor::mips:
+        return real ? decode<true, C3dProcessor::mips>(bytes, first, count, frame_bytes)
+                    : decode<false, C3dProcessor::mips>(bytes, first, count, frame_bytes);
+    }
+  }
+
+  template <bool kReal, C3dProcessor processor>
   void decode(const std::uint8_t* bytes, std::size_t first, std::size_t count, std::size_t frame_bytes) {
-    const C3dProcessor processor = file_.processor;
     const std::size_t points = file_.point_count();
     const std::size_t channels = file_.analog_channel_count();
     const std::size_t samples = static_cast<std::size_t>(file_.analog_samples_per_frame);
-    const float scale = static_cast<float>(std::fabs(file_.point_scale));
-    const float coordinate_scale = kReal ? 1.0f : scale;
-    auto value = [processor](const std::uint8_t* p) -> float {
+    const float coordinate_scale = kReal ? 1.0f : static_cast<float>(std::fabs(file_.point_scale));
+    auto value = [](const std::uint8_t* p) -> float {
       if constexpr (kReal) return load_float(p, processor);
       else return static_cast<float>(load_i16(p, processor));
     };
@@ -513,12 +524,11 @@ class C3dReader {
         position[3 * m] = value(p) * coordinate_scale;
         position[3 * m + 1] = value(p + width) * coordinate_scale;
         position[3 * m + 2] = value(p + 2 * width) * coordinate_scale;
-        file_.residuals[base + m] = invalid ? -1.0f : static_cast<float>(word & 0xff) * scale;
+        file_.residuals[base + m] = static_cast<std::int16_t>(invalid ? -1 : word & 0xff);
         file_.camera_masks[base + m] = invalid ? 0 : static_cast<std::uint8_t>((word >> 8) & 0x7f);
       }
       float* analog = file_.analog.data() + (first + f) * samples * channels;
-      for (std::size_t s = 0; s < samples * channels; ++s, p += width) {
-        std::size_t c = s % channels;
+      for (std::size_t s = 0, c = 0; s < samples * channels; ++s, p += width, c = c + 1 == channels ? 0 : c + 1) {
         float raw = kReal ? load_float(p, processor)
                           : (file_.analog_unsigned ? static_cast<float>(load_u16(p, processor))
                                                    : static_cast<float>(load_i16(p, processor)));
@@ -566,6 +576,11 @@ std::array<float, 3> C3dFile::point(std::int64_t frame, std::size_t marker) cons
 
 bool C3dFile::valid(std::int64_t frame, std::size_t marker) const {
   return residuals[static_cast<std::size_t>(frame) * point_count() + marker] >= 0;
+}
+
+float C3dFile::residual(std::int64_t frame, std::size_t marker) const {
+  std::int16_t code = residuals[static_cast<std::size_t>(frame) * point_count() + marker];
+  return code < 0 ? -1.0f : static_cast<float>(code * std::fabs(point_scale));
 }
 
 float C3dFile::analog_value(std::size_t sample, std::size_t channel) const {

@@ -329,13 +329,15 @@ std::vector<std::uint8_t> write_c3d(const C3dFile& file, const C3dWriteOptions& 
   out.data.insert(out.data.end(), section.data.begin(), section.data.end());
 
   const double unit = std::fabs(scale);
+  // Residuals are bytes in units of the file's scale; a new scale rescales them.
+  const double residual_factor = std::fabs(file.point_scale) > 0 ? std::fabs(file.point_scale) / unit : 1.0;
   std::vector<double> gains(channels);
   for (std::size_t c = 0; c < channels; ++c) gains[c] = scales[c] * file.analog_general_scale;
   for (std::size_t f = 0; f < frames; ++f) {
     for (std::size_t m = 0; m < points; ++m) {
       std::size_t i = f * points + m;
       bool invalid = file.residuals[i] < 0;
-      int residual = invalid ? 0 : static_cast<int>(std::clamp(std::nearbyint(file.residuals[i] / unit), 0.0, 255.0));
+      int residual = invalid ? 0 : static_cast<int>(std::clamp(std::nearbyint(file.residuals[i] * residual_factor), 0.0, 255.0));
       int word = invalid ? -1 : (file.camera_masks.empty() ? 0 : file.camera_masks[i] & 0x7f) << 8 | residual;
       for (int axis = 0; axis < 3; ++axis) {
         float v = invalid ? 0.0f : file.positions[3 * i + static_cast<std::size_t>(axis)];

@@ -199,7 +199,7 @@ C3dFile synthetic(std::size_t points, std::int64_t frames, std::int64_t first_fr
   for (std::size_t m = 0; m < points; ++m) f.point_labels.push_back("M" + std::to_string(m));
   f.point_descriptions.assign(points, "");
   f.positions.resize(static_cast<std::size_t>(frames) * points * 3);
-  f.residuals.assign(static_cast<std::size_t>(frames) * points, 0.5f);
+  f.residuals.assign(static_cast<std::size_t>(frames) * points, 5);  // 0.5 mm
   f.camera_masks.assign(static_cast<std::size_t>(frames) * points, 0x15);
   for (std::size_t i = 0; i < f.positions.size(); ++i) f.positions[i] = static_cast<float>(std::sin(0.001 * static_cast<double>(i)) * 1000.0);
   f.residuals[1] = -1;  // one occluded point, whose coordinates C3D stores as zeros
@@ -216,7 +216,8 @@ TEST(C3d, MoreThan65535FramesAnd255PointsAndALateFirstFrame) {
   EXPECT_FALSE(read_back.valid(0, 1));
   EXPECT_TRUE(read_back.valid(0, 0));
   EXPECT_EQ(read_back.camera_masks[0], 0x15);
-  EXPECT_NEAR(read_back.residuals[0], 0.5, 0.1);
+  EXPECT_FLOAT_EQ(read_back.residual(0, 0), 0.5f);
+  EXPECT_FLOAT_EQ(read_back.residual(0, 1), -1.0f);
 
   C3dFile wide = synthetic(300, 3, 1);
   C3dFile wide_back = parse_c3d(write_c3d(wide, {C3dProcessor::mips, C3dStorage::integer, 0}), "wide");
