@@ -5,6 +5,8 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include "core/error.hpp"
+
 namespace swh::cli {
 
 // Options every command shares; --json switches both results and errors to JSON.
@@ -13,11 +15,15 @@ struct GlobalOptions {
   int exit_code = 0;  // a command that reports problems itself sets this (docs/cli.md)
 };
 
+// The exit code of an error (docs/cli.md).
+int exit_code_for(Errc code);
+
 // Pretty-printed JSON on standard output.
 void print_json(const nlohmann::json& value);
 
 // One registration function per library's group of commands.
 void add_timecode_command(CLI::App& app, GlobalOptions& options);  // swh_core
 void add_grammar_command(CLI::App& app, GlobalOptions& options);   // swh_author
+void add_probe_command(CLI::App& app, GlobalOptions& options);     // swh_ingest
 
 }  // namespace swh::cli

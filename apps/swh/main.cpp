@@ -21,23 +21,6 @@ enum ExitCode {
   kInternal = 70,  // a bug in swh (sysexits EX_SOFTWARE)
 };
 
-int exit_code_for(swh::Errc code) {
-  switch (code) {
-    case swh::Errc::invalid_argument:
-    case swh::Errc::parse_error:
-    case swh::Errc::format_error:
-      return kInvalidInput;
-    case swh::Errc::not_found:
-      return kNotFound;
-    case swh::Errc::io_error:
-      return kIoError;
-    case swh::Errc::conflict:
-      return kConflict;
-    case swh::Errc::unsupported:
-      return kUnsupported;
-  }
-  return kInternal;
-}
 
 void print_error(const swh::Error& e, bool json) {
   if (json) {
@@ -80,6 +63,7 @@ int main(int argc, char** argv) {
   swh::cli::GlobalOptions options;
   swh::cli::add_timecode_command(app, options);
   swh::cli::add_grammar_command(app, options);
+  swh::cli::add_probe_command(app, options);
 
   try {
     app.parse(argc, argv);
@@ -88,13 +72,26 @@ int main(int argc, char** argv) {
     return code == 0 ? kOk : kUsage;
   } catch (const swh::Error& e) {
     print_error(e, options.json);
-    return exit_code_for(e.code());
+    return swh::cli::exit_code_for(e.code());
   } catch (const std::exception& e) {
     std::cerr << "swh: internal error: " << e.what()
               << " (this is a bug in swh; please report it with the command you ran)\n";
     return kInternal;
   }
   return options.exit_code;
+}
+
+int swh::cli::exit_code_for(swh::Errc code) {
+  switch (code) {
+    case swh::Errc::invalid_argument:
+    case swh::Errc::parse_error:
+    case swh::Errc::format_error: return kInvalidInput;
+    case swh::Errc::not_found: return kNotFound;
+    case swh::Errc::io_error: return kIoError;
+    case swh::Errc::conflict: return kConflict;
+    case swh::Errc::unsupported: return kUnsupported;
+  }
+  return kInternal;
 }
 
 void swh::cli::print_json(const nlohmann::json& value) { std::cout << value.dump(2) << "\n"; }

@@ -241,3 +241,23 @@ TEST(Cli, GrammarFileMissingIsExitThree) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Cli, ProbeDescribesFilesAndKeepsGoingPastFailures) {
+  const std::string c3d = SWH_SHARED_FIXTURES "/c3d/Eb015sr.c3d";
+  if (!std::filesystem::exists(c3d)) GTEST_SKIP() << "../shared/fixtures is absent: skipped";
+  CommandResult text = swh({"probe", c3d});
+  EXPECT_EQ(text.exit_code, 0) << text.err;
+  EXPECT_NE(text.out.find("C3D (SGI/MIPS, float)"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("markers   26 × 50 Hz, 450 frames, 9.000 s"), std::string::npos) << text.out;
+  CommandResult both = swh({"probe", "/nonexistent.c3d", c3d, "--json"});
+  EXPECT_EQ(both.exit_code, 3);
+  nlohmann::json j = nlohmann::json::parse(both.out);
+  ASSERT_EQ(j.size(), 2u);
+  EXPECT_EQ(j[0]["error"]["code"], "not_found");
+  EXPECT_EQ(j[1]["streams"][1]["channels"], 16);
+  EXPECT_TRUE(j[1]["start_timecode"].is_null());
+}
+
+}  // namespace

@@ -1,0 +1,80 @@
+// `swh probe FILE...`: what each capture file holds.
+#include <cstdio>
+#include <iostream>
+
+#include "apps/swh/cli.hpp"
+#include "core/error.hpp"
+#include "ingest/probe.hpp"
+
+namespace swh::cli {
+namespace {
+
+nlohmann::json report_json(const ingest::ProbeReport& r) {
+  nlohmann::json streams = nlohmann::json::array();
+  for (const ingest::ProbeStream& s : r.streams) {
+    streams.push_back({{"kind", s.kind}, {"rate_hz", s.rate_hz}, {"frames", s.frames},
+                       {"duration_s", s.duration_s}, {"channels", s.channels},
+                       {"names", s.names}, {"detail", s.detail}});
+  }
+  nlohmann::json out = {{"path", r.path}, {"format", r.format}, {"streams", streams},
+                        {"timecode_source", r.timecode_source}, {"notes", r.notes},
+                        {"warnings", r.warnings}};
+  out["start_timecode"] = r.start_timecode ? nlohmann::json(*r.start_timecode) : nlohmann::json(nullptr);
+  return out;
+}
+
+std::string names_preview(const std::vector<std::string>& names) {
+  std::string text;
+  for (std::size_t i = 0; i < names.size() && i < 8; ++i) text += (i ? ", " : "") + names[i];
+  if (names.size() > 8) text += ", … (" + std::to_string(names.size() - 8) + " more)";
+  return text;
+}
+
+void print_report(const ingest::ProbeReport& r) {
+  std::cout << r.path << ": " << r.format << "\n";
+  for (const ingest::ProbeStream& s : r.streams) {
+    char line[256];
+    std::snprintf(line, sizeof line, "  %-9s %zu × %g Hz, %lld frames, %.3f s", s.kind.c_str(), s.channels, s.rate_hz,
+                  static_cast<long long>(s.frames), s.duration_s);
+    std::cout << line << (s.detail.empty() ? "" : "  (" + s.detail + ")") << "\n";
+    if (!s.names.empty()) std::cout << "            " << names_preview(s.names) << "\n";
+  }
+  std::cout << "  timecode  " << (r.start_timecode ? *r.start_timecode + " from " + r.timecode_source : r.timecode_source) << "\n";
+  for (const std::string& n : r.notes) std::cout << "  note      " << n << "\n";
+  for (const std::string& w : r.warnings) std::cout << "  WARNING   " << w << "\n";
+}
+
+}  // namespace
+
+void add_probe_command(CLI::App& app, GlobalOptions& options) {
+  auto files = std::make_shared<std::vector<std::string>>();
+  CLI::App* cmd = app.add_subcommand("probe", "Describe capture files: streams, rates, durations, names, timecode, problems");
+  cmd->add_option("files", *files, "C3D or BVH files")->required();
+  cmd->add_flag("--json", options.json, "print a JSON array with one object per file");
+  cmd->footer("Examples:\n  swh probe take7.c3d\n  swh probe session/*.c3d session/*.bvh --json\n"
+              "Exit code: 0 when every file was read; otherwise that of the first failure\n"
+              "(the others are still described).");
+  cmd->callback([files, &options] {
+    nlohmann::json all = nlohmann::json::array();
+    for (const std::string& path : *files) {
+      try {
+        ingest::ProbeReport report = ingest::probe_file(path);
+        if (options.json) {
+          all.push_back(report_json(report));
+        } else {
+          print_report(report);
+        }
+      } catch (const Error& e) {
+        if (options.exit_code == 0) options.exit_code = exit_code_for(e.code());
+        if (options.json) {
+          all.push_back({{"path", path}, {"error", {{"code", errc_name(e.code())}, {"message", e.what()}}}});
+        } else {
+          std::cerr << "swh: error: " << e.what() << "\n";
+        }
+      }
+    }
+    if (options.json) print_json(all);
+  });
+}
+
+}  // namespace swh::cli

@@ -1,0 +1,128 @@
+// Format recognition and the description of each capture format's contents.
+#include "ingest/probe.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+
+#include "core/error.hpp"
+#include "core/file.hpp"
+#include "ingest/bvh.hpp"
+#include "ingest/c3d.hpp"
+
+namespace swh::ingest {
+namespace {
+
+std::string first_bytes(const std::string& path, std::size_t count) {
+  std::ifstream in(path, std::ios::binary);
+  std::string bytes(count, '\0');
+  in.read(bytes.data(), static_cast<std::streamsize>(count));
+  bytes.resize(static_cast<std::size_t>(in.gcount()));
+  return bytes;
+}
+
+std::string format_number(double value, int digits = 4) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.*g", digits, value);
+  return buffer;
+}
+
+ProbeReport probe_c3d(const std::string& path) {
+  C3dFile c3d = read_c3d(path);
+  ProbeReport report;
+  report.path = path;
+  report.format = std::string("C3D (") + c3d_processor_name(c3d.processor) + ", " +
+                  (c3d.storage == C3dStorage::real ? "float" : "int16") + ")";
+  ProbeStream markers;
+  markers.kind = "markers";
+  markers.rate_hz = c3d.point_rate;
+  markers.frames = c3d.frame_count;
+  markers.duration_s = c3d.point_rate > 0 ? static_cast<double>(c3d.frame_count) / c3d.point_rate : 0;
+  markers.channels = c3d.point_count();
+  markers.names = c3d.point_labels;
+  markers.detail = (c3d.storage == C3dStorage::real ? "float" : "int16 × " + format_number(std::fabs(c3d.point_scale))) + " " + (c3d.point_units.empty() ? "(no units)" : c3d.point_units);
+  report.streams.push_back(markers);
+  if (c3d.analog_channel_count() > 0) {
+    ProbeStream analog;
+    analog.kind = "analog";
+    analog.rate_hz = c3d.analog_rate;
+    analog.frames = static_cast<std::int64_t>(c3d.analog_sample_count());
+    analog.duration_s = markers.duration_s;
+    analog.channels = c3d.analog_channel_count();
+    analog.names = c3d.analog_labels;
+    analog.detail = std::to_string(c3d.analog_samples_per_frame) + " samples per frame" + (c3d.analog_unsigned ? ", unsigned" : "");
+    report.streams.push_back(analog);
+  }
+  report.timecode_source = "none: C3D records frame " + std::to_string(c3d.first_frame) +
+                           " as its first; the session's timecode origin places it";
+  report.notes.push_back(std::to_string(c3d.parameters.size()) + " parameters in " + std::to_string(c3d.groups.size()) + " groups");
+  if (!c3d.events.empty()) {
+    std::string events;
+    for (const C3dEvent& e : c3d.events) events += (events.empty() ? "" : ", ") + e.label + (e.context.empty() ? "" : " (" + e.context + ")") + " at " + format_number(e.time_s) + " s";
+    report.notes.push_back(std::to_string(c3d.events.size()) + " events: " + events);
+  }
+  report.warnings = c3d.warnings;
+  // Occlusion: how much of the marker data is missing, and the worst marker.
+  if (c3d.frame_count > 0 && c3d.point_count() > 0) {
+    std::vector<std::size_t> missing(c3d.point_count(), 0);
+    std::size_t total = 0;
+    for (std::size_t i = 0; i < c3d.residuals.size(); ++i) {
+      if (c3d.residuals[i] < 0) {
+        ++missing[i % c3d.point_count()];
+        ++total;
+      }
+    }
+    double fraction = static_cast<double>(total) / static_cast<double>(c3d.residuals.size());
+    if (fraction > 0) {
+      std::size_t worst = static_cast<std::size_t>(std::max_element(missing.begin(), missing.end()) - missing.begin());
+      std::string note = format_number(100 * fraction, 3) + "% of marker samples are invalid (occluded); most in " + c3d.point_labels[worst] + " (" + format_number(100.0 * static_cast<double>(missing[worst]) / static_cast<double>(c3d.frame_count), 3) + "% of its frames)";
+      (fraction > 0.2 ? report.warnings : report.notes).push_back(note);
+    }
+  }
+  return report;
+}
+
+ProbeReport probe_bvh(const std::string& path) {
+  BvhMotion motion = read_bvh(path);
+  ProbeReport report;
+  report.path = path;
+  report.format = "BVH";
+  ProbeStream skeleton;
+  skeleton.kind = "skeleton";
+  skeleton.rate_hz = motion.frame_rate();
+  skeleton.frames = static_cast<std::int64_t>(motion.frame_count);
+  skeleton.duration_s = static_cast<double>(motion.frame_count) * motion.frame_time_s;
+  std::size_t end_sites = 0;
+  for (const BvhJoint& j : motion.joints) {
+    if (j.end_site) {
+      ++end_sites;
+    } else {
+      skeleton.names.push_back(j.name);
+    }
+  }
+  skeleton.channels = skeleton.names.size();
+  skeleton.detail = std::to_string(motion.channel_count) + " channels per frame, " + std::to_string(end_sites) + " end sites";
+  report.streams.push_back(skeleton);
+  report.timecode_source = "none: BVH records no timecode";
+  report.warnings = motion.warnings;
+  return report;
+}
+
+}  // namespace
+
+ProbeReport probe_file(const std::string& path) {
+  std::string head = first_bytes(path, 512);
+  if (head.empty()) read_file(path);  // reports a missing or unreadable file as such
+  if (head.size() >= 2 && static_cast<unsigned char>(head[1]) == 0x50 && static_cast<unsigned char>(head[0]) >= 2) {
+    return probe_c3d(path);
+  }
+  std::size_t start = head.find_first_not_of(" \t\r\n\xEF\xBB\xBF");
+  if (start != std::string::npos && head.compare(start, 9, "HIERARCHY") == 0) return probe_bvh(path);
+  ErrorPosition where;
+  where.source = path;
+  throw Error(Errc::unsupported, "not a format swh reads", where,
+              "swh probe reads C3D motion capture and BVH skeleton motion");
+}
+
+}  // namespace swh::ingest

@@ -1,0 +1,68 @@
+// swh probe's descriptions of real capture files.
+#include "ingest/probe.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "core/error.hpp"
+
+namespace swh::ingest {
+namespace {
+
+const std::string kShared = SWH_SHARED_FIXTURES "/c3d/";
+
+TEST(Probe, DescribesAC3dTake) {
+  if (!std::filesystem::exists(kShared + "Eb015vi.c3d")) GTEST_SKIP() << "../shared/fixtures is absent: skipped";
+  ProbeReport r = probe_file(kShared + "Eb015vi.c3d");
+  EXPECT_EQ(r.format, "C3D (DEC (VAX), int16)");
+  ASSERT_EQ(r.streams.size(), 2u);
+  EXPECT_EQ(r.streams[0].kind, "markers");
+  EXPECT_EQ(r.streams[0].channels, 26u);
+  EXPECT_DOUBLE_EQ(r.streams[0].duration_s, 9.0);
+  EXPECT_EQ(r.streams[0].names[0], "RFT1");
+  EXPECT_EQ(r.streams[1].kind, "analog");
+  EXPECT_DOUBLE_EQ(r.streams[1].rate_hz, 200.0);
+  EXPECT_FALSE(r.start_timecode.has_value());
+  EXPECT_NE(r.timecode_source.find("first"), std::string::npos);
+  EXPECT_TRUE(r.warnings.empty());
+  bool events = false;
+  for (const std::string& n : r.notes) events |= n.find("3 events: RIC at 2.72 s") != std::string::npos;
+  EXPECT_TRUE(events);
+}
+
+TEST(Probe, FlagsADamagedFile) {
+  if (!std::filesystem::exists(kShared + "bad_parameter_section.c3d")) GTEST_SKIP() << "../shared/fixtures is absent: skipped";
+  ProbeReport r = probe_file(kShared + "bad_parameter_section.c3d");
+  ASSERT_GE(r.warnings.size(), 2u);
+  EXPECT_NE(r.warnings[0].find("parameter section"), std::string::npos);
+}
+
+TEST(Probe, DescribesABvhSkeleton) {
+  const std::string path = "/usr/share/assimp/models/BVH/01_01.bvh";
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << "assimp-testmodels is absent: skipped";
+  ProbeReport r = probe_file(path);
+  EXPECT_EQ(r.format, "BVH");
+  ASSERT_EQ(r.streams.size(), 1u);
+  EXPECT_EQ(r.streams[0].channels, 31u);
+  EXPECT_EQ(r.streams[0].frames, 2752);
+  EXPECT_NEAR(r.streams[0].duration_s, 2752 * 0.0083333, 1e-9);
+}
+
+TEST(Probe, RecognisesByContentNotName) {
+  std::string path = (std::filesystem::temp_directory_path() / "swh_probe_not_c3d.c3d").string();
+  std::ofstream(path) << "just some notes about the take\n";
+  try {
+    probe_file(path);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), Errc::unsupported);
+    EXPECT_NE(e.hint().find("C3D"), std::string::npos);
+  }
+  std::filesystem::remove(path);
+  EXPECT_THROW(probe_file("/nonexistent.c3d"), Error);
+}
+
+}  // namespace
+}  // namespace swh::ingest
