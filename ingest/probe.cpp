@@ -8,6 +8,7 @@
 
 #include "core/error.hpp"
 #include "core/file.hpp"
+#include "ingest/audio.hpp"
 #include "ingest/bvh.hpp"
 #include "ingest/c3d.hpp"
 
@@ -109,6 +110,56 @@ ProbeReport probe_bvh(const std::string& path) {
   return report;
 }
 
+ProbeReport probe_audio(const std::string& path) {
+  AudioInfo audio = read_audio_info(path);
+  ProbeReport report;
+  report.path = path;
+  report.format = audio.container + (audio.bext ? " (Broadcast WAV)" : "");
+  ProbeStream stream;
+  stream.kind = "audio";
+  stream.rate_hz = audio.sample_rate;
+  stream.frames = audio.frames;
+  stream.duration_s = audio.duration_s();
+  stream.channels = static_cast<std::size_t>(audio.channels);
+  stream.detail = audio.encoding;
+  report.streams.push_back(stream);
+  if (std::optional<StartTimecode> start = audio.start_timecode()) {
+    report.start_timecode = start->timecode.to_string() + " at " + start->timecode.rate.name();
+    report.timecode_source = start->source + " (" + std::to_string(start->samples_since_midnight) + " samples since midnight)";
+  } else {
+    report.timecode_source = audio.timecode_problem();
+  }
+  if (audio.bext) {
+    report.notes.push_back("bext v" + std::to_string(audio.bext->version) + ": " + (audio.bext->originator.empty() ? "no originator" : audio.bext->originator) +
+                           (audio.bext->origination_date.empty() ? "" : ", recorded " + audio.bext->origination_date + " " + audio.bext->origination_time));
+  }
+  if (audio.ixml) {
+    const IxmlMetadata& x = *audio.ixml;
+    report.notes.push_back("iXML: project " + (x.project.empty() ? "-" : x.project) + ", scene " + (x.scene.empty() ? "-" : x.scene) + ", take " + (x.take.empty() ? "-" : x.take) + ", tape " + (x.tape.empty() ? "-" : x.tape));
+  }
+  if (!audio.cues.empty()) {
+    std::string cues;
+    for (const CueMarker& c : audio.cues) cues += (cues.empty() ? "" : ", ") + (c.label.empty() ? "#" + std::to_string(c.id) : c.label) + " at sample " + std::to_string(c.sample);
+    report.notes.push_back(std::to_string(audio.cues.size()) + " cue markers: " + cues);
+  }
+  if (!audio.chunks.empty()) {
+    std::string chunks;
+    for (std::string c : audio.chunks) {
+      while (!c.empty() && c.back() == ' ') c.pop_back();  // "fmt " reads as fmt
+      chunks += (chunks.empty() ? "" : " ") + c;
+    }
+    report.notes.push_back("chunks: " + chunks);
+  }
+  report.warnings = audio.warnings;
+  return report;
+}
+
+bool is_audio(const std::string& head) {
+  auto at = [&](std::size_t offset, const char* tag) { return head.size() >= offset + 4 && head.compare(offset, 4, tag) == 0; };
+  return ((at(0, "RIFF") || at(0, "RF64") || at(0, "BW64")) && at(8, "WAVE")) || at(0, "fLaC") ||
+         (at(0, "FORM") && (at(8, "AIFF") || at(8, "AIFC")));
+}
+
 }  // namespace
 
 ProbeReport probe_file(const std::string& path) {
@@ -119,10 +170,11 @@ ProbeReport probe_file(const std::string& path) {
   }
   std::size_t start = head.find_first_not_of(" \t\r\n\xEF\xBB\xBF");
   if (start != std::string::npos && head.compare(start, 9, "HIERARCHY") == 0) return probe_bvh(path);
+  if (is_audio(head)) return probe_audio(path);
   ErrorPosition where;
   where.source = path;
   throw Error(Errc::unsupported, "not a format swh reads", where,
-              "swh probe reads C3D motion capture and BVH skeleton motion");
+              "swh probe reads C3D motion capture, BVH skeleton motion, and WAV, Broadcast WAV, RF64, FLAC and AIFF audio");
 }
 
 }  // namespace swh::ingest

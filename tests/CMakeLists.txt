@@ -35,6 +35,7 @@ swh_add_test(author_tests LIBS swh_author SOURCES
   author/script_test.cpp
 )
 swh_add_test(ingest_tests LIBS swh_ingest SOURCES
+  ingest/audio_test.cpp
   ingest/bvh_test.cpp
   ingest/byte_reader_test.cpp
   ingest/c3d_test.cpp

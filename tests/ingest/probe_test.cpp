@@ -50,6 +50,20 @@ TEST(Probe, DescribesABvhSkeleton) {
   EXPECT_NEAR(r.streams[0].duration_s, 2752 * 0.0083333, 1e-9);
 }
 
+TEST(Probe, DescribesBroadcastWavTimecode) {
+  const std::string bwf = SWH_SHARED_FIXTURES "/bwf/";
+  if (!std::filesystem::exists(bwf + "sounddevices_A101_1.WAV")) GTEST_SKIP() << "../shared/fixtures is absent: skipped";
+  ProbeReport r = probe_file(bwf + "sounddevices_A101_1.WAV");
+  EXPECT_EQ(r.format, "WAV (Broadcast WAV)");
+  ASSERT_EQ(r.streams.size(), 1u);
+  EXPECT_EQ(r.streams[0].channels, 2u);
+  EXPECT_EQ(r.start_timecode, "12:39:59:00 at 23.976");
+  EXPECT_NE(r.timecode_source.find("2190940753 samples since midnight"), std::string::npos);
+  ProbeReport none = probe_file(bwf + "sound_grinder_pro_new_camera_bumb_1.wav");
+  EXPECT_FALSE(none.start_timecode.has_value());
+  EXPECT_EQ(none.timecode_source, "the file carries no timecode: it has neither a bext chunk nor an iXML timestamp");
+}
+
 TEST(Probe, RecognisesByContentNotName) {
   std::string path = (std::filesystem::temp_directory_path() / "swh_probe_not_c3d.c3d").string();
   std::ofstream(path) << "just some notes about the take\n";
