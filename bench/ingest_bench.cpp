@@ -13,6 +13,7 @@
 #include "core/file.hpp"
 #include "ingest/bvh.hpp"
 #include "ingest/c3d.hpp"
+#include "ingest/ltc.hpp"
 
 // Heap accounting for the peak-memory counter: every allocation of this program passes here.
 namespace {
@@ -111,5 +112,17 @@ void BM_BvhParseCmu(benchmark::State& state) {
   state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations()) * static_cast<std::int64_t>(text.size()));
 }
 BENCHMARK(BM_BvhParseCmu)->Unit(benchmark::kMillisecond);
+
+// One minute of 29.97 DF LTC at 48 kHz, decoded with rate detection.
+void BM_LtcDecodeOneMinute(benchmark::State& state) {
+  std::vector<float> audio = swh::ingest::encode_ltc(swh::Timecode::parse("10:00:00;00", swh::rates::fps29_97_df), 1798, 48000);
+  for (auto _ : state) {
+    swh::ingest::LtcTrack track = swh::ingest::decode_ltc(audio, 48000);
+    benchmark::DoNotOptimize(track.frames.data());
+  }
+  double audio_seconds = static_cast<double>(audio.size()) / 48000.0;
+  state.counters["times_real_time"] = benchmark::Counter(audio_seconds * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_LtcDecodeOneMinute)->Unit(benchmark::kMillisecond);
 
 }  // namespace

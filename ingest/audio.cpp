@@ -315,10 +315,11 @@ AudioInfo read_audio_info(const std::string& path) {
   return info;
 }
 
-std::vector<float> read_audio_samples(const std::string& path) {
+std::vector<float> read_audio_samples(const std::string& path, std::int64_t max_frames) {
   SoundFile sound(path);
-  std::vector<float> samples(static_cast<std::size_t>(sound.info().frames) * static_cast<std::size_t>(sound.info().channels));
-  sf_count_t got = sound.read(samples.data(), sound.info().frames);
+  sf_count_t frames = max_frames >= 0 ? std::min<sf_count_t>(max_frames, sound.info().frames) : sound.info().frames;
+  std::vector<float> samples(static_cast<std::size_t>(frames) * static_cast<std::size_t>(sound.info().channels));
+  sf_count_t got = sound.read(samples.data(), frames);
   samples.resize(static_cast<std::size_t>(got) * static_cast<std::size_t>(sound.info().channels));
   return samples;
 }

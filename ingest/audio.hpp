@@ -80,8 +80,8 @@ struct AudioInfo {
 
 // Throws swh::Error (not_found, io_error, format_error with the byte offset).
 AudioInfo read_audio_info(const std::string& path);
-// All samples, interleaved, as floats in [-1, 1].
-std::vector<float> read_audio_samples(const std::string& path);
+// The samples (all, or the first `max_frames` per channel), interleaved, as floats in [-1, 1].
+std::vector<float> read_audio_samples(const std::string& path, std::int64_t max_frames = -1);
 // One channel (0-based), as floats in [-1, 1].
 std::vector<float> read_audio_channel(const std::string& path, int channel);
 

@@ -11,9 +11,12 @@
 #include "ingest/audio.hpp"
 #include "ingest/bvh.hpp"
 #include "ingest/c3d.hpp"
+#include "ingest/ltc.hpp"
 
 namespace swh::ingest {
 namespace {
+
+constexpr int kLtcSearchSeconds = 10;
 
 std::string first_bytes(const std::string& path, std::size_t count) {
   std::ifstream in(path, std::ios::binary);
@@ -128,6 +131,31 @@ ProbeReport probe_audio(const std::string& path) {
     report.timecode_source = start->source + " (" + std::to_string(start->samples_since_midnight) + " samples since midnight)";
   } else {
     report.timecode_source = audio.timecode_problem();
+  }
+  // A channel of LTC, as an audio recorder fed by a timecode generator writes: looked for in
+  // the first seconds of every channel.
+  if (audio.sample_rate > 0 && audio.channels > 0) {
+    std::vector<float> head = read_audio_samples(path, std::int64_t{audio.sample_rate} * kLtcSearchSeconds);
+    for (int c = 0; c < audio.channels; ++c) {
+      std::vector<float> channel;
+      for (std::size_t i = static_cast<std::size_t>(c); i < head.size(); i += static_cast<std::size_t>(audio.channels)) channel.push_back(head[i]);
+      LtcTrack ltc;
+      try {
+        ltc = decode_ltc(channel, audio.sample_rate);
+      } catch (const Error&) {
+        continue;  // something LTC-like at no LTC rate: not timecode
+      }
+      if (ltc.frames.size() < 5) continue;
+      std::optional<Timecode> at_zero = ltc.timecode_at_sample(0);
+      std::string label = at_zero->to_string() + " at " + ltc.rate.name();
+      report.notes.push_back("channel " + std::to_string(c + 1) + " carries LTC, " + ltc.rate.name() + (ltc.rate_detected ? " (detected)" : "") + ": " + at_zero->to_string() + " at the first sample");
+      for (const LtcEvent& e : ltc.events) report.warnings.push_back("LTC on channel " + std::to_string(c + 1) + ": " + e.description);
+      if (!report.start_timecode) {
+        report.start_timecode = label;
+        report.timecode_source = "LTC on channel " + std::to_string(c + 1);
+      }
+      break;
+    }
   }
   if (audio.bext) {
     report.notes.push_back("bext v" + std::to_string(audio.bext->version) + ": " + (audio.bext->originator.empty() ? "no originator" : audio.bext->originator) +

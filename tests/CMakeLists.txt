@@ -39,6 +39,7 @@ swh_add_test(ingest_tests LIBS swh_ingest SOURCES
   ingest/bvh_test.cpp
   ingest/byte_reader_test.cpp
   ingest/c3d_test.cpp
+  ingest/ltc_test.cpp
   ingest/probe_test.cpp
 )
 swh_add_test(align_tests LIBS swh_align SOURCES align/script_words_test.cpp)

@@ -7,6 +7,10 @@
 #include <fstream>
 
 #include "core/error.hpp"
+#include "ingest/audio.hpp"
+#include "ingest/ltc.hpp"
+
+#include <cmath>
 
 namespace swh::ingest {
 namespace {
@@ -62,6 +66,25 @@ TEST(Probe, DescribesBroadcastWavTimecode) {
   ProbeReport none = probe_file(bwf + "sound_grinder_pro_new_camera_bumb_1.wav");
   EXPECT_FALSE(none.start_timecode.has_value());
   EXPECT_EQ(none.timecode_source, "the file carries no timecode: it has neither a bext chunk nor an iXML timestamp");
+}
+
+TEST(Probe, FindsLtcOnAnAudioChannel) {
+  // A recorder without bext: music on channel 1, LTC from 14:30:00:00 at 29.97 DF on channel 2.
+  std::vector<float> ltc = encode_ltc(Timecode::parse("14:30:00;00", rates::fps29_97_df), 90, 48000);
+  std::vector<float> stereo(2 * ltc.size());
+  for (std::size_t i = 0; i < ltc.size(); ++i) {
+    stereo[2 * i] = 0.2f * static_cast<float>(std::sin(0.05 * static_cast<double>(i)));
+    stereo[2 * i + 1] = ltc[i];
+  }
+  std::string path = (std::filesystem::temp_directory_path() / "swh_probe_ltc.wav").string();
+  BroadcastWavOptions options;
+  options.channels = 2;
+  write_broadcast_wav(path, stereo, options);
+  ProbeReport r = probe_file(path);
+  std::filesystem::remove(path);
+  EXPECT_EQ(r.start_timecode, "14:30:00;00 at 29.97df");
+  EXPECT_EQ(r.timecode_source, "LTC on channel 2");
+  EXPECT_TRUE(r.warnings.empty()) << r.warnings.front();
 }
 
 TEST(Probe, RecognisesByContentNotName) {
