@@ -17,6 +17,7 @@ ErrorPosition at_column(int column) {
 struct EvalRow {
   const char* condition;
   bool expected;
+  friend void PrintTo(const EvalRow& row, std::ostream* out) { *out << row.condition; }
 };
 
 class ConditionEvaluates : public ::testing::TestWithParam<EvalRow> {};
@@ -74,6 +75,7 @@ struct BadRow {
   const char* condition;
   const char* says;
   int column;  // absolute, with the clause text starting at column 10
+  friend void PrintTo(const BadRow& row, std::ostream* out) { *out << row.condition; }
 };
 
 class ConditionRefuses : public ::testing::TestWithParam<BadRow> {};

@@ -13,6 +13,7 @@ struct RateRow {
   std::int64_t num, den;
   bool drop;
   const char* name;
+  friend void PrintTo(const RateRow& row, std::ostream* out) { *out << row.text; }
 };
 
 class FrameRateParse : public ::testing::TestWithParam<RateRow> {};

@@ -20,6 +20,7 @@ TEST(Rational, NormalisesSignAndCommonFactors) {
 struct ParseRow {
   const char* text;
   Rational expected;
+  friend void PrintTo(const ParseRow& row, std::ostream* out) { *out << row.text; }
 };
 
 class RationalParse : public ::testing::TestWithParam<ParseRow> {};

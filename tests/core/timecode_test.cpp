@@ -12,6 +12,7 @@ struct LabelRow {
   const char* text;
   FrameRate rate;
   std::int64_t frames;
+  friend void PrintTo(const LabelRow& row, std::ostream* out) { *out << row.text << " at " << row.rate.name(); }
 };
 
 class TimecodeKnownLabels : public ::testing::TestWithParam<LabelRow> {};
@@ -130,6 +131,7 @@ struct BadLabel {
   FrameRate rate;
   const char* says;  // part of the message
   int column;
+  friend void PrintTo(const BadLabel& row, std::ostream* out) { *out << row.text << " at " << row.rate.name(); }
 };
 
 class TimecodeRefuses : public ::testing::TestWithParam<BadLabel> {};

@@ -40,6 +40,7 @@ struct Recorder {
   const char* start;  // expected label
   const char* scene;
   const char* take;
+  friend void PrintTo(const Recorder& row, std::ostream* out) { *out << row.file; }
 };
 
 class FieldRecorders : public ::testing::TestWithParam<Recorder> {};

@@ -118,6 +118,7 @@ struct BadBvh {
   const char* text;
   int line, column;
   const char* says;
+  friend void PrintTo(const BadBvh& row, std::ostream* out) { *out << row.name; }
 };
 
 class BvhMalformed : public ::testing::TestWithParam<BadBvh> {};

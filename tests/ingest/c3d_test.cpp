@@ -238,6 +238,7 @@ struct Damage {
   std::size_t offset;
   std::uint8_t value;
   const char* says;
+  friend void PrintTo(const Damage& row, std::ostream* out) { *out << row.name; }
 };
 
 class C3dMalformed : public ::testing::TestWithParam<Damage> {};

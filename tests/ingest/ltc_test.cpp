@@ -12,6 +12,11 @@
 #include "core/error.hpp"
 #include "core/media_time.hpp"
 
+namespace swh {
+// Names parameterised tests by the rate rather than by its bytes.
+void PrintTo(const FrameRate& rate, std::ostream* out) { *out << rate.name(); }
+}  // namespace swh
+
 namespace swh::ingest {
 namespace {
 
