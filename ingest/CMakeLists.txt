@@ -1,5 +1,7 @@
 pkg_check_modules(SNDFILE REQUIRED IMPORTED_TARGET sndfile)
 pkg_check_modules(LTC REQUIRED IMPORTED_TARGET ltc)
+pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavformat libavcodec libavutil libswresample)
+find_package(OpenCV 4 REQUIRED COMPONENTS core videoio)
 
 swh_add_library(swh_ingest SOURCES
   audio.cpp
@@ -9,6 +11,7 @@ swh_add_library(swh_ingest SOURCES
   c3d_writer.cpp
   ltc.cpp
   probe.cpp
-  PUBLIC_DEPS swh_core Eigen3::Eigen
-  PRIVATE_DEPS PkgConfig::SNDFILE PkgConfig::LTC
+  video.cpp
+  PUBLIC_DEPS swh_core Eigen3::Eigen opencv_core opencv_videoio
+  PRIVATE_DEPS PkgConfig::SNDFILE PkgConfig::LTC PkgConfig::LIBAV
 )

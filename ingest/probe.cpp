@@ -12,6 +12,7 @@
 #include "ingest/bvh.hpp"
 #include "ingest/c3d.hpp"
 #include "ingest/ltc.hpp"
+#include "ingest/video.hpp"
 
 namespace swh::ingest {
 namespace {
@@ -182,6 +183,53 @@ ProbeReport probe_audio(const std::string& path) {
   return report;
 }
 
+ProbeReport probe_video(const std::string& path, VideoInfo video) {
+  ProbeReport report;
+  report.path = path;
+  report.format = "video (" + video.container + ")";
+  if (video.video) {
+    ProbeStream s;
+    s.kind = "video";
+    s.rate_hz = video.video->frame_rate.to_double();
+    s.frames = video.video->frames;
+    s.duration_s = video.video->duration_s;
+    s.channels = 1;
+    s.detail = video.video->codec + " " + std::to_string(video.video->width) + "×" + std::to_string(video.video->height) + ", " + video.video->frame_rate.to_string() + " fps";
+    report.streams.push_back(s);
+  }
+  if (video.audio) {
+    ProbeStream a;
+    a.kind = "audio";
+    a.rate_hz = video.audio->sample_rate;
+    a.duration_s = video.audio->duration_s;
+    a.frames = static_cast<std::int64_t>(std::llround(video.audio->duration_s * video.audio->sample_rate));
+    a.channels = static_cast<std::size_t>(video.audio->channels);
+    a.detail = video.audio->codec + " (the camera's own sound, for sync)";
+    report.streams.push_back(a);
+  }
+  if (std::optional<Timecode> start = video.start_timecode()) {
+    report.start_timecode = start->to_string() + " at " + start->rate.name();
+    report.timecode_source = video.timecode_origin;
+  } else {
+    report.timecode_source = video.timecode_problem();
+  }
+  if (video.container == "dv") {
+    DvTimecodes packs = read_dv_timecodes(path);
+    if (!packs.frames.empty()) {
+      report.notes.push_back("DV timecode packs in " + std::to_string(packs.frames.size()) + " frames, " + packs.frames.front().to_string() + " to " + packs.frames.back().to_string());
+      for (std::size_t i = 1; i < packs.frames.size(); ++i) {
+        if (!(packs.frames[i] == add_frames(packs.frames[i - 1], 1))) {
+          report.warnings.push_back("DV timecode jumps from " + packs.frames[i - 1].to_string() + " to " + packs.frames[i].to_string() + " at frame " + std::to_string(i));
+          break;
+        }
+      }
+    }
+    if (packs.missing > 0) report.warnings.push_back(std::to_string(packs.missing) + " DV frames carry no readable timecode pack");
+  }
+  report.warnings.insert(report.warnings.end(), video.warnings.begin(), video.warnings.end());
+  return report;
+}
+
 bool is_audio(const std::string& head) {
   auto at = [&](std::size_t offset, const char* tag) { return head.size() >= offset + 4 && head.compare(offset, 4, tag) == 0; };
   return ((at(0, "RIFF") || at(0, "RF64") || at(0, "BW64")) && at(8, "WAVE")) || at(0, "fLaC") ||
@@ -199,10 +247,17 @@ ProbeReport probe_file(const std::string& path) {
   std::size_t start = head.find_first_not_of(" \t\r\n\xEF\xBB\xBF");
   if (start != std::string::npos && head.compare(start, 9, "HIERARCHY") == 0) return probe_bvh(path);
   if (is_audio(head)) return probe_audio(path);
+  // Everything else FFmpeg reads and that has a video stream is camcorder video.
+  try {
+    VideoInfo video = read_video_info(path);
+    if (video.video) return probe_video(path, std::move(video));
+  } catch (const Error& e) {
+    if (e.code() == Errc::not_found) throw;
+  }
   ErrorPosition where;
   where.source = path;
   throw Error(Errc::unsupported, "not a format swh reads", where,
-              "swh probe reads C3D motion capture, BVH skeleton motion, and WAV, Broadcast WAV, RF64, FLAC and AIFF audio");
+              "swh probe reads C3D motion capture, BVH skeleton motion, WAV, Broadcast WAV, RF64, FLAC and AIFF audio, and video FFmpeg reads (MOV, MP4, MXF, AVI, DV)");
 }
 
 }  // namespace swh::ingest

@@ -41,6 +41,7 @@ swh_add_test(ingest_tests LIBS swh_ingest SOURCES
   ingest/c3d_test.cpp
   ingest/ltc_test.cpp
   ingest/probe_test.cpp
+  ingest/video_test.cpp
 )
 swh_add_test(align_tests LIBS swh_align SOURCES align/script_words_test.cpp)
 swh_add_test(prosody_tests LIBS swh_prosody SOURCES prosody/zero_phase_filter_test.cpp)

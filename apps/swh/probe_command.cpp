@@ -49,7 +49,7 @@ void print_report(const ingest::ProbeReport& r) {
 void add_probe_command(CLI::App& app, GlobalOptions& options) {
   auto files = std::make_shared<std::vector<std::string>>();
   CLI::App* cmd = app.add_subcommand("probe", "Describe capture files: streams, rates, durations, names, timecode, problems");
-  cmd->add_option("files", *files, "C3D, BVH, WAV, BWF, RF64, FLAC or AIFF files")->required();
+  cmd->add_option("files", *files, "C3D, BVH, audio (WAV, BWF, RF64, FLAC, AIFF) or video files")->required();
   cmd->add_flag("--json", options.json, "print a JSON array with one object per file");
   cmd->footer("Examples:\n  swh probe take7.c3d\n  swh probe session/*.c3d session/*.bvh --json\n"
               "Exit code: 0 when every file was read; otherwise that of the first failure\n"

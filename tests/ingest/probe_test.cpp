@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 
@@ -84,6 +85,21 @@ TEST(Probe, FindsLtcOnAnAudioChannel) {
   std::filesystem::remove(path);
   EXPECT_EQ(r.start_timecode, "14:30:00;00 at 29.97df");
   EXPECT_EQ(r.timecode_source, "LTC on channel 2");
+  EXPECT_TRUE(r.warnings.empty()) << r.warnings.front();
+}
+
+TEST(Probe, DescribesCamcorderVideo) {
+  if (std::system("command -v ffmpeg >/dev/null 2>&1") != 0) GTEST_SKIP() << "ffmpeg is not installed: skipped";
+  std::string path = (std::filesystem::temp_directory_path() / "swh_probe_cam.dv").string();
+  ASSERT_EQ(std::system(("ffmpeg -hide_banner -loglevel error -y -f lavfi -i testsrc=size=720x480:rate=30000/1001 -t 0.5 -timecode '01:02:03;04' -target ntsc-dv '" + path + "'").c_str()), 0);
+  ProbeReport r = probe_file(path);
+  std::filesystem::remove(path);
+  EXPECT_EQ(r.format, "video (dv)");
+  ASSERT_FALSE(r.streams.empty());
+  EXPECT_EQ(r.streams[0].kind, "video");
+  EXPECT_NEAR(r.streams[0].rate_hz, 29.97, 0.01);
+  EXPECT_EQ(r.start_timecode, "01:02:03;04 at 29.97df");
+  EXPECT_EQ(r.timecode_source, "DV timecode pack");
   EXPECT_TRUE(r.warnings.empty()) << r.warnings.front();
 }
 
