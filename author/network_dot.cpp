@@ -1,24 +1,9 @@
 // DOT output of the phrasal network.
 #include "author/network_dot.hpp"
 
+#include "core/text.hpp"
+
 namespace swh::author {
-namespace {
-
-std::string html_escape(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
-
-}  // namespace
 
 std::string network_dot(const Network& network) {
   std::string dot = "digraph network {\n"
@@ -30,16 +15,16 @@ std::string network_dot(const Network& network) {
   for (const Edge& edge : network.edges) {
     dot += "  s" + std::to_string(edge.from) + " -> s" + std::to_string(edge.to);
     if (edge.empty()) {
-      dot += " [style=dashed, label=\"ε\", tooltip=\"" + html_escape(network.condition_text(edge)) + "\"];\n";
+      dot += " [style=dashed, label=\"ε\", tooltip=\"" + escape_markup(network.condition_text(edge)) + "\"];\n";
       continue;
     }
     std::string functions;
     for (const std::string& f : edge.functions) functions += (functions.empty() ? "" : ", ") + f;
-    dot += " [label=<" + html_escape(edge.text());
+    dot += " [label=<" + escape_markup(edge.text());
     if (!functions.empty()) {
-      dot += "<BR/><FONT POINT-SIZE=\"9\" COLOR=\"gray30\">" + html_escape(functions) + "</FONT>";
+      dot += "<BR/><FONT POINT-SIZE=\"9\" COLOR=\"gray30\">" + escape_markup(functions) + "</FONT>";
     }
-    dot += ">, tooltip=\"" + edge.id + ": " + html_escape(network.condition_text(edge)) + "\"];\n";
+    dot += ">, tooltip=\"" + edge.id + ": " + escape_markup(network.condition_text(edge)) + "\"];\n";
   }
   return dot + "}\n";
 }

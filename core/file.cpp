@@ -32,4 +32,20 @@ std::string read_file(const std::string& path) {
   return bytes.str();
 }
 
+void finish_writing(std::ofstream& out, const std::string& path) {
+  out.close();
+  if (!out) {
+    ErrorPosition where;
+    where.source = path;
+    throw Error(Errc::io_error, std::string("cannot write the file: ") + std::strerror(errno), where,
+                "check that its folder exists, is writable and has room");
+  }
+}
+
+void write_file(const std::string& path, std::string_view bytes) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  finish_writing(out, path);
+}
+
 }  // namespace swh

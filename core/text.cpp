@@ -68,6 +68,21 @@ std::string spoken_form(std::string_view piece) {
   return token;
 }
 
+std::string escape_markup(std::string_view text) {
+  std::string out;
+  out.reserve(text.size());
+  for (char c : text) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
 int column_after(std::string_view line_prefix) {
   int column = 1;
   for (char c : line_prefix) {

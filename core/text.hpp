@@ -13,6 +13,9 @@ namespace swh {
 // that are not UTF-8 count as letters. Empty when nothing is left ("—", "...").
 std::string spoken_form(std::string_view word);
 
+// `text` with & < > " written as XML/HTML entities, for DOT labels and iXML documents.
+std::string escape_markup(std::string_view text);
+
 // The 1-based column, in characters (UTF-8 code points), just after `line_prefix`: where an
 // editor puts the cursor for an error found at the end of that prefix.
 int column_after(std::string_view line_prefix);

@@ -11,8 +11,10 @@
 #include <map>
 
 #include "core/error.hpp"
+#include "core/file.hpp"
 #include "core/media_time.hpp"
 #include "core/rational.hpp"
+#include "core/text.hpp"
 
 namespace swh::ingest {
 namespace {
@@ -43,19 +45,6 @@ std::string xml_unescape(std::string text) {
     for (std::size_t pos = 0; (pos = text.find(entity, pos)) != std::string::npos; ++pos) text.replace(pos, std::strlen(entity), 1, c);
   }
   return text;
-}
-
-std::string xml_escape(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      default: out += c;
-    }
-  }
-  return out;
 }
 
 // The text of the first <tag>...</tag> in the document, trimmed.
@@ -360,7 +349,7 @@ class LittleEndianWriter {
 std::string ixml_document(const IxmlMetadata& m, int sample_rate, std::optional<std::uint64_t> samples) {
   std::string xml = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<BWFXML>\n  <IXML_VERSION>2.10</IXML_VERSION>\n";
   auto element = [&](const char* tag, const std::string& value) {
-    if (!value.empty()) xml += std::string("  <") + tag + ">" + xml_escape(value) + "</" + tag + ">\n";
+    if (!value.empty()) xml += std::string("  <") + tag + ">" + escape_markup(value) + "</" + tag + ">\n";
   };
   element("PROJECT", m.project);
   element("SCENE", m.scene);
@@ -368,8 +357,8 @@ std::string ixml_document(const IxmlMetadata& m, int sample_rate, std::optional<
   element("TAPE", m.tape);
   element("NOTE", m.note);
   xml += "  <SPEED>\n";
-  if (!m.timecode_rate.empty()) xml += "    <TIMECODE_RATE>" + xml_escape(m.timecode_rate) + "</TIMECODE_RATE>\n";
-  if (!m.timecode_flag.empty()) xml += "    <TIMECODE_FLAG>" + xml_escape(m.timecode_flag) + "</TIMECODE_FLAG>\n";
+  if (!m.timecode_rate.empty()) xml += "    <TIMECODE_RATE>" + escape_markup(m.timecode_rate) + "</TIMECODE_RATE>\n";
+  if (!m.timecode_flag.empty()) xml += "    <TIMECODE_FLAG>" + escape_markup(m.timecode_flag) + "</TIMECODE_FLAG>\n";
   std::optional<std::uint64_t> stamp = samples ? samples : m.samples_since_midnight;
   if (stamp) {
     xml += "    <TIMESTAMP_SAMPLES_SINCE_MIDNIGHT_HI>" + std::to_string(*stamp >> 32) + "</TIMESTAMP_SAMPLES_SINCE_MIDNIGHT_HI>\n";
@@ -464,12 +453,7 @@ void write_broadcast_wav(const std::string& path, std::span<const float> interle
   }
   if (data_size & 1) block.push_back('\0');
   out.write(block.data(), static_cast<std::streamsize>(block.size()));
-  out.close();
-  if (!out) {
-    ErrorPosition where;
-    where.source = path;
-    throw Error(Errc::io_error, "cannot write the file", where, "check that its folder exists and has room");
-  }
+  finish_writing(out, path);
 }
 
 }  // namespace swh::ingest

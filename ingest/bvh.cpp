@@ -2,7 +2,6 @@
 #include "ingest/bvh.hpp"
 
 #include <charconv>
-#include <fstream>
 #include <numbers>
 
 #include "core/error.hpp"
@@ -261,17 +260,7 @@ std::string write_bvh(const BvhMotion& motion) {
   return out;
 }
 
-void write_bvh_file(const BvhMotion& motion, const std::string& path) {
-  std::string text = write_bvh(motion);
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-  out.close();
-  if (!out) {
-    ErrorPosition where;
-    where.source = path;
-    throw Error(Errc::io_error, "cannot write the file", where, "check that its folder exists and has room");
-  }
-}
+void write_bvh_file(const BvhMotion& motion, const std::string& path) { write_file(path, write_bvh(motion)); }
 
 Eigen::Quaterniond bvh_rotation(std::span<const BvhChannel> channels, std::span<const double> values) {
   Eigen::Quaterniond rotation = Eigen::Quaterniond::Identity();

@@ -2,10 +2,10 @@
 // the chosen processor's encoding and storage.
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <set>
 
 #include "core/error.hpp"
+#include "core/file.hpp"
 #include "ingest/c3d.hpp"
 #include "ingest/c3d_internal.hpp"
 
@@ -371,14 +371,7 @@ std::vector<std::uint8_t> write_c3d(const C3dFile& file, const C3dWriteOptions& 
 
 void write_c3d_file(const C3dFile& file, const std::string& path, const C3dWriteOptions& options) {
   std::vector<std::uint8_t> bytes = write_c3d(file, options);
-  std::ofstream out(path, std::ios::binary);
-  out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
-  out.close();
-  if (!out) {
-    ErrorPosition where;
-    where.source = path;
-    throw Error(Errc::io_error, "cannot write the file", where, "check that its folder exists and has room");
-  }
+  write_file(path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
 }
 
 }  // namespace swh::ingest

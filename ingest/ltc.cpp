@@ -90,27 +90,25 @@ void LtcDecoder::drain() {
   }
 }
 
-void LtcDecoder::write(std::span<const float> samples) {
-  // libltc takes a mutable buffer but does not change it; copy in blocks to keep that promise.
-  std::vector<float> block;
+template <typename Sample, typename Write>
+void LtcDecoder::feed(std::span<const Sample> samples, Write write_block) {
+  // libltc takes a mutable buffer but does not change it; blocks are copied to keep that promise.
+  std::vector<Sample> block;
   for (std::size_t begin = 0; begin < samples.size(); begin += 4096) {
     std::size_t count = std::min<std::size_t>(4096, samples.size() - begin);
     block.assign(samples.begin() + static_cast<std::ptrdiff_t>(begin), samples.begin() + static_cast<std::ptrdiff_t>(begin + count));
-    ltc_decoder_write_float(decoder_, block.data(), count, position_);
+    write_block(block.data(), count, position_);
     position_ += static_cast<std::int64_t>(count);
     drain();
   }
 }
 
+void LtcDecoder::write(std::span<const float> samples) {
+  feed(samples, [this](float* data, std::size_t count, std::int64_t at) { ltc_decoder_write_float(decoder_, data, count, at); });
+}
+
 void LtcDecoder::write_unsigned8(std::span<const std::uint8_t> samples) {
-  std::vector<ltcsnd_sample_t> block;
-  for (std::size_t begin = 0; begin < samples.size(); begin += 4096) {
-    std::size_t count = std::min<std::size_t>(4096, samples.size() - begin);
-    block.assign(samples.begin() + static_cast<std::ptrdiff_t>(begin), samples.begin() + static_cast<std::ptrdiff_t>(begin + count));
-    ltc_decoder_write(decoder_, block.data(), count, position_);
-    position_ += static_cast<std::int64_t>(count);
-    drain();
-  }
+  feed(samples, [this](std::uint8_t* data, std::size_t count, std::int64_t at) { ltc_decoder_write(decoder_, data, count, at); });
 }
 
 LtcTrack LtcDecoder::finish() {

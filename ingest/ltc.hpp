@@ -75,6 +75,8 @@ class LtcDecoder {
     std::uint32_t user_bits;
   };
   void drain();
+  template <typename Sample, typename Write>
+  void feed(std::span<const Sample> samples, Write write_block);
 
   LTCDecoder* decoder_ = nullptr;
   int sample_rate_;

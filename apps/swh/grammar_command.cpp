@@ -1,7 +1,6 @@
 // `swh grammar check | network | count | script | generate`: the script writer's commands.
 #include <algorithm>
 #include <cstdio>
-#include <fstream>
 #include <iostream>
 
 #include "apps/swh/cli.hpp"
@@ -56,14 +55,7 @@ void write_output(const std::string& text, const std::string& out_path) {
     std::cout << text;
     return;
   }
-  std::ofstream out(out_path, std::ios::binary);
-  out << text;
-  out.close();
-  if (!out) {
-    ErrorPosition where;
-    where.source = out_path;
-    throw Error(Errc::io_error, "cannot write the file", where, "check that its folder exists");
-  }
+  write_file(out_path, text);
 }
 
 void write_svg(const std::string& dot, const std::string& svg_path) {
