@@ -87,6 +87,23 @@ void read_c3d_benchmark(benchmark::State& state, const std::string& path) {
   state.counters["peak_heap_per_file_byte"] = static_cast<double>(g_heap_peak.load() - before) / file_size;
 }
 
+// Reading take after take into one C3dFile: no new memory to fault in, so this is the decode
+// itself, bounded by memory bandwidth.
+void read_c3d_reusing_benchmark(benchmark::State& state, const std::string& path) {
+  double file_size = static_cast<double>(std::filesystem::file_size(path));
+  C3dFile file;
+  swh::ingest::read_c3d_into(path, file);
+  for (auto _ : state) {
+    swh::ingest::read_c3d_into(path, file);
+    benchmark::DoNotOptimize(file.positions.data());
+  }
+  state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations()) * static_cast<std::int64_t>(file_size));
+}
+void BM_C3dReadTenMinutesIntReusing(benchmark::State& state) { read_c3d_reusing_benchmark(state, ten_minute_take(C3dStorage::integer)); }
+void BM_C3dReadTenMinutesFloatReusing(benchmark::State& state) { read_c3d_reusing_benchmark(state, ten_minute_take(C3dStorage::real)); }
+BENCHMARK(BM_C3dReadTenMinutesIntReusing)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_C3dReadTenMinutesFloatReusing)->Unit(benchmark::kMillisecond);
+
 void BM_C3dReadTenMinutesFloat(benchmark::State& state) { read_c3d_benchmark(state, ten_minute_take(C3dStorage::real)); }
 void BM_C3dReadTenMinutesInt(benchmark::State& state) { read_c3d_benchmark(state, ten_minute_take(C3dStorage::integer)); }
 void BM_C3dReadFacialSing(benchmark::State& state) { read_c3d_benchmark(state, kShared + "Facial-Sing.c3d"); }

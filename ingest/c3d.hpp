@@ -106,6 +106,9 @@ struct C3dFile {
 // Reads a file, streaming its data section; throws swh::Error (format_error with the byte
 // offset, not_found, io_error) for what cannot be read, and records in `warnings` what could.
 C3dFile read_c3d(const std::string& path);
+// The same into an existing C3dFile, reusing the memory of its data arrays: what a daemon
+// ingesting take after take calls. On error `file` holds no valid take.
+void read_c3d_into(const std::string& path, C3dFile& file);
 C3dFile parse_c3d(std::span<const std::uint8_t> bytes, std::string source);
 
 struct C3dWriteOptions {

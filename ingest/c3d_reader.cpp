@@ -79,9 +79,21 @@ std::string trim_right(std::string text) {
 
 class C3dReader {
  public:
-  C3dReader(ByteSource& source, std::string name) : source_(source) { file_.source = std::move(name); }
+  // `file_` is the caller's; its data arrays keep their memory, so that reading take after take
+  // into one C3dFile allocates (and faults in) nothing new.
+  C3dReader(ByteSource& source, std::string name, C3dFile& out) : source_(source), file_(out) {
+    std::vector<float> positions = std::move(file_.positions), analog = std::move(file_.analog);
+    std::vector<std::int16_t> residuals = std::move(file_.residuals);
+    std::vector<std::uint8_t> masks = std::move(file_.camera_masks);
+    file_ = C3dFile{};
+    file_.positions = std::move(positions);
+    file_.analog = std::move(analog);
+    file_.residuals = std::move(residuals);
+    file_.camera_masks = std::move(masks);
+    file_.source = std::move(name);
+  }
 
-  C3dFile run() {
+  void run() {
     if (source_.size() < kBlock) fail(0, "the file holds " + std::to_string(source_.size()) + " bytes, less than the 512-byte C3D header", "it is truncated or not a C3D file");
     header_.resize(kBlock);
     source_.read(0, kBlock, header_.data());
@@ -92,7 +104,6 @@ class C3dReader {
     read_header_and_core_parameters();
     read_events();
     read_data();
-    return std::move(file_);
   }
 
  private:
@@ -459,7 +470,13 @@ class C3dReader {
     if (data_block_ < 2) fail(16, "the data is said to start at block " + std::to_string(data_block_), "the header is corrupt");
     std::uint64_t offset = static_cast<std::uint64_t>(data_block_ - 1) * kBlock;
     if (offset < parameter_offset_ + 4) fail(16, "the data is said to start at byte " + std::to_string(offset) + ", inside the header or before the parameters at byte " + std::to_string(parameter_offset_), "the header is corrupt");
-    if (frame_bytes == 0 || frames == 0) return;
+    if (frame_bytes == 0 || frames == 0) {
+      file_.positions.clear();
+      file_.residuals.clear();
+      file_.camera_masks.clear();
+      file_.analog.clear();
+      return;
+    }
     std::uint64_t available = offset <= source_.size() ? (source_.size() - offset) / frame_bytes : 0;
     if (available < frames) {
       fail(offset + available * frame_bytes, "the data section holds " + std::to_string(available) + " whole frame(s) of the " + std::to_string(frames) + " the file declares (" + std::to_string(frame_bytes) + " bytes each, from byte " + std::to_string(offset) + ")", "the file is truncated: copy it again from the capture machine");
@@ -538,7 +555,7 @@ class C3dReader {
   }
 
   ByteSource& source_;
-  C3dFile file_;
+  C3dFile& file_;
   std::vector<std::uint8_t> header_;
   std::vector<std::uint8_t> params_;
   std::uint64_t parameter_offset_ = 0;
@@ -602,13 +619,21 @@ int C3dFile::point_index(const std::string& label) const {
 }
 
 C3dFile read_c3d(const std::string& path) {
+  C3dFile file;
+  read_c3d_into(path, file);
+  return file;
+}
+
+void read_c3d_into(const std::string& path, C3dFile& file) {
   FileSource source(path);
-  return C3dReader(source, path).run();
+  C3dReader(source, path, file).run();
 }
 
 C3dFile parse_c3d(std::span<const std::uint8_t> bytes, std::string source) {
   MemorySource memory(bytes);
-  return C3dReader(memory, std::move(source)).run();
+  C3dFile file;
+  C3dReader(memory, std::move(source), file).run();
+  return file;
 }
 
 }  // namespace swh::ingest

@@ -310,6 +310,21 @@ TEST(C3d, FloatResidualWordsOutOfRangeMarkOrClampTheirPoint) {
   EXPECT_FALSE(read.valid(0, 1));
 }
 
+TEST(C3d, ReadingIntoAnExistingFileReusesItsMemory) {
+  REQUIRE_FILE(kShared + "Eb015pi.c3d");
+  C3dFile take;
+  read_c3d_into(kShared + "Facial-Sing.c3d", take);
+  const float* memory = take.positions.data();
+  read_c3d_into(kShared + "Eb015vr.c3d", take);  // fewer points and frames: fits
+  EXPECT_EQ(take.positions.data(), memory);
+  C3dFile fresh = read_c3d(kShared + "Eb015vr.c3d");
+  EXPECT_EQ(take.positions, fresh.positions);
+  EXPECT_EQ(take.point_labels, fresh.point_labels);
+  EXPECT_EQ(take.parameters.size(), fresh.parameters.size()) << "nothing of the earlier take remains";
+  EXPECT_EQ(take.events.size(), fresh.events.size());
+  EXPECT_EQ(take.analog, fresh.analog);
+}
+
 TEST(C3d, MissingFileIsNotFound) {
   try {
     read_c3d("/nonexistent/take.c3d");
