@@ -9,21 +9,28 @@ namespace {
 constexpr const char* kConditionHint =
     "write e.g. IF: type(cxt) = action-error and not contrastive(cxt)";
 
-bool is_keyword(std::string_view word) { return word == "and" || word == "or" || word == "not"; }
+bool is_keyword(std::string_view word) {
+  return word == "and" || word == "or" || word == "not";
+}
 
 bool is_bare_char(std::string_view text, std::size_t pos) {
   char c = text[pos];
   // '#' would start a comment in a grammar file, so a literal holding it must be quoted.
-  if (c == ' ' || c == '\t' || c == '(' || c == ')' || c == '"' || c == '=' || c == '#') return false;
+  if (c == ' ' || c == '\t' || c == '(' || c == ')' || c == '"' || c == '=' || c == '#')
+    return false;
   return !(c == '!' && pos + 1 < text.size() && text[pos + 1] == '=');
 }
 
 int precedence(Condition::Op op) {
   switch (op) {
-    case Condition::Op::any_of: return 1;
-    case Condition::Op::all_of: return 2;
-    case Condition::Op::negate: return 3;
-    default: return 4;
+    case Condition::Op::any_of:
+      return 1;
+    case Condition::Op::all_of:
+      return 2;
+    case Condition::Op::negate:
+      return 3;
+    default:
+      return 4;
   }
 }
 
@@ -109,7 +116,8 @@ class ConditionParser {
   int parse_not() {
     if (take_keyword("not")) {
       skip_space();
-      if (pos_ >= text_.size()) throw error(pos_, "'not' needs a condition after it", kConditionHint);
+      if (pos_ >= text_.size())
+        throw error(pos_, "'not' needs a condition after it", kConditionHint);
       int child = parse_not();
       return add({Condition::Op::negate, {}, {}, {child}});
     }
@@ -142,9 +150,9 @@ class ConditionParser {
     }
     if (op == Condition::Op::truthy) {
       if (left.kind == Operand::Kind::literal) {
-        throw error(left_at, "'" + left.text + "' alone is not a condition",
-                    "test a feature with " + left.text + "(cxt), or compare one: name(cxt) = " +
-                        left.text);
+        throw error(
+            left_at, "'" + left.text + "' alone is not a condition",
+            "test a feature with " + left.text + "(cxt), or compare one: name(cxt) = " + left.text);
       }
       return add({op, left, {}, {}});
     }
@@ -155,8 +163,9 @@ class ConditionParser {
     std::size_t right_at = pos_;
     Operand right = parse_operand();
     if (left.kind == Operand::Kind::literal && right.kind == Operand::Kind::literal) {
-      throw error(right_at, "this compares two literals, " + left.to_string() + " and " +
-                                right.to_string() + ", which never depends on the context",
+      throw error(right_at,
+                  "this compares two literals, " + left.to_string() + " and " + right.to_string() +
+                      ", which never depends on the context",
                   "one side must be a feature, name(cxt)");
     }
     return add({op, left, right, {}});
@@ -219,7 +228,9 @@ Condition Condition::parse(std::string_view text, const ErrorPosition& where) {
   return ConditionParser(text, where).parse();
 }
 
-bool Condition::evaluate(const Context& cxt) const { return evaluate(root_, cxt); }
+bool Condition::evaluate(const Context& cxt) const {
+  return evaluate(root_, cxt);
+}
 
 bool Condition::evaluate(int index, const Context& cxt) const {
   const Node& node = nodes_[static_cast<std::size_t>(index)];
@@ -231,11 +242,15 @@ bool Condition::evaluate(int index, const Context& cxt) const {
     return cxt.equals(node.right.text, node.left.text);
   };
   switch (node.op) {
-    case Op::truthy: return cxt.truthy(node.left.text);
-    case Op::equal: return compare();
+    case Op::truthy:
+      return cxt.truthy(node.left.text);
+    case Op::equal:
+      return compare();
     // A missing feature compared with != is true (grammar.md), which negating = gives.
-    case Op::not_equal: return !compare();
-    case Op::negate: return !evaluate(node.children[0], cxt);
+    case Op::not_equal:
+      return !compare();
+    case Op::negate:
+      return !evaluate(node.children[0], cxt);
     case Op::all_of:
       for (int child : node.children) {
         if (!evaluate(child, cxt)) return false;
@@ -250,16 +265,23 @@ bool Condition::evaluate(int index, const Context& cxt) const {
   return false;
 }
 
-std::string Condition::to_string() const { return to_string(root_, 0); }
+std::string Condition::to_string() const {
+  return to_string(root_, 0);
+}
 
 std::string Condition::to_string(int index, int parent_precedence) const {
   const Node& node = nodes_[static_cast<std::size_t>(index)];
   std::string text;
   switch (node.op) {
-    case Op::truthy: return node.left.to_string();
-    case Op::equal: return node.left.to_string() + " = " + node.right.to_string();
-    case Op::not_equal: return node.left.to_string() + " != " + node.right.to_string();
-    case Op::negate: text = "not " + to_string(node.children[0], precedence(node.op)); break;
+    case Op::truthy:
+      return node.left.to_string();
+    case Op::equal:
+      return node.left.to_string() + " = " + node.right.to_string();
+    case Op::not_equal:
+      return node.left.to_string() + " != " + node.right.to_string();
+    case Op::negate:
+      text = "not " + to_string(node.children[0], precedence(node.op));
+      break;
     case Op::all_of:
     case Op::any_of:
       for (int child : node.children) {

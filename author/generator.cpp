@@ -28,8 +28,9 @@ Lattice Generator::build(std::vector<char> holds) const {
   lattice.allowed_.resize(network_.edges.size());
   for (std::size_t e = 0; e < network_.edges.size(); ++e) {
     const Edge& edge = network_.edges[e];
-    lattice.allowed_[e] = std::all_of(edge.conditions.begin(), edge.conditions.end(),
-                                      [&](int c) { return lattice.holds_[static_cast<std::size_t>(c)] != 0; });
+    lattice.allowed_[e] = std::all_of(edge.conditions.begin(), edge.conditions.end(), [&](int c) {
+      return lattice.holds_[static_cast<std::size_t>(c)] != 0;
+    });
   }
   lattice.paths_ = paths_to_final(network_, lattice.allowed_);
   // An allowed edge is on a complete path if its source is reachable from the start through
@@ -59,7 +60,8 @@ Path Lattice::path_at(BigCount index) const {
     bool moved = false;
     for (int e : network_->out_edges[static_cast<std::size_t>(state)]) {
       if (!on_path_[static_cast<std::size_t>(e)]) continue;
-      const BigCount& below = paths_[static_cast<std::size_t>(network_->edges[static_cast<std::size_t>(e)].to)];
+      const BigCount& below =
+          paths_[static_cast<std::size_t>(network_->edges[static_cast<std::size_t>(e)].to)];
       if (index < below) {
         path.push_back(e);
         state = network_->edges[static_cast<std::size_t>(e)].to;
@@ -110,7 +112,8 @@ std::vector<ClosePath> Lattice::explain(std::size_t how_many) const {
   const Network& n = *network_;
   auto failures = [&](int e) {
     int count = 0;
-    for (int c : n.edges[static_cast<std::size_t>(e)].conditions) count += holds_[static_cast<std::size_t>(c)] ? 0 : 1;
+    for (int c : n.edges[static_cast<std::size_t>(e)].conditions)
+      count += holds_[static_cast<std::size_t>(c)] ? 0 : 1;
     return count;
   };
   constexpr int kUnreachable = std::numeric_limits<int>::max() / 4;
@@ -171,7 +174,8 @@ std::vector<ClosePath> Lattice::explain(std::size_t how_many) const {
     std::set<int> failed;
     for (int edge : path) {
       for (int c : n.edges[static_cast<std::size_t>(edge)].conditions) {
-        if (!holds_[static_cast<std::size_t>(c)] && failed.insert(c).second) close.failed_conditions.push_back(c);
+        if (!holds_[static_cast<std::size_t>(c)] && failed.insert(c).second)
+          close.failed_conditions.push_back(c);
       }
     }
     closest.push_back(std::move(close));

@@ -34,7 +34,9 @@ class Lattice {
   const BigCount& count() const { return paths_[static_cast<std::size_t>(network_->start)]; }
   // The edge is allowed and lies on some complete allowed path.
   bool contains(int edge) const { return on_path_[static_cast<std::size_t>(edge)] != 0; }
-  bool condition_holds(int condition) const { return holds_[static_cast<std::size_t>(condition)] != 0; }
+  bool condition_holds(int condition) const {
+    return holds_[static_cast<std::size_t>(condition)] != 0;
+  }
 
   // The index-th valid path, in the order of the edges (index < count()).
   Path path_at(BigCount index) const;
@@ -49,9 +51,9 @@ class Lattice {
  private:
   friend class Generator;
   const Network* network_ = nullptr;
-  std::vector<char> holds_;    // per network condition
-  std::vector<char> allowed_;  // per edge: all its conditions hold
-  std::vector<char> on_path_;  // per edge: allowed and on a complete allowed path
+  std::vector<char> holds_;      // per network condition
+  std::vector<char> allowed_;    // per edge: all its conditions hold
+  std::vector<char> on_path_;    // per edge: allowed and on a complete allowed path
   std::vector<BigCount> paths_;  // per state: allowed paths to final
 };
 

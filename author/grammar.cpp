@@ -16,9 +16,15 @@ constexpr std::string_view kArrowUnicode = "→";
 constexpr std::string_view kClub = "♣";
 constexpr std::string_view kEpsilon = "ε";
 
-bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r'; }
-bool is_pause(std::string_view token) { return token == "%" || token == kClub; }
-bool is_epsilon(std::string_view token) { return token == kEpsilon || token == "eps"; }
+bool is_space(char c) {
+  return c == ' ' || c == '\t' || c == '\r';
+}
+bool is_pause(std::string_view token) {
+  return token == "%" || token == kClub;
+}
+bool is_epsilon(std::string_view token) {
+  return token == kEpsilon || token == "eps";
+}
 bool is_clause(std::string_view token) {
   return token.starts_with("IF:") || token.starts_with("AS:");
 }
@@ -53,8 +59,8 @@ std::vector<Token> split_tokens(std::string_view line, std::size_t begin, std::s
     std::size_t start = pos;
     while (pos < end && !is_space(line[pos])) ++pos;
     if (pos > start) {
-      tokens.push_back({std::string(line.substr(start, pos - start)),
-                        column_after(line.substr(0, start))});
+      tokens.push_back(
+          {std::string(line.substr(start, pos - start)), column_after(line.substr(0, start))});
     }
   }
   return tokens;
@@ -231,10 +237,11 @@ class GrammarReader {
       while (begin < end && is_space(line[begin])) ++begin;
       std::size_t trimmed_end = end;
       while (trimmed_end > begin && is_space(line[trimmed_end - 1])) --trimmed_end;
-      Clause clause{line.substr(markers[i], 3) == "IF:",
-                    std::string(line.substr(begin, trimmed_end - begin)), number,
-                    column_after(line.substr(0, markers[i])), column_after(line.substr(0, begin))};
-      std::optional<Clause>& slot = clause.is_condition ? production.condition : production.functions;
+      Clause clause{
+          line.substr(markers[i], 3) == "IF:", std::string(line.substr(begin, trimmed_end - begin)),
+          number, column_after(line.substr(0, markers[i])), column_after(line.substr(0, begin))};
+      std::optional<Clause>& slot =
+          clause.is_condition ? production.condition : production.functions;
       if (slot) {
         error(number, clause.marker_column,
               std::string("a second ") + (clause.is_condition ? "IF:" : "AS:") +
@@ -283,7 +290,7 @@ class GrammarReader {
         symbol.line = raw.line;
         symbol.column = token.column;
         symbol.nonterminal = nonterminal_index(token.text);
-        symbol.kind = is_pause(token.text)       ? Symbol::Kind::pause
+        symbol.kind = is_pause(token.text)      ? Symbol::Kind::pause
                       : symbol.nonterminal >= 0 ? Symbol::Kind::nonterminal
                                                 : Symbol::Kind::word;
         if (symbol.kind == Symbol::Kind::word && !near_miss_reported.contains(token.text)) {
@@ -403,7 +410,8 @@ class GrammarReader {
     std::vector<std::set<int>> uses(n);
     for (const Production& p : grammar_.productions) {
       for (const Symbol& s : p.rhs) {
-        if (s.kind == Symbol::Kind::nonterminal) uses[static_cast<std::size_t>(p.lhs)].insert(s.nonterminal);
+        if (s.kind == Symbol::Kind::nonterminal)
+          uses[static_cast<std::size_t>(p.lhs)].insert(s.nonterminal);
       }
     }
     check_recursion(uses);
@@ -444,8 +452,9 @@ class GrammarReader {
           cycle += grammar_.nonterminals[static_cast<std::size_t>(next)];
           const Symbol* use = first_use(node, next);
           error(use ? use->line : 1, use ? use->column : 1,
-                "recursion: " + cycle + " (a grammar may not derive a string containing the "
-                                        "nonterminal it started from)",
+                "recursion: " + cycle +
+                    " (a grammar may not derive a string containing the "
+                    "nonterminal it started from)",
                 "break the cycle, e.g. by spelling out the repeated part as its own nonterminal");
         } else if (color[static_cast<std::size_t>(next)] == white) {
           color[static_cast<std::size_t>(next)] = gray;
@@ -464,7 +473,8 @@ class GrammarReader {
       for (const Production& p : grammar_.productions) {
         if (productive[static_cast<std::size_t>(p.lhs)]) continue;
         bool all = std::all_of(p.rhs.begin(), p.rhs.end(), [&](const Symbol& s) {
-          return s.kind != Symbol::Kind::nonterminal || productive[static_cast<std::size_t>(s.nonterminal)];
+          return s.kind != Symbol::Kind::nonterminal ||
+                 productive[static_cast<std::size_t>(s.nonterminal)];
         });
         if (all) productive[static_cast<std::size_t>(p.lhs)] = changed = true;
       }
@@ -474,8 +484,9 @@ class GrammarReader {
       const Production& first =
           grammar_.productions[static_cast<std::size_t>(grammar_.alternatives[i].front())];
       error(first.line, first.column,
-            "'" + grammar_.nonterminals[i] + "' derives no finite string: every alternative "
-            "leads into a recursion",
+            "'" + grammar_.nonterminals[i] +
+                "' derives no finite string: every alternative "
+                "leads into a recursion",
             "give it an alternative made of words only, or remove the recursion");
     }
   }
@@ -509,12 +520,11 @@ class GrammarReader {
     std::map<std::string, int> seen;
     for (std::size_t i = 0; i < grammar_.productions.size(); ++i) {
       const Production& p = grammar_.productions[i];
-      std::string key = grammar_.production_text(static_cast<int>(i)) + " IF: " +
-                        (p.condition ? p.condition->to_string() : "");
+      std::string key = grammar_.production_text(static_cast<int>(i)) +
+                        " IF: " + (p.condition ? p.condition->to_string() : "");
       auto [it, fresh] = seen.emplace(key, p.line);
       if (!fresh) {
-        warning(p.line, p.column,
-                "repeats the production on line " + std::to_string(it->second),
+        warning(p.line, p.column, "repeats the production on line " + std::to_string(it->second),
                 "remove one of them");
       }
     }
@@ -549,9 +559,9 @@ std::string Diagnostic::to_string() const {
 }
 
 std::size_t GrammarCheck::count(Diagnostic::Severity severity) const {
-  return static_cast<std::size_t>(std::count_if(
-      diagnostics.begin(), diagnostics.end(),
-      [severity](const Diagnostic& d) { return d.severity == severity; }));
+  return static_cast<std::size_t>(
+      std::count_if(diagnostics.begin(), diagnostics.end(),
+                    [severity](const Diagnostic& d) { return d.severity == severity; }));
 }
 
 GrammarCheck check_grammar(std::string_view text, std::string source) {
@@ -571,6 +581,8 @@ Grammar parse_grammar(std::string_view text, std::string source) {
   throw Error(Errc::parse_error, "the grammar is not well-formed");
 }
 
-Grammar load_grammar(const std::string& path) { return parse_grammar(read_file(path), path); }
+Grammar load_grammar(const std::string& path) {
+  return parse_grammar(read_file(path), path);
+}
 
 }  // namespace swh::author

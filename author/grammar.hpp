@@ -25,8 +25,8 @@ struct Symbol {
 };
 
 struct Production {
-  int lhs = -1;              // index into Grammar::nonterminals
-  std::vector<Symbol> rhs;   // empty for ε
+  int lhs = -1;             // index into Grammar::nonterminals
+  std::vector<Symbol> rhs;  // empty for ε
   std::optional<Condition> condition;
   std::vector<std::string> functions;  // effective: declared or inherited; sorted, unique
   bool functions_inherited = false;    // taken from the sibling alternatives (grammar.md)
@@ -36,11 +36,11 @@ struct Production {
 };
 
 struct Grammar {
-  std::string source;                           // file name, for messages
-  std::vector<std::string> nonterminals;        // in order of first definition
-  std::vector<Production> productions;          // in file order
-  std::vector<std::vector<int>> alternatives;   // per nonterminal, its productions
-  int start = 0;                                // `Start` if defined, else the first LHS
+  std::string source;                          // file name, for messages
+  std::vector<std::string> nonterminals;       // in order of first definition
+  std::vector<Production> productions;         // in file order
+  std::vector<std::vector<int>> alternatives;  // per nonterminal, its productions
+  int start = 0;                               // `Start` if defined, else the first LHS
 
   // "Frame -> on that run %" for messages.
   std::string production_text(int production) const;

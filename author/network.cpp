@@ -82,8 +82,7 @@ class Automaton {
 };
 
 // Kahn's algorithm, smallest state first among the ready ones, so the order is deterministic.
-std::vector<int> topological_order(int state_count,
-                                   const std::vector<std::pair<int, int>>& arcs) {
+std::vector<int> topological_order(int state_count, const std::vector<std::pair<int, int>>& arcs) {
   std::vector<int> in_degree(static_cast<std::size_t>(state_count), 0);
   std::vector<std::vector<int>> out(static_cast<std::size_t>(state_count));
   for (auto [from, to] : arcs) {
@@ -159,14 +158,14 @@ class PhraseCollector {
     boundary_.assign(static_cast<std::size_t>(automaton_.state_count), false);
     for (int s : topological_order(automaton_.state_count, arcs)) {
       const std::vector<int>& incoming = in[static_cast<std::size_t>(s)];
-      bool at_boundary = s == automaton_.start ||
-                         (!incoming.empty() &&
-                          std::all_of(incoming.begin(), incoming.end(), [&](int i) {
-                            const Transition& t = automaton_.transitions[static_cast<std::size_t>(i)];
-                            return t.kind == Transition::Kind::pause ||
-                                   (t.kind == Transition::Kind::epsilon &&
-                                    boundary_[static_cast<std::size_t>(t.from)]);
-                          }));
+      bool at_boundary =
+          s == automaton_.start ||
+          (!incoming.empty() && std::all_of(incoming.begin(), incoming.end(), [&](int i) {
+            const Transition& t = automaton_.transitions[static_cast<std::size_t>(i)];
+            return t.kind == Transition::Kind::pause ||
+                   (t.kind == Transition::Kind::epsilon &&
+                    boundary_[static_cast<std::size_t>(t.from)]);
+          }));
       boundary_[static_cast<std::size_t>(s)] = at_boundary;
     }
     boundary_[static_cast<std::size_t>(automaton_.final)] = true;  // the implicit final break
@@ -237,7 +236,8 @@ class Graph {
 
   int find(int s) {
     while (parent_[static_cast<std::size_t>(s)] != s) {
-      parent_[static_cast<std::size_t>(s)] = parent_[static_cast<std::size_t>(parent_[static_cast<std::size_t>(s)])];
+      parent_[static_cast<std::size_t>(s)] =
+          parent_[static_cast<std::size_t>(parent_[static_cast<std::size_t>(s)])];
       s = parent_[static_cast<std::size_t>(s)];
     }
     return s;
@@ -259,7 +259,8 @@ class Graph {
       if (!e.alive) continue;
       e.from = find(e.from);
       e.to = find(e.to);
-      if (!seen.insert(std::to_string(e.from) + ">" + std::to_string(e.to) + ">" + e.label()).second) {
+      if (!seen.insert(std::to_string(e.from) + ">" + std::to_string(e.to) + ">" + e.label())
+               .second) {
         e.alive = false;  // a parallel duplicate: the same phrase between the same states
       }
     }
@@ -410,7 +411,8 @@ Network compile_network(const Grammar& grammar) {
   for (ProtoEdge* e : kept) arcs.push_back({dense[e->from], dense[e->to]});
   std::vector<int> order = topological_order(static_cast<int>(dense.size()), arcs);
   std::vector<int> rank(order.size());
-  for (std::size_t i = 0; i < order.size(); ++i) rank[static_cast<std::size_t>(order[i])] = static_cast<int>(i);
+  for (std::size_t i = 0; i < order.size(); ++i)
+    rank[static_cast<std::size_t>(order[i])] = static_cast<int>(i);
 
   Network network;
   network.source = grammar.source;
@@ -451,7 +453,8 @@ Network compile_network(const Grammar& grammar) {
   network.out_edges.resize(static_cast<std::size_t>(network.state_count));
   network.in_edges.resize(static_cast<std::size_t>(network.state_count));
   for (std::size_t i = 0; i < network.edges.size(); ++i) {
-    network.out_edges[static_cast<std::size_t>(network.edges[i].from)].push_back(static_cast<int>(i));
+    network.out_edges[static_cast<std::size_t>(network.edges[i].from)].push_back(
+        static_cast<int>(i));
     network.in_edges[static_cast<std::size_t>(network.edges[i].to)].push_back(static_cast<int>(i));
   }
   return network;

@@ -29,30 +29,30 @@ struct NetworkCondition {
 };
 
 struct Edge {
-  std::string id;           // "e" + 12 hex digits of a SHA-256 of the content
-  int from = 0, to = 0;     // states
+  std::string id;                      // "e" + 12 hex digits of a SHA-256 of the content
+  int from = 0, to = 0;                // states
   std::vector<std::string> words;      // as written in the grammar; empty for an empty edge
   std::vector<int> conditions;         // indices into Network::conditions; all must hold
   std::vector<std::string> functions;  // sorted; always empty for an empty edge
-  std::string content_key;  // "c" + 12 hex digits: what it says, whatever its function
+  std::string content_key;             // "c" + 12 hex digits: what it says, whatever its function
 
   bool empty() const { return words.empty(); }
   std::string text() const;  // the words joined by spaces
 };
 
 struct Network {
-  std::string source;     // grammar file
-  int state_count = 0;    // states are numbered in topological order
+  std::string source;   // grammar file
+  int state_count = 0;  // states are numbered in topological order
   int start = 0;
   int final = 0;
-  std::vector<Edge> edges;                 // sorted by (from, to, text)
+  std::vector<Edge> edges;  // sorted by (from, to, text)
   std::vector<NetworkCondition> conditions;
   std::vector<std::vector<int>> out_edges;  // per state, edge indices
   std::vector<std::vector<int>> in_edges;
 
   // The conjunction of an edge's conditions as text ("true" when it has none).
   std::string condition_text(const Edge& edge) const;
-  std::size_t phrase_count() const;  // non-empty edges
+  std::size_t phrase_count() const;            // non-empty edges
   int find_edge(const std::string& id) const;  // -1 if absent
 };
 

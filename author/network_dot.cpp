@@ -6,16 +6,19 @@
 namespace swh::author {
 
 std::string network_dot(const Network& network) {
-  std::string dot = "digraph network {\n"
-                    "  rankdir=LR;\n"
-                    "  node [shape=circle, width=0.25, fixedsize=true, label=\"\"];\n"
-                    "  edge [fontname=\"Helvetica\", fontsize=12];\n";
-  dot += "  s" + std::to_string(network.start) + " [shape=circle, style=filled, fillcolor=black];\n";
+  std::string dot =
+      "digraph network {\n"
+      "  rankdir=LR;\n"
+      "  node [shape=circle, width=0.25, fixedsize=true, label=\"\"];\n"
+      "  edge [fontname=\"Helvetica\", fontsize=12];\n";
+  dot +=
+      "  s" + std::to_string(network.start) + " [shape=circle, style=filled, fillcolor=black];\n";
   dot += "  s" + std::to_string(network.final) + " [shape=doublecircle];\n";
   for (const Edge& edge : network.edges) {
     dot += "  s" + std::to_string(edge.from) + " -> s" + std::to_string(edge.to);
     if (edge.empty()) {
-      dot += " [style=dashed, label=\"ε\", tooltip=\"" + escape_markup(network.condition_text(edge)) + "\"];\n";
+      dot += " [style=dashed, label=\"ε\", tooltip=\"" +
+             escape_markup(network.condition_text(edge)) + "\"];\n";
       continue;
     }
     std::string functions;
@@ -24,7 +27,8 @@ std::string network_dot(const Network& network) {
     if (!functions.empty()) {
       dot += "<BR/><FONT POINT-SIZE=\"9\" COLOR=\"gray30\">" + escape_markup(functions) + "</FONT>";
     }
-    dot += ">, tooltip=\"" + edge.id + ": " + escape_markup(network.condition_text(edge)) + "\"];\n";
+    dot +=
+        ">, tooltip=\"" + edge.id + ": " + escape_markup(network.condition_text(edge)) + "\"];\n";
   }
   return dot + "}\n";
 }

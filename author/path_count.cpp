@@ -67,7 +67,8 @@ std::uint64_t BigCount::to_u64() const {
 
 double BigCount::to_double() const {
   double value = 0;
-  for (std::size_t i = limbs_.size(); i-- > 0;) value = value * static_cast<double>(kBase) + static_cast<double>(limbs_[i]);
+  for (std::size_t i = limbs_.size(); i-- > 0;)
+    value = value * static_cast<double>(kBase) + static_cast<double>(limbs_[i]);
   return value;
 }
 
@@ -83,8 +84,8 @@ std::string BigCount::to_string() const {
 
 BigCount BigCount::parse(std::string_view digits) {
   if (digits.empty() || digits.find_first_not_of("0123456789") != std::string_view::npos) {
-    throw Error(Errc::parse_error, "'" + std::string(digits) + "' is not a whole number",
-                {}, "write decimal digits only");
+    throw Error(Errc::parse_error, "'" + std::string(digits) + "' is not a whole number", {},
+                "write decimal digits only");
   }
   BigCount value;
   for (std::size_t end = digits.size(); end > 0;) {

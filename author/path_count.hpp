@@ -42,15 +42,14 @@ class BigCount {
 };
 
 // Paths from each state to the final state using only the allowed edges (all when empty).
-std::vector<BigCount> paths_to_final(const Network& network,
-                                     const std::vector<char>& allowed = {});
+std::vector<BigCount> paths_to_final(const Network& network, const std::vector<char>& allowed = {});
 
 struct NetworkCounts {
-  BigCount utterances;        // complete paths
-  std::size_t phrases = 0;    // non-empty edges
+  BigCount utterances;      // complete paths
+  std::size_t phrases = 0;  // non-empty edges
   std::size_t empty_edges = 0;
   std::size_t states = 0;
-  std::size_t contents = 0;   // distinct content keys among the phrases
+  std::size_t contents = 0;  // distinct content keys among the phrases
 };
 
 NetworkCounts count_network(const Network& network);

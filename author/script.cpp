@@ -29,7 +29,8 @@ class FlowSolver {
  public:
   FlowSolver(const Network& network, int renditions) : n_(network) {
     lower_.resize(n_.edges.size());
-    for (std::size_t e = 0; e < n_.edges.size(); ++e) lower_[e] = n_.edges[e].empty() ? 0 : renditions;
+    for (std::size_t e = 0; e < n_.edges.size(); ++e)
+      lower_[e] = n_.edges[e].empty() ? 0 : renditions;
   }
 
   // Stage 1: the minimum flow meeting every lower bound.
@@ -44,9 +45,12 @@ class FlowSolver {
       if (path.empty()) break;
       std::int64_t amount = kInfinite;
       for (const Arc& a : path) {
-        if (!a.forward) amount = std::min(amount, flow[static_cast<std::size_t>(a.edge)] - lower_[static_cast<std::size_t>(a.edge)]);
+        if (!a.forward)
+          amount = std::min(amount, flow[static_cast<std::size_t>(a.edge)] -
+                                        lower_[static_cast<std::size_t>(a.edge)]);
       }
-      for (const Arc& a : path) flow[static_cast<std::size_t>(a.edge)] += a.forward ? amount : -amount;
+      for (const Arc& a : path)
+        flow[static_cast<std::size_t>(a.edge)] += a.forward ? amount : -amount;
     }
     return flow;
   }
@@ -58,7 +62,8 @@ class FlowSolver {
     std::vector<int> cut;
     for (std::size_t e = 0; e < n_.edges.size(); ++e) {
       const Edge& edge = n_.edges[e];
-      if (!reached[static_cast<std::size_t>(edge.from)] && reached[static_cast<std::size_t>(edge.to)] && !edge.empty()) {
+      if (!reached[static_cast<std::size_t>(edge.from)] &&
+          reached[static_cast<std::size_t>(edge.to)] && !edge.empty()) {
         cut.push_back(static_cast<int>(e));
       }
     }
@@ -69,7 +74,8 @@ class FlowSolver {
   // Σ f² over phrases + M·f over empty edges, M larger than any path of squares can gain.
   void spread_evenly(Flow& flow) const {
     std::int64_t value = 0;
-    for (int e : n_.out_edges[static_cast<std::size_t>(n_.start)]) value += flow[static_cast<std::size_t>(e)];
+    for (int e : n_.out_edges[static_cast<std::size_t>(n_.start)])
+      value += flow[static_cast<std::size_t>(e)];
     std::int64_t skip_cost = static_cast<std::int64_t>(n_.state_count) * (2 * value + 1) + 1;
     auto step_cost = [&](int e, bool up) {
       std::int64_t f = flow[static_cast<std::size_t>(e)];
@@ -141,9 +147,11 @@ class FlowSolver {
   // its lower bound backwards.
   template <typename Visit>
   void residual_arcs(const Flow& flow, int state, Visit visit) const {
-    for (int e : n_.out_edges[static_cast<std::size_t>(state)]) visit(Arc{e, true}, n_.edges[static_cast<std::size_t>(e)].to);
+    for (int e : n_.out_edges[static_cast<std::size_t>(state)])
+      visit(Arc{e, true}, n_.edges[static_cast<std::size_t>(e)].to);
     for (int e : n_.in_edges[static_cast<std::size_t>(state)]) {
-      if (flow[static_cast<std::size_t>(e)] > lower_[static_cast<std::size_t>(e)]) visit(Arc{e, false}, n_.edges[static_cast<std::size_t>(e)].from);
+      if (flow[static_cast<std::size_t>(e)] > lower_[static_cast<std::size_t>(e)])
+        visit(Arc{e, false}, n_.edges[static_cast<std::size_t>(e)].from);
     }
   }
 
@@ -164,7 +172,8 @@ class FlowSolver {
     }
     if (!seen[static_cast<std::size_t>(to)]) return {};
     std::vector<Arc> path;
-    for (int s = to; s != from; s = tail(via[static_cast<std::size_t>(s)])) path.push_back(via[static_cast<std::size_t>(s)]);
+    for (int s = to; s != from; s = tail(via[static_cast<std::size_t>(s)]))
+      path.push_back(via[static_cast<std::size_t>(s)]);
     return path;
   }
 
@@ -195,7 +204,8 @@ class FlowSolver {
 std::vector<Path> split_into_lines(const Network& n, Flow flow, std::uint64_t seed) {
   std::mt19937_64 rng(seed);
   std::int64_t lines = 0;
-  for (int e : n.out_edges[static_cast<std::size_t>(n.start)]) lines += flow[static_cast<std::size_t>(e)];
+  for (int e : n.out_edges[static_cast<std::size_t>(n.start)])
+    lines += flow[static_cast<std::size_t>(e)];
   std::map<std::pair<int, int>, int> pair_uses;  // (previous phrase or -1, edge)
   std::vector<Path> paths;
   for (std::int64_t i = 0; i < lines; ++i) {
@@ -243,24 +253,29 @@ void collect_tests(const Condition& c, int node, std::vector<FeatureTest>& tests
   const Operand& feature = left_feature ? n.left : n.right;
   const Operand& literal = left_feature ? n.right : n.left;
   switch (n.op) {
-    case Condition::Op::truthy: tests.push_back({n.left.text, FeatureTest::Kind::truthy, {}}); break;
+    case Condition::Op::truthy:
+      tests.push_back({n.left.text, FeatureTest::Kind::truthy, {}});
+      break;
     case Condition::Op::equal:
     case Condition::Op::not_equal:
       if (left_feature != right_feature) {
-        tests.push_back({feature.text,
-                         n.op == Condition::Op::equal ? FeatureTest::Kind::equals : FeatureTest::Kind::differs,
-                         literal.text});
+        tests.push_back(
+            {feature.text,
+             n.op == Condition::Op::equal ? FeatureTest::Kind::equals : FeatureTest::Kind::differs,
+             literal.text});
       }
       break;
     case Condition::Op::negate: {
       const Condition::Node& inner = c.nodes()[static_cast<std::size_t>(n.children[0])];
-      if (inner.op == Condition::Op::truthy) tests.push_back({inner.left.text, FeatureTest::Kind::falsy, {}});
+      if (inner.op == Condition::Op::truthy)
+        tests.push_back({inner.left.text, FeatureTest::Kind::falsy, {}});
       break;
     }
     case Condition::Op::all_of:
       for (int child : n.children) collect_tests(c, child, tests);
       break;
-    case Condition::Op::any_of: break;
+    case Condition::Op::any_of:
+      break;
   }
 }
 
@@ -280,7 +295,8 @@ bool satisfiable(const std::vector<FeatureTest>& tests) {
       if (a.kind == K::equals && b.kind == K::equals && a.literal != b.literal) return false;
       if (is(K::equals, K::differs) && a.literal == b.literal) return false;
       const FeatureTest& equal = a.kind == K::equals ? a : b;
-      bool falsy_literal = equal.literal.empty() || equal.literal == "0" || equal.literal == "false";
+      bool falsy_literal =
+          equal.literal.empty() || equal.literal == "0" || equal.literal == "false";
       if (is(K::equals, K::falsy) && !falsy_literal) return false;
     }
   }
@@ -334,9 +350,11 @@ void make_lines_possible(const Network& n, std::vector<Path>& lines) {
           for (std::size_t j = 0; j + 1 < lines[b].size(); ++j) {
             if (n.edges[static_cast<std::size_t>(lines[b][j])].to != state) continue;
             Path new_a(lines[a].begin(), lines[a].begin() + static_cast<std::ptrdiff_t>(i + 1));
-            new_a.insert(new_a.end(), lines[b].begin() + static_cast<std::ptrdiff_t>(j + 1), lines[b].end());
+            new_a.insert(new_a.end(), lines[b].begin() + static_cast<std::ptrdiff_t>(j + 1),
+                         lines[b].end());
             Path new_b(lines[b].begin(), lines[b].begin() + static_cast<std::ptrdiff_t>(j + 1));
-            new_b.insert(new_b.end(), lines[a].begin() + static_cast<std::ptrdiff_t>(i + 1), lines[a].end());
+            new_b.insert(new_b.end(), lines[a].begin() + static_cast<std::ptrdiff_t>(i + 1),
+                         lines[a].end());
             int before = impossible(lines[a]) + impossible(lines[b]);
             int after = impossible(new_a) + impossible(new_b);
             if (after > before) continue;
@@ -356,15 +374,17 @@ void make_lines_possible(const Network& n, std::vector<Path>& lines) {
   }
 }
 
-std::string line_text(const Network& n, const Path& path) { return path_text(n, path, " | "); }
+std::string line_text(const Network& n, const Path& path) {
+  return path_text(n, path, " | ");
+}
 
 }  // namespace
 
 Script write_script(const Network& network, const ScriptOptions& options) {
   if (options.renditions < 1 || options.renditions > 1000) {
     throw Error(Errc::invalid_argument,
-                "renditions must be from 1 to 1000, not " + std::to_string(options.renditions),
-                {}, "ask for e.g. --renditions 3");
+                "renditions must be from 1 to 1000, not " + std::to_string(options.renditions), {},
+                "ask for e.g. --renditions 3");
   }
   Script script;
   script.options = options;
@@ -387,7 +407,9 @@ Script write_script(const Network& network, const ScriptOptions& options) {
     std::string content;
     for (int e : path) content += network.edges[static_cast<std::size_t>(e)].id + ' ';
     int repeat = seen[content]++;
-    line.id = "s" + sha256_hex(repeat == 0 ? content : content + "#" + std::to_string(repeat)).substr(0, 12);
+    line.id =
+        "s" +
+        sha256_hex(repeat == 0 ? content : content + "#" + std::to_string(repeat)).substr(0, 12);
     line.possible = checker.possible(path);
     line.edges = std::move(path);
     script.lines.push_back(std::move(line));
@@ -411,8 +433,9 @@ std::string script_text(const Network& network, const Script& script) {
   bool any_impossible = std::any_of(script.lines.begin(), script.lines.end(),
                                     [](const ScriptLine& l) { return !l.possible; });
   if (any_impossible) {
-    text += "# (*) no single context allows this line: it joins phrases whose conditions\n"
-            "#     contradict; read it as a sequence of separate phrases.\n";
+    text +=
+        "# (*) no single context allows this line: it joins phrases whose conditions\n"
+        "#     contradict; read it as a sequence of separate phrases.\n";
   }
   return text;
 }
@@ -444,7 +467,8 @@ std::string script_json(const Network& network, const Script& script) {
                      {"recordings", script.recordings.empty() ? 0 : script.recordings[e]}});
   }
   nlohmann::json bottleneck = nlohmann::json::array();
-  for (int e : script.bottleneck) bottleneck.push_back(network.edges[static_cast<std::size_t>(e)].id);
+  for (int e : script.bottleneck)
+    bottleneck.push_back(network.edges[static_cast<std::size_t>(e)].id);
   nlohmann::json out = {{"grammar", network.source},
                         {"renditions", script.options.renditions},
                         {"seed", script.options.seed},

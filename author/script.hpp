@@ -25,8 +25,8 @@ struct ScriptOptions {
 };
 
 struct ScriptLine {
-  int number = 0;   // 1-based, as the performer reads it
-  std::string id;   // "s" + 12 hex digits of the line's edge ids: stable for the same line
+  int number = 0;  // 1-based, as the performer reads it
+  std::string id;  // "s" + 12 hex digits of the line's edge ids: stable for the same line
   Path edges;
   // Some context could allow the whole line (judged from the simple feature tests of its
   // conditions). The writer exchanges line tails to make as many lines possible as it can.

@@ -39,7 +39,9 @@ void operator delete(void* p) noexcept {
   if (p != nullptr) g_heap_now -= malloc_usable_size(p);
   std::free(p);
 }
-void operator delete(void* p, std::size_t) noexcept { operator delete(p); }
+void operator delete(void* p, std::size_t) noexcept {
+  operator delete(p);
+}
 
 namespace {
 
@@ -51,8 +53,10 @@ const std::string kShared = SWH_SOURCE_ROOT "/../shared/fixtures/c3d/";
 
 // A 10-minute take of 100 markers at 120 Hz, written once per run into the temp folder.
 std::string ten_minute_take(C3dStorage storage) {
-  std::string path = (std::filesystem::temp_directory_path() /
-                      (storage == C3dStorage::real ? "swh_bench_10min_real.c3d" : "swh_bench_10min_int.c3d")).string();
+  std::string path =
+      (std::filesystem::temp_directory_path() /
+       (storage == C3dStorage::real ? "swh_bench_10min_real.c3d" : "swh_bench_10min_int.c3d"))
+          .string();
   if (std::filesystem::exists(path)) return path;
   C3dFile take;
   take.point_rate = 120;
@@ -63,7 +67,8 @@ std::string ten_minute_take(C3dStorage storage) {
   take.point_descriptions.assign(100, "");
   std::size_t values = static_cast<std::size_t>(take.frame_count) * 100;
   take.positions.resize(values * 3);
-  for (std::size_t i = 0; i < take.positions.size(); ++i) take.positions[i] = static_cast<float>(1000.0 * std::sin(0.0001 * static_cast<double>(i)));
+  for (std::size_t i = 0; i < take.positions.size(); ++i)
+    take.positions[i] = static_cast<float>(1000.0 * std::sin(0.0001 * static_cast<double>(i)));
   take.residuals.assign(values, 4);
   take.camera_masks.assign(values, 7);
   swh::ingest::write_c3d_file(take, path, {C3dProcessor::intel, storage, 0});
@@ -82,9 +87,11 @@ void read_c3d_benchmark(benchmark::State& state, const std::string& path) {
     C3dFile file = swh::ingest::read_c3d(path);
     benchmark::DoNotOptimize(file.positions.data());
   }
-  state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations()) * static_cast<std::int64_t>(file_size));
+  state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations()) *
+                          static_cast<std::int64_t>(file_size));
   state.counters["file_MB"] = file_size / 1e6;
-  state.counters["peak_heap_per_file_byte"] = static_cast<double>(g_heap_peak.load() - before) / file_size;
+  state.counters["peak_heap_per_file_byte"] =
+      static_cast<double>(g_heap_peak.load() - before) / file_size;
 }
 
 // Reading take after take into one C3dFile: no new memory to fault in, so this is the decode
@@ -97,18 +104,33 @@ void read_c3d_reusing_benchmark(benchmark::State& state, const std::string& path
     swh::ingest::read_c3d_into(path, file);
     benchmark::DoNotOptimize(file.positions.data());
   }
-  state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations()) * static_cast<std::int64_t>(file_size));
+  state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations()) *
+                          static_cast<std::int64_t>(file_size));
 }
-void BM_C3dReadTenMinutesIntReusing(benchmark::State& state) { read_c3d_reusing_benchmark(state, ten_minute_take(C3dStorage::integer)); }
-void BM_C3dReadTenMinutesFloatReusing(benchmark::State& state) { read_c3d_reusing_benchmark(state, ten_minute_take(C3dStorage::real)); }
+void BM_C3dReadTenMinutesIntReusing(benchmark::State& state) {
+  read_c3d_reusing_benchmark(state, ten_minute_take(C3dStorage::integer));
+}
+void BM_C3dReadTenMinutesFloatReusing(benchmark::State& state) {
+  read_c3d_reusing_benchmark(state, ten_minute_take(C3dStorage::real));
+}
 BENCHMARK(BM_C3dReadTenMinutesIntReusing)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_C3dReadTenMinutesFloatReusing)->Unit(benchmark::kMillisecond);
 
-void BM_C3dReadTenMinutesFloat(benchmark::State& state) { read_c3d_benchmark(state, ten_minute_take(C3dStorage::real)); }
-void BM_C3dReadTenMinutesInt(benchmark::State& state) { read_c3d_benchmark(state, ten_minute_take(C3dStorage::integer)); }
-void BM_C3dReadFacialSing(benchmark::State& state) { read_c3d_benchmark(state, kShared + "Facial-Sing.c3d"); }
-void BM_C3dReadArtTwoPersonsInt(benchmark::State& state) { read_c3d_benchmark(state, kShared + "ART-Human_2persons_integer.c3d"); }
-void BM_C3dReadDartSquat(benchmark::State& state) { read_c3d_benchmark(state, "/usr/share/doc/dart/data/c3d/squat.c3d"); }
+void BM_C3dReadTenMinutesFloat(benchmark::State& state) {
+  read_c3d_benchmark(state, ten_minute_take(C3dStorage::real));
+}
+void BM_C3dReadTenMinutesInt(benchmark::State& state) {
+  read_c3d_benchmark(state, ten_minute_take(C3dStorage::integer));
+}
+void BM_C3dReadFacialSing(benchmark::State& state) {
+  read_c3d_benchmark(state, kShared + "Facial-Sing.c3d");
+}
+void BM_C3dReadArtTwoPersonsInt(benchmark::State& state) {
+  read_c3d_benchmark(state, kShared + "ART-Human_2persons_integer.c3d");
+}
+void BM_C3dReadDartSquat(benchmark::State& state) {
+  read_c3d_benchmark(state, "/usr/share/doc/dart/data/c3d/squat.c3d");
+}
 BENCHMARK(BM_C3dReadTenMinutesFloat)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_C3dReadTenMinutesInt)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_C3dReadFacialSing)->Unit(benchmark::kMillisecond);
@@ -126,19 +148,22 @@ void BM_BvhParseCmu(benchmark::State& state) {
     swh::ingest::BvhMotion motion = swh::ingest::parse_bvh(text, path);
     benchmark::DoNotOptimize(motion.values.data());
   }
-  state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations()) * static_cast<std::int64_t>(text.size()));
+  state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations()) *
+                          static_cast<std::int64_t>(text.size()));
 }
 BENCHMARK(BM_BvhParseCmu)->Unit(benchmark::kMillisecond);
 
 // One minute of 29.97 DF LTC at 48 kHz, decoded with rate detection.
 void BM_LtcDecodeOneMinute(benchmark::State& state) {
-  std::vector<float> audio = swh::ingest::encode_ltc(swh::Timecode::parse("10:00:00;00", swh::rates::fps29_97_df), 1798, 48000);
+  std::vector<float> audio = swh::ingest::encode_ltc(
+      swh::Timecode::parse("10:00:00;00", swh::rates::fps29_97_df), 1798, 48000);
   for (auto _ : state) {
     swh::ingest::LtcTrack track = swh::ingest::decode_ltc(audio, 48000);
     benchmark::DoNotOptimize(track.frames.data());
   }
   double audio_seconds = static_cast<double>(audio.size()) / 48000.0;
-  state.counters["times_real_time"] = benchmark::Counter(audio_seconds * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["times_real_time"] = benchmark::Counter(
+      audio_seconds * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_LtcDecodeOneMinute)->Unit(benchmark::kMillisecond);
 

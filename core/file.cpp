@@ -37,8 +37,8 @@ void finish_writing(std::ofstream& out, const std::string& path) {
   if (!out) {
     ErrorPosition where;
     where.source = path;
-    throw Error(Errc::io_error, std::string("cannot write the file: ") + std::strerror(errno), where,
-                "check that its folder exists, is writable and has room");
+    throw Error(Errc::io_error, std::string("cannot write the file: ") + std::strerror(errno),
+                where, "check that its folder exists, is writable and has room");
   }
 }
 

@@ -19,7 +19,7 @@
 namespace swh::ingest {
 namespace {
 
-constexpr std::size_t kBextFixedSize = 602;        // EBU Tech 3285 v2, before the coding history
+constexpr std::size_t kBextFixedSize = 602;  // EBU Tech 3285 v2, before the coding history
 constexpr std::uint64_t kLargestMetadataChunk = 16u << 20;  // bigger bext/iXML/cue is damage
 
 ErrorPosition at(const std::string& path, std::uint64_t offset) {
@@ -29,20 +29,28 @@ ErrorPosition at(const std::string& path, std::uint64_t offset) {
   return where;
 }
 
-std::uint32_t le32(const std::uint8_t* p) { return std::uint32_t{p[0]} | std::uint32_t{p[1]} << 8 | std::uint32_t{p[2]} << 16 | std::uint32_t{p[3]} << 24; }
-std::uint64_t le64(const std::uint8_t* p) { return std::uint64_t{le32(p)} | std::uint64_t{le32(p + 4)} << 32; }
+std::uint32_t le32(const std::uint8_t* p) {
+  return std::uint32_t{p[0]} | std::uint32_t{p[1]} << 8 | std::uint32_t{p[2]} << 16 |
+         std::uint32_t{p[3]} << 24;
+}
+std::uint64_t le64(const std::uint8_t* p) {
+  return std::uint64_t{le32(p)} | std::uint64_t{le32(p + 4)} << 32;
+}
 
 std::string fixed_text(const std::uint8_t* p, std::size_t size) {
   std::string text(reinterpret_cast<const char*>(p), size);
   text = text.substr(0, text.find('\0'));
-  while (!text.empty() && (text.back() == ' ' || text.back() == '\r' || text.back() == '\n')) text.pop_back();
+  while (!text.empty() && (text.back() == ' ' || text.back() == '\r' || text.back() == '\n'))
+    text.pop_back();
   return text;
 }
 
 std::string xml_unescape(std::string text) {
-  const std::pair<const char*, char> entities[] = {{"&lt;", '<'}, {"&gt;", '>'}, {"&quot;", '"'}, {"&apos;", '\''}, {"&amp;", '&'}};
+  const std::pair<const char*, char> entities[] = {
+      {"&lt;", '<'}, {"&gt;", '>'}, {"&quot;", '"'}, {"&apos;", '\''}, {"&amp;", '&'}};
   for (const auto& [entity, c] : entities) {
-    for (std::size_t pos = 0; (pos = text.find(entity, pos)) != std::string::npos; ++pos) text.replace(pos, std::strlen(entity), 1, c);
+    for (std::size_t pos = 0; (pos = text.find(entity, pos)) != std::string::npos; ++pos)
+      text.replace(pos, std::strlen(entity), 1, c);
   }
   return text;
 }
@@ -61,7 +69,8 @@ std::optional<std::string> xml_element(const std::string& xml, const std::string
 
 std::optional<std::uint64_t> xml_number(const std::string& xml, const std::string& tag) {
   std::optional<std::string> text = xml_element(xml, tag);
-  if (!text || text->empty() || text->find_first_not_of("0123456789") != std::string::npos) return std::nullopt;
+  if (!text || text->empty() || text->find_first_not_of("0123456789") != std::string::npos)
+    return std::nullopt;
   return std::stoull(*text);
 }
 
@@ -74,7 +83,8 @@ BroadcastExtension parse_bext(const std::vector<std::uint8_t>& d) {
   b.origination_time = fixed_text(&d[330], 8);
   b.time_reference = le64(&d[338]);
   b.version = d[346] | d[347] << 8;
-  bool umid_set = std::any_of(d.begin() + 348, d.begin() + 412, [](std::uint8_t v) { return v != 0; });
+  bool umid_set =
+      std::any_of(d.begin() + 348, d.begin() + 412, [](std::uint8_t v) { return v != 0; });
   if (umid_set) {
     static constexpr char kHex[] = "0123456789abcdef";
     for (std::size_t i = 348; i < 412; ++i) {
@@ -82,7 +92,8 @@ BroadcastExtension parse_bext(const std::vector<std::uint8_t>& d) {
       b.umid += kHex[d[i] & 0xf];
     }
   }
-  if (d.size() > kBextFixedSize) b.coding_history = fixed_text(&d[kBextFixedSize], d.size() - kBextFixedSize);
+  if (d.size() > kBextFixedSize)
+    b.coding_history = fixed_text(&d[kBextFixedSize], d.size() - kBextFixedSize);
   return b;
 }
 
@@ -98,7 +109,8 @@ IxmlMetadata parse_ixml(std::string xml) {
   std::optional<std::uint64_t> low = xml_number(xml, "TIMESTAMP_SAMPLES_SINCE_MIDNIGHT_LO");
   std::optional<std::uint64_t> high = xml_number(xml, "TIMESTAMP_SAMPLES_SINCE_MIDNIGHT_HI");
   if (low) m.samples_since_midnight = *low + (high.value_or(0) << 32);
-  if (std::optional<std::uint64_t> rate = xml_number(xml, "TIMESTAMP_SAMPLE_RATE")) m.timestamp_sample_rate = static_cast<int>(*rate);
+  if (std::optional<std::uint64_t> rate = xml_number(xml, "TIMESTAMP_SAMPLE_RATE"))
+    m.timestamp_sample_rate = static_cast<int>(*rate);
   m.xml = std::move(xml);
   return m;
 }
@@ -112,11 +124,15 @@ void read_riff_chunks(const std::string& path, AudioInfo& info) {
   std::string riff(reinterpret_cast<char*>(head), 4), wave(reinterpret_cast<char*>(head + 8), 4);
   bool rf64 = riff == "RF64" || riff == "BW64";
   if ((riff != "RIFF" && !rf64) || wave != "WAVE") return;
-  std::uint64_t riff_end = rf64 ? file_size : std::min<std::uint64_t>(file_size, 8 + std::uint64_t{le32(head + 4)});
+  std::uint64_t riff_end =
+      rf64 ? file_size : std::min<std::uint64_t>(file_size, 8 + std::uint64_t{le32(head + 4)});
   // A wrong RIFF size alone is a common writer slip (some count the first 8 bytes too); the
   // chunks themselves show whether anything is really missing.
-  if (!rf64 && 8 + std::uint64_t{le32(head + 4)} != file_size && 8 + std::uint64_t{le32(head + 4)} != file_size + 1) {
-    info.warnings.push_back("the RIFF header says the file has " + std::to_string(le32(head + 4) + 8ull) + " bytes, but it has " + std::to_string(file_size));
+  if (!rf64 && 8 + std::uint64_t{le32(head + 4)} != file_size &&
+      8 + std::uint64_t{le32(head + 4)} != file_size + 1) {
+    info.warnings.push_back("the RIFF header says the file has " +
+                            std::to_string(le32(head + 4) + 8ull) + " bytes, but it has " +
+                            std::to_string(file_size));
   }
   std::map<std::string, std::uint64_t> large_sizes;  // from ds64
   std::map<std::uint32_t, std::string> labels;
@@ -129,18 +145,26 @@ void read_riff_chunks(const std::string& path, AudioInfo& info) {
     std::uint64_t size = le32(header + 4);
     if (rf64 && size == 0xffffffffu) {
       auto it = large_sizes.find(id);
-      if (it == large_sizes.end()) throw Error(Errc::format_error, "chunk '" + id + "' has the RF64 size marker but ds64 gives no size for it", at(path, pos), "the file is damaged");
+      if (it == large_sizes.end())
+        throw Error(Errc::format_error,
+                    "chunk '" + id + "' has the RF64 size marker but ds64 gives no size for it",
+                    at(path, pos), "the file is damaged");
       size = it->second;
     }
-    bool printable = std::all_of(id.begin(), id.end(), [](char c) { return c >= 0x20 && c < 0x7f; });
+    bool printable =
+        std::all_of(id.begin(), id.end(), [](char c) { return c >= 0x20 && c < 0x7f; });
     if (!printable) {
-      info.warnings.push_back("unreadable chunk id at byte " + std::to_string(pos) + "; the rest of the file is not examined");
+      info.warnings.push_back("unreadable chunk id at byte " + std::to_string(pos) +
+                              "; the rest of the file is not examined");
       break;
     }
     info.chunks.push_back(id);
     std::uint64_t data_at = pos + 8;
     if (data_at + size > file_size) {
-      info.warnings.push_back("chunk '" + id + "' at byte " + std::to_string(pos) + " claims " + std::to_string(size) + " bytes but only " + std::to_string(file_size - data_at) + " remain: the file is truncated");
+      info.warnings.push_back("chunk '" + id + "' at byte " + std::to_string(pos) + " claims " +
+                              std::to_string(size) + " bytes but only " +
+                              std::to_string(file_size - data_at) +
+                              " remain: the file is truncated");
     }
     bool wanted = id == "bext" || id == "iXML" || id == "cue " || id == "LIST" || id == "ds64";
     if (wanted && size <= kLargestMetadataChunk && data_at + size <= file_size) {
@@ -156,7 +180,9 @@ void read_riff_chunks(const std::string& path, AudioInfo& info) {
         }
       } else if (id == "bext") {
         if (size < kBextFixedSize) {
-          info.warnings.push_back("the bext chunk at byte " + std::to_string(pos) + " has " + std::to_string(size) + " bytes, fewer than the 602 its fields need; it is ignored");
+          info.warnings.push_back("the bext chunk at byte " + std::to_string(pos) + " has " +
+                                  std::to_string(size) +
+                                  " bytes, fewer than the 602 its fields need; it is ignored");
         } else {
           info.bext = parse_bext(data);
         }
@@ -188,32 +214,53 @@ void read_riff_chunks(const std::string& path, AudioInfo& info) {
 
 std::string container_name(int format) {
   switch (format & SF_FORMAT_TYPEMASK) {
-    case SF_FORMAT_WAV: return "WAV";
-    case SF_FORMAT_WAVEX: return "WAV (extensible)";
-    case SF_FORMAT_RF64: return "RF64";
-    case SF_FORMAT_W64: return "Wave64";
-    case SF_FORMAT_FLAC: return "FLAC";
-    case SF_FORMAT_AIFF: return "AIFF";
-    case SF_FORMAT_CAF: return "CAF";
-    case SF_FORMAT_OGG: return "Ogg";
-    case SF_FORMAT_RAW: return "raw";
-    default: return "audio";
+    case SF_FORMAT_WAV:
+      return "WAV";
+    case SF_FORMAT_WAVEX:
+      return "WAV (extensible)";
+    case SF_FORMAT_RF64:
+      return "RF64";
+    case SF_FORMAT_W64:
+      return "Wave64";
+    case SF_FORMAT_FLAC:
+      return "FLAC";
+    case SF_FORMAT_AIFF:
+      return "AIFF";
+    case SF_FORMAT_CAF:
+      return "CAF";
+    case SF_FORMAT_OGG:
+      return "Ogg";
+    case SF_FORMAT_RAW:
+      return "raw";
+    default:
+      return "audio";
   }
 }
 
 std::string encoding_name(int format) {
   switch (format & SF_FORMAT_SUBMASK) {
-    case SF_FORMAT_PCM_S8: return "PCM 8-bit";
-    case SF_FORMAT_PCM_U8: return "PCM 8-bit unsigned";
-    case SF_FORMAT_PCM_16: return "PCM 16-bit";
-    case SF_FORMAT_PCM_24: return "PCM 24-bit";
-    case SF_FORMAT_PCM_32: return "PCM 32-bit";
-    case SF_FORMAT_FLOAT: return "float 32-bit";
-    case SF_FORMAT_DOUBLE: return "float 64-bit";
-    case SF_FORMAT_ULAW: return "µ-law";
-    case SF_FORMAT_ALAW: return "A-law";
-    case SF_FORMAT_VORBIS: return "Vorbis";
-    default: return "compressed";
+    case SF_FORMAT_PCM_S8:
+      return "PCM 8-bit";
+    case SF_FORMAT_PCM_U8:
+      return "PCM 8-bit unsigned";
+    case SF_FORMAT_PCM_16:
+      return "PCM 16-bit";
+    case SF_FORMAT_PCM_24:
+      return "PCM 24-bit";
+    case SF_FORMAT_PCM_32:
+      return "PCM 32-bit";
+    case SF_FORMAT_FLOAT:
+      return "float 32-bit";
+    case SF_FORMAT_DOUBLE:
+      return "float 64-bit";
+    case SF_FORMAT_ULAW:
+      return "µ-law";
+    case SF_FORMAT_ALAW:
+      return "A-law";
+    case SF_FORMAT_VORBIS:
+      return "Vorbis";
+    default:
+      return "compressed";
   }
 }
 
@@ -222,13 +269,15 @@ class SoundFile {
  public:
   explicit SoundFile(const std::string& path) : path_(path) {
     std::error_code ec;
-    if (!std::filesystem::exists(path, ec)) throw Error(Errc::not_found, "no such file", at(path, 0), "check the path");
+    if (!std::filesystem::exists(path, ec))
+      throw Error(Errc::not_found, "no such file", at(path, 0), "check the path");
     std::memset(&info_, 0, sizeof info_);
     file_ = sf_open(path.c_str(), SFM_READ, &info_);
     if (file_ == nullptr) {
       ErrorPosition where;
       where.source = path;
-      throw Error(Errc::format_error, std::string("libsndfile cannot read it: ") + sf_strerror(nullptr), where,
+      throw Error(Errc::format_error,
+                  std::string("libsndfile cannot read it: ") + sf_strerror(nullptr), where,
                   "swh reads WAV, Broadcast WAV, RF64, FLAC and AIFF");
     }
   }
@@ -275,20 +324,29 @@ std::optional<StartTimecode> AudioInfo::start_timecode() const {
   StartTimecode start;
   start.timecode = Timecode::from_frame_count(frame, *rate);
   start.samples_since_midnight = *samples;
-  start.source = from + " at the iXML TIMECODE_RATE " + ixml->timecode_rate + (ixml->timecode_flag.empty() ? "" : " " + ixml->timecode_flag);
+  start.source = from + " at the iXML TIMECODE_RATE " + ixml->timecode_rate +
+                 (ixml->timecode_flag.empty() ? "" : " " + ixml->timecode_flag);
   return start;
 }
 
 std::string AudioInfo::timecode_problem() const {
   if (start_timecode()) return {};
   bool has_samples = bext.has_value() || (ixml && ixml->samples_since_midnight);
-  if (!has_samples) return "the file carries no timecode: it has neither a bext chunk nor an iXML timestamp";
+  if (!has_samples)
+    return "the file carries no timecode: it has neither a bext chunk nor an iXML timestamp";
   std::uint64_t samples = bext ? bext->time_reference : *ixml->samples_since_midnight;
-  std::string time_of_day = sample_rate > 0 ? " (" + to_decimal_string(Rational::of(static_cast<std::int64_t>(samples), sample_rate), 3) + " s after midnight)" : "";
+  std::string time_of_day =
+      sample_rate > 0 ? " (" +
+                            to_decimal_string(
+                                Rational::of(static_cast<std::int64_t>(samples), sample_rate), 3) +
+                            " s after midnight)"
+                      : "";
   if (ixml && !ixml->timecode_rate.empty()) {
-    return "TimeReference " + std::to_string(samples) + time_of_day + ", but the iXML TIMECODE_RATE '" + ixml->timecode_rate + "' is not a rate swh knows";
+    return "TimeReference " + std::to_string(samples) + time_of_day +
+           ", but the iXML TIMECODE_RATE '" + ixml->timecode_rate + "' is not a rate swh knows";
   }
-  return "TimeReference " + std::to_string(samples) + " samples" + time_of_day + ", but no frame rate to label it with: the file has no iXML TIMECODE_RATE";
+  return "TimeReference " + std::to_string(samples) + " samples" + time_of_day +
+         ", but no frame rate to label it with: the file has no iXML TIMECODE_RATE";
 }
 
 AudioInfo read_audio_info(const std::string& path) {
@@ -306,8 +364,10 @@ AudioInfo read_audio_info(const std::string& path) {
 
 std::vector<float> read_audio_samples(const std::string& path, std::int64_t max_frames) {
   SoundFile sound(path);
-  sf_count_t frames = max_frames >= 0 ? std::min<sf_count_t>(max_frames, sound.info().frames) : sound.info().frames;
-  std::vector<float> samples(static_cast<std::size_t>(frames) * static_cast<std::size_t>(sound.info().channels));
+  sf_count_t frames =
+      max_frames >= 0 ? std::min<sf_count_t>(max_frames, sound.info().frames) : sound.info().frames;
+  std::vector<float> samples(static_cast<std::size_t>(frames) *
+                             static_cast<std::size_t>(sound.info().channels));
   sf_count_t got = sound.read(samples.data(), frames);
   samples.resize(static_cast<std::size_t>(got) * static_cast<std::size_t>(sound.info().channels));
   return samples;
@@ -317,7 +377,10 @@ std::vector<float> read_audio_channel(const std::string& path, int channel) {
   SoundFile sound(path);
   int channels = sound.info().channels;
   if (channel < 0 || channel >= channels) {
-    throw Error(Errc::invalid_argument, "channel " + std::to_string(channel + 1) + " of a file with " + std::to_string(channels), at(path, 0), "channels are numbered from 1");
+    throw Error(
+        Errc::invalid_argument,
+        "channel " + std::to_string(channel + 1) + " of a file with " + std::to_string(channels),
+        at(path, 0), "channels are numbered from 1");
   }
   std::vector<float> out;
   out.reserve(static_cast<std::size_t>(sound.info().frames));
@@ -325,7 +388,8 @@ std::vector<float> read_audio_channel(const std::string& path, int channel) {
   std::vector<float> block(static_cast<std::size_t>(kBlock) * static_cast<std::size_t>(channels));
   while (true) {
     sf_count_t got = sound.read(block.data(), kBlock);
-    for (sf_count_t f = 0; f < got; ++f) out.push_back(block[static_cast<std::size_t>(f * channels + channel)]);
+    for (sf_count_t f = 0; f < got; ++f)
+      out.push_back(block[static_cast<std::size_t>(f * channels + channel)]);
     if (got < kBlock) break;
   }
   return out;
@@ -339,17 +403,26 @@ class LittleEndianWriter {
     bytes.push_back(static_cast<char>(v));
     bytes.push_back(static_cast<char>(v >> 8));
   }
-  void u32(std::uint32_t v) { for (int i = 0; i < 4; ++i) bytes.push_back(static_cast<char>(v >> (8 * i))); }
-  void u64(std::uint64_t v) { for (int i = 0; i < 8; ++i) bytes.push_back(static_cast<char>(v >> (8 * i))); }
+  void u32(std::uint32_t v) {
+    for (int i = 0; i < 4; ++i) bytes.push_back(static_cast<char>(v >> (8 * i)));
+  }
+  void u64(std::uint64_t v) {
+    for (int i = 0; i < 8; ++i) bytes.push_back(static_cast<char>(v >> (8 * i)));
+  }
   void text(const std::string& s) { bytes += s; }
-  void fixed(const std::string& s, std::size_t size) { bytes += s.substr(0, size) + std::string(size - std::min(size, s.size()), '\0'); }
+  void fixed(const std::string& s, std::size_t size) {
+    bytes += s.substr(0, size) + std::string(size - std::min(size, s.size()), '\0');
+  }
   std::string bytes;
 };
 
-std::string ixml_document(const IxmlMetadata& m, int sample_rate, std::optional<std::uint64_t> samples) {
-  std::string xml = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<BWFXML>\n  <IXML_VERSION>2.10</IXML_VERSION>\n";
+std::string ixml_document(const IxmlMetadata& m, int sample_rate,
+                          std::optional<std::uint64_t> samples) {
+  std::string xml =
+      "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<BWFXML>\n  <IXML_VERSION>2.10</IXML_VERSION>\n";
   auto element = [&](const char* tag, const std::string& value) {
-    if (!value.empty()) xml += std::string("  <") + tag + ">" + escape_markup(value) + "</" + tag + ">\n";
+    if (!value.empty())
+      xml += std::string("  <") + tag + ">" + escape_markup(value) + "</" + tag + ">\n";
   };
   element("PROJECT", m.project);
   element("SCENE", m.scene);
@@ -357,13 +430,18 @@ std::string ixml_document(const IxmlMetadata& m, int sample_rate, std::optional<
   element("TAPE", m.tape);
   element("NOTE", m.note);
   xml += "  <SPEED>\n";
-  if (!m.timecode_rate.empty()) xml += "    <TIMECODE_RATE>" + escape_markup(m.timecode_rate) + "</TIMECODE_RATE>\n";
-  if (!m.timecode_flag.empty()) xml += "    <TIMECODE_FLAG>" + escape_markup(m.timecode_flag) + "</TIMECODE_FLAG>\n";
+  if (!m.timecode_rate.empty())
+    xml += "    <TIMECODE_RATE>" + escape_markup(m.timecode_rate) + "</TIMECODE_RATE>\n";
+  if (!m.timecode_flag.empty())
+    xml += "    <TIMECODE_FLAG>" + escape_markup(m.timecode_flag) + "</TIMECODE_FLAG>\n";
   std::optional<std::uint64_t> stamp = samples ? samples : m.samples_since_midnight;
   if (stamp) {
-    xml += "    <TIMESTAMP_SAMPLES_SINCE_MIDNIGHT_HI>" + std::to_string(*stamp >> 32) + "</TIMESTAMP_SAMPLES_SINCE_MIDNIGHT_HI>\n";
-    xml += "    <TIMESTAMP_SAMPLES_SINCE_MIDNIGHT_LO>" + std::to_string(*stamp & 0xffffffffu) + "</TIMESTAMP_SAMPLES_SINCE_MIDNIGHT_LO>\n";
-    xml += "    <TIMESTAMP_SAMPLE_RATE>" + std::to_string(sample_rate) + "</TIMESTAMP_SAMPLE_RATE>\n";
+    xml += "    <TIMESTAMP_SAMPLES_SINCE_MIDNIGHT_HI>" + std::to_string(*stamp >> 32) +
+           "</TIMESTAMP_SAMPLES_SINCE_MIDNIGHT_HI>\n";
+    xml += "    <TIMESTAMP_SAMPLES_SINCE_MIDNIGHT_LO>" + std::to_string(*stamp & 0xffffffffu) +
+           "</TIMESTAMP_SAMPLES_SINCE_MIDNIGHT_LO>\n";
+    xml +=
+        "    <TIMESTAMP_SAMPLE_RATE>" + std::to_string(sample_rate) + "</TIMESTAMP_SAMPLE_RATE>\n";
   }
   xml += "  </SPEED>\n</BWFXML>\n";
   return xml;
@@ -378,12 +456,18 @@ void chunk(LittleEndianWriter& out, const char* id, const std::string& data) {
 
 }  // namespace
 
-void write_broadcast_wav(const std::string& path, std::span<const float> interleaved, const BroadcastWavOptions& o) {
+void write_broadcast_wav(const std::string& path, std::span<const float> interleaved,
+                         const BroadcastWavOptions& o) {
   if (o.channels < 1 || o.sample_rate < 1 || (o.bits != 16 && o.bits != 24 && o.bits != 32)) {
-    throw Error(Errc::invalid_argument, "cannot write " + std::to_string(o.channels) + " channel(s) of " + std::to_string(o.bits) + "-bit PCM at " + std::to_string(o.sample_rate) + " Hz", {}, "use 16, 24 or 32 bits and at least one channel");
+    throw Error(Errc::invalid_argument,
+                "cannot write " + std::to_string(o.channels) + " channel(s) of " +
+                    std::to_string(o.bits) + "-bit PCM at " + std::to_string(o.sample_rate) + " Hz",
+                {}, "use 16, 24 or 32 bits and at least one channel");
   }
   if (interleaved.size() % static_cast<std::size_t>(o.channels) != 0) {
-    throw Error(Errc::invalid_argument, std::to_string(interleaved.size()) + " samples do not divide into " + std::to_string(o.channels) + " channels");
+    throw Error(Errc::invalid_argument, std::to_string(interleaved.size()) +
+                                            " samples do not divide into " +
+                                            std::to_string(o.channels) + " channels");
   }
   const std::uint64_t bytes_per_sample = static_cast<std::uint64_t>(o.bits / 8);
   const std::uint64_t data_size = interleaved.size() * bytes_per_sample;
@@ -393,7 +477,8 @@ void write_broadcast_wav(const std::string& path, std::span<const float> interle
     fmt.u16(1);  // PCM
     fmt.u16(static_cast<std::uint16_t>(o.channels));
     fmt.u32(static_cast<std::uint32_t>(o.sample_rate));
-    fmt.u32(static_cast<std::uint32_t>(o.sample_rate * o.channels * static_cast<int>(bytes_per_sample)));
+    fmt.u32(static_cast<std::uint32_t>(o.sample_rate * o.channels *
+                                       static_cast<int>(bytes_per_sample)));
     fmt.u16(static_cast<std::uint16_t>(o.channels * static_cast<int>(bytes_per_sample)));
     fmt.u16(static_cast<std::uint16_t>(o.bits));
     chunk(meta, "fmt ", fmt.bytes);
@@ -413,7 +498,8 @@ void write_broadcast_wav(const std::string& path, std::span<const float> interle
     chunk(meta, "bext", bext.bytes);
   }
   if (o.ixml) {
-    std::optional<std::uint64_t> stamp = o.bext ? std::optional<std::uint64_t>(o.bext->time_reference) : std::nullopt;
+    std::optional<std::uint64_t> stamp =
+        o.bext ? std::optional<std::uint64_t>(o.bext->time_reference) : std::nullopt;
     chunk(meta, "iXML", ixml_document(*o.ixml, o.sample_rate, stamp));
   }
   const bool rf64 = o.rf64 || 4 + 36 + meta.bytes.size() + 8 + data_size > 0xffffffffull;
@@ -445,7 +531,8 @@ void write_broadcast_wav(const std::string& path, std::span<const float> interle
   for (std::size_t i = 0; i < interleaved.size(); ++i) {
     double v = std::clamp(static_cast<double>(interleaved[i]), -1.0, 1.0);
     auto q = static_cast<std::int32_t>(std::lrint(v * full_scale));
-    for (int b = 0; b < o.bits / 8; ++b) block.push_back(static_cast<char>(static_cast<std::uint32_t>(q) >> (8 * b)));
+    for (int b = 0; b < o.bits / 8; ++b)
+      block.push_back(static_cast<char>(static_cast<std::uint32_t>(q) >> (8 * b)));
     if (block.size() >= (1 << 20)) {
       out.write(block.data(), static_cast<std::streamsize>(block.size()));
       block.clear();

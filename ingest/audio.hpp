@@ -25,8 +25,8 @@ struct BroadcastExtension {  // the bext chunk
   std::string description;
   std::string originator;
   std::string originator_reference;
-  std::string origination_date;  // yyyy-mm-dd
-  std::string origination_time;  // hh:mm:ss
+  std::string origination_date;      // yyyy-mm-dd
+  std::string origination_time;      // hh:mm:ss
   std::uint64_t time_reference = 0;  // samples since midnight
   int version = 0;
   std::string umid;  // hex, empty when all zero
@@ -35,8 +35,8 @@ struct BroadcastExtension {  // the bext chunk
 
 struct IxmlMetadata {
   std::string project, scene, take, tape, note;
-  std::string timecode_rate;  // as written: "24000/1001"
-  std::string timecode_flag;  // "DF" or "NDF"
+  std::string timecode_rate;                            // as written: "24000/1001"
+  std::string timecode_flag;                            // "DF" or "NDF"
   std::optional<std::uint64_t> samples_since_midnight;  // TIMESTAMP_SAMPLES_SINCE_MIDNIGHT_*
   std::optional<int> timestamp_sample_rate;
   std::string xml;  // the whole document
@@ -64,14 +64,16 @@ struct AudioInfo {
   std::string encoding;   // "PCM 24-bit", "float 32-bit", ...
   int sample_rate = 0;
   int channels = 0;
-  std::int64_t frames = 0;  // samples per channel
+  std::int64_t frames = 0;          // samples per channel
   std::vector<std::string> chunks;  // RIFF chunk ids in file order, for WAV and RF64
   std::optional<BroadcastExtension> bext;
   std::optional<IxmlMetadata> ixml;
   std::vector<CueMarker> cues;
   std::vector<std::string> warnings;
 
-  double duration_s() const { return sample_rate > 0 ? static_cast<double>(frames) / sample_rate : 0; }
+  double duration_s() const {
+    return sample_rate > 0 ? static_cast<double>(frames) / sample_rate : 0;
+  }
   // The TimeReference (bext, else iXML) at the iXML rate; nullopt when the file carries no
   // timecode or no rate to read it at — `timecode_problem()` says which.
   std::optional<StartTimecode> start_timecode() const;
@@ -91,11 +93,12 @@ struct BroadcastWavOptions {
   int bits = 24;  // 16, 24 or 32 (PCM)
   std::optional<BroadcastExtension> bext;
   std::optional<IxmlMetadata> ixml;  // written from its fields (not `xml`)
-  bool rf64 = false;                  // RF64 even below 4 GiB (it is chosen above regardless)
+  bool rf64 = false;                 // RF64 even below 4 GiB (it is chosen above regardless)
 };
 
 // Writes interleaved samples in [-1, 1] (clipped) as Broadcast WAV with bext and iXML; as
 // RF64 when the data passes 4 GiB.
-void write_broadcast_wav(const std::string& path, std::span<const float> interleaved, const BroadcastWavOptions& options);
+void write_broadcast_wav(const std::string& path, std::span<const float> interleaved,
+                         const BroadcastWavOptions& options);
 
 }  // namespace swh::ingest

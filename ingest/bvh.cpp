@@ -13,11 +13,15 @@ namespace {
 constexpr const char* kChannelNames[] = {"Xposition", "Yposition", "Zposition",
                                          "Xrotation", "Yrotation", "Zrotation"};
 
-bool is_position(BvhChannel c) { return c == BvhChannel::x_position || c == BvhChannel::y_position || c == BvhChannel::z_position; }
+bool is_position(BvhChannel c) {
+  return c == BvhChannel::x_position || c == BvhChannel::y_position || c == BvhChannel::z_position;
+}
 
 class BvhParser {
  public:
-  BvhParser(std::string_view text, std::string source) : text_(text) { motion_.source = std::move(source); }
+  BvhParser(std::string_view text, std::string source) : text_(text) {
+    motion_.source = std::move(source);
+  }
 
   BvhMotion run() {
     expect("HIERARCHY");
@@ -34,31 +38,40 @@ class BvhParser {
     std::size_t frames = read_count("the frame count");
     expect_pair("Frame", "Time:");
     motion_.frame_time_s = read_number("the frame time");
-    if (!(motion_.frame_time_s > 0)) fail(token_start_, "the frame time " + std::to_string(motion_.frame_time_s) + " s is not positive", "write e.g. 'Frame Time: 0.008333' for 120 fps");
+    if (!(motion_.frame_time_s > 0))
+      fail(token_start_,
+           "the frame time " + std::to_string(motion_.frame_time_s) + " s is not positive",
+           "write e.g. 'Frame Time: 0.008333' for 120 fps");
     read_values(frames);
     return std::move(motion_);
   }
 
  private:
-  [[noreturn]] void fail(std::size_t at, const std::string& message, const std::string& hint = {}) const {
+  [[noreturn]] void fail(std::size_t at, const std::string& message,
+                         const std::string& hint = {}) const {
     ErrorPosition where;
     where.source = motion_.source;
     std::size_t line_start = text_.rfind('\n', at == 0 ? 0 : at - 1);
     line_start = line_start == std::string_view::npos ? 0 : line_start + 1;
     if (at == 0) line_start = 0;
-    where.line = 1 + static_cast<int>(std::count(text_.begin(), text_.begin() + static_cast<std::ptrdiff_t>(at), '\n'));
+    where.line = 1 + static_cast<int>(std::count(
+                         text_.begin(), text_.begin() + static_cast<std::ptrdiff_t>(at), '\n'));
     where.column = static_cast<int>(at - line_start) + 1;
     throw Error(Errc::parse_error, message, where, hint);
   }
 
   void skip_space() {
-    while (pos_ < text_.size() && (text_[pos_] == ' ' || text_[pos_] == '\t' || text_[pos_] == '\n' || text_[pos_] == '\r')) ++pos_;
+    while (pos_ < text_.size() && (text_[pos_] == ' ' || text_[pos_] == '\t' ||
+                                   text_[pos_] == '\n' || text_[pos_] == '\r'))
+      ++pos_;
   }
 
   std::string_view peek() {
     skip_space();
     std::size_t end = pos_;
-    while (end < text_.size() && text_[end] != ' ' && text_[end] != '\t' && text_[end] != '\n' && text_[end] != '\r') ++end;
+    while (end < text_.size() && text_[end] != ' ' && text_[end] != '\t' && text_[end] != '\n' &&
+           text_[end] != '\r')
+      ++end;
     return text_.substr(pos_, end - pos_);
   }
 
@@ -72,7 +85,8 @@ class BvhParser {
   void expect(std::string_view keyword) {
     std::string_view token = next();
     if (token != keyword) {
-      fail(token_start_, "expected '" + std::string(keyword) + "' but found '" + std::string(token.empty() ? "the end of the file" : token) + "'");
+      fail(token_start_, "expected '" + std::string(keyword) + "' but found '" +
+                             std::string(token.empty() ? "the end of the file" : token) + "'");
     }
   }
 
@@ -87,7 +101,8 @@ class BvhParser {
     double value = 0;
     auto [end, ec] = std::from_chars(token.data(), token.data() + token.size(), value);
     if (ec != std::errc() || end != token.data() + token.size() || token.empty()) {
-      fail(token_start_, std::string("expected a number for ") + what + ", found '" + std::string(token.empty() ? "the end of the file" : token) + "'");
+      fail(token_start_, std::string("expected a number for ") + what + ", found '" +
+                             std::string(token.empty() ? "the end of the file" : token) + "'");
     }
     return value;
   }
@@ -97,7 +112,8 @@ class BvhParser {
     std::size_t value = 0;
     auto [end, ec] = std::from_chars(token.data(), token.data() + token.size(), value);
     if (ec != std::errc() || end != token.data() + token.size() || token.empty()) {
-      fail(token_start_, std::string("expected a whole number for ") + what + ", found '" + std::string(token) + "'");
+      fail(token_start_, std::string("expected a whole number for ") + what + ", found '" +
+                             std::string(token) + "'");
     }
     return value;
   }
@@ -116,7 +132,8 @@ class BvhParser {
       joint.name = "Site";
     } else {
       std::string_view name = next();
-      if (name.empty() || name == "{") fail(token_start_, "the joint has no name", "write e.g. 'JOINT LeftArm'");
+      if (name.empty() || name == "{")
+        fail(token_start_, "the joint has no name", "write e.g. 'JOINT LeftArm'");
       joint.name = std::string(name);
     }
     expect("{");
@@ -124,7 +141,9 @@ class BvhParser {
     if (!end_site && peek() == "CHANNELS") {
       next();
       std::size_t count = read_count("the channel count");
-      if (count > 6) fail(token_start_, std::to_string(count) + " channels; a joint has at most 6 (3 positions, 3 rotations)");
+      if (count > 6)
+        fail(token_start_,
+             std::to_string(count) + " channels; a joint has at most 6 (3 positions, 3 rotations)");
       for (std::size_t i = 0; i < count; ++i) {
         std::string_view name = next();
         bool known = false;
@@ -134,7 +153,9 @@ class BvhParser {
             known = true;
           }
         }
-        if (!known) fail(token_start_, "'" + std::string(name) + "' is not a channel", "channels are Xposition Yposition Zposition Xrotation Yrotation Zrotation");
+        if (!known)
+          fail(token_start_, "'" + std::string(name) + "' is not a channel",
+               "channels are Xposition Yposition Zposition Xrotation Yrotation Zrotation");
       }
     }
     joint.first_channel = motion_.channel_count;
@@ -155,7 +176,11 @@ class BvhParser {
         read_joint(index, true);
       } else {
         next();
-        fail(token_start_, "expected JOINT, End Site or '}' in joint '" + motion_.joints[static_cast<std::size_t>(index)].name + "', found '" + std::string(token.empty() ? "the end of the file" : token) + "'", "check that every '{' has its '}'");
+        fail(token_start_,
+             "expected JOINT, End Site or '}' in joint '" +
+                 motion_.joints[static_cast<std::size_t>(index)].name + "', found '" +
+                 std::string(token.empty() ? "the end of the file" : token) + "'",
+             "check that every '{' has its '}'");
       }
     }
   }
@@ -163,7 +188,8 @@ class BvhParser {
   void read_values(std::size_t declared) {
     std::size_t channels = motion_.channel_count;
     // Reserved from what the text can hold, never from the declared count alone.
-    motion_.values.reserve(std::min(declared * std::max<std::size_t>(channels, 1), (text_.size() - pos_) / 2 + 1));
+    motion_.values.reserve(
+        std::min(declared * std::max<std::size_t>(channels, 1), (text_.size() - pos_) / 2 + 1));
     std::size_t frame_start_at = pos_;  // where the frame being read began
     while (true) {
       skip_space();
@@ -173,7 +199,10 @@ class BvhParser {
       double value = 0;
       auto [end, ec] = std::from_chars(text_.data() + pos_, text_.data() + text_.size(), value);
       if (ec != std::errc()) {
-        fail(at, "expected a number in frame " + std::to_string(motion_.values.size() / std::max<std::size_t>(channels, 1) + 1) + ", found '" + std::string(peek()) + "'");
+        fail(at,
+             "expected a number in frame " +
+                 std::to_string(motion_.values.size() / std::max<std::size_t>(channels, 1) + 1) +
+                 ", found '" + std::string(peek()) + "'");
       }
       if (channels == 0) fail(at, "values after MOTION, but no joint has channels");
       pos_ = static_cast<std::size_t>(end - text_.data());
@@ -181,14 +210,22 @@ class BvhParser {
     }
     std::size_t frames = channels == 0 ? declared : motion_.values.size() / channels;
     if (channels > 0 && motion_.values.size() % channels != 0) {
-      fail(frame_start_at, "frame " + std::to_string(frames + 1) + " has " + std::to_string(motion_.values.size() % channels) + " of its " + std::to_string(channels) + " values", "the file is truncated, or a line of the motion lost values");
+      fail(frame_start_at,
+           "frame " + std::to_string(frames + 1) + " has " +
+               std::to_string(motion_.values.size() % channels) + " of its " +
+               std::to_string(channels) + " values",
+           "the file is truncated, or a line of the motion lost values");
     }
     if (frames < declared) {
-      fail(pos_, "'Frames: " + std::to_string(declared) + "' but the file holds " + std::to_string(frames) + " frame(s)", "the file is truncated, or the Frames: line is wrong");
+      fail(pos_,
+           "'Frames: " + std::to_string(declared) + "' but the file holds " +
+               std::to_string(frames) + " frame(s)",
+           "the file is truncated, or the Frames: line is wrong");
     }
     if (frames > declared) {
       // Some exporters count one frame short; the frames are there, so they are kept.
-      motion_.warnings.push_back("'Frames: " + std::to_string(declared) + "' but the file holds " + std::to_string(frames) + " whole frames; all are read");
+      motion_.warnings.push_back("'Frames: " + std::to_string(declared) + "' but the file holds " +
+                                 std::to_string(frames) + " whole frames; all are read");
     }
     motion_.frame_count = frames;
   }
@@ -208,7 +245,8 @@ void append_number(std::string& out, double value) {
 void write_joint(const BvhMotion& m, std::size_t index, int depth, std::string& out) {
   const BvhJoint& j = m.joints[index];
   std::string indent(static_cast<std::size_t>(depth), '\t');
-  out += indent + (j.end_site ? "End Site" : (j.parent < 0 ? "ROOT " : "JOINT ") + j.name) + "\n" + indent + "{\n";
+  out += indent + (j.end_site ? "End Site" : (j.parent < 0 ? "ROOT " : "JOINT ") + j.name) + "\n" +
+         indent + "{\n";
   out += indent + "\tOFFSET";
   for (int axis = 0; axis < 3; ++axis) {
     out += ' ';
@@ -228,7 +266,9 @@ void write_joint(const BvhMotion& m, std::size_t index, int depth, std::string& 
 
 }  // namespace
 
-const char* bvh_channel_name(BvhChannel channel) { return kChannelNames[static_cast<int>(channel)]; }
+const char* bvh_channel_name(BvhChannel channel) {
+  return kChannelNames[static_cast<int>(channel)];
+}
 
 int BvhMotion::joint_index(std::string_view name) const {
   for (std::size_t i = 0; i < joints.size(); ++i) {
@@ -237,9 +277,13 @@ int BvhMotion::joint_index(std::string_view name) const {
   return -1;
 }
 
-BvhMotion parse_bvh(std::string_view text, std::string source) { return BvhParser(text, std::move(source)).run(); }
+BvhMotion parse_bvh(std::string_view text, std::string source) {
+  return BvhParser(text, std::move(source)).run();
+}
 
-BvhMotion read_bvh(const std::string& path) { return parse_bvh(read_file(path), path); }
+BvhMotion read_bvh(const std::string& path) {
+  return parse_bvh(read_file(path), path);
+}
 
 std::string write_bvh(const BvhMotion& motion) {
   std::string out = "HIERARCHY\n";
@@ -260,18 +304,28 @@ std::string write_bvh(const BvhMotion& motion) {
   return out;
 }
 
-void write_bvh_file(const BvhMotion& motion, const std::string& path) { write_file(path, write_bvh(motion)); }
+void write_bvh_file(const BvhMotion& motion, const std::string& path) {
+  write_file(path, write_bvh(motion));
+}
 
-Eigen::Quaterniond bvh_rotation(std::span<const BvhChannel> channels, std::span<const double> values) {
+Eigen::Quaterniond bvh_rotation(std::span<const BvhChannel> channels,
+                                std::span<const double> values) {
   Eigen::Quaterniond rotation = Eigen::Quaterniond::Identity();
   constexpr double kRadians = std::numbers::pi / 180.0;
   for (std::size_t i = 0; i < channels.size(); ++i) {
     Eigen::Vector3d axis;
     switch (channels[i]) {
-      case BvhChannel::x_rotation: axis = Eigen::Vector3d::UnitX(); break;
-      case BvhChannel::y_rotation: axis = Eigen::Vector3d::UnitY(); break;
-      case BvhChannel::z_rotation: axis = Eigen::Vector3d::UnitZ(); break;
-      default: continue;
+      case BvhChannel::x_rotation:
+        axis = Eigen::Vector3d::UnitX();
+        break;
+      case BvhChannel::y_rotation:
+        axis = Eigen::Vector3d::UnitY();
+        break;
+      case BvhChannel::z_rotation:
+        axis = Eigen::Vector3d::UnitZ();
+        break;
+      default:
+        continue;
     }
     rotation = rotation * Eigen::Quaterniond(Eigen::AngleAxisd(values[i] * kRadians, axis));
   }
@@ -280,7 +334,8 @@ Eigen::Quaterniond bvh_rotation(std::span<const BvhChannel> channels, std::span<
 
 void forward_kinematics(const BvhMotion& motion, std::size_t frame, BvhPose& pose) {
   if (frame >= motion.frame_count) {
-    throw Error(Errc::invalid_argument, "frame " + std::to_string(frame) + " of a motion with " + std::to_string(motion.frame_count) + " frames");
+    throw Error(Errc::invalid_argument, "frame " + std::to_string(frame) + " of a motion with " +
+                                            std::to_string(motion.frame_count) + " frames");
   }
   pose.positions.resize(motion.joints.size());
   pose.orientations.resize(motion.joints.size());
@@ -290,7 +345,8 @@ void forward_kinematics(const BvhMotion& motion, std::size_t frame, BvhPose& pos
     std::span<const double> own = values.subspan(joint.first_channel, joint.channels.size());
     Eigen::Vector3d translation = joint.offset;
     for (std::size_t c = 0; c < joint.channels.size(); ++c) {
-      if (is_position(joint.channels[c])) translation[static_cast<int>(joint.channels[c])] += own[c];
+      if (is_position(joint.channels[c]))
+        translation[static_cast<int>(joint.channels[c])] += own[c];
     }
     Eigen::Quaterniond local = bvh_rotation(joint.channels, own);
     if (joint.parent < 0) {

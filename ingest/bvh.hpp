@@ -25,8 +25,8 @@ enum class BvhChannel { x_position, y_position, z_position, x_rotation, y_rotati
 const char* bvh_channel_name(BvhChannel channel);  // "Xposition", ...
 
 struct BvhJoint {
-  std::string name;           // "Site" for end sites
-  int parent = -1;            // -1 for a root
+  std::string name;  // "Site" for end sites
+  int parent = -1;   // -1 for a root
   Eigen::Vector3d offset = Eigen::Vector3d::Zero();
   std::vector<BvhChannel> channels;
   std::size_t first_channel = 0;  // where its values start within a frame
@@ -38,8 +38,8 @@ struct BvhMotion {
   std::vector<BvhJoint> joints;  // parents before children, in file order
   double frame_time_s = 0;
   std::size_t frame_count = 0;
-  std::size_t channel_count = 0;  // values per frame
-  std::vector<double> values;     // frame_count × channel_count
+  std::size_t channel_count = 0;      // values per frame
+  std::vector<double> values;         // frame_count × channel_count
   std::vector<std::string> warnings;  // what looked wrong but could be read
 
   double frame_rate() const { return frame_time_s > 0 ? 1.0 / frame_time_s : 0; }
@@ -66,6 +66,7 @@ void forward_kinematics(const BvhMotion& motion, std::size_t frame, BvhPose& pos
 BvhPose forward_kinematics(const BvhMotion& motion, std::size_t frame);
 
 // The local rotation that a joint's rotation channels give for the angles in degrees.
-Eigen::Quaterniond bvh_rotation(std::span<const BvhChannel> channels, std::span<const double> values);
+Eigen::Quaterniond bvh_rotation(std::span<const BvhChannel> channels,
+                                std::span<const double> values);
 
 }  // namespace swh::ingest

@@ -31,8 +31,8 @@ struct C3dParameter {
   std::string description;
   bool locked = false;
   Type type = Type::integer;
-  std::vector<int> dimensions;      // empty for a scalar; each 0–255
-  std::vector<double> numbers;      // byte (unsigned), integer (signed int16) or real values
+  std::vector<int> dimensions;       // empty for a scalar; each 0–255
+  std::vector<double> numbers;       // byte (unsigned), integer (signed int16) or real values
   std::vector<std::string> strings;  // character: one entry per column, trailing spaces removed
 
   std::size_t element_count() const;  // product of the dimensions (1 for a scalar)
@@ -49,9 +49,9 @@ struct C3dGroup {
 
 struct C3dEvent {
   std::string label;
-  std::string context;      // EVENT:CONTEXTS, e.g. "Left"
+  std::string context;  // EVENT:CONTEXTS, e.g. "Left"
   std::string description;
-  double time_s = 0;        // from the start of the trial
+  double time_s = 0;  // from the start of the trial
   bool displayed = true;
 };
 
@@ -64,7 +64,7 @@ struct C3dFile {
   std::int64_t first_frame = 1;  // as recorded (1-based by convention)
   std::int64_t frame_count = 0;
   int max_interpolation_gap = 0;
-  std::string point_units;       // POINT:UNITS, usually "mm"
+  std::string point_units;  // POINT:UNITS, usually "mm"
   std::vector<std::string> point_labels;
   std::vector<std::string> point_descriptions;
 
@@ -89,11 +89,14 @@ struct C3dFile {
   std::vector<C3dGroup> groups;
   std::vector<C3dParameter> parameters;  // every parameter of the file, in file order
   std::vector<C3dEvent> events;
-  std::vector<std::string> warnings;     // what looked wrong but could be read
+  std::vector<std::string> warnings;  // what looked wrong but could be read
 
   std::size_t point_count() const { return point_labels.size(); }
   std::size_t analog_channel_count() const { return analog_labels.size(); }
-  std::size_t analog_sample_count() const { return static_cast<std::size_t>(frame_count) * static_cast<std::size_t>(analog_samples_per_frame); }
+  std::size_t analog_sample_count() const {
+    return static_cast<std::size_t>(frame_count) *
+           static_cast<std::size_t>(analog_samples_per_frame);
+  }
   std::array<float, 3> point(std::int64_t frame, std::size_t marker) const;
   bool valid(std::int64_t frame, std::size_t marker) const;
   // The residual in POINT:UNITS, or -1 for an invalid point.
@@ -119,6 +122,7 @@ struct C3dWriteOptions {
 };
 
 std::vector<std::uint8_t> write_c3d(const C3dFile& file, const C3dWriteOptions& options = {});
-void write_c3d_file(const C3dFile& file, const std::string& path, const C3dWriteOptions& options = {});
+void write_c3d_file(const C3dFile& file, const std::string& path,
+                    const C3dWriteOptions& options = {});
 
 }  // namespace swh::ingest

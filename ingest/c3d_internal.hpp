@@ -67,11 +67,13 @@ inline void store_vax(float value, std::uint8_t* p) {
 
 inline float load_float(const std::uint8_t* p, C3dProcessor processor) {
   switch (processor) {
-    case C3dProcessor::dec: return load_vax(p);
+    case C3dProcessor::dec:
+      return load_vax(p);
     case C3dProcessor::mips:
       return std::bit_cast<float>(std::uint32_t{p[0]} << 24 | std::uint32_t{p[1]} << 16 |
                                   std::uint32_t{p[2]} << 8 | std::uint32_t{p[3]});
-    case C3dProcessor::intel: break;
+    case C3dProcessor::intel:
+      break;
   }
   return std::bit_cast<float>(std::uint32_t{p[3]} << 24 | std::uint32_t{p[2]} << 16 |
                               std::uint32_t{p[1]} << 8 | std::uint32_t{p[0]});

@@ -18,11 +18,23 @@ namespace {
 // Parameters the writer computes from the data; the file's own copies of them are dropped.
 bool regenerated(const C3dParameter& p) {
   static const std::set<std::pair<std::string, std::string>> exact = {
-      {"POINT", "USED"}, {"POINT", "FRAMES"}, {"POINT", "SCALE"}, {"POINT", "RATE"},
-      {"POINT", "DATA_START"}, {"POINT", "UNITS"}, {"POINT", "LONG_FRAMES"},
-      {"ANALOG", "USED"}, {"ANALOG", "RATE"}, {"ANALOG", "GEN_SCALE"}, {"ANALOG", "FORMAT"},
-      {"TRIAL", "ACTUAL_START_FIELD"}, {"TRIAL", "ACTUAL_END_FIELD"},
-      {"EVENT", "USED"}, {"EVENT", "TIMES"}, {"EVENT", "LABELS"}, {"EVENT", "CONTEXTS"},
+      {"POINT", "USED"},
+      {"POINT", "FRAMES"},
+      {"POINT", "SCALE"},
+      {"POINT", "RATE"},
+      {"POINT", "DATA_START"},
+      {"POINT", "UNITS"},
+      {"POINT", "LONG_FRAMES"},
+      {"ANALOG", "USED"},
+      {"ANALOG", "RATE"},
+      {"ANALOG", "GEN_SCALE"},
+      {"ANALOG", "FORMAT"},
+      {"TRIAL", "ACTUAL_START_FIELD"},
+      {"TRIAL", "ACTUAL_END_FIELD"},
+      {"EVENT", "USED"},
+      {"EVENT", "TIMES"},
+      {"EVENT", "LABELS"},
+      {"EVENT", "CONTEXTS"},
       {"EVENT", "DESCRIPTIONS"}};
   if (exact.contains({p.group, p.name})) return true;
   // LABELS, LABELS2, LABELS3, ... and the like.
@@ -49,7 +61,8 @@ C3dParameter number_parameter(const std::string& group, const std::string& name,
   return p;
 }
 
-C3dParameter scalar(const std::string& group, const std::string& name, C3dParameter::Type type, double value) {
+C3dParameter scalar(const std::string& group, const std::string& name, C3dParameter::Type type,
+                    double value) {
   return number_parameter(group, name, type, {value}, {});
 }
 
@@ -68,14 +81,19 @@ void add_strings(std::vector<C3dParameter>& out, const std::string& group, const
                  const std::vector<std::string>& values) {
   std::size_t longest = 1;
   for (const std::string& v : values) longest = std::max(longest, v.size());
-  if (longest > 255) throw Error(Errc::invalid_argument, group + ":" + name + " has a string of " + std::to_string(longest) + " characters; C3D stores at most 255", {}, "shorten the label");
+  if (longest > 255)
+    throw Error(Errc::invalid_argument,
+                group + ":" + name + " has a string of " + std::to_string(longest) +
+                    " characters; C3D stores at most 255",
+                {}, "shorten the label");
   for (std::size_t part = 0; part * 255 < std::max<std::size_t>(values.size(), 1); ++part) {
     C3dParameter p;
     p.group = group;
     p.name = part == 0 ? name : name + std::to_string(part + 1);
     p.type = C3dParameter::Type::character;
     std::size_t begin = part * 255, end = std::min(values.size(), begin + 255);
-    p.strings.assign(values.begin() + static_cast<std::ptrdiff_t>(begin), values.begin() + static_cast<std::ptrdiff_t>(end));
+    p.strings.assign(values.begin() + static_cast<std::ptrdiff_t>(begin),
+                     values.begin() + static_cast<std::ptrdiff_t>(end));
     p.dimensions = {static_cast<int>(longest), static_cast<int>(end - begin)};
     out.push_back(std::move(p));
   }
@@ -85,9 +103,11 @@ void add_numbers(std::vector<C3dParameter>& out, const std::string& group, const
                  C3dParameter::Type type, const std::vector<double>& values) {
   for (std::size_t part = 0; part * 255 < std::max<std::size_t>(values.size(), 1); ++part) {
     std::size_t begin = part * 255, end = std::min(values.size(), begin + 255);
-    out.push_back(number_parameter(group, part == 0 ? name : name + std::to_string(part + 1), type,
-                                   std::vector<double>(values.begin() + static_cast<std::ptrdiff_t>(begin), values.begin() + static_cast<std::ptrdiff_t>(end)),
-                                   {static_cast<int>(end - begin)}));
+    out.push_back(
+        number_parameter(group, part == 0 ? name : name + std::to_string(part + 1), type,
+                         std::vector<double>(values.begin() + static_cast<std::ptrdiff_t>(begin),
+                                             values.begin() + static_cast<std::ptrdiff_t>(end)),
+                         {static_cast<int>(end - begin)}));
   }
 }
 
@@ -108,7 +128,8 @@ class Bytes {
   }
   void patch_u16(std::size_t at, std::uint16_t v) { store_u16(v, data.data() + at, processor_); }
   void chars(const std::string& s, std::size_t width) {
-    for (std::size_t i = 0; i < width; ++i) data.push_back(static_cast<std::uint8_t>(i < s.size() ? s[i] : ' '));
+    for (std::size_t i = 0; i < width; ++i)
+      data.push_back(static_cast<std::uint8_t>(i < s.size() ? s[i] : ' '));
   }
   std::vector<std::uint8_t> data;
 
@@ -119,7 +140,9 @@ class Bytes {
 std::uint16_t int16_bits(double value, const std::string& what) {
   double rounded = std::nearbyint(value);
   if (rounded < -32768 || rounded > 65535) {
-    throw Error(Errc::invalid_argument, what + " " + std::to_string(value) + " does not fit in 16 bits", {}, "store it as a float parameter");
+    throw Error(Errc::invalid_argument,
+                what + " " + std::to_string(value) + " does not fit in 16 bits", {},
+                "store it as a float parameter");
   }
   return static_cast<std::uint16_t>(static_cast<std::int32_t>(rounded) & 0xffff);
 }
@@ -137,19 +160,24 @@ void serialise_parameter(Bytes& out, const C3dParameter& p, int group_id, bool l
   std::size_t elements = p.element_count();
   switch (p.type) {
     case C3dParameter::Type::character: {
-      std::size_t width = p.dimensions.size() <= 1 ? elements : static_cast<std::size_t>(p.dimensions[0]);
+      std::size_t width =
+          p.dimensions.size() <= 1 ? elements : static_cast<std::size_t>(p.dimensions[0]);
       std::size_t count = p.dimensions.size() <= 1 ? 1 : (width == 0 ? 0 : elements / width);
-      for (std::size_t i = 0; i < count; ++i) out.chars(i < p.strings.size() ? p.strings[i] : "", width);
+      for (std::size_t i = 0; i < count; ++i)
+        out.chars(i < p.strings.size() ? p.strings[i] : "", width);
       break;
     }
     case C3dParameter::Type::byte:
-      for (std::size_t i = 0; i < elements; ++i) out.u8(static_cast<std::uint8_t>(i < p.numbers.size() ? p.numbers[i] : 0));
+      for (std::size_t i = 0; i < elements; ++i)
+        out.u8(static_cast<std::uint8_t>(i < p.numbers.size() ? p.numbers[i] : 0));
       break;
     case C3dParameter::Type::integer:
-      for (std::size_t i = 0; i < elements; ++i) out.u16(int16_bits(i < p.numbers.size() ? p.numbers[i] : 0, p.group + ":" + p.name));
+      for (std::size_t i = 0; i < elements; ++i)
+        out.u16(int16_bits(i < p.numbers.size() ? p.numbers[i] : 0, p.group + ":" + p.name));
       break;
     case C3dParameter::Type::real:
-      for (std::size_t i = 0; i < elements; ++i) out.f32(static_cast<float>(i < p.numbers.size() ? p.numbers[i] : 0));
+      for (std::size_t i = 0; i < elements; ++i)
+        out.f32(static_cast<float>(i < p.numbers.size() ? p.numbers[i] : 0));
       break;
   }
   std::string description = p.description.substr(0, 255);
@@ -180,11 +208,16 @@ double choose_scale(const C3dFile& file, const C3dWriteOptions& options) {
   float largest = 0;
   for (std::size_t i = 0; i < file.residuals.size(); ++i) {
     if (file.residuals[i] < 0) continue;
-    for (int axis = 0; axis < 3; ++axis) largest = std::max(largest, std::fabs(file.positions[3 * i + static_cast<std::size_t>(axis)]));
+    for (int axis = 0; axis < 3; ++axis)
+      largest =
+          std::max(largest, std::fabs(file.positions[3 * i + static_cast<std::size_t>(axis)]));
   }
   if (options.point_scale > 0) {
     if (largest / options.point_scale > 32767) {
-      throw Error(Errc::invalid_argument, "a coordinate of " + std::to_string(largest) + " does not fit in int16 units of " + std::to_string(options.point_scale), {}, "choose a larger scale, or float storage");
+      throw Error(Errc::invalid_argument,
+                  "a coordinate of " + std::to_string(largest) +
+                      " does not fit in int16 units of " + std::to_string(options.point_scale),
+                  {}, "choose a larger scale, or float storage");
     }
     return options.point_scale;
   }
@@ -202,9 +235,14 @@ std::vector<std::uint8_t> write_c3d(const C3dFile& file, const C3dWriteOptions& 
   const std::size_t frames = static_cast<std::size_t>(file.frame_count);
   if (file.positions.size() != frames * points * 3 || file.residuals.size() != frames * points ||
       file.analog.size() != frames * samples * channels) {
-    throw Error(Errc::invalid_argument, "the C3D data arrays do not match its " + std::to_string(frames) + " frames, " + std::to_string(points) + " points and " + std::to_string(channels) + " analog channels");
+    throw Error(Errc::invalid_argument, "the C3D data arrays do not match its " +
+                                            std::to_string(frames) + " frames, " +
+                                            std::to_string(points) + " points and " +
+                                            std::to_string(channels) + " analog channels");
   }
-  if (points > 65535 || channels * samples > 65535) throw Error(Errc::invalid_argument, "more points or analog values per frame than a C3D header can count (65535)");
+  if (points > 65535 || channels * samples > 65535)
+    throw Error(Errc::invalid_argument,
+                "more points or analog values per frame than a C3D header can count (65535)");
   const bool real = options.storage == C3dStorage::real;
   const double scale = choose_scale(file, options);
   const std::int64_t first = file.first_frame;
@@ -217,7 +255,8 @@ std::vector<std::uint8_t> write_c3d(const C3dFile& file, const C3dWriteOptions& 
   }
   using Type = C3dParameter::Type;
   parameters.push_back(scalar("POINT", "USED", Type::integer, static_cast<double>(points)));
-  parameters.push_back(scalar("POINT", "FRAMES", Type::integer, static_cast<double>(std::min<std::size_t>(frames, 65535))));
+  parameters.push_back(scalar("POINT", "FRAMES", Type::integer,
+                              static_cast<double>(std::min<std::size_t>(frames, 65535))));
   parameters.push_back(scalar("POINT", "SCALE", Type::real, scale));
   parameters.push_back(scalar("POINT", "RATE", Type::real, file.point_rate));
   parameters.push_back(scalar("POINT", "DATA_START", Type::integer, 0));  // set below
@@ -226,9 +265,13 @@ std::vector<std::uint8_t> write_c3d(const C3dFile& file, const C3dWriteOptions& 
   add_strings(parameters, "POINT", "DESCRIPTIONS", file.point_descriptions);
   if (last > 65535) {
     // Beyond 16 bits the header saturates; TRIAL and POINT:LONG_FRAMES carry the truth.
-    auto field = [](std::int64_t v) { return std::vector<double>{static_cast<double>(v % 65536), static_cast<double>(v / 65536)}; };
-    parameters.push_back(number_parameter("TRIAL", "ACTUAL_START_FIELD", Type::integer, field(first), {2}));
-    parameters.push_back(number_parameter("TRIAL", "ACTUAL_END_FIELD", Type::integer, field(last), {2}));
+    auto field = [](std::int64_t v) {
+      return std::vector<double>{static_cast<double>(v % 65536), static_cast<double>(v / 65536)};
+    };
+    parameters.push_back(
+        number_parameter("TRIAL", "ACTUAL_START_FIELD", Type::integer, field(first), {2}));
+    parameters.push_back(
+        number_parameter("TRIAL", "ACTUAL_END_FIELD", Type::integer, field(last), {2}));
     parameters.push_back(scalar("POINT", "LONG_FRAMES", Type::real, static_cast<double>(frames)));
   }
   parameters.push_back(scalar("ANALOG", "USED", Type::integer, static_cast<double>(channels)));
@@ -255,8 +298,10 @@ std::vector<std::uint8_t> write_c3d(const C3dFile& file, const C3dWriteOptions& 
       contexts.push_back(e.context);
       descriptions.push_back(e.description);
     }
-    parameters.push_back(scalar("EVENT", "USED", Type::integer, static_cast<double>(file.events.size())));
-    parameters.push_back(number_parameter("EVENT", "TIMES", Type::real, times, {2, static_cast<int>(file.events.size())}));
+    parameters.push_back(
+        scalar("EVENT", "USED", Type::integer, static_cast<double>(file.events.size())));
+    parameters.push_back(number_parameter("EVENT", "TIMES", Type::real, times,
+                                          {2, static_cast<int>(file.events.size())}));
     add_strings(parameters, "EVENT", "LABELS", labels);
     add_strings(parameters, "EVENT", "CONTEXTS", contexts);
     add_strings(parameters, "EVENT", "DESCRIPTIONS", descriptions);
@@ -288,19 +333,24 @@ std::vector<std::uint8_t> write_c3d(const C3dFile& file, const C3dWriteOptions& 
     section.u8(static_cast<std::uint8_t>(options.processor));
     for (const C3dGroup& g : groups) serialise_group(section, g, false);
     for (std::size_t i = 0; i < parameters.size(); ++i) {
-      if (parameters[i].group == "POINT" && parameters[i].name == "DATA_START") parameters[i].numbers = {static_cast<double>(data_block)};
+      if (parameters[i].group == "POINT" && parameters[i].name == "DATA_START")
+        parameters[i].numbers = {static_cast<double>(data_block)};
       serialise_parameter(section, parameters[i], parameter_groups[i], i + 1 == parameters.size());
     }
     std::size_t blocks = (section.data.size() + kBlock - 1) / kBlock;
-    if (blocks > 255) throw Error(Errc::invalid_argument, "the parameters need " + std::to_string(blocks) + " blocks; C3D counts at most 255");
+    if (blocks > 255)
+      throw Error(Errc::invalid_argument, "the parameters need " + std::to_string(blocks) +
+                                              " blocks; C3D counts at most 255");
     section.data[2] = static_cast<std::uint8_t>(blocks);
     section.data.resize(blocks * kBlock, 0);
     data_block = 2 + blocks;
-    if (data_block > 65535) throw Error(Errc::invalid_argument, "the data would start past block 65535");
+    if (data_block > 65535)
+      throw Error(Errc::invalid_argument, "the data would start past block 65535");
   }
 
   Bytes out(options.processor);
-  out.data.reserve(kBlock + section.data.size() + frames * ((points * 4 + channels * samples) * (real ? 4 : 2)));
+  out.data.reserve(kBlock + section.data.size() +
+                   frames * ((points * 4 + channels * samples) * (real ? 4 : 2)));
   // Header (block 1); words as the C3D guide numbers them.
   out.u8(2);
   out.u8(kMagic);
@@ -319,10 +369,12 @@ std::vector<std::uint8_t> write_c3d(const C3dFile& file, const C3dWriteOptions& 
     out.patch_u16(2 * 149, static_cast<std::uint16_t>(kEventKey));
     out.patch_u16(2 * 150, static_cast<std::uint16_t>(file.events.size()));
     for (std::size_t i = 0; i < file.events.size(); ++i) {
-      store_float(static_cast<float>(file.events[i].time_s), out.data.data() + 304 + 4 * i, options.processor);
+      store_float(static_cast<float>(file.events[i].time_s), out.data.data() + 304 + 4 * i,
+                  options.processor);
       out.data[376 + i] = file.events[i].displayed ? 1 : 0;
       for (std::size_t c = 0; c < 4; ++c) {
-        out.data[396 + 4 * i + c] = static_cast<std::uint8_t>(c < file.events[i].label.size() ? file.events[i].label[c] : ' ');
+        out.data[396 + 4 * i + c] = static_cast<std::uint8_t>(
+            c < file.events[i].label.size() ? file.events[i].label[c] : ' ');
       }
     }
   }
@@ -330,21 +382,28 @@ std::vector<std::uint8_t> write_c3d(const C3dFile& file, const C3dWriteOptions& 
 
   const double unit = std::fabs(scale);
   // Residuals are bytes in units of the file's scale; a new scale rescales them.
-  const double residual_factor = std::fabs(file.point_scale) > 0 ? std::fabs(file.point_scale) / unit : 1.0;
+  const double residual_factor =
+      std::fabs(file.point_scale) > 0 ? std::fabs(file.point_scale) / unit : 1.0;
   std::vector<double> gains(channels);
   for (std::size_t c = 0; c < channels; ++c) gains[c] = scales[c] * file.analog_general_scale;
   for (std::size_t f = 0; f < frames; ++f) {
     for (std::size_t m = 0; m < points; ++m) {
       std::size_t i = f * points + m;
       bool invalid = file.residuals[i] < 0;
-      int residual = invalid ? 0 : static_cast<int>(std::clamp(std::nearbyint(file.residuals[i] * residual_factor), 0.0, 255.0));
-      int word = invalid ? -1 : (file.camera_masks.empty() ? 0 : file.camera_masks[i] & 0x7f) << 8 | residual;
+      int residual = invalid
+                         ? 0
+                         : static_cast<int>(std::clamp(
+                               std::nearbyint(file.residuals[i] * residual_factor), 0.0, 255.0));
+      int word =
+          invalid ? -1
+                  : (file.camera_masks.empty() ? 0 : file.camera_masks[i] & 0x7f) << 8 | residual;
       for (int axis = 0; axis < 3; ++axis) {
         float v = invalid ? 0.0f : file.positions[3 * i + static_cast<std::size_t>(axis)];
         if (real) {
           out.f32(v);
         } else {
-          out.u16(static_cast<std::uint16_t>(static_cast<std::int16_t>(std::clamp(std::nearbyint(v / unit), -32768.0, 32767.0))));
+          out.u16(static_cast<std::uint16_t>(
+              static_cast<std::int16_t>(std::clamp(std::nearbyint(v / unit), -32768.0, 32767.0))));
         }
       }
       if (real) {
@@ -360,8 +419,10 @@ std::vector<std::uint8_t> write_c3d(const C3dFile& file, const C3dWriteOptions& 
       if (real) {
         out.f32(static_cast<float>(raw));
       } else {
-        double lowest = file.analog_unsigned ? 0 : -32768, highest = file.analog_unsigned ? 65535 : 32767;
-        out.u16(static_cast<std::uint16_t>(static_cast<std::int32_t>(std::clamp(std::nearbyint(raw), lowest, highest)) & 0xffff));
+        double lowest = file.analog_unsigned ? 0 : -32768,
+               highest = file.analog_unsigned ? 65535 : 32767;
+        out.u16(static_cast<std::uint16_t>(
+            static_cast<std::int32_t>(std::clamp(std::nearbyint(raw), lowest, highest)) & 0xffff));
       }
     }
   }

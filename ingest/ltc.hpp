@@ -26,7 +26,7 @@ struct LtcFrame {
   Timecode timecode;
   std::int64_t first_sample = 0;  // where its 80 bits begin in the channel
   std::int64_t last_sample = 0;
-  bool reverse = false;           // read backwards (the tape ran in reverse)
+  bool reverse = false;  // read backwards (the tape ran in reverse)
   std::uint32_t user_bits = 0;
 };
 
@@ -61,7 +61,7 @@ class LtcDecoder {
   LtcDecoder(const LtcDecoder&) = delete;
   LtcDecoder& operator=(const LtcDecoder&) = delete;
 
-  void write(std::span<const float> samples);             // floats in [-1, 1]
+  void write(std::span<const float> samples);                   // floats in [-1, 1]
   void write_unsigned8(std::span<const std::uint8_t> samples);  // raw 8-bit unsigned audio
   // Throws swh::Error (format_error) when frames were found but fit no LTC rate.
   LtcTrack finish();
@@ -85,9 +85,11 @@ class LtcDecoder {
   std::vector<Raw> raw_;
 };
 
-LtcTrack decode_ltc(std::span<const float> samples, int sample_rate, std::optional<FrameRate> rate = std::nullopt);
+LtcTrack decode_ltc(std::span<const float> samples, int sample_rate,
+                    std::optional<FrameRate> rate = std::nullopt);
 
 // `frame_count` frames of LTC from `start`, at `sample_rate`, peak `amplitude` (0–1).
-std::vector<float> encode_ltc(const Timecode& start, std::int64_t frame_count, int sample_rate, float amplitude = 0.5f);
+std::vector<float> encode_ltc(const Timecode& start, std::int64_t frame_count, int sample_rate,
+                              float amplitude = 0.5f);
 
 }  // namespace swh::ingest

@@ -43,10 +43,14 @@ ProbeReport probe_c3d(const std::string& path) {
   markers.kind = "markers";
   markers.rate_hz = c3d.point_rate;
   markers.frames = c3d.frame_count;
-  markers.duration_s = c3d.point_rate > 0 ? static_cast<double>(c3d.frame_count) / c3d.point_rate : 0;
+  markers.duration_s =
+      c3d.point_rate > 0 ? static_cast<double>(c3d.frame_count) / c3d.point_rate : 0;
   markers.channels = c3d.point_count();
   markers.names = c3d.point_labels;
-  markers.detail = (c3d.storage == C3dStorage::real ? "float" : "int16 × " + format_number(std::fabs(c3d.point_scale))) + " " + (c3d.point_units.empty() ? "(no units)" : c3d.point_units);
+  markers.detail =
+      (c3d.storage == C3dStorage::real ? "float"
+                                       : "int16 × " + format_number(std::fabs(c3d.point_scale))) +
+      " " + (c3d.point_units.empty() ? "(no units)" : c3d.point_units);
   report.streams.push_back(markers);
   if (c3d.analog_channel_count() > 0) {
     ProbeStream analog;
@@ -56,15 +60,20 @@ ProbeReport probe_c3d(const std::string& path) {
     analog.duration_s = markers.duration_s;
     analog.channels = c3d.analog_channel_count();
     analog.names = c3d.analog_labels;
-    analog.detail = std::to_string(c3d.analog_samples_per_frame) + " samples per frame" + (c3d.analog_unsigned ? ", unsigned" : "");
+    analog.detail = std::to_string(c3d.analog_samples_per_frame) + " samples per frame" +
+                    (c3d.analog_unsigned ? ", unsigned" : "");
     report.streams.push_back(analog);
   }
   report.timecode_source = "none: C3D records frame " + std::to_string(c3d.first_frame) +
                            " as its first; the session's timecode origin places it";
-  report.notes.push_back(std::to_string(c3d.parameters.size()) + " parameters in " + std::to_string(c3d.groups.size()) + " groups");
+  report.notes.push_back(std::to_string(c3d.parameters.size()) + " parameters in " +
+                         std::to_string(c3d.groups.size()) + " groups");
   if (!c3d.events.empty()) {
     std::string events;
-    for (const C3dEvent& e : c3d.events) events += (events.empty() ? "" : ", ") + e.label + (e.context.empty() ? "" : " (" + e.context + ")") + " at " + format_number(e.time_s) + " s";
+    for (const C3dEvent& e : c3d.events)
+      events += (events.empty() ? "" : ", ") + e.label +
+                (e.context.empty() ? "" : " (" + e.context + ")") + " at " +
+                format_number(e.time_s) + " s";
     report.notes.push_back(std::to_string(c3d.events.size()) + " events: " + events);
   }
   report.warnings = c3d.warnings;
@@ -80,8 +89,15 @@ ProbeReport probe_c3d(const std::string& path) {
     }
     double fraction = static_cast<double>(total) / static_cast<double>(c3d.residuals.size());
     if (fraction > 0) {
-      std::size_t worst = static_cast<std::size_t>(std::max_element(missing.begin(), missing.end()) - missing.begin());
-      std::string note = format_number(100 * fraction, 3) + "% of marker samples are invalid (occluded); most in " + c3d.point_labels[worst] + " (" + format_number(100.0 * static_cast<double>(missing[worst]) / static_cast<double>(c3d.frame_count), 3) + "% of its frames)";
+      std::size_t worst = static_cast<std::size_t>(
+          std::max_element(missing.begin(), missing.end()) - missing.begin());
+      std::string note =
+          format_number(100 * fraction, 3) +
+          "% of marker samples are invalid (occluded); most in " + c3d.point_labels[worst] + " (" +
+          format_number(
+              100.0 * static_cast<double>(missing[worst]) / static_cast<double>(c3d.frame_count),
+              3) +
+          "% of its frames)";
       (fraction > 0.2 ? report.warnings : report.notes).push_back(note);
     }
   }
@@ -107,7 +123,8 @@ ProbeReport probe_bvh(const std::string& path) {
     }
   }
   skeleton.channels = skeleton.names.size();
-  skeleton.detail = std::to_string(motion.channel_count) + " channels per frame, " + std::to_string(end_sites) + " end sites";
+  skeleton.detail = std::to_string(motion.channel_count) + " channels per frame, " +
+                    std::to_string(end_sites) + " end sites";
   report.streams.push_back(skeleton);
   report.timecode_source = "none: BVH records no timecode";
   report.warnings = motion.warnings;
@@ -129,17 +146,21 @@ ProbeReport probe_audio(const std::string& path) {
   report.streams.push_back(stream);
   if (std::optional<StartTimecode> start = audio.start_timecode()) {
     report.start_timecode = start->timecode.to_string() + " at " + start->timecode.rate.name();
-    report.timecode_source = start->source + " (" + std::to_string(start->samples_since_midnight) + " samples since midnight)";
+    report.timecode_source = start->source + " (" + std::to_string(start->samples_since_midnight) +
+                             " samples since midnight)";
   } else {
     report.timecode_source = audio.timecode_problem();
   }
   // A channel of LTC, as an audio recorder fed by a timecode generator writes: looked for in
   // the first seconds of every channel.
   if (audio.sample_rate > 0 && audio.channels > 0) {
-    std::vector<float> head = read_audio_samples(path, std::int64_t{audio.sample_rate} * kLtcSearchSeconds);
+    std::vector<float> head =
+        read_audio_samples(path, std::int64_t{audio.sample_rate} * kLtcSearchSeconds);
     for (int c = 0; c < audio.channels; ++c) {
       std::vector<float> channel;
-      for (std::size_t i = static_cast<std::size_t>(c); i < head.size(); i += static_cast<std::size_t>(audio.channels)) channel.push_back(head[i]);
+      for (std::size_t i = static_cast<std::size_t>(c); i < head.size();
+           i += static_cast<std::size_t>(audio.channels))
+        channel.push_back(head[i]);
       LtcTrack ltc;
       try {
         ltc = decode_ltc(channel, audio.sample_rate);
@@ -149,8 +170,11 @@ ProbeReport probe_audio(const std::string& path) {
       if (ltc.frames.size() < 5) continue;
       std::optional<Timecode> at_zero = ltc.timecode_at_sample(0);
       std::string label = at_zero->to_string() + " at " + ltc.rate.name();
-      report.notes.push_back("channel " + std::to_string(c + 1) + " carries LTC, " + ltc.rate.name() + (ltc.rate_detected ? " (detected)" : "") + ": " + at_zero->to_string() + " at the first sample");
-      for (const LtcEvent& e : ltc.events) report.warnings.push_back("LTC on channel " + std::to_string(c + 1) + ": " + e.description);
+      report.notes.push_back("channel " + std::to_string(c + 1) + " carries LTC, " +
+                             ltc.rate.name() + (ltc.rate_detected ? " (detected)" : "") + ": " +
+                             at_zero->to_string() + " at the first sample");
+      for (const LtcEvent& e : ltc.events)
+        report.warnings.push_back("LTC on channel " + std::to_string(c + 1) + ": " + e.description);
       if (!report.start_timecode) {
         report.start_timecode = label;
         report.timecode_source = "LTC on channel " + std::to_string(c + 1);
@@ -159,16 +183,26 @@ ProbeReport probe_audio(const std::string& path) {
     }
   }
   if (audio.bext) {
-    report.notes.push_back("bext v" + std::to_string(audio.bext->version) + ": " + (audio.bext->originator.empty() ? "no originator" : audio.bext->originator) +
-                           (audio.bext->origination_date.empty() ? "" : ", recorded " + audio.bext->origination_date + " " + audio.bext->origination_time));
+    report.notes.push_back(
+        "bext v" + std::to_string(audio.bext->version) + ": " +
+        (audio.bext->originator.empty() ? "no originator" : audio.bext->originator) +
+        (audio.bext->origination_date.empty()
+             ? ""
+             : ", recorded " + audio.bext->origination_date + " " + audio.bext->origination_time));
   }
   if (audio.ixml) {
     const IxmlMetadata& x = *audio.ixml;
-    report.notes.push_back("iXML: project " + (x.project.empty() ? "-" : x.project) + ", scene " + (x.scene.empty() ? "-" : x.scene) + ", take " + (x.take.empty() ? "-" : x.take) + ", tape " + (x.tape.empty() ? "-" : x.tape));
+    report.notes.push_back("iXML: project " + (x.project.empty() ? "-" : x.project) + ", scene " +
+                           (x.scene.empty() ? "-" : x.scene) + ", take " +
+                           (x.take.empty() ? "-" : x.take) + ", tape " +
+                           (x.tape.empty() ? "-" : x.tape));
   }
   if (!audio.cues.empty()) {
     std::string cues;
-    for (const CueMarker& c : audio.cues) cues += (cues.empty() ? "" : ", ") + (c.label.empty() ? "#" + std::to_string(c.id) : c.label) + " at sample " + std::to_string(c.sample);
+    for (const CueMarker& c : audio.cues)
+      cues += (cues.empty() ? "" : ", ") +
+              (c.label.empty() ? "#" + std::to_string(c.id) : c.label) + " at sample " +
+              std::to_string(c.sample);
     report.notes.push_back(std::to_string(audio.cues.size()) + " cue markers: " + cues);
   }
   if (!audio.chunks.empty()) {
@@ -194,7 +228,9 @@ ProbeReport probe_video(const std::string& path, VideoInfo video) {
     s.frames = video.video->frames;
     s.duration_s = video.video->duration_s;
     s.channels = 1;
-    s.detail = video.video->codec + " " + std::to_string(video.video->width) + "×" + std::to_string(video.video->height) + ", " + video.video->frame_rate.to_string() + " fps";
+    s.detail = video.video->codec + " " + std::to_string(video.video->width) + "×" +
+               std::to_string(video.video->height) + ", " + video.video->frame_rate.to_string() +
+               " fps";
     report.streams.push_back(s);
   }
   if (video.audio) {
@@ -202,7 +238,8 @@ ProbeReport probe_video(const std::string& path, VideoInfo video) {
     a.kind = "audio";
     a.rate_hz = video.audio->sample_rate;
     a.duration_s = video.audio->duration_s;
-    a.frames = static_cast<std::int64_t>(std::llround(video.audio->duration_s * video.audio->sample_rate));
+    a.frames =
+        static_cast<std::int64_t>(std::llround(video.audio->duration_s * video.audio->sample_rate));
     a.channels = static_cast<std::size_t>(video.audio->channels);
     a.detail = video.audio->codec + " (the camera's own sound, for sync)";
     report.streams.push_back(a);
@@ -216,22 +253,30 @@ ProbeReport probe_video(const std::string& path, VideoInfo video) {
   if (video.container == "dv") {
     DvTimecodes packs = read_dv_timecodes(path);
     if (!packs.frames.empty()) {
-      report.notes.push_back("DV timecode packs in " + std::to_string(packs.frames.size()) + " frames, " + packs.frames.front().to_string() + " to " + packs.frames.back().to_string());
+      report.notes.push_back("DV timecode packs in " + std::to_string(packs.frames.size()) +
+                             " frames, " + packs.frames.front().to_string() + " to " +
+                             packs.frames.back().to_string());
       for (std::size_t i = 1; i < packs.frames.size(); ++i) {
         if (!(packs.frames[i] == add_frames(packs.frames[i - 1], 1))) {
-          report.warnings.push_back("DV timecode jumps from " + packs.frames[i - 1].to_string() + " to " + packs.frames[i].to_string() + " at frame " + std::to_string(i));
+          report.warnings.push_back("DV timecode jumps from " + packs.frames[i - 1].to_string() +
+                                    " to " + packs.frames[i].to_string() + " at frame " +
+                                    std::to_string(i));
           break;
         }
       }
     }
-    if (packs.missing > 0) report.warnings.push_back(std::to_string(packs.missing) + " DV frames carry no readable timecode pack");
+    if (packs.missing > 0)
+      report.warnings.push_back(std::to_string(packs.missing) +
+                                " DV frames carry no readable timecode pack");
   }
   report.warnings.insert(report.warnings.end(), video.warnings.begin(), video.warnings.end());
   return report;
 }
 
 bool is_audio(const std::string& head) {
-  auto at = [&](std::size_t offset, const char* tag) { return head.size() >= offset + 4 && head.compare(offset, 4, tag) == 0; };
+  auto at = [&](std::size_t offset, const char* tag) {
+    return head.size() >= offset + 4 && head.compare(offset, 4, tag) == 0;
+  };
   return ((at(0, "RIFF") || at(0, "RF64") || at(0, "BW64")) && at(8, "WAVE")) || at(0, "fLaC") ||
          (at(0, "FORM") && (at(8, "AIFF") || at(8, "AIFC")));
 }
@@ -241,11 +286,13 @@ bool is_audio(const std::string& head) {
 ProbeReport probe_file(const std::string& path) {
   std::string head = first_bytes(path, 512);
   if (head.empty()) read_file(path);  // reports a missing or unreadable file as such
-  if (head.size() >= 2 && static_cast<unsigned char>(head[1]) == 0x50 && static_cast<unsigned char>(head[0]) >= 2) {
+  if (head.size() >= 2 && static_cast<unsigned char>(head[1]) == 0x50 &&
+      static_cast<unsigned char>(head[0]) >= 2) {
     return probe_c3d(path);
   }
   std::size_t start = head.find_first_not_of(" \t\r\n\xEF\xBB\xBF");
-  if (start != std::string::npos && head.compare(start, 9, "HIERARCHY") == 0) return probe_bvh(path);
+  if (start != std::string::npos && head.compare(start, 9, "HIERARCHY") == 0)
+    return probe_bvh(path);
   if (is_audio(head)) return probe_audio(path);
   // Everything else FFmpeg reads and that has a video stream is camcorder video.
   try {
@@ -257,7 +304,8 @@ ProbeReport probe_file(const std::string& path) {
   ErrorPosition where;
   where.source = path;
   throw Error(Errc::unsupported, "not a format swh reads", where,
-              "swh probe reads C3D motion capture, BVH skeleton motion, WAV, Broadcast WAV, RF64, FLAC and AIFF audio, and video FFmpeg reads (MOV, MP4, MXF, AVI, DV)");
+              "swh probe reads C3D motion capture, BVH skeleton motion, WAV, Broadcast WAV, RF64, "
+              "FLAC and AIFF audio, and video FFmpeg reads (MOV, MP4, MXF, AVI, DV)");
 }
 
 }  // namespace swh::ingest

@@ -14,9 +14,9 @@ struct ProbeStream {
   double rate_hz = 0;       // frames or samples per second
   std::int64_t frames = 0;  // frames or samples
   double duration_s = 0;
-  std::size_t channels = 0;         // markers, analog channels, joints, audio channels
-  std::vector<std::string> names;   // their labels, where the file has them
-  std::string detail;               // e.g. "int16, scale 0.0833 mm"
+  std::size_t channels = 0;        // markers, analog channels, joints, audio channels
+  std::vector<std::string> names;  // their labels, where the file has them
+  std::string detail;              // e.g. "int16, scale 0.0833 mm"
 };
 
 struct ProbeReport {

@@ -43,7 +43,7 @@ struct VideoInfo {
   std::optional<VideoStreamInfo> video;
   std::optional<VideoAudioInfo> audio;
   std::optional<std::string> timecode_text;  // "10:00:00:00" as the file records it
-  std::string timecode_origin;              // "tmcd track", "container tag", "DV timecode pack"
+  std::string timecode_origin;               // "tmcd track", "container tag", "DV timecode pack"
   std::vector<std::string> warnings;
 
   // The recorded timecode at the video's frame rate (';' marks drop-frame); nullopt when the

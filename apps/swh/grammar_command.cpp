@@ -65,10 +65,10 @@ void write_svg(const std::string& dot, const std::string& svg_path) {
   std::fwrite(dot.data(), 1, dot.size(), pipe);
   int status = pclose(pipe);
   if (status != 0) {
-    throw Error(Errc::unsupported,
-                "Graphviz 'dot' failed or is not installed (exit status " +
-                    std::to_string(status) + ")",
-                {}, "install it (apt-get install graphviz), or use --dot and render it elsewhere");
+    throw Error(
+        Errc::unsupported,
+        "Graphviz 'dot' failed or is not installed (exit status " + std::to_string(status) + ")",
+        {}, "install it (apt-get install graphviz), or use --dot and render it elsewhere");
   }
 }
 
@@ -83,7 +83,8 @@ nlohmann::json failure_json(const Network& network, const Context& cxt, int cond
 nlohmann::json path_json(const Network& network, const Path& path) {
   nlohmann::json edges = nlohmann::json::array();
   for (int e : path) {
-    if (!network.edges[static_cast<std::size_t>(e)].empty()) edges.push_back(network.edges[static_cast<std::size_t>(e)].id);
+    if (!network.edges[static_cast<std::size_t>(e)].empty())
+      edges.push_back(network.edges[static_cast<std::size_t>(e)].id);
   }
   return {{"text", path_text(network, path)}, {"edges", edges}};
 }
@@ -100,11 +101,13 @@ void add_grammar_file(CLI::App* cmd, GrammarArgs& args) {
 
 void add_check(CLI::App& parent, GlobalOptions& options) {
   auto args = std::make_shared<GrammarArgs>();
-  CLI::App* cmd = parent.add_subcommand("check", "Parse a grammar and report every error and warning");
+  CLI::App* cmd =
+      parent.add_subcommand("check", "Parse a grammar and report every error and warning");
   add_grammar_file(cmd, *args);
   cmd->add_flag("--json", options.json, "print the diagnostics as JSON");
-  cmd->footer("Example:\n  swh grammar check fixtures/grammars/tutor.grammar\n"
-              "Exit code 1 when the grammar has errors.");
+  cmd->footer(
+      "Example:\n  swh grammar check fixtures/grammars/tutor.grammar\n"
+      "Exit code 1 when the grammar has errors.");
   cmd->callback([args, &options] {
     GrammarCheck check = check_grammar(read_file(args->grammar), args->grammar);
     std::size_t errors = check.count(Diagnostic::Severity::error);
@@ -115,8 +118,11 @@ void add_check(CLI::App& parent, GlobalOptions& options) {
     if (options.json) {
       nlohmann::json diagnostics = nlohmann::json::array();
       for (const Diagnostic& d : check.diagnostics) diagnostics.push_back(diagnostic_json(d));
-      nlohmann::json out = {{"grammar", args->grammar}, {"ok", check.ok()}, {"errors", errors},
-                            {"warnings", warnings}, {"diagnostics", diagnostics}};
+      nlohmann::json out = {{"grammar", args->grammar},
+                            {"ok", check.ok()},
+                            {"errors", errors},
+                            {"warnings", warnings},
+                            {"diagnostics", diagnostics}};
       if (counts) {
         out["productions"] = check.grammar->productions.size();
         out["nonterminals"] = check.grammar->nonterminals.size();
@@ -150,9 +156,10 @@ void add_network(CLI::App& parent, GlobalOptions& options) {
   cmd->add_flag("--dot", args->dot, "print the network as Graphviz DOT");
   cmd->add_option("--svg", args->svg, "render the network to this SVG file with Graphviz");
   cmd->add_flag("--json", options.json, "print states, edges and conditions as JSON");
-  cmd->footer("Examples:\n  swh grammar network tutor.grammar\n"
-              "  swh grammar network tutor.grammar --svg tutor.svg\n"
-              "  swh grammar network tutor.grammar --dot | dot -Tpng > tutor.png");
+  cmd->footer(
+      "Examples:\n  swh grammar network tutor.grammar\n"
+      "  swh grammar network tutor.grammar --svg tutor.svg\n"
+      "  swh grammar network tutor.grammar --dot | dot -Tpng > tutor.png");
   cmd->callback([args, &options] {
     Network network = compile(args->grammar, options.json || args->dot);
     if (!args->svg.empty()) write_svg(network_dot(network), args->svg);
@@ -164,9 +171,13 @@ void add_network(CLI::App& parent, GlobalOptions& options) {
       nlohmann::json edges = nlohmann::json::array();
       for (const Edge& e : network.edges) edges.push_back(edge_json(network, e));
       nlohmann::json conditions = nlohmann::json::array();
-      for (const NetworkCondition& c : network.conditions) conditions.push_back({{"text", c.text}, {"line", c.line}});
-      print_json({{"grammar", network.source}, {"states", network.state_count},
-                  {"start", network.start}, {"final", network.final}, {"edges", edges},
+      for (const NetworkCondition& c : network.conditions)
+        conditions.push_back({{"text", c.text}, {"line", c.line}});
+      print_json({{"grammar", network.source},
+                  {"states", network.state_count},
+                  {"start", network.start},
+                  {"final", network.final},
+                  {"edges", edges},
                   {"conditions", conditions}});
       return;
     }
@@ -178,7 +189,8 @@ void add_network(CLI::App& parent, GlobalOptions& options) {
       std::string functions;
       for (const std::string& f : e.functions) functions += (functions.empty() ? "" : ",") + f;
       columns.push_back({e.empty() ? "ε" : e.text(), functions.empty() ? "-" : functions});
-      text_width = std::max(text_width, static_cast<std::size_t>(column_after(columns.back().first)));
+      text_width =
+          std::max(text_width, static_cast<std::size_t>(column_after(columns.back().first)));
       functions_width = std::max(functions_width, functions.size());
     }
     auto pad = [](const std::string& text, std::size_t width) {
@@ -187,9 +199,9 @@ void add_network(CLI::App& parent, GlobalOptions& options) {
     for (std::size_t i = 0; i < network.edges.size(); ++i) {
       const Edge& e = network.edges[i];
       std::cout << e.id << "  " << std::to_string(e.from) << " -> " << pad(std::to_string(e.to), 3)
-                << pad(columns[i].first, text_width) << " AS: "
-                << pad(columns[i].second, functions_width) << " IF: " << network.condition_text(e)
-                << "\n";
+                << pad(columns[i].first, text_width)
+                << " AS: " << pad(columns[i].second, functions_width)
+                << " IF: " << network.condition_text(e) << "\n";
     }
     if (!args->svg.empty()) std::cout << "wrote " << args->svg << "\n";
   });
@@ -202,8 +214,9 @@ void add_count(CLI::App& parent, GlobalOptions& options) {
   cmd->add_option("--context", args->context,
                   "also count the utterances valid in each context of this JSON file");
   cmd->add_flag("--json", options.json, "print the counts as JSON");
-  cmd->footer("Examples:\n  swh grammar count tutor.grammar\n"
-              "  swh grammar count tutor.grammar --context contexts.json --json");
+  cmd->footer(
+      "Examples:\n  swh grammar count tutor.grammar\n"
+      "  swh grammar count tutor.grammar --context contexts.json --json");
   cmd->callback([args, &options] {
     Network network = compile(args->grammar, options.json);
     NetworkCounts counts = count_network(network);
@@ -216,12 +229,10 @@ void add_count(CLI::App& parent, GlobalOptions& options) {
       }
     }
     if (options.json) {
-      nlohmann::json out = {{"grammar", network.source},
-                            {"utterances", counts.utterances.to_string()},
-                            {"phrases", counts.phrases},
-                            {"empty_edges", counts.empty_edges},
-                            {"states", counts.states},
-                            {"distinct_contents", counts.contents}};
+      nlohmann::json out = {
+          {"grammar", network.source}, {"utterances", counts.utterances.to_string()},
+          {"phrases", counts.phrases}, {"empty_edges", counts.empty_edges},
+          {"states", counts.states},   {"distinct_contents", counts.contents}};
       if (!args->context.empty()) out["contexts"] = per_context;
       print_json(out);
       return;
@@ -232,7 +243,8 @@ void add_count(CLI::App& parent, GlobalOptions& options) {
               << "states             " << counts.states << "\n"
               << "distinct contents  " << counts.contents << "\n";
     for (const nlohmann::json& c : per_context) {
-      std::cout << "in " << c["context"].dump() << ": " << c["utterances"].get<std::string>() << "\n";
+      std::cout << "in " << c["context"].dump() << ": " << c["utterances"].get<std::string>()
+                << "\n";
     }
   });
 }
@@ -257,9 +269,10 @@ void add_script(CLI::App& parent, GlobalOptions& options) {
       ->check(CLI::IsMember({"text", "json", "csv"}));
   cmd->add_flag("--json", options.json, "the same as --format json");
   cmd->add_option("--out,-o", args->out, "write to this file instead of standard output");
-  cmd->footer("Examples:\n  swh grammar script fixtures/grammars/tutor.grammar\n"
-              "  swh grammar script tutor.grammar --renditions 3 --seed 7\n"
-              "  swh grammar script tutor.grammar --format csv -o unit-spec.csv");
+  cmd->footer(
+      "Examples:\n  swh grammar script fixtures/grammars/tutor.grammar\n"
+      "  swh grammar script tutor.grammar --renditions 3 --seed 7\n"
+      "  swh grammar script tutor.grammar --format csv -o unit-spec.csv");
   cmd->callback([args, &options] {
     Network network = compile(args->grammar, options.json || args->format != "text");
     Script script = write_script(network, args->script);
@@ -286,13 +299,15 @@ void add_generate(CLI::App& parent, GlobalOptions& options) {
       ->required();
   cmd->add_option("--limit", args->limit, "list at most this many utterances per context")
       ->capture_default_str();
-  cmd->add_option("--sample", args->sample, "draw this many utterances uniformly at random instead");
+  cmd->add_option("--sample", args->sample,
+                  "draw this many utterances uniformly at random instead");
   cmd->add_option("--seed", args->seed, "seed of --sample")->capture_default_str();
   cmd->add_flag("--json", options.json, "print the results as JSON");
-  cmd->footer("Examples:\n  swh grammar generate tutor.grammar --context early-grab.json\n"
-              "  swh grammar generate tutor.grammar -c contexts.json --sample 3 --seed 9 --json\n"
-              "Exit code 1 when some context admits no utterance; the closest ones and the\n"
-              "conditions they fail are printed.");
+  cmd->footer(
+      "Examples:\n  swh grammar generate tutor.grammar --context early-grab.json\n"
+      "  swh grammar generate tutor.grammar -c contexts.json --sample 3 --seed 9 --json\n"
+      "Exit code 1 when some context admits no utterance; the closest ones and the\n"
+      "conditions they fail are printed.");
   cmd->callback([args, &options] {
     Network network = compile(args->grammar, options.json);
     Generator generator(network);
@@ -300,11 +315,11 @@ void add_generate(CLI::App& parent, GlobalOptions& options) {
     nlohmann::json results = nlohmann::json::array();
     for (const Context& cxt : load_contexts(args->context)) {
       Lattice lattice = generator.lattice(cxt);
-      nlohmann::json result = {{"context", cxt.features()},
-                               {"count", lattice.count().to_string()}};
+      nlohmann::json result = {{"context", cxt.features()}, {"count", lattice.count().to_string()}};
       nlohmann::json utterances = nlohmann::json::array();
       if (args->sample > 0 && !lattice.empty()) {
-        for (std::size_t i = 0; i < args->sample; ++i) utterances.push_back(path_json(network, lattice.sample(rng)));
+        for (std::size_t i = 0; i < args->sample; ++i)
+          utterances.push_back(path_json(network, lattice.sample(rng)));
       } else {
         lattice.for_each(args->limit, [&](const Path& path) {
           utterances.push_back(path_json(network, path));
@@ -333,7 +348,8 @@ void add_generate(CLI::App& parent, GlobalOptions& options) {
     for (const nlohmann::json& r : results) {
       std::cout << "context " << r["context"].dump() << ": " << r["count"].get<std::string>()
                 << " utterance(s)\n";
-      for (const nlohmann::json& u : r["utterances"]) std::cout << "  " << u["text"].get<std::string>() << "\n";
+      for (const nlohmann::json& u : r["utterances"])
+        std::cout << "  " << u["text"].get<std::string>() << "\n";
       if (!r.contains("closest")) continue;
       std::cout << "  none is valid; the closest, with the conditions they fail:\n";
       for (const nlohmann::json& c : r["closest"]) {
@@ -357,9 +373,10 @@ void add_grammar_command(CLI::App& app, GlobalOptions& options) {
   CLI::App* grammar = app.add_subcommand(
       "grammar", "Character grammars: check, network, count, performer's script, generation");
   grammar->require_subcommand(1);
-  grammar->footer("Examples:\n  swh grammar check fixtures/grammars/tutor.grammar\n"
-                  "  swh grammar script fixtures/grammars/tutor.grammar --renditions 2\n"
-                  "The format is described in docs/grammar.md.");
+  grammar->footer(
+      "Examples:\n  swh grammar check fixtures/grammars/tutor.grammar\n"
+      "  swh grammar script fixtures/grammars/tutor.grammar --renditions 2\n"
+      "The format is described in docs/grammar.md.");
   add_check(*grammar, options);
   add_network(*grammar, options);
   add_count(*grammar, options);

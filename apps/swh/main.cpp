@@ -21,7 +21,6 @@ enum ExitCode {
   kInternal = 70,  // a bug in swh (sysexits EX_SOFTWARE)
 };
 
-
 void print_error(const swh::Error& e, bool json) {
   if (json) {
     nlohmann::json where = nlohmann::json::object();
@@ -85,13 +84,20 @@ int swh::cli::exit_code_for(swh::Errc code) {
   switch (code) {
     case swh::Errc::invalid_argument:
     case swh::Errc::parse_error:
-    case swh::Errc::format_error: return kInvalidInput;
-    case swh::Errc::not_found: return kNotFound;
-    case swh::Errc::io_error: return kIoError;
-    case swh::Errc::conflict: return kConflict;
-    case swh::Errc::unsupported: return kUnsupported;
+    case swh::Errc::format_error:
+      return kInvalidInput;
+    case swh::Errc::not_found:
+      return kNotFound;
+    case swh::Errc::io_error:
+      return kIoError;
+    case swh::Errc::conflict:
+      return kConflict;
+    case swh::Errc::unsupported:
+      return kUnsupported;
   }
   return kInternal;
 }
 
-void swh::cli::print_json(const nlohmann::json& value) { std::cout << value.dump(2) << "\n"; }
+void swh::cli::print_json(const nlohmann::json& value) {
+  std::cout << value.dump(2) << "\n";
+}

@@ -12,14 +12,19 @@ namespace {
 nlohmann::json report_json(const ingest::ProbeReport& r) {
   nlohmann::json streams = nlohmann::json::array();
   for (const ingest::ProbeStream& s : r.streams) {
-    streams.push_back({{"kind", s.kind}, {"rate_hz", s.rate_hz}, {"frames", s.frames},
-                       {"duration_s", s.duration_s}, {"channels", s.channels},
-                       {"names", s.names}, {"detail", s.detail}});
+    streams.push_back({{"kind", s.kind},
+                       {"rate_hz", s.rate_hz},
+                       {"frames", s.frames},
+                       {"duration_s", s.duration_s},
+                       {"channels", s.channels},
+                       {"names", s.names},
+                       {"detail", s.detail}});
   }
-  nlohmann::json out = {{"path", r.path}, {"format", r.format}, {"streams", streams},
-                        {"timecode_source", r.timecode_source}, {"notes", r.notes},
-                        {"warnings", r.warnings}};
-  out["start_timecode"] = r.start_timecode ? nlohmann::json(*r.start_timecode) : nlohmann::json(nullptr);
+  nlohmann::json out = {{"path", r.path},     {"format", r.format},
+                        {"streams", streams}, {"timecode_source", r.timecode_source},
+                        {"notes", r.notes},   {"warnings", r.warnings}};
+  out["start_timecode"] =
+      r.start_timecode ? nlohmann::json(*r.start_timecode) : nlohmann::json(nullptr);
   return out;
 }
 
@@ -34,12 +39,15 @@ void print_report(const ingest::ProbeReport& r) {
   std::cout << r.path << ": " << r.format << "\n";
   for (const ingest::ProbeStream& s : r.streams) {
     char line[256];
-    std::snprintf(line, sizeof line, "  %-9s %zu × %g Hz, %lld frames, %.3f s", s.kind.c_str(), s.channels, s.rate_hz,
-                  static_cast<long long>(s.frames), s.duration_s);
+    std::snprintf(line, sizeof line, "  %-9s %zu × %g Hz, %lld frames, %.3f s", s.kind.c_str(),
+                  s.channels, s.rate_hz, static_cast<long long>(s.frames), s.duration_s);
     std::cout << line << (s.detail.empty() ? "" : "  (" + s.detail + ")") << "\n";
     if (!s.names.empty()) std::cout << "            " << names_preview(s.names) << "\n";
   }
-  std::cout << "  timecode  " << (r.start_timecode ? *r.start_timecode + " from " + r.timecode_source : r.timecode_source) << "\n";
+  std::cout << "  timecode  "
+            << (r.start_timecode ? *r.start_timecode + " from " + r.timecode_source
+                                 : r.timecode_source)
+            << "\n";
   for (const std::string& n : r.notes) std::cout << "  note      " << n << "\n";
   for (const std::string& w : r.warnings) std::cout << "  WARNING   " << w << "\n";
 }
@@ -48,12 +56,15 @@ void print_report(const ingest::ProbeReport& r) {
 
 void add_probe_command(CLI::App& app, GlobalOptions& options) {
   auto files = std::make_shared<std::vector<std::string>>();
-  CLI::App* cmd = app.add_subcommand("probe", "Describe capture files: streams, rates, durations, names, timecode, problems");
-  cmd->add_option("files", *files, "C3D, BVH, audio (WAV, BWF, RF64, FLAC, AIFF) or video files")->required();
+  CLI::App* cmd = app.add_subcommand(
+      "probe", "Describe capture files: streams, rates, durations, names, timecode, problems");
+  cmd->add_option("files", *files, "C3D, BVH, audio (WAV, BWF, RF64, FLAC, AIFF) or video files")
+      ->required();
   cmd->add_flag("--json", options.json, "print a JSON array with one object per file");
-  cmd->footer("Examples:\n  swh probe take7.c3d\n  swh probe session/*.c3d session/*.bvh --json\n"
-              "Exit code: 0 when every file was read; otherwise that of the first failure\n"
-              "(the others are still described).");
+  cmd->footer(
+      "Examples:\n  swh probe take7.c3d\n  swh probe session/*.c3d session/*.bvh --json\n"
+      "Exit code: 0 when every file was read; otherwise that of the first failure\n"
+      "(the others are still described).");
   cmd->callback([files, &options] {
     nlohmann::json all = nlohmann::json::array();
     for (const std::string& path : *files) {
@@ -67,7 +78,8 @@ void add_probe_command(CLI::App& app, GlobalOptions& options) {
       } catch (const Error& e) {
         if (options.exit_code == 0) options.exit_code = exit_code_for(e.code());
         if (options.json) {
-          all.push_back({{"path", path}, {"error", {{"code", errc_name(e.code())}, {"message", e.what()}}}});
+          all.push_back(
+              {{"path", path}, {"error", {{"code", errc_name(e.code())}, {"message", e.what()}}}});
         } else {
           std::cerr << "swh: error: " << e.what() << "\n";
         }

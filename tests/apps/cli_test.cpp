@@ -177,7 +177,8 @@ TEST_F(CliFiles, GrammarNetworkAsTableJsonDotAndSvg) {
   CommandResult dot = swh({"grammar", "network", kTutor, "--dot"});
   EXPECT_EQ(dot.out.rfind("digraph network {", 0), 0u);
   EXPECT_NE(dot.out.find("POINT-SIZE"), std::string::npos) << "functions in a smaller font";
-  if (std::system("command -v dot >/dev/null 2>&1") != 0) GTEST_SKIP() << "Graphviz is not installed";
+  if (std::system("command -v dot >/dev/null 2>&1") != 0)
+    GTEST_SKIP() << "Graphviz is not installed";
   CommandResult svg = swh({"grammar", "network", kTutor, "--svg", path("tutor.svg")});
   EXPECT_EQ(svg.exit_code, 0) << svg.err;
   EXPECT_NE(slurp(path("tutor.svg")).find("<svg"), std::string::npos);
@@ -201,11 +202,13 @@ TEST_F(CliFiles, GrammarScriptForPerformerAndUnitSpec) {
     EXPECT_NE(r.out.find(number), std::string::npos) << r.out;
   }
   EXPECT_EQ(r.out.find("\n  5  "), std::string::npos) << r.out;
-  CommandResult csv = swh({"grammar", "script", kTutor, "-k", "2", "--format", "csv", "-o", path("spec.csv")});
+  CommandResult csv =
+      swh({"grammar", "script", kTutor, "-k", "2", "--format", "csv", "-o", path("spec.csv")});
   EXPECT_EQ(csv.exit_code, 0) << csv.err;
   std::string spec = slurp(path("spec.csv"));
   EXPECT_EQ(std::count(spec.begin(), spec.end(), '\n'), 1 + 8 * 3) << spec;
-  nlohmann::json j = nlohmann::json::parse(swh({"grammar", "script", kTutor, "--json", "--seed", "5"}).out);
+  nlohmann::json j =
+      nlohmann::json::parse(swh({"grammar", "script", kTutor, "--json", "--seed", "5"}).out);
   EXPECT_EQ(j["line_count"], 4);
   EXPECT_EQ(j["seed"], 5);
   EXPECT_EQ(swh({"grammar", "script", kTutor, "-k", "0"}).exit_code, 2);
@@ -217,12 +220,16 @@ TEST_F(CliFiles, GrammarGenerateListsSamplesAndExplains) {
   CommandResult r = swh({"grammar", "generate", kTutor, "-c", early});
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find(": 4 utterance(s)"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("  on that run | you still were too quick | to grab the board\n"), std::string::npos);
+  EXPECT_NE(r.out.find("  on that run | you still were too quick | to grab the board\n"),
+            std::string::npos);
   nlohmann::json sampled = nlohmann::json::parse(
-      swh({"grammar", "generate", kTutor, "-c", early, "--sample", "3", "--seed", "2", "--json"}).out);
+      swh({"grammar", "generate", kTutor, "-c", early, "--sample", "3", "--seed", "2", "--json"})
+          .out);
   EXPECT_EQ(sampled["utterances"].size(), 3u);
   EXPECT_EQ(sampled["count"], "4");
-  std::string sideways = write("sideways.json", R"({"type": "action-error", "error-type": "sideways", "error-action": "grab"})");
+  std::string sideways =
+      write("sideways.json",
+            R"({"type": "action-error", "error-type": "sideways", "error-action": "grab"})");
   CommandResult none = swh({"grammar", "generate", kTutor, "-c", sideways});
   EXPECT_EQ(none.exit_code, 1);
   EXPECT_NE(none.out.find("fails error-type(cxt) = late (line 16): error-type is \"sideways\""),
@@ -250,7 +257,8 @@ TEST(Cli, ProbeDescribesFilesAndKeepsGoingPastFailures) {
   CommandResult text = swh({"probe", c3d});
   EXPECT_EQ(text.exit_code, 0) << text.err;
   EXPECT_NE(text.out.find("C3D (SGI/MIPS, float)"), std::string::npos) << text.out;
-  EXPECT_NE(text.out.find("markers   26 × 50 Hz, 450 frames, 9.000 s"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("markers   26 × 50 Hz, 450 frames, 9.000 s"), std::string::npos)
+      << text.out;
   CommandResult both = swh({"probe", "/nonexistent.c3d", c3d, "--json"});
   EXPECT_EQ(both.exit_code, 3);
   nlohmann::json j = nlohmann::json::parse(both.out);

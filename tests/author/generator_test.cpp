@@ -31,13 +31,13 @@ TEST(Generator, TutorContext) {
   Generator g(compile_network(load_grammar(kTutor)));
   Lattice lattice = g.lattice(Context::parse(kEarlyGrab));
   EXPECT_EQ(lattice.count(), BigCount(4));
-  EXPECT_EQ(texts(lattice), (std::set<std::string>{
-                                "on that run | you still were too quick | to grab the board",
-                                "on that run | you were too quick | to grab the board",
-                                "you still were too quick | to grab the board",
-                                "you were too quick | to grab the board"}));
-  Lattice plain = g.lattice(Context::parse(
-      R"({"type": "action-error", "error-type": "late", "error-action": "jump"})"));
+  EXPECT_EQ(texts(lattice),
+            (std::set<std::string>{"on that run | you still were too quick | to grab the board",
+                                   "on that run | you were too quick | to grab the board",
+                                   "you still were too quick | to grab the board",
+                                   "you were too quick | to grab the board"}));
+  Lattice plain = g.lattice(
+      Context::parse(R"({"type": "action-error", "error-type": "late", "error-action": "jump"})"));
   EXPECT_EQ(texts(plain), std::set<std::string>{"you waited too long | to jump off"});
   EXPECT_EQ(g.unconstrained().count(), BigCount(16));
 }
@@ -120,7 +120,8 @@ TEST(Generator, KitchenContextsAgreeWithDerivation) {
     ASSERT_EQ(texts(lattice), derived) << cxt.features().dump();
     EXPECT_EQ(lattice.count(), BigCount(derived.size()));
     std::string signature;
-    for (std::size_t e = 0; e < g.network().edges.size(); ++e) signature += lattice.contains(static_cast<int>(e)) ? '1' : '0';
+    for (std::size_t e = 0; e < g.network().edges.size(); ++e)
+      signature += lattice.contains(static_cast<int>(e)) ? '1' : '0';
     distinct_lattices.insert(signature);
     if (lattice.empty()) {
       ++empty;

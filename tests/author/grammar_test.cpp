@@ -51,7 +51,8 @@ TEST(Grammar, AlternativesInheritTheirSiblingsFunction) {
 
 TEST(Grammar, SpellingsOfArrowsBreaksAndEpsilon) {
   Grammar g = parse_grammar(
-      "\xEF\xBB\xBFStart → Hi ♣ there # a comment\nHi -> eps\nHi -> hi   IF: x(cxt) = \"#1\"   AS: greet, open\n",
+      "\xEF\xBB\xBFStart → Hi ♣ there # a comment\nHi -> eps\nHi -> hi   IF: x(cxt) = \"#1\"   AS: "
+      "greet, open\n",
       "g");
   EXPECT_EQ(g.productions[0].rhs.size(), 3u);
   EXPECT_EQ(g.productions[0].rhs[1].kind, Symbol::Kind::pause);
@@ -108,8 +109,8 @@ INSTANTIATE_TEST_SUITE_P(
                       "'Start' derives no finite string"},
         DiagnosticRow{"unreachable", "Start -> hi\nOrphan -> lost\n", S::warning, 2, 1,
                       "'Orphan' is never used"},
-        DiagnosticRow{"near miss", "Start -> Greting there\nGreeting -> hi\n", S::warning, 1,
-                      10, "looks like the nonterminal 'Greeting'"},
+        DiagnosticRow{"near miss", "Start -> Greting there\nGreeting -> hi\n", S::warning, 1, 10,
+                      "looks like the nonterminal 'Greeting'"},
         DiagnosticRow{"no arrow", "Start -> hi\nthis is prose\n", S::error, 2, 1,
                       "expected a production"},
         DiagnosticRow{"clause first", "  IF: a(cxt)\nStart -> hi\n", S::error, 1, 3,

@@ -65,7 +65,8 @@ TEST(Network, TutorIsFigureFour) {
     }
   }
   EXPECT_EQ(empty_edges_from_start, 1);
-  for (const char* middle : {"you waited too long", "you still waited too long", "you were too quick"}) {
+  for (const char* middle :
+       {"you waited too long", "you still waited too long", "you were too quick"}) {
     const Edge* e = edge_saying(n, middle);
     ASSERT_NE(e, nullptr) << middle;
     EXPECT_EQ(e->from, still_quick->from);
@@ -100,9 +101,10 @@ TEST(Network, EdgeIdsSurviveUnrelatedEdits) {
 }
 
 TEST(Network, ContentKeysIgnoreFunctionCaseAndPunctuation) {
-  Network n = compile_network(parse_grammar(
-      "Start -> Opening Rest\nOpening -> Ow, dude! %  IF: hurt(cxt)  AS: sympathy\n"
-      "Opening -> ow dude %  AS: surprise\nRest -> look out\n", "g"));
+  Network n = compile_network(
+      parse_grammar("Start -> Opening Rest\nOpening -> Ow, dude! %  IF: hurt(cxt)  AS: sympathy\n"
+                    "Opening -> ow dude %  AS: surprise\nRest -> look out\n",
+                    "g"));
   const Edge* a = edge_saying(n, "Ow, dude!");
   const Edge* b = edge_saying(n, "ow dude");
   ASSERT_TRUE(a && b);

@@ -39,7 +39,8 @@ inline std::string random_grammar_text(std::mt19937_64& rng, int nonterminals = 
       }
       if (symbols == 0) text += " ε";
       text += "\n";
-      if (pick(3) == 0) text += "  IF: f" + std::to_string(pick(3)) + "(cxt) = v" + std::to_string(pick(2)) + "\n";
+      if (pick(3) == 0)
+        text += "  IF: f" + std::to_string(pick(3)) + "(cxt) = v" + std::to_string(pick(2)) + "\n";
       if (pick(3) == 0) text += "  AS: fn" + std::to_string(pick(3)) + "\n";
     }
   }
@@ -75,7 +76,8 @@ inline std::vector<Derivation> derive(const Grammar& g, int nonterminal) {
           for (const Derivation& d : inner) {
             Derivation joined = p;
             joined.tokens.insert(joined.tokens.end(), d.tokens.begin(), d.tokens.end());
-            joined.productions.insert(joined.productions.end(), d.productions.begin(), d.productions.end());
+            joined.productions.insert(joined.productions.end(), d.productions.begin(),
+                                      d.productions.end());
             next.push_back(std::move(joined));
           }
         }

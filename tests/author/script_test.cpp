@@ -106,7 +106,8 @@ TEST(Script, SeedsGiveAlternativesOfTheSameSize) {
   Script again = write_script(n, {1, 1});
   Script b = write_script(n, {1, 2});
   ASSERT_EQ(a.lines.size(), again.lines.size());
-  for (std::size_t i = 0; i < a.lines.size(); ++i) EXPECT_EQ(a.lines[i].edges, again.lines[i].edges);
+  for (std::size_t i = 0; i < a.lines.size(); ++i)
+    EXPECT_EQ(a.lines[i].edges, again.lines[i].edges);
   EXPECT_EQ(a.lines.size(), b.lines.size());
   bool differs = false;
   for (std::size_t i = 0; i < a.lines.size(); ++i) differs |= a.lines[i].edges != b.lines[i].edges;
@@ -120,7 +121,8 @@ TEST(Script, MinimumMatchesBruteForceOnRandomGrammars) {
   std::mt19937_64 rng(7);
   int checked = 0;
   for (int trial = 0; trial < 400 && checked < 120; ++trial) {
-    Grammar g = parse_grammar(testing::random_grammar_text(rng, 2 + static_cast<int>(rng() % 4)), "r");
+    Grammar g =
+        parse_grammar(testing::random_grammar_text(rng, 2 + static_cast<int>(rng() % 4)), "r");
     Network n = compile_network(g);
     BigCount paths = count_network(n).utterances;
     if (!(paths <= BigCount(10))) continue;  // keep brute force quick
@@ -162,16 +164,16 @@ TEST(Script, OutputsForThePerformerAndTheUnitSpec) {
 TEST(Script, LinesAreUtterancesSomeContextAllows) {
   // Each greeting goes with one offer only: a careless pairing would ask the performer for
   // "welcome back | shall we start a new run?", which no context allows.
-  Network n = compile_network(parse_grammar(
-      "Start -> Greeting Offer Sign\n"
-      "Greeting -> hello there %  IF: not returning(cxt)\n"
-      "Greeting -> welcome back %  IF: returning(cxt)\n"
-      "Greeting -> hi again %  IF: returning(cxt) and mode(cxt) = fast\n"
-      "Offer -> shall we start a new run? %  IF: not returning(cxt)\n"
-      "Offer -> ready to pick up where you left off? %  IF: returning(cxt)\n"
-      "Offer -> jump right in %  IF: mode(cxt) = fast\n"
-      "Sign -> see you  IF: mode(cxt) != fast\nSign -> bye  IF: mode(cxt) = fast\n",
-      "g"));
+  Network n = compile_network(
+      parse_grammar("Start -> Greeting Offer Sign\n"
+                    "Greeting -> hello there %  IF: not returning(cxt)\n"
+                    "Greeting -> welcome back %  IF: returning(cxt)\n"
+                    "Greeting -> hi again %  IF: returning(cxt) and mode(cxt) = fast\n"
+                    "Offer -> shall we start a new run? %  IF: not returning(cxt)\n"
+                    "Offer -> ready to pick up where you left off? %  IF: returning(cxt)\n"
+                    "Offer -> jump right in %  IF: mode(cxt) = fast\n"
+                    "Sign -> see you  IF: mode(cxt) != fast\nSign -> bye  IF: mode(cxt) = fast\n",
+                    "g"));
   for (std::uint64_t seed = 1; seed <= 20; ++seed) {
     Script s = write_script(n, {1, seed});
     EXPECT_EQ(s.lines.size(), 3u);
@@ -181,12 +183,13 @@ TEST(Script, LinesAreUtterancesSomeContextAllows) {
     }
   }
   // When the flow forces a contradiction, the line is kept and marked.
-  Network forced = compile_network(parse_grammar(
-      "Start -> A B\nA -> x %  IF: f(cxt)\nB -> y  IF: not f(cxt)\n", "g"));
+  Network forced = compile_network(
+      parse_grammar("Start -> A B\nA -> x %  IF: f(cxt)\nB -> y  IF: not f(cxt)\n", "g"));
   Script s = write_script(forced);
   ASSERT_EQ(s.lines.size(), 1u);
   EXPECT_FALSE(s.lines[0].possible);
-  EXPECT_NE(script_text(forced, s).find("(*) no single context allows this line"), std::string::npos);
+  EXPECT_NE(script_text(forced, s).find("(*) no single context allows this line"),
+            std::string::npos);
   EXPECT_EQ(nlohmann::json::parse(script_json(forced, s))["lines"][0]["possible"], false);
 }
 

@@ -12,7 +12,9 @@ struct LabelRow {
   const char* text;
   FrameRate rate;
   std::int64_t frames;
-  friend void PrintTo(const LabelRow& row, std::ostream* out) { *out << row.text << " at " << row.rate.name(); }
+  friend void PrintTo(const LabelRow& row, std::ostream* out) {
+    *out << row.text << " at " << row.rate.name();
+  }
 };
 
 class TimecodeKnownLabels : public ::testing::TestWithParam<LabelRow> {};
@@ -131,7 +133,9 @@ struct BadLabel {
   FrameRate rate;
   const char* says;  // part of the message
   int column;
-  friend void PrintTo(const BadLabel& row, std::ostream* out) { *out << row.text << " at " << row.rate.name(); }
+  friend void PrintTo(const BadLabel& row, std::ostream* out) {
+    *out << row.text << " at " << row.rate.name();
+  }
 };
 
 class TimecodeRefuses : public ::testing::TestWithParam<BadLabel> {};

@@ -17,10 +17,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   if (motion.values.size() != motion.frame_count * motion.channel_count) std::abort();
   if (motion.frame_count > 0) swh::ingest::forward_kinematics(motion, 0);
-  swh::ingest::BvhMotion again = swh::ingest::parse_bvh(swh::ingest::write_bvh(motion), "again.bvh");
-  if (again.values.size() != motion.values.size() || again.joints.size() != motion.joints.size()) std::abort();
+  swh::ingest::BvhMotion again =
+      swh::ingest::parse_bvh(swh::ingest::write_bvh(motion), "again.bvh");
+  if (again.values.size() != motion.values.size() || again.joints.size() != motion.joints.size())
+    std::abort();
   for (std::size_t i = 0; i < motion.values.size(); ++i) {
-    if (again.values[i] != motion.values[i] && !(motion.values[i] != motion.values[i])) std::abort();
+    if (again.values[i] != motion.values[i] && !(motion.values[i] != motion.values[i]))
+      std::abort();
   }
   return 0;
 }

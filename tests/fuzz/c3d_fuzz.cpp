@@ -16,11 +16,15 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   std::size_t frames = static_cast<std::size_t>(file.frame_count);
   if (file.positions.size() != frames * file.point_count() * 3) std::abort();
-  if (file.analog.size() != frames * file.analog_channel_count() * static_cast<std::size_t>(file.analog_samples_per_frame)) std::abort();
+  if (file.analog.size() != frames * file.analog_channel_count() *
+                                static_cast<std::size_t>(file.analog_samples_per_frame))
+    std::abort();
   try {
-    std::vector<std::uint8_t> again = swh::ingest::write_c3d(file, {file.processor, swh::ingest::C3dStorage::real, 0});
+    std::vector<std::uint8_t> again =
+        swh::ingest::write_c3d(file, {file.processor, swh::ingest::C3dStorage::real, 0});
     swh::ingest::C3dFile reread = swh::ingest::parse_c3d(again, "rewritten.c3d");
-    if (reread.frame_count != file.frame_count || reread.point_count() != file.point_count()) std::abort();
+    if (reread.frame_count != file.frame_count || reread.point_count() != file.point_count())
+      std::abort();
   } catch (const swh::Error&) {
     // Some readable files cannot be written back (labels longer than 255, say): refused cleanly.
   }

@@ -17,13 +17,16 @@ namespace {
 
 const std::string kBwf = SWH_SHARED_FIXTURES "/bwf/";
 
-#define REQUIRE_FILE(path) \
-  if (!std::filesystem::exists(path)) GTEST_SKIP() << (path) << " is absent (../shared/fixtures): skipped"
+#define REQUIRE_FILE(path)            \
+  if (!std::filesystem::exists(path)) \
+  GTEST_SKIP() << (path) << " is absent (../shared/fixtures): skipped"
 
 class AudioFiles : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = std::filesystem::temp_directory_path() / ("swh_audio_" + std::to_string(::getpid()) + "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    dir_ = std::filesystem::temp_directory_path() /
+           ("swh_audio_" + std::to_string(::getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
     std::filesystem::create_directories(dir_);
   }
   void TearDown() override { std::filesystem::remove_all(dir_); }
@@ -72,18 +75,25 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(
         // Sound Devices 702T: 2190940753 samples is 45644.599 s; at 23.976 labels run 1.001×
         // slow, so the label is 12:39:59:00 (swh timecode 2190940753 --from samples --rate 23.976).
-        Recorder{"sounddevices_A101_1.WAV", 2, 48000, 5.005, 2190940753ULL, "24000/1001", "12:39:59:00", "A101", "1"},
-        Recorder{"zoom_F8_DISCRETE_Scene_1_2AG-T001.TAKE_Scene_1_2AG-T001_Tr1.WAV", 1, 48000, 11.0, 3917280000ULL, "25/1", "22:40:10:00", "Scene_1_2AG", "001"},
-        Recorder{"metacorder_Sr001-2C-01_01.WAV", 1, 48000, 7.0, 2354414956ULL, "25/1", "13:37:30:07", "2C", "01"}),
-    [](const ::testing::TestParamInfo<Recorder>& row) { return std::string(row.param.file).substr(0, 5); });
+        Recorder{"sounddevices_A101_1.WAV", 2, 48000, 5.005, 2190940753ULL, "24000/1001",
+                 "12:39:59:00", "A101", "1"},
+        Recorder{"zoom_F8_DISCRETE_Scene_1_2AG-T001.TAKE_Scene_1_2AG-T001_Tr1.WAV", 1, 48000, 11.0,
+                 3917280000ULL, "25/1", "22:40:10:00", "Scene_1_2AG", "001"},
+        Recorder{"metacorder_Sr001-2C-01_01.WAV", 1, 48000, 7.0, 2354414956ULL, "25/1",
+                 "13:37:30:07", "2C", "01"}),
+    [](const ::testing::TestParamInfo<Recorder>& row) {
+      return std::string(row.param.file).substr(0, 5);
+    });
 
 TEST(Audio, ChunkLayoutsOfRealRecorders) {
   REQUIRE_FILE(kBwf + "metacorder_Sr001-2C-01_01.WAV");
-  AudioInfo zoom = read_audio_info(kBwf + "zoom_F8_DISCRETE_Scene_1_2AG-T001.TAKE_Scene_1_2AG-T001_Tr1.WAV");
+  AudioInfo zoom =
+      read_audio_info(kBwf + "zoom_F8_DISCRETE_Scene_1_2AG-T001.TAKE_Scene_1_2AG-T001_Tr1.WAV");
   EXPECT_EQ(zoom.chunks, (std::vector<std::string>{"bext", "iXML", "fmt ", "PAD ", "data"}));
   AudioInfo meta = read_audio_info(kBwf + "metacorder_Sr001-2C-01_01.WAV");
   EXPECT_EQ(meta.bext->version, 0);
-  EXPECT_EQ(meta.chunks, (std::vector<std::string>{"bext", "fmt ", "data", "iXML", "iXTC"})) << "data precedes iXML";
+  EXPECT_EQ(meta.chunks, (std::vector<std::string>{"bext", "fmt ", "data", "iXML", "iXTC"}))
+      << "data precedes iXML";
   AudioInfo sd = read_audio_info(kBwf + "sounddevices_A101_1.WAV");
   EXPECT_EQ(sd.bext->originator, "Sound Dev: 702T S#GR1112089007");
   EXPECT_EQ(sd.bext->origination_date, "2018-12-31");
@@ -102,7 +112,9 @@ TEST(Audio, ProToolsHasATimeReferenceButNoRate) {
   EXPECT_EQ(info.bext->time_reference, 676200u);
   EXPECT_EQ(info.bext->umid.size(), 128u);
   EXPECT_FALSE(info.start_timecode().has_value());
-  EXPECT_NE(info.timecode_problem().find("TimeReference 676200 samples (15.333 s after midnight)"), std::string::npos) << info.timecode_problem();
+  EXPECT_NE(info.timecode_problem().find("TimeReference 676200 samples (15.333 s after midnight)"),
+            std::string::npos)
+      << info.timecode_problem();
 }
 
 TEST(Audio, AFileWithoutBextOrIxmlSaysItCarriesNoTimecode) {
@@ -111,7 +123,8 @@ TEST(Audio, AFileWithoutBextOrIxmlSaysItCarriesNoTimecode) {
   EXPECT_FALSE(info.bext.has_value());
   EXPECT_FALSE(info.ixml.has_value());
   EXPECT_FALSE(info.start_timecode().has_value());
-  EXPECT_EQ(info.timecode_problem(), "the file carries no timecode: it has neither a bext chunk nor an iXML timestamp");
+  EXPECT_EQ(info.timecode_problem(),
+            "the file carries no timecode: it has neither a bext chunk nor an iXML timestamp");
 }
 
 TEST_F(AudioFiles, SameAudioAsFlacAndAiffDecodesTheSame) {
@@ -120,7 +133,8 @@ TEST_F(AudioFiles, SameAudioAsFlacAndAiffDecodesTheSame) {
   std::vector<float> wav = read_audio_samples(kBwf + "sounddevices_A101_1.WAV");
   for (const char* extension : {"flac", "aiff"}) {
     std::string converted = path(std::string("a101.") + extension);
-    ASSERT_EQ(std::system(("sox '" + kBwf + "sounddevices_A101_1.WAV' '" + converted + "'").c_str()), 0);
+    ASSERT_EQ(
+        std::system(("sox '" + kBwf + "sounddevices_A101_1.WAV' '" + converted + "'").c_str()), 0);
     AudioInfo info = read_audio_info(converted);
     EXPECT_EQ(info.container, std::string(extension) == "flac" ? "FLAC" : "AIFF");
     EXPECT_EQ(info.channels, 2);
@@ -136,7 +150,8 @@ TEST_F(AudioFiles, SameAudioAsFlacAndAiffDecodesTheSame) {
 
 std::vector<float> tone(std::size_t frames, int channels) {
   std::vector<float> s(frames * static_cast<std::size_t>(channels));
-  for (std::size_t i = 0; i < s.size(); ++i) s[i] = static_cast<float>(0.5 * std::sin(0.01 * static_cast<double>(i)));
+  for (std::size_t i = 0; i < s.size(); ++i)
+    s[i] = static_cast<float>(0.5 * std::sin(0.01 * static_cast<double>(i)));
   return s;
 }
 
@@ -145,7 +160,15 @@ TEST_F(AudioFiles, BroadcastWavWriterRoundTrip) {
   o.sample_rate = 48000;
   o.channels = 2;
   o.bits = 24;
-  o.bext = BroadcastExtension{"take 3 of line 12", "swh simulate", "swh-0001", "2026-12-14", "10:00:00", 1728000000ULL, 1, "", "A=PCM,F=48000,W=24,M=stereo"};
+  o.bext = BroadcastExtension{"take 3 of line 12",
+                              "swh simulate",
+                              "swh-0001",
+                              "2026-12-14",
+                              "10:00:00",
+                              1728000000ULL,
+                              1,
+                              "",
+                              "A=PCM,F=48000,W=24,M=stereo"};
   IxmlMetadata ixml;
   ixml.project = "tutor & co";
   ixml.scene = "12";
@@ -171,7 +194,8 @@ TEST_F(AudioFiles, BroadcastWavWriterRoundTrip) {
   EXPECT_EQ(start->timecode.to_string(), "10:00:00;01");
   std::vector<float> back = read_audio_samples(path("take.wav"));
   ASSERT_EQ(back.size(), samples.size());
-  for (std::size_t i = 0; i < samples.size(); ++i) ASSERT_NEAR(back[i], samples[i], 1.0 / (1 << 23)) << i;
+  for (std::size_t i = 0; i < samples.size(); ++i)
+    ASSERT_NEAR(back[i], samples[i], 1.0 / (1 << 23)) << i;
   EXPECT_TRUE(info.warnings.empty());
 }
 
@@ -192,7 +216,8 @@ TEST_F(AudioFiles, Rf64LayoutReadsBack) {
   EXPECT_EQ(info.bext->time_reference, 96000u);
   std::vector<float> back = read_audio_samples(path("big.wav"));
   ASSERT_EQ(back.size(), samples.size());
-  for (std::size_t i = 0; i < samples.size(); ++i) ASSERT_NEAR(back[i], samples[i], 1.0 / (1 << 15)) << i;
+  for (std::size_t i = 0; i < samples.size(); ++i)
+    ASSERT_NEAR(back[i], samples[i], 1.0 / (1 << 15)) << i;
 }
 
 TEST_F(AudioFiles, CueMarkersWithLabels) {
@@ -201,12 +226,17 @@ TEST_F(AudioFiles, CueMarkersWithLabels) {
   write_broadcast_wav(path("cues.wav"), samples, o);
   // Append a cue chunk with two points and their adtl labels, and fix the RIFF size.
   std::string bytes = read_file(path("cues.wav"));
-  auto u32 = [](std::uint32_t v) { return std::string{static_cast<char>(v), static_cast<char>(v >> 8), static_cast<char>(v >> 16), static_cast<char>(v >> 24)}; };
+  auto u32 = [](std::uint32_t v) {
+    return std::string{static_cast<char>(v), static_cast<char>(v >> 8), static_cast<char>(v >> 16),
+                       static_cast<char>(v >> 24)};
+  };
   std::string cue = "cue " + u32(4 + 2 * 24) + u32(2);
-  for (std::uint32_t id : {1u, 2u}) cue += u32(id) + u32(0) + "data" + u32(0) + u32(0) + u32(id == 1 ? 120 : 640);
+  for (std::uint32_t id : {1u, 2u})
+    cue += u32(id) + u32(0) + "data" + u32(0) + u32(0) + u32(id == 1 ? 120 : 640);
   std::string labl1 = "labl" + u32(4 + 6) + u32(1) + std::string("start\0", 6);
   std::string labl2 = "labl" + u32(4 + 4) + u32(2) + std::string("end\0", 4);
-  std::string list = "LIST" + u32(static_cast<std::uint32_t>(4 + labl1.size() + labl2.size())) + "adtl" + labl1 + labl2;
+  std::string list = "LIST" + u32(static_cast<std::uint32_t>(4 + labl1.size() + labl2.size())) +
+                     "adtl" + labl1 + labl2;
   bytes += cue + list;
   bytes.replace(4, 4, u32(static_cast<std::uint32_t>(bytes.size() - 8)));
   std::ofstream(path("cues.wav"), std::ios::binary) << bytes;
@@ -226,7 +256,8 @@ TEST_F(AudioFiles, DamagedAndForeignFiles) {
   std::ofstream(path("cut.wav"), std::ios::binary) << bytes.substr(0, bytes.size() / 2);
   AudioInfo cut = read_audio_info(path("cut.wav"));
   ASSERT_FALSE(cut.warnings.empty());
-  EXPECT_NE(cut.warnings.back().find("chunk 'data' at byte"), std::string::npos) << cut.warnings.back();
+  EXPECT_NE(cut.warnings.back().find("chunk 'data' at byte"), std::string::npos)
+      << cut.warnings.back();
   EXPECT_NE(cut.warnings.back().find("truncated"), std::string::npos);
   std::ofstream(path("notes.wav")) << "these are not samples";
   try {
@@ -242,8 +273,12 @@ TEST_F(AudioFiles, DamagedAndForeignFiles) {
   } catch (const Error& e) {
     EXPECT_EQ(e.code(), Errc::not_found);
   }
-  EXPECT_THROW(write_broadcast_wav(path("bad.wav"), tone(3, 1), BroadcastWavOptions{48000, 2, 24, {}, {}, false}), Error);
-  EXPECT_THROW(write_broadcast_wav(path("bad.wav"), tone(4, 1), BroadcastWavOptions{48000, 1, 12, {}, {}, false}), Error);
+  EXPECT_THROW(write_broadcast_wav(path("bad.wav"), tone(3, 1),
+                                   BroadcastWavOptions{48000, 2, 24, {}, {}, false}),
+               Error);
+  EXPECT_THROW(write_broadcast_wav(path("bad.wav"), tone(4, 1),
+                                   BroadcastWavOptions{48000, 1, 12, {}, {}, false}),
+               Error);
 }
 
 }  // namespace

@@ -14,11 +14,13 @@ namespace {
 
 const std::string kAssimp = "/usr/share/assimp/models/BVH/";
 
-#define REQUIRE_FILE(path) \
-  if (!std::filesystem::exists(path)) GTEST_SKIP() << (path) << " is absent (Debian's assimp-testmodels): skipped"
+#define REQUIRE_FILE(path)            \
+  if (!std::filesystem::exists(path)) \
+  GTEST_SKIP() << (path) << " is absent (Debian's assimp-testmodels): skipped"
 
 std::size_t count_end_sites(const BvhMotion& m) {
-  return static_cast<std::size_t>(std::count_if(m.joints.begin(), m.joints.end(), [](const BvhJoint& j) { return j.end_site; }));
+  return static_cast<std::size_t>(std::count_if(m.joints.begin(), m.joints.end(),
+                                                [](const BvhJoint& j) { return j.end_site; }));
 }
 
 TEST(Bvh, CmuAndBoxingCaptures) {
@@ -43,7 +45,9 @@ TEST(Bvh, CmuAndBoxingCaptures) {
   // Its header says 3069 frames, one fewer than it holds.
   ASSERT_EQ(boxing.warnings.size(), 1u);
   EXPECT_NE(boxing.warnings[0].find("'Frames: 3069' but the file holds 3070"), std::string::npos);
-  EXPECT_EQ(boxing.joints[1].channels, (std::vector<BvhChannel>{BvhChannel::z_rotation, BvhChannel::x_rotation, BvhChannel::y_rotation}));
+  EXPECT_EQ(boxing.joints[1].channels,
+            (std::vector<BvhChannel>{BvhChannel::z_rotation, BvhChannel::x_rotation,
+                                     BvhChannel::y_rotation}));
 }
 
 TEST(Bvh, RoundTripIsExact) {
@@ -69,8 +73,10 @@ TEST(Bvh, BonesKeepTheirLengthsThroughTheMotion) {
   for (std::size_t frame : {std::size_t{0}, m.frame_count / 2, m.frame_count - 1}) {
     forward_kinematics(m, frame, pose);
     for (std::size_t j = 1; j < m.joints.size(); ++j) {
-      double bone = (pose.positions[j] - pose.positions[static_cast<std::size_t>(m.joints[j].parent)]).norm();
-      EXPECT_NEAR(bone, m.joints[j].offset.norm(), 1e-9) << m.joints[j].name << " at frame " << frame;
+      double bone =
+          (pose.positions[j] - pose.positions[static_cast<std::size_t>(m.joints[j].parent)]).norm();
+      EXPECT_NEAR(bone, m.joints[j].offset.norm(), 1e-9)
+          << m.joints[j].name << " at frame " << frame;
     }
   }
   // The root follows its position channels.
@@ -88,27 +94,34 @@ TEST(Bvh, ForwardKinematicsOfATwoBoneArm) {
   ASSERT_EQ(arm.joints.size(), 3u);
   BvhPose pose = forward_kinematics(arm, 0);
   // Shoulder at (1,2,3), turned 90° about z: the arm points along +y.
-  EXPECT_TRUE(pose.positions[1].isApprox(Eigen::Vector3d(1, 12, 3), 1e-12)) << pose.positions[1].transpose();
-  EXPECT_TRUE(pose.positions[2].isApprox(Eigen::Vector3d(1, 17, 3), 1e-12)) << pose.positions[2].transpose();
+  EXPECT_TRUE(pose.positions[1].isApprox(Eigen::Vector3d(1, 12, 3), 1e-12))
+      << pose.positions[1].transpose();
+  EXPECT_TRUE(pose.positions[2].isApprox(Eigen::Vector3d(1, 17, 3), 1e-12))
+      << pose.positions[2].transpose();
   // Frame 2: only the elbow turns 90° about z.
   pose = forward_kinematics(arm, 1);
   EXPECT_TRUE(pose.positions[1].isApprox(Eigen::Vector3d(10, 0, 0), 1e-12));
-  EXPECT_TRUE(pose.positions[2].isApprox(Eigen::Vector3d(10, 5, 0), 1e-12)) << pose.positions[2].transpose();
+  EXPECT_TRUE(pose.positions[2].isApprox(Eigen::Vector3d(10, 5, 0), 1e-12))
+      << pose.positions[2].transpose();
   EXPECT_THROW(forward_kinematics(arm, 2), Error);
 }
 
 TEST(Bvh, RotationChannelsComposeInTheirListedOrder) {
   constexpr double k = std::numbers::pi / 180.0;
-  std::vector<BvhChannel> zxy = {BvhChannel::z_rotation, BvhChannel::x_rotation, BvhChannel::y_rotation};
+  std::vector<BvhChannel> zxy = {BvhChannel::z_rotation, BvhChannel::x_rotation,
+                                 BvhChannel::y_rotation};
   std::vector<double> angles = {30, 45, 60};
   Eigen::Matrix3d expected = (Eigen::AngleAxisd(30 * k, Eigen::Vector3d::UnitZ()) *
                               Eigen::AngleAxisd(45 * k, Eigen::Vector3d::UnitX()) *
-                              Eigen::AngleAxisd(60 * k, Eigen::Vector3d::UnitY())).toRotationMatrix();
+                              Eigen::AngleAxisd(60 * k, Eigen::Vector3d::UnitY()))
+                                 .toRotationMatrix();
   EXPECT_TRUE(bvh_rotation(zxy, angles).toRotationMatrix().isApprox(expected, 1e-12));
-  std::vector<BvhChannel> xyz = {BvhChannel::x_rotation, BvhChannel::y_rotation, BvhChannel::z_rotation};
+  std::vector<BvhChannel> xyz = {BvhChannel::x_rotation, BvhChannel::y_rotation,
+                                 BvhChannel::z_rotation};
   Eigen::Matrix3d other = (Eigen::AngleAxisd(30 * k, Eigen::Vector3d::UnitX()) *
                            Eigen::AngleAxisd(45 * k, Eigen::Vector3d::UnitY()) *
-                           Eigen::AngleAxisd(60 * k, Eigen::Vector3d::UnitZ())).toRotationMatrix();
+                           Eigen::AngleAxisd(60 * k, Eigen::Vector3d::UnitZ()))
+                              .toRotationMatrix();
   EXPECT_TRUE(bvh_rotation(xyz, angles).toRotationMatrix().isApprox(other, 1e-12));
   EXPECT_FALSE(expected.isApprox(other, 1e-3)) << "the order matters";
 }
@@ -137,21 +150,38 @@ TEST_P(BvhMalformed, NamesLineAndColumn) {
   }
 }
 
-
 INSTANTIATE_TEST_SUITE_P(
     Rows, BvhMalformed,
     ::testing::Values(
         BadBvh{"not bvh", "hello", 1, 1, "expected 'HIERARCHY'"},
         BadBvh{"no root", "HIERARCHY\nMOTION\n", 2, 1, "expected ROOT"},
-        BadBvh{"bad channel", "HIERARCHY\nROOT Hips\n{\n OFFSET 0 0 0\n CHANNELS 1 Wrotation\n}\n", 5, 13, "'Wrotation' is not a channel"},
-        BadBvh{"too many channels", "HIERARCHY\nROOT Hips\n{\n OFFSET 0 0 0\n CHANNELS 9\n}\n", 5, 11, "at most 6"},
-        BadBvh{"unclosed", "HIERARCHY\nROOT Hips\n{\n OFFSET 0 0 0\n", 5, 1, "found 'the end of the file'"},
-        BadBvh{"bad offset", "HIERARCHY\nROOT Hips\n{\n OFFSET 0 x 0\n}\n", 4, 11, "expected a number for an OFFSET"},
-        BadBvh{"short frame", "HIERARCHY\nROOT Hips\n{\n OFFSET 0 0 0\n CHANNELS 3 Xposition Yposition Zposition\n}\nMOTION\nFrames: 2\nFrame Time: 0.1\n1 2 3\n4 5\n", 11, 1, "frame 2 has 2 of its 3 values"},
-        BadBvh{"missing frames", "HIERARCHY\nROOT Hips\n{\n OFFSET 0 0 0\n CHANNELS 3 Xposition Yposition Zposition\n}\nMOTION\nFrames: 3\nFrame Time: 0.1\n1 2 3\n4 5 6\n", 12, 1, "'Frames: 3' but the file holds 2"},
-        BadBvh{"stray value", "HIERARCHY\nROOT Hips\n{\n OFFSET 0 0 0\n CHANNELS 3 Xposition Yposition Zposition\n}\nMOTION\nFrames: 1\nFrame Time: 0.1\n1 2 3 4\n", 10, 7, "frame 2 has 1 of its 3 values"},
-        BadBvh{"garbage value", "HIERARCHY\nROOT Hips\n{\n OFFSET 0 0 0\n CHANNELS 3 Xposition Yposition Zposition\n}\nMOTION\nFrames: 1\nFrame Time: 0.1\n1 two 3\n", 10, 3, "expected a number in frame 1"},
-        BadBvh{"zero frame time", "HIERARCHY\nROOT Hips\n{\n OFFSET 0 0 0\n}\nMOTION\nFrames: 0\nFrame Time: 0\n", 8, 13, "is not positive"}),
+        BadBvh{"bad channel", "HIERARCHY\nROOT Hips\n{\n OFFSET 0 0 0\n CHANNELS 1 Wrotation\n}\n",
+               5, 13, "'Wrotation' is not a channel"},
+        BadBvh{"too many channels", "HIERARCHY\nROOT Hips\n{\n OFFSET 0 0 0\n CHANNELS 9\n}\n", 5,
+               11, "at most 6"},
+        BadBvh{"unclosed", "HIERARCHY\nROOT Hips\n{\n OFFSET 0 0 0\n", 5, 1,
+               "found 'the end of the file'"},
+        BadBvh{"bad offset", "HIERARCHY\nROOT Hips\n{\n OFFSET 0 x 0\n}\n", 4, 11,
+               "expected a number for an OFFSET"},
+        BadBvh{"short frame",
+               "HIERARCHY\nROOT Hips\n{\n OFFSET 0 0 0\n CHANNELS 3 Xposition Yposition "
+               "Zposition\n}\nMOTION\nFrames: 2\nFrame Time: 0.1\n1 2 3\n4 5\n",
+               11, 1, "frame 2 has 2 of its 3 values"},
+        BadBvh{"missing frames",
+               "HIERARCHY\nROOT Hips\n{\n OFFSET 0 0 0\n CHANNELS 3 Xposition Yposition "
+               "Zposition\n}\nMOTION\nFrames: 3\nFrame Time: 0.1\n1 2 3\n4 5 6\n",
+               12, 1, "'Frames: 3' but the file holds 2"},
+        BadBvh{"stray value",
+               "HIERARCHY\nROOT Hips\n{\n OFFSET 0 0 0\n CHANNELS 3 Xposition Yposition "
+               "Zposition\n}\nMOTION\nFrames: 1\nFrame Time: 0.1\n1 2 3 4\n",
+               10, 7, "frame 2 has 1 of its 3 values"},
+        BadBvh{"garbage value",
+               "HIERARCHY\nROOT Hips\n{\n OFFSET 0 0 0\n CHANNELS 3 Xposition Yposition "
+               "Zposition\n}\nMOTION\nFrames: 1\nFrame Time: 0.1\n1 two 3\n",
+               10, 3, "expected a number in frame 1"},
+        BadBvh{"zero frame time",
+               "HIERARCHY\nROOT Hips\n{\n OFFSET 0 0 0\n}\nMOTION\nFrames: 0\nFrame Time: 0\n", 8,
+               13, "is not positive"}),
     [](const ::testing::TestParamInfo<BadBvh>& row) {
       std::string name = row.param.name;
       for (char& c : name) c = std::isalnum(static_cast<unsigned char>(c)) ? c : '_';

@@ -18,16 +18,19 @@ namespace {
 const std::string kShared = SWH_SHARED_FIXTURES "/c3d/";
 const std::string kDart = "/usr/share/doc/dart/data/c3d/";
 
-#define REQUIRE_FILE(path)                                                                   \
-  if (!std::filesystem::exists(path)) GTEST_SKIP() << (path) << " is absent (../shared/fixtures " \
-                                                                "or Debian's dart-doc): skipped"
+#define REQUIRE_FILE(path)                          \
+  if (!std::filesystem::exists(path))               \
+  GTEST_SKIP() << (path)                            \
+               << " is absent (../shared/fixtures " \
+                  "or Debian's dart-doc): skipped"
 
 std::vector<std::uint8_t> bytes_of(const std::string& path) {
   std::string text = read_file(path);
   return std::vector<std::uint8_t>(text.begin(), text.end());
 }
 
-void expect_same_data(const C3dFile& a, const C3dFile& b, double tolerance, const std::string& what) {
+void expect_same_data(const C3dFile& a, const C3dFile& b, double tolerance,
+                      const std::string& what) {
   ASSERT_EQ(a.point_count(), b.point_count()) << what;
   ASSERT_EQ(a.frame_count, b.frame_count) << what;
   ASSERT_EQ(a.analog_channel_count(), b.analog_channel_count()) << what;
@@ -38,12 +41,16 @@ void expect_same_data(const C3dFile& a, const C3dFile& b, double tolerance, cons
   for (std::size_t i = 0; i < a.residuals.size(); ++i) {
     if ((a.residuals[i] < 0) != (b.residuals[i] < 0)) ++validity_differs;
     if (a.residuals[i] < 0 || b.residuals[i] < 0) continue;
-    for (int k = 0; k < 3; ++k) worst = std::max(worst, static_cast<double>(std::fabs(a.positions[3 * i + k] - b.positions[3 * i + k])));
+    for (int k = 0; k < 3; ++k)
+      worst = std::max(
+          worst, static_cast<double>(std::fabs(a.positions[3 * i + k] - b.positions[3 * i + k])));
   }
   EXPECT_EQ(validity_differs, 0u) << what;
   EXPECT_LE(worst, tolerance) << what;
   double worst_analog = 0;
-  for (std::size_t i = 0; i < a.analog.size(); ++i) worst_analog = std::max(worst_analog, static_cast<double>(std::fabs(a.analog[i] - b.analog[i])));
+  for (std::size_t i = 0; i < a.analog.size(); ++i)
+    worst_analog =
+        std::max(worst_analog, static_cast<double>(std::fabs(a.analog[i] - b.analog[i])));
   EXPECT_LE(worst_analog, 1e-3) << what;
 }
 
@@ -89,7 +96,8 @@ TEST(C3d, SecondSixWaySet) {
   EXPECT_EQ(reference.frame_count, 89);
   EXPECT_EQ(reference.analog_channel_count(), 16u);
   EXPECT_DOUBLE_EQ(reference.analog_rate, 200.0);
-  for (const char* name : {"pc_int.c3d", "sgi_int.c3d", "sgi_real.c3d", "dec_int.c3d", "dec_real.c3d"}) {
+  for (const char* name :
+       {"pc_int.c3d", "sgi_int.c3d", "sgi_real.c3d", "dec_int.c3d", "dec_real.c3d"}) {
     C3dFile f = read_c3d(kShared + name);
     // The float files hold values the integer files round to one unit of POINT:SCALE.
     expect_same_data(reference, f, std::fabs(reference.point_scale) + 1e-3, name);
@@ -163,7 +171,8 @@ TEST(C3d, RoundTripsThroughEveryProcessorAndStorage) {
   C3dFile original = read_c3d(kShared + "Eb015pi.c3d");
   for (C3dProcessor processor : {C3dProcessor::intel, C3dProcessor::dec, C3dProcessor::mips}) {
     for (C3dStorage storage : {C3dStorage::integer, C3dStorage::real}) {
-      std::string what = std::string(c3d_processor_name(processor)) + (storage == C3dStorage::real ? " real" : " integer");
+      std::string what = std::string(c3d_processor_name(processor)) +
+                         (storage == C3dStorage::real ? " real" : " integer");
       std::vector<std::uint8_t> bytes = write_c3d(original, {processor, storage, 0});
       C3dFile again = parse_c3d(bytes, what);
       EXPECT_EQ(again.processor, processor) << what;
@@ -180,7 +189,10 @@ TEST(C3d, RoundTripsThroughEveryProcessorAndStorage) {
         ASSERT_NE(copy, nullptr) << what << " lost " << p.group << ":" << p.name;
         if (p.group != "POINT" && p.group != "ANALOG") {
           EXPECT_EQ(copy->strings, p.strings) << p.group << ":" << p.name;
-          EXPECT_EQ(copy->numbers.size(), p.numbers.size()) << p.group << ":" << p.name;
+          EXPECT_EQ(copy->numbers, p.numbers) << p.group << ":" << p.name;
+          EXPECT_EQ(copy->dimensions, p.dimensions) << p.group << ":" << p.name;
+          EXPECT_EQ(copy->description, p.description) << p.group << ":" << p.name;
+          EXPECT_EQ(copy->locked, p.locked) << p.group << ":" << p.name;
         }
       }
       // Writing the read-back file again gives the same bytes.
@@ -201,7 +213,8 @@ C3dFile synthetic(std::size_t points, std::int64_t frames, std::int64_t first_fr
   f.positions.resize(static_cast<std::size_t>(frames) * points * 3);
   f.residuals.assign(static_cast<std::size_t>(frames) * points, 5);  // 0.5 mm
   f.camera_masks.assign(static_cast<std::size_t>(frames) * points, 0x15);
-  for (std::size_t i = 0; i < f.positions.size(); ++i) f.positions[i] = static_cast<float>(std::sin(0.001 * static_cast<double>(i)) * 1000.0);
+  for (std::size_t i = 0; i < f.positions.size(); ++i)
+    f.positions[i] = static_cast<float>(std::sin(0.001 * static_cast<double>(i)) * 1000.0);
   f.residuals[1] = -1;  // one occluded point, whose coordinates C3D stores as zeros
   for (int k = 0; k < 3; ++k) f.positions[3 + static_cast<std::size_t>(k)] = 0;
   return f;
@@ -209,7 +222,8 @@ C3dFile synthetic(std::size_t points, std::int64_t frames, std::int64_t first_fr
 
 TEST(C3d, MoreThan65535FramesAnd255PointsAndALateFirstFrame) {
   C3dFile longer = synthetic(2, 70000, 5);
-  C3dFile read_back = parse_c3d(write_c3d(longer, {C3dProcessor::intel, C3dStorage::real, 0}), "long");
+  C3dFile read_back =
+      parse_c3d(write_c3d(longer, {C3dProcessor::intel, C3dStorage::real, 0}), "long");
   EXPECT_EQ(read_back.frame_count, 70000);
   EXPECT_EQ(read_back.first_frame, 5);
   EXPECT_EQ(read_back.positions, longer.positions);
@@ -220,10 +234,90 @@ TEST(C3d, MoreThan65535FramesAnd255PointsAndALateFirstFrame) {
   EXPECT_FLOAT_EQ(read_back.residual(0, 1), -1.0f);
 
   C3dFile wide = synthetic(300, 3, 1);
-  C3dFile wide_back = parse_c3d(write_c3d(wide, {C3dProcessor::mips, C3dStorage::integer, 0}), "wide");
+  C3dFile wide_back =
+      parse_c3d(write_c3d(wide, {C3dProcessor::mips, C3dStorage::integer, 0}), "wide");
   EXPECT_EQ(wide_back.point_labels, wide.point_labels);
   EXPECT_NE(wide_back.parameter("POINT", "LABELS2"), nullptr);
   expect_same_data(wide, wide_back, 1000.0 / 32000.0, "wide");
+}
+
+TEST(C3d, AnalogBeyond255ChannelsSignedAndUnsigned) {
+  C3dFile f = synthetic(1, 4, 1);
+  const std::size_t channels = 300;
+  f.analog_samples_per_frame = 2;
+  f.analog_rate = 240;
+  for (std::size_t c = 0; c < channels; ++c) {
+    f.analog_labels.push_back("EMG" + std::to_string(c));
+    f.analog_units.push_back("V");
+    f.analog_descriptions.push_back("");
+    f.analog_offsets.push_back(c % 2 ? 2048 : 0);
+    f.analog_scales.push_back(0.001 * static_cast<double>(c + 1));
+  }
+  f.analog.resize(4 * 2 * channels);
+  for (std::size_t i = 0; i < f.analog.size(); ++i) {
+    std::size_t c = i % channels;
+    f.analog[i] = static_cast<float>((static_cast<double>(i % 50) - 25.0) *
+                                     f.analog_scales[c]);  // whole raw steps
+  }
+  for (bool unsigned_format : {false, true}) {
+    f.analog_unsigned = unsigned_format;
+    for (C3dStorage storage : {C3dStorage::integer, C3dStorage::real}) {
+      C3dFile back = parse_c3d(write_c3d(f, {C3dProcessor::intel, storage, 0}), "analog");
+      ASSERT_EQ(back.analog_channel_count(), channels);
+      EXPECT_EQ(back.analog_labels, f.analog_labels);
+      EXPECT_EQ(back.analog_unsigned, unsigned_format);
+      EXPECT_NE(back.parameter("ANALOG", "LABELS2"), nullptr);
+      EXPECT_NE(back.parameter("ANALOG", "SCALE2"), nullptr);
+      ASSERT_EQ(back.analog.size(), f.analog.size());
+      for (std::size_t i = 0; i < f.analog.size(); ++i) {
+        // Unsigned storage cannot hold the negative raw values of the offset-free channels.
+        bool representable = !unsigned_format || f.analog_offsets[i % channels] > 0;
+        if (representable) {
+          ASSERT_NEAR(back.analog[i], f.analog[i], 1e-4) << i;
+        }
+      }
+    }
+  }
+}
+
+TEST(C3d, ParametersOfEveryTypeDimensionAndLock) {
+  C3dFile f = synthetic(1, 2, 1);
+  f.groups.push_back({7, "SWH", "made by the tests", true});
+  C3dParameter bytes;
+  bytes.group = "SWH";
+  bytes.name = "CUBE";
+  bytes.type = C3dParameter::Type::byte;
+  bytes.dimensions = {2, 3, 2};
+  for (int i = 0; i < 12; ++i) bytes.numbers.push_back(200 + i);
+  bytes.locked = true;
+  bytes.description = "a locked 2×3×2 byte array";
+  C3dParameter words;
+  words.group = "SWH";
+  words.name = "NAMES";
+  words.type = C3dParameter::Type::character;
+  words.dimensions = {5, 2};
+  words.strings = {"ALPHA", "BETA"};
+  C3dParameter real;
+  real.group = "SWH";
+  real.name = "GAIN";
+  real.type = C3dParameter::Type::real;
+  real.numbers = {-2.5};
+  f.parameters = {bytes, words, real};
+  for (C3dProcessor processor : {C3dProcessor::intel, C3dProcessor::dec, C3dProcessor::mips}) {
+    C3dFile back = parse_c3d(write_c3d(f, {processor, C3dStorage::real, 0}), "params");
+    const C3dParameter* cube = back.parameter("SWH", "CUBE");
+    ASSERT_NE(cube, nullptr);
+    EXPECT_EQ(cube->numbers, bytes.numbers);
+    EXPECT_EQ(cube->dimensions, bytes.dimensions);
+    EXPECT_TRUE(cube->locked);
+    EXPECT_EQ(cube->description, bytes.description);
+    EXPECT_EQ(back.parameter("SWH", "NAMES")->strings, words.strings);
+    EXPECT_DOUBLE_EQ(back.parameter("SWH", "GAIN")->number(), -2.5);
+    bool group_locked = false;
+    for (const C3dGroup& g : back.groups)
+      group_locked |= g.name == "SWH" && g.locked && g.description == "made by the tests";
+    EXPECT_TRUE(group_locked);
+  }
 }
 
 TEST(C3d, RefusesIntegerScaleTooFineForTheData) {
@@ -276,19 +370,22 @@ INSTANTIATE_TEST_SUITE_P(
     });
 
 TEST(C3d, OversizedCountIsCheckedBeforeAnythingIsAllocated) {
-  std::vector<std::uint8_t> bytes = write_c3d(synthetic(2, 10, 1), {C3dProcessor::intel, C3dStorage::real, 0});
+  std::vector<std::uint8_t> bytes =
+      write_c3d(synthetic(2, 10, 1), {C3dProcessor::intel, C3dStorage::real, 0});
   // Find POINT:USED (name length 4, "USED") and claim 30000 points.
   const std::string used = "USED";
   auto it = std::search(bytes.begin() + 512, bytes.end(), used.begin(), used.end());
   ASSERT_NE(it, bytes.end());
-  std::size_t value = static_cast<std::size_t>(it - bytes.begin()) + 4 + 2 + 2;  // link, type, dimensions
+  std::size_t value =
+      static_cast<std::size_t>(it - bytes.begin()) + 4 + 2 + 2;  // link, type, dimensions
   bytes[value] = 0x30;
   bytes[value + 1] = 0x75;
   try {
     parse_c3d(bytes, "oversized.c3d");
     FAIL();
   } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("of the 10 the file declares"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("of the 10 the file declares"), std::string::npos)
+        << e.what();
   }
 }
 
@@ -300,7 +397,8 @@ TEST(C3d, FloatResidualWordsOutOfRangeMarkOrClampTheirPoint) {
   std::size_t data = bytes.size() - 512;  // 2 frames × 2 points × 16 bytes fit in the last block
   auto put = [&](std::size_t at, float value) {
     std::uint32_t bits = std::bit_cast<std::uint32_t>(value);
-    for (int i = 0; i < 4; ++i) bytes[at + static_cast<std::size_t>(i)] = static_cast<std::uint8_t>(bits >> (8 * i));
+    for (int i = 0; i < 4; ++i)
+      bytes[at + static_cast<std::size_t>(i)] = static_cast<std::uint8_t>(bits >> (8 * i));
   };
   put(data + 12, 3.3e9f);
   put(data + 28, std::nanf(""));
@@ -320,7 +418,8 @@ TEST(C3d, ReadingIntoAnExistingFileReusesItsMemory) {
   C3dFile fresh = read_c3d(kShared + "Eb015vr.c3d");
   EXPECT_EQ(take.positions, fresh.positions);
   EXPECT_EQ(take.point_labels, fresh.point_labels);
-  EXPECT_EQ(take.parameters.size(), fresh.parameters.size()) << "nothing of the earlier take remains";
+  EXPECT_EQ(take.parameters.size(), fresh.parameters.size())
+      << "nothing of the earlier take remains";
   EXPECT_EQ(take.events.size(), fresh.events.size());
   EXPECT_EQ(take.analog, fresh.analog);
 }

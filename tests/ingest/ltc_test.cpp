@@ -14,7 +14,9 @@
 
 namespace swh {
 // Names parameterised tests by the rate rather than by its bytes.
-void PrintTo(const FrameRate& rate, std::ostream* out) { *out << rate.name(); }
+void PrintTo(const FrameRate& rate, std::ostream* out) {
+  *out << rate.name();
+}
 }  // namespace swh
 
 namespace swh::ingest {
@@ -37,9 +39,11 @@ std::vector<Expected> expected_frames() {
 }
 
 TEST(Ltc, LibltcTestRecordingDecodesToItsPublishedFrames) {
-  if (!std::filesystem::exists(kLtc + "timecode.raw")) GTEST_SKIP() << "../shared/fixtures is absent: skipped";
+  if (!std::filesystem::exists(kLtc + "timecode.raw"))
+    GTEST_SKIP() << "../shared/fixtures is absent: skipped";
   std::ifstream in(kLtc + "timecode.raw", std::ios::binary);
-  std::vector<std::uint8_t> raw((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::vector<std::uint8_t> raw((std::istreambuf_iterator<char>(in)),
+                                std::istreambuf_iterator<char>());
   std::vector<Expected> expected = expected_frames();
   ASSERT_EQ(expected.size(), 47u);
   // 882 samples per frame at 25 fps: the recording's rate is 22050 Hz.
@@ -58,10 +62,12 @@ TEST(Ltc, LibltcTestRecordingDecodesToItsPublishedFrames) {
   EXPECT_TRUE(track.events.empty());
   // The same audio as floats decodes to the same frames.
   std::vector<float> as_float(raw.size());
-  for (std::size_t i = 0; i < raw.size(); ++i) as_float[i] = (static_cast<float>(raw[i]) - 128.0f) / 127.0f;
+  for (std::size_t i = 0; i < raw.size(); ++i)
+    as_float[i] = (static_cast<float>(raw[i]) - 128.0f) / 127.0f;
   LtcTrack from_float = decode_ltc(as_float, 22050);
   ASSERT_EQ(from_float.frames.size(), expected.size());
-  for (std::size_t i = 0; i < expected.size(); ++i) EXPECT_LE(std::llabs(from_float.frames[i].first_sample - expected[i].first), 2) << i;
+  for (std::size_t i = 0; i < expected.size(); ++i)
+    EXPECT_LE(std::llabs(from_float.frames[i].first_sample - expected[i].first), 2) << i;
 }
 
 class LtcRates : public ::testing::TestWithParam<FrameRate> {};
@@ -79,7 +85,11 @@ TEST_P(LtcRates, EncodeDecodeAndDetect) {
   for (std::size_t i = 0; i < track.frames.size(); ++i) {
     EXPECT_EQ(track.frames[i].timecode, add_frames(start, static_cast<std::int64_t>(i))) << i;
     // Each frame begins where its video frame does, within a few samples.
-    EXPECT_NEAR(static_cast<double>(track.frames[i].first_sample), static_cast<double>(first_sample_of_frame(static_cast<std::int64_t>(i), rate, sample_rate)), 12.0) << i;
+    EXPECT_NEAR(
+        static_cast<double>(track.frames[i].first_sample),
+        static_cast<double>(first_sample_of_frame(static_cast<std::int64_t>(i), rate, sample_rate)),
+        12.0)
+        << i;
   }
   std::optional<double> at_start = track.frame_at_sample(0);
   ASSERT_TRUE(at_start.has_value());
@@ -89,10 +99,12 @@ TEST_P(LtcRates, EncodeDecodeAndDetect) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Rates, LtcRates,
-                         ::testing::Values(rates::fps23_976, rates::fps24, rates::fps25, rates::fps29_97_df, rates::fps29_97_ndf, rates::fps30),
+                         ::testing::Values(rates::fps23_976, rates::fps24, rates::fps25,
+                                           rates::fps29_97_df, rates::fps29_97_ndf, rates::fps30),
                          [](const ::testing::TestParamInfo<FrameRate>& row) {
                            std::string name = row.param.name();
-                           for (char& c : name) c = std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+                           for (char& c : name)
+                             c = std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
                            return name;
                          });
 
@@ -105,15 +117,19 @@ TEST(Ltc, ReportsDropoutsJumpsAndReversePlay) {
   LtcTrack gap = decode_ltc(audio, sr);
   ASSERT_EQ(gap.events.size(), 1u);
   EXPECT_EQ(gap.events[0].kind, LtcEvent::Kind::dropout);
-  EXPECT_NE(gap.events[0].description.find("no LTC from 1.600 s to 2.120 s"), std::string::npos) << gap.events[0].description;
-  for (const LtcFrame& f : gap.frames) EXPECT_LE(f.last_sample - f.first_sample + 1, 1921) << f.timecode.to_string();
+  EXPECT_NE(gap.events[0].description.find("no LTC from 1.600 s to 2.120 s"), std::string::npos)
+      << gap.events[0].description;
+  for (const LtcFrame& f : gap.frames)
+    EXPECT_LE(f.last_sample - f.first_sample + 1, 1921) << f.timecode.to_string();
   // Two recordings spliced: the labels jump.
   std::vector<float> spliced = encode_ltc(a, 50, sr);
   std::vector<float> later = encode_ltc(Timecode::parse("10:05:00:00", rates::fps25), 50, sr);
   spliced.insert(spliced.end(), later.begin(), later.end());
   LtcTrack jump = decode_ltc(spliced, sr);
   bool jumped = false;
-  for (const LtcEvent& e : jump.events) jumped |= e.kind == LtcEvent::Kind::jump && e.description.find("to 10:05:00:00") != std::string::npos;
+  for (const LtcEvent& e : jump.events)
+    jumped |=
+        e.kind == LtcEvent::Kind::jump && e.description.find("to 10:05:00:00") != std::string::npos;
   EXPECT_TRUE(jumped);
   // Played backwards: frames are read in reverse and count down.
   std::vector<float> backwards(audio.rbegin(), audio.rend());
@@ -121,7 +137,8 @@ TEST(Ltc, ReportsDropoutsJumpsAndReversePlay) {
   LtcTrack reversed = decode_ltc(std::vector<float>(backwards), sr);
   ASSERT_FALSE(reversed.frames.empty());
   EXPECT_TRUE(reversed.frames[0].reverse);
-  EXPECT_GT(reversed.frames[0].timecode.frame_count(), reversed.frames.back().timecode.frame_count());
+  EXPECT_GT(reversed.frames[0].timecode.frame_count(),
+            reversed.frames.back().timecode.frame_count());
   EXPECT_FALSE(reverse.frames[0].reverse);
 }
 

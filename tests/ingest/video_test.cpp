@@ -18,15 +18,26 @@ class Video : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     if (std::system("command -v ffmpeg >/dev/null 2>&1") != 0) return;
-    dir_ = new std::filesystem::path(std::filesystem::temp_directory_path() / ("swh_video_" + std::to_string(::getpid())));
+    dir_ = new std::filesystem::path(std::filesystem::temp_directory_path() /
+                                     ("swh_video_" + std::to_string(::getpid())));
     std::filesystem::create_directories(*dir_);
     auto make = [](const std::string& args, const std::string& name) {
-      std::string command = "ffmpeg -hide_banner -loglevel error -y " + args + " '" + (*dir_ / name).string() + "'";
+      std::string command =
+          "ffmpeg -hide_banner -loglevel error -y " + args + " '" + (*dir_ / name).string() + "'";
       EXPECT_EQ(std::system(command.c_str()), 0) << command;
     };
-    make("-f lavfi -i testsrc=size=160x120:rate=25 -f lavfi -i sine=frequency=440:sample_rate=48000 -t 2 -timecode 10:00:00:00 -c:v mpeg4 -c:a pcm_s16le", "tmcd.mov");
-    make("-f lavfi -i testsrc=size=720x576:rate=25 -f lavfi -i sine=frequency=1000:sample_rate=48000 -t 1 -timecode 22:59:59:20 -target pal-dv", "pal.dv");
-    make("-f lavfi -i testsrc=size=720x480:rate=30000/1001 -t 1 -timecode '00:00:59;20' -target ntsc-dv", "ntsc.dv");
+    make(
+        "-f lavfi -i testsrc=size=160x120:rate=25 -f lavfi -i sine=frequency=440:sample_rate=48000 "
+        "-t 2 -timecode 10:00:00:00 -c:v mpeg4 -c:a pcm_s16le",
+        "tmcd.mov");
+    make(
+        "-f lavfi -i testsrc=size=720x576:rate=25 -f lavfi -i "
+        "sine=frequency=1000:sample_rate=48000 -t 1 -timecode 22:59:59:20 -target pal-dv",
+        "pal.dv");
+    make(
+        "-f lavfi -i testsrc=size=720x480:rate=30000/1001 -t 1 -timecode '00:00:59;20' -target "
+        "ntsc-dv",
+        "ntsc.dv");
     make("-f lavfi -i testsrc=size=160x120:rate=30 -t 1 -c:v mpeg4", "plain.mp4");
   }
   static void TearDownTestSuite() {
@@ -63,7 +74,8 @@ TEST_F(Video, DvPacksInEveryFrameAcrossMidnightAndDroppedLabels) {
   ASSERT_EQ(pal_frames.frames.size(), 25u);
   EXPECT_EQ(pal_frames.missing, 0u);
   for (std::size_t i = 0; i < pal_frames.frames.size(); ++i) {
-    EXPECT_EQ(pal_frames.frames[i], add_frames(pal_frames.frames[0], static_cast<std::int64_t>(i))) << i;
+    EXPECT_EQ(pal_frames.frames[i], add_frames(pal_frames.frames[0], static_cast<std::int64_t>(i)))
+        << i;
   }
   EXPECT_EQ(pal_frames.frames[5].to_string(), "23:00:00:00");
   // NTSC drop-frame: from 00:00:59;29 the next label is 00:01:00;02.
@@ -72,7 +84,8 @@ TEST_F(Video, DvPacksInEveryFrameAcrossMidnightAndDroppedLabels) {
   EXPECT_TRUE(ntsc.frames[0].rate.drop_frame);
   EXPECT_EQ(ntsc.frames[9].to_string(), "00:00:59;29");
   EXPECT_EQ(ntsc.frames[10].to_string(), "00:01:00;02");
-  for (std::size_t i = 0; i < ntsc.frames.size(); ++i) EXPECT_EQ(ntsc.frames[i], add_frames(ntsc.frames[0], static_cast<std::int64_t>(i)));
+  for (std::size_t i = 0; i < ntsc.frames.size(); ++i)
+    EXPECT_EQ(ntsc.frames[i], add_frames(ntsc.frames[0], static_cast<std::int64_t>(i)));
   EXPECT_THROW(read_dv_timecodes(file("tmcd.mov")), Error);
 }
 
@@ -88,7 +101,9 @@ TEST_F(Video, OwnAudioTrackForSync) {
     crossings += (audio.mono[i - 1] < 0) != (audio.mono[i] < 0);
   }
   EXPECT_NEAR(peak, 0.125, 0.01);
-  EXPECT_NEAR(static_cast<double>(crossings) / 2.0 / (static_cast<double>(audio.mono.size()) / 48000.0), 440.0, 2.0);
+  EXPECT_NEAR(
+      static_cast<double>(crossings) / 2.0 / (static_cast<double>(audio.mono.size()) / 48000.0),
+      440.0, 2.0);
   EXPECT_THROW(read_video_audio(file("plain.mp4")), Error);
 }
 
@@ -111,7 +126,8 @@ TEST_F(Video, FramesComeWithFrameAccurateTimes) {
 TEST_F(Video, NoTimecodeAndNotAVideo) {
   VideoInfo plain = read_video_info(file("plain.mp4"));
   EXPECT_FALSE(plain.start_timecode().has_value());
-  EXPECT_EQ(plain.timecode_problem(), "the file records no timecode: no tmcd track, no timecode tag, no DV timecode pack");
+  EXPECT_EQ(plain.timecode_problem(),
+            "the file records no timecode: no tmcd track, no timecode tag, no DV timecode pack");
   std::string notes = file("notes.mov");
   std::ofstream(notes) << "not a video";
   EXPECT_THROW(read_video_info(notes), Error);
