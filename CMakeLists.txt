@@ -51,6 +51,7 @@ add_subdirectory(align)
 add_subdirectory(prosody)
 add_subdirectory(db)
 add_subdirectory(synth)
+add_subdirectory(simulate)
 add_subdirectory(apps)
 
 enable_testing()

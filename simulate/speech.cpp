@@ -1,0 +1,260 @@
+// espeak-ng synthesis with word and phoneme events, resampled to 48 kHz with libsoxr.
+#include "simulate/speech.hpp"
+
+#include <espeak-ng/speak_lib.h>
+#include <soxr.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstring>
+#include <mutex>
+#include <random>
+#include <set>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "core/error.hpp"
+#include "core/text.hpp"
+
+namespace swh::simulate {
+namespace {
+
+// espeak-ng is one global engine (in each child process that speaks a line).
+std::mutex g_engine;
+int g_engine_rate = 0;
+
+struct Capture {
+  std::vector<short> samples;
+  struct Event {
+    bool word;
+    int text_position;  // 1-based character offset in the SSML, for words
+    std::string phone;
+    int sample;         // at the engine's rate
+  };
+  std::vector<Event> events;
+};
+
+int on_synth(short* wav, int count, espeak_EVENT* events) {
+  Capture* capture = static_cast<Capture*>(events->user_data);
+  if (wav != nullptr && count > 0) capture->samples.insert(capture->samples.end(), wav, wav + count);
+  for (espeak_EVENT* e = events; e->type != espeakEVENT_LIST_TERMINATED; ++e) {
+    // Words and phones are both placed by audio_position (ms), one time base for both.
+    int sample = static_cast<int>(static_cast<double>(e->audio_position) * g_engine_rate / 1000.0);
+    if (e->type == espeakEVENT_WORD) {
+      capture->events.push_back({true, e->text_position, {}, sample});
+    } else if (e->type == espeakEVENT_PHONEME) {
+      char name[9] = {};
+      std::memcpy(name, e->id.string, 8);
+      capture->events.push_back({false, 0, name, sample});
+    }
+  }
+  return 0;
+}
+
+// Runs in the child that speaks one line: every child starts its own engine.
+void start_engine() {
+  int rate = espeak_Initialize(AUDIO_OUTPUT_SYNCHRONOUS, 0, nullptr, espeakINITIALIZE_PHONEME_EVENTS | espeakINITIALIZE_DONT_EXIT);
+  if (rate <= 0) throw Error(Errc::unsupported, "espeak-ng cannot start", {}, "install espeak-ng and espeak-ng-data (scripts/bootstrap does)");
+  if (espeak_SetVoiceByName("en-us") != EE_OK && espeak_SetVoiceByName("en") != EE_OK) {
+    throw Error(Errc::unsupported, "espeak-ng has no English voice", {}, "install espeak-ng-data");
+  }
+  espeak_SetSynthCallback(on_synth);
+  g_engine_rate = rate;
+}
+
+std::string ssml_escape(const std::string& word) { return escape_markup(word); }
+
+void write_all(int fd, const void* data, std::size_t size) {
+  const char* p = static_cast<const char*>(data);
+  while (size > 0) {
+    ssize_t n = ::write(fd, p, size);
+    if (n <= 0) _exit(3);
+    p += n;
+    size -= static_cast<std::size_t>(n);
+  }
+}
+
+bool read_all(int fd, void* data, std::size_t size) {
+  char* p = static_cast<char*>(data);
+  while (size > 0) {
+    ssize_t n = ::read(fd, p, size);
+    if (n <= 0) return false;
+    p += n;
+    size -= static_cast<std::size_t>(n);
+  }
+  return true;
+}
+
+// espeak-ng carries state from one utterance to the next inside a process, so the same text
+// comes out differently the second time; only the first utterance after it starts repeats
+// exactly. Each line is therefore spoken by a fresh child process, which sends back the
+// samples and events through a pipe: the simulator stays deterministic for a seed.
+Capture synthesize_in_child(const std::string& ssml, const SpeechStyle& style) {
+  std::lock_guard<std::mutex> lock(g_engine);
+  int fds[2];
+  if (::pipe(fds) != 0) throw Error(Errc::io_error, "cannot create a pipe for espeak-ng");
+  pid_t child = ::fork();
+  if (child < 0) throw Error(Errc::io_error, "cannot start a process for espeak-ng");
+  if (child == 0) {
+    ::close(fds[0]);
+    Capture capture;
+    try {
+      start_engine();
+    } catch (...) {
+      _exit(2);
+    }
+    espeak_SetParameter(espeakRATE, style.words_per_minute, 0);
+    espeak_SetParameter(espeakPITCH, style.pitch, 0);
+    espeak_SetParameter(espeakRANGE, style.range, 0);
+    espeak_Synth(ssml.c_str(), ssml.size() + 1, 0, POS_CHARACTER, 0, espeakCHARS_UTF8 | espeakSSML, nullptr, &capture);
+    espeak_Synchronize();
+    std::uint64_t counts[3] = {static_cast<std::uint64_t>(g_engine_rate), capture.samples.size(), capture.events.size()};
+    write_all(fds[1], counts, sizeof counts);
+    write_all(fds[1], capture.samples.data(), capture.samples.size() * sizeof(short));
+    for (const Capture::Event& e : capture.events) {
+      char phone[8] = {};
+      std::memcpy(phone, e.phone.data(), std::min<std::size_t>(8, e.phone.size()));
+      std::int32_t fields[3] = {e.word ? 1 : 0, e.text_position, e.sample};
+      write_all(fds[1], fields, sizeof fields);
+      write_all(fds[1], phone, sizeof phone);
+    }
+    ::close(fds[1]);
+    _exit(0);
+  }
+  ::close(fds[1]);
+  Capture capture;
+  std::uint64_t counts[3] = {};
+  bool ok = read_all(fds[0], counts, sizeof counts) && counts[1] < (1u << 30) && counts[2] < (1u << 24);
+  if (ok) {
+    g_engine_rate = static_cast<int>(counts[0]);
+    capture.samples.resize(counts[1]);
+    ok = read_all(fds[0], capture.samples.data(), counts[1] * sizeof(short));
+    for (std::uint64_t i = 0; ok && i < counts[2]; ++i) {
+      std::int32_t fields[3];
+      char phone[9] = {};
+      ok = read_all(fds[0], fields, sizeof fields) && read_all(fds[0], phone, 8);
+      capture.events.push_back({fields[0] != 0, fields[1], phone, fields[2]});
+    }
+  }
+  ::close(fds[0]);
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  if (!ok || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+    throw Error(Errc::unsupported, "espeak-ng could not speak the line (exit status " + std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) + ")", {},
+                "install espeak-ng and espeak-ng-data with an English voice (scripts/bootstrap does)");
+  }
+  return capture;
+}
+
+bool is_pause(const std::string& phone) { return !phone.empty() && phone[0] == '_'; }
+
+}  // namespace
+
+SpeechStyle vary_style(std::uint64_t seed, int rendition) {
+  std::mt19937_64 rng(seed * 1000003u + static_cast<std::uint64_t>(rendition));
+  auto around = [&](int centre, int spread) { return centre - spread + static_cast<int>(rng() % static_cast<std::uint64_t>(2 * spread + 1)); };
+  SpeechStyle style;
+  style.words_per_minute = around(160, 20);
+  style.pitch = around(50, 10);
+  style.range = around(55, 15);
+  style.break_ms = around(350, 100);
+  return style;
+}
+
+int accent_position(const std::vector<std::string>& phrase) {
+  static const std::set<std::string> function_words = {
+      "a", "an", "the", "to", "of", "on", "in", "at", "by", "for", "with", "and", "or", "but",
+      "you", "i", "me", "we", "it", "he", "she", "they", "that", "this", "is", "are", "was",
+      "were", "be", "been", "do", "did", "so", "too", "still", "off", "up", "now", "then"};
+  for (int i = static_cast<int>(phrase.size()) - 1; i >= 0; --i) {
+    if (!function_words.contains(spoken_form(phrase[static_cast<std::size_t>(i)]))) return i;
+  }
+  return phrase.empty() ? 0 : static_cast<int>(phrase.size()) - 1;
+}
+
+SpeechRendition speak_line(const std::vector<std::vector<std::string>>& phrases, const SpeechStyle& style) {
+  SpeechRendition out;
+  out.style = style;
+  // SSML: each word's character offset is noted so that espeak-ng's word events can be matched
+  // to the script's words (its positions are 1-based, in characters of the text it is given).
+  std::string ssml = "<speak>";
+  std::vector<int> word_offsets;
+  for (std::size_t p = 0; p < phrases.size(); ++p) {
+    if (phrases[p].empty()) continue;
+    int accent = accent_position(phrases[p]);
+    SpokenPhrase phrase;
+    phrase.first_word = static_cast<int>(out.words.size());
+    phrase.word_count = static_cast<int>(phrases[p].size());
+    phrase.accent_word = phrase.first_word + accent;
+    out.phrases.push_back(phrase);
+    for (std::size_t w = 0; w < phrases[p].size(); ++w) {
+      bool accented = static_cast<int>(w) == accent;
+      if (accented) ssml += "<emphasis level=\"strong\">";
+      word_offsets.push_back(static_cast<int>(ssml.size()) + 1);
+      ssml += ssml_escape(phrases[p][w]);
+      if (accented) ssml += "</emphasis>";
+      ssml += " ";
+      out.words.push_back({phrases[p][w], 0, 0, static_cast<int>(out.phrases.size()) - 1, accented});
+    }
+    if (p + 1 < phrases.size()) ssml += "<break time=\"" + std::to_string(style.break_ms) + "ms\"/> ";
+  }
+  ssml += "</speak>";
+  if (out.words.empty()) throw Error(Errc::invalid_argument, "a line with no words to speak");
+
+  Capture capture = synthesize_in_child(ssml, style);
+  if (capture.samples.empty()) throw Error(Errc::unsupported, "espeak-ng produced no audio", {}, "check its installation");
+
+  // 16-bit samples at the engine's rate → floats at 48 kHz.
+  const double ratio = 48000.0 / g_engine_rate;
+  std::vector<float> source(capture.samples.size());
+  for (std::size_t i = 0; i < source.size(); ++i) source[i] = static_cast<float>(capture.samples[i]) / 32768.0f;
+  out.samples.resize(static_cast<std::size_t>(std::ceil(static_cast<double>(source.size()) * ratio)) + 16);
+  std::size_t produced = 0;
+  soxr_quality_spec_t quality = soxr_quality_spec(SOXR_HQ, 0);
+  // One thread: the same input must give the same samples, run after run.
+  soxr_runtime_spec_t runtime = soxr_runtime_spec(1);
+  soxr_error_t error = soxr_oneshot(g_engine_rate, 48000, 1, source.data(), source.size(), nullptr, out.samples.data(), out.samples.size(), &produced, nullptr, &quality, &runtime);
+  if (error) throw Error(Errc::unsupported, std::string("resampling failed: ") + error);
+  out.samples.resize(produced);
+  const double engine_rate = g_engine_rate;
+
+  // Word starts from the word events, in text order; ends where the next word (or a pause)
+  // begins. Phones belong to the word whose span holds them.
+  std::size_t next_word = 0;
+  int current_word = -1;
+  for (const Capture::Event& e : capture.events) {
+    double t = e.sample / engine_rate;
+    if (!out.phones.empty() && out.phones.back().end_s == 0) out.phones.back().end_s = t;  // any event ends the open phone
+    if (e.word) {
+      while (next_word < word_offsets.size() && word_offsets[next_word] < e.text_position) ++next_word;
+      if (next_word >= out.words.size()) continue;
+      current_word = static_cast<int>(next_word);
+      out.words[next_word].start_s = t;
+      ++next_word;
+    } else if (current_word >= 0) {
+      if (is_pause(e.phone)) continue;
+      out.phones.push_back({e.phone, t, 0, current_word});
+    }
+  }
+  double end = out.duration_s();
+  if (!out.phones.empty() && out.phones.back().end_s == 0) out.phones.back().end_s = end;
+  // A word ends with its last phone (the pause after it is not part of it), or where the next
+  // word begins if espeak-ng reported no phone for it.
+  for (std::size_t w = 0; w < out.words.size(); ++w) {
+    double end_of_phones = out.words[w].start_s;
+    for (const SpokenPhone& p : out.phones) {
+      if (p.word == static_cast<int>(w)) end_of_phones = std::max(end_of_phones, p.end_s);
+    }
+    double next_start = w + 1 < out.words.size() ? out.words[w + 1].start_s : end;
+    out.words[w].end_s = std::min(end_of_phones > out.words[w].start_s ? end_of_phones : next_start, next_start);
+  }
+  for (SpokenPhrase& p : out.phrases) {
+    p.start_s = out.words[static_cast<std::size_t>(p.first_word)].start_s;
+    p.end_s = out.words[static_cast<std::size_t>(p.first_word + p.word_count - 1)].end_s;
+  }
+  return out;
+}
+
+}  // namespace swh::simulate
