@@ -51,7 +51,10 @@ swh_add_test(synth_tests LIBS swh_synth SOURCES
   synth/time_warp_test.cpp
   synth/link_closure_test.cpp
 )
-swh_add_test(simulate_tests LIBS swh_simulate SOURCES simulate/speech_test.cpp)
+swh_add_test(simulate_tests LIBS swh_simulate SOURCES
+  simulate/session_test.cpp
+  simulate/speech_test.cpp
+)
 swh_add_test(cli_tests LIBS nlohmann_json::nlohmann_json SOURCES apps/cli_test.cpp)
 target_compile_definitions(cli_tests PRIVATE SWH_BINARY="$<TARGET_FILE:swh>")
 add_dependencies(cli_tests swh)

@@ -25,5 +25,6 @@ void print_json(const nlohmann::json& value);
 void add_timecode_command(CLI::App& app, GlobalOptions& options);  // swh_core
 void add_grammar_command(CLI::App& app, GlobalOptions& options);   // swh_author
 void add_probe_command(CLI::App& app, GlobalOptions& options);     // swh_ingest
+void add_simulate_command(CLI::App& app, GlobalOptions& options);  // swh_simulate
 
 }  // namespace swh::cli

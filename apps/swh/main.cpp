@@ -63,6 +63,7 @@ int main(int argc, char** argv) {
   swh::cli::add_timecode_command(app, options);
   swh::cli::add_grammar_command(app, options);
   swh::cli::add_probe_command(app, options);
+  swh::cli::add_simulate_command(app, options);
 
   try {
     app.parse(argc, argv);

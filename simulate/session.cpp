@@ -1,0 +1,136 @@
+// Performing a script take by take onto one timecode clock, with truth for every take.
+#include "simulate/session.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+#include <nlohmann/json.hpp>
+
+#include "author/grammar.hpp"
+#include "author/network.hpp"
+#include "author/script.hpp"
+#include "core/error.hpp"
+#include "core/file.hpp"
+#include "core/media_time.hpp"
+#include "core/sha256.hpp"
+#include "ingest/audio.hpp"
+#include "ingest/ltc.hpp"
+#include "simulate/speech.hpp"
+
+namespace swh::simulate {
+namespace {
+
+constexpr int kSampleRate = 48000;
+constexpr double kLeadIn_s = 1.0;   // recording starts before the performer speaks
+constexpr double kTail_s = 1.0;     // and runs on after
+constexpr double kBetweenTakes_s = 5.0;
+
+std::string take_name(int line, int take) {
+  char name[32];
+  std::snprintf(name, sizeof name, "S01_L%03d_T%02d", line, take);
+  return name;
+}
+
+}  // namespace
+
+SimulatedSession simulate_session(const SimulateOptions& options, const std::function<void(int, int)>& progress) {
+  std::string grammar_text = read_file(options.grammar);
+  author::Network network = author::compile_network(author::parse_grammar(grammar_text, options.grammar));
+  author::Script script = author::write_script(network, {options.renditions, options.seed});
+  std::error_code ec;
+  std::filesystem::create_directories(options.out, ec);
+  if (ec) {
+    ErrorPosition where;
+    where.source = options.out;
+    throw Error(Errc::io_error, "cannot create the session folder: " + ec.message(), where, "choose a writable place");
+  }
+  Timecode clock = Timecode::parse(options.start, options.rate);
+  SimulatedSession session;
+  nlohmann::json takes = nlohmann::json::array();
+  int total = static_cast<int>(script.lines.size());
+  int done = 0;
+  for (const author::ScriptLine& line : script.lines) {
+    // Renditions of a line are separate lines of the script; they are numbered as takes of it.
+    int take = 1;
+    for (const SimulatedTake& t : session.takes) {
+      if (author::path_text(network, script.lines[static_cast<std::size_t>(t.line - 1)].edges) == author::path_text(network, line.edges)) ++take;
+    }
+    std::vector<std::vector<std::string>> phrases;
+    std::vector<int> phrase_edges;
+    for (int e : line.edges) {
+      const author::Edge& edge = network.edges[static_cast<std::size_t>(e)];
+      if (edge.empty()) continue;
+      phrases.push_back(edge.words);
+      phrase_edges.push_back(e);
+    }
+    SpeechRendition speech = speak_line(phrases, vary_style(options.seed, line.number));
+
+    // The recorder's file: lead-in, the line, a tail; LTC from the take's start on channel 2.
+    std::size_t lead = static_cast<std::size_t>(kLeadIn_s * kSampleRate);
+    std::size_t frames = lead + speech.samples.size() + static_cast<std::size_t>(kTail_s * kSampleRate);
+    double duration = static_cast<double>(frames) / kSampleRate;
+    std::int64_t video_frames = static_cast<std::int64_t>(std::ceil(duration * options.rate.fps.to_double())) + 2;
+    std::vector<float> ltc = ingest::encode_ltc(clock, video_frames, kSampleRate, 0.25f);
+    std::vector<float> stereo(2 * frames, 0.0f);
+    for (std::size_t i = 0; i < speech.samples.size(); ++i) stereo[2 * (lead + i)] = speech.samples[i];
+    for (std::size_t i = 0; i < frames && i < ltc.size(); ++i) stereo[2 * i + 1] = ltc[i];
+
+    std::string name = take_name(line.number, take);
+    std::filesystem::create_directories(std::filesystem::path(options.out) / name);
+    std::string audio = name + "/" + name + ".wav";
+    std::int64_t start_sample = first_sample_of_frame(clock.frame_count(), options.rate, kSampleRate);
+    ingest::BroadcastWavOptions wav;
+    wav.sample_rate = kSampleRate;
+    wav.channels = 2;
+    wav.bits = 24;
+    wav.bext = ingest::BroadcastExtension{"line " + std::to_string(line.number) + " take " + std::to_string(take), "swh simulate", name, options.date, "10:00:00", static_cast<std::uint64_t>(start_sample), 1, "", "A=PCM,F=48000,W=24,M=stereo,T=swh simulate"};
+    ingest::IxmlMetadata ixml;
+    ixml.project = "swh simulated session";
+    ixml.scene = "S01";
+    ixml.take = std::to_string(take);
+    ixml.tape = "day1";
+    ixml.note = "line " + std::to_string(line.number) + " (" + line.id + ")";
+    ixml.timecode_rate = options.rate.fps.to_string() + (options.rate.fps.den == 1 ? "/1" : "");
+    ixml.timecode_flag = options.rate.drop_frame ? "DF" : "NDF";
+    wav.ixml = ixml;
+    ingest::write_broadcast_wav((std::filesystem::path(options.out) / audio).string(), stereo, wav);
+
+    // Ground truth, in seconds from the first sample of the take's audio.
+    nlohmann::json words = nlohmann::json::array(), phones = nlohmann::json::array(), truth_phrases = nlohmann::json::array();
+    for (const SpokenWord& w : speech.words) words.push_back({{"text", w.text}, {"start_s", w.start_s + kLeadIn_s}, {"end_s", w.end_s + kLeadIn_s}, {"phrase", w.phrase}, {"accented", w.accented}});
+    for (const SpokenPhone& p : speech.phones) phones.push_back({{"phone", p.phone}, {"start_s", p.start_s + kLeadIn_s}, {"end_s", p.end_s + kLeadIn_s}, {"word", p.word}});
+    for (std::size_t p = 0; p < speech.phrases.size(); ++p) {
+      const SpokenPhrase& phrase = speech.phrases[p];
+      const author::Edge& edge = network.edges[static_cast<std::size_t>(phrase_edges[p])];
+      const SpokenWord& accent = speech.words[static_cast<std::size_t>(phrase.accent_word)];
+      truth_phrases.push_back({{"edge", edge.id}, {"text", edge.text()}, {"start_s", phrase.start_s + kLeadIn_s}, {"end_s", phrase.end_s + kLeadIn_s},
+                               {"accent_word", phrase.accent_word}, {"accent_time_s", 0.5 * (accent.start_s + accent.end_s) + kLeadIn_s}});
+    }
+    nlohmann::json truth = {
+        {"take", name}, {"line", line.number}, {"line_id", line.id}, {"take_number", take},
+        {"text", author::path_text(network, line.edges)},
+        {"synthetic", "everything: speech by espeak-ng, LTC by libltc, timing from the synthesis"},
+        {"speech_style", {{"words_per_minute", speech.style.words_per_minute}, {"pitch", speech.style.pitch}, {"range", speech.style.range}, {"break_ms", speech.style.break_ms}}},
+        {"timecode", {{"start", clock.to_string()}, {"rate", options.rate.name()}, {"samples_since_midnight", start_sample}}},
+        {"streams", {{"audio", {{"file", name + ".wav"}, {"sample_rate", kSampleRate}, {"channels", {"speech", "ltc"}}, {"offset_s", 0.0}, {"drift", 0.0}}}}},
+        {"words", words}, {"phones", phones}, {"phrases", truth_phrases}};
+    write_file((std::filesystem::path(options.out) / name / "truth.json").string(), truth.dump(2) + "\n");
+
+    session.takes.push_back({line.number, take, name, audio, clock, duration});
+    takes.push_back({{"take", name}, {"line", line.number}, {"take_number", take}, {"audio", audio}, {"start", clock.to_string()}, {"duration_s", duration}});
+    clock = Timecode::from_frame_count(clock.frame_count() + static_cast<std::int64_t>(std::ceil((duration + kBetweenTakes_s) * options.rate.fps.to_double())), options.rate);
+    if (progress) progress(++done, total);
+  }
+  nlohmann::json manifest = {{"performer", options.performer}, {"date", options.date},
+                             {"grammar", options.grammar}, {"grammar_sha256", sha256_hex(grammar_text)},
+                             {"script", {{"renditions", options.renditions}, {"seed", options.seed}, {"lines", script.lines.size()}}},
+                             {"timecode_rate", options.rate.name()},
+                             {"synthetic", "the whole session is simulated; see each take's truth.json"},
+                             {"takes", takes}};
+  session.manifest = (std::filesystem::path(options.out) / "session.json").string();
+  write_file(session.manifest, manifest.dump(2) + "\n");
+  return session;
+}
+
+}  // namespace swh::simulate

@@ -1,0 +1,49 @@
+// A simulated capture session: the grammar's performer's script performed take by take, as a
+// capture day leaves it — one folder per take named by scene, line and take, a session
+// manifest, and the ground truth of every take for later stages to be scored against.
+//
+// Built so far: the audio recorder's Broadcast WAV of each take (speech on channel 1, SMPTE
+// LTC on channel 2, bext TimeReference and iXML), placed on one session timecode clock. The
+// skeleton, marker and camcorder streams of the issue are not built yet.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "core/frame_rate.hpp"
+#include "core/timecode.hpp"
+
+namespace swh::simulate {
+
+struct SimulateOptions {
+  std::string grammar;      // .grammar file
+  std::string out;          // session folder (created)
+  int renditions = 1;       // takes of each script line
+  std::uint64_t seed = 1;
+  FrameRate rate = rates::fps25;                 // the session's timecode rate
+  std::string start = "10:00:00:00";             // timecode of the first take
+  std::string performer = "simulated performer";
+  std::string date = "2026-12-14";
+};
+
+struct SimulatedTake {
+  int line = 0, take = 0;
+  std::string folder;  // relative to the session folder
+  std::string audio;   // relative to the session folder
+  Timecode start;
+  double duration_s = 0;
+};
+
+struct SimulatedSession {
+  std::string manifest;  // path of session.json
+  std::vector<SimulatedTake> takes;
+};
+
+// Throws swh::Error for a bad grammar, an unwritable folder or missing speech synthesis.
+// `progress` is told after each take (done, total).
+SimulatedSession simulate_session(const SimulateOptions& options,
+                                  const std::function<void(int, int)>& progress = {});
+
+}  // namespace swh::simulate

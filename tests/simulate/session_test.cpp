@@ -1,0 +1,100 @@
+// A simulated session of the tutor grammar: one take per script line, files that the capture
+// readers read, and timecode that matches the truth.
+#include "simulate/session.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include <nlohmann/json.hpp>
+
+#include "core/file.hpp"
+#include "ingest/audio.hpp"
+#include "ingest/ltc.hpp"
+#include "ingest/probe.hpp"
+
+namespace swh::simulate {
+namespace {
+
+class Session : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = std::filesystem::temp_directory_path() /
+           ("swh_simulate_" + std::to_string(::getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    std::filesystem::remove_all(dir_);
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+  SimulateOptions options(const std::string& sub) const {
+    SimulateOptions o;
+    o.grammar = SWH_PROJECT_FIXTURES "/grammars/tutor.grammar";
+    o.out = (dir_ / sub).string();
+    return o;
+  }
+  std::filesystem::path dir_;
+};
+
+TEST_F(Session, TutorTakesReadBackWithTheirTimecode) {
+  int reported = 0;
+  SimulatedSession session = simulate_session(options("a"), [&](int done, int total) {
+    EXPECT_EQ(total, 4);
+    reported = done;
+  });
+  EXPECT_EQ(reported, 4);
+  ASSERT_EQ(session.takes.size(), 4u);
+  nlohmann::json manifest = nlohmann::json::parse(read_file(session.manifest));
+  EXPECT_EQ(manifest["takes"].size(), 4u);
+  EXPECT_EQ(manifest["grammar_sha256"].get<std::string>().size(), 64u);
+  for (const SimulatedTake& take : session.takes) {
+    std::filesystem::path folder = std::filesystem::path(options("a").out) / take.folder;
+    nlohmann::json truth = nlohmann::json::parse(read_file((folder / "truth.json").string()));
+    std::string wav = (std::filesystem::path(options("a").out) / take.audio).string();
+    // The recorder's metadata and its LTC channel both say the truth's start timecode.
+    ingest::AudioInfo info = ingest::read_audio_info(wav);
+    ASSERT_TRUE(info.start_timecode().has_value()) << info.timecode_problem();
+    EXPECT_EQ(info.start_timecode()->timecode.to_string(), truth["timecode"]["start"])
+        << take.folder;
+    EXPECT_EQ(info.channels, 2);
+    ingest::LtcTrack ltc = ingest::decode_ltc(ingest::read_audio_channel(wav, 1), info.sample_rate);
+    EXPECT_TRUE(ltc.events.empty());
+    EXPECT_EQ(ltc.timecode_at_sample(0)->to_string(), truth["timecode"]["start"]) << take.folder;
+    ingest::ProbeReport probe = ingest::probe_file(wav);
+    EXPECT_TRUE(probe.warnings.empty()) << probe.warnings.front();
+    // Words and phrases of the line, in order, inside the take.
+    EXPECT_EQ(truth["phrases"].size(), 3u) << "the frame, the predicate and the action";
+    double previous = 0;
+    for (const auto& word : truth["words"]) {
+      EXPECT_GE(word["start_s"].get<double>(), previous);
+      previous = word["end_s"].get<double>();
+    }
+    EXPECT_LT(previous, info.duration_s());
+    for (const auto& phrase : truth["phrases"]) {
+      EXPECT_GT(phrase["accent_time_s"].get<double>(), phrase["start_s"].get<double>());
+      EXPECT_LT(phrase["accent_time_s"].get<double>(), phrase["end_s"].get<double>());
+    }
+  }
+  // Takes follow each other on the session clock.
+  for (std::size_t i = 1; i < session.takes.size(); ++i)
+    EXPECT_GT(session.takes[i].start.frame_count(), session.takes[i - 1].start.frame_count());
+}
+
+TEST_F(Session, TheSameSeedGivesTheSameSession) {
+  SimulatedSession a = simulate_session(options("a"));
+  SimulatedSession b = simulate_session(options("b"));
+  ASSERT_EQ(a.takes.size(), b.takes.size());
+  for (std::size_t i = 0; i < a.takes.size(); ++i) {
+    EXPECT_EQ(read_file(options("a").out + "/" + a.takes[i].audio),
+              read_file(options("b").out + "/" + b.takes[i].audio))
+        << a.takes[i].folder;
+  }
+  SimulateOptions drop = options("c");
+  drop.rate = rates::fps29_97_df;
+  drop.start = "00:59:50;00";
+  SimulatedSession c = simulate_session(drop);
+  ingest::AudioInfo info = ingest::read_audio_info(drop.out + "/" + c.takes.back().audio);
+  EXPECT_EQ(info.start_timecode()->timecode, c.takes.back().start);
+  EXPECT_TRUE(c.takes.back().start.rate.drop_frame);
+}
+
+}  // namespace
+}  // namespace swh::simulate
