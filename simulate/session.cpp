@@ -16,6 +16,8 @@
 #include "core/sha256.hpp"
 #include "ingest/audio.hpp"
 #include "ingest/ltc.hpp"
+#include "ingest/bvh.hpp"
+#include "simulate/motion.hpp"
 #include "simulate/speech.hpp"
 
 namespace swh::simulate {
@@ -46,6 +48,7 @@ SimulatedSession simulate_session(const SimulateOptions& options, const std::fun
     throw Error(Errc::io_error, "cannot create the session folder: " + ec.message(), where, "choose a writable place");
   }
   Timecode clock = Timecode::parse(options.start, options.rate);
+  ingest::BvhMotion skeleton = ingest::read_bvh(options.skeleton);
   SimulatedSession session;
   nlohmann::json takes = nlohmann::json::array();
   int total = static_cast<int>(script.lines.size());
@@ -110,15 +113,35 @@ SimulatedSession simulate_session(const SimulateOptions& options, const std::fun
     nlohmann::json truth = {
         {"take", name}, {"line", line.number}, {"line_id", line.id}, {"take_number", take},
         {"text", author::path_text(network, line.edges)},
-        {"synthetic", "everything: speech by espeak-ng, LTC by libltc, timing from the synthesis"},
+        {"synthetic", "everything: speech by espeak-ng, LTC by libltc, gestures composed on a CMU capture's standing pose; timing from the synthesis"},
         {"speech_style", {{"words_per_minute", speech.style.words_per_minute}, {"pitch", speech.style.pitch}, {"range", speech.style.range}, {"break_ms", speech.style.break_ms}}},
         {"timecode", {{"start", clock.to_string()}, {"rate", options.rate.name()}, {"samples_since_midnight", start_sample}}},
         {"streams", {{"audio", {{"file", name + ".wav"}, {"sample_rate", kSampleRate}, {"channels", {"speech", "ltc"}}, {"offset_s", 0.0}, {"drift", 0.0}}}}},
         {"words", words}, {"phones", phones}, {"phrases", truth_phrases}};
+
+    // The performer's motion over the same span, a gesture for each phrase on its accent.
+    std::vector<PhraseCue> cues;
+    for (std::size_t p = 0; p < speech.phrases.size(); ++p) {
+      const author::Edge& edge = network.edges[static_cast<std::size_t>(phrase_edges[p])];
+      const SpokenWord& accent = speech.words[static_cast<std::size_t>(speech.phrases[p].accent_word)];
+      cues.push_back({speech.phrases[p].start_s + kLeadIn_s, speech.phrases[p].end_s + kLeadIn_s, 0.5 * (accent.start_s + accent.end_s) + kLeadIn_s, edge.content_key, edge.functions});
+    }
+    SimulatedMotion motion = perform_gestures(skeleton, duration, cues, options.seed * 7919u + static_cast<std::uint64_t>(line.number));
+    std::string motion_file = name + "/" + name + ".bvh";
+    ingest::write_bvh_file(motion.bvh, (std::filesystem::path(options.out) / motion_file).string());
+    nlohmann::json gestures = nlohmann::json::array();
+    for (const GestureTruth& g : motion.gestures) {
+      gestures.push_back({{"phrase", g.phrase}, {"class", g.kind}, {"key", g.key}, {"arm", g.arm},
+                          {"phases", {{"preparation", {g.preparation_start_s, g.stroke_start_s}}, {"stroke", {g.stroke_start_s, g.stroke_end_s}},
+                                      {"hold", {g.stroke_end_s, g.hold_end_s}}, {"retraction", {g.hold_end_s, g.retraction_end_s}}}},
+                          {"stroke_peak_s", g.stroke_peak_s}, {"jitter_s", g.jitter_s}});
+    }
+    truth["gestures"] = gestures;
+    truth["streams"]["motion"] = {{"file", name + ".bvh"}, {"rate", kMotionRate}, {"skeleton", options.skeleton}, {"offset_s", 0.0}, {"drift", 0.0}};
     write_file((std::filesystem::path(options.out) / name / "truth.json").string(), truth.dump(2) + "\n");
 
-    session.takes.push_back({line.number, take, name, audio, clock, duration});
-    takes.push_back({{"take", name}, {"line", line.number}, {"take_number", take}, {"audio", audio}, {"start", clock.to_string()}, {"duration_s", duration}});
+    session.takes.push_back({line.number, take, name, audio, motion_file, clock, duration});
+    takes.push_back({{"take", name}, {"line", line.number}, {"take_number", take}, {"audio", audio}, {"motion", motion_file}, {"start", clock.to_string()}, {"duration_s", duration}});
     clock = Timecode::from_frame_count(clock.frame_count() + static_cast<std::int64_t>(std::ceil((duration + kBetweenTakes_s) * options.rate.fps.to_double())), options.rate);
     if (progress) progress(++done, total);
   }

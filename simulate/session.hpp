@@ -3,8 +3,9 @@
 // manifest, and the ground truth of every take for later stages to be scored against.
 //
 // Built so far: the audio recorder's Broadcast WAV of each take (speech on channel 1, SMPTE
-// LTC on channel 2, bext TimeReference and iXML), placed on one session timecode clock. The
-// skeleton, marker and camcorder streams of the issue are not built yet.
+// LTC on channel 2, bext TimeReference and iXML), placed on one session timecode clock, and the
+// performer's skeleton motion (BVH, 120 fps) with a gesture per phrase. The marker and
+// camcorder streams of the issue are not built yet.
 #pragma once
 
 #include <cstdint>
@@ -25,6 +26,8 @@ struct SimulateOptions {
   FrameRate rate = rates::fps25;                 // the session's timecode rate
   std::string start = "10:00:00:00";             // timecode of the first take
   std::string performer = "simulated performer";
+  // The body and standing pose of the performer: a CMU capture from Debian's assimp-testmodels.
+  std::string skeleton = "/usr/share/assimp/models/BVH/01_01.bvh";
   std::string date = "2026-12-14";
 };
 
@@ -32,6 +35,7 @@ struct SimulatedTake {
   int line = 0, take = 0;
   std::string folder;  // relative to the session folder
   std::string audio;   // relative to the session folder
+  std::string motion;  // relative to the session folder
   Timecode start;
   double duration_s = 0;
 };

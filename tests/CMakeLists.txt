@@ -52,6 +52,7 @@ swh_add_test(synth_tests LIBS swh_synth SOURCES
   synth/link_closure_test.cpp
 )
 swh_add_test(simulate_tests LIBS swh_simulate SOURCES
+  simulate/motion_test.cpp
   simulate/session_test.cpp
   simulate/speech_test.cpp
 )

@@ -10,6 +10,7 @@
 
 #include "core/file.hpp"
 #include "ingest/audio.hpp"
+#include "ingest/bvh.hpp"
 #include "ingest/ltc.hpp"
 #include "ingest/probe.hpp"
 
@@ -60,6 +61,20 @@ TEST_F(Session, TutorTakesReadBackWithTheirTimecode) {
     EXPECT_EQ(ltc.timecode_at_sample(0)->to_string(), truth["timecode"]["start"]) << take.folder;
     ingest::ProbeReport probe = ingest::probe_file(wav);
     EXPECT_TRUE(probe.warnings.empty()) << probe.warnings.front();
+    // The motion spans the take at 120 fps, with a gesture whose stroke meets each accent.
+    if (std::filesystem::exists(options("a").skeleton)) {
+      ingest::BvhMotion motion =
+          ingest::read_bvh((std::filesystem::path(options("a").out) / take.motion).string());
+      EXPECT_NEAR(motion.frame_rate(), 120.0, 1e-6);
+      EXPECT_NEAR(static_cast<double>(motion.frame_count) / 120.0, info.duration_s(), 1.0 / 120.0);
+      ASSERT_FALSE(truth["gestures"].empty());
+      for (const auto& g : truth["gestures"]) {
+        const auto& phrase = truth["phrases"][g["phrase"].get<std::size_t>()];
+        EXPECT_NEAR(g["stroke_peak_s"].get<double>(), phrase["accent_time_s"].get<double>(),
+                    0.04 + 1e-9);
+        EXPECT_TRUE(g["class"] == "descriptive" || g["class"] == "expressive");
+      }
+    }
     // Words and phrases of the line, in order, inside the take.
     EXPECT_EQ(truth["phrases"].size(), 3u) << "the frame, the predicate and the action";
     double previous = 0;
