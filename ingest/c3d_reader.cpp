@@ -397,13 +397,15 @@ class C3dReader {
         data_block_ = block;
       }
     }
-    // Frames: the header holds 16 bits; longer files say more in TRIAL or POINT:LONG_FRAMES.
+    // Frames: the header holds 16 bits and saturates at 65535; longer files, or files whose
+    // frame numbers pass 65535, say more in TRIAL and POINT:LONG_FRAMES.
     std::int64_t frames = last_frame - file_.first_frame + 1;
+    bool header_saturated = file_.first_frame == 65535 || last_frame == 65535;
     if (const C3dParameter* f = find("POINT", "FRAMES"); f && !f->numbers.empty()) {
       std::int64_t value = static_cast<std::int64_t>(
           f->type == C3dParameter::Type::real ? f->number() : f->number(0, true));
       if (value != frames && value > 0) {
-        if (frames > 0)
+        if (frames > 0 && !header_saturated)
           warn("the header's frames " + std::to_string(file_.first_frame) + "–" +
                std::to_string(last_frame) + " disagree with POINT:FRAMES " + std::to_string(value) +
                "; POINT:FRAMES is used");
@@ -419,9 +421,12 @@ class C3dReader {
                65536 * static_cast<std::int64_t>(p->number(1, true));
       };
       std::int64_t first = field(actual_start), last = field(actual_end);
-      if (last >= first && last - first + 1 != frames) {
+      if (last >= first) {
         file_.first_frame = first;
         frames = last - first + 1;
+      } else {
+        warn("TRIAL:ACTUAL_END_FIELD " + std::to_string(last) +
+             " comes before ACTUAL_START_FIELD " + std::to_string(first) + "; they are ignored");
       }
     }
     if (const C3dParameter* long_frames = find("POINT", "LONG_FRAMES");

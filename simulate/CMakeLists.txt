@@ -3,6 +3,7 @@ find_library(ESPEAK_NG espeak-ng REQUIRED)
 
 # The capture simulator: synthetic sessions with ground truth for tests, demos and load.
 swh_add_library(swh_simulate SOURCES
+  markers.cpp
   motion.cpp
   session.cpp
   speech.cpp

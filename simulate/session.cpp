@@ -17,6 +17,8 @@
 #include "ingest/audio.hpp"
 #include "ingest/ltc.hpp"
 #include "ingest/bvh.hpp"
+#include "ingest/c3d.hpp"
+#include "simulate/markers.hpp"
 #include "simulate/motion.hpp"
 #include "simulate/speech.hpp"
 
@@ -137,11 +139,21 @@ SimulatedSession simulate_session(const SimulateOptions& options, const std::fun
                           {"stroke_peak_s", g.stroke_peak_s}, {"jitter_s", g.jitter_s}});
     }
     truth["gestures"] = gestures;
+    // The optical system's markers from the same motion; its first frame is the take's start on
+    // a 120 Hz clock.
+    std::int64_t first_frame = frame_at_seconds(frame_start_seconds(clock.frame_count(), options.rate), FrameRate::of(Rational::of(120), false));
+    SimulatedMarkers markers = place_markers(motion.bvh, first_frame, options.seed * 104729u + static_cast<std::uint64_t>(line.number));
+    std::string marker_file = name + "/" + name + ".c3d";
+    ingest::write_c3d_file(markers.c3d, (std::filesystem::path(options.out) / marker_file).string(), {ingest::C3dProcessor::intel, ingest::C3dStorage::real, 0});
+    nlohmann::json gaps = nlohmann::json::array();
+    for (const OcclusionGap& g : markers.gaps) gaps.push_back({{"marker", g.marker}, {"first_frame", g.first_frame}, {"frames", g.frame_count}});
+    truth["streams"]["markers"] = {{"file", name + ".c3d"}, {"rate", kMotionRate}, {"first_frame", first_frame}, {"markers", markers.c3d.point_labels.size()},
+                                   {"millimetres_per_skeleton_unit", markers.millimetres_per_unit}, {"noise_mm", 0.4}, {"gaps", gaps}, {"offset_s", 0.0}, {"drift", 0.0}};
     truth["streams"]["motion"] = {{"file", name + ".bvh"}, {"rate", kMotionRate}, {"skeleton", options.skeleton}, {"offset_s", 0.0}, {"drift", 0.0}};
     write_file((std::filesystem::path(options.out) / name / "truth.json").string(), truth.dump(2) + "\n");
 
-    session.takes.push_back({line.number, take, name, audio, motion_file, clock, duration});
-    takes.push_back({{"take", name}, {"line", line.number}, {"take_number", take}, {"audio", audio}, {"motion", motion_file}, {"start", clock.to_string()}, {"duration_s", duration}});
+    session.takes.push_back({line.number, take, name, audio, motion_file, marker_file, clock, duration});
+    takes.push_back({{"take", name}, {"line", line.number}, {"take_number", take}, {"audio", audio}, {"motion", motion_file}, {"markers", marker_file}, {"start", clock.to_string()}, {"duration_s", duration}});
     clock = Timecode::from_frame_count(clock.frame_count() + static_cast<std::int64_t>(std::ceil((duration + kBetweenTakes_s) * options.rate.fps.to_double())), options.rate);
     if (progress) progress(++done, total);
   }

@@ -4,8 +4,8 @@
 //
 // Built so far: the audio recorder's Broadcast WAV of each take (speech on channel 1, SMPTE
 // LTC on channel 2, bext TimeReference and iXML), placed on one session timecode clock, and the
-// performer's skeleton motion (BVH, 120 fps) with a gesture per phrase. The marker and
-// camcorder streams of the issue are not built yet.
+// performer's skeleton motion (BVH, 120 fps) with a gesture per phrase, and the optical
+// markers (C3D, 120 Hz) on that skeleton. The camcorder stream is not built yet.
 #pragma once
 
 #include <cstdint>
@@ -36,6 +36,7 @@ struct SimulatedTake {
   std::string folder;  // relative to the session folder
   std::string audio;   // relative to the session folder
   std::string motion;  // relative to the session folder
+  std::string markers;  // relative to the session folder
   Timecode start;
   double duration_s = 0;
 };

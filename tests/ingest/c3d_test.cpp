@@ -233,6 +233,14 @@ TEST(C3d, MoreThan65535FramesAnd255PointsAndALateFirstFrame) {
   EXPECT_FLOAT_EQ(read_back.residual(0, 0), 0.5f);
   EXPECT_FLOAT_EQ(read_back.residual(0, 1), -1.0f);
 
+  // Frame numbers past 65535 in a short take: a capture started 10 hours into the day at 120 Hz.
+  C3dFile late = synthetic(2, 50, 4320000);
+  C3dFile late_back =
+      parse_c3d(write_c3d(late, {C3dProcessor::intel, C3dStorage::real, 0}), "late");
+  EXPECT_EQ(late_back.first_frame, 4320000);
+  EXPECT_EQ(late_back.frame_count, 50);
+  EXPECT_TRUE(late_back.warnings.empty()) << late_back.warnings.front();
+
   C3dFile wide = synthetic(300, 3, 1);
   C3dFile wide_back =
       parse_c3d(write_c3d(wide, {C3dProcessor::mips, C3dStorage::integer, 0}), "wide");

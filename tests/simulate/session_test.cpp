@@ -11,6 +11,7 @@
 #include "core/file.hpp"
 #include "ingest/audio.hpp"
 #include "ingest/bvh.hpp"
+#include "ingest/c3d.hpp"
 #include "ingest/ltc.hpp"
 #include "ingest/probe.hpp"
 
@@ -74,6 +75,23 @@ TEST_F(Session, TutorTakesReadBackWithTheirTimecode) {
                     0.04 + 1e-9);
         EXPECT_TRUE(g["class"] == "descriptive" || g["class"] == "expressive");
       }
+    }
+    // The markers: a full-body set at 120 Hz whose first frame is the take's start, with the
+    // occlusion gaps the truth lists.
+    if (std::filesystem::exists(options("a").skeleton)) {
+      ingest::C3dFile c3d =
+          ingest::read_c3d((std::filesystem::path(options("a").out) / take.markers).string());
+      EXPECT_TRUE(c3d.warnings.empty()) << c3d.warnings.front();
+      EXPECT_EQ(c3d.point_count(), truth["streams"]["markers"]["markers"].get<std::size_t>());
+      EXPECT_EQ(c3d.first_frame, truth["streams"]["markers"]["first_frame"].get<std::int64_t>());
+      EXPECT_DOUBLE_EQ(c3d.point_rate, 120.0);
+      EXPECT_GE(c3d.point_index("RWRA"), 0);
+      for (const auto& gap : truth["streams"]["markers"]["gaps"]) {
+        std::size_t marker = static_cast<std::size_t>(c3d.point_index(gap["marker"]));
+        EXPECT_FALSE(c3d.valid(gap["first_frame"].get<std::int64_t>(), marker));
+      }
+      // The head rides about 1.6–1.8 m above the lab floor.
+      EXPECT_NEAR(c3d.point(0, static_cast<std::size_t>(c3d.point_index("LFHD")))[2], 1700, 200);
     }
     // Words and phrases of the line, in order, inside the take.
     EXPECT_EQ(truth["phrases"].size(), 3u) << "the frame, the predicate and the action";
