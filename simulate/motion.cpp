@@ -12,6 +12,8 @@
 namespace swh::simulate {
 namespace {
 
+constexpr double kArmsDown_deg = 70;
+
 // Minimum-jerk position from 0 to 1 over u in [0, 1]: its speed peaks at u = 0.5.
 double minimum_jerk(double u) {
   u = std::clamp(u, 0.0, 1.0);
@@ -112,6 +114,12 @@ SimulatedMotion perform_gestures(const ingest::BvhMotion& skeleton, double durat
     std::copy(rest.begin(), rest.end(), values);
     // Idle sway: a slow turn of the hips, as a standing speaker shifts weight.
     if (hips_yaw >= 0) values[hips_yaw] += 2.0 * std::sin(2 * std::numbers::pi * 0.15 * t + sway_phase);
+    // CMU captures begin in a T-pose: the arms are lowered to the speaker's sides.
+    for (bool right : {true, false}) {
+      const ingest::BvhJoint& arm = out.bvh.joints[static_cast<std::size_t>(skeleton.joint_index(right ? "RightArm" : "LeftArm"))];
+      int lower = rotation_channel(arm, ingest::BvhChannel::z_rotation);
+      if (lower >= 0) values[lower] += (right ? 1 : -1) * kArmsDown_deg;
+    }
     for (const GestureTruth& g : out.gestures) {
       double a = gesture_profile(g, t);
       if (a == 0) continue;
@@ -123,7 +131,7 @@ SimulatedMotion perform_gestures(const ingest::BvhMotion& skeleton, double durat
       int arm_lift = rotation_channel(arm, ingest::BvhChannel::z_rotation);
       int arm_forward = rotation_channel(arm, ingest::BvhChannel::y_rotation);
       int elbow = rotation_channel(fore, ingest::BvhChannel::x_rotation);
-      if (arm_lift >= 0) values[arm_lift] += (right ? 1 : -1) * a * lift;
+      if (arm_lift >= 0) values[arm_lift] -= (right ? 1 : -1) * a * lift;
       if (arm_forward >= 0) values[arm_forward] += (right ? -1 : 1) * a * 0.5 * lift;
       if (elbow >= 0) values[elbow] += a * bend;
     }

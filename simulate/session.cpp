@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <random>
 
 #include <nlohmann/json.hpp>
 
@@ -18,6 +19,7 @@
 #include "ingest/ltc.hpp"
 #include "ingest/bvh.hpp"
 #include "ingest/c3d.hpp"
+#include "simulate/camcorder.hpp"
 #include "simulate/markers.hpp"
 #include "simulate/motion.hpp"
 #include "simulate/speech.hpp"
@@ -150,10 +152,23 @@ SimulatedSession simulate_session(const SimulateOptions& options, const std::fun
     truth["streams"]["markers"] = {{"file", name + ".c3d"}, {"rate", kMotionRate}, {"first_frame", first_frame}, {"markers", markers.c3d.point_labels.size()},
                                    {"millimetres_per_skeleton_unit", markers.millimetres_per_unit}, {"noise_mm", 0.4}, {"gaps", gaps}, {"offset_s", 0.0}, {"drift", 0.0}};
     truth["streams"]["motion"] = {{"file", name + ".bvh"}, {"rate", kMotionRate}, {"skeleton", options.skeleton}, {"offset_s", 0.0}, {"drift", 0.0}};
+
+    // The camcorder: its own clock starts a little after the recorder and runs a little fast.
+    std::mt19937_64 camera_rng(options.seed * 15485863u + static_cast<std::uint64_t>(line.number));
+    CamcorderOptions camera;
+    camera.rate = options.rate == rates::fps29_97_df || options.rate == rates::fps29_97_ndf ? options.rate : rates::fps25;
+    camera.offset_s = 0.1 + 0.3 * static_cast<double>(camera_rng() % 1000) / 1000.0;
+    camera.drift = (static_cast<double>(camera_rng() % 161) - 80.0) * 1e-6;
+    std::vector<float> mono(stereo.size() / 2);
+    for (std::size_t i = 0; i < mono.size(); ++i) mono[i] = stereo[2 * i];
+    std::string video_file = name + "/" + name + "_cam.mov";
+    CamcorderTruth cam = write_camcorder_take((std::filesystem::path(options.out) / video_file).string(), motion.bvh, mono, clock, camera, camera_rng());
+    truth["streams"]["video"] = {{"file", name + "_cam.mov"}, {"rate", camera.rate.name()}, {"start", cam.start.to_string()}, {"frames", cam.frames},
+                                 {"offset_s", cam.offset_s}, {"drift", cam.drift}};
     write_file((std::filesystem::path(options.out) / name / "truth.json").string(), truth.dump(2) + "\n");
 
-    session.takes.push_back({line.number, take, name, audio, motion_file, marker_file, clock, duration});
-    takes.push_back({{"take", name}, {"line", line.number}, {"take_number", take}, {"audio", audio}, {"motion", motion_file}, {"markers", marker_file}, {"start", clock.to_string()}, {"duration_s", duration}});
+    session.takes.push_back({line.number, take, name, audio, motion_file, marker_file, video_file, clock, duration});
+    takes.push_back({{"take", name}, {"line", line.number}, {"take_number", take}, {"audio", audio}, {"motion", motion_file}, {"markers", marker_file}, {"video", video_file}, {"start", clock.to_string()}, {"duration_s", duration}});
     clock = Timecode::from_frame_count(clock.frame_count() + static_cast<std::int64_t>(std::ceil((duration + kBetweenTakes_s) * options.rate.fps.to_double())), options.rate);
     if (progress) progress(++done, total);
   }

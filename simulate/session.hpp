@@ -5,7 +5,8 @@
 // Built so far: the audio recorder's Broadcast WAV of each take (speech on channel 1, SMPTE
 // LTC on channel 2, bext TimeReference and iXML), placed on one session timecode clock, and the
 // performer's skeleton motion (BVH, 120 fps) with a gesture per phrase, and the optical
-// markers (C3D, 120 Hz) on that skeleton. The camcorder stream is not built yet.
+// markers (C3D, 120 Hz) on that skeleton, and the camcorder's MOV (stick figure, burned-in
+// timecode, scratch audio, tmcd) with its own offset and drift.
 #pragma once
 
 #include <cstdint>
@@ -37,6 +38,7 @@ struct SimulatedTake {
   std::string audio;   // relative to the session folder
   std::string motion;  // relative to the session folder
   std::string markers;  // relative to the session folder
+  std::string video;    // relative to the session folder
   Timecode start;
   double duration_s = 0;
 };

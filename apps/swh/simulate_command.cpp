@@ -37,8 +37,8 @@ void add_simulate_command(CLI::App& app, GlobalOptions& options) {
       "Example:\n  swh simulate --grammar fixtures/grammars/tutor.grammar --out /tmp/s\n"
       "Writes one folder per take (S01_L<line>_T<take>/) with the audio recorder's\n"
       "Broadcast WAV (speech on channel 1, LTC on channel 2), the performer's BVH\n"
-      "motion, its C3D markers and truth.json, and session.json. Everything in it\n"
-      "is synthetic (docs/simulator.md).");
+      "motion, its C3D markers, the camcorder's MOV and truth.json, and\n"
+      "session.json. Everything in it is synthetic (docs/simulator.md).");
   cmd->callback([args, &options] {
     args->session.rate = FrameRate::parse(args->rate);
     simulate::SimulatedSession session =

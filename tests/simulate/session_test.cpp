@@ -13,6 +13,9 @@
 #include "ingest/bvh.hpp"
 #include "ingest/c3d.hpp"
 #include "ingest/ltc.hpp"
+#include "ingest/video.hpp"
+
+#include <cmath>
 #include "ingest/probe.hpp"
 
 namespace swh::simulate {
@@ -92,6 +95,22 @@ TEST_F(Session, TutorTakesReadBackWithTheirTimecode) {
       }
       // The head rides about 1.6–1.8 m above the lab floor.
       EXPECT_NEAR(c3d.point(0, static_cast<std::size_t>(c3d.point_index("LFHD")))[2], 1700, 200);
+    }
+    // The camcorder: its tmcd track says the truth's camera start, its frames and its audio are
+    // there, and its offset and drift are those the truth records.
+    if (std::filesystem::exists(options("a").skeleton)) {
+      std::string mov = (std::filesystem::path(options("a").out) / take.video).string();
+      ingest::VideoInfo video = ingest::read_video_info(mov);
+      ASSERT_TRUE(video.start_timecode().has_value()) << video.timecode_problem();
+      EXPECT_EQ(video.start_timecode()->to_string(), truth["streams"]["video"]["start"]);
+      EXPECT_EQ(video.timecode_origin, "tmcd track");
+      EXPECT_EQ(video.video->frames, truth["streams"]["video"]["frames"].get<std::int64_t>());
+      EXPECT_GT(truth["streams"]["video"]["offset_s"].get<double>(), 0.09);
+      EXPECT_LE(std::fabs(truth["streams"]["video"]["drift"].get<double>()), 80e-6);
+      ingest::VideoAudio sound = ingest::read_video_audio(mov);
+      EXPECT_EQ(sound.sample_rate, 48000);
+      EXPECT_NEAR(static_cast<double>(sound.mono.size()) / 48000.0,
+                  static_cast<double>(video.video->frames) / 25.0, 0.05);
     }
     // Words and phrases of the line, in order, inside the take.
     EXPECT_EQ(truth["phrases"].size(), 3u) << "the frame, the predicate and the action";
