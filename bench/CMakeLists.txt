@@ -1,5 +1,5 @@
-add_executable(swh_bench timecode_bench.cpp grammar_bench.cpp ingest_bench.cpp)
-target_link_libraries(swh_bench PRIVATE swh_core swh_author swh_ingest benchmark::benchmark benchmark::benchmark_main)
+add_executable(swh_bench timecode_bench.cpp grammar_bench.cpp ingest_bench.cpp simulate_bench.cpp)
+target_link_libraries(swh_bench PRIVATE swh_core swh_author swh_ingest swh_simulate benchmark::benchmark benchmark::benchmark_main)
 target_compile_definitions(swh_bench PRIVATE SWH_PROJECT_FIXTURES="${SWH_SOURCE_ROOT}/fixtures"
   SWH_SOURCE_ROOT="${SWH_SOURCE_ROOT}")
 # ingest_bench.cpp replaces operator new/delete with malloc/free to count the heap; GCC cannot
