@@ -2,8 +2,8 @@
 // stream written. Target (issue 5): under 30 s on one core.
 #include <benchmark/benchmark.h>
 
-#include <filesystem>
 #include <unistd.h>
+#include <filesystem>
 
 #include "simulate/session.hpp"
 
@@ -13,7 +13,9 @@ void BM_SimulateTwentyTakes(benchmark::State& state) {
   swh::simulate::SimulateOptions options;
   options.grammar = SWH_PROJECT_FIXTURES "/grammars/tutor.grammar";
   options.renditions = 5;
-  options.out = (std::filesystem::temp_directory_path() / ("swh_bench_session_" + std::to_string(::getpid()))).string();
+  options.out =
+      (std::filesystem::temp_directory_path() / ("swh_bench_session_" + std::to_string(::getpid())))
+          .string();
   if (!std::filesystem::exists(options.skeleton)) {
     state.SkipWithError("assimp-testmodels is absent");
     return;

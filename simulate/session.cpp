@@ -3,7 +3,11 @@
 
 #include <cmath>
 #include <cstdio>
+#include <algorithm>
+#include <chrono>
 #include <filesystem>
+#include <fstream>
+#include <thread>
 #include <random>
 
 #include <nlohmann/json.hpp>
@@ -38,6 +42,33 @@ std::string take_name(int line, int take) {
   return name;
 }
 
+// Copies a finished take's files into the drop folder a piece at a time over `seconds`, so
+// that they grow as a recorder writes them, then closes them.
+void deliver(const std::filesystem::path& from, const std::filesystem::path& to, double seconds) {
+  std::filesystem::create_directories(to);
+  std::vector<std::filesystem::path> files;
+  for (const auto& entry : std::filesystem::directory_iterator(from)) files.push_back(entry.path());
+  std::sort(files.begin(), files.end());
+  std::vector<std::string> contents;
+  std::vector<std::ofstream> outputs;
+  for (const std::filesystem::path& f : files) {
+    contents.push_back(read_file(f.string()));
+    outputs.emplace_back(to / f.filename(), std::ios::binary | std::ios::trunc);
+  }
+  constexpr int kSteps = 20;
+  for (int step = 1; step <= kSteps; ++step) {
+    for (std::size_t i = 0; i < files.size(); ++i) {
+      std::size_t begin = contents[i].size() * static_cast<std::size_t>(step - 1) / kSteps;
+      std::size_t end = contents[i].size() * static_cast<std::size_t>(step) / kSteps;
+      outputs[i].write(contents[i].data() + begin, static_cast<std::streamsize>(end - begin));
+      outputs[i].flush();
+    }
+    std::this_thread::sleep_for(std::chrono::duration<double>(seconds / kSteps));
+  }
+  for (std::size_t i = 0; i < files.size(); ++i) finish_writing(outputs[i], (to / files[i].filename()).string());
+  std::filesystem::remove_all(from);
+}
+
 }  // namespace
 
 SimulatedSession simulate_session(const SimulateOptions& options, const std::function<void(int, int)>& progress) {
@@ -55,9 +86,17 @@ SimulatedSession simulate_session(const SimulateOptions& options, const std::fun
   ingest::BvhMotion skeleton = ingest::read_bvh(options.skeleton);
   SimulatedSession session;
   nlohmann::json takes = nlohmann::json::array();
-  int total = static_cast<int>(script.lines.size());
+  const std::filesystem::path out(options.out);
+  // In real time each take is made in a staging folder and then delivered at capture pace.
+  const std::filesystem::path root = options.realtime ? out / ".staging" : out;
+  int total = options.hours > 0 ? 0 : static_cast<int>(script.lines.size());
   int done = 0;
+  double recorded_s = 0;
+  for (int pass = 0; pass == 0 || recorded_s < options.hours * 3600; ++pass) {
   for (const author::ScriptLine& line : script.lines) {
+    if (pass > 0 && recorded_s >= options.hours * 3600) break;
+    // What varies from take to take: the line, and which pass through the script this is.
+    const std::uint64_t variation = static_cast<std::uint64_t>(line.number) + 100000u * static_cast<std::uint64_t>(pass);
     // Renditions of a line are separate lines of the script; they are numbered as takes of it.
     int take = 1;
     for (const SimulatedTake& t : session.takes) {
@@ -71,7 +110,7 @@ SimulatedSession simulate_session(const SimulateOptions& options, const std::fun
       phrases.push_back(edge.words);
       phrase_edges.push_back(e);
     }
-    SpeechRendition speech = speak_line(phrases, vary_style(options.seed, line.number));
+    SpeechRendition speech = speak_line(phrases, vary_style(options.seed, static_cast<int>(variation)));
 
     // The recorder's file: lead-in, the line, a tail; LTC from the take's start on channel 2.
     std::size_t lead = static_cast<std::size_t>(kLeadIn_s * kSampleRate);
@@ -84,7 +123,7 @@ SimulatedSession simulate_session(const SimulateOptions& options, const std::fun
     for (std::size_t i = 0; i < frames && i < ltc.size(); ++i) stereo[2 * i + 1] = ltc[i];
 
     std::string name = take_name(line.number, take);
-    std::filesystem::create_directories(std::filesystem::path(options.out) / name);
+    std::filesystem::create_directories(root / name);
     std::string audio = name + "/" + name + ".wav";
     std::int64_t start_sample = first_sample_of_frame(clock.frame_count(), options.rate, kSampleRate);
     ingest::BroadcastWavOptions wav;
@@ -101,7 +140,7 @@ SimulatedSession simulate_session(const SimulateOptions& options, const std::fun
     ixml.timecode_rate = options.rate.fps.to_string() + (options.rate.fps.den == 1 ? "/1" : "");
     ixml.timecode_flag = options.rate.drop_frame ? "DF" : "NDF";
     wav.ixml = ixml;
-    ingest::write_broadcast_wav((std::filesystem::path(options.out) / audio).string(), stereo, wav);
+    ingest::write_broadcast_wav((root / audio).string(), stereo, wav);
 
     // Ground truth, in seconds from the first sample of the take's audio.
     nlohmann::json words = nlohmann::json::array(), phones = nlohmann::json::array(), truth_phrases = nlohmann::json::array();
@@ -130,9 +169,9 @@ SimulatedSession simulate_session(const SimulateOptions& options, const std::fun
       const SpokenWord& accent = speech.words[static_cast<std::size_t>(speech.phrases[p].accent_word)];
       cues.push_back({speech.phrases[p].start_s + kLeadIn_s, speech.phrases[p].end_s + kLeadIn_s, 0.5 * (accent.start_s + accent.end_s) + kLeadIn_s, edge.content_key, edge.functions});
     }
-    SimulatedMotion motion = perform_gestures(skeleton, duration, cues, options.seed * 7919u + static_cast<std::uint64_t>(line.number));
+    SimulatedMotion motion = perform_gestures(skeleton, duration, cues, options.seed * 7919u + variation);
     std::string motion_file = name + "/" + name + ".bvh";
-    ingest::write_bvh_file(motion.bvh, (std::filesystem::path(options.out) / motion_file).string());
+    ingest::write_bvh_file(motion.bvh, (root / motion_file).string());
     nlohmann::json gestures = nlohmann::json::array();
     for (const GestureTruth& g : motion.gestures) {
       gestures.push_back({{"phrase", g.phrase}, {"class", g.kind}, {"key", g.key}, {"arm", g.arm},
@@ -144,9 +183,9 @@ SimulatedSession simulate_session(const SimulateOptions& options, const std::fun
     // The optical system's markers from the same motion; its first frame is the take's start on
     // a 120 Hz clock.
     std::int64_t first_frame = frame_at_seconds(frame_start_seconds(clock.frame_count(), options.rate), FrameRate::of(Rational::of(120), false));
-    SimulatedMarkers markers = place_markers(motion.bvh, first_frame, options.seed * 104729u + static_cast<std::uint64_t>(line.number));
+    SimulatedMarkers markers = place_markers(motion.bvh, first_frame, options.seed * 104729u + variation);
     std::string marker_file = name + "/" + name + ".c3d";
-    ingest::write_c3d_file(markers.c3d, (std::filesystem::path(options.out) / marker_file).string(), {ingest::C3dProcessor::intel, ingest::C3dStorage::real, 0});
+    ingest::write_c3d_file(markers.c3d, (root / marker_file).string(), {ingest::C3dProcessor::intel, ingest::C3dStorage::real, 0});
     nlohmann::json gaps = nlohmann::json::array();
     for (const OcclusionGap& g : markers.gaps) gaps.push_back({{"marker", g.marker}, {"first_frame", g.first_frame}, {"frames", g.frame_count}});
     truth["streams"]["markers"] = {{"file", name + ".c3d"}, {"rate", kMotionRate}, {"first_frame", first_frame}, {"markers", markers.c3d.point_labels.size()},
@@ -154,7 +193,7 @@ SimulatedSession simulate_session(const SimulateOptions& options, const std::fun
     truth["streams"]["motion"] = {{"file", name + ".bvh"}, {"rate", kMotionRate}, {"skeleton", options.skeleton}, {"offset_s", 0.0}, {"drift", 0.0}};
 
     // The camcorder: its own clock starts a little after the recorder and runs a little fast.
-    std::mt19937_64 camera_rng(options.seed * 15485863u + static_cast<std::uint64_t>(line.number));
+    std::mt19937_64 camera_rng(options.seed * 15485863u + variation);
     CamcorderOptions camera;
     camera.rate = options.rate == rates::fps29_97_df || options.rate == rates::fps29_97_ndf ? options.rate : rates::fps25;
     camera.offset_s = 0.1 + 0.3 * static_cast<double>(camera_rng() % 1000) / 1000.0;
@@ -162,23 +201,27 @@ SimulatedSession simulate_session(const SimulateOptions& options, const std::fun
     std::vector<float> mono(stereo.size() / 2);
     for (std::size_t i = 0; i < mono.size(); ++i) mono[i] = stereo[2 * i];
     std::string video_file = name + "/" + name + "_cam.mov";
-    CamcorderTruth cam = write_camcorder_take((std::filesystem::path(options.out) / video_file).string(), motion.bvh, mono, clock, camera, camera_rng());
+    CamcorderTruth cam = write_camcorder_take((root / video_file).string(), motion.bvh, mono, clock, camera, camera_rng());
     truth["streams"]["video"] = {{"file", name + "_cam.mov"}, {"rate", camera.rate.name()}, {"start", cam.start.to_string()}, {"frames", cam.frames},
                                  {"offset_s", cam.offset_s}, {"drift", cam.drift}};
-    write_file((std::filesystem::path(options.out) / name / "truth.json").string(), truth.dump(2) + "\n");
+    write_file((root / name / "truth.json").string(), truth.dump(2) + "\n");
 
     session.takes.push_back({line.number, take, name, audio, motion_file, marker_file, video_file, clock, duration});
     takes.push_back({{"take", name}, {"line", line.number}, {"take_number", take}, {"audio", audio}, {"motion", motion_file}, {"markers", marker_file}, {"video", video_file}, {"start", clock.to_string()}, {"duration_s", duration}});
     clock = Timecode::from_frame_count(clock.frame_count() + static_cast<std::int64_t>(std::ceil((duration + kBetweenTakes_s) * options.rate.fps.to_double())), options.rate);
+    if (options.realtime) deliver(root / name, out / name, duration / std::max(options.speed, 1e-3));
+    recorded_s += duration;
     if (progress) progress(++done, total);
   }
+  }
+  if (options.realtime) std::filesystem::remove_all(root);
   nlohmann::json manifest = {{"performer", options.performer}, {"date", options.date},
                              {"grammar", options.grammar}, {"grammar_sha256", sha256_hex(grammar_text)},
                              {"script", {{"renditions", options.renditions}, {"seed", options.seed}, {"lines", script.lines.size()}}},
-                             {"timecode_rate", options.rate.name()},
+                             {"timecode_rate", options.rate.name()}, {"hours", options.hours},
                              {"synthetic", "the whole session is simulated; see each take's truth.json"},
                              {"takes", takes}};
-  session.manifest = (std::filesystem::path(options.out) / "session.json").string();
+  session.manifest = (out / "session.json").string();
   write_file(session.manifest, manifest.dump(2) + "\n");
   return session;
 }

@@ -30,6 +30,12 @@ struct SimulateOptions {
   // The body and standing pose of the performer: a CMU capture from Debian's assimp-testmodels.
   std::string skeleton = "/usr/share/assimp/models/BVH/01_01.bvh";
   std::string date = "2026-12-14";
+  // Repeat the script until the session holds this many hours of takes (0: the script once).
+  double hours = 0;
+  // Deliver each take into its folder at capture pace, its files growing while they are
+  // written, as a recorder's drop folder fills; `speed` 10 delivers ten times faster.
+  bool realtime = false;
+  double speed = 1;
 };
 
 struct SimulatedTake {
@@ -49,7 +55,7 @@ struct SimulatedSession {
 };
 
 // Throws swh::Error for a bad grammar, an unwritable folder or missing speech synthesis.
-// `progress` is told after each take (done, total).
+// `progress` is told after each take (done, total; total is 0 when `hours` decides).
 SimulatedSession simulate_session(const SimulateOptions& options,
                                   const std::function<void(int, int)>& progress = {});
 

@@ -32,15 +32,29 @@ void add_simulate_command(CLI::App& app, GlobalOptions& options) {
       ->capture_default_str();
   cmd->add_option("--start", args->session.start, "timecode of the first take")
       ->capture_default_str();
+  cmd->add_flag(
+      "--realtime", args->session.realtime,
+      "deliver each take into its folder at capture pace, its files growing as they are written");
+  cmd->add_option("--speed", args->session.speed, "with --realtime: this many times capture pace")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--hours", args->session.hours,
+                  "repeat the script until the session holds this many hours (load tests)")
+      ->check(CLI::NonNegativeNumber);
+  auto days = std::make_shared<double>(0);
+  cmd->add_option("--days", *days, "the same in days")->check(CLI::NonNegativeNumber);
   cmd->add_flag("--json", options.json, "print the takes as JSON");
   cmd->footer(
-      "Example:\n  swh simulate --grammar fixtures/grammars/tutor.grammar --out /tmp/s\n"
+      "Examples:\n  swh simulate --grammar fixtures/grammars/tutor.grammar --out /tmp/s\n"
+      "  swh simulate -g tutor.grammar -o /srv/drop --realtime      # for the ingest daemon\n"
+      "  swh simulate -g kitchen.grammar -o /tmp/load --hours 2     # a long session\n"
       "Writes one folder per take (S01_L<line>_T<take>/) with the audio recorder's\n"
       "Broadcast WAV (speech on channel 1, LTC on channel 2), the performer's BVH\n"
       "motion, its C3D markers, the camcorder's MOV and truth.json, and\n"
       "session.json. Everything in it is synthetic (docs/simulator.md).");
-  cmd->callback([args, &options] {
+  cmd->callback([args, days, &options] {
     args->session.rate = FrameRate::parse(args->rate);
+    if (*days > 0) args->session.hours = 24 * *days;
     simulate::SimulatedSession session =
         simulate::simulate_session(args->session, [&](int done, int total) {
           if (!options.json)

@@ -4,7 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
+#include <chrono>
 #include <filesystem>
+#include <thread>
 
 #include <nlohmann/json.hpp>
 
@@ -63,8 +66,16 @@ TEST_F(Session, TutorTakesReadBackWithTheirTimecode) {
     ingest::LtcTrack ltc = ingest::decode_ltc(ingest::read_audio_channel(wav, 1), info.sample_rate);
     EXPECT_TRUE(ltc.events.empty());
     EXPECT_EQ(ltc.timecode_at_sample(0)->to_string(), truth["timecode"]["start"]) << take.folder;
-    ingest::ProbeReport probe = ingest::probe_file(wav);
-    EXPECT_TRUE(probe.warnings.empty()) << probe.warnings.front();
+    // swh probe reads every file of the take without a complaint.
+    for (const auto& entry : std::filesystem::directory_iterator(folder)) {
+      if (entry.path().extension() == ".json") continue;
+      ingest::ProbeReport probe = ingest::probe_file(entry.path().string());
+      EXPECT_FALSE(probe.streams.empty()) << entry.path();
+      for (const std::string& w : probe.warnings) {
+        // A few occluded marker samples are a note, not a warning; anything else is a fault.
+        ADD_FAILURE() << entry.path() << ": " << w;
+      }
+    }
     // The motion spans the take at 120 fps, with a gesture whose stroke meets each accent.
     if (std::filesystem::exists(options("a").skeleton)) {
       ingest::BvhMotion motion =
@@ -146,6 +157,48 @@ TEST_F(Session, TheSameSeedGivesTheSameSession) {
   ingest::AudioInfo info = ingest::read_audio_info(drop.out + "/" + c.takes.back().audio);
   EXPECT_EQ(info.start_timecode()->timecode, c.takes.back().start);
   EXPECT_TRUE(c.takes.back().start.rate.drop_frame);
+}
+
+TEST_F(Session, RealtimeFilesGrowWhileTheTakeIsRecorded) {
+  SimulateOptions o = options("drop");
+  o.realtime = true;
+  o.speed = 8;  // four takes of about 6 s each, in about 3 s
+  std::atomic<bool> finished = false;
+  std::atomic<bool> saw_growing = false;
+  std::thread watcher([&] {
+    std::filesystem::path wav = std::filesystem::path(o.out) / "S01_L001_T01" / "S01_L001_T01.wav";
+    std::uintmax_t last = 0;
+    while (!finished) {
+      std::error_code ec;
+      std::uintmax_t size = std::filesystem::file_size(wav, ec);
+      if (!ec && size > 0 && last > 0 && size > last) saw_growing = true;
+      if (!ec) last = size;
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+  });
+  SimulatedSession session = simulate_session(o);
+  finished = true;
+  watcher.join();
+  EXPECT_TRUE(saw_growing) << "the recorder's file grew while it was delivered";
+  EXPECT_FALSE(std::filesystem::exists(std::filesystem::path(o.out) / ".staging"));
+  for (const SimulatedTake& take : session.takes) {
+    EXPECT_TRUE(ingest::read_audio_info(o.out + "/" + take.audio).start_timecode().has_value());
+    EXPECT_TRUE(std::filesystem::exists(o.out + "/" + take.folder + "/truth.json"));
+  }
+}
+
+TEST_F(Session, HoursRepeatTheScriptWithFreshRenditions) {
+  SimulateOptions o = options("long");
+  o.hours = 40.0 / 3600.0;  // forty seconds: more than one pass of the four lines
+  SimulatedSession session = simulate_session(o);
+  ASSERT_GT(session.takes.size(), 4u);
+  double total = 0;
+  for (const SimulatedTake& take : session.takes) total += take.duration_s;
+  EXPECT_GE(total, 40.0);
+  EXPECT_EQ(session.takes[4].line, session.takes[0].line);
+  EXPECT_EQ(session.takes[4].take, 2) << "the second pass records second takes";
+  EXPECT_NE(read_file(o.out + "/" + session.takes[0].audio),
+            read_file(o.out + "/" + session.takes[4].audio));
 }
 
 }  // namespace
