@@ -9,7 +9,7 @@ function(swh_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
-  target_include_directories(${name} PRIVATE ${SWH_SOURCE_ROOT})
+  target_include_directories(${name} PRIVATE ${SWH_SOURCE_ROOT} ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE
     SWH_SHARED_FIXTURES="${SWH_SHARED_FIXTURES}"
     SWH_PROJECT_FIXTURES="${SWH_SOURCE_ROOT}/fixtures")

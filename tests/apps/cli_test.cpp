@@ -9,6 +9,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "support/temp_folder.hpp"
+
 namespace {
 
 struct CommandResult {
@@ -130,24 +132,7 @@ const std::string kTutor = SWH_PROJECT_FIXTURES "/grammars/tutor.grammar";
 const std::string kKitchen = SWH_PROJECT_FIXTURES "/grammars/kitchen.grammar";
 const std::string kKitchenContexts = SWH_PROJECT_FIXTURES "/grammars/kitchen-contexts.jsonl";
 
-// A file in a fresh temporary folder, removed with the fixture.
-class CliFiles : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = std::filesystem::temp_directory_path() /
-           ("swh_cli_files_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    std::filesystem::create_directories(dir_);
-  }
-  void TearDown() override { std::filesystem::remove_all(dir_); }
-  std::string write(const std::string& name, const std::string& text) {
-    std::filesystem::path path = dir_ / name;
-    std::ofstream(path) << text;
-    return path.string();
-  }
-  std::string path(const std::string& name) const { return (dir_ / name).string(); }
-  std::filesystem::path dir_;
-};
+class CliFiles : public swh::testing::TempFolderTest {};
 
 TEST_F(CliFiles, GrammarCheckReportsOkOrEveryProblem) {
   CommandResult ok = swh({"grammar", "check", kTutor});

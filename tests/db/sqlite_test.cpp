@@ -7,22 +7,13 @@
 #include <fstream>
 
 #include "core/error.hpp"
+#include "support/temp_folder.hpp"
 
 namespace swh::db {
 namespace {
 
-class SqliteTest : public ::testing::Test {
+class SqliteTest : public swh::testing::TempFolderTest {
  protected:
-  void SetUp() override {
-    dir_ = std::filesystem::temp_directory_path() /
-           ("swh_sqlite_test_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
-            "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    std::filesystem::remove_all(dir_);
-    std::filesystem::create_directories(dir_);
-  }
-  void TearDown() override { std::filesystem::remove_all(dir_); }
-  std::string path(const char* name) const { return (dir_ / name).string(); }
-
   static std::int64_t count(Database& db, const char* table) {
     Statement s = db.prepare(std::string("SELECT count(*) FROM ") + table);
     EXPECT_TRUE(s.step());
@@ -37,8 +28,6 @@ class SqliteTest : public ::testing::Test {
         "session(id), line INTEGER, note TEXT);");
     return db;
   }
-
-  std::filesystem::path dir_;
 };
 
 TEST_F(SqliteTest, OpensInWalModeWithForeignKeys) {

@@ -11,6 +11,7 @@
 
 #include "core/error.hpp"
 #include "core/file.hpp"
+#include "support/temp_folder.hpp"
 
 namespace swh::ingest {
 namespace {
@@ -21,18 +22,7 @@ const std::string kBwf = SWH_SHARED_FIXTURES "/bwf/";
   if (!std::filesystem::exists(path)) \
   GTEST_SKIP() << (path) << " is absent (../shared/fixtures): skipped"
 
-class AudioFiles : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = std::filesystem::temp_directory_path() /
-           ("swh_audio_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    std::filesystem::create_directories(dir_);
-  }
-  void TearDown() override { std::filesystem::remove_all(dir_); }
-  std::string path(const std::string& name) const { return (dir_ / name).string(); }
-  std::filesystem::path dir_;
-};
+class AudioFiles : public swh::testing::TempFolderTest {};
 
 struct Recorder {
   const char* file;

@@ -17,6 +17,7 @@
 #include "ingest/c3d.hpp"
 #include "ingest/ltc.hpp"
 #include "ingest/video.hpp"
+#include "support/temp_folder.hpp"
 
 #include <cmath>
 #include "ingest/probe.hpp"
@@ -24,22 +25,14 @@
 namespace swh::simulate {
 namespace {
 
-class Session : public ::testing::Test {
+class Session : public swh::testing::TempFolderTest {
  protected:
-  void SetUp() override {
-    dir_ = std::filesystem::temp_directory_path() /
-           ("swh_simulate_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    std::filesystem::remove_all(dir_);
-  }
-  void TearDown() override { std::filesystem::remove_all(dir_); }
   SimulateOptions options(const std::string& sub) const {
     SimulateOptions o;
     o.grammar = SWH_PROJECT_FIXTURES "/grammars/tutor.grammar";
-    o.out = (dir_ / sub).string();
+    o.out = path(sub);
     return o;
   }
-  std::filesystem::path dir_;
 };
 
 TEST_F(Session, TutorTakesReadBackWithTheirTimecode) {
