@@ -1,10 +1,12 @@
 pkg_check_modules(SNDFILE REQUIRED IMPORTED_TARGET sndfile)
 pkg_check_modules(LTC REQUIRED IMPORTED_TARGET ltc)
+pkg_check_modules(FFTW REQUIRED IMPORTED_TARGET fftw3)
 pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavformat libavcodec libavutil libswresample)
 find_package(OpenCV 4 REQUIRED COMPONENTS core videoio)
 
 swh_add_library(swh_ingest SOURCES
   audio.cpp
+  audio_lag.cpp
   bvh.cpp
   byte_reader.cpp
   c3d_reader.cpp
@@ -13,5 +15,5 @@ swh_add_library(swh_ingest SOURCES
   probe.cpp
   video.cpp
   PUBLIC_DEPS swh_core Eigen3::Eigen opencv_core opencv_videoio
-  PRIVATE_DEPS PkgConfig::SNDFILE PkgConfig::LTC PkgConfig::LIBAV
+  PRIVATE_DEPS PkgConfig::SNDFILE PkgConfig::LTC PkgConfig::LIBAV PkgConfig::FFTW
 )

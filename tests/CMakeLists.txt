@@ -51,6 +51,8 @@ swh_add_test(synth_tests LIBS swh_synth SOURCES
   synth/time_warp_test.cpp
   synth/link_closure_test.cpp
 )
+# Sync is tested on simulated takes, whose truth says the offsets.
+swh_add_test(sync_tests LIBS swh_ingest swh_simulate SOURCES ingest/audio_lag_test.cpp)
 swh_add_test(simulate_tests LIBS swh_simulate SOURCES
   simulate/motion_test.cpp
   simulate/session_test.cpp
