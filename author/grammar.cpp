@@ -568,17 +568,20 @@ GrammarCheck check_grammar(std::string_view text, std::string source) {
   return GrammarReader(text, std::move(source)).run();
 }
 
-Grammar parse_grammar(std::string_view text, std::string source) {
-  GrammarCheck check = check_grammar(text, std::move(source));
-  if (check.ok()) return std::move(*check.grammar);
-  std::size_t errors = check.count(Diagnostic::Severity::error);
-  for (const Diagnostic& d : check.diagnostics) {
+Grammar GrammarCheck::grammar_or_throw() && {
+  if (ok()) return std::move(*grammar);
+  std::size_t errors = count(Diagnostic::Severity::error);
+  for (const Diagnostic& d : diagnostics) {
     if (d.severity != Diagnostic::Severity::error) continue;
     std::string message = d.message;
     if (errors > 1) message += " (and " + std::to_string(errors - 1) + " more error(s))";
     throw Error(Errc::parse_error, message, d.where, d.hint);
   }
   throw Error(Errc::parse_error, "the grammar is not well-formed");
+}
+
+Grammar parse_grammar(std::string_view text, std::string source) {
+  return check_grammar(text, std::move(source)).grammar_or_throw();
 }
 
 Grammar load_grammar(const std::string& path) {

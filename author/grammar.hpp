@@ -62,6 +62,8 @@ struct GrammarCheck {
 
   bool ok() const { return grammar.has_value(); }
   std::size_t count(Diagnostic::Severity severity) const;
+  // The grammar, or swh::Error (parse_error) with the first error and how many more there are.
+  Grammar grammar_or_throw() &&;
 };
 
 // Parses and checks the whole text, collecting every error and warning.

@@ -243,14 +243,12 @@ class Graph {
     return s;
   }
 
-  // Merges `from` into `into`; the start and final states keep their roles.
+  // Merges `from` into `into`. The start and final states keep their roles: they are looked
+  // up through find() like every other state.
   void merge(int from, int into) {
     from = find(from);
     into = find(into);
-    if (from == into) return;
-    parent_[static_cast<std::size_t>(from)] = into;
-    if (find(start_) == into || start_ == from) start_ = into;
-    if (find(final_) == into || final_ == from) final_ = into;
+    if (from != into) parent_[static_cast<std::size_t>(from)] = into;
   }
 
   void normalise() {

@@ -450,9 +450,10 @@ class C3dReader {
     if (const C3dParameter* units = find("POINT", "UNITS"); units && !units->strings.empty())
       file_.point_units = units->strings[0];
     if (file_.point_labels.size() > points) file_.point_labels.resize(points);
+    if (file_.point_labels.size() < points && !find("POINT", "LABELS")) {
+      warn("POINT:LABELS is missing; the points are named by number");
+    }
     for (std::size_t i = file_.point_labels.size(); i < points; ++i) {
-      if (i == file_.point_labels.size() && !find("POINT", "LABELS") && points > 0)
-        warn("POINT:LABELS is missing; the points are named by number");
       file_.point_labels.push_back("P" + std::to_string(i + 1));
     }
     file_.point_descriptions.resize(points);

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
+#include <map>
 #include <fstream>
 #include <thread>
 #include <random>
@@ -92,16 +93,14 @@ SimulatedSession simulate_session(const SimulateOptions& options, const std::fun
   int total = options.hours > 0 ? 0 : static_cast<int>(script.lines.size());
   int done = 0;
   double recorded_s = 0;
+  std::map<std::string, int> takes_of_text;
   for (int pass = 0; pass == 0 || recorded_s < options.hours * 3600; ++pass) {
   for (const author::ScriptLine& line : script.lines) {
     if (pass > 0 && recorded_s >= options.hours * 3600) break;
     // What varies from take to take: the line, and which pass through the script this is.
     const std::uint64_t variation = static_cast<std::uint64_t>(line.number) + 100000u * static_cast<std::uint64_t>(pass);
-    // Renditions of a line are separate lines of the script; they are numbered as takes of it.
-    int take = 1;
-    for (const SimulatedTake& t : session.takes) {
-      if (author::path_text(network, script.lines[static_cast<std::size_t>(t.line - 1)].edges) == author::path_text(network, line.edges)) ++take;
-    }
+    // Renditions of a line, and later passes through the script, are takes of the same words.
+    int take = ++takes_of_text[author::path_text(network, line.edges)];
     std::vector<std::vector<std::string>> phrases;
     std::vector<int> phrase_edges;
     for (int e : line.edges) {

@@ -8,7 +8,6 @@
 #include <cctype>
 #include <cmath>
 #include <cstring>
-#include <mutex>
 #include <random>
 #include <set>
 
@@ -21,11 +20,12 @@
 namespace swh::simulate {
 namespace {
 
-// espeak-ng is one global engine (in each child process that speaks a line).
-std::mutex g_engine;
+// The sample rate of the engine started in a child process that speaks a line; its callback
+// converts event times with it.
 int g_engine_rate = 0;
 
 struct Capture {
+  int rate = 0;  // of the samples, as the engine reported it
   std::vector<short> samples;
   struct Event {
     bool word;
@@ -92,7 +92,6 @@ bool read_all(int fd, void* data, std::size_t size) {
 // exactly. Each line is therefore spoken by a fresh child process, which sends back the
 // samples and events through a pipe: the simulator stays deterministic for a seed.
 Capture synthesize_in_child(const std::string& ssml, const SpeechStyle& style) {
-  std::lock_guard<std::mutex> lock(g_engine);
   int fds[2];
   if (::pipe(fds) != 0) throw Error(Errc::io_error, "cannot create a pipe for espeak-ng");
   pid_t child = ::fork();
@@ -126,9 +125,10 @@ Capture synthesize_in_child(const std::string& ssml, const SpeechStyle& style) {
   ::close(fds[1]);
   Capture capture;
   std::uint64_t counts[3] = {};
-  bool ok = read_all(fds[0], counts, sizeof counts) && counts[1] < (1u << 30) && counts[2] < (1u << 24);
+  bool ok = read_all(fds[0], counts, sizeof counts) && counts[0] > 0 && counts[0] < 1000000 &&
+            counts[1] < (1u << 30) && counts[2] < (1u << 24);
   if (ok) {
-    g_engine_rate = static_cast<int>(counts[0]);
+    capture.rate = static_cast<int>(counts[0]);
     capture.samples.resize(counts[1]);
     ok = read_all(fds[0], capture.samples.data(), counts[1] * sizeof(short));
     for (std::uint64_t i = 0; ok && i < counts[2]; ++i) {
@@ -207,7 +207,7 @@ SpeechRendition speak_line(const std::vector<std::vector<std::string>>& phrases,
   if (capture.samples.empty()) throw Error(Errc::unsupported, "espeak-ng produced no audio", {}, "check its installation");
 
   // 16-bit samples at the engine's rate → floats at 48 kHz.
-  const double ratio = 48000.0 / g_engine_rate;
+  const double ratio = 48000.0 / capture.rate;
   std::vector<float> source(capture.samples.size());
   for (std::size_t i = 0; i < source.size(); ++i) source[i] = static_cast<float>(capture.samples[i]) / 32768.0f;
   out.samples.resize(static_cast<std::size_t>(std::ceil(static_cast<double>(source.size()) * ratio)) + 16);
@@ -215,10 +215,10 @@ SpeechRendition speak_line(const std::vector<std::vector<std::string>>& phrases,
   soxr_quality_spec_t quality = soxr_quality_spec(SOXR_HQ, 0);
   // One thread: the same input must give the same samples, run after run.
   soxr_runtime_spec_t runtime = soxr_runtime_spec(1);
-  soxr_error_t error = soxr_oneshot(g_engine_rate, 48000, 1, source.data(), source.size(), nullptr, out.samples.data(), out.samples.size(), &produced, nullptr, &quality, &runtime);
+  soxr_error_t error = soxr_oneshot(capture.rate, 48000, 1, source.data(), source.size(), nullptr, out.samples.data(), out.samples.size(), &produced, nullptr, &quality, &runtime);
   if (error) throw Error(Errc::unsupported, std::string("resampling failed: ") + error);
   out.samples.resize(produced);
-  const double engine_rate = g_engine_rate;
+  const double engine_rate = capture.rate;
 
   // Word starts from the word events, in text order; ends where the next word (or a pause)
   // begins. Phones belong to the word whose span holds them.

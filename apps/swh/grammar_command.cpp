@@ -35,8 +35,7 @@ Network compile(const std::string& path, bool quiet) {
       if (d.severity == Diagnostic::Severity::warning) std::cerr << d.to_string() << "\n";
     }
   }
-  if (!check.ok()) parse_grammar(read_file(path), path);  // throws the first error
-  return compile_network(*check.grammar);
+  return compile_network(std::move(check).grammar_or_throw());
 }
 
 nlohmann::json edge_json(const Network& network, const Edge& edge) {
