@@ -2,6 +2,7 @@ add_executable(swh
   swh/main.cpp
   swh/grammar_command.cpp
   swh/probe_command.cpp
+  swh/session_command.cpp
   swh/simulate_command.cpp
   swh/timecode_command.cpp
 )

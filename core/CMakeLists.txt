@@ -1,4 +1,5 @@
 swh_add_library(swh_core SOURCES
+  crash_point.cpp
   error.cpp
   file.cpp
   frame_rate.cpp

@@ -1,4 +1,5 @@
 swh_add_library(swh_db SOURCES
+  catalog.cpp
   sqlite.cpp
   PUBLIC_DEPS swh_core
   PRIVATE_DEPS SQLite::SQLite3

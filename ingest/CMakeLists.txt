@@ -13,7 +13,12 @@ swh_add_library(swh_ingest SOURCES
   c3d_writer.cpp
   ltc.cpp
   probe.cpp
+  session.cpp
+  store.cpp
+  sync.cpp
+  take_ingest.cpp
+  take_stream.cpp
   video.cpp
-  PUBLIC_DEPS swh_core Eigen3::Eigen opencv_core opencv_videoio
-  PRIVATE_DEPS PkgConfig::SNDFILE PkgConfig::LTC PkgConfig::LIBAV PkgConfig::FFTW
+  PUBLIC_DEPS swh_core swh_db Eigen3::Eigen opencv_core opencv_videoio
+  PRIVATE_DEPS swh_author nlohmann_json::nlohmann_json PkgConfig::SNDFILE PkgConfig::LTC PkgConfig::LIBAV PkgConfig::FFTW
 )

@@ -165,6 +165,7 @@ void read_riff_chunks(const std::string& path, AudioInfo& info) {
                               std::to_string(size) + " bytes but only " +
                               std::to_string(file_size - data_at) +
                               " remain: the file is truncated");
+      info.truncated = true;
     }
     bool wanted = id == "bext" || id == "iXML" || id == "cue " || id == "LIST" || id == "ds64";
     if (wanted && size <= kLargestMetadataChunk && data_at + size <= file_size) {

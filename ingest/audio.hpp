@@ -70,6 +70,7 @@ struct AudioInfo {
   std::optional<IxmlMetadata> ixml;
   std::vector<CueMarker> cues;
   std::vector<std::string> warnings;
+  bool truncated = false;  // a chunk runs past the end of the file (see `warnings`)
 
   double duration_s() const {
     return sample_rate > 0 ? static_cast<double>(frames) / sample_rate : 0;

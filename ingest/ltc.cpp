@@ -214,6 +214,26 @@ LtcTrack decode_ltc(std::span<const float> samples, int sample_rate,
   return decoder.finish();
 }
 
+std::optional<LtcChannel> find_ltc_channel(std::span<const float> interleaved, int channels,
+                                           int sample_rate) {
+  if (channels <= 0 || sample_rate <= 0) return std::nullopt;
+  const std::size_t stride = static_cast<std::size_t>(channels);
+  std::vector<float> channel;
+  for (int c = 0; c < channels; ++c) {
+    channel.clear();
+    for (std::size_t i = static_cast<std::size_t>(c); i < interleaved.size(); i += stride)
+      channel.push_back(interleaved[i]);
+    LtcTrack track;
+    try {
+      track = decode_ltc(channel, sample_rate);
+    } catch (const Error&) {
+      continue;  // something LTC-like at no LTC rate: not timecode
+    }
+    if (track.frames.size() >= 5) return LtcChannel{c, std::move(track)};
+  }
+  return std::nullopt;
+}
+
 std::vector<float> encode_ltc(const Timecode& start, std::int64_t frame_count, int sample_rate,
                               float amplitude) {
   int nominal = start.rate.nominal();

@@ -88,6 +88,15 @@ class LtcDecoder {
 LtcTrack decode_ltc(std::span<const float> samples, int sample_rate,
                     std::optional<FrameRate> rate = std::nullopt);
 
+struct LtcChannel {
+  int channel = 0;  // 0-based
+  LtcTrack track;
+};
+// The first channel of interleaved audio that carries LTC: at least five frames decoded at an
+// LTC rate. nullopt when none does.
+std::optional<LtcChannel> find_ltc_channel(std::span<const float> interleaved, int channels,
+                                           int sample_rate);
+
 // `frame_count` frames of LTC from `start`, at `sample_rate`, peak `amplitude` (0–1).
 std::vector<float> encode_ltc(const Timecode& start, std::int64_t frame_count, int sample_rate,
                               float amplitude = 0.5f);

@@ -3,7 +3,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cctype>
 #include <cstdio>
+#include <filesystem>
+#include <iterator>
 #include <fstream>
 
 #include "core/error.hpp"
@@ -156,30 +159,19 @@ ProbeReport probe_audio(const std::string& path) {
   if (audio.sample_rate > 0 && audio.channels > 0) {
     std::vector<float> head =
         read_audio_samples(path, std::int64_t{audio.sample_rate} * kLtcSearchSeconds);
-    for (int c = 0; c < audio.channels; ++c) {
-      std::vector<float> channel;
-      for (std::size_t i = static_cast<std::size_t>(c); i < head.size();
-           i += static_cast<std::size_t>(audio.channels))
-        channel.push_back(head[i]);
-      LtcTrack ltc;
-      try {
-        ltc = decode_ltc(channel, audio.sample_rate);
-      } catch (const Error&) {
-        continue;  // something LTC-like at no LTC rate: not timecode
-      }
-      if (ltc.frames.size() < 5) continue;
+    if (std::optional<LtcChannel> found = find_ltc_channel(head, audio.channels, audio.sample_rate)) {
+      const LtcTrack& ltc = found->track;
+      const std::string channel = std::to_string(found->channel + 1);
       std::optional<Timecode> at_zero = ltc.timecode_at_sample(0);
-      std::string label = at_zero->to_string() + " at " + ltc.rate.name();
-      report.notes.push_back("channel " + std::to_string(c + 1) + " carries LTC, " +
-                             ltc.rate.name() + (ltc.rate_detected ? " (detected)" : "") + ": " +
+      report.notes.push_back("channel " + channel + " carries LTC, " + ltc.rate.name() +
+                             (ltc.rate_detected ? " (detected)" : "") + ": " +
                              at_zero->to_string() + " at the first sample");
       for (const LtcEvent& e : ltc.events)
-        report.warnings.push_back("LTC on channel " + std::to_string(c + 1) + ": " + e.description);
+        report.warnings.push_back("LTC on channel " + channel + ": " + e.description);
       if (!report.start_timecode) {
-        report.start_timecode = label;
-        report.timecode_source = "LTC on channel " + std::to_string(c + 1);
+        report.start_timecode = at_zero->to_string() + " at " + ltc.rate.name();
+        report.timecode_source = "LTC on channel " + channel;
       }
-      break;
     }
   }
   if (audio.bext) {
@@ -283,29 +275,72 @@ bool is_audio(const std::string& head) {
 
 }  // namespace
 
-ProbeReport probe_file(const std::string& path) {
+const char* stream_kind_name(StreamKind kind) {
+  switch (kind) {
+    case StreamKind::audio:
+      return "audio";
+    case StreamKind::video:
+      return "video";
+    case StreamKind::markers:
+      return "markers";
+    case StreamKind::motion:
+      return "motion";
+  }
+  return "?";
+}
+
+std::optional<StreamKind> recognise_stream(const std::string& path) {
   std::string head = first_bytes(path, 512);
   if (head.empty()) read_file(path);  // reports a missing or unreadable file as such
   if (head.size() >= 2 && static_cast<unsigned char>(head[1]) == 0x50 &&
       static_cast<unsigned char>(head[0]) >= 2) {
-    return probe_c3d(path);
+    return StreamKind::markers;
   }
   std::size_t start = head.find_first_not_of(" \t\r\n\xEF\xBB\xBF");
-  if (start != std::string::npos && head.compare(start, 9, "HIERARCHY") == 0)
-    return probe_bvh(path);
-  if (is_audio(head)) return probe_audio(path);
+  if (start != std::string::npos && head.compare(start, 9, "HIERARCHY") == 0) return StreamKind::motion;
+  if (is_audio(head)) return StreamKind::audio;
   // Everything else FFmpeg reads and that has a video stream is camcorder video.
   try {
-    VideoInfo video = read_video_info(path);
-    if (video.video) return probe_video(path, std::move(video));
+    if (read_video_info(path).video) return StreamKind::video;
   } catch (const Error& e) {
     if (e.code() == Errc::not_found) throw;
   }
-  ErrorPosition where;
-  where.source = path;
-  throw Error(Errc::unsupported, "not a format swh reads", where,
-              "swh probe reads C3D motion capture, BVH skeleton motion, WAV, Broadcast WAV, RF64, "
-              "FLAC and AIFF audio, and video FFmpeg reads (MOV, MP4, MXF, AVI, DV)");
+  return std::nullopt;
+}
+
+bool has_media_extension(const std::string& path) {
+  static const char* const kExtensions[] = {".wav", ".bwf", ".rf64", ".w64", ".flac", ".aif", ".aiff",
+                                            ".mov", ".mp4", ".m4v", ".mxf", ".avi", ".dv", ".mkv",
+                                            ".mts", ".c3d", ".bvh"};
+  std::string extension = std::filesystem::path(path).extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return std::any_of(std::begin(kExtensions), std::end(kExtensions),
+                     [&](const char* known) { return extension == known; });
+}
+
+const char* const kFormatsRead =
+    "swh reads C3D motion capture, BVH skeleton motion, WAV, Broadcast WAV, RF64, FLAC and AIFF "
+    "audio, and video FFmpeg reads (MOV, MP4, MXF, AVI, DV)";
+
+ProbeReport probe_file(const std::string& path) {
+  std::optional<StreamKind> kind = recognise_stream(path);
+  if (!kind) {
+    ErrorPosition where;
+    where.source = path;
+    throw Error(Errc::unsupported, "not a format swh reads", where, kFormatsRead);
+  }
+  switch (*kind) {
+    case StreamKind::markers:
+      return probe_c3d(path);
+    case StreamKind::motion:
+      return probe_bvh(path);
+    case StreamKind::audio:
+      return probe_audio(path);
+    case StreamKind::video:
+      break;
+  }
+  return probe_video(path, read_video_info(path));
 }
 
 }  // namespace swh::ingest

@@ -29,6 +29,18 @@ struct ProbeReport {
   std::vector<std::string> warnings;          // anything suspicious
 };
 
+enum class StreamKind { audio, video, markers, motion };
+const char* stream_kind_name(StreamKind kind);  // "audio", "video", "markers", "motion"
+
+// The kind of capture media a file holds, from its bytes; nullopt when it is none swh reads.
+// Throws swh::Error (not_found, io_error).
+std::optional<StreamKind> recognise_stream(const std::string& path);
+// Whether the name ends as capture media usually does (.wav, .mov, .c3d, ...): such a file
+// that is not recognised is damaged, not something else.
+bool has_media_extension(const std::string& path);
+// The formats swh reads, for error messages.
+extern const char* const kFormatsRead;
+
 // Throws swh::Error: not_found, io_error, format_error (damaged), unsupported (not a format
 // swh reads, with the list of those it does).
 ProbeReport probe_file(const std::string& path);

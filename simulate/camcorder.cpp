@@ -139,7 +139,7 @@ CamcorderTruth write_camcorder_take(const std::string& path, const ingest::BvhMo
   for (std::int64_t i = 0; i < truth.frames; ++i) {
     // What the camera sees at its i-th frame happened at this time of the recorder's clock.
     double t = o.offset_s + static_cast<double>(i) / fps * (1 + o.drift);
-    std::size_t f = std::min(motion.frame_count - 1, static_cast<std::size_t>(std::llround(t / motion.frame_time_s)));
+    std::size_t f = std::min(motion.frame_count - 1, static_cast<std::size_t>(std::max(0LL, std::llround((t - o.motion_start_s) / motion.frame_time_s))));
     ingest::forward_kinematics(motion, f, pose);
     bgr.setTo(cv::Scalar(40, 40, 40));
     auto to_pixel = [&](const Eigen::Vector3d& p) {

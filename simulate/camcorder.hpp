@@ -18,6 +18,7 @@ struct CamcorderOptions {
   FrameRate rate = rates::fps25;
   double offset_s = 0.2;     // the camera's first frame, after the recorder's first sample
   double drift = 50e-6;      // the camera clock runs this fraction fast
+  double motion_start_s = 0;  // the motion's first frame, after the recorder's first sample
   int width = 320, height = 240;
 };
 

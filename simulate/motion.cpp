@@ -47,7 +47,8 @@ int rotation_channel(const ingest::BvhJoint& joint, ingest::BvhChannel axis) {
 }  // namespace
 
 SimulatedMotion perform_gestures(const ingest::BvhMotion& skeleton, double duration_s,
-                                 const std::vector<PhraseCue>& phrases, std::uint64_t seed) {
+                                 const std::vector<PhraseCue>& phrases, std::uint64_t seed,
+                                 double first_frame_s) {
   if (skeleton.frame_count == 0) throw Error(Errc::invalid_argument, "the skeleton has no frame to take its standing pose from");
   const char* needed[] = {"Hips", "RightArm", "RightForeArm", "LeftArm", "LeftForeArm"};
   for (const char* name : needed) {
@@ -62,7 +63,7 @@ SimulatedMotion perform_gestures(const ingest::BvhMotion& skeleton, double durat
   out.bvh.joints = skeleton.joints;
   out.bvh.channel_count = skeleton.channel_count;
   out.bvh.frame_time_s = 1.0 / kMotionRate;
-  out.bvh.frame_count = static_cast<std::size_t>(std::ceil(duration_s * kMotionRate));
+  out.bvh.frame_count = static_cast<std::size_t>(std::ceil((duration_s - first_frame_s) * kMotionRate));
   out.bvh.source = "swh simulate";
 
   double right_busy_until = 0, left_busy_until = 0;
@@ -109,7 +110,7 @@ SimulatedMotion perform_gestures(const ingest::BvhMotion& skeleton, double durat
   int hips_yaw = rotation_channel(hips, ingest::BvhChannel::y_rotation);
   out.bvh.values.resize(out.bvh.frame_count * out.bvh.channel_count);
   for (std::size_t f = 0; f < out.bvh.frame_count; ++f) {
-    double t = static_cast<double>(f) / kMotionRate;
+    double t = first_frame_s + static_cast<double>(f) / kMotionRate;
     double* values = out.bvh.values.data() + f * out.bvh.channel_count;
     std::copy(rest.begin(), rest.end(), values);
     // Idle sway: a slow turn of the hips, as a standing speaker shifts weight.

@@ -38,9 +38,12 @@ struct SimulatedMotion {
 inline constexpr double kMotionRate = 120.0;
 
 // `skeleton`: a BVH whose hierarchy and first frame give the body and its standing pose, with
-// joints named as CMU captures name them (RightArm, RightForeArm, LeftArm, ...). Throws
-// swh::Error (invalid_argument) when those joints are missing.
+// joints named as CMU captures name them (RightArm, RightForeArm, LeftArm, ...). Times are
+// seconds from the take's first audio sample; the motion's first frame falls at `first_frame_s`
+// (the capture system's frame clock is not the recorder's). Throws swh::Error
+// (invalid_argument) when those joints are missing.
 SimulatedMotion perform_gestures(const ingest::BvhMotion& skeleton, double duration_s,
-                                 const std::vector<PhraseCue>& phrases, std::uint64_t seed);
+                                 const std::vector<PhraseCue>& phrases, std::uint64_t seed,
+                                 double first_frame_s = 0);
 
 }  // namespace swh::simulate

@@ -168,7 +168,13 @@ SimulatedSession simulate_session(const SimulateOptions& options, const std::fun
       const SpokenWord& accent = speech.words[static_cast<std::size_t>(speech.phrases[p].accent_word)];
       cues.push_back({speech.phrases[p].start_s + kLeadIn_s, speech.phrases[p].end_s + kLeadIn_s, 0.5 * (accent.start_s + accent.end_s) + kLeadIn_s, edge.content_key, edge.functions});
     }
-    SimulatedMotion motion = perform_gestures(skeleton, duration, cues, options.seed * 7919u + variation);
+    // The optical system runs its own 120 Hz frame clock, numbered from midnight: the take's
+    // first frame is the first of that clock at or after the recorder's first sample, and the
+    // skeleton solved from its markers shares its frames.
+    constexpr std::int64_t kMotionHz = static_cast<std::int64_t>(kMotionRate);
+    const std::int64_t first_frame = (start_sample * kMotionHz + kSampleRate - 1) / kSampleRate;
+    const double motion_start_s = static_cast<double>(first_frame * kSampleRate - start_sample * kMotionHz) / static_cast<double>(kMotionHz * kSampleRate);
+    SimulatedMotion motion = perform_gestures(skeleton, duration, cues, options.seed * 7919u + variation, motion_start_s);
     std::string motion_file = name + "/" + name + ".bvh";
     ingest::write_bvh_file(motion.bvh, (root / motion_file).string());
     nlohmann::json gestures = nlohmann::json::array();
@@ -179,17 +185,14 @@ SimulatedSession simulate_session(const SimulateOptions& options, const std::fun
                           {"stroke_peak_s", g.stroke_peak_s}, {"jitter_s", g.jitter_s}});
     }
     truth["gestures"] = gestures;
-    // The optical system's markers from the same motion; its first frame is the take's start on
-    // a 120 Hz clock.
-    std::int64_t first_frame = frame_at_seconds(frame_start_seconds(clock.frame_count(), options.rate), FrameRate::of(Rational::of(120), false));
     SimulatedMarkers markers = place_markers(motion.bvh, first_frame, options.seed * 104729u + variation);
     std::string marker_file = name + "/" + name + ".c3d";
     ingest::write_c3d_file(markers.c3d, (root / marker_file).string(), {ingest::C3dProcessor::intel, ingest::C3dStorage::real, 0});
     nlohmann::json gaps = nlohmann::json::array();
     for (const OcclusionGap& g : markers.gaps) gaps.push_back({{"marker", g.marker}, {"first_frame", g.first_frame}, {"frames", g.frame_count}});
     truth["streams"]["markers"] = {{"file", name + ".c3d"}, {"rate", kMotionRate}, {"first_frame", first_frame}, {"markers", markers.c3d.point_labels.size()},
-                                   {"millimetres_per_skeleton_unit", markers.millimetres_per_unit}, {"noise_mm", 0.4}, {"gaps", gaps}, {"offset_s", 0.0}, {"drift", 0.0}};
-    truth["streams"]["motion"] = {{"file", name + ".bvh"}, {"rate", kMotionRate}, {"skeleton", options.skeleton}, {"offset_s", 0.0}, {"drift", 0.0}};
+                                   {"millimetres_per_skeleton_unit", markers.millimetres_per_unit}, {"noise_mm", 0.4}, {"gaps", gaps}, {"offset_s", motion_start_s}, {"drift", 0.0}};
+    truth["streams"]["motion"] = {{"file", name + ".bvh"}, {"rate", kMotionRate}, {"skeleton", options.skeleton}, {"offset_s", motion_start_s}, {"drift", 0.0}};
 
     // The camcorder: its own clock starts a little after the recorder and runs a little fast.
     std::mt19937_64 camera_rng(options.seed * 15485863u + variation);
@@ -197,6 +200,7 @@ SimulatedSession simulate_session(const SimulateOptions& options, const std::fun
     camera.rate = options.rate == rates::fps29_97_df || options.rate == rates::fps29_97_ndf ? options.rate : rates::fps25;
     camera.offset_s = 0.1 + 0.3 * static_cast<double>(camera_rng() % 1000) / 1000.0;
     camera.drift = (static_cast<double>(camera_rng() % 161) - 80.0) * 1e-6;
+    camera.motion_start_s = motion_start_s;
     std::vector<float> mono(stereo.size() / 2);
     for (std::size_t i = 0; i < mono.size(); ++i) mono[i] = stereo[2 * i];
     std::string video_file = name + "/" + name + "_cam.mov";
@@ -218,6 +222,7 @@ SimulatedSession simulate_session(const SimulateOptions& options, const std::fun
                              {"grammar", options.grammar}, {"grammar_sha256", sha256_hex(grammar_text)},
                              {"script", {{"renditions", options.renditions}, {"seed", options.seed}, {"lines", script.lines.size()}}},
                              {"timecode_rate", options.rate.name()}, {"hours", options.hours},
+                             {"mocap_origin", "00:00:00:00"},
                              {"synthetic", "the whole session is simulated; see each take's truth.json"},
                              {"takes", takes}};
   session.manifest = (out / "session.json").string();

@@ -45,14 +45,18 @@ swh_add_test(ingest_tests LIBS swh_ingest SOURCES
 )
 swh_add_test(align_tests LIBS swh_align SOURCES align/script_words_test.cpp)
 swh_add_test(prosody_tests LIBS swh_prosody SOURCES prosody/zero_phase_filter_test.cpp)
-swh_add_test(db_tests LIBS swh_db SQLite::SQLite3 SOURCES db/sqlite_test.cpp)
+swh_add_test(db_tests LIBS swh_db SQLite::SQLite3 SOURCES db/catalog_test.cpp db/sqlite_test.cpp)
 # Linked against swh_synth alone, so that its link-closure test sees what a game would load.
 swh_add_test(synth_tests LIBS swh_synth SOURCES
   synth/time_warp_test.cpp
   synth/link_closure_test.cpp
 )
 # Sync is tested on simulated takes, whose truth says the offsets.
-swh_add_test(sync_tests LIBS swh_ingest swh_simulate SOURCES ingest/audio_lag_test.cpp)
+swh_add_test(sync_tests LIBS swh_ingest swh_simulate SOURCES
+  ingest/audio_lag_test.cpp
+  ingest/sync_test.cpp
+  ingest/take_ingest_test.cpp
+)
 swh_add_test(simulate_tests LIBS swh_simulate SOURCES
   simulate/motion_test.cpp
   simulate/session_test.cpp

@@ -57,6 +57,9 @@ int main(int argc, char** argv) {
       "  swh timecode 107892 --rate 29.97df --json\n"
       "  swh grammar script fixtures/grammars/tutor.grammar\n"
       "  swh grammar generate tutor.grammar --context cxt.json\n"
+      "  swh session create day1 --grammar tutor.grammar --drop-folder /srv/drop\n"
+      "  swh ingest /srv/drop/S01_L001_T01 --session day1\n"
+      "  swh session status day1 --watch\n"
       "\nRun 'swh COMMAND --help' for a command's options. Exit codes: docs/cli.md.");
 
   swh::cli::GlobalOptions options;
@@ -64,6 +67,7 @@ int main(int argc, char** argv) {
   swh::cli::add_grammar_command(app, options);
   swh::cli::add_probe_command(app, options);
   swh::cli::add_simulate_command(app, options);
+  swh::cli::add_store_commands(app, options);
 
   try {
     app.parse(argc, argv);

@@ -1,0 +1,184 @@
+// The session catalog: one SQLite file (WAL, foreign keys, a schema version with migrations)
+// that records what the session store holds — sessions and their script lines, takes and
+// their versions, the streams of each take with the checksum of its immutable raw file, the
+// sync result of every stream, operator marks and overrides (appended, never overwritten),
+// and the journal of ingests in progress that lets an interrupted ingest be explained and
+// finished. The files themselves are the store's business (ingest/store.hpp); the catalog
+// knows them by SHA-256.
+//
+//   Catalog catalog = Catalog::open("store/catalog.sqlite", Catalog::Mode::create);
+//   db::Transaction change(catalog.database());
+//   std::int64_t session = catalog.add_session(record, lines);
+//   change.commit();
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "db/sqlite.hpp"
+
+namespace swh::db {
+
+// The version this build writes; older catalogs are migrated when opened for writing.
+inline constexpr int kCatalogSchemaVersion = 1;
+
+struct SessionRecord {
+  std::int64_t id = 0;
+  std::string name;
+  std::string date;       // yyyy-mm-dd
+  std::string performer;
+  std::string grammar_path;
+  std::string grammar_sha256;
+  std::string script_sha256;  // of the script's text, so a changed script is noticed
+  std::string timecode_rate;  // the session's timecode rate, "25", "29.97df"
+  // The time of day at which the motion-capture system's frame 0 fell (its frame numbers then
+  // place each C3D on the timeline); empty when unknown.
+  std::string mocap_origin;
+  std::string drop_folder;  // where the recorders deliver takes, watched by swh-ingestd
+  std::string created_at;
+};
+
+struct ScriptLineRecord {
+  int line = 0;
+  std::string line_id;  // the script's identifier of the line
+  std::string text;
+};
+
+struct TakeRecord {
+  std::int64_t id = 0;
+  std::int64_t session_id = 0;
+  int line = 0, take = 0;
+  int version = 1;        // a different file under the same take name makes a new version
+  std::string name;       // "L003 T02"
+  std::string source;     // the folder or files it was ingested from
+  std::string ingested_at;
+};
+
+struct StreamRecord {
+  std::int64_t id = 0;
+  std::int64_t take_id = 0;
+  std::string kind;       // "audio", "video", "markers", "motion"
+  std::string file_name;  // as delivered
+  std::string sha256;
+  double rate_hz = 0;     // samples or frames per second
+  int channels = 0;       // audio channels, markers, joints
+  std::int64_t frames = 0;
+  double duration_s = 0;
+  std::string start_timecode;   // as recorded, empty when none
+  std::string timecode_source;  // where it came from, or why there is none
+  std::string details;          // JSON: format facts worth keeping
+};
+
+struct SyncRecord {
+  std::int64_t stream_id = 0;
+  // Where the stream's first sample or frame lies on the session timeline, in seconds after
+  // the take's reference stream (the audio recorder) began, and how fast its clock runs
+  // against the reference (1e-6 = 1 ppm fast).
+  double offset_s = 0;
+  double drift = 0;
+  double confidence = 0;  // 0–1
+  std::optional<double> time_of_day_s;  // of the first sample, when known
+  std::string method;     // how the offset was found
+  bool flagged = false;   // the placements disagree: not to be used until an operator decides
+  std::string note;
+};
+
+struct OverrideRecord {
+  std::int64_t stream_id = 0;
+  double offset_s = 0;
+  double drift = 0;
+  std::string operator_name;
+  std::string reason;
+  std::string at;
+};
+
+struct MarkRecord {
+  std::string mark;  // "good", "bad", "unmarked"
+  std::string note;
+  std::string operator_name;
+  std::string at;
+};
+
+struct ObjectRecord {
+  std::string sha256;
+  std::int64_t size = 0;
+  std::string path;  // relative to the store
+};
+
+struct PendingIngest {
+  std::int64_t id = 0;
+  std::string session;
+  std::string request;  // JSON: what was asked (sources, line, take)
+  std::string started_at;
+  std::int64_t pid = 0;
+};
+
+struct SourceRecord {  // a delivered file already ingested, to skip it without hashing
+  std::string path;
+  std::int64_t size = 0;
+  std::int64_t mtime_ns = 0;
+  std::string sha256;
+};
+
+class Catalog {
+ public:
+  enum class Mode { read_only, read_write, create };
+  // Opens (and with `create`, makes) a catalog, migrating an older schema inside one
+  // transaction. Throws swh::Error: not_found, format_error (not a catalog), unsupported (made
+  // by a newer swh).
+  static Catalog open(const std::string& path, Mode mode);
+
+  Database& database() { return db_; }
+  int schema_version();
+
+  std::int64_t add_session(const SessionRecord& session, const std::vector<ScriptLineRecord>& lines);
+  std::optional<SessionRecord> find_session(const std::string& name);
+  std::vector<SessionRecord> sessions();
+  std::vector<ScriptLineRecord> script_lines(std::int64_t session_id);
+  std::optional<ScriptLineRecord> script_line(std::int64_t session_id, int line);
+
+  std::int64_t add_take(const TakeRecord& take);
+  // Every version of every take of a session, by line, take and version.
+  std::vector<TakeRecord> takes(std::int64_t session_id);
+  std::optional<TakeRecord> latest_take(std::int64_t session_id, int line, int take);
+  std::optional<TakeRecord> take_by_id(std::int64_t take_id);
+
+  void add_object(const ObjectRecord& object);  // no change when it is already there
+  std::optional<ObjectRecord> find_object(const std::string& sha256);
+  std::vector<ObjectRecord> objects();
+
+  std::int64_t add_stream(const StreamRecord& stream);
+  std::vector<StreamRecord> streams(std::int64_t take_id);
+
+  // Replaces the stream's sync result (results are derived; overrides are the history).
+  void set_sync(const SyncRecord& sync);
+  std::optional<SyncRecord> sync(std::int64_t stream_id);
+
+  void add_override(const OverrideRecord& record);
+  std::optional<OverrideRecord> latest_override(std::int64_t stream_id);
+
+  void add_mark(std::int64_t take_id, const MarkRecord& mark);
+  std::optional<MarkRecord> latest_mark(std::int64_t take_id);
+
+  void add_warning(std::int64_t take_id, const std::string& text);
+  std::vector<std::string> warnings(std::int64_t take_id);
+  void clear_warnings(std::int64_t take_id);
+
+  std::int64_t begin_pending(const PendingIngest& pending);
+  void end_pending(std::int64_t id);
+  std::vector<PendingIngest> pending();
+
+  void remember_source(const SourceRecord& source);
+  std::optional<SourceRecord> find_source(const std::string& path);
+
+ private:
+  explicit Catalog(Database db) : db_(std::move(db)) {}
+  Database db_;
+};
+
+// The current time as ISO 8601 UTC with milliseconds, as the catalog records times.
+std::string utc_now();
+
+}  // namespace swh::db

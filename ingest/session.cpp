@@ -1,0 +1,147 @@
+// Sessions: creation from the grammar's script, and their status for the operator.
+#include "ingest/session.hpp"
+
+#include <algorithm>
+#include <ctime>
+#include <filesystem>
+
+#include "author/generator.hpp"
+#include "author/grammar.hpp"
+#include "author/network.hpp"
+#include "author/script.hpp"
+#include "core/error.hpp"
+#include "core/file.hpp"
+#include "core/frame_rate.hpp"
+#include "core/sha256.hpp"
+#include "core/timecode.hpp"
+
+namespace swh::ingest {
+
+double TakeStatus::worst_confidence() const {
+  double worst = 1;
+  for (const StreamStatus& s : streams) worst = std::min(worst, s.confidence);
+  return streams.empty() ? 0 : worst;
+}
+
+bool TakeStatus::flagged() const {
+  return std::any_of(streams.begin(), streams.end(), [](const StreamStatus& s) { return s.flagged; });
+}
+
+int LineStatus::good_takes() const {
+  return static_cast<int>(std::count_if(takes.begin(), takes.end(), [](const TakeStatus& t) { return t.mark == "good"; }));
+}
+
+int SessionStatus::lines_with_takes() const {
+  return static_cast<int>(std::count_if(lines.begin(), lines.end(), [](const LineStatus& l) { return !l.takes.empty(); }));
+}
+
+int SessionStatus::take_count() const {
+  int n = 0;
+  for (const LineStatus& l : lines) n += static_cast<int>(l.takes.size());
+  return n;
+}
+
+int SessionStatus::flagged_takes() const {
+  int n = 0;
+  for (const LineStatus& l : lines)
+    n += static_cast<int>(std::count_if(l.takes.begin(), l.takes.end(), [](const TakeStatus& t) { return t.flagged(); }));
+  return n;
+}
+
+db::SessionRecord create_session(Store& store, const SessionSpec& spec) {
+  if (spec.name.empty() || spec.name.find_first_of("/\\ \t\n") != std::string::npos) {
+    throw Error(Errc::invalid_argument, "a session name is one word without slashes, not \"" + spec.name + "\"", {},
+                "for example day1 or 2026-12-14-alice");
+  }
+  FrameRate rate = FrameRate::parse(spec.timecode_rate);
+  if (!spec.mocap_origin.empty()) Timecode::parse(spec.mocap_origin, rate);  // refuses a bad label here
+  db::Catalog& catalog = store.catalog();
+  if (catalog.find_session(spec.name)) {
+    ErrorPosition where;
+    where.source = spec.name;
+    throw Error(Errc::conflict, "the store already has a session named " + spec.name, where,
+                "choose another name; `swh session status " + spec.name + "` shows the existing one");
+  }
+  const std::string grammar_text = read_file(spec.grammar);
+  author::Network network = author::compile_network(author::parse_grammar(grammar_text, spec.grammar));
+  author::Script script = author::write_script(network, {spec.renditions, spec.seed});
+
+  db::SessionRecord record;
+  record.name = spec.name;
+  record.date = spec.date;
+  if (record.date.empty()) {
+    std::time_t now = std::time(nullptr);
+    std::tm local{};
+    localtime_r(&now, &local);
+    char text[16];
+    std::strftime(text, sizeof text, "%Y-%m-%d", &local);
+    record.date = text;
+  }
+  record.performer = spec.performer;
+  record.grammar_path = std::filesystem::absolute(spec.grammar).lexically_normal().string();
+  record.grammar_sha256 = sha256_hex(grammar_text);
+  record.script_sha256 = sha256_hex(author::script_text(network, script));
+  record.timecode_rate = rate.name();
+  record.mocap_origin = spec.mocap_origin;
+  record.drop_folder = spec.drop_folder.empty() ? "" : std::filesystem::absolute(spec.drop_folder).lexically_normal().string();
+  std::vector<db::ScriptLineRecord> lines;
+  for (const author::ScriptLine& line : script.lines) {
+    lines.push_back({line.number, line.id, author::path_text(network, line.edges, " ")});
+  }
+  db::Transaction change(catalog.database());
+  record.id = catalog.add_session(record, lines);
+  change.commit();
+  return *catalog.find_session(spec.name);
+}
+
+SessionStatus session_status(Store& store, const std::string& name) {
+  db::Catalog& catalog = store.catalog();
+  std::optional<db::SessionRecord> session = catalog.find_session(name);
+  if (!session) {
+    ErrorPosition where;
+    where.source = name;
+    throw Error(Errc::not_found, "there is no session \"" + name + "\" in the store", where,
+                "`swh session list` shows the store's sessions");
+  }
+  SessionStatus status;
+  status.session = *session;
+  for (const db::ScriptLineRecord& l : catalog.script_lines(session->id)) status.lines.push_back({l.line, l.line_id, l.text, {}});
+  std::vector<db::TakeRecord> takes = catalog.takes(session->id);  // by line, take, version
+  for (std::size_t i = 0; i < takes.size(); ++i) {
+    const db::TakeRecord& t = takes[i];
+    if (i + 1 < takes.size() && takes[i + 1].line == t.line && takes[i + 1].take == t.take) continue;  // a later version follows
+    auto line = std::find_if(status.lines.begin(), status.lines.end(), [&](const LineStatus& l) { return l.line == t.line; });
+    if (line == status.lines.end()) continue;
+    TakeStatus take;
+    take.name = t.name;
+    take.take = t.take;
+    take.version = take.versions = t.version;
+    take.ingested_at = t.ingested_at;
+    if (std::optional<db::MarkRecord> mark = catalog.latest_mark(t.id)) {
+      take.mark = mark->mark;
+      take.mark_note = mark->note;
+    }
+    for (const db::StreamRecord& s : catalog.streams(t.id)) {
+      StreamStatus stream;
+      stream.kind = s.kind;
+      stream.file_name = s.file_name;
+      stream.duration_s = s.duration_s;
+      if (std::optional<db::SyncRecord> placed = catalog.sync(s.id)) {
+        stream.offset_s = placed->offset_s;
+        stream.drift = placed->drift;
+        stream.confidence = placed->confidence;
+        stream.flagged = placed->flagged;
+        stream.method = placed->method;
+        stream.note = placed->note;
+      }
+      take.streams.push_back(std::move(stream));
+    }
+    take.warnings = catalog.warnings(t.id);
+    line->takes.push_back(std::move(take));
+  }
+  for (const db::PendingIngest& p : catalog.pending())
+    if (p.session == name) ++status.unfinished_ingests;
+  return status;
+}
+
+}  // namespace swh::ingest

@@ -1,0 +1,111 @@
+// The session catalog's schema: versioned, refusing files that are not catalogs or are newer,
+// keeping marks and overrides as history.
+#include "db/catalog.hpp"
+
+#include <gtest/gtest.h>
+
+#include "core/error.hpp"
+#include "support/temp_folder.hpp"
+
+namespace swh::db {
+namespace {
+
+class CatalogTest : public swh::testing::TempFolderTest {
+ protected:
+  std::int64_t session_with_lines(Catalog& catalog) {
+    SessionRecord s;
+    s.name = "day1";
+    s.date = "2026-12-14";
+    s.timecode_rate = "25";
+    Transaction change(catalog.database());
+    std::int64_t id = catalog.add_session(s, {{1, "s1", "hello there"}, {2, "s2", "goodbye"}});
+    change.commit();
+    return id;
+  }
+};
+
+TEST_F(CatalogTest, NewCatalogHasTheCurrentSchema) {
+  Catalog catalog = Catalog::open(path("c.sqlite"), Catalog::Mode::create);
+  EXPECT_EQ(catalog.schema_version(), kCatalogSchemaVersion);
+  std::int64_t session = session_with_lines(catalog);
+  ASSERT_TRUE(catalog.find_session("day1"));
+  EXPECT_EQ(catalog.script_lines(session).size(), 2u);
+  EXPECT_TRUE(catalog.script_line(session, 2));
+  EXPECT_FALSE(catalog.script_line(session, 3));
+  // Reopened, it is the same catalog, not migrated again.
+  Catalog again = Catalog::open(path("c.sqlite"), Catalog::Mode::read_write);
+  EXPECT_EQ(again.sessions().size(), 1u);
+}
+
+TEST_F(CatalogTest, TakesMustNameALineOfTheirSession) {
+  Catalog catalog = Catalog::open(path("c.sqlite"), Catalog::Mode::create);
+  std::int64_t session = session_with_lines(catalog);
+  EXPECT_THROW(catalog.add_take({0, session, 7, 1, 1, "L007_T01", "/drop", ""}), Error);
+  std::int64_t take = catalog.add_take({0, session, 2, 1, 1, "L002_T01", "/drop", ""});
+  EXPECT_EQ(catalog.latest_take(session, 2, 1)->id, take);
+  // A stream must name an object the catalog holds.
+  StreamRecord stream;
+  stream.take_id = take;
+  stream.kind = "audio";
+  stream.file_name = "a.wav";
+  stream.sha256 = "00";
+  EXPECT_THROW(catalog.add_stream(stream), Error);
+}
+
+TEST_F(CatalogTest, MarksAndOverridesAreHistory) {
+  Catalog catalog = Catalog::open(path("c.sqlite"), Catalog::Mode::create);
+  std::int64_t session = session_with_lines(catalog);
+  std::int64_t take = catalog.add_take({0, session, 1, 1, 1, "L001_T01", "/drop", ""});
+  catalog.add_mark(take, {"good", "", "ana", ""});
+  catalog.add_mark(take, {"bad", "coughed", "ben", ""});
+  EXPECT_EQ(catalog.latest_mark(take)->mark, "bad");
+  EXPECT_EQ(catalog.latest_mark(take)->operator_name, "ben");
+  Statement marks = catalog.database().prepare("SELECT count(*) FROM take_marks");
+  ASSERT_TRUE(marks.step());
+  EXPECT_EQ(marks.column_int(0), 2);
+  EXPECT_THROW(catalog.add_mark(take, {"great", "", "ana", ""}), Error);  // not a mark
+}
+
+TEST_F(CatalogTest, RefusesAnotherSqliteFile) {
+  {
+    Database other = Database::open(path("other.sqlite"), OpenMode::create);
+    other.exec("CREATE TABLE recipes (name TEXT)");
+  }
+  try {
+    Catalog::open(path("other.sqlite"), Catalog::Mode::create);
+    FAIL() << "opened a file that is not a catalog";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), Errc::format_error);
+    EXPECT_NE(std::string(e.what()).find("not an swh session catalog"), std::string::npos);
+  }
+}
+
+TEST_F(CatalogTest, RefusesANewerSchema) {
+  { Catalog::open(path("c.sqlite"), Catalog::Mode::create).database().exec("PRAGMA user_version=99"); }
+  try {
+    Catalog::open(path("c.sqlite"), Catalog::Mode::read_write);
+    FAIL() << "opened a newer catalog";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), Errc::unsupported);
+  }
+}
+
+TEST_F(CatalogTest, MissingCatalogIsNotCreatedUnlessAsked) {
+  try {
+    Catalog::open(path("absent.sqlite"), Catalog::Mode::read_write);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), Errc::not_found);
+  }
+  EXPECT_FALSE(std::filesystem::exists(path("absent.sqlite")));
+}
+
+TEST_F(CatalogTest, UtcTimesSortAsText) {
+  std::string a = utc_now();
+  EXPECT_EQ(a.size(), 24u);
+  EXPECT_EQ(a.back(), 'Z');
+  EXPECT_LE(a, utc_now());
+}
+
+}  // namespace
+}  // namespace swh::db

@@ -1,0 +1,289 @@
+// The session store: content-addressed read-only media, ingest all or nothing, idempotent
+// re-ingest, new versions, refused media leaving the store unchanged, real field-recorder files.
+#include "ingest/take_ingest.hpp"
+
+#include <gtest/gtest.h>
+#include <sys/stat.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+#include "core/error.hpp"
+#include "core/file.hpp"
+#include "core/sha256.hpp"
+#include "ingest/session.hpp"
+#include "support/simulated_session.hpp"
+#include "support/temp_folder.hpp"
+
+namespace swh::ingest {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Everything a store holds, to compare before and after.
+struct Snapshot {
+  std::vector<std::string> files;
+  std::vector<std::string> rows;
+  bool operator==(const Snapshot&) const = default;
+};
+
+Snapshot snapshot(Store& store) {
+  Snapshot s;
+  for (const auto& entry : fs::recursive_directory_iterator(store.root())) {
+    std::string name = entry.path().filename().string();
+    if (entry.is_regular_file() && !name.starts_with("catalog.sqlite")) s.files.push_back(entry.path().string());
+  }
+  std::sort(s.files.begin(), s.files.end());
+  for (const char* table : {"sessions", "script_lines", "objects", "takes", "streams", "sync_results", "take_warnings",
+                            "pending_ingests", "source_files", "take_marks", "sync_overrides"}) {
+    db::Statement count = store.catalog().database().prepare(std::string("SELECT count(*) FROM ") + table);
+    count.step();
+    s.rows.push_back(std::string(table) + "=" + std::to_string(count.column_int(0)));
+  }
+  return s;
+}
+
+IngestRequest request(const std::string& session, std::vector<std::string> paths) {
+  IngestRequest r;
+  r.session = session;
+  r.paths = std::move(paths);
+  return r;
+}
+
+class StoreTest : public swh::testing::TempFolderTest {
+ protected:
+  void SetUp() override {
+    swh::testing::TempFolderTest::SetUp();
+    store_.emplace(Store::open(path("store"), Store::Mode::create));
+  }
+  Store& store() { return *store_; }
+  std::optional<Store> store_;
+};
+
+TEST_F(StoreTest, ObjectsAreNamedByTheirHashAndReadOnly) {
+  std::string file = write("a.wav", "not really audio, but bytes");
+  StoredObject a = store().put(file);
+  EXPECT_EQ(a.sha256, sha256_hex("not really audio, but bytes"));
+  EXPECT_EQ(a.path, "objects/" + a.sha256.substr(0, 2) + "/" + a.sha256);
+  EXPECT_FALSE(a.already_stored);
+  struct stat st {};
+  ASSERT_EQ(::stat(store().absolute(a.path).c_str(), &st), 0);
+  EXPECT_EQ(st.st_mode & 0777, 0444u);
+  EXPECT_EQ(read_file(store().absolute(a.path)), "not really audio, but bytes");
+  EXPECT_EQ(Store::hash_file(file), a.sha256);
+  StoredObject again = store().put(write("b.wav", "not really audio, but bytes"));
+  EXPECT_TRUE(again.already_stored);
+  EXPECT_EQ(again.path, a.path);
+  EXPECT_TRUE(fs::is_empty(path("store/partial")));
+}
+
+TEST_F(StoreTest, LocationFromFlagEnvironmentConfigOrDefault) {
+  ::setenv("SWH_CONFIG", path("swh.conf").c_str(), 1);
+  ::unsetenv("SWH_STORE");
+  ::setenv("XDG_DATA_HOME", path("data").c_str(), 1);
+  EXPECT_EQ(resolve_store_location(std::nullopt).root, path("data") + "/swh/store");
+  write("swh.conf", "# the studio's store\nstore = /srv/swh/store  # on the RAID\n");
+  StoreLocation from_config = resolve_store_location(std::nullopt);
+  EXPECT_EQ(from_config.root, "/srv/swh/store");
+  EXPECT_EQ(from_config.source, "config file " + path("swh.conf"));
+  ::setenv("SWH_STORE", "/mnt/store", 1);
+  EXPECT_EQ(resolve_store_location(std::nullopt).root, "/mnt/store");
+  EXPECT_EQ(resolve_store_location(std::string("/x")).source, "--store");
+  ::unsetenv("SWH_STORE");
+  write("swh.conf", "\nstor = /srv\n");
+  try {
+    resolve_store_location(std::nullopt);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), Errc::parse_error);
+    EXPECT_EQ(e.where().line, 2);
+  }
+  ::unsetenv("SWH_CONFIG");
+  ::unsetenv("XDG_DATA_HOME");
+}
+
+TEST_F(StoreTest, NameCarriesLineAndTake) {
+  EXPECT_EQ(line_and_take_from_name("S01_L003_T02"), (std::pair{3, 2}));
+  EXPECT_EQ(line_and_take_from_name("l12-t4.wav"), (std::pair{12, 4}));
+  EXPECT_EQ(line_and_take_from_name("L5T1"), (std::pair{5, 1}));
+  EXPECT_FALSE(line_and_take_from_name("A101_1.WAV"));
+  EXPECT_FALSE(line_and_take_from_name("HELLO_TAKE"));
+}
+
+class IngestTest : public StoreTest {
+ protected:
+  void SetUp() override {
+    StoreTest::SetUp();
+    if (!swh::testing::skeleton_available()) GTEST_SKIP() << "assimp-testmodels is absent: skipped";
+    session_ = swh::testing::simulated_session();
+    SessionSpec spec;
+    spec.name = "day1";
+    spec.grammar = SWH_PROJECT_FIXTURES "/grammars/tutor.grammar";
+    spec.mocap_origin = "00:00:00:00";
+    create_session(store(), spec);
+  }
+  std::string take_folder(int line) const {
+    char name[32];
+    std::snprintf(name, sizeof name, "S01_L%03d_T01", line);
+    return session_ + "/" + name;
+  }
+  // A copy of a take's folder to damage or change.
+  std::string copy_of(int line) {
+    fs::path to = path("copy") / fs::path(take_folder(line)).filename();
+    fs::create_directories(to.parent_path());
+    fs::copy(take_folder(line), to, fs::copy_options::recursive | fs::copy_options::overwrite_existing);
+    return to.string();
+  }
+  std::string session_;
+};
+
+TEST_F(IngestTest, TakeFolderIsIngestedAndSynced) {
+  IngestOutcome done = ingest_take(store(), request("day1", {take_folder(2)}));
+  EXPECT_EQ(done.change, TakeChange::added);
+  EXPECT_EQ(done.take_name, "L002_T01");
+  EXPECT_EQ(done.line, 2);
+  EXPECT_EQ(done.version, 1);
+  ASSERT_EQ(done.streams.size(), 4u);
+  EXPECT_FALSE(done.flagged);
+  ASSERT_EQ(done.ignored.size(), 1u);
+  EXPECT_EQ(done.ignored[0], "truth.json: not capture media");
+  for (const IngestedStream& s : done.streams) {
+    EXPECT_TRUE(s.new_file);
+    EXPECT_EQ(s.sha256, Store::hash_file(take_folder(2) + "/" + s.file_name));
+  }
+  SessionStatus status = session_status(store(), "day1");
+  EXPECT_EQ(status.lines_with_takes(), 1);
+  EXPECT_EQ(status.lines[1].takes.size(), 1u);
+  EXPECT_TRUE(status.lines[0].takes.empty());
+  EXPECT_TRUE(store().check(true).sound());
+}
+
+TEST_F(IngestTest, SameFilesAgainChangeNothing) {
+  ingest_take(store(), request("day1", {take_folder(1)}));
+  Snapshot before = snapshot(store());
+  IngestOutcome again = ingest_take(store(), request("day1", {take_folder(1)}));
+  EXPECT_EQ(again.change, TakeChange::unchanged);
+  EXPECT_EQ(again.version, 1);
+  EXPECT_EQ(snapshot(store()), before);
+}
+
+TEST_F(IngestTest, DifferentFileUnderTheSameNameIsANewVersion) {
+  ingest_take(store(), request("day1", {take_folder(1)}));
+  std::string copy = copy_of(1);
+  {
+    // The same take re-recorded: the last sample of the WAV differs.
+    std::fstream wav(copy + "/S01_L001_T01.wav", std::ios::in | std::ios::out | std::ios::binary);
+    wav.seekp(-3, std::ios::end);
+    wav.write("\x10\x20\x30", 3);
+  }
+  IngestOutcome second = ingest_take(store(), request("day1", {copy}));
+  EXPECT_EQ(second.change, TakeChange::new_version);
+  EXPECT_EQ(second.version, 2);
+  ASSERT_FALSE(second.warnings.empty());
+  EXPECT_NE(second.warnings[0].find("new version"), std::string::npos) << second.warnings[0];
+  EXPECT_EQ(second.streams.size(), 4u);
+  // Both versions are kept; the status shows the latest.
+  db::SessionRecord session = *store().catalog().find_session("day1");
+  EXPECT_EQ(store().catalog().takes(session.id).size(), 2u);
+  EXPECT_EQ(session_status(store(), "day1").lines[0].takes[0].version, 2);
+  EXPECT_EQ(store().catalog().objects().size(), 5u);
+  EXPECT_TRUE(store().check(true).sound());
+}
+
+TEST_F(IngestTest, FilesArrivingLaterJoinTheTake) {
+  std::string folder = take_folder(3);
+  IngestOutcome audio = ingest_take(store(), request("day1", {folder + "/S01_L003_T01.wav"}));
+  EXPECT_EQ(audio.change, TakeChange::added);
+  EXPECT_EQ(audio.streams.size(), 1u);
+  IngestOutcome rest = ingest_take(store(), request("day1", {folder}));
+  EXPECT_EQ(rest.change, TakeChange::extended);
+  EXPECT_EQ(rest.version, 1);
+  EXPECT_EQ(rest.streams.size(), 4u);
+}
+
+TEST_F(IngestTest, RefusalsLeaveTheStoreUnchanged) {
+  ingest_take(store(), request("day1", {take_folder(1)}));
+  Snapshot before = snapshot(store());
+  auto refused = [&](const IngestRequest& request, Errc code, const std::string& words) {
+    try {
+      ingest_take(store(), request);
+      ADD_FAILURE() << "ingested what it should refuse: " << words;
+    } catch (const Error& e) {
+      EXPECT_EQ(e.code(), code) << e.what();
+      EXPECT_NE(std::string(e.what()).find(words), std::string::npos) << e.what();
+    }
+    EXPECT_EQ(snapshot(store()), before) << words;
+  };
+  IngestRequest unknown_line = request("day1", {take_folder(2)});
+  unknown_line.line = 99;
+  refused(unknown_line, Errc::invalid_argument, "line 99 is not in session day1's script");
+  refused(request("day9", {take_folder(2)}), Errc::not_found, "no session \"day9\"");
+
+  std::string truncated = copy_of(2);
+  fs::resize_file(truncated + "/S01_L002_T01.c3d", fs::file_size(truncated + "/S01_L002_T01.c3d") / 2);
+  refused(request("day1", {truncated}), Errc::format_error, "truncated");
+  std::string short_wav = copy_of(3);
+  fs::resize_file(short_wav + "/S01_L003_T01.wav", fs::file_size(short_wav + "/S01_L003_T01.wav") - 1000);
+  refused(request("day1", {short_wav}), Errc::format_error, "truncated");
+  std::string broken_video = copy_of(4);
+  fs::resize_file(broken_video + "/S01_L004_T01_cam.mov", 20000);
+  refused(request("day1", {broken_video}), Errc::format_error, "S01_L004_T01_cam.mov");
+
+  // This take's audio with another take's markers.
+  IngestRequest mixed = request("day1", {take_folder(2) + "/S01_L002_T01.wav", take_folder(4) + "/S01_L004_T01.c3d"});
+  refused(mixed, Errc::invalid_argument, "do not overlap");
+  IngestRequest unnamed = request("day1", {take_folder(2) + "/S01_L002_T01.wav"});
+  fs::copy_file(take_folder(2) + "/S01_L002_T01.wav", path("recording.wav"));
+  unnamed.paths = {path("recording.wav")};
+  refused(unnamed, Errc::invalid_argument, "which script line");
+}
+
+TEST_F(IngestTest, OperatorOverrideAndMarksAreKept) {
+  ingest_take(store(), request("day1", {take_folder(1)}));
+  override_sync(store(), "day1", "L001_T01", "video", 0.25, 0, "ana", "clapperboard at 1 s");
+  mark_take(store(), "day1", "L001_T01", "bad", "coughed", "ana");
+  SessionStatus status = session_status(store(), "day1");
+  const TakeStatus& take = status.lines[0].takes[0];
+  EXPECT_EQ(take.mark, "bad");
+  auto video = std::find_if(take.streams.begin(), take.streams.end(), [](const StreamStatus& s) { return s.kind == "video"; });
+  ASSERT_NE(video, take.streams.end());
+  EXPECT_DOUBLE_EQ(video->offset_s, 0.25);
+  EXPECT_NE(video->method.find("operator override by ana"), std::string::npos);
+  EXPECT_THROW(override_sync(store(), "day1", "L001_T01", "hologram", 0, 0, "ana", ""), Error);
+  EXPECT_THROW(mark_take(store(), "day1", "L009_T01", "good", "", "ana"), Error);
+}
+
+// Real field recorders' Broadcast WAVs: placed by their bext TimeReference at their iXML rate,
+// or, without timecode, ingested and said to have none.
+TEST_F(StoreTest, RealBroadcastWavs) {
+  const std::string bwf = SWH_SHARED_FIXTURES "/bwf";
+  if (!fs::exists(bwf)) GTEST_SKIP() << "../shared/fixtures is absent: skipped";
+  SessionSpec spec;
+  spec.name = "field";
+  spec.grammar = SWH_PROJECT_FIXTURES "/grammars/tutor.grammar";
+  spec.timecode_rate = "23.976";
+  create_session(store(), spec);
+  IngestRequest a101 = request("field", {bwf + "/sounddevices_A101_1.WAV"});
+  a101.line = 1;
+  a101.take = 1;
+  IngestOutcome done = ingest_take(store(), a101);
+  ASSERT_EQ(done.streams.size(), 1u);
+  ASSERT_TRUE(done.streams[0].placement.time_of_day_s);
+  EXPECT_DOUBLE_EQ(*done.streams[0].placement.time_of_day_s, 2190940753.0 / 48000);
+  std::vector<db::StreamRecord> streams = store().catalog().streams(done.take_id);
+  EXPECT_EQ(streams[0].start_timecode, "12:39:59:00 at 23.976");
+  EXPECT_NE(streams[0].timecode_source.find("bext TimeReference"), std::string::npos);
+
+  IngestRequest silent = request("field", {bwf + "/sound_grinder_pro_new_camera_bumb_1.wav"});
+  silent.line = 2;
+  silent.take = 1;
+  IngestOutcome none = ingest_take(store(), silent);
+  EXPECT_FALSE(none.streams[0].placement.time_of_day_s);
+  EXPECT_DOUBLE_EQ(none.streams[0].placement.confidence, 0.5);
+  EXPECT_NE(none.streams[0].placement.note.find("no"), std::string::npos);
+  EXPECT_TRUE(store().check(true).sound());
+}
+
+}  // namespace
+}  // namespace swh::ingest
