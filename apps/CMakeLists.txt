@@ -8,3 +8,11 @@ add_executable(swh
 )
 target_compile_definitions(swh PRIVATE SWH_VERSION="${PROJECT_VERSION}")
 target_link_libraries(swh PRIVATE swh_core swh_author swh_ingest swh_simulate CLI11::CLI11 nlohmann_json::nlohmann_json)
+
+# The ingest daemon; its systemd unit is installed beside it.
+find_package(spdlog REQUIRED)
+pkg_check_modules(SYSTEMD REQUIRED IMPORTED_TARGET libsystemd)
+add_executable(swh-ingestd swh-ingestd/main.cpp)
+target_link_libraries(swh-ingestd PRIVATE swh_ingest CLI11::CLI11 spdlog::spdlog PkgConfig::SYSTEMD)
+install(TARGETS swh swh-ingestd RUNTIME DESTINATION bin)
+install(FILES swh-ingestd/swh-ingestd@.service DESTINATION lib/systemd/system)

@@ -8,6 +8,7 @@ swh_add_library(swh_ingest SOURCES
   audio.cpp
   audio_lag.cpp
   bvh.cpp
+  drop_folder.cpp
   byte_reader.cpp
   c3d_reader.cpp
   c3d_writer.cpp

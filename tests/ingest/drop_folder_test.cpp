@@ -1,0 +1,155 @@
+// The drop-folder watcher fed by the simulator in real time: every take ingested once, only
+// when complete, synced to truth; takes that arrived while it was down picked up; flat
+// deliveries grouped by their names.
+#include "ingest/drop_folder.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+
+#include "core/error.hpp"
+#include "core/file.hpp"
+#include "ingest/session.hpp"
+#include "simulate/session.hpp"
+#include "support/simulated_session.hpp"
+#include "support/temp_folder.hpp"
+
+namespace swh::ingest {
+namespace {
+
+namespace fs = std::filesystem;
+using namespace std::chrono_literals;
+
+class DropFolderTest : public swh::testing::TempFolderTest {
+ protected:
+  void SetUp() override {
+    swh::testing::TempFolderTest::SetUp();
+    if (!swh::testing::skeleton_available()) GTEST_SKIP() << "assimp-testmodels is absent: skipped";
+    store_.emplace(Store::open(path("store"), Store::Mode::create));
+    SessionSpec spec;
+    spec.name = "day1";
+    spec.grammar = SWH_PROJECT_FIXTURES "/grammars/tutor.grammar";
+    spec.mocap_origin = "00:00:00:00";
+    spec.drop_folder = path("drop");
+    create_session(*store_, spec);
+  }
+  DropFolderOptions options() const {
+    DropFolderOptions o;
+    o.session = "day1";
+    o.settle_s = 0.3;
+    o.rescan_s = 1;
+    return o;
+  }
+  LogSink log() {
+    return [this](LogLevel level, const std::string& text) {
+      if (level == LogLevel::error) errors.push_back(text);
+    };
+  }
+  // Polls until `count` takes are ingested or a minute passes.
+  std::vector<IngestOutcome> poll_until(DropFolderWatcher& watcher, std::size_t count, const std::function<bool()>& still_delivering = {}) {
+    std::vector<IngestOutcome> all;
+    auto deadline = std::chrono::steady_clock::now() + 60s;
+    while (std::chrono::steady_clock::now() < deadline && (all.size() < count || (still_delivering && still_delivering()))) {
+      for (IngestOutcome& o : watcher.poll(100ms)) all.push_back(std::move(o));
+    }
+    return all;
+  }
+  void expect_synced_to_truth(const IngestOutcome& o) {
+    char folder[32];
+    std::snprintf(folder, sizeof folder, "S01_L%03d_T%02d", o.line, o.take);
+    nlohmann::json truth = nlohmann::json::parse(read_file(path("drop") + "/" + folder + "/truth.json"));
+    for (const IngestedStream& s : o.streams) {
+      const double expected = truth["streams"][s.kind]["offset_s"];
+      EXPECT_NEAR(s.placement.offset_s, expected, s.kind == "audio" || s.kind == "video" ? 0.001 : 0.5 / 120) << o.take_name << " " << s.kind;
+    }
+  }
+  std::optional<Store> store_;
+  std::vector<std::string> errors;
+};
+
+TEST_F(DropFolderTest, RealtimeSessionIsIngestedOnceAsEachTakeCompletes) {
+  DropFolderWatcher watcher(*store_, options(), log());
+  std::atomic<bool> delivering{true};
+  std::thread recorder([&] {
+    simulate::SimulateOptions o;
+    o.grammar = SWH_PROJECT_FIXTURES "/grammars/tutor.grammar";
+    o.out = path("drop");
+    o.realtime = true;
+    o.speed = 8;  // each take's files grow over about 0.7 s
+    simulate::simulate_session(o);
+    delivering = false;
+  });
+  std::vector<IngestOutcome> done = poll_until(watcher, 4, [&] { return delivering.load(); });
+  recorder.join();
+  for (IngestOutcome& o : watcher.poll(500ms)) done.push_back(std::move(o));  // nothing more may come
+  EXPECT_TRUE(errors.empty()) << errors.front();  // never tried on a half-written take
+  ASSERT_EQ(done.size(), 4u);
+  for (const IngestOutcome& o : done) {
+    EXPECT_EQ(o.change, TakeChange::added) << o.take_name;
+    EXPECT_EQ(o.version, 1);
+    EXPECT_EQ(o.streams.size(), 4u);
+    EXPECT_FALSE(o.flagged);
+    expect_synced_to_truth(o);
+  }
+  SessionStatus status = session_status(*store_, "day1");
+  EXPECT_EQ(status.lines_with_takes(), 4);
+  EXPECT_EQ(status.take_count(), 4);
+}
+
+TEST_F(DropFolderTest, PicksUpWhatArrivedWhileDownAndNeverIngestsTwice) {
+  const std::string& made = swh::testing::simulated_session();
+  fs::create_directories(path("drop"));
+  for (const char* take : {"S01_L001_T01", "S01_L002_T01"}) fs::copy(made + "/" + take, path("drop") + "/" + take);
+  {
+    DropFolderWatcher first(*store_, options(), log());
+    EXPECT_EQ(poll_until(first, 2).size(), 2u);
+  }
+  // While no watcher runs, the rest of the session arrives.
+  for (const char* take : {"S01_L003_T01", "S01_L004_T01"}) fs::copy(made + "/" + take, path("drop") + "/" + take);
+  DropFolderWatcher second(*store_, options(), log());
+  std::vector<IngestOutcome> done = poll_until(second, 2);
+  for (IngestOutcome& o : second.poll(1500ms)) done.push_back(std::move(o));
+  ASSERT_EQ(done.size(), 2u);
+  EXPECT_EQ(done[0].take_name, "L003_T01");
+  EXPECT_EQ(done[1].take_name, "L004_T01");
+  EXPECT_EQ(second.takes_ingested(), 2u);
+  db::SessionRecord session = *store_->catalog().find_session("day1");
+  EXPECT_EQ(store_->catalog().takes(session.id).size(), 4u);  // one version each
+  EXPECT_TRUE(errors.empty());
+}
+
+TEST_F(DropFolderTest, FlatDeliveryIsGroupedByName) {
+  const std::string& made = swh::testing::simulated_session();
+  fs::create_directories(path("drop"));
+  for (const auto& entry : fs::directory_iterator(made + "/S01_L002_T01"))
+    if (entry.path().filename() != "truth.json") fs::copy(entry.path(), path("drop") + "/" + entry.path().filename().string());
+  write("drop/notes.wav", "");  // named as media, but no take in its name
+  std::vector<std::string> warnings;
+  DropFolderWatcher watcher(*store_, options(), [&](LogLevel level, const std::string& text) {
+    if (level == LogLevel::warning) warnings.push_back(text);
+  });
+  std::vector<IngestOutcome> done = poll_until(watcher, 1);
+  ASSERT_EQ(done.size(), 1u);
+  EXPECT_EQ(done[0].take_name, "L002_T01");
+  EXPECT_EQ(done[0].streams.size(), 4u);
+  ASSERT_FALSE(warnings.empty());
+  EXPECT_NE(warnings[0].find("notes.wav"), std::string::npos);
+}
+
+TEST_F(DropFolderTest, SessionWithoutDropFolderIsRefused) {
+  SessionSpec spec;
+  spec.name = "nodrop";
+  spec.grammar = SWH_PROJECT_FIXTURES "/grammars/tutor.grammar";
+  create_session(*store_, spec);
+  DropFolderOptions o = options();
+  o.session = "nodrop";
+  EXPECT_THROW(DropFolderWatcher watcher(*store_, o, log()), Error);
+  o.session = "absent";
+  EXPECT_THROW(DropFolderWatcher watcher(*store_, o, log()), Error);
+}
+
+}  // namespace
+}  // namespace swh::ingest
