@@ -1,0 +1,251 @@
+// The session store as operators drive it — swh session, ingest, sync, take, store and the
+// swh-ingestd daemon as programs — and as crashes leave it: kill -9 at every stage of an
+// ingest, many times, must leave a consistent store that the next run completes.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <filesystem>
+#include <random>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+
+#include "support/run_program.hpp"
+#include "support/temp_folder.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using swh::testing::Program;
+using swh::testing::ProgramResult;
+using swh::testing::run_program;
+using namespace std::chrono_literals;
+
+const std::string kGrammar = SWH_PROJECT_FIXTURES "/grammars/tutor.grammar";
+
+bool skeleton_available() { return fs::exists("/usr/share/assimp/models/BVH/01_01.bvh"); }
+
+// One simulated session for the whole program, made by `swh simulate` itself.
+const std::string& simulated() {
+  static const std::string folder = [] {
+    std::string out = (fs::temp_directory_path() / ("swh_store_cli_" + std::to_string(::getpid()))).string();
+    ProgramResult r = run_program({SWH_BINARY, "simulate", "--grammar", kGrammar, "--out", out});
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    return out;
+  }();
+  static const struct Remove {
+    ~Remove() { fs::remove_all(folder); }
+  } remove;
+  return folder;
+}
+
+class StoreCli : public swh::testing::TempFolderTest {
+ protected:
+  void SetUp() override {
+    swh::testing::TempFolderTest::SetUp();
+    if (!skeleton_available()) GTEST_SKIP() << "assimp-testmodels is absent: skipped";
+  }
+  ProgramResult swh(std::vector<std::string> args, const std::vector<std::string>& env = {}) {
+    args.insert(args.begin(), SWH_BINARY);
+    args.push_back("--store");
+    args.push_back(store_);
+    return run_program(args, env);
+  }
+  void create_session(const std::string& store, const std::string& drop = "") {
+    store_ = store;
+    std::vector<std::string> args = {"session", "create", "day1", "--grammar", kGrammar, "--mocap-origin", "00:00:00:00"};
+    if (!drop.empty()) {
+      args.push_back("--drop-folder");
+      args.push_back(drop);
+    }
+    ProgramResult r = swh(args);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+  }
+  nlohmann::json check() {
+    ProgramResult r = swh({"store", "check", "--rehash", "--json"});
+    EXPECT_TRUE(r.exit_code == 0 || r.exit_code == 4) << r.err;
+    return nlohmann::json::parse(r.out);
+  }
+  nlohmann::json status() {
+    ProgramResult r = swh({"session", "status", "day1", "--json"});
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    return nlohmann::json::parse(r.out);
+  }
+  std::string take(int line) const { return simulated() + "/S01_L00" + std::to_string(line) + "_T01"; }
+  std::string store_;
+};
+
+TEST_F(StoreCli, CreateIngestStatusAsJson) {
+  create_session(path("store"));
+  ProgramResult again = swh({"session", "create", "day1", "--grammar", kGrammar});
+  EXPECT_EQ(again.exit_code, 5) << "a session name is taken once";
+  EXPECT_NE(again.err.find("already has a session named day1"), std::string::npos) << again.err;
+
+  ProgramResult ingest = swh({"ingest", take(1), take(2), "--session", "day1", "--json"});
+  ASSERT_EQ(ingest.exit_code, 0) << ingest.err;
+  nlohmann::json takes = nlohmann::json::parse(ingest.out);
+  ASSERT_EQ(takes.size(), 2u);
+  EXPECT_EQ(takes[0]["take"], "L001_T01");
+  EXPECT_EQ(takes[0]["change"], "added");
+  EXPECT_EQ(takes[0]["streams"].size(), 4u);
+  EXPECT_EQ(swh({"ingest", take(1), "--session", "day1", "--json"}).exit_code, 0);
+
+  nlohmann::json now = status();
+  EXPECT_EQ(now["lines_with_takes"], 2);
+  EXPECT_EQ(now["line_count"], 4);
+  EXPECT_EQ(now["lines"][2]["needs_take"], true);
+  EXPECT_EQ(now["lines"][0]["takes"][0]["streams"].size(), 4u);
+  EXPECT_EQ(now["lines"][0]["takes"][0]["flagged"], false);
+
+  ProgramResult text = swh({"session", "status", "day1"});
+  EXPECT_NE(text.out.find("NEEDS A TAKE"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("audio video markers motion"), std::string::npos) << text.out;
+
+  EXPECT_EQ(swh({"take", "mark", "L001_T01", "good", "--session", "day1", "--note", "clean"}).exit_code, 0);
+  EXPECT_EQ(status()["lines"][0]["takes"][0]["mark"], "good");
+  EXPECT_EQ(swh({"sync", "override", "-s", "day1", "-t", "L002_T01", "--stream", "video", "--offset-ms", "212.5", "--reason", "clap"}).exit_code, 0);
+  nlohmann::json video = status()["lines"][1]["takes"][0]["streams"];
+  bool overridden = false;
+  for (const nlohmann::json& s : video)
+    if (s["kind"] == "video") overridden = std::abs(s["offset_s"].get<double>() - 0.2125) < 1e-9;
+  EXPECT_TRUE(overridden);
+
+  nlohmann::json report = check();
+  EXPECT_EQ(report["sound"], true);
+  EXPECT_EQ(report["objects"], 8);
+}
+
+TEST_F(StoreCli, ErrorsHaveExitCodes) {
+  create_session(path("store"));
+  EXPECT_EQ(swh({"ingest", take(1), "--session", "nosuch"}).exit_code, 3);
+  ProgramResult line = swh({"ingest", take(1), "--session", "day1", "--line", "40"});
+  EXPECT_EQ(line.exit_code, 1);
+  EXPECT_NE(line.err.find("line 40 is not in session day1's script"), std::string::npos) << line.err;
+  EXPECT_EQ(swh({"ingest", path("absent"), "--session", "day1"}).exit_code, 3);
+  EXPECT_EQ(swh({"session", "status", "nosuch"}).exit_code, 3);
+  ProgramResult no_store = run_program({SWH_BINARY, "session", "status", "day1", "--store", path("nowhere")});
+  EXPECT_EQ(no_store.exit_code, 3);
+  EXPECT_NE(no_store.err.find("no session store here"), std::string::npos) << no_store.err;
+  for (const char* command : {"session", "ingest", "sync", "take", "store"}) {
+    ProgramResult help = run_program({SWH_BINARY, command, "--help"});
+    EXPECT_EQ(help.exit_code, 0) << command;
+  }
+  EXPECT_NE(run_program({SWH_BINARY, "ingest", "--help"}).out.find("Examples:"), std::string::npos);
+}
+
+// Kills `swh ingest` with SIGKILL at the named stages and at random moments; after each kill
+// the store must check sound (whatever was left explained), and the next run must complete the
+// take exactly once.
+TEST_F(StoreCli, KillNineAnywhereLeavesAConsistentStoreThatTheNextRunCompletes) {
+  std::mt19937_64 rng(20261214);
+  struct Trial {
+    std::string crash_at;  // a crash point, or empty for a kill at a random moment
+    std::chrono::microseconds after{0};
+  };
+  std::vector<Trial> trials;
+  for (const char* point : {"ingest.copying", "ingest.copied", "ingest.transaction"})
+    for (int i = 0; i < 2; ++i) trials.push_back({point, {}});
+  // A full ingest of a take takes some 100–300 ms here; kills are spread over 400 ms.
+  for (int i = 0; i < 14; ++i) trials.push_back({"", std::chrono::microseconds(rng() % 400000)});
+  create_session(path("template"));
+
+  int killed = 0;
+  for (std::size_t n = 0; n < trials.size(); ++n) {
+    const Trial& trial = trials[n];
+    SCOPED_TRACE("trial " + std::to_string(n) + (trial.crash_at.empty() ? " random kill after " + std::to_string(trial.after.count()) + " µs" : " at " + trial.crash_at));
+    store_ = path("store" + std::to_string(n));
+    fs::copy(path("template"), store_, fs::copy_options::recursive);
+    const int line = 1 + static_cast<int>(n % 4);
+    std::vector<std::string> ingest = {SWH_BINARY, "ingest", take(line), "--session", "day1", "--store", store_};
+    ProgramResult first;
+    if (!trial.crash_at.empty()) {
+      first = run_program(ingest, {"SWH_CRASH_AT=" + trial.crash_at});
+      EXPECT_EQ(first.exit_code, -SIGKILL) << "the crash point was not reached: " << first.err;
+    } else {
+      Program running(ingest);
+      std::this_thread::sleep_for(trial.after);
+      running.signal(SIGKILL);
+      first = running.wait();
+    }
+    killed += first.exit_code == -SIGKILL;
+
+    nlohmann::json after_crash = check();
+    EXPECT_EQ(after_crash["sound"], true) << after_crash.dump(2);
+    if (trial.crash_at == "ingest.copied") {
+      bool awaiting = false;
+      for (const nlohmann::json& e : after_crash["explained"]) awaiting = awaiting || e["what"] == "object awaiting its catalog entry";
+      EXPECT_TRUE(awaiting) << after_crash.dump(2);
+    }
+    // Nothing half-registered: the take is there whole, or not at all.
+    nlohmann::json before = status()["lines"][static_cast<std::size_t>(line - 1)]["takes"];
+    EXPECT_TRUE(before.empty() || before[0]["streams"].size() == 4u) << before.dump(2);
+
+    // The next run — a resume, or the same ingest again — completes the work.
+    ProgramResult next = n % 2 == 0 ? swh({"ingest", "--resume"}) : swh({"ingest", take(line), "--session", "day1"});
+    EXPECT_EQ(next.exit_code, 0) << next.err;
+    if (n % 2 == 0) {
+      EXPECT_EQ(swh({"ingest", take(line), "--session", "day1"}).exit_code, 0);
+    }
+    nlohmann::json done = status();
+    nlohmann::json takes = done["lines"][static_cast<std::size_t>(line - 1)]["takes"];
+    ASSERT_EQ(takes.size(), 1u) << done.dump(2);
+    EXPECT_EQ(takes[0]["version"], 1);
+    EXPECT_EQ(takes[0]["streams"].size(), 4u);
+    EXPECT_EQ(done["unfinished_ingests"], 0);
+    nlohmann::json final_check = check();
+    EXPECT_EQ(final_check["sound"], true);
+    EXPECT_TRUE(final_check["explained"].empty()) << final_check.dump(2);
+    EXPECT_EQ(final_check["objects"], 4);
+    fs::remove_all(store_);
+  }
+  EXPECT_GE(killed, 12) << "too few runs were still going when killed to test anything";
+}
+
+// The daemon fed by the simulator in real time, killed with SIGKILL mid-session and started
+// again: every take ingested once, synced, and the log in its file.
+TEST_F(StoreCli, DaemonKilledMidSessionResumesWithoutIngestingTwice) {
+  create_session(path("store"), path("drop"));
+  const std::vector<std::string> daemon = {SWH_INGESTD, "--session", "day1", "--store", store_, "--settle", "0.3", "--rescan", "1"};
+  auto first = std::make_unique<Program>(daemon);
+  std::this_thread::sleep_for(300ms);
+  Program recorder({SWH_BINARY, "simulate", "--grammar", kGrammar, "--out", path("drop"), "--realtime", "--speed", "6"});
+  std::this_thread::sleep_for(1800ms);
+  first->signal(SIGKILL);
+  EXPECT_EQ(first->wait().exit_code, -SIGKILL);
+  first.reset();
+  std::this_thread::sleep_for(700ms);  // takes keep arriving while it is down
+  Program second(daemon);
+  ProgramResult recorded = recorder.wait();
+  ASSERT_EQ(recorded.exit_code, 0) << recorded.err;
+  nlohmann::json now;
+  for (auto deadline = std::chrono::steady_clock::now() + 60s; std::chrono::steady_clock::now() < deadline; std::this_thread::sleep_for(200ms)) {
+    now = status();
+    if (now["takes"] == 4) break;
+  }
+  std::this_thread::sleep_for(1500ms);  // long enough for a second ingest, were there to be one
+  second.signal(SIGTERM);
+  ProgramResult stopped = second.wait();
+  EXPECT_EQ(stopped.exit_code, 0) << stopped.err;
+  now = status();
+  EXPECT_EQ(now["takes"], 4) << now.dump(2);
+  EXPECT_EQ(now["flagged_takes"], 0);
+  for (const nlohmann::json& line : now["lines"]) {
+    ASSERT_EQ(line["takes"].size(), 1u);
+    EXPECT_EQ(line["takes"][0]["version"], 1);
+    EXPECT_EQ(line["takes"][0]["streams"].size(), 4u);
+  }
+  nlohmann::json report = check();
+  EXPECT_EQ(report["sound"], true) << report.dump(2);
+  const std::string log = swh::testing::slurp_file(store_ + "/logs/ingestd-day1.log");
+  std::size_t starts = 0;
+  for (std::size_t at = log.find("watching"); at != std::string::npos; at = log.find("watching", at + 1)) ++starts;
+  EXPECT_EQ(starts, 2u) << log;
+  EXPECT_NE(log.find("L004_T01 v1 added"), std::string::npos) << log;
+  // A second daemon for the same session is refused while one runs.
+  Program third(daemon);
+  std::this_thread::sleep_for(300ms);
+  Program fourth(daemon);
+  EXPECT_EQ(fourth.wait().exit_code, 5);
+}
+
+}  // namespace
