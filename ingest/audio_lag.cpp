@@ -6,7 +6,9 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <map>
 #include <memory>
+#include <mutex>
 #include <vector>
 
 #include "core/error.hpp"
@@ -17,6 +19,38 @@ namespace {
 struct FftwFree {
   void operator()(void* p) const { fftw_free(p); }
 };
+
+// FFTW's plans for one transform size, kept for the next call: sync matches take after take
+// at the same few sizes, and planning (twiddle factors) costs as much as the transforms.
+// FFTW's planner is not thread-safe, hence the lock; executing a plan on new arrays is.
+struct Plans {
+  fftw_plan forward = nullptr, inverse = nullptr;
+};
+
+Plans plans_for(std::size_t n) {
+  static std::mutex lock;
+  static std::map<std::size_t, Plans> cache;
+  std::lock_guard<std::mutex> hold(lock);
+  Plans& plans = cache[n];
+  if (!plans.forward) {
+    std::unique_ptr<double, FftwFree> time(static_cast<double*>(fftw_malloc(sizeof(double) * n)));
+    std::unique_ptr<fftw_complex, FftwFree> spectrum(static_cast<fftw_complex*>(fftw_malloc(sizeof(fftw_complex) * (n / 2 + 1))));
+    plans.forward = fftw_plan_dft_r2c_1d(static_cast<int>(n), time.get(), spectrum.get(), FFTW_ESTIMATE);
+    plans.inverse = fftw_plan_dft_c2r_1d(static_cast<int>(n), spectrum.get(), time.get(), FFTW_ESTIMATE);
+  }
+  if (cache.size() > 16) {  // a long-running daemon meets only a few sizes; keep memory bounded
+    for (auto& [size, p] : cache) {
+      if (size == n) continue;
+      fftw_destroy_plan(p.forward);
+      fftw_destroy_plan(p.inverse);
+    }
+    Plans kept = plans;
+    cache.clear();
+    cache[n] = kept;
+    return kept;
+  }
+  return plans;
+}
 
 std::size_t next_power_of_two(std::size_t n) {
   std::size_t p = 1;
@@ -39,39 +73,35 @@ AudioLag estimate_audio_lag(std::span<const float> reference, std::span<const fl
       static_cast<fftw_complex*>(fftw_malloc(sizeof(fftw_complex) * bins)));
   std::unique_ptr<fftw_complex, FftwFree> b(
       static_cast<fftw_complex*>(fftw_malloc(sizeof(fftw_complex) * bins)));
-  // FFTW_ESTIMATE: one transform of this size, so planning must not cost more than it saves.
-  fftw_plan forward_a =
-      fftw_plan_dft_r2c_1d(static_cast<int>(n), time.get(), a.get(), FFTW_ESTIMATE);
-  fftw_plan forward_b =
-      fftw_plan_dft_r2c_1d(static_cast<int>(n), time.get(), b.get(), FFTW_ESTIMATE);
-  fftw_plan inverse = fftw_plan_dft_c2r_1d(static_cast<int>(n), a.get(), time.get(), FFTW_ESTIMATE);
+  const Plans plans = plans_for(n);
   auto load = [&](std::span<const float> signal) {
     std::fill(time.get(), time.get() + n, 0.0);
     std::copy(signal.begin(), signal.end(), time.get());
   };
   load(reference);
-  fftw_execute(forward_a);
+  fftw_execute_dft_r2c(plans.forward, time.get(), a.get());
   load(other);
-  fftw_execute(forward_b);
+  fftw_execute_dft_r2c(plans.forward, time.get(), b.get());
   // The cross-spectrum whitened towards unit magnitude, so that the phase, which carries the
   // delay, decides; bins with next to no energy in either signal are not raised to full
   // weight (a small floor relative to the mean keeps their noise from drowning the peak).
   std::vector<std::complex<double>> cross(bins);
+  std::vector<double> magnitude(bins);
   double mean = 0;
   for (std::size_t k = 0; k < bins; ++k) {
     cross[k] = std::complex<double>(a.get()[k][0], a.get()[k][1]) *
                std::conj(std::complex<double>(b.get()[k][0], b.get()[k][1]));
-    mean += std::abs(cross[k]) / static_cast<double>(bins);
+    // sqrt of the norm, not std::abs: hypot's care for overflow costs more than the FFTs here.
+    magnitude[k] = std::sqrt(std::norm(cross[k]));
+    mean += magnitude[k];
   }
+  mean /= static_cast<double>(bins);
   for (std::size_t k = 0; k < bins; ++k) {
-    std::complex<double> whitened = cross[k] / (std::abs(cross[k]) + 0.05 * mean + 1e-30);
-    a.get()[k][0] = whitened.real();
-    a.get()[k][1] = whitened.imag();
+    const double scale = 1.0 / (magnitude[k] + 0.05 * mean + 1e-30);
+    a.get()[k][0] = cross[k].real() * scale;
+    a.get()[k][1] = cross[k].imag() * scale;
   }
-  fftw_execute(inverse);
-  fftw_destroy_plan(forward_a);
-  fftw_destroy_plan(forward_b);
-  fftw_destroy_plan(inverse);
+  fftw_execute_dft_c2r(plans.inverse, a.get(), time.get());
 
   // Lag τ ≥ 0 sits at index τ, negative lags wrap to the end.
   const double* r = time.get();

@@ -1,0 +1,91 @@
+// Ingest throughput of a simulated capture hour (issue 6): every take of an hour of the tutor
+// script — Broadcast WAV with LTC, camcorder MOV, C3D markers, BVH — read whole, copied into
+// the store under its SHA-256, synced (timecode + GCC-PHAT) and registered, take by take, as
+// swh-ingestd does. The hour is simulated once and kept under the build folder
+// (SWH_BENCH_HOURS=0.1 for a shorter one); the files are then in the page cache, so the figure
+// is swh's own cost, not a card reader's.
+#include <benchmark/benchmark.h>
+
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+
+#include "ingest/session.hpp"
+#include "ingest/take_ingest.hpp"
+#include "simulate/session.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+double bench_hours() {
+  const char* hours = std::getenv("SWH_BENCH_HOURS");
+  return hours ? std::atof(hours) : 1.0;
+}
+
+std::string capture_hour(double hours) {
+  const fs::path folder = fs::path(SWH_BENCH_DATA) / ("capture-" + std::to_string(hours) + "h");
+  if (fs::exists(folder / "session.json")) return folder.string();
+  fs::remove_all(folder);
+  swh::simulate::SimulateOptions options;
+  options.grammar = SWH_PROJECT_FIXTURES "/grammars/tutor.grammar";
+  options.out = folder.string();
+  options.hours = hours;
+  swh::simulate::simulate_session(options);
+  return folder.string();
+}
+
+void BM_IngestCaptureHour(benchmark::State& state) {
+  if (!fs::exists(swh::simulate::SimulateOptions{}.skeleton)) {
+    state.SkipWithError("assimp-testmodels is absent");
+    return;
+  }
+  const double hours = bench_hours();
+  const std::string session = capture_hour(hours);
+  std::vector<std::string> takes;
+  std::uintmax_t bytes = 0;
+  double recorded_s = 0;
+  for (const auto& entry : fs::directory_iterator(session)) {
+    if (!entry.is_directory()) continue;
+    takes.push_back(entry.path().string());
+    for (const auto& file : fs::directory_iterator(entry.path())) bytes += file.file_size();
+  }
+  std::sort(takes.begin(), takes.end());
+  const fs::path root = fs::temp_directory_path() / ("swh_bench_store_" + std::to_string(::getpid()));
+  for (auto _ : state) {
+    state.PauseTiming();
+    fs::remove_all(root);
+    swh::ingest::Store store = swh::ingest::Store::open(root.string(), swh::ingest::Store::Mode::create);
+    swh::ingest::SessionSpec spec;
+    spec.name = "bench";
+    spec.grammar = SWH_PROJECT_FIXTURES "/grammars/tutor.grammar";
+    spec.mocap_origin = "00:00:00:00";
+    swh::ingest::create_session(store, spec);
+    recorded_s = 0;
+    state.ResumeTiming();
+    for (const std::string& take : takes) {
+      swh::ingest::IngestRequest request;
+      request.session = "bench";
+      request.paths = {take};
+      swh::ingest::IngestOutcome done = swh::ingest::ingest_take(store, request);
+      benchmark::DoNotOptimize(done.take_id);
+    }
+    state.PauseTiming();
+    swh::ingest::SessionStatus status = swh::ingest::session_status(store, "bench");
+    for (const auto& line : status.lines)
+      for (const auto& t : line.takes)
+        for (const auto& s : t.streams)
+          if (s.kind == "audio") recorded_s += s.duration_s;
+    state.ResumeTiming();
+  }
+  fs::remove_all(root);
+  state.SetBytesProcessed(static_cast<std::int64_t>(bytes) * state.iterations());
+  state.counters["takes"] = static_cast<double>(takes.size());
+  state.counters["takes_per_s"] = benchmark::Counter(static_cast<double>(takes.size()), benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["recorded_s"] = recorded_s;
+  state.counters["x_realtime"] = benchmark::Counter(recorded_s, benchmark::Counter::kIsIterationInvariantRate);
+}
+BENCHMARK(BM_IngestCaptureHour)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
+
+}  // namespace
