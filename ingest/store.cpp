@@ -12,6 +12,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <set>
 
@@ -64,6 +65,20 @@ class FileHandle {
   int fd_ = -1;
 };
 
+// Calls `use` with each block of the file from where it stands to its end.
+void read_blocks(const FileHandle& in, const std::string& path, const std::function<void(std::span<const std::uint8_t>)>& use) {
+  std::vector<std::uint8_t> block(kCopyBlock);
+  for (;;) {
+    ssize_t got = ::read(in.fd(), block.data(), block.size());
+    if (got < 0) {
+      if (errno == EINTR) continue;
+      io_failure(path, "cannot read", errno);
+    }
+    if (got == 0) return;
+    use(std::span<const std::uint8_t>(block.data(), static_cast<std::size_t>(got)));
+  }
+}
+
 void sync_folder(const fs::path& folder) {
   int fd = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
   if (fd < 0) return;  // best effort: the rename itself is atomic
@@ -95,6 +110,32 @@ std::string unique_partial_name() {
 
 }  // namespace
 
+std::optional<std::string> parse_store_config(std::string_view text, const std::string& source) {
+  std::optional<std::string> store;
+  std::size_t begin = 0;
+  for (int number = 1; begin < text.size(); ++number) {
+    std::size_t end = text.find('\n', begin);
+    if (end == std::string_view::npos) end = text.size();
+    std::string line(text.substr(begin, end - begin));
+    begin = end + 1;
+    std::string content = trim(line.substr(0, line.find('#')));
+    if (content.empty()) continue;
+    std::size_t equals = content.find('=');
+    ErrorPosition where;
+    where.source = source;
+    where.line = number;
+    if (equals == std::string::npos) {
+      throw Error(Errc::parse_error, "expected `key = value`, found \"" + content + "\"", where,
+                  "write for example `store = /srv/swh/store`");
+    }
+    std::string key = trim(content.substr(0, equals)), value = trim(content.substr(equals + 1));
+    if (key != "store") throw Error(Errc::parse_error, "unknown setting \"" + key + "\"", where, "the settings are: store");
+    if (value.empty()) throw Error(Errc::parse_error, "`store =` names no folder", where, "write for example `store = /srv/swh/store`");
+    store = value;
+  }
+  return store;
+}
+
 StoreLocation resolve_store_location(const std::optional<std::string>& flag) {
   if (flag && !flag->empty()) return {*flag, "--store"};
   if (const char* env = std::getenv("SWH_STORE"); env && *env) return {env, "SWH_STORE"};
@@ -106,23 +147,8 @@ StoreLocation resolve_store_location(const std::optional<std::string>& flag) {
   }
   std::ifstream in(config);
   if (in) {
-    std::string line;
-    for (int number = 1; std::getline(in, line); ++number) {
-      std::string content = trim(line.substr(0, line.find('#')));
-      if (content.empty()) continue;
-      std::size_t equals = content.find('=');
-      ErrorPosition where;
-      where.source = config;
-      where.line = number;
-      if (equals == std::string::npos) {
-        throw Error(Errc::parse_error, "expected `key = value`, found \"" + content + "\"", where,
-                    "write for example `store = /srv/swh/store`");
-      }
-      std::string key = trim(content.substr(0, equals)), value = trim(content.substr(equals + 1));
-      if (key == "store") return {value, "config file " + config};
-      throw Error(Errc::parse_error, "unknown setting \"" + key + "\"", where,
-                  "the settings are: store");
-    }
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (std::optional<std::string> store = parse_store_config(text, config)) return {*store, "config file " + config};
   }
   return {home_based("XDG_DATA_HOME", ".local/share") + "/swh/store", "default"};
 }
@@ -157,16 +183,7 @@ std::string Store::absolute(const std::string& relative) const { return root_ + 
 std::string Store::hash_file(const std::string& path) {
   FileHandle in(path, O_RDONLY);
   Sha256 hasher;
-  std::vector<std::uint8_t> block(kCopyBlock);
-  for (;;) {
-    ssize_t got = ::read(in.fd(), block.data(), block.size());
-    if (got < 0) {
-      if (errno == EINTR) continue;
-      io_failure(path, "cannot read", errno);
-    }
-    if (got == 0) break;
-    hasher.update(std::span<const std::uint8_t>(block.data(), static_cast<std::size_t>(got)));
-  }
+  read_blocks(in, path, [&](std::span<const std::uint8_t> bytes) { hasher.update(bytes); });
   return to_hex(hasher.finish());
 }
 
@@ -184,15 +201,7 @@ StoredObject Store::put(const std::string& source, const std::function<void(std:
   std::int64_t copied = 0;
   {
     FileHandle out(partial.string(), O_WRONLY | O_CREAT | O_EXCL, 0644);
-    std::vector<std::uint8_t> block(kCopyBlock);
-    for (;;) {
-      ssize_t got = ::read(in.fd(), block.data(), block.size());
-      if (got < 0) {
-        if (errno == EINTR) continue;
-        io_failure(source, "cannot read", errno);
-      }
-      if (got == 0) break;
-      std::span<const std::uint8_t> bytes(block.data(), static_cast<std::size_t>(got));
+    read_blocks(in, source, [&](std::span<const std::uint8_t> bytes) {
       hasher.update(bytes);
       for (std::size_t written = 0; written < bytes.size();) {
         ssize_t put_now = ::write(out.fd(), bytes.data() + written, bytes.size() - written);
@@ -204,10 +213,10 @@ StoredObject Store::put(const std::string& source, const std::function<void(std:
         }
         written += static_cast<std::size_t>(put_now);
       }
-      copied += got;
+      copied += static_cast<std::int64_t>(bytes.size());
       if (progress) progress(copied);
       crash_point("ingest.copying");
-    }
+    });
     if (::fsync(out.fd()) != 0) {
       int error = errno;
       fs::remove(partial);

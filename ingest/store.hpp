@@ -17,6 +17,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "db/catalog.hpp"
@@ -33,6 +34,9 @@ struct StoreLocation {
 // else $XDG_DATA_HOME/swh/store or ~/.local/share/swh/store. Throws swh::Error
 // (parse_error with the line) for a config file it cannot read.
 StoreLocation resolve_store_location(const std::optional<std::string>& flag);
+// The config file's text: `store = PATH` lines, `#` comments; the last `store` wins. Throws
+// swh::Error (parse_error with `source` and the line) for anything else.
+std::optional<std::string> parse_store_config(std::string_view text, const std::string& source);
 
 struct StoredObject {
   std::string sha256;

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <filesystem>
 #include <random>
+#include <sstream>
 #include <thread>
 
 #include <nlohmann/json.hpp>
@@ -131,6 +132,23 @@ TEST_F(StoreCli, ErrorsHaveExitCodes) {
     EXPECT_EQ(help.exit_code, 0) << command;
   }
   EXPECT_NE(run_program({SWH_BINARY, "ingest", "--help"}).out.find("Examples:"), std::string::npos);
+}
+
+TEST_F(StoreCli, StatusWatchRefreshesUntilInterrupted) {
+  create_session(path("store"));
+  Program watch({SWH_BINARY, "session", "status", "day1", "--watch", "0.2", "--json", "--store", store_});
+  std::this_thread::sleep_for(400ms);
+  ASSERT_EQ(swh({"ingest", take(3), "--session", "day1"}).exit_code, 0);
+  std::this_thread::sleep_for(900ms);
+  watch.signal(SIGINT);
+  ProgramResult r = watch.wait();
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  std::istringstream lines(r.out);
+  std::vector<nlohmann::json> refreshes;
+  for (std::string line; std::getline(lines, line);) refreshes.push_back(nlohmann::json::parse(line));
+  ASSERT_GE(refreshes.size(), 3u) << r.out;
+  EXPECT_EQ(refreshes.front()["takes"], 0);
+  EXPECT_EQ(refreshes.back()["takes"], 1) << "the take ingested meanwhile shows";
 }
 
 // Kills `swh ingest` with SIGKILL at the named stages and at random moments; after each kill

@@ -101,6 +101,10 @@ TEST_F(StoreTest, LocationFromFlagEnvironmentConfigOrDefault) {
   }
   ::unsetenv("SWH_CONFIG");
   ::unsetenv("XDG_DATA_HOME");
+  EXPECT_THROW(parse_store_config("store =\n", "c"), Error);
+  EXPECT_THROW(parse_store_config("just words\n", "c"), Error);
+  EXPECT_EQ(parse_store_config("store = /a\nstore = /b", "c"), "/b");
+  EXPECT_FALSE(parse_store_config("# nothing set\n", "c"));
 }
 
 TEST_F(StoreTest, NameCarriesLineAndTake) {
