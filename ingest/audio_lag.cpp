@@ -22,34 +22,40 @@ struct FftwFree {
 
 // FFTW's plans for one transform size, kept for the next call: sync matches take after take
 // at the same few sizes, and planning (twiddle factors) costs as much as the transforms.
-// FFTW's planner is not thread-safe, hence the lock; executing a plan on new arrays is.
+// FFTW's planner is not thread-safe, hence the lock; executing a plan on new arrays is. Sizes
+// are powers of two, so the cache never holds more than a few dozen.
 struct Plans {
   fftw_plan forward = nullptr, inverse = nullptr;
 };
 
-Plans plans_for(std::size_t n) {
-  static std::mutex lock;
-  static std::map<std::size_t, Plans> cache;
-  std::lock_guard<std::mutex> hold(lock);
-  Plans& plans = cache[n];
-  if (!plans.forward) {
-    std::unique_ptr<double, FftwFree> time(static_cast<double*>(fftw_malloc(sizeof(double) * n)));
-    std::unique_ptr<fftw_complex, FftwFree> spectrum(static_cast<fftw_complex*>(fftw_malloc(sizeof(fftw_complex) * (n / 2 + 1))));
-    plans.forward = fftw_plan_dft_r2c_1d(static_cast<int>(n), time.get(), spectrum.get(), FFTW_ESTIMATE);
-    plans.inverse = fftw_plan_dft_c2r_1d(static_cast<int>(n), spectrum.get(), time.get(), FFTW_ESTIMATE);
-  }
-  if (cache.size() > 16) {  // a long-running daemon meets only a few sizes; keep memory bounded
-    for (auto& [size, p] : cache) {
-      if (size == n) continue;
-      fftw_destroy_plan(p.forward);
-      fftw_destroy_plan(p.inverse);
+class PlanCache {
+ public:
+  ~PlanCache() {
+    for (auto& [size, plans] : cache_) {
+      fftw_destroy_plan(plans.forward);
+      fftw_destroy_plan(plans.inverse);
     }
-    Plans kept = plans;
-    cache.clear();
-    cache[n] = kept;
-    return kept;
   }
-  return plans;
+  Plans get(std::size_t n) {
+    std::lock_guard<std::mutex> hold(lock_);
+    Plans& plans = cache_[n];
+    if (!plans.forward) {
+      std::unique_ptr<double, FftwFree> time(static_cast<double*>(fftw_malloc(sizeof(double) * n)));
+      std::unique_ptr<fftw_complex, FftwFree> spectrum(static_cast<fftw_complex*>(fftw_malloc(sizeof(fftw_complex) * (n / 2 + 1))));
+      plans.forward = fftw_plan_dft_r2c_1d(static_cast<int>(n), time.get(), spectrum.get(), FFTW_ESTIMATE);
+      plans.inverse = fftw_plan_dft_c2r_1d(static_cast<int>(n), spectrum.get(), time.get(), FFTW_ESTIMATE);
+    }
+    return plans;
+  }
+
+ private:
+  std::mutex lock_;
+  std::map<std::size_t, Plans> cache_;
+};
+
+Plans plans_for(std::size_t n) {
+  static PlanCache cache;
+  return cache.get(n);
 }
 
 std::size_t next_power_of_two(std::size_t n) {
