@@ -52,11 +52,13 @@ void BM_IngestCaptureHour(benchmark::State& state) {
     for (const auto& file : fs::directory_iterator(entry.path())) bytes += file.file_size();
   }
   std::sort(takes.begin(), takes.end());
-  const fs::path root = fs::temp_directory_path() / ("swh_bench_store_" + std::to_string(::getpid()));
+  const fs::path root =
+      fs::temp_directory_path() / ("swh_bench_store_" + std::to_string(::getpid()));
   for (auto _ : state) {
     state.PauseTiming();
     fs::remove_all(root);
-    swh::ingest::Store store = swh::ingest::Store::open(root.string(), swh::ingest::Store::Mode::create);
+    swh::ingest::Store store =
+        swh::ingest::Store::open(root.string(), swh::ingest::Store::Mode::create);
     swh::ingest::SessionSpec spec;
     spec.name = "bench";
     spec.grammar = SWH_PROJECT_FIXTURES "/grammars/tutor.grammar";
@@ -82,9 +84,11 @@ void BM_IngestCaptureHour(benchmark::State& state) {
   fs::remove_all(root);
   state.SetBytesProcessed(static_cast<std::int64_t>(bytes) * state.iterations());
   state.counters["takes"] = static_cast<double>(takes.size());
-  state.counters["takes_per_s"] = benchmark::Counter(static_cast<double>(takes.size()), benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["takes_per_s"] = benchmark::Counter(static_cast<double>(takes.size()),
+                                                     benchmark::Counter::kIsIterationInvariantRate);
   state.counters["recorded_s"] = recorded_s;
-  state.counters["x_realtime"] = benchmark::Counter(recorded_s, benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["x_realtime"] =
+      benchmark::Counter(recorded_s, benchmark::Counter::kIsIterationInvariantRate);
 }
 BENCHMARK(BM_IngestCaptureHour)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
 

@@ -168,7 +168,8 @@ constexpr const char* kTakeColumns =
 std::string utc_now() {
   auto now = std::chrono::system_clock::now();
   std::time_t seconds = std::chrono::system_clock::to_time_t(now);
-  auto ms = std::chrono::duration_cast<std::chrono::milliseconds>(now.time_since_epoch()).count() % 1000;
+  auto ms =
+      std::chrono::duration_cast<std::chrono::milliseconds>(now.time_since_epoch()).count() % 1000;
   std::tm utc{};
   gmtime_r(&seconds, &utc);
   char text[96];
@@ -211,10 +212,12 @@ Catalog Catalog::open(const std::string& path, Mode mode) {
   }
   if (version < kCatalogSchemaVersion) {
     if (mode == Mode::read_only) {
-      throw Error(Errc::unsupported,
-                  "the catalog has schema version " + std::to_string(version) +
-                      " and needs migrating to " + std::to_string(kCatalogSchemaVersion),
-                  where, "run any swh command that writes to the store once (for example `swh session list`)");
+      throw Error(
+          Errc::unsupported,
+          "the catalog has schema version " + std::to_string(version) + " and needs migrating to " +
+              std::to_string(kCatalogSchemaVersion),
+          where,
+          "run any swh command that writes to the store once (for example `swh session list`)");
     }
     Transaction migrate(db);
     for (std::int64_t v = version; v < kCatalogSchemaVersion; ++v) db.exec(kMigrations[v]);
@@ -225,18 +228,24 @@ Catalog Catalog::open(const std::string& path, Mode mode) {
   return catalog;
 }
 
-int Catalog::schema_version() { return static_cast<int>(pragma_int(db_, "user_version")); }
+int Catalog::schema_version() {
+  return static_cast<int>(pragma_int(db_, "user_version"));
+}
 
-std::int64_t Catalog::add_session(const SessionRecord& s, const std::vector<ScriptLineRecord>& lines) {
+std::int64_t Catalog::add_session(const SessionRecord& s,
+                                  const std::vector<ScriptLineRecord>& lines) {
   Statement insert = db_.prepare(
       "INSERT INTO sessions (name, date, performer, grammar_path, grammar_sha256, script_sha256, "
       "timecode_rate, mocap_origin, drop_folder, created_at) VALUES (?,?,?,?,?,?,?,?,?,?)");
   insert.bind(1, s.name).bind(2, s.date).bind(3, s.performer).bind(4, s.grammar_path);
   insert.bind(5, s.grammar_sha256).bind(6, s.script_sha256).bind(7, s.timecode_rate);
-  insert.bind(8, s.mocap_origin).bind(9, s.drop_folder).bind(10, s.created_at.empty() ? utc_now() : s.created_at);
+  insert.bind(8, s.mocap_origin)
+      .bind(9, s.drop_folder)
+      .bind(10, s.created_at.empty() ? utc_now() : s.created_at);
   insert.run();
   std::int64_t id = db_.last_insert_rowid();
-  Statement line = db_.prepare("INSERT INTO script_lines (session_id, line, line_id, text) VALUES (?,?,?,?)");
+  Statement line =
+      db_.prepare("INSERT INTO script_lines (session_id, line, line_id, text) VALUES (?,?,?,?)");
   for (const ScriptLineRecord& l : lines) {
     line.bind(1, id).bind(2, static_cast<std::int64_t>(l.line)).bind(3, l.line_id).bind(4, l.text);
     line.run();
@@ -260,24 +269,32 @@ std::vector<SessionRecord> Catalog::sessions() {
 }
 
 std::vector<ScriptLineRecord> Catalog::script_lines(std::int64_t session_id) {
-  Statement query = db_.prepare("SELECT line, line_id, text FROM script_lines WHERE session_id = ? ORDER BY line");
+  Statement query = db_.prepare(
+      "SELECT line, line_id, text FROM script_lines WHERE session_id = ? ORDER BY line");
   query.bind(1, session_id);
   std::vector<ScriptLineRecord> out;
-  while (query.step()) out.push_back({static_cast<int>(query.column_int(0)), query.column_text(1), query.column_text(2)});
+  while (query.step())
+    out.push_back(
+        {static_cast<int>(query.column_int(0)), query.column_text(1), query.column_text(2)});
   return out;
 }
 
 std::optional<ScriptLineRecord> Catalog::script_line(std::int64_t session_id, int line) {
-  Statement query = db_.prepare("SELECT line, line_id, text FROM script_lines WHERE session_id = ? AND line = ?");
+  Statement query =
+      db_.prepare("SELECT line, line_id, text FROM script_lines WHERE session_id = ? AND line = ?");
   query.bind(1, session_id).bind(2, static_cast<std::int64_t>(line));
   if (!query.step()) return std::nullopt;
-  return ScriptLineRecord{static_cast<int>(query.column_int(0)), query.column_text(1), query.column_text(2)};
+  return ScriptLineRecord{static_cast<int>(query.column_int(0)), query.column_text(1),
+                          query.column_text(2)};
 }
 
 std::int64_t Catalog::add_take(const TakeRecord& t) {
   Statement insert = db_.prepare(
-      "INSERT INTO takes (session_id, line, take, version, name, source, ingested_at) VALUES (?,?,?,?,?,?,?)");
-  insert.bind(1, t.session_id).bind(2, static_cast<std::int64_t>(t.line)).bind(3, static_cast<std::int64_t>(t.take));
+      "INSERT INTO takes (session_id, line, take, version, name, source, ingested_at) VALUES "
+      "(?,?,?,?,?,?,?)");
+  insert.bind(1, t.session_id)
+      .bind(2, static_cast<std::int64_t>(t.line))
+      .bind(3, static_cast<std::int64_t>(t.take));
   insert.bind(4, static_cast<std::int64_t>(t.version)).bind(5, t.name).bind(6, t.source);
   insert.bind(7, t.ingested_at.empty() ? utc_now() : t.ingested_at);
   insert.run();
@@ -285,7 +302,8 @@ std::int64_t Catalog::add_take(const TakeRecord& t) {
 }
 
 std::vector<TakeRecord> Catalog::takes(std::int64_t session_id) {
-  Statement query = db_.prepare(std::string(kTakeColumns) + "WHERE session_id = ? ORDER BY line, take, version");
+  Statement query =
+      db_.prepare(std::string(kTakeColumns) + "WHERE session_id = ? ORDER BY line, take, version");
   query.bind(1, session_id);
   std::vector<TakeRecord> out;
   while (query.step()) out.push_back(take_row(query));
@@ -293,9 +311,12 @@ std::vector<TakeRecord> Catalog::takes(std::int64_t session_id) {
 }
 
 std::optional<TakeRecord> Catalog::latest_take(std::int64_t session_id, int line, int take) {
-  Statement query = db_.prepare(std::string(kTakeColumns) +
-                                "WHERE session_id = ? AND line = ? AND take = ? ORDER BY version DESC LIMIT 1");
-  query.bind(1, session_id).bind(2, static_cast<std::int64_t>(line)).bind(3, static_cast<std::int64_t>(take));
+  Statement query =
+      db_.prepare(std::string(kTakeColumns) +
+                  "WHERE session_id = ? AND line = ? AND take = ? ORDER BY version DESC LIMIT 1");
+  query.bind(1, session_id)
+      .bind(2, static_cast<std::int64_t>(line))
+      .bind(3, static_cast<std::int64_t>(take));
   if (!query.step()) return std::nullopt;
   return take_row(query);
 }
@@ -308,7 +329,8 @@ std::optional<TakeRecord> Catalog::take_by_id(std::int64_t take_id) {
 }
 
 void Catalog::add_object(const ObjectRecord& o) {
-  Statement insert = db_.prepare("INSERT OR IGNORE INTO objects (sha256, size, path, added_at) VALUES (?,?,?,?)");
+  Statement insert =
+      db_.prepare("INSERT OR IGNORE INTO objects (sha256, size, path, added_at) VALUES (?,?,?,?)");
   insert.bind(1, o.sha256).bind(2, o.size).bind(3, o.path).bind(4, utc_now());
   insert.run();
 }
@@ -323,15 +345,21 @@ std::optional<ObjectRecord> Catalog::find_object(const std::string& sha256) {
 std::vector<ObjectRecord> Catalog::objects() {
   Statement query = db_.prepare("SELECT sha256, size, path FROM objects ORDER BY sha256");
   std::vector<ObjectRecord> out;
-  while (query.step()) out.push_back({query.column_text(0), query.column_int(1), query.column_text(2)});
+  while (query.step())
+    out.push_back({query.column_text(0), query.column_int(1), query.column_text(2)});
   return out;
 }
 
 std::int64_t Catalog::add_stream(const StreamRecord& s) {
   Statement insert = db_.prepare(
-      "INSERT INTO streams (take_id, kind, file_name, sha256, rate_hz, channels, frames, duration_s, "
+      "INSERT INTO streams (take_id, kind, file_name, sha256, rate_hz, channels, frames, "
+      "duration_s, "
       "start_timecode, timecode_source, details) VALUES (?,?,?,?,?,?,?,?,?,?,?)");
-  insert.bind(1, s.take_id).bind(2, s.kind).bind(3, s.file_name).bind(4, s.sha256).bind(5, s.rate_hz);
+  insert.bind(1, s.take_id)
+      .bind(2, s.kind)
+      .bind(3, s.file_name)
+      .bind(4, s.sha256)
+      .bind(5, s.rate_hz);
   insert.bind(6, static_cast<std::int64_t>(s.channels)).bind(7, s.frames).bind(8, s.duration_s);
   insert.bind(9, s.start_timecode).bind(10, s.timecode_source).bind(11, s.details);
   insert.run();
@@ -397,7 +425,8 @@ std::optional<SyncRecord> Catalog::sync(std::int64_t stream_id) {
 
 void Catalog::add_override(const OverrideRecord& o) {
   Statement insert = db_.prepare(
-      "INSERT INTO sync_overrides (stream_id, offset_s, drift, operator, reason, at) VALUES (?,?,?,?,?,?)");
+      "INSERT INTO sync_overrides (stream_id, offset_s, drift, operator, reason, at) VALUES "
+      "(?,?,?,?,?,?)");
   insert.bind(1, o.stream_id).bind(2, o.offset_s).bind(3, o.drift).bind(4, o.operator_name);
   insert.bind(5, o.reason).bind(6, o.at.empty() ? utc_now() : o.at);
   insert.run();
@@ -409,12 +438,13 @@ std::optional<OverrideRecord> Catalog::latest_override(std::int64_t stream_id) {
       "WHERE stream_id = ? ORDER BY id DESC LIMIT 1");
   query.bind(1, stream_id);
   if (!query.step()) return std::nullopt;
-  return OverrideRecord{query.column_int(0), query.column_double(1), query.column_double(2),
-                        query.column_text(3), query.column_text(4), query.column_text(5)};
+  return OverrideRecord{query.column_int(0),  query.column_double(1), query.column_double(2),
+                        query.column_text(3), query.column_text(4),   query.column_text(5)};
 }
 
 void Catalog::add_mark(std::int64_t take_id, const MarkRecord& m) {
-  Statement insert = db_.prepare("INSERT INTO take_marks (take_id, mark, note, operator, at) VALUES (?,?,?,?,?)");
+  Statement insert =
+      db_.prepare("INSERT INTO take_marks (take_id, mark, note, operator, at) VALUES (?,?,?,?,?)");
   insert.bind(1, take_id).bind(2, m.mark).bind(3, m.note).bind(4, m.operator_name);
   insert.bind(5, m.at.empty() ? utc_now() : m.at);
   insert.run();
@@ -425,7 +455,8 @@ std::optional<MarkRecord> Catalog::latest_mark(std::int64_t take_id) {
       "SELECT mark, note, operator, at FROM take_marks WHERE take_id = ? ORDER BY id DESC LIMIT 1");
   query.bind(1, take_id);
   if (!query.step()) return std::nullopt;
-  return MarkRecord{query.column_text(0), query.column_text(1), query.column_text(2), query.column_text(3)};
+  return MarkRecord{query.column_text(0), query.column_text(1), query.column_text(2),
+                    query.column_text(3)};
 }
 
 void Catalog::add_warning(std::int64_t take_id, const std::string& text) {
@@ -449,8 +480,12 @@ void Catalog::clear_warnings(std::int64_t take_id) {
 }
 
 std::int64_t Catalog::begin_pending(const PendingIngest& p) {
-  Statement insert = db_.prepare("INSERT INTO pending_ingests (session, request, started_at, pid) VALUES (?,?,?,?)");
-  insert.bind(1, p.session).bind(2, p.request).bind(3, p.started_at.empty() ? utc_now() : p.started_at).bind(4, p.pid);
+  Statement insert = db_.prepare(
+      "INSERT INTO pending_ingests (session, request, started_at, pid) VALUES (?,?,?,?)");
+  insert.bind(1, p.session)
+      .bind(2, p.request)
+      .bind(3, p.started_at.empty() ? utc_now() : p.started_at)
+      .bind(4, p.pid);
   insert.run();
   return db_.last_insert_rowid();
 }
@@ -462,25 +497,30 @@ void Catalog::end_pending(std::int64_t id) {
 }
 
 std::vector<PendingIngest> Catalog::pending() {
-  Statement query = db_.prepare("SELECT id, session, request, started_at, pid FROM pending_ingests ORDER BY id");
+  Statement query =
+      db_.prepare("SELECT id, session, request, started_at, pid FROM pending_ingests ORDER BY id");
   std::vector<PendingIngest> out;
   while (query.step()) {
-    out.push_back({query.column_int(0), query.column_text(1), query.column_text(2), query.column_text(3), query.column_int(4)});
+    out.push_back({query.column_int(0), query.column_text(1), query.column_text(2),
+                   query.column_text(3), query.column_int(4)});
   }
   return out;
 }
 
 void Catalog::remember_source(const SourceRecord& s) {
-  Statement insert = db_.prepare("INSERT OR REPLACE INTO source_files (path, size, mtime_ns, sha256) VALUES (?,?,?,?)");
+  Statement insert = db_.prepare(
+      "INSERT OR REPLACE INTO source_files (path, size, mtime_ns, sha256) VALUES (?,?,?,?)");
   insert.bind(1, s.path).bind(2, s.size).bind(3, s.mtime_ns).bind(4, s.sha256);
   insert.run();
 }
 
 std::optional<SourceRecord> Catalog::find_source(const std::string& path) {
-  Statement query = db_.prepare("SELECT path, size, mtime_ns, sha256 FROM source_files WHERE path = ?");
+  Statement query =
+      db_.prepare("SELECT path, size, mtime_ns, sha256 FROM source_files WHERE path = ?");
   query.bind(1, path);
   if (!query.step()) return std::nullopt;
-  return SourceRecord{query.column_text(0), query.column_int(1), query.column_int(2), query.column_text(3)};
+  return SourceRecord{query.column_text(0), query.column_int(1), query.column_int(2),
+                      query.column_text(3)};
 }
 
 }  // namespace swh::db

@@ -27,7 +27,7 @@ inline constexpr int kCatalogSchemaVersion = 1;
 struct SessionRecord {
   std::int64_t id = 0;
   std::string name;
-  std::string date;       // yyyy-mm-dd
+  std::string date;  // yyyy-mm-dd
   std::string performer;
   std::string grammar_path;
   std::string grammar_sha256;
@@ -50,9 +50,9 @@ struct TakeRecord {
   std::int64_t id = 0;
   std::int64_t session_id = 0;
   int line = 0, take = 0;
-  int version = 1;        // a different file under the same take name makes a new version
-  std::string name;       // "L003 T02"
-  std::string source;     // the folder or files it was ingested from
+  int version = 1;     // a different file under the same take name makes a new version
+  std::string name;    // "L003 T02"
+  std::string source;  // the folder or files it was ingested from
   std::string ingested_at;
 };
 
@@ -62,8 +62,8 @@ struct StreamRecord {
   std::string kind;       // "audio", "video", "markers", "motion"
   std::string file_name;  // as delivered
   std::string sha256;
-  double rate_hz = 0;     // samples or frames per second
-  int channels = 0;       // audio channels, markers, joints
+  double rate_hz = 0;  // samples or frames per second
+  int channels = 0;    // audio channels, markers, joints
   std::int64_t frames = 0;
   double duration_s = 0;
   std::string start_timecode;   // as recorded, empty when none
@@ -78,10 +78,10 @@ struct SyncRecord {
   // against the reference (1e-6 = 1 ppm fast).
   double offset_s = 0;
   double drift = 0;
-  double confidence = 0;  // 0–1
+  double confidence = 0;                // 0–1
   std::optional<double> time_of_day_s;  // of the first sample, when known
-  std::string method;     // how the offset was found
-  bool flagged = false;   // the placements disagree: not to be used until an operator decides
+  std::string method;                   // how the offset was found
+  bool flagged = false;  // the placements disagree: not to be used until an operator decides
   std::string note;
 };
 
@@ -133,7 +133,8 @@ class Catalog {
   Database& database() { return db_; }
   int schema_version();
 
-  std::int64_t add_session(const SessionRecord& session, const std::vector<ScriptLineRecord>& lines);
+  std::int64_t add_session(const SessionRecord& session,
+                           const std::vector<ScriptLineRecord>& lines);
   std::optional<SessionRecord> find_session(const std::string& name);
   std::vector<SessionRecord> sessions();
   std::vector<ScriptLineRecord> script_lines(std::int64_t session_id);

@@ -41,9 +41,12 @@ class PlanCache {
     Plans& plans = cache_[n];
     if (!plans.forward) {
       std::unique_ptr<double, FftwFree> time(static_cast<double*>(fftw_malloc(sizeof(double) * n)));
-      std::unique_ptr<fftw_complex, FftwFree> spectrum(static_cast<fftw_complex*>(fftw_malloc(sizeof(fftw_complex) * (n / 2 + 1))));
-      plans.forward = fftw_plan_dft_r2c_1d(static_cast<int>(n), time.get(), spectrum.get(), FFTW_ESTIMATE);
-      plans.inverse = fftw_plan_dft_c2r_1d(static_cast<int>(n), spectrum.get(), time.get(), FFTW_ESTIMATE);
+      std::unique_ptr<fftw_complex, FftwFree> spectrum(
+          static_cast<fftw_complex*>(fftw_malloc(sizeof(fftw_complex) * (n / 2 + 1))));
+      plans.forward =
+          fftw_plan_dft_r2c_1d(static_cast<int>(n), time.get(), spectrum.get(), FFTW_ESTIMATE);
+      plans.inverse =
+          fftw_plan_dft_c2r_1d(static_cast<int>(n), spectrum.get(), time.get(), FFTW_ESTIMATE);
     }
     return plans;
   }

@@ -18,16 +18,19 @@ namespace swh::ingest {
 namespace fs = std::filesystem;
 namespace {
 
-constexpr std::uint32_t kEvents = IN_CREATE | IN_MOVED_TO | IN_MODIFY | IN_CLOSE_WRITE | IN_DELETE | IN_MOVED_FROM;
+constexpr std::uint32_t kEvents =
+    IN_CREATE | IN_MOVED_TO | IN_MODIFY | IN_CLOSE_WRITE | IN_DELETE | IN_MOVED_FROM;
 
 std::string file_signature(const fs::path& file) {
   struct stat st {};
   if (::stat(file.c_str(), &st) != 0) return file.filename().string() + ":gone;";
-  return file.filename().string() + ":" + std::to_string(st.st_size) + ":" + std::to_string(st.st_mtim.tv_sec) + "." +
-         std::to_string(st.st_mtim.tv_nsec) + ";";
+  return file.filename().string() + ":" + std::to_string(st.st_size) + ":" +
+         std::to_string(st.st_mtim.tv_sec) + "." + std::to_string(st.st_mtim.tv_nsec) + ";";
 }
 
-bool hidden(const fs::path& path) { return path.filename().string().starts_with("."); }
+bool hidden(const fs::path& path) {
+  return path.filename().string().starts_with(".");
+}
 
 std::string fixed(double value, int digits) {
   char text[48];
@@ -40,7 +43,8 @@ std::string summary(const IngestOutcome& o) {
   for (const IngestedStream& s : o.streams) worst = std::min(worst, s.placement.confidence);
   return o.take_name + " v" + std::to_string(o.version) + " " + take_change_name(o.change) + ": " +
          std::to_string(o.streams.size()) + " streams, " +
-         (o.flagged ? std::string("sync FLAGGED") : "sync ok (worst confidence " + fixed(worst, 2) + ")");
+         (o.flagged ? std::string("sync FLAGGED")
+                    : "sync ok (worst confidence " + fixed(worst, 2) + ")");
 }
 
 }  // namespace
@@ -51,8 +55,9 @@ DropFolderWatcher::DropFolderWatcher(Store& store, DropFolderOptions options, Lo
   if (!session) {
     ErrorPosition where;
     where.source = options_.session;
-    throw Error(Errc::not_found, "there is no session \"" + options_.session + "\" in the store " + store_.root(), where,
-                "create it with `swh session create`, or give the right --store");
+    throw Error(Errc::not_found,
+                "there is no session \"" + options_.session + "\" in the store " + store_.root(),
+                where, "create it with `swh session create`, or give the right --store");
   }
   folder_ = options_.folder.empty() ? session->drop_folder : options_.folder;
   if (folder_.empty()) {
@@ -64,12 +69,14 @@ DropFolderWatcher::DropFolderWatcher(Store& store, DropFolderOptions options, Lo
   if (!fs::is_directory(folder_)) {
     ErrorPosition where;
     where.source = folder_;
-    throw Error(Errc::io_error, "cannot use the drop folder: " + ec.message(), where, "check that it exists and is readable");
+    throw Error(Errc::io_error, "cannot use the drop folder: " + ec.message(), where,
+                "check that it exists and is readable");
   }
   folder_ = fs::absolute(folder_).lexically_normal().string();
   inotify_ = ::inotify_init1(IN_NONBLOCK | IN_CLOEXEC);
   if (inotify_ < 0) {
-    throw Error(Errc::io_error, std::string("cannot watch for new files: inotify: ") + std::strerror(errno), {},
+    throw Error(Errc::io_error,
+                std::string("cannot watch for new files: inotify: ") + std::strerror(errno), {},
                 "raise fs.inotify.max_user_instances, or stop other watchers");
   }
   watch_folder(folder_);
@@ -85,7 +92,8 @@ void DropFolderWatcher::watch_folder(const std::string& path) {
   int wd = ::inotify_add_watch(inotify_, path.c_str(), kEvents);
   if (wd < 0) {
     // Without a watch the periodic rescan still finds the take, only later.
-    log_(LogLevel::warning, "cannot watch " + path + " (" + std::strerror(errno) + "): found by rescans only");
+    log_(LogLevel::warning,
+         "cannot watch " + path + " (" + std::strerror(errno) + "): found by rescans only");
     return;
   }
   watches_[wd] = path;
@@ -106,9 +114,11 @@ void DropFolderWatcher::read_events(std::chrono::milliseconds wait) {
       auto watched = watches_.find(event->wd);
       if (watched == watches_.end() || event->len == 0) continue;
       fs::path path = fs::path(watched->second) / event->name;
-      if ((event->mask & (IN_CREATE | IN_MOVED_TO)) && (event->mask & IN_ISDIR) && !hidden(path)) watch_folder(path.string());
+      if ((event->mask & (IN_CREATE | IN_MOVED_TO)) && (event->mask & IN_ISDIR) && !hidden(path))
+        watch_folder(path.string());
       if (event->mask & IN_MODIFY) open_for_writing_.insert(path.string());
-      if (event->mask & (IN_CLOSE_WRITE | IN_DELETE | IN_MOVED_FROM)) open_for_writing_.erase(path.string());
+      if (event->mask & (IN_CLOSE_WRITE | IN_DELETE | IN_MOVED_FROM))
+        open_for_writing_.erase(path.string());
     }
   }
 }
@@ -117,7 +127,8 @@ void DropFolderWatcher::scan() {
   const auto now = std::chrono::steady_clock::now();
   last_scan_ = now;
   dirty_ = false;
-  std::map<std::string, std::pair<std::vector<std::string>, std::string>> found;  // key → paths, signature
+  std::map<std::string, std::pair<std::vector<std::string>, std::string>>
+      found;  // key → paths, signature
   std::error_code ec;
   std::vector<fs::path> entries;
   for (const auto& entry : fs::directory_iterator(folder_, ec)) entries.push_back(entry.path());
@@ -139,10 +150,13 @@ void DropFolderWatcher::scan() {
       std::optional<std::pair<int, int>> take = line_and_take_from_name(entry.stem().string());
       if (!take) {
         if (unnamed_.insert(entry.string()).second)
-          log_(LogLevel::warning, entry.string() + ": its name does not say its line and take (like S01_L003_T02.wav): not ingested");
+          log_(LogLevel::warning, entry.string() +
+                                      ": its name does not say its line and take (like "
+                                      "S01_L003_T02.wav): not ingested");
         continue;
       }
-      auto& [paths, signature] = found[folder_ + "/L" + std::to_string(take->first) + "_T" + std::to_string(take->second)];
+      auto& [paths, signature] =
+          found[folder_ + "/L" + std::to_string(take->first) + "_T" + std::to_string(take->second)];
       paths.push_back(entry.string());
       signature += file_signature(entry);
     }
@@ -170,7 +184,9 @@ bool DropFolderWatcher::already_ingested(const std::vector<std::string>& paths) 
   for (const std::string& p : paths) {
     if (fs::is_directory(p, ec)) {
       for (const auto& inside : fs::directory_iterator(p, ec))
-        if (!hidden(inside.path()) && inside.is_regular_file(ec) && has_media_extension(inside.path().string())) files.push_back(inside.path());
+        if (!hidden(inside.path()) && inside.is_regular_file(ec) &&
+            has_media_extension(inside.path().string()))
+          files.push_back(inside.path());
     } else {
       files.push_back(p);
     }
@@ -180,7 +196,8 @@ bool DropFolderWatcher::already_ingested(const std::vector<std::string>& paths) 
     std::optional<db::SourceRecord> known = store_.catalog().find_source(f.string());
     struct stat st {};
     if (!known || ::stat(f.c_str(), &st) != 0) return false;
-    const std::int64_t mtime = static_cast<std::int64_t>(st.st_mtim.tv_sec) * 1000000000 + st.st_mtim.tv_nsec;
+    const std::int64_t mtime =
+        static_cast<std::int64_t>(st.st_mtim.tv_sec) * 1000000000 + st.st_mtim.tv_nsec;
     if (known->size != st.st_size || known->mtime_ns != mtime) return false;
   }
   return true;
@@ -195,8 +212,11 @@ std::vector<IngestOutcome> DropFolderWatcher::poll(std::chrono::milliseconds wai
   for (auto& [key, c] : candidates_) {
     if (c.signature == c.done_signature || c.signature == c.failed_signature) continue;
     if (now - c.changed < settle) continue;
-    bool writing = std::any_of(open_for_writing_.begin(), open_for_writing_.end(),
-                               [&](const std::string& f) { return f.starts_with(key + "/") || std::find(c.paths.begin(), c.paths.end(), f) != c.paths.end(); });
+    bool writing =
+        std::any_of(open_for_writing_.begin(), open_for_writing_.end(), [&](const std::string& f) {
+          return f.starts_with(key + "/") ||
+                 std::find(c.paths.begin(), c.paths.end(), f) != c.paths.end();
+        });
     if (writing) continue;  // a recorder still holds a file open
     if (already_ingested(c.paths)) {
       c.done_signature = c.signature;
@@ -210,28 +230,42 @@ std::vector<IngestOutcome> DropFolderWatcher::poll(std::chrono::milliseconds wai
     try {
       IngestOutcome outcome = ingest_take(store_, request);
       log_(outcome.flagged ? LogLevel::warning : LogLevel::info, summary(outcome) + " from " + key);
-      for (const std::string& w : outcome.warnings) log_(LogLevel::warning, outcome.take_name + ": " + w);
+      for (const std::string& w : outcome.warnings)
+        log_(LogLevel::warning, outcome.take_name + ": " + w);
       for (const IngestedStream& s : outcome.streams)
-        if (s.placement.flagged) log_(LogLevel::warning, outcome.take_name + " " + s.file_name + ": " + s.placement.note);
+        if (s.placement.flagged)
+          log_(LogLevel::warning, outcome.take_name + " " + s.file_name + ": " + s.placement.note);
       if (outcome.change != TakeChange::unchanged) ++ingested_;
       c.done_signature = c.signature;
       done.push_back(std::move(outcome));
     } catch (const Error& e) {
-      // Not retried until the take's files change: a fixed file, or one written further.
-      log_(LogLevel::error, key + ": not ingested: " + e.what());
-      c.failed_signature = c.signature;
+      if (e.code() == Errc::io_error || e.code() == Errc::conflict) {
+        // The disk, the catalog's lock, a file still moving: tried again after settling.
+        log_(LogLevel::warning, key + ": not ingested yet: " + e.what() + "; trying again");
+        c.changed = std::chrono::steady_clock::now();
+      } else {
+        // The media or the request is wrong: not retried until the take's files change.
+        log_(LogLevel::error, key + ": not ingested: " + e.what());
+        c.failed_signature = c.signature;
+      }
     }
+    if (stop_ && stop_->load()) break;  // stop after the take in hand
   }
   return done;
 }
 
 void DropFolderWatcher::run(const std::atomic<bool>& stop) {
+  stop_ = &stop;
   ResumeReport resumed = resume_interrupted_ingests(store_);
-  for (const IngestOutcome& o : resumed.completed) log_(LogLevel::info, "finished an interrupted ingest: " + summary(o));
-  for (const std::string& f : resumed.failures) log_(LogLevel::error, "could not finish an interrupted ingest: " + f);
+  for (const IngestOutcome& o : resumed.completed)
+    log_(LogLevel::info, "finished an interrupted ingest: " + summary(o));
+  for (const std::string& f : resumed.failures)
+    log_(LogLevel::error, "could not finish an interrupted ingest: " + f);
   if (std::size_t removed = store_.clear_partial_copies(); removed > 0)
-    log_(LogLevel::info, "removed " + std::to_string(removed) + " partial copies left by interrupted ingests");
-  log_(LogLevel::info, "watching " + folder_ + " for session " + options_.session + " (store " + store_.root() + ")");
+    log_(LogLevel::info,
+         "removed " + std::to_string(removed) + " partial copies left by interrupted ingests");
+  log_(LogLevel::info, "watching " + folder_ + " for session " + options_.session + " (store " +
+                           store_.root() + ")");
   while (!stop.load()) poll(std::chrono::milliseconds(250));
   log_(LogLevel::info, "stopped; " + std::to_string(ingested_) + " takes ingested");
 }

@@ -32,9 +32,9 @@ using LogSink = std::function<void(LogLevel, const std::string&)>;
 
 struct DropFolderOptions {
   std::string session;
-  std::string folder;             // default: the session's drop folder
-  double settle_s = 2.0;          // quiet time after the last change before a take counts as complete
-  double rescan_s = 5.0;          // full rescans, whatever inotify says
+  std::string folder;     // default: the session's drop folder
+  double settle_s = 2.0;  // quiet time after the last change before a take counts as complete
+  double rescan_s = 5.0;  // full rescans, whatever inotify says
   double tolerance_frames = 1.0;  // see SyncSettings
 };
 
@@ -58,11 +58,11 @@ class DropFolderWatcher {
 
  private:
   struct Candidate {
-    std::vector<std::string> paths;   // a take folder, or the files of a take at the top
-    std::string signature;            // names, sizes and times of its files
+    std::vector<std::string> paths;  // a take folder, or the files of a take at the top
+    std::string signature;           // names, sizes and times of its files
     std::chrono::steady_clock::time_point changed;
-    std::string done_signature;       // what was ingested (or found ingested)
-    std::string failed_signature;     // what last failed, not retried until it changes
+    std::string done_signature;    // what was ingested (or found ingested)
+    std::string failed_signature;  // what last failed, not retried until it changes
   };
   void watch_folder(const std::string& path);
   void read_events(std::chrono::milliseconds wait);
@@ -80,6 +80,7 @@ class DropFolderWatcher {
   std::set<std::string> unnamed_;                // top-level files already warned about
   std::chrono::steady_clock::time_point last_scan_{};
   bool dirty_ = true;
+  const std::atomic<bool>* stop_ = nullptr;  // run()'s, checked between takes
   std::size_t ingested_ = 0;
 };
 

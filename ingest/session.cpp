@@ -24,15 +24,18 @@ double TakeStatus::worst_confidence() const {
 }
 
 bool TakeStatus::flagged() const {
-  return std::any_of(streams.begin(), streams.end(), [](const StreamStatus& s) { return s.flagged; });
+  return std::any_of(streams.begin(), streams.end(),
+                     [](const StreamStatus& s) { return s.flagged; });
 }
 
 int LineStatus::good_takes() const {
-  return static_cast<int>(std::count_if(takes.begin(), takes.end(), [](const TakeStatus& t) { return t.mark == "good"; }));
+  return static_cast<int>(std::count_if(takes.begin(), takes.end(),
+                                        [](const TakeStatus& t) { return t.mark == "good"; }));
 }
 
 int SessionStatus::lines_with_takes() const {
-  return static_cast<int>(std::count_if(lines.begin(), lines.end(), [](const LineStatus& l) { return !l.takes.empty(); }));
+  return static_cast<int>(std::count_if(lines.begin(), lines.end(),
+                                        [](const LineStatus& l) { return !l.takes.empty(); }));
 }
 
 int SessionStatus::take_count() const {
@@ -44,26 +47,31 @@ int SessionStatus::take_count() const {
 int SessionStatus::flagged_takes() const {
   int n = 0;
   for (const LineStatus& l : lines)
-    n += static_cast<int>(std::count_if(l.takes.begin(), l.takes.end(), [](const TakeStatus& t) { return t.flagged(); }));
+    n += static_cast<int>(std::count_if(l.takes.begin(), l.takes.end(),
+                                        [](const TakeStatus& t) { return t.flagged(); }));
   return n;
 }
 
 db::SessionRecord create_session(Store& store, const SessionSpec& spec) {
   if (spec.name.empty() || spec.name.find_first_of("/\\ \t\n") != std::string::npos) {
-    throw Error(Errc::invalid_argument, "a session name is one word without slashes, not \"" + spec.name + "\"", {},
+    throw Error(Errc::invalid_argument,
+                "a session name is one word without slashes, not \"" + spec.name + "\"", {},
                 "for example day1 or 2026-12-14-alice");
   }
   FrameRate rate = FrameRate::parse(spec.timecode_rate);
-  if (!spec.mocap_origin.empty()) Timecode::parse(spec.mocap_origin, rate);  // refuses a bad label here
+  if (!spec.mocap_origin.empty())
+    Timecode::parse(spec.mocap_origin, rate);  // refuses a bad label here
   db::Catalog& catalog = store.catalog();
   if (catalog.find_session(spec.name)) {
     ErrorPosition where;
     where.source = spec.name;
-    throw Error(Errc::conflict, "the store already has a session named " + spec.name, where,
-                "choose another name; `swh session status " + spec.name + "` shows the existing one");
+    throw Error(
+        Errc::conflict, "the store already has a session named " + spec.name, where,
+        "choose another name; `swh session status " + spec.name + "` shows the existing one");
   }
   const std::string grammar_text = read_file(spec.grammar);
-  author::Network network = author::compile_network(author::parse_grammar(grammar_text, spec.grammar));
+  author::Network network =
+      author::compile_network(author::parse_grammar(grammar_text, spec.grammar));
   author::Script script = author::write_script(network, {spec.renditions, spec.seed});
 
   db::SessionRecord record;
@@ -83,7 +91,10 @@ db::SessionRecord create_session(Store& store, const SessionSpec& spec) {
   record.script_sha256 = sha256_hex(author::script_text(network, script));
   record.timecode_rate = rate.name();
   record.mocap_origin = spec.mocap_origin;
-  record.drop_folder = spec.drop_folder.empty() ? "" : std::filesystem::absolute(spec.drop_folder).lexically_normal().string();
+  record.drop_folder =
+      spec.drop_folder.empty()
+          ? ""
+          : std::filesystem::absolute(spec.drop_folder).lexically_normal().string();
   std::vector<db::ScriptLineRecord> lines;
   for (const author::ScriptLine& line : script.lines) {
     lines.push_back({line.number, line.id, author::path_text(network, line.edges, " ")});
@@ -105,12 +116,15 @@ SessionStatus session_status(Store& store, const std::string& name) {
   }
   SessionStatus status;
   status.session = *session;
-  for (const db::ScriptLineRecord& l : catalog.script_lines(session->id)) status.lines.push_back({l.line, l.line_id, l.text, {}});
+  for (const db::ScriptLineRecord& l : catalog.script_lines(session->id))
+    status.lines.push_back({l.line, l.line_id, l.text, {}});
   std::vector<db::TakeRecord> takes = catalog.takes(session->id);  // by line, take, version
   for (std::size_t i = 0; i < takes.size(); ++i) {
     const db::TakeRecord& t = takes[i];
-    if (i + 1 < takes.size() && takes[i + 1].line == t.line && takes[i + 1].take == t.take) continue;  // a later version follows
-    auto line = std::find_if(status.lines.begin(), status.lines.end(), [&](const LineStatus& l) { return l.line == t.line; });
+    if (i + 1 < takes.size() && takes[i + 1].line == t.line && takes[i + 1].take == t.take)
+      continue;  // a later version follows
+    auto line = std::find_if(status.lines.begin(), status.lines.end(),
+                             [&](const LineStatus& l) { return l.line == t.line; });
     if (line == status.lines.end()) continue;
     TakeStatus take;
     take.name = t.name;

@@ -23,7 +23,7 @@ struct SessionSpec {
   int renditions = 1;      // as the script was written (swh grammar script --renditions)
   std::uint64_t seed = 1;  // as the script was written
   std::string performer = "";
-  std::string date = "";   // yyyy-mm-dd; today when empty
+  std::string date = "";  // yyyy-mm-dd; today when empty
   std::string timecode_rate = "25";
   std::string mocap_origin = "";  // timecode of the motion-capture system's frame 0, if known
   std::string drop_folder = "";   // where recorders deliver the takes

@@ -66,7 +66,8 @@ class FileHandle {
 };
 
 // Calls `use` with each block of the file from where it stands to its end.
-void read_blocks(const FileHandle& in, const std::string& path, const std::function<void(std::span<const std::uint8_t>)>& use) {
+void read_blocks(const FileHandle& in, const std::string& path,
+                 const std::function<void(std::span<const std::uint8_t>)>& use) {
   std::vector<std::uint8_t> block(kCopyBlock);
   for (;;) {
     ssize_t got = ::read(in.fd(), block.data(), block.size());
@@ -129,8 +130,12 @@ std::optional<std::string> parse_store_config(std::string_view text, const std::
                   "write for example `store = /srv/swh/store`");
     }
     std::string key = trim(content.substr(0, equals)), value = trim(content.substr(equals + 1));
-    if (key != "store") throw Error(Errc::parse_error, "unknown setting \"" + key + "\"", where, "the settings are: store");
-    if (value.empty()) throw Error(Errc::parse_error, "`store =` names no folder", where, "write for example `store = /srv/swh/store`");
+    if (key != "store")
+      throw Error(Errc::parse_error, "unknown setting \"" + key + "\"", where,
+                  "the settings are: store");
+    if (value.empty())
+      throw Error(Errc::parse_error, "`store =` names no folder", where,
+                  "write for example `store = /srv/swh/store`");
     store = value;
   }
   return store;
@@ -148,7 +153,8 @@ StoreLocation resolve_store_location(const std::optional<std::string>& flag) {
   std::ifstream in(config);
   if (in) {
     std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    if (std::optional<std::string> store = parse_store_config(text, config)) return {*store, "config file " + config};
+    if (std::optional<std::string> store = parse_store_config(text, config))
+      return {*store, "config file " + config};
   }
   return {home_based("XDG_DATA_HOME", ".local/share") + "/swh/store", "default"};
 }
@@ -169,7 +175,8 @@ Store Store::open(const std::string& root, Mode mode) {
     ErrorPosition where;
     where.source = root;
     throw Error(Errc::not_found, "there is no session store here", where,
-                "create a session first (`swh session create --store " + root + " ...`), or give the right --store");
+                "create a session first (`swh session create --store " + root +
+                    " ...`), or give the right --store");
   }
   db::Catalog::Mode catalog_mode = mode == Mode::read_only    ? db::Catalog::Mode::read_only
                                    : mode == Mode::read_write ? db::Catalog::Mode::read_write
@@ -178,7 +185,9 @@ Store Store::open(const std::string& root, Mode mode) {
                db::Catalog::open((base / "catalog.sqlite").string(), catalog_mode));
 }
 
-std::string Store::absolute(const std::string& relative) const { return root_ + "/" + relative; }
+std::string Store::absolute(const std::string& relative) const {
+  return root_ + "/" + relative;
+}
 
 std::string Store::hash_file(const std::string& path) {
   FileHandle in(path, O_RDONLY);
@@ -187,14 +196,16 @@ std::string Store::hash_file(const std::string& path) {
   return to_hex(hasher.finish());
 }
 
-StoredObject Store::put(const std::string& source, const std::function<void(std::int64_t)>& progress) {
+StoredObject Store::put(const std::string& source,
+                        const std::function<void(std::int64_t)>& progress) {
   FileHandle in(source, O_RDONLY);
   struct stat before {};
   if (::fstat(in.fd(), &before) != 0) io_failure(source, "cannot examine", errno);
   if (!S_ISREG(before.st_mode)) {
     ErrorPosition where;
     where.source = source;
-    throw Error(Errc::invalid_argument, "not a regular file", where, "ingest media files or take folders");
+    throw Error(Errc::invalid_argument, "not a regular file", where,
+                "ingest media files or take folders");
   }
   const fs::path partial = fs::path(root_) / "partial" / unique_partial_name();
   Sha256 hasher;
@@ -226,7 +237,8 @@ StoredObject Store::put(const std::string& source, const std::function<void(std:
   }
   struct stat after {};
   if (::fstat(in.fd(), &after) != 0 || after.st_size != before.st_size || after.st_size != copied ||
-      after.st_mtim.tv_sec != before.st_mtim.tv_sec || after.st_mtim.tv_nsec != before.st_mtim.tv_nsec) {
+      after.st_mtim.tv_sec != before.st_mtim.tv_sec ||
+      after.st_mtim.tv_nsec != before.st_mtim.tv_nsec) {
     fs::remove(partial);
     ErrorPosition where;
     where.source = source;
@@ -239,7 +251,8 @@ StoredObject Store::put(const std::string& source, const std::function<void(std:
   object.path = object_relative_path(object.sha256);
   const fs::path final_path = fs::path(root_) / object.path;
   std::error_code ec;
-  if (fs::exists(final_path, ec) && static_cast<std::int64_t>(fs::file_size(final_path, ec)) == copied) {
+  if (fs::exists(final_path, ec) &&
+      static_cast<std::int64_t>(fs::file_size(final_path, ec)) == copied) {
     fs::remove(partial);
     object.already_stored = true;
     return object;
@@ -286,11 +299,13 @@ StoreCheck Store::check(bool rehash) {
       if (!catalogued.count(sha)) {
         report.problems.push_back({"stream without object", streams.column_text(1),
                                    "stream of take " + streams.column_text(2) + " in session " +
-                                       streams.column_text(3) + " names an object the catalog lacks"});
+                                       streams.column_text(3) +
+                                       " names an object the catalog lacks"});
       }
     }
     db::Statement takes = catalog_.database().prepare(
-        "SELECT takes.name, sessions.name FROM takes JOIN sessions ON sessions.id = takes.session_id "
+        "SELECT takes.name, sessions.name FROM takes JOIN sessions ON sessions.id = "
+        "takes.session_id "
         "WHERE NOT EXISTS (SELECT 1 FROM streams WHERE streams.take_id = takes.id)");
     while (takes.step()) {
       report.problems.push_back({"take without streams", takes.column_text(0),
@@ -304,26 +319,34 @@ StoreCheck Store::check(bool rehash) {
     const std::string path = absolute(object.path);
     std::error_code ec;
     if (!fs::exists(path, ec)) {
-      report.problems.push_back({"missing object", object.path, "the catalog lists it but the file is gone: restore it from backup"});
+      report.problems.push_back(
+          {"missing object", object.path,
+           "the catalog lists it but the file is gone: restore it from backup"});
       continue;
     }
     if (static_cast<std::int64_t>(fs::file_size(path, ec)) != object.size) {
-      report.problems.push_back({"damaged object", object.path, "its size differs from the catalog's: restore it from backup"});
+      report.problems.push_back({"damaged object", object.path,
+                                 "its size differs from the catalog's: restore it from backup"});
       continue;
     }
     if (rehash && hash_file(path) != sha) {
-      report.problems.push_back({"damaged object", object.path, "its content no longer matches its SHA-256: restore it from backup"});
+      report.problems.push_back(
+          {"damaged object", object.path,
+           "its content no longer matches its SHA-256: restore it from backup"});
     }
     if (!referenced.count(sha)) {
-      report.explained.push_back({"unused object", object.path, "kept: raw media is never deleted, even when no take version uses it any more"});
+      report.explained.push_back(
+          {"unused object", object.path,
+           "kept: raw media is never deleted, even when no take version uses it any more"});
     }
   }
 
   std::vector<db::PendingIngest> pending = catalog_.pending();
   std::string pending_text;
   for (const db::PendingIngest& p : pending) {
-    pending_text += (pending_text.empty() ? "" : "; ") + std::string("ingest #") + std::to_string(p.id) +
-                    " into session " + p.session + " started " + p.started_at + " by process " + std::to_string(p.pid);
+    pending_text += (pending_text.empty() ? "" : "; ") + std::string("ingest #") +
+                    std::to_string(p.id) + " into session " + p.session + " started " +
+                    p.started_at + " by process " + std::to_string(p.pid);
   }
   std::error_code ec;
   for (const auto& shard : fs::directory_iterator(fs::path(root_) / "objects", ec)) {
@@ -336,19 +359,21 @@ StoreCheck Store::check(bool rehash) {
                                     "copied by an ingest that did not finish (" + pending_text +
                                         "); the next ingest of that take adopts it"});
       } else {
-        report.problems.push_back({"unregistered object", relative,
-                                   "no take and no interrupted ingest accounts for it"});
+        report.problems.push_back(
+            {"unregistered object", relative, "no take and no interrupted ingest accounts for it"});
       }
     }
   }
   for (const auto& entry : fs::directory_iterator(fs::path(root_) / "partial", ec)) {
-    report.explained.push_back({"partial copy", "partial/" + entry.path().filename().string(),
-                                "left by an ingest that was interrupted while copying; removed by the next ingest"});
+    report.explained.push_back(
+        {"partial copy", "partial/" + entry.path().filename().string(),
+         "left by an ingest that was interrupted while copying; removed by the next ingest"});
   }
   for (const db::PendingIngest& p : pending) {
-    report.explained.push_back({"interrupted ingest", "ingest #" + std::to_string(p.id),
-                                "into session " + p.session + " started " + p.started_at + " (" + p.request +
-                                    "); the next ingest of the same files, or swh-ingestd, completes it"});
+    report.explained.push_back(
+        {"interrupted ingest", "ingest #" + std::to_string(p.id),
+         "into session " + p.session + " started " + p.started_at + " (" + p.request +
+             "); the next ingest of the same files, or swh-ingestd, completes it"});
   }
   return report;
 }

@@ -26,7 +26,8 @@ namespace swh::ingest {
 
 struct StoreLocation {
   std::string root;
-  std::string source;  // "--store", "SWH_STORE", "config file /home/op/.config/swh/swh.conf", "default"
+  std::string
+      source;  // "--store", "SWH_STORE", "config file /home/op/.config/swh/swh.conf", "default"
 };
 
 // `--store` if given; else the SWH_STORE environment variable; else `store = PATH` in the
@@ -53,7 +54,7 @@ struct StoreProblem {
 
 struct StoreCheck {
   std::size_t objects = 0, streams = 0, takes = 0;
-  std::vector<StoreProblem> problems;  // inconsistencies: the store is not sound
+  std::vector<StoreProblem> problems;   // inconsistencies: the store is not sound
   std::vector<StoreProblem> explained;  // leftovers of an interrupted ingest, with their reason
   bool sound() const { return problems.empty(); }
 };
@@ -71,7 +72,8 @@ class Store {
   // Copies a file in under its content hash (or finds it already there). `progress` is told
   // the bytes copied so far. Throws swh::Error: not_found, io_error, conflict (the file
   // changed while it was copied: still being written).
-  StoredObject put(const std::string& source, const std::function<void(std::int64_t)>& progress = {});
+  StoredObject put(const std::string& source,
+                   const std::function<void(std::int64_t)>& progress = {});
   // What put() would name the file, without copying it.
   static std::string hash_file(const std::string& path);
 
@@ -83,7 +85,8 @@ class Store {
   StoreCheck check(bool rehash);
 
  private:
-  Store(std::string root, db::Catalog catalog) : root_(std::move(root)), catalog_(std::move(catalog)) {}
+  Store(std::string root, db::Catalog catalog)
+      : root_(std::move(root)), catalog_(std::move(catalog)) {}
   std::string root_;
   db::Catalog catalog_;
 };

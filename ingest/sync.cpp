@@ -12,7 +12,7 @@ namespace swh::ingest {
 namespace {
 
 constexpr double kSecondsPerDay = 86400;
-constexpr double kClearMatch = 3;  // GCC-PHAT peak over the next best: a match, not a guess
+constexpr double kClearMatch = 3;      // GCC-PHAT peak over the next best: a match, not a guess
 constexpr double kCoarseWindow_s = 4;  // 100 ppm of drift smears it by 0.4 ms only
 
 // The difference of two times of day, taking the shorter way round midnight.
@@ -41,16 +41,19 @@ double rms(std::span<const float> x) {
 }
 
 // Where `other`'s first sample lies in `reference`, looked for within ±search_s of `expected_s`.
-std::optional<AudioLag> locate(std::span<const float> reference, std::span<const float> other, int rate,
-                               double expected_s, double search_s) {
+std::optional<AudioLag> locate(std::span<const float> reference, std::span<const float> other,
+                               int rate, double expected_s, double search_s) {
   const auto at = [&](double seconds) {
     return static_cast<std::ptrdiff_t>(std::floor(seconds * rate));
   };
   std::ptrdiff_t first = std::max<std::ptrdiff_t>(0, at(expected_s - search_s));
-  std::ptrdiff_t last = std::min<std::ptrdiff_t>(static_cast<std::ptrdiff_t>(reference.size()),
-                                                 at(expected_s + search_s) + static_cast<std::ptrdiff_t>(other.size()) + 1);
-  if (last - first < static_cast<std::ptrdiff_t>(rate / 10)) return std::nullopt;  // under 0.1 s in common
-  std::span<const float> part = reference.subspan(static_cast<std::size_t>(first), static_cast<std::size_t>(last - first));
+  std::ptrdiff_t last = std::min<std::ptrdiff_t>(
+      static_cast<std::ptrdiff_t>(reference.size()),
+      at(expected_s + search_s) + static_cast<std::ptrdiff_t>(other.size()) + 1);
+  if (last - first < static_cast<std::ptrdiff_t>(rate / 10))
+    return std::nullopt;  // under 0.1 s in common
+  std::span<const float> part =
+      reference.subspan(static_cast<std::size_t>(first), static_cast<std::size_t>(last - first));
   const double local_expected = expected_s - static_cast<double>(first) / rate;
   AudioLag lag = estimate_audio_lag(part, other, rate, std::fabs(local_expected) + search_s);
   if (std::fabs(lag.lag_s - local_expected) > search_s) return std::nullopt;
@@ -58,7 +61,8 @@ std::optional<AudioLag> locate(std::span<const float> reference, std::span<const
   return lag;
 }
 
-SoundMatch match_sound(const TakeStream& reference, const TakeStream& other, double expected_s, const SyncSettings& settings) {
+SoundMatch match_sound(const TakeStream& reference, const TakeStream& other, double expected_s,
+                       const SyncSettings& settings) {
   SoundMatch match;
   const int rate = reference.sound_rate;
   // A drifting clock smears a match over a long take, so a long take is first matched by its
@@ -78,7 +82,8 @@ SoundMatch match_sound(const TakeStream& reference, const TakeStream& other, dou
     coarse_part = std::span<const float>(other.sound.data() + coarse_begin, coarse);
   }
   const double coarse_start_s = static_cast<double>(coarse_begin) / rate;
-  std::optional<AudioLag> whole = locate(reference.sound, coarse_part, rate, expected_s + coarse_start_s, settings.search_s);
+  std::optional<AudioLag> whole =
+      locate(reference.sound, coarse_part, rate, expected_s + coarse_start_s, settings.search_s);
   if (!whole) return match;
   match.offset_s = whole->lag_s - coarse_start_s;
   match.confidence = whole->confidence;
@@ -94,7 +99,8 @@ SoundMatch match_sound(const TakeStream& reference, const TakeStream& other, dou
     std::span<const float> piece(other.sound.data() + begin, window);
     if (rms(piece) < floor_rms) continue;  // silence matches nothing
     const double start_s = static_cast<double>(begin) / rate;
-    std::optional<AudioLag> found = locate(reference.sound, piece, rate, match.offset_s + start_s, 0.05);
+    std::optional<AudioLag> found =
+        locate(reference.sound, piece, rate, match.offset_s + start_s, 0.05);
     if (!found || found->confidence < kClearMatch) continue;
     t.push_back(start_s);
     lag.push_back(found->lag_s - start_s);
@@ -124,7 +130,9 @@ std::size_t choose_reference(const std::vector<TakeStream>& streams) {
       if (wanted(streams[i])) return i;
     return std::nullopt;
   };
-  if (auto i = first([](const TakeStream& s) { return s.kind == StreamKind::audio && !s.starts.empty(); })) return *i;
+  if (auto i = first(
+          [](const TakeStream& s) { return s.kind == StreamKind::audio && !s.starts.empty(); }))
+    return *i;
   if (auto i = first([](const TakeStream& s) { return s.kind == StreamKind::audio; })) return *i;
   if (auto i = first([](const TakeStream& s) { return !s.starts.empty(); })) return *i;
   return 0;
@@ -149,11 +157,13 @@ void compare_starts(const TakeStream& s, StreamPlacement& p, double tolerance_s)
 }  // namespace
 
 bool TakeSync::flagged() const {
-  return std::any_of(streams.begin(), streams.end(), [](const StreamPlacement& p) { return p.flagged; });
+  return std::any_of(streams.begin(), streams.end(),
+                     [](const StreamPlacement& p) { return p.flagged; });
 }
 
 TakeSync sync_take(const std::vector<TakeStream>& streams, const SyncSettings& settings) {
-  if (streams.empty()) throw Error(Errc::invalid_argument, "a take needs at least one stream to sync");
+  if (streams.empty())
+    throw Error(Errc::invalid_argument, "a take needs at least one stream to sync");
   const double tolerance_s = settings.tolerance_frames / settings.session_rate.fps.to_double();
   TakeSync sync;
   sync.reference = choose_reference(streams);
@@ -166,17 +176,21 @@ TakeSync sync_take(const std::vector<TakeStream>& streams, const SyncSettings& s
     const TakeStream& s = streams[i];
     StreamPlacement& p = sync.streams[i];
     if (i == sync.reference) {
-      p.method = "reference" + (s.starts.empty() ? std::string(" (no recorded timecode)") : ": " + s.starts.front().source);
+      p.method = "reference" + (s.starts.empty() ? std::string(" (no recorded timecode)")
+                                                 : ": " + s.starts.front().source);
       p.confidence = s.starts.empty() ? 0.5 : 0.8;
       compare_starts(s, p, tolerance_s);
-      if (s.starts.empty()) p.note = s.timecode_problem + "; the other streams are placed against it by sound";
+      if (s.starts.empty())
+        p.note = s.timecode_problem + "; the other streams are placed against it by sound";
       continue;
     }
     std::optional<double> by_timecode;
-    if (reference_time && !s.starts.empty()) by_timecode = day_difference(s.starts.front().time_of_day_s, *reference_time);
+    if (reference_time && !s.starts.empty())
+      by_timecode = day_difference(s.starts.front().time_of_day_s, *reference_time);
     if (s.kind == StreamKind::motion) continue;  // placed below, after the markers
 
-    const bool can_match = !s.sound.empty() && !reference.sound.empty() && s.sound_rate == reference.sound_rate;
+    const bool can_match =
+        !s.sound.empty() && !reference.sound.empty() && s.sound_rate == reference.sound_rate;
     SoundMatch sound;
     if (can_match) sound = match_sound(reference, s, by_timecode.value_or(0.0), settings);
     const bool heard = sound.confidence >= kClearMatch;
@@ -188,8 +202,9 @@ TakeSync sync_take(const std::vector<TakeStream>& streams, const SyncSettings& s
       if (std::fabs(difference) > tolerance_s) {
         p.flagged = true;
         p.confidence = 0.2;
-        p.note = "the timecode (" + s.starts.front().timecode + ") places it " + milliseconds(*by_timecode) +
-                 " but its sound matches at " + milliseconds(sound.offset_s) +
+        p.note = "the timecode (" + s.starts.front().timecode + ") places it " +
+                 milliseconds(*by_timecode) + " but its sound matches at " +
+                 milliseconds(sound.offset_s) +
                  ": the camera's timecode is wrong or the files are of different takes";
       } else {
         p.confidence = 1.0;
@@ -201,9 +216,12 @@ TakeSync sync_take(const std::vector<TakeStream>& streams, const SyncSettings& s
       p.confidence = 0.8;
       if (s.kind == StreamKind::audio || s.kind == StreamKind::video) {
         p.confidence = 0.6;
-        p.note = can_match ? "its sound does not clearly match the reference's: placed by timecode alone, to the frame"
-                 : s.sound.empty() ? "no sound to refine it by: placed by timecode alone, to the frame"
-                                   : "its sound is at another sample rate than the reference's: placed by timecode alone";
+        p.note = can_match ? "its sound does not clearly match the reference's: placed by timecode "
+                             "alone, to the frame"
+                 : s.sound.empty()
+                     ? "no sound to refine it by: placed by timecode alone, to the frame"
+                     : "its sound is at another sample rate than the reference's: placed by "
+                       "timecode alone";
       }
       compare_starts(s, p, tolerance_s);
     } else if (heard) {
@@ -233,7 +251,8 @@ TakeSync sync_take(const std::vector<TakeStream>& streams, const SyncSettings& s
       const TakeStream& markers = streams[m];
       if (markers.kind != StreamKind::markers || sync.streams[m].method == "unplaced") continue;
       if (std::fabs(markers.rate_hz - streams[i].rate_hz) > 1e-6 * markers.rate_hz ||
-          std::llabs(markers.frames - streams[i].frames) > 1) continue;
+          std::llabs(markers.frames - streams[i].frames) > 1)
+        continue;
       p = sync.streams[m];
       p.method = "the frames of " + markers.file_name + " (" + sync.streams[m].method + ")";
       p.note = "same rate and frame count as the markers it was solved from";
@@ -242,14 +261,17 @@ TakeSync sync_take(const std::vector<TakeStream>& streams, const SyncSettings& s
     if (p.method.empty()) {
       p.method = "placed at the reference's start";
       p.confidence = 0.2;
-      p.note = "BVH carries no timecode and no C3D of the take has its frames: check it, or set its offset with `swh sync override`";
+      p.note =
+          "BVH carries no timecode and no C3D of the take has its frames: check it, or set its "
+          "offset with `swh sync override`";
     }
   }
 
   const double reference_length = reference.duration_s;
   for (std::size_t i = 0; i < streams.size(); ++i) {
     StreamPlacement& p = sync.streams[i];
-    if (reference_time) p.time_of_day_s = std::fmod(*reference_time + p.offset_s + kSecondsPerDay, kSecondsPerDay);
+    if (reference_time)
+      p.time_of_day_s = std::fmod(*reference_time + p.offset_s + kSecondsPerDay, kSecondsPerDay);
     if (i == sync.reference || p.method == "unplaced") continue;
     const double end = p.offset_s + streams[i].duration_s * (1 + p.drift);
     if (end <= 0 || p.offset_s >= reference_length) {
@@ -257,9 +279,9 @@ TakeSync sync_take(const std::vector<TakeStream>& streams, const SyncSettings& s
       where.source = streams[i].path;
       where.time_s = p.offset_s;
       throw Error(Errc::invalid_argument,
-                  streams[i].file_name + " (" + p.method + ") lies " + milliseconds(p.offset_s) + " from " +
-                      reference.file_name + ", outside its " + std::to_string(reference_length) +
-                      " s: the streams do not overlap in time",
+                  streams[i].file_name + " (" + p.method + ") lies " + milliseconds(p.offset_s) +
+                      " from " + reference.file_name + ", outside its " +
+                      std::to_string(reference_length) + " s: the streams do not overlap in time",
                   where, "ingest the files of one take together; check the devices' timecode");
     }
   }

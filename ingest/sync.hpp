@@ -33,8 +33,8 @@ struct SyncSettings {
 };
 
 struct StreamPlacement {
-  double offset_s = 0;  // the stream's first sample or frame, after the reference's first
-  double drift = 0;     // its clock runs this fraction fast against the reference
+  double offset_s = 0;    // the stream's first sample or frame, after the reference's first
+  double drift = 0;       // its clock runs this fraction fast against the reference
   double confidence = 0;  // 0–1: 1 when two independent placements agree
   std::optional<double> time_of_day_s;  // of its first sample, by the reference's timecode
   std::string method;
@@ -43,7 +43,7 @@ struct StreamPlacement {
 };
 
 struct TakeSync {
-  std::size_t reference = 0;  // index of the reference stream
+  std::size_t reference = 0;             // index of the reference stream
   std::vector<StreamPlacement> streams;  // one per input stream, in order
   bool flagged() const;
 };

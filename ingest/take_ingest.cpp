@@ -31,14 +31,17 @@ std::string take_label(int line, int take) {
 db::SessionRecord find_session(db::Catalog& catalog, const std::string& name) {
   if (std::optional<db::SessionRecord> found = catalog.find_session(name)) return *found;
   std::string known;
-  for (const db::SessionRecord& s : catalog.sessions()) known += (known.empty() ? "" : ", ") + s.name;
+  for (const db::SessionRecord& s : catalog.sessions())
+    known += (known.empty() ? "" : ", ") + s.name;
   ErrorPosition where;
   where.source = name;
-  throw Error(Errc::not_found, "there is no session \"" + name + "\" in the store", where,
-              known.empty() ? "create it with `swh session create`" : "the store's sessions are: " + known);
+  throw Error(
+      Errc::not_found, "there is no session \"" + name + "\" in the store", where,
+      known.empty() ? "create it with `swh session create`" : "the store's sessions are: " + known);
 }
 
-db::TakeRecord find_take(db::Catalog& catalog, const db::SessionRecord& session, const std::string& take_name) {
+db::TakeRecord find_take(db::Catalog& catalog, const db::SessionRecord& session,
+                         const std::string& take_name) {
   std::optional<std::pair<int, int>> numbers = line_and_take_from_name(take_name);
   std::optional<db::TakeRecord> take;
   if (numbers) take = catalog.latest_take(session.id, numbers->first, numbers->second);
@@ -54,8 +57,8 @@ db::TakeRecord find_take(db::Catalog& catalog, const db::SessionRecord& session,
 struct Expanded {
   std::vector<std::string> files;  // absolute paths
   std::vector<std::string> ignored;
-  std::string source;              // the folder, or the files' folder
-  std::string name_hint;           // the folder's name, for the line and take
+  std::string source;     // the folder, or the files' folder
+  std::string name_hint;  // the folder's name, for the line and take
 };
 
 Expanded expand(const std::vector<std::string>& paths) {
@@ -100,7 +103,9 @@ Expanded expand(const std::vector<std::string>& paths) {
 }
 
 std::string request_json(const IngestRequest& request, const std::vector<std::string>& files) {
-  nlohmann::json j = {{"paths", files}, {"operator", request.operator_name}, {"tolerance_frames", request.tolerance_frames}};
+  nlohmann::json j = {{"paths", files},
+                      {"operator", request.operator_name},
+                      {"tolerance_frames", request.tolerance_frames}};
   if (request.line) j["line"] = *request.line;
   if (request.take) j["take"] = *request.take;
   return j.dump();
@@ -124,15 +129,18 @@ SyncSettings settings_of(const db::SessionRecord& session, double tolerance_fram
 TakeStreamContext context_of(const db::SessionRecord& session) {
   TakeStreamContext context;
   context.session_rate = FrameRate::parse(session.timecode_rate);
-  if (!session.mocap_origin.empty()) context.mocap_origin = Timecode::parse(session.mocap_origin, context.session_rate);
+  if (!session.mocap_origin.empty())
+    context.mocap_origin = Timecode::parse(session.mocap_origin, context.session_rate);
   return context;
 }
 
 db::SyncRecord sync_record(std::int64_t stream_id, const StreamPlacement& p) {
-  return {stream_id, p.offset_s, p.drift, p.confidence, p.time_of_day_s, p.method, p.flagged, p.note};
+  return {stream_id,       p.offset_s, p.drift,   p.confidence,
+          p.time_of_day_s, p.method,   p.flagged, p.note};
 }
 
-// Removes the objects this ingest copied in when it fails, so that the store is as it was.
+// Removes the objects this ingest copied in when it fails, so that the store is as it was —
+// unless another ingest has registered the same content meanwhile.
 class NewObjects {
  public:
   explicit NewObjects(Store& store) : store_(store) {}
@@ -140,21 +148,78 @@ class NewObjects {
   NewObjects& operator=(const NewObjects&) = delete;
   ~NewObjects() {
     if (kept_) return;
-    for (const std::string& relative : paths_) {
+    for (const StoredObject& object : objects_) {
+      try {
+        if (store_.catalog().find_object(object.sha256)) continue;
+      } catch (const Error&) {
+        continue;  // cannot tell: keeping an object is safe, losing one is not
+      }
       std::error_code ec;
-      fs::remove(store_.absolute(relative), ec);
+      fs::remove(store_.absolute(object.path), ec);
     }
   }
   void add(const StoredObject& object) {
-    if (!object.already_stored) paths_.push_back(object.path);
+    if (!object.already_stored) objects_.push_back(object);
   }
   void keep() { kept_ = true; }
 
  private:
   Store& store_;
-  std::vector<std::string> paths_;
+  std::vector<StoredObject> objects_;
   bool kept_ = false;
 };
+
+// What a take becomes with the incoming files: the latest version's streams, with the files
+// added or put in place of the ones stored under the same names.
+struct TakePlan {
+  std::optional<db::TakeRecord> latest;
+  std::vector<db::StreamRecord> kept;  // the latest version's streams that stay
+  std::vector<std::size_t> fresh;      // indexes of the incoming files new to the take
+  TakeChange change = TakeChange::added;
+  std::vector<std::string> warnings;
+};
+
+TakePlan plan_take(db::Catalog& catalog, std::int64_t session_id, int line, int take,
+                   const std::vector<TakeStream>& incoming,
+                   const std::vector<StoredObject>& objects) {
+  TakePlan plan;
+  plan.latest = catalog.latest_take(session_id, line, take);
+  if (plan.latest) plan.kept = catalog.streams(plan.latest->id);
+  bool replaces = false;
+  for (std::size_t i = 0; i < incoming.size(); ++i) {
+    auto same_content =
+        std::find_if(plan.kept.begin(), plan.kept.end(),
+                     [&](const db::StreamRecord& s) { return s.sha256 == objects[i].sha256; });
+    if (same_content != plan.kept.end()) continue;
+    auto same_name = std::find_if(
+        plan.kept.begin(), plan.kept.end(),
+        [&](const db::StreamRecord& s) { return s.file_name == incoming[i].file_name; });
+    if (same_name != plan.kept.end()) {
+      replaces = true;
+      plan.warnings.push_back(
+          incoming[i].file_name + " differs from the file ingested under that name on " +
+          plan.latest->ingested_at + " (SHA-256 " + same_name->sha256.substr(0, 12) + "… then, " +
+          objects[i].sha256.substr(0, 12) +
+          "… now): kept as a new version of the take; the earlier one stays in the store");
+    }
+    plan.fresh.push_back(i);
+  }
+  plan.change = !plan.latest         ? TakeChange::added
+                : plan.fresh.empty() ? TakeChange::unchanged
+                : replaces           ? TakeChange::new_version
+                                     : TakeChange::extended;
+  if (replaces) {
+    std::set<std::string> replaced;
+    for (std::size_t i : plan.fresh) replaced.insert(incoming[i].file_name);
+    std::erase_if(plan.kept,
+                  [&](const db::StreamRecord& s) { return replaced.count(s.file_name) > 0; });
+  }
+  return plan;
+}
+
+bool same_version(const std::optional<db::TakeRecord>& a, const std::optional<db::TakeRecord>& b) {
+  return a.has_value() == b.has_value() && (!a || (a->id == b->id && a->version == b->version));
+}
 
 }  // namespace
 
@@ -173,7 +238,8 @@ const char* take_change_name(TakeChange change) {
 }
 
 std::optional<std::pair<int, int>> line_and_take_from_name(const std::string& name) {
-  static const std::regex pattern(R"((?:^|[^A-Za-z0-9])[Ll](\d{1,6})[^A-Za-z0-9]{0,2}[Tt](\d{1,4})(?:[^0-9]|$))");
+  static const std::regex pattern(
+      R"((?:^|[^A-Za-z0-9])[Ll](\d{1,6})[^A-Za-z0-9]{0,2}[Tt](\d{1,4})(?:[^0-9]|$))");
   std::smatch match;
   if (!std::regex_search(name, match, pattern)) return std::nullopt;
   int line = std::stoi(match[1]), take = std::stoi(match[2]);
@@ -181,7 +247,8 @@ std::optional<std::pair<int, int>> line_and_take_from_name(const std::string& na
   return std::pair{line, take};
 }
 
-IngestOutcome ingest_take(Store& store, const IngestRequest& request, const std::function<void(const std::string&)>& progress) {
+IngestOutcome ingest_take(Store& store, const IngestRequest& request,
+                          const std::function<void(const std::string&)>& progress) {
   auto say = [&](const std::string& text) {
     if (progress) progress(text);
   };
@@ -193,7 +260,8 @@ IngestOutcome ingest_take(Store& store, const IngestRequest& request, const std:
   std::optional<int> line = request.line, take = request.take;
   if (!line || !take) {
     std::optional<std::pair<int, int>> named = line_and_take_from_name(input.name_hint);
-    for (std::size_t i = 0; !named && i < input.files.size(); ++i) named = line_and_take_from_name(fs::path(input.files[i]).stem().string());
+    for (std::size_t i = 0; !named && i < input.files.size(); ++i)
+      named = line_and_take_from_name(fs::path(input.files[i]).stem().string());
     if (named) {
       if (!line) line = named->first;
       if (!take) take = named->second;
@@ -202,18 +270,22 @@ IngestOutcome ingest_take(Store& store, const IngestRequest& request, const std:
   if (!line || !take) {
     ErrorPosition where;
     where.source = input.source;
-    throw Error(Errc::invalid_argument, "cannot tell which script line and take these files are", where,
-                "pass --line N --take K, or name the take folder like S01_L003_T02");
+    throw Error(Errc::invalid_argument, "cannot tell which script line and take these files are",
+                where, "pass --line N --take K, or name the take folder like S01_L003_T02");
   }
-  if (*take <= 0) throw Error(Errc::invalid_argument, "take numbers start at 1", {}, "pass --take 1 or more");
+  if (*take <= 0)
+    throw Error(Errc::invalid_argument, "take numbers start at 1", {}, "pass --take 1 or more");
   if (!catalog.script_line(session.id, *line)) {
     std::vector<db::ScriptLineRecord> lines = catalog.script_lines(session.id);
     ErrorPosition where;
     where.source = input.source;
-    throw Error(Errc::invalid_argument, "line " + std::to_string(*line) + " is not in session " + session.name + "'s script", where,
-                lines.empty() ? "the session has no script lines"
-                              : "its lines are " + std::to_string(lines.front().line) + " to " + std::to_string(lines.back().line) +
-                                    "; check --line or the folder's name");
+    throw Error(
+        Errc::invalid_argument,
+        "line " + std::to_string(*line) + " is not in session " + session.name + "'s script", where,
+        lines.empty()
+            ? "the session has no script lines"
+            : "its lines are " + std::to_string(lines.front().line) + " to " +
+                  std::to_string(lines.back().line) + "; check --line or the folder's name");
   }
 
   IngestOutcome outcome;
@@ -236,9 +308,11 @@ IngestOutcome ingest_take(Store& store, const IngestRequest& request, const std:
   const std::string request_text = request_json(request, input.files);
   std::vector<std::int64_t> finished_journal;
   for (const db::PendingIngest& p : catalog.pending()) {
-    if (p.session == session.name && p.request == request_text && !process_alive(p.pid)) finished_journal.push_back(p.id);
+    if (p.session == session.name && p.request == request_text && !process_alive(p.pid))
+      finished_journal.push_back(p.id);
   }
-  const std::int64_t journal = catalog.begin_pending({0, session.name, request_text, "", ::getpid()});
+  const std::int64_t journal =
+      catalog.begin_pending({0, session.name, request_text, "", ::getpid()});
   finished_journal.push_back(journal);
   NewObjects copied(store);
   try {
@@ -254,114 +328,118 @@ IngestOutcome ingest_take(Store& store, const IngestRequest& request, const std:
     }
     crash_point("ingest.copied");
 
-    // What the take becomes: the latest version's streams, with these files added or put in
-    // place of the ones stored under the same names.
-    std::optional<db::TakeRecord> latest = catalog.latest_take(session.id, *line, *take);
-    std::vector<db::StreamRecord> kept;
-    if (latest) kept = catalog.streams(latest->id);
-    std::vector<std::size_t> fresh;  // indexes into incoming of files new to the take
-    bool replaces = false;
-    for (std::size_t i = 0; i < incoming.size(); ++i) {
-      auto same_content = std::find_if(kept.begin(), kept.end(), [&](const db::StreamRecord& s) { return s.sha256 == objects[i].sha256; });
-      if (same_content != kept.end()) continue;
-      auto same_name = std::find_if(kept.begin(), kept.end(), [&](const db::StreamRecord& s) { return s.file_name == incoming[i].file_name; });
-      if (same_name != kept.end()) {
-        replaces = true;
-        outcome.warnings.push_back(incoming[i].file_name + " differs from the file ingested under that name on " + latest->ingested_at +
-                                   " (SHA-256 " + same_name->sha256.substr(0, 12) + "… then, " + objects[i].sha256.substr(0, 12) +
-                                   "… now): kept as a new version of the take; the earlier one stays in the store");
-      }
-      fresh.push_back(i);
-    }
-    outcome.change = !latest ? TakeChange::added : fresh.empty() ? TakeChange::unchanged : replaces ? TakeChange::new_version : TakeChange::extended;
-    if (replaces) {
-      std::set<std::string> replaced;
-      for (std::size_t i : fresh) replaced.insert(incoming[i].file_name);
-      std::erase_if(kept, [&](const db::StreamRecord& s) { return replaced.count(s.file_name) > 0; });
-    }
-
-    std::vector<TakeStream> streams;
-    if (outcome.change != TakeChange::unchanged) {
-      for (const db::StreamRecord& s : kept) {
-        std::optional<db::ObjectRecord> object = catalog.find_object(s.sha256);
-        streams.push_back(read_take_stream(store.absolute(object->path), s.file_name, context));
-      }
-      for (std::size_t i : fresh) streams.push_back(incoming[i]);
-    }
-    TakeSync sync;
-    if (!streams.empty()) {
-      say("syncing " + std::to_string(streams.size()) + " streams");
-      sync = sync_take(streams, settings_of(session, request.tolerance_frames));
-    }
-
-    db::Transaction change(catalog.database());
-    for (std::size_t i = 0; i < objects.size(); ++i) {
-      catalog.add_object({objects[i].sha256, objects[i].size, objects[i].path});
-      catalog.remember_source({input.files[i], static_cast<std::int64_t>(source_stats[i].st_size), mtime_ns(source_stats[i]), objects[i].sha256});
-    }
-    std::int64_t take_id = latest ? latest->id : 0;
-    int version = latest ? latest->version : 1;
-    std::vector<std::int64_t> stream_ids;
-    if (outcome.change == TakeChange::added || outcome.change == TakeChange::new_version) {
-      version = latest && outcome.change == TakeChange::new_version ? latest->version + 1 : 1;
-      take_id = catalog.add_take({0, session.id, *line, *take, version, outcome.take_name, input.source, ""});
-      for (db::StreamRecord s : kept) {
-        s.take_id = take_id;
-        stream_ids.push_back(catalog.add_stream(s));
-      }
-    } else {
-      for (const db::StreamRecord& s : kept) stream_ids.push_back(s.id);
-    }
-    if (outcome.change != TakeChange::unchanged) {
-      for (std::size_t k = 0; k < fresh.size(); ++k) {
-        const TakeStream& s = incoming[fresh[k]];
-        db::StreamRecord record;
-        record.take_id = take_id;
-        record.kind = stream_kind_name(s.kind);
-        record.file_name = s.file_name;
-        record.sha256 = objects[fresh[k]].sha256;
-        record.rate_hz = s.rate_hz;
-        record.channels = s.channels;
-        record.frames = s.frames;
-        record.duration_s = s.duration_s;
-        if (!s.starts.empty()) record.start_timecode = s.starts.front().timecode;
-        record.timecode_source = s.starts.empty() ? s.timecode_problem : s.starts.front().source;
-        record.details = s.details;
-        stream_ids.push_back(catalog.add_stream(record));
-      }
-      catalog.clear_warnings(take_id);
-      for (std::size_t i = 0; i < streams.size(); ++i) {
-        StreamPlacement placement = sync.streams[i];
-        if (std::optional<db::OverrideRecord> by_hand = catalog.latest_override(stream_ids[i])) {
-          placement.offset_s = by_hand->offset_s;
-          placement.drift = by_hand->drift;
-          placement.confidence = 1;
-          placement.flagged = false;
-          placement.method = "operator override by " + by_hand->operator_name + " at " + by_hand->at;
-          placement.note = by_hand->reason;
+    // The take's new version is decided and synced outside the write lock, then checked again
+    // under it: should another ingest of the same take have committed meanwhile, it is
+    // decided again against that one.
+    for (int attempt = 1;; ++attempt) {
+      TakePlan plan = plan_take(catalog, session.id, *line, *take, incoming, objects);
+      const std::optional<db::TakeRecord>& latest = plan.latest;
+      std::vector<db::StreamRecord>& kept = plan.kept;
+      const std::vector<std::size_t>& fresh = plan.fresh;
+      outcome.change = plan.change;
+      outcome.warnings = plan.warnings;
+      std::vector<TakeStream> streams;
+      if (outcome.change != TakeChange::unchanged) {
+        for (const db::StreamRecord& s : kept) {
+          std::optional<db::ObjectRecord> object = catalog.find_object(s.sha256);
+          streams.push_back(read_take_stream(store.absolute(object->path), s.file_name, context));
         }
-        catalog.set_sync(sync_record(stream_ids[i], placement));
-        for (const std::string& w : streams[i].warnings) catalog.add_warning(take_id, streams[i].file_name + ": " + w);
-        if (placement.flagged) catalog.add_warning(take_id, streams[i].file_name + ": sync flagged: " + placement.note);
-        if (placement.confidence < 0.5 && !placement.flagged) catalog.add_warning(take_id, streams[i].file_name + ": " + placement.note);
+        for (std::size_t i : fresh) streams.push_back(incoming[i]);
       }
-      for (const std::string& w : outcome.warnings) catalog.add_warning(take_id, w);
+      TakeSync sync;
+      if (!streams.empty()) {
+        say("syncing " + std::to_string(streams.size()) + " streams");
+        sync = sync_take(streams, settings_of(session, request.tolerance_frames));
+      }
+
+      db::Transaction change(catalog.database());
+      if (!same_version(catalog.latest_take(session.id, *line, *take), latest)) {
+        if (attempt == 3) {
+          throw Error(Errc::conflict,
+                      "take " + outcome.take_name + " keeps changing under other ingests", {},
+                      "let the other ingests finish, then ingest again");
+        }
+        continue;  // rolled back; decided again
+      }
+      for (std::size_t i = 0; i < objects.size(); ++i) {
+        catalog.add_object({objects[i].sha256, objects[i].size, objects[i].path});
+        catalog.remember_source({input.files[i], static_cast<std::int64_t>(source_stats[i].st_size),
+                                 mtime_ns(source_stats[i]), objects[i].sha256});
+      }
+      std::int64_t take_id = latest ? latest->id : 0;
+      int version = latest ? latest->version : 1;
+      std::vector<std::int64_t> stream_ids;
+      if (outcome.change == TakeChange::added || outcome.change == TakeChange::new_version) {
+        version = latest && outcome.change == TakeChange::new_version ? latest->version + 1 : 1;
+        take_id = catalog.add_take(
+            {0, session.id, *line, *take, version, outcome.take_name, input.source, ""});
+        for (db::StreamRecord s : kept) {
+          s.take_id = take_id;
+          stream_ids.push_back(catalog.add_stream(s));
+        }
+      } else {
+        for (const db::StreamRecord& s : kept) stream_ids.push_back(s.id);
+      }
+      if (outcome.change != TakeChange::unchanged) {
+        for (std::size_t k = 0; k < fresh.size(); ++k) {
+          const TakeStream& s = incoming[fresh[k]];
+          db::StreamRecord record;
+          record.take_id = take_id;
+          record.kind = stream_kind_name(s.kind);
+          record.file_name = s.file_name;
+          record.sha256 = objects[fresh[k]].sha256;
+          record.rate_hz = s.rate_hz;
+          record.channels = s.channels;
+          record.frames = s.frames;
+          record.duration_s = s.duration_s;
+          if (!s.starts.empty()) record.start_timecode = s.starts.front().timecode;
+          record.timecode_source = s.starts.empty() ? s.timecode_problem : s.starts.front().source;
+          record.details = s.details;
+          stream_ids.push_back(catalog.add_stream(record));
+        }
+        catalog.clear_warnings(take_id);
+        for (std::size_t i = 0; i < streams.size(); ++i) {
+          StreamPlacement placement = sync.streams[i];
+          if (std::optional<db::OverrideRecord> by_hand = catalog.latest_override(stream_ids[i])) {
+            placement.offset_s = by_hand->offset_s;
+            placement.drift = by_hand->drift;
+            placement.confidence = 1;
+            placement.flagged = false;
+            placement.method =
+                "operator override by " + by_hand->operator_name + " at " + by_hand->at;
+            placement.note = by_hand->reason;
+          }
+          catalog.set_sync(sync_record(stream_ids[i], placement));
+          for (const std::string& w : streams[i].warnings)
+            catalog.add_warning(take_id, streams[i].file_name + ": " + w);
+          if (placement.flagged)
+            catalog.add_warning(take_id,
+                                streams[i].file_name + ": sync flagged: " + placement.note);
+          if (placement.confidence < 0.5 && !placement.flagged)
+            catalog.add_warning(take_id, streams[i].file_name + ": " + placement.note);
+        }
+        for (const std::string& w : outcome.warnings) catalog.add_warning(take_id, w);
+      }
+      crash_point("ingest.transaction");
+      for (std::int64_t id : finished_journal) catalog.end_pending(id);
+      change.commit();
+      copied.keep();
+      break;
     }
-    crash_point("ingest.transaction");
-    for (std::int64_t id : finished_journal) catalog.end_pending(id);
-    change.commit();
-    copied.keep();
 
     std::optional<db::TakeRecord> now = catalog.latest_take(session.id, *line, *take);
     outcome.take_id = now->id;
     outcome.version = now->version;
     for (const db::StreamRecord& s : catalog.streams(now->id)) {
       IngestedStream out{s.kind, s.file_name, s.sha256, 0, false, {}};
-      if (std::optional<db::ObjectRecord> object = catalog.find_object(s.sha256)) out.size = object->size;
+      if (std::optional<db::ObjectRecord> object = catalog.find_object(s.sha256))
+        out.size = object->size;
       for (std::size_t i = 0; i < objects.size(); ++i)
         if (objects[i].sha256 == s.sha256 && !objects[i].already_stored) out.new_file = true;
       if (std::optional<db::SyncRecord> placed = catalog.sync(s.id)) {
-        out.placement = {placed->offset_s, placed->drift, placed->confidence, placed->time_of_day_s, placed->method, placed->flagged, placed->note};
+        out.placement = {placed->offset_s,      placed->drift,  placed->confidence,
+                         placed->time_of_day_s, placed->method, placed->flagged,
+                         placed->note};
         outcome.flagged = outcome.flagged || placed->flagged;
       }
       outcome.streams.push_back(std::move(out));
@@ -380,13 +458,15 @@ IngestOutcome ingest_take(Store& store, const IngestRequest& request, const std:
   }
 }
 
-ResumeReport resume_interrupted_ingests(Store& store, const std::function<void(const std::string&)>& progress) {
+ResumeReport resume_interrupted_ingests(Store& store,
+                                        const std::function<void(const std::string&)>& progress) {
   ResumeReport report;
   for (const db::PendingIngest& p : store.catalog().pending()) {
     if (process_alive(p.pid)) continue;
     nlohmann::json j = nlohmann::json::parse(p.request, nullptr, false);
     if (j.is_discarded() || !j.contains("paths")) {
-      report.failures.push_back("ingest #" + std::to_string(p.id) + ": its journal entry is unreadable: " + p.request);
+      report.failures.push_back("ingest #" + std::to_string(p.id) +
+                                ": its journal entry is unreadable: " + p.request);
       continue;
     }
     IngestRequest request;
@@ -399,28 +479,33 @@ ResumeReport resume_interrupted_ingests(Store& store, const std::function<void(c
     try {
       report.completed.push_back(ingest_take(store, request, progress));
     } catch (const Error& e) {
-      report.failures.push_back("ingest #" + std::to_string(p.id) + " (started " + p.started_at + "): " + e.what());
+      report.failures.push_back("ingest #" + std::to_string(p.id) + " (started " + p.started_at +
+                                "): " + e.what());
     }
   }
   return report;
 }
 
-void override_sync(Store& store, const std::string& session_name, const std::string& take_name, const std::string& stream,
-                   double offset_s, double drift, const std::string& operator_name, const std::string& reason) {
+void override_sync(Store& store, const std::string& session_name, const std::string& take_name,
+                   const std::string& stream, double offset_s, double drift,
+                   const std::string& operator_name, const std::string& reason) {
   db::Catalog& catalog = store.catalog();
   db::SessionRecord session = find_session(catalog, session_name);
   db::TakeRecord take = find_take(catalog, session, take_name);
   std::vector<db::StreamRecord> streams = catalog.streams(take.id);
-  auto found = std::find_if(streams.begin(), streams.end(), [&](const db::StreamRecord& s) { return s.file_name == stream; });
+  auto found = std::find_if(streams.begin(), streams.end(),
+                            [&](const db::StreamRecord& s) { return s.file_name == stream; });
   if (found == streams.end()) {
-    found = std::find_if(streams.begin(), streams.end(), [&](const db::StreamRecord& s) { return s.kind == stream; });
+    found = std::find_if(streams.begin(), streams.end(),
+                         [&](const db::StreamRecord& s) { return s.kind == stream; });
   }
   if (found == streams.end()) {
     std::string names;
     for (const db::StreamRecord& s : streams) names += (names.empty() ? "" : ", ") + s.file_name;
     ErrorPosition where;
     where.source = stream;
-    throw Error(Errc::not_found, "take " + take.name + " has no stream " + stream, where, "its streams are: " + names);
+    throw Error(Errc::not_found, "take " + take.name + " has no stream " + stream, where,
+                "its streams are: " + names);
   }
   db::Transaction change(catalog.database());
   db::OverrideRecord record{found->id, offset_s, drift, operator_name, reason, db::utc_now()};
@@ -437,10 +522,11 @@ void override_sync(Store& store, const std::string& session_name, const std::str
   change.commit();
 }
 
-void mark_take(Store& store, const std::string& session_name, const std::string& take_name, const std::string& mark,
-               const std::string& note, const std::string& operator_name) {
+void mark_take(Store& store, const std::string& session_name, const std::string& take_name,
+               const std::string& mark, const std::string& note, const std::string& operator_name) {
   if (mark != "good" && mark != "bad" && mark != "unmarked") {
-    throw Error(Errc::invalid_argument, "a take is marked good, bad or unmarked, not \"" + mark + "\"");
+    throw Error(Errc::invalid_argument,
+                "a take is marked good, bad or unmarked, not \"" + mark + "\"");
   }
   db::Catalog& catalog = store.catalog();
   db::SessionRecord session = find_session(catalog, session_name);

@@ -26,7 +26,7 @@ struct IngestRequest {
   std::vector<std::string> paths;  // one take folder, or the files of one take
   std::optional<int> line, take;   // else read from the folder's or files' names (L003_T02)
   std::string operator_name;
-  double tolerance_frames = 1.0;   // see SyncSettings
+  double tolerance_frames = 1.0;  // see SyncSettings
 };
 
 enum class TakeChange { added, extended, new_version, unchanged };
@@ -67,7 +67,8 @@ struct ResumeReport {
   std::vector<IngestOutcome> completed;
   std::vector<std::string> failures;
 };
-ResumeReport resume_interrupted_ingests(Store& store, const std::function<void(const std::string&)>& progress = {});
+ResumeReport resume_interrupted_ingests(
+    Store& store, const std::function<void(const std::string&)>& progress = {});
 
 // Places a stream by hand: recorded as the operator's override (kept in history) and used
 // instead of the computed placement from then on. `stream` is a file name or kind of the

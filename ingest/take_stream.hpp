@@ -40,7 +40,7 @@ struct TakeStream {
   // not LTC, or a video's own sound track; empty for motion.
   std::vector<float> sound;
   int sound_rate = 0;
-  std::string details;           // JSON of format facts kept in the catalog
+  std::string details;  // JSON of format facts kept in the catalog
   std::vector<std::string> warnings;
 };
 

@@ -11,11 +11,11 @@
 #include <filesystem>
 #include <iostream>
 
-#include <CLI/CLI.hpp>
 #include <spdlog/sinks/ansicolor_sink.h>
 #include <spdlog/sinks/rotating_file_sink.h>
 #include <spdlog/sinks/systemd_sink.h>
 #include <spdlog/spdlog.h>
+#include <CLI/CLI.hpp>
 
 #include "core/error.hpp"
 #include "ingest/drop_folder.hpp"
@@ -26,11 +26,15 @@ namespace {
 std::atomic<bool> stop_requested{false};
 
 // Under systemd, stderr already goes to the journal: log there natively instead, with levels.
-bool under_journal() { return std::getenv("JOURNAL_STREAM") != nullptr || std::filesystem::exists("/run/systemd/journal/socket"); }
+bool under_journal() {
+  return std::getenv("JOURNAL_STREAM") != nullptr ||
+         std::filesystem::exists("/run/systemd/journal/socket");
+}
 
 std::shared_ptr<spdlog::logger> make_logger(const std::string& file, const std::string& session) {
   std::vector<spdlog::sink_ptr> sinks;
-  sinks.push_back(std::make_shared<spdlog::sinks::rotating_file_sink_mt>(file, 64 * 1024 * 1024, 5));
+  sinks.push_back(
+      std::make_shared<spdlog::sinks::rotating_file_sink_mt>(file, 64 * 1024 * 1024, 5));
   if (under_journal()) {
     sinks.push_back(std::make_shared<spdlog::sinks::systemd_sink_mt>("swh-ingestd"));
   } else {
@@ -45,36 +49,50 @@ std::shared_ptr<spdlog::logger> make_logger(const std::string& file, const std::
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"swh-ingestd watches a capture session's drop folder and ingests every take into the session store as "
-               "soon as its files are complete, once only, surviving restarts.",
-               "swh-ingestd"};
+  CLI::App app{
+      "swh-ingestd watches a capture session's drop folder and ingests every take into the session "
+      "store as "
+      "soon as its files are complete, once only, surviving restarts.",
+      "swh-ingestd"};
   std::string session, store_flag, folder, log_file;
   double settle = 2, rescan = 5, tolerance = 1;
   app.add_option("--session,-s", session, "the session whose drop folder is watched")->required();
-  app.add_option("--store", store_flag, "the session store (else SWH_STORE, the config file, ~/.local/share/swh/store)");
-  app.add_option("--folder", folder, "the drop folder (default: the session's, from `swh session create --drop-folder`)");
-  app.add_option("--settle", settle, "seconds a take's files must stay unchanged, after closing, before ingest")->capture_default_str();
-  app.add_option("--rescan", rescan, "seconds between full rescans of the folder")->capture_default_str();
-  app.add_option("--tolerance-frames", tolerance, "sync disagreement tolerance, in timecode frames")->capture_default_str();
+  app.add_option("--store", store_flag,
+                 "the session store (else SWH_STORE, the config file, ~/.local/share/swh/store)");
+  app.add_option(
+      "--folder", folder,
+      "the drop folder (default: the session's, from `swh session create --drop-folder`)");
+  app.add_option("--settle", settle,
+                 "seconds a take's files must stay unchanged, after closing, before ingest")
+      ->capture_default_str();
+  app.add_option("--rescan", rescan, "seconds between full rescans of the folder")
+      ->capture_default_str();
+  app.add_option("--tolerance-frames", tolerance, "sync disagreement tolerance, in timecode frames")
+      ->capture_default_str();
   app.add_option("--log", log_file, "log file (default STORE/logs/ingestd-SESSION.log)");
-  app.footer("Example:\n  swh-ingestd --session day1 --store /srv/swh\n"
-             "Systemd: apps/swh-ingestd/swh-ingestd@.service (systemctl start swh-ingestd@day1).\n"
-             "Stops on SIGTERM or SIGINT after the take in hand. Exit codes: 0 stopped, 3 no such session,\n"
-             "4 I/O, 5 another swh-ingestd already watches the session, 2 usage.");
+  app.footer(
+      "Example:\n  swh-ingestd --session day1 --store /srv/swh\n"
+      "Systemd: apps/swh-ingestd/swh-ingestd@.service (systemctl start swh-ingestd@day1).\n"
+      "Stops on SIGTERM or SIGINT after the take in hand. Exit codes: 0 stopped, 3 no such "
+      "session,\n"
+      "4 I/O, 5 another swh-ingestd already watches the session, 2 usage.");
   CLI11_PARSE(app, argc, argv);
 
   try {
-    swh::ingest::StoreLocation location = swh::ingest::resolve_store_location(store_flag.empty() ? std::nullopt : std::optional(store_flag));
-    swh::ingest::Store store = swh::ingest::Store::open(location.root, swh::ingest::Store::Mode::read_write);
+    swh::ingest::StoreLocation location = swh::ingest::resolve_store_location(
+        store_flag.empty() ? std::nullopt : std::optional(store_flag));
+    swh::ingest::Store store =
+        swh::ingest::Store::open(location.root, swh::ingest::Store::Mode::read_write);
     std::filesystem::create_directories(store.root() + "/logs");
     const std::string lock_path = store.root() + "/logs/ingestd-" + session + ".lock";
     int lock = ::open(lock_path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
     if (lock < 0 || ::flock(lock, LOCK_EX | LOCK_NB) != 0) {
-      std::cerr << "swh-ingestd: error: another swh-ingestd already watches session " << session << " (lock " << lock_path
-                << ") (stop it first, or watch another session)\n";
+      std::cerr << "swh-ingestd: error: another swh-ingestd already watches session " << session
+                << " (lock " << lock_path << ") (stop it first, or watch another session)\n";
       return 5;
     }
-    auto logger = make_logger(log_file.empty() ? store.root() + "/logs/ingestd-" + session + ".log" : log_file, session);
+    auto logger = make_logger(
+        log_file.empty() ? store.root() + "/logs/ingestd-" + session + ".log" : log_file, session);
     swh::ingest::LogSink log = [logger](swh::ingest::LogLevel level, const std::string& text) {
       switch (level) {
         case swh::ingest::LogLevel::debug:
@@ -91,7 +109,8 @@ int main(int argc, char** argv) {
           break;
       }
     };
-    swh::ingest::DropFolderWatcher watcher(store, {session, folder, settle, rescan, tolerance}, log);
+    swh::ingest::DropFolderWatcher watcher(store, {session, folder, settle, rescan, tolerance},
+                                           log);
     std::signal(SIGTERM, [](int) { stop_requested = true; });
     std::signal(SIGINT, [](int) { stop_requested = true; });
     sd_notify(0, "READY=1");
@@ -111,7 +130,8 @@ int main(int argc, char** argv) {
         return 1;
     }
   } catch (const std::exception& e) {
-    std::cerr << "swh-ingestd: internal error: " << e.what() << " (a bug in swh; please report it)\n";
+    std::cerr << "swh-ingestd: internal error: " << e.what()
+              << " (a bug in swh; please report it)\n";
     return 70;
   }
 }

@@ -37,21 +37,28 @@ void add_store_option(CLI::App* cmd, std::string& store) {
 }
 
 ingest::Store open_store(const std::string& flag, ingest::Store::Mode mode) {
-  ingest::StoreLocation where = ingest::resolve_store_location(flag.empty() ? std::nullopt : std::optional(flag));
+  ingest::StoreLocation where =
+      ingest::resolve_store_location(flag.empty() ? std::nullopt : std::optional(flag));
   return ingest::Store::open(where.root, mode);
 }
 
 nlohmann::json session_json(const db::SessionRecord& s) {
-  return {{"name", s.name},           {"date", s.date},
-          {"performer", s.performer}, {"grammar", s.grammar_path},
-          {"grammar_sha256", s.grammar_sha256}, {"script_sha256", s.script_sha256},
-          {"timecode_rate", s.timecode_rate}, {"mocap_origin", s.mocap_origin},
-          {"drop_folder", s.drop_folder}, {"created_at", s.created_at}};
+  return {{"name", s.name},
+          {"date", s.date},
+          {"performer", s.performer},
+          {"grammar", s.grammar_path},
+          {"grammar_sha256", s.grammar_sha256},
+          {"script_sha256", s.script_sha256},
+          {"timecode_rate", s.timecode_rate},
+          {"mocap_origin", s.mocap_origin},
+          {"drop_folder", s.drop_folder},
+          {"created_at", s.created_at}};
 }
 
 nlohmann::json placement_json(const ingest::StreamPlacement& p) {
-  nlohmann::json j = {{"offset_s", p.offset_s}, {"drift", p.drift}, {"confidence", p.confidence},
-                      {"method", p.method}, {"flagged", p.flagged}, {"note", p.note}};
+  nlohmann::json j = {{"offset_s", p.offset_s},     {"drift", p.drift},
+                      {"confidence", p.confidence}, {"method", p.method},
+                      {"flagged", p.flagged},       {"note", p.note}};
   j["time_of_day_s"] = p.time_of_day_s ? nlohmann::json(*p.time_of_day_s) : nlohmann::json(nullptr);
   return j;
 }
@@ -59,23 +66,31 @@ nlohmann::json placement_json(const ingest::StreamPlacement& p) {
 nlohmann::json outcome_json(const ingest::IngestOutcome& o) {
   nlohmann::json streams = nlohmann::json::array();
   for (const ingest::IngestedStream& s : o.streams) {
-    streams.push_back({{"kind", s.kind}, {"file", s.file_name}, {"sha256", s.sha256}, {"size", s.size},
-                       {"new_file", s.new_file}, {"sync", placement_json(s.placement)}});
+    streams.push_back({{"kind", s.kind},
+                       {"file", s.file_name},
+                       {"sha256", s.sha256},
+                       {"size", s.size},
+                       {"new_file", s.new_file},
+                       {"sync", placement_json(s.placement)}});
   }
-  return {{"session", o.session}, {"take", o.take_name}, {"line", o.line}, {"take_number", o.take},
-          {"version", o.version}, {"change", ingest::take_change_name(o.change)}, {"flagged", o.flagged},
-          {"streams", streams}, {"warnings", o.warnings}, {"ignored", o.ignored}};
+  return {{"session", o.session},   {"take", o.take_name},
+          {"line", o.line},         {"take_number", o.take},
+          {"version", o.version},   {"change", ingest::take_change_name(o.change)},
+          {"flagged", o.flagged},   {"streams", streams},
+          {"warnings", o.warnings}, {"ignored", o.ignored}};
 }
 
 void print_outcome(const ingest::IngestOutcome& o) {
-  std::cout << o.session << " " << o.take_name << " v" << o.version << ": " << ingest::take_change_name(o.change)
-            << (o.flagged ? "  (SYNC FLAGGED)" : "") << "\n";
+  std::cout << o.session << " " << o.take_name << " v" << o.version << ": "
+            << ingest::take_change_name(o.change) << (o.flagged ? "  (SYNC FLAGGED)" : "") << "\n";
   for (const ingest::IngestedStream& s : o.streams) {
-    std::cout << "  " << s.kind << std::string(s.kind.size() < 8 ? 8 - s.kind.size() : 0, ' ') << s.file_name
-              << (s.new_file ? " (copied)" : "") << "  offset " << fixed(s.placement.offset_s * 1000, 3) << " ms"
-              << (s.placement.drift != 0 ? ", drift " + fixed(s.placement.drift * 1e6, 1) + " ppm" : "")
-              << ", confidence " << fixed(s.placement.confidence, 2) << (s.placement.flagged ? " FLAGGED" : "")
-              << "  [" << s.placement.method << "]\n";
+    std::cout << "  " << s.kind << std::string(s.kind.size() < 8 ? 8 - s.kind.size() : 0, ' ')
+              << s.file_name << (s.new_file ? " (copied)" : "") << "  offset "
+              << fixed(s.placement.offset_s * 1000, 3) << " ms"
+              << (s.placement.drift != 0 ? ", drift " + fixed(s.placement.drift * 1e6, 1) + " ppm"
+                                         : "")
+              << ", confidence " << fixed(s.placement.confidence, 2)
+              << (s.placement.flagged ? " FLAGGED" : "") << "  [" << s.placement.method << "]\n";
     if (s.placement.flagged) std::cout << "          " << s.placement.note << "\n";
   }
   for (const std::string& w : o.warnings) std::cout << "  WARNING " << w << "\n";
@@ -89,21 +104,40 @@ nlohmann::json status_json(const ingest::SessionStatus& status) {
     for (const ingest::TakeStatus& t : l.takes) {
       nlohmann::json streams = nlohmann::json::array();
       for (const ingest::StreamStatus& s : t.streams) {
-        streams.push_back({{"kind", s.kind}, {"file", s.file_name}, {"duration_s", s.duration_s},
-                           {"offset_s", s.offset_s}, {"drift", s.drift}, {"confidence", s.confidence},
-                           {"flagged", s.flagged}, {"method", s.method}, {"note", s.note}});
+        streams.push_back({{"kind", s.kind},
+                           {"file", s.file_name},
+                           {"duration_s", s.duration_s},
+                           {"offset_s", s.offset_s},
+                           {"drift", s.drift},
+                           {"confidence", s.confidence},
+                           {"flagged", s.flagged},
+                           {"method", s.method},
+                           {"note", s.note}});
       }
-      takes.push_back({{"take", t.name}, {"take_number", t.take}, {"version", t.version},
-                       {"mark", t.mark}, {"mark_note", t.mark_note}, {"ingested_at", t.ingested_at},
-                       {"flagged", t.flagged()}, {"worst_confidence", t.worst_confidence()},
-                       {"streams", streams}, {"warnings", t.warnings}});
+      takes.push_back({{"take", t.name},
+                       {"take_number", t.take},
+                       {"version", t.version},
+                       {"mark", t.mark},
+                       {"mark_note", t.mark_note},
+                       {"ingested_at", t.ingested_at},
+                       {"flagged", t.flagged()},
+                       {"worst_confidence", t.worst_confidence()},
+                       {"streams", streams},
+                       {"warnings", t.warnings}});
     }
-    lines.push_back({{"line", l.line}, {"line_id", l.line_id}, {"text", l.text}, {"takes", takes},
-                     {"good_takes", l.good_takes()}, {"needs_take", l.takes.empty()}});
+    lines.push_back({{"line", l.line},
+                     {"line_id", l.line_id},
+                     {"text", l.text},
+                     {"takes", takes},
+                     {"good_takes", l.good_takes()},
+                     {"needs_take", l.takes.empty()}});
   }
-  return {{"session", session_json(status.session)}, {"lines", lines},
-          {"lines_with_takes", status.lines_with_takes()}, {"line_count", status.lines.size()},
-          {"takes", status.take_count()}, {"flagged_takes", status.flagged_takes()},
+  return {{"session", session_json(status.session)},
+          {"lines", lines},
+          {"lines_with_takes", status.lines_with_takes()},
+          {"line_count", status.lines.size()},
+          {"takes", status.take_count()},
+          {"flagged_takes", status.flagged_takes()},
           {"unfinished_ingests", status.unfinished_ingests}};
 }
 
@@ -112,30 +146,40 @@ std::string streams_present(const ingest::TakeStatus& t) {
   for (const char* kind : {"audio", "video", "markers", "motion"}) {
     int n = 0;
     for (const ingest::StreamStatus& s : t.streams) n += s.kind == kind;
-    text += n > 0 ? std::string(kind) + (n > 1 ? "×" + std::to_string(n) : "") + " " : std::string("-") + " ";
+    text += n > 0 ? std::string(kind) + (n > 1 ? "×" + std::to_string(n) : "") + " "
+                  : std::string("-") + " ";
   }
   return text;
 }
 
 void print_status(const ingest::SessionStatus& status) {
   const db::SessionRecord& s = status.session;
-  std::cout << "session " << s.name << "  " << s.date << "  " << (s.performer.empty() ? "(no performer named)" : s.performer)
-            << "\n  grammar " << s.grammar_path << "  timecode " << s.timecode_rate
+  std::cout << "session " << s.name << "  " << s.date << "  "
+            << (s.performer.empty() ? "(no performer named)" : s.performer) << "\n  grammar "
+            << s.grammar_path << "  timecode " << s.timecode_rate
             << (s.mocap_origin.empty() ? "" : "  mocap origin " + s.mocap_origin)
             << (s.drop_folder.empty() ? "" : "\n  drop folder " + s.drop_folder) << "\n";
-  std::cout << "  lines with a take " << status.lines_with_takes() << "/" << status.lines.size() << "   takes "
-            << status.take_count() << "   flagged " << status.flagged_takes();
-  if (status.unfinished_ingests > 0) std::cout << "   ingests unfinished " << status.unfinished_ingests << " (see `swh store check`)";
+  std::cout << "  lines with a take " << status.lines_with_takes() << "/" << status.lines.size()
+            << "   takes " << status.take_count() << "   flagged " << status.flagged_takes();
+  if (status.unfinished_ingests > 0)
+    std::cout << "   ingests unfinished " << status.unfinished_ingests
+              << " (see `swh store check`)";
   std::cout << "\n\n";
   std::vector<std::string> warnings;
   for (const ingest::LineStatus& l : status.lines) {
     std::string text = l.text.size() > 60 ? l.text.substr(0, 57) + "..." : l.text;
     std::printf("line %3d  %-60s  %s\n", l.line, text.c_str(),
-                l.takes.empty() ? "NEEDS A TAKE" : (std::to_string(l.takes.size()) + (l.takes.size() == 1 ? " take" : " takes")).c_str());
+                l.takes.empty()
+                    ? "NEEDS A TAKE"
+                    : (std::to_string(l.takes.size()) + (l.takes.size() == 1 ? " take" : " takes"))
+                          .c_str());
     std::fflush(stdout);
     for (const ingest::TakeStatus& t : l.takes) {
-      std::string sync = t.flagged() ? "SYNC FLAGGED" : "sync ok, worst confidence " + fixed(t.worst_confidence(), 2);
-      std::printf("    %s v%d  %-8s  %s %s\n", t.name.c_str(), t.version, t.mark.c_str(), streams_present(t).c_str(), sync.c_str());
+      std::string sync = t.flagged()
+                             ? "SYNC FLAGGED"
+                             : "sync ok, worst confidence " + fixed(t.worst_confidence(), 2);
+      std::printf("    %s v%d  %-8s  %s %s\n", t.name.c_str(), t.version, t.mark.c_str(),
+                  streams_present(t).c_str(), sync.c_str());
       std::fflush(stdout);
       for (const std::string& w : t.warnings) warnings.push_back(t.name + ": " + w);
     }
@@ -147,7 +191,8 @@ void print_status(const ingest::SessionStatus& status) {
 }
 
 void add_session_commands(CLI::App& app, GlobalOptions& options) {
-  CLI::App* session = app.add_subcommand("session", "Capture sessions in the store: create, list, status");
+  CLI::App* session =
+      app.add_subcommand("session", "Capture sessions in the store: create, list, status");
   session->require_subcommand(1);
 
   struct CreateArgs {
@@ -155,22 +200,33 @@ void add_session_commands(CLI::App& app, GlobalOptions& options) {
     ingest::SessionSpec spec;
   };
   auto create = std::make_shared<CreateArgs>();
-  CLI::App* make = session->add_subcommand("create", "Create a session: its grammar's script becomes the lines takes are checked against");
+  CLI::App* make = session->add_subcommand(
+      "create",
+      "Create a session: its grammar's script becomes the lines takes are checked against");
   make->add_option("name", create->spec.name, "the session's name, e.g. day1")->required();
-  make->add_option("--grammar,-g", create->spec.grammar, "the .grammar file the performer's script comes from")->required();
-  make->add_option("--renditions,-k", create->spec.renditions, "as the script was written")->capture_default_str();
+  make->add_option("--grammar,-g", create->spec.grammar,
+                   "the .grammar file the performer's script comes from")
+      ->required();
+  make->add_option("--renditions,-k", create->spec.renditions, "as the script was written")
+      ->capture_default_str();
   make->add_option("--seed", create->spec.seed, "as the script was written")->capture_default_str();
   make->add_option("--performer", create->spec.performer, "who performs");
   make->add_option("--date", create->spec.date, "the capture day, yyyy-mm-dd (default today)");
-  make->add_option("--rate", create->spec.timecode_rate, "the session's timecode rate: 24, 25, 29.97df, 30")->capture_default_str();
+  make->add_option("--rate", create->spec.timecode_rate,
+                   "the session's timecode rate: 24, 25, 29.97df, 30")
+      ->capture_default_str();
   make->add_option("--mocap-origin", create->spec.mocap_origin,
-                   "timecode at which the motion-capture system's frame 0 fell (places C3D files by their frame numbers)");
-  make->add_option("--drop-folder", create->spec.drop_folder, "where the recorders deliver takes (watched by swh-ingestd)");
+                   "timecode at which the motion-capture system's frame 0 fell (places C3D files "
+                   "by their frame numbers)");
+  make->add_option("--drop-folder", create->spec.drop_folder,
+                   "where the recorders deliver takes (watched by swh-ingestd)");
   add_store_option(make, create->store);
   make->add_flag("--json", options.json, "print the session as JSON");
-  make->footer("Example:\n  swh session create day1 --grammar fixtures/grammars/tutor.grammar --drop-folder /srv/drop \\\n"
-               "      --mocap-origin 00:00:00:00 --store /srv/swh\n"
-               "Exit code 5 when the store already has a session of that name.");
+  make->footer(
+      "Example:\n  swh session create day1 --grammar fixtures/grammars/tutor.grammar --drop-folder "
+      "/srv/drop \\\n"
+      "      --mocap-origin 00:00:00:00 --store /srv/swh\n"
+      "Exit code 5 when the store already has a session of that name.");
   make->callback([create, &options] {
     ingest::Store store = open_store(create->store, ingest::Store::Mode::create);
     db::SessionRecord made = ingest::create_session(store, create->spec);
@@ -181,7 +237,8 @@ void add_session_commands(CLI::App& app, GlobalOptions& options) {
       j["store"] = store.root();
       print_json(j);
     } else {
-      std::cout << "session " << made.name << " created in " << store.root() << ": " << lines << " script lines\n";
+      std::cout << "session " << made.name << " created in " << store.root() << ": " << lines
+                << " script lines\n";
     }
   });
 
@@ -209,15 +266,18 @@ void add_session_commands(CLI::App& app, GlobalOptions& options) {
     bool watching = false;
   };
   auto status = std::make_shared<StatusArgs>();
-  CLI::App* show = session->add_subcommand("status", "A session at a glance: takes per line, streams, sync quality, warnings");
+  CLI::App* show = session->add_subcommand(
+      "status", "A session at a glance: takes per line, streams, sync quality, warnings");
   show->add_option("name", status->name, "the session")->required();
   show->add_option("--watch", status->watch, "refresh every this many seconds until interrupted")
       ->expected(0, 1)
       ->default_str("2");
   add_store_option(show, status->store);
   show->add_flag("--json", options.json, "print JSON (with --watch: one JSON line per refresh)");
-  show->footer("Examples:\n  swh session status day1\n  swh session status day1 --watch\n  swh session status day1 --json\n"
-               "Exit code 0; 5 when a take's sync is flagged.");
+  show->footer(
+      "Examples:\n  swh session status day1\n  swh session status day1 --watch\n  swh session "
+      "status day1 --json\n"
+      "Exit code 0; 5 when a take's sync is flagged.");
   show->callback([status, show, &options] {
     ingest::Store store = open_store(status->store, ingest::Store::Mode::read_only);
     const bool watch = show->count("--watch") > 0;
@@ -235,11 +295,13 @@ void add_session_commands(CLI::App& app, GlobalOptions& options) {
       } else {
         if (watch && isatty(STDOUT_FILENO)) std::cout << "\x1b[H\x1b[2J";
         print_status(now);
-        if (watch) std::cout << "\n(refreshing every " << every << " s; Ctrl-C to stop)" << std::endl;
+        if (watch)
+          std::cout << "\n(refreshing every " << every << " s; Ctrl-C to stop)" << std::endl;
       }
       options.exit_code = now.flagged_takes() > 0 ? exit_code_for(Errc::conflict) : 0;
       if (!watch) break;
-      for (double slept = 0; slept < every && !interrupted; slept += 0.1) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+      for (double slept = 0; slept < every && !interrupted; slept += 0.1)
+        std::this_thread::sleep_for(std::chrono::milliseconds(100));
       if (interrupted) break;
     }
   });
@@ -254,28 +316,35 @@ void add_ingest_command(CLI::App& app, GlobalOptions& options) {
     bool resume = false;
   };
   auto args = std::make_shared<Args>();
-  CLI::App* cmd = app.add_subcommand("ingest", "Copy a take's media into the store, read, sync and register it");
+  CLI::App* cmd = app.add_subcommand(
+      "ingest", "Copy a take's media into the store, read, sync and register it");
   cmd->add_option("paths", args->paths, "take folders (one take each), or the files of one take");
   cmd->add_option("--session,-s", args->request.session, "the session the takes belong to");
-  cmd->add_option("--line", args->line, "the script line (default: from the folder's name, like S01_L003_T02)")->check(CLI::PositiveNumber);
-  cmd->add_option("--take", args->take, "the take number (default: from the name)")->check(CLI::PositiveNumber);
+  cmd->add_option("--line", args->line,
+                  "the script line (default: from the folder's name, like S01_L003_T02)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--take", args->take, "the take number (default: from the name)")
+      ->check(CLI::PositiveNumber);
   cmd->add_option("--tolerance-frames", args->request.tolerance_frames,
                   "placements of a stream further apart than this many timecode frames flag it")
       ->capture_default_str();
-  cmd->add_flag("--resume", args->resume, "finish every ingest that was interrupted (killed, power cut)");
+  cmd->add_flag("--resume", args->resume,
+                "finish every ingest that was interrupted (killed, power cut)");
   add_store_option(cmd, args->store);
   cmd->add_flag("--json", options.json, "print a JSON array with one object per take");
-  cmd->footer("Examples:\n  swh ingest /srv/drop/S01_L003_T02 --session day1\n"
-              "  swh ingest take.wav cam.mov take.c3d --session day1 --line 3 --take 2\n"
-              "  swh ingest --resume\n"
-              "Ingesting the same files again changes nothing; a different file under a name\n"
-              "already ingested makes a new version of the take. On any error the store is\n"
-              "left as it was. Exit code 0, or that of the first take that failed (the others\n"
-              "are still ingested); 5 when a take's sync is flagged.");
+  cmd->footer(
+      "Examples:\n  swh ingest /srv/drop/S01_L003_T02 --session day1\n"
+      "  swh ingest take.wav cam.mov take.c3d --session day1 --line 3 --take 2\n"
+      "  swh ingest --resume\n"
+      "Ingesting the same files again changes nothing; a different file under a name\n"
+      "already ingested makes a new version of the take. On any error the store is\n"
+      "left as it was. Exit code 0, or that of the first take that failed (the others\n"
+      "are still ingested); 5 when a take's sync is flagged.");
   cmd->callback([args, &options] {
     ingest::Store store = open_store(args->store, ingest::Store::Mode::read_write);
     auto say = [&](const std::string& text) {
-      if (!options.json && isatty(STDERR_FILENO)) std::cerr << "  " << text << "\r\x1b[K" << std::flush;
+      if (!options.json && isatty(STDERR_FILENO))
+        std::cerr << "  " << text << "\r\x1b[K" << std::flush;
     };
     nlohmann::json all = nlohmann::json::array();
     auto report = [&](const ingest::IngestOutcome& outcome) {
@@ -284,12 +353,15 @@ void add_ingest_command(CLI::App& app, GlobalOptions& options) {
       } else {
         print_outcome(outcome);
       }
-      if (outcome.flagged && options.exit_code == 0) options.exit_code = exit_code_for(Errc::conflict);
+      if (outcome.flagged && options.exit_code == 0)
+        options.exit_code = exit_code_for(Errc::conflict);
     };
     auto failed = [&](const std::string& what, const Error& e) {
-      if (options.exit_code == 0 || options.exit_code == exit_code_for(Errc::conflict)) options.exit_code = exit_code_for(e.code());
+      if (options.exit_code == 0 || options.exit_code == exit_code_for(Errc::conflict))
+        options.exit_code = exit_code_for(e.code());
       if (options.json) {
-        all.push_back({{"paths", what}, {"error", {{"code", errc_name(e.code())}, {"message", e.what()}}}});
+        all.push_back(
+            {{"paths", what}, {"error", {{"code", errc_name(e.code())}, {"message", e.what()}}}});
       } else {
         std::cerr << "swh: error: " << e.what() << "\n";
       }
@@ -305,7 +377,8 @@ void add_ingest_command(CLI::App& app, GlobalOptions& options) {
         }
         if (options.exit_code == 0) options.exit_code = exit_code_for(Errc::not_found);
       }
-      if (!options.json && resumed.completed.empty() && resumed.failures.empty()) std::cout << "no interrupted ingest\n";
+      if (!options.json && resumed.completed.empty() && resumed.failures.empty())
+        std::cout << "no interrupted ingest\n";
     }
     if (!args->paths.empty() && args->request.session.empty()) {
       throw CLI::ValidationError("--session", "name the session the takes belong to");
@@ -322,7 +395,8 @@ void add_ingest_command(CLI::App& app, GlobalOptions& options) {
     }
     if (!loose.empty()) takes.push_back(loose);
     if ((args->line > 0 || args->take > 0) && takes.size() > 1) {
-      throw CLI::ValidationError("--line", "--line and --take name one take: ingest one folder, or the files of one take");
+      throw CLI::ValidationError(
+          "--line", "--line and --take name one take: ingest one folder, or the files of one take");
     }
     args->request.operator_name = operator_name();
     if (args->line > 0) args->request.line = args->line;
@@ -348,21 +422,30 @@ void add_sync_command(CLI::App& app, GlobalOptions&) {
   auto args = std::make_shared<Args>();
   CLI::App* sync = app.add_subcommand("sync", "Stream sync: operator overrides");
   sync->require_subcommand(1);
-  CLI::App* set = sync->add_subcommand("override", "Place a stream by hand; kept in the history and used from then on");
+  CLI::App* set = sync->add_subcommand(
+      "override", "Place a stream by hand; kept in the history and used from then on");
   set->add_option("--session,-s", args->session, "the session")->required();
   set->add_option("--take,-t", args->take, "the take, e.g. L003_T02")->required();
-  set->add_option("--stream", args->stream, "the stream's file name or kind (audio, video, markers, motion)")->required();
-  set->add_option("--offset-ms", args->offset_ms, "its first sample, milliseconds after the reference's")->required();
-  set->add_option("--drift-ppm", args->drift_ppm, "its clock's drift against the reference, parts per million")->capture_default_str();
+  set->add_option("--stream", args->stream,
+                  "the stream's file name or kind (audio, video, markers, motion)")
+      ->required();
+  set->add_option("--offset-ms", args->offset_ms,
+                  "its first sample, milliseconds after the reference's")
+      ->required();
+  set->add_option("--drift-ppm", args->drift_ppm,
+                  "its clock's drift against the reference, parts per million")
+      ->capture_default_str();
   set->add_option("--reason", args->reason, "why: kept with the override")->required();
   add_store_option(set, args->store);
-  set->footer("Example:\n  swh sync override -s day1 -t L003_T02 --stream video --offset-ms 212.4 --reason \"clap at 00:00:01\"");
+  set->footer(
+      "Example:\n  swh sync override -s day1 -t L003_T02 --stream video --offset-ms 212.4 --reason "
+      "\"clap at 00:00:01\"");
   set->callback([args] {
     ingest::Store store = open_store(args->store, ingest::Store::Mode::read_write);
-    ingest::override_sync(store, args->session, args->take, args->stream, args->offset_ms / 1000, args->drift_ppm * 1e-6,
-                          operator_name(), args->reason);
-    std::cout << args->session << " " << args->take << " " << args->stream << ": placed at " << fixed(args->offset_ms, 3)
-              << " ms by " << operator_name() << "\n";
+    ingest::override_sync(store, args->session, args->take, args->stream, args->offset_ms / 1000,
+                          args->drift_ppm * 1e-6, operator_name(), args->reason);
+    std::cout << args->session << " " << args->take << " " << args->stream << ": placed at "
+              << fixed(args->offset_ms, 3) << " ms by " << operator_name() << "\n";
   });
 }
 
@@ -373,13 +456,17 @@ void add_take_command(CLI::App& app, GlobalOptions&) {
   auto args = std::make_shared<Args>();
   CLI::App* take = app.add_subcommand("take", "Operator marks on takes");
   take->require_subcommand(1);
-  CLI::App* mark = take->add_subcommand("mark", "Mark a take good or bad, with a note (kept in its history)");
+  CLI::App* mark =
+      take->add_subcommand("mark", "Mark a take good or bad, with a note (kept in its history)");
   mark->add_option("take", args->take, "the take, e.g. L003_T02")->required();
-  mark->add_option("mark", args->mark, "good, bad or unmarked")->required()->check(CLI::IsMember({"good", "bad", "unmarked"}));
+  mark->add_option("mark", args->mark, "good, bad or unmarked")
+      ->required()
+      ->check(CLI::IsMember({"good", "bad", "unmarked"}));
   mark->add_option("--session,-s", args->session, "the session")->required();
   mark->add_option("--note", args->note, "why");
   add_store_option(mark, args->store);
-  mark->footer("Example:\n  swh take mark L003_T02 bad --session day1 --note \"laughed on the last word\"");
+  mark->footer(
+      "Example:\n  swh take mark L003_T02 bad --session day1 --note \"laughed on the last word\"");
   mark->callback([args] {
     ingest::Store store = open_store(args->store, ingest::Store::Mode::read_write);
     ingest::mark_take(store, args->session, args->take, args->mark, args->note, operator_name());
@@ -395,27 +482,39 @@ void add_store_command(CLI::App& app, GlobalOptions& options) {
   auto args = std::make_shared<Args>();
   CLI::App* store_cmd = app.add_subcommand("store", "The session store itself");
   store_cmd->require_subcommand(1);
-  CLI::App* check = store_cmd->add_subcommand("check", "Check that the catalog and the raw media agree; explain every leftover");
+  CLI::App* check = store_cmd->add_subcommand(
+      "check", "Check that the catalog and the raw media agree; explain every leftover");
   check->add_flag("--rehash", args->rehash, "also re-read every object and compare its SHA-256");
   add_store_option(check, args->store);
   check->add_flag("--json", options.json, "print the report as JSON");
-  check->footer("Example:\n  swh store check --rehash\nExit code 0 when the store is sound, 4 when it has problems.");
+  check->footer(
+      "Example:\n  swh store check --rehash\nExit code 0 when the store is sound, 4 when it has "
+      "problems.");
   check->callback([args, &options] {
     ingest::Store store = open_store(args->store, ingest::Store::Mode::read_only);
     ingest::StoreCheck report = store.check(args->rehash);
     auto problems_json = [](const std::vector<ingest::StoreProblem>& list) {
       nlohmann::json out = nlohmann::json::array();
-      for (const ingest::StoreProblem& p : list) out.push_back({{"what", p.what}, {"path", p.path}, {"explanation", p.explanation}});
+      for (const ingest::StoreProblem& p : list)
+        out.push_back({{"what", p.what}, {"path", p.path}, {"explanation", p.explanation}});
       return out;
     };
     if (options.json) {
-      print_json({{"store", store.root()}, {"sound", report.sound()}, {"objects", report.objects}, {"streams", report.streams},
-                  {"takes", report.takes}, {"problems", problems_json(report.problems)}, {"explained", problems_json(report.explained)}});
+      print_json({{"store", store.root()},
+                  {"sound", report.sound()},
+                  {"objects", report.objects},
+                  {"streams", report.streams},
+                  {"takes", report.takes},
+                  {"problems", problems_json(report.problems)},
+                  {"explained", problems_json(report.explained)}});
     } else {
-      std::cout << store.root() << ": " << report.objects << " objects, " << report.streams << " streams, " << report.takes
+      std::cout << store.root() << ": " << report.objects << " objects, " << report.streams
+                << " streams, " << report.takes
                 << " takes: " << (report.sound() ? "sound" : "PROBLEMS") << "\n";
-      for (const ingest::StoreProblem& p : report.problems) std::cout << "  PROBLEM " << p.what << " " << p.path << ": " << p.explanation << "\n";
-      for (const ingest::StoreProblem& p : report.explained) std::cout << "  explained " << p.what << " " << p.path << ": " << p.explanation << "\n";
+      for (const ingest::StoreProblem& p : report.problems)
+        std::cout << "  PROBLEM " << p.what << " " << p.path << ": " << p.explanation << "\n";
+      for (const ingest::StoreProblem& p : report.explained)
+        std::cout << "  explained " << p.what << " " << p.path << ": " << p.explanation << "\n";
     }
     if (!report.sound()) options.exit_code = exit_code_for(Errc::io_error);
   });

@@ -24,12 +24,15 @@ using namespace std::chrono_literals;
 
 const std::string kGrammar = SWH_PROJECT_FIXTURES "/grammars/tutor.grammar";
 
-bool skeleton_available() { return fs::exists("/usr/share/assimp/models/BVH/01_01.bvh"); }
+bool skeleton_available() {
+  return fs::exists("/usr/share/assimp/models/BVH/01_01.bvh");
+}
 
 // One simulated session for the whole program, made by `swh simulate` itself.
 const std::string& simulated() {
   static const std::string folder = [] {
-    std::string out = (fs::temp_directory_path() / ("swh_store_cli_" + std::to_string(::getpid()))).string();
+    std::string out =
+        (fs::temp_directory_path() / ("swh_store_cli_" + std::to_string(::getpid()))).string();
     ProgramResult r = run_program({SWH_BINARY, "simulate", "--grammar", kGrammar, "--out", out});
     EXPECT_EQ(r.exit_code, 0) << r.err;
     return out;
@@ -54,7 +57,8 @@ class StoreCli : public swh::testing::TempFolderTest {
   }
   void create_session(const std::string& store, const std::string& drop = "") {
     store_ = store;
-    std::vector<std::string> args = {"session", "create", "day1", "--grammar", kGrammar, "--mocap-origin", "00:00:00:00"};
+    std::vector<std::string> args = {"session", "create",         "day1",       "--grammar",
+                                     kGrammar,  "--mocap-origin", "00:00:00:00"};
     if (!drop.empty()) {
       args.push_back("--drop-folder");
       args.push_back(drop);
@@ -72,7 +76,9 @@ class StoreCli : public swh::testing::TempFolderTest {
     EXPECT_EQ(r.exit_code, 0) << r.err;
     return nlohmann::json::parse(r.out);
   }
-  std::string take(int line) const { return simulated() + "/S01_L00" + std::to_string(line) + "_T01"; }
+  std::string take(int line) const {
+    return simulated() + "/S01_L00" + std::to_string(line) + "_T01";
+  }
   std::string store_;
 };
 
@@ -102,9 +108,14 @@ TEST_F(StoreCli, CreateIngestStatusAsJson) {
   EXPECT_NE(text.out.find("NEEDS A TAKE"), std::string::npos) << text.out;
   EXPECT_NE(text.out.find("audio video markers motion"), std::string::npos) << text.out;
 
-  EXPECT_EQ(swh({"take", "mark", "L001_T01", "good", "--session", "day1", "--note", "clean"}).exit_code, 0);
+  EXPECT_EQ(
+      swh({"take", "mark", "L001_T01", "good", "--session", "day1", "--note", "clean"}).exit_code,
+      0);
   EXPECT_EQ(status()["lines"][0]["takes"][0]["mark"], "good");
-  EXPECT_EQ(swh({"sync", "override", "-s", "day1", "-t", "L002_T01", "--stream", "video", "--offset-ms", "212.5", "--reason", "clap"}).exit_code, 0);
+  EXPECT_EQ(swh({"sync", "override", "-s", "day1", "-t", "L002_T01", "--stream", "video",
+                 "--offset-ms", "212.5", "--reason", "clap"})
+                .exit_code,
+            0);
   nlohmann::json video = status()["lines"][1]["takes"][0]["streams"];
   bool overridden = false;
   for (const nlohmann::json& s : video)
@@ -121,10 +132,12 @@ TEST_F(StoreCli, ErrorsHaveExitCodes) {
   EXPECT_EQ(swh({"ingest", take(1), "--session", "nosuch"}).exit_code, 3);
   ProgramResult line = swh({"ingest", take(1), "--session", "day1", "--line", "40"});
   EXPECT_EQ(line.exit_code, 1);
-  EXPECT_NE(line.err.find("line 40 is not in session day1's script"), std::string::npos) << line.err;
+  EXPECT_NE(line.err.find("line 40 is not in session day1's script"), std::string::npos)
+      << line.err;
   EXPECT_EQ(swh({"ingest", path("absent"), "--session", "day1"}).exit_code, 3);
   EXPECT_EQ(swh({"session", "status", "nosuch"}).exit_code, 3);
-  ProgramResult no_store = run_program({SWH_BINARY, "session", "status", "day1", "--store", path("nowhere")});
+  ProgramResult no_store =
+      run_program({SWH_BINARY, "session", "status", "day1", "--store", path("nowhere")});
   EXPECT_EQ(no_store.exit_code, 3);
   EXPECT_NE(no_store.err.find("no session store here"), std::string::npos) << no_store.err;
   for (const char* command : {"session", "ingest", "sync", "take", "store"}) {
@@ -136,7 +149,8 @@ TEST_F(StoreCli, ErrorsHaveExitCodes) {
 
 TEST_F(StoreCli, StatusWatchRefreshesUntilInterrupted) {
   create_session(path("store"));
-  Program watch({SWH_BINARY, "session", "status", "day1", "--watch", "0.2", "--json", "--store", store_});
+  Program watch(
+      {SWH_BINARY, "session", "status", "day1", "--watch", "0.2", "--json", "--store", store_});
   std::this_thread::sleep_for(400ms);
   ASSERT_EQ(swh({"ingest", take(3), "--session", "day1"}).exit_code, 0);
   std::this_thread::sleep_for(900ms);
@@ -145,7 +159,8 @@ TEST_F(StoreCli, StatusWatchRefreshesUntilInterrupted) {
   EXPECT_EQ(r.exit_code, 0) << r.err;
   std::istringstream lines(r.out);
   std::vector<nlohmann::json> refreshes;
-  for (std::string line; std::getline(lines, line);) refreshes.push_back(nlohmann::json::parse(line));
+  for (std::string line; std::getline(lines, line);)
+    refreshes.push_back(nlohmann::json::parse(line));
   ASSERT_GE(refreshes.size(), 3u) << r.out;
   EXPECT_EQ(refreshes.front()["takes"], 0);
   EXPECT_EQ(refreshes.back()["takes"], 1) << "the take ingested meanwhile shows";
@@ -170,11 +185,15 @@ TEST_F(StoreCli, KillNineAnywhereLeavesAConsistentStoreThatTheNextRunCompletes) 
   int killed = 0;
   for (std::size_t n = 0; n < trials.size(); ++n) {
     const Trial& trial = trials[n];
-    SCOPED_TRACE("trial " + std::to_string(n) + (trial.crash_at.empty() ? " random kill after " + std::to_string(trial.after.count()) + " µs" : " at " + trial.crash_at));
+    SCOPED_TRACE("trial " + std::to_string(n) +
+                 (trial.crash_at.empty()
+                      ? " random kill after " + std::to_string(trial.after.count()) + " µs"
+                      : " at " + trial.crash_at));
     store_ = path("store" + std::to_string(n));
     fs::copy(path("template"), store_, fs::copy_options::recursive);
     const int line = 1 + static_cast<int>(n % 4);
-    std::vector<std::string> ingest = {SWH_BINARY, "ingest", take(line), "--session", "day1", "--store", store_};
+    std::vector<std::string> ingest = {SWH_BINARY, "ingest",  take(line), "--session",
+                                       "day1",     "--store", store_};
     ProgramResult first;
     if (!trial.crash_at.empty()) {
       first = run_program(ingest, {"SWH_CRASH_AT=" + trial.crash_at});
@@ -191,7 +210,8 @@ TEST_F(StoreCli, KillNineAnywhereLeavesAConsistentStoreThatTheNextRunCompletes) 
     EXPECT_EQ(after_crash["sound"], true) << after_crash.dump(2);
     if (trial.crash_at == "ingest.copied") {
       bool awaiting = false;
-      for (const nlohmann::json& e : after_crash["explained"]) awaiting = awaiting || e["what"] == "object awaiting its catalog entry";
+      for (const nlohmann::json& e : after_crash["explained"])
+        awaiting = awaiting || e["what"] == "object awaiting its catalog entry";
       EXPECT_TRUE(awaiting) << after_crash.dump(2);
     }
     // Nothing half-registered: the take is there whole, or not at all.
@@ -199,7 +219,8 @@ TEST_F(StoreCli, KillNineAnywhereLeavesAConsistentStoreThatTheNextRunCompletes) 
     EXPECT_TRUE(before.empty() || before[0]["streams"].size() == 4u) << before.dump(2);
 
     // The next run — a resume, or the same ingest again — completes the work.
-    ProgramResult next = n % 2 == 0 ? swh({"ingest", "--resume"}) : swh({"ingest", take(line), "--session", "day1"});
+    ProgramResult next =
+        n % 2 == 0 ? swh({"ingest", "--resume"}) : swh({"ingest", take(line), "--session", "day1"});
     EXPECT_EQ(next.exit_code, 0) << next.err;
     if (n % 2 == 0) {
       EXPECT_EQ(swh({"ingest", take(line), "--session", "day1"}).exit_code, 0);
@@ -223,10 +244,12 @@ TEST_F(StoreCli, KillNineAnywhereLeavesAConsistentStoreThatTheNextRunCompletes) 
 // again: every take ingested once, synced, and the log in its file.
 TEST_F(StoreCli, DaemonKilledMidSessionResumesWithoutIngestingTwice) {
   create_session(path("store"), path("drop"));
-  const std::vector<std::string> daemon = {SWH_INGESTD, "--session", "day1", "--store", store_, "--settle", "0.3", "--rescan", "1"};
+  const std::vector<std::string> daemon = {SWH_INGESTD, "--session", "day1",     "--store", store_,
+                                           "--settle",  "0.3",       "--rescan", "1"};
   auto first = std::make_unique<Program>(daemon);
   std::this_thread::sleep_for(300ms);
-  Program recorder({SWH_BINARY, "simulate", "--grammar", kGrammar, "--out", path("drop"), "--realtime", "--speed", "6"});
+  Program recorder({SWH_BINARY, "simulate", "--grammar", kGrammar, "--out", path("drop"),
+                    "--realtime", "--speed", "6"});
   std::this_thread::sleep_for(1800ms);
   first->signal(SIGKILL);
   EXPECT_EQ(first->wait().exit_code, -SIGKILL);
@@ -236,7 +259,8 @@ TEST_F(StoreCli, DaemonKilledMidSessionResumesWithoutIngestingTwice) {
   ProgramResult recorded = recorder.wait();
   ASSERT_EQ(recorded.exit_code, 0) << recorded.err;
   nlohmann::json now;
-  for (auto deadline = std::chrono::steady_clock::now() + 60s; std::chrono::steady_clock::now() < deadline; std::this_thread::sleep_for(200ms)) {
+  for (auto deadline = std::chrono::steady_clock::now() + 60s;
+       std::chrono::steady_clock::now() < deadline; std::this_thread::sleep_for(200ms)) {
     now = status();
     if (now["takes"] == 4) break;
   }
@@ -256,7 +280,9 @@ TEST_F(StoreCli, DaemonKilledMidSessionResumesWithoutIngestingTwice) {
   EXPECT_EQ(report["sound"], true) << report.dump(2);
   const std::string log = swh::testing::slurp_file(store_ + "/logs/ingestd-day1.log");
   std::size_t starts = 0;
-  for (std::size_t at = log.find("watching"); at != std::string::npos; at = log.find("watching", at + 1)) ++starts;
+  for (std::size_t at = log.find("watching"); at != std::string::npos;
+       at = log.find("watching", at + 1))
+    ++starts;
   EXPECT_EQ(starts, 2u) << log;
   EXPECT_NE(log.find("L004_T01 v1 added"), std::string::npos) << log;
   // A second daemon for the same session is refused while one runs.

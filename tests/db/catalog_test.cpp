@@ -81,7 +81,11 @@ TEST_F(CatalogTest, RefusesAnotherSqliteFile) {
 }
 
 TEST_F(CatalogTest, RefusesANewerSchema) {
-  { Catalog::open(path("c.sqlite"), Catalog::Mode::create).database().exec("PRAGMA user_version=99"); }
+  {
+    Catalog::open(path("c.sqlite"), Catalog::Mode::create)
+        .database()
+        .exec("PRAGMA user_version=99");
+  }
   try {
     Catalog::open(path("c.sqlite"), Catalog::Mode::read_write);
     FAIL() << "opened a newer catalog";

@@ -49,10 +49,12 @@ class DropFolderTest : public swh::testing::TempFolderTest {
     };
   }
   // Polls until `count` takes are ingested or a minute passes.
-  std::vector<IngestOutcome> poll_until(DropFolderWatcher& watcher, std::size_t count, const std::function<bool()>& still_delivering = {}) {
+  std::vector<IngestOutcome> poll_until(DropFolderWatcher& watcher, std::size_t count,
+                                        const std::function<bool()>& still_delivering = {}) {
     std::vector<IngestOutcome> all;
     auto deadline = std::chrono::steady_clock::now() + 60s;
-    while (std::chrono::steady_clock::now() < deadline && (all.size() < count || (still_delivering && still_delivering()))) {
+    while (std::chrono::steady_clock::now() < deadline &&
+           (all.size() < count || (still_delivering && still_delivering()))) {
       for (IngestOutcome& o : watcher.poll(100ms)) all.push_back(std::move(o));
     }
     return all;
@@ -60,10 +62,13 @@ class DropFolderTest : public swh::testing::TempFolderTest {
   void expect_synced_to_truth(const IngestOutcome& o) {
     char folder[32];
     std::snprintf(folder, sizeof folder, "S01_L%03d_T%02d", o.line, o.take);
-    nlohmann::json truth = nlohmann::json::parse(read_file(path("drop") + "/" + folder + "/truth.json"));
+    nlohmann::json truth =
+        nlohmann::json::parse(read_file(path("drop") + "/" + folder + "/truth.json"));
     for (const IngestedStream& s : o.streams) {
       const double expected = truth["streams"][s.kind]["offset_s"];
-      EXPECT_NEAR(s.placement.offset_s, expected, s.kind == "audio" || s.kind == "video" ? 0.001 : 0.5 / 120) << o.take_name << " " << s.kind;
+      EXPECT_NEAR(s.placement.offset_s, expected,
+                  s.kind == "audio" || s.kind == "video" ? 0.001 : 0.5 / 120)
+          << o.take_name << " " << s.kind;
     }
   }
   std::optional<Store> store_;
@@ -84,7 +89,8 @@ TEST_F(DropFolderTest, RealtimeSessionIsIngestedOnceAsEachTakeCompletes) {
   });
   std::vector<IngestOutcome> done = poll_until(watcher, 4, [&] { return delivering.load(); });
   recorder.join();
-  for (IngestOutcome& o : watcher.poll(500ms)) done.push_back(std::move(o));  // nothing more may come
+  for (IngestOutcome& o : watcher.poll(500ms))
+    done.push_back(std::move(o));                 // nothing more may come
   EXPECT_TRUE(errors.empty()) << errors.front();  // never tried on a half-written take
   ASSERT_EQ(done.size(), 4u);
   for (const IngestOutcome& o : done) {
@@ -102,13 +108,15 @@ TEST_F(DropFolderTest, RealtimeSessionIsIngestedOnceAsEachTakeCompletes) {
 TEST_F(DropFolderTest, PicksUpWhatArrivedWhileDownAndNeverIngestsTwice) {
   const std::string& made = swh::testing::simulated_session();
   fs::create_directories(path("drop"));
-  for (const char* take : {"S01_L001_T01", "S01_L002_T01"}) fs::copy(made + "/" + take, path("drop") + "/" + take);
+  for (const char* take : {"S01_L001_T01", "S01_L002_T01"})
+    fs::copy(made + "/" + take, path("drop") + "/" + take);
   {
     DropFolderWatcher first(*store_, options(), log());
     EXPECT_EQ(poll_until(first, 2).size(), 2u);
   }
   // While no watcher runs, the rest of the session arrives.
-  for (const char* take : {"S01_L003_T01", "S01_L004_T01"}) fs::copy(made + "/" + take, path("drop") + "/" + take);
+  for (const char* take : {"S01_L003_T01", "S01_L004_T01"})
+    fs::copy(made + "/" + take, path("drop") + "/" + take);
   DropFolderWatcher second(*store_, options(), log());
   std::vector<IngestOutcome> done = poll_until(second, 2);
   for (IngestOutcome& o : second.poll(1500ms)) done.push_back(std::move(o));
@@ -125,7 +133,8 @@ TEST_F(DropFolderTest, FlatDeliveryIsGroupedByName) {
   const std::string& made = swh::testing::simulated_session();
   fs::create_directories(path("drop"));
   for (const auto& entry : fs::directory_iterator(made + "/S01_L002_T01"))
-    if (entry.path().filename() != "truth.json") fs::copy(entry.path(), path("drop") + "/" + entry.path().filename().string());
+    if (entry.path().filename() != "truth.json")
+      fs::copy(entry.path(), path("drop") + "/" + entry.path().filename().string());
   write("drop/notes.wav", "");  // named as media, but no take in its name
   std::vector<std::string> warnings;
   DropFolderWatcher watcher(*store_, options(), [&](LogLevel level, const std::string& text) {

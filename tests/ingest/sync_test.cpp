@@ -68,7 +68,8 @@ void expect_truth(const std::string& rate_name) {
       // Audio and the camera (refined by its sound) to a millisecond; the optical system and
       // the skeleton to half of one of their 120 Hz frames.
       const double tolerance = i < 2 ? 0.001 : 0.5 / 120;
-      EXPECT_NEAR(p.offset_s, truth, tolerance) << folder.filename() << " " << kinds[i] << ": " << p.method;
+      EXPECT_NEAR(p.offset_s, truth, tolerance)
+          << folder.filename() << " " << kinds[i] << ": " << p.method;
       EXPECT_GE(p.confidence, 0.8) << folder.filename() << " " << kinds[i];
       ASSERT_TRUE(p.time_of_day_s);
     }
@@ -112,7 +113,8 @@ struct Babble {
     for (std::ptrdiff_t k = centre - kTaps; k <= centre + kTaps; ++k) {
       if (k < 0 || k >= static_cast<std::ptrdiff_t>(noise.size())) continue;
       const double u = x - static_cast<double>(k);
-      const double sinc = u == 0 ? 1 : std::sin(std::numbers::pi * kCutoff * u) / (std::numbers::pi * kCutoff * u);
+      const double sinc =
+          u == 0 ? 1 : std::sin(std::numbers::pi * kCutoff * u) / (std::numbers::pi * kCutoff * u);
       const double window = 0.5 + 0.5 * std::cos(std::numbers::pi * u / (kTaps + 1));
       v += noise[static_cast<std::size_t>(k)] * kCutoff * sinc * window;
     }
@@ -120,8 +122,8 @@ struct Babble {
   }
 };
 
-TakeStream sound_stream(StreamKind kind, const std::string& name, const Babble& babble, double seconds,
-                        double offset_s, double drift, double time_of_day_s) {
+TakeStream sound_stream(StreamKind kind, const std::string& name, const Babble& babble,
+                        double seconds, double offset_s, double drift, double time_of_day_s) {
   TakeStream s;
   s.kind = kind;
   s.file_name = s.path = name;
@@ -130,8 +132,10 @@ TakeStream sound_stream(StreamKind kind, const std::string& name, const Babble& 
   s.channels = 1;
   s.frames = static_cast<std::int64_t>(seconds * babble.rate);
   s.duration_s = seconds;
-  for (std::int64_t i = 0; i < s.frames; ++i) s.sound.push_back(babble(offset_s + static_cast<double>(i) / babble.rate * (1 + drift)));
-  s.starts.push_back({time_of_day_s, "tc", kind == StreamKind::audio ? "bext TimeReference" : "tmcd track"});
+  for (std::int64_t i = 0; i < s.frames; ++i)
+    s.sound.push_back(babble(offset_s + static_cast<double>(i) / babble.rate * (1 + drift)));
+  s.starts.push_back(
+      {time_of_day_s, "tc", kind == StreamKind::audio ? "bext TimeReference" : "tmcd track"});
   return s;
 }
 
@@ -140,7 +144,8 @@ TEST(Sync, DriftOfALongTakeIsFitted) {
   const double offset = 0.2375, drift = 60e-6;
   std::vector<TakeStream> streams;
   streams.push_back(sound_stream(StreamKind::audio, "recorder.wav", babble, 62, 0, 0, 36000));
-  streams.push_back(sound_stream(StreamKind::video, "cam.mov", babble, 60, offset, drift, 36000.24));
+  streams.push_back(
+      sound_stream(StreamKind::video, "cam.mov", babble, 60, offset, drift, 36000.24));
   TakeSync sync = sync_take(streams, at(rates::fps25));
   const StreamPlacement& cam = sync.streams[1];
   EXPECT_FALSE(cam.flagged) << cam.note;
@@ -183,13 +188,15 @@ TEST_F(SyncOfATake, BextAgainstLtcIsFlagged) {
   take.streams[0].starts[1].time_of_day_s += 0.2;
   TakeSync sync = sync_take(take.streams, at(rates::fps25));
   EXPECT_TRUE(sync.streams[0].flagged);
-  EXPECT_NE(sync.streams[0].note.find("LTC on channel 2"), std::string::npos) << sync.streams[0].note;
+  EXPECT_NE(sync.streams[0].note.find("LTC on channel 2"), std::string::npos)
+      << sync.streams[0].note;
 }
 
 TEST_F(SyncOfATake, StreamsOfDifferentTakesDoNotOverlap) {
   ASSERT_GE(folders.size(), 3u);
   TakeFiles other = read_take(folders[2], context);
-  std::vector<TakeStream> mixed = {take.streams[0], other.streams[2]};  // this take's audio, another's markers
+  std::vector<TakeStream> mixed = {take.streams[0],
+                                   other.streams[2]};  // this take's audio, another's markers
   try {
     sync_take(mixed, at(rates::fps25));
     FAIL() << "synced files of two takes";
@@ -220,7 +227,8 @@ TEST_F(SyncOfATake, MarkersNeedTheMocapOrigin) {
 TEST_F(SyncOfATake, CameraWithoutTimecodeIsPlacedBySoundAlone) {
   take.streams[1].starts.clear();
   TakeSync sync = sync_take(take.streams, at(rates::fps25));
-  EXPECT_NEAR(sync.streams[1].offset_s, take.truth["streams"]["video"]["offset_s"].get<double>(), 0.001);
+  EXPECT_NEAR(sync.streams[1].offset_s, take.truth["streams"]["video"]["offset_s"].get<double>(),
+              0.001);
   EXPECT_NE(sync.streams[1].method.find("no recorded timecode"), std::string::npos);
 }
 

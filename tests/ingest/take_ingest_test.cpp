@@ -8,6 +8,9 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <mutex>
+#include <set>
+#include <thread>
 
 #include "core/error.hpp"
 #include "core/file.hpp"
@@ -32,12 +35,15 @@ Snapshot snapshot(Store& store) {
   Snapshot s;
   for (const auto& entry : fs::recursive_directory_iterator(store.root())) {
     std::string name = entry.path().filename().string();
-    if (entry.is_regular_file() && !name.starts_with("catalog.sqlite")) s.files.push_back(entry.path().string());
+    if (entry.is_regular_file() && !name.starts_with("catalog.sqlite"))
+      s.files.push_back(entry.path().string());
   }
   std::sort(s.files.begin(), s.files.end());
-  for (const char* table : {"sessions", "script_lines", "objects", "takes", "streams", "sync_results", "take_warnings",
-                            "pending_ingests", "source_files", "take_marks", "sync_overrides"}) {
-    db::Statement count = store.catalog().database().prepare(std::string("SELECT count(*) FROM ") + table);
+  for (const char* table :
+       {"sessions", "script_lines", "objects", "takes", "streams", "sync_results", "take_warnings",
+        "pending_ingests", "source_files", "take_marks", "sync_overrides"}) {
+    db::Statement count =
+        store.catalog().database().prepare(std::string("SELECT count(*) FROM ") + table);
     count.step();
     s.rows.push_back(std::string(table) + "=" + std::to_string(count.column_int(0)));
   }
@@ -136,7 +142,8 @@ class IngestTest : public StoreTest {
   std::string copy_of(int line) {
     fs::path to = path("copy") / fs::path(take_folder(line)).filename();
     fs::create_directories(to.parent_path());
-    fs::copy(take_folder(line), to, fs::copy_options::recursive | fs::copy_options::overwrite_existing);
+    fs::copy(take_folder(line), to,
+             fs::copy_options::recursive | fs::copy_options::overwrite_existing);
     return to.string();
   }
   std::string session_;
@@ -195,6 +202,31 @@ TEST_F(IngestTest, DifferentFileUnderTheSameNameIsANewVersion) {
   EXPECT_TRUE(store().check(true).sound());
 }
 
+TEST_F(IngestTest, TwoIngestsOfOneTakeAtOnceRegisterItOnce) {
+  // As the daemon and an operator at the same moment: two connections, two threads.
+  std::vector<IngestOutcome> outcomes(2);
+  std::vector<std::string> failures;
+  std::mutex lock;
+  auto ingest = [&](std::size_t i) {
+    try {
+      Store own = Store::open(store().root(), Store::Mode::read_write);
+      outcomes[i] = ingest_take(own, request("day1", {take_folder(4)}));
+    } catch (const Error& e) {
+      std::lock_guard<std::mutex> hold(lock);
+      failures.push_back(e.what());
+    }
+  };
+  std::thread a(ingest, 0), b(ingest, 1);
+  a.join();
+  b.join();
+  ASSERT_TRUE(failures.empty()) << failures.front();
+  std::multiset<TakeChange> changes = {outcomes[0].change, outcomes[1].change};
+  EXPECT_EQ(changes, (std::multiset<TakeChange>{TakeChange::added, TakeChange::unchanged}));
+  db::SessionRecord session = *store().catalog().find_session("day1");
+  EXPECT_EQ(store().catalog().takes(session.id).size(), 1u);
+  EXPECT_TRUE(store().check(true).sound());
+}
+
 TEST_F(IngestTest, FilesArrivingLaterJoinTheTake) {
   std::string folder = take_folder(3);
   IngestOutcome audio = ingest_take(store(), request("day1", {folder + "/S01_L003_T01.wav"}));
@@ -225,17 +257,20 @@ TEST_F(IngestTest, RefusalsLeaveTheStoreUnchanged) {
   refused(request("day9", {take_folder(2)}), Errc::not_found, "no session \"day9\"");
 
   std::string truncated = copy_of(2);
-  fs::resize_file(truncated + "/S01_L002_T01.c3d", fs::file_size(truncated + "/S01_L002_T01.c3d") / 2);
+  fs::resize_file(truncated + "/S01_L002_T01.c3d",
+                  fs::file_size(truncated + "/S01_L002_T01.c3d") / 2);
   refused(request("day1", {truncated}), Errc::format_error, "truncated");
   std::string short_wav = copy_of(3);
-  fs::resize_file(short_wav + "/S01_L003_T01.wav", fs::file_size(short_wav + "/S01_L003_T01.wav") - 1000);
+  fs::resize_file(short_wav + "/S01_L003_T01.wav",
+                  fs::file_size(short_wav + "/S01_L003_T01.wav") - 1000);
   refused(request("day1", {short_wav}), Errc::format_error, "truncated");
   std::string broken_video = copy_of(4);
   fs::resize_file(broken_video + "/S01_L004_T01_cam.mov", 20000);
   refused(request("day1", {broken_video}), Errc::format_error, "S01_L004_T01_cam.mov");
 
   // This take's audio with another take's markers.
-  IngestRequest mixed = request("day1", {take_folder(2) + "/S01_L002_T01.wav", take_folder(4) + "/S01_L004_T01.c3d"});
+  IngestRequest mixed =
+      request("day1", {take_folder(2) + "/S01_L002_T01.wav", take_folder(4) + "/S01_L004_T01.c3d"});
   refused(mixed, Errc::invalid_argument, "do not overlap");
   IngestRequest unnamed = request("day1", {take_folder(2) + "/S01_L002_T01.wav"});
   fs::copy_file(take_folder(2) + "/S01_L002_T01.wav", path("recording.wav"));
@@ -250,7 +285,8 @@ TEST_F(IngestTest, OperatorOverrideAndMarksAreKept) {
   SessionStatus status = session_status(store(), "day1");
   const TakeStatus& take = status.lines[0].takes[0];
   EXPECT_EQ(take.mark, "bad");
-  auto video = std::find_if(take.streams.begin(), take.streams.end(), [](const StreamStatus& s) { return s.kind == "video"; });
+  auto video = std::find_if(take.streams.begin(), take.streams.end(),
+                            [](const StreamStatus& s) { return s.kind == "video"; });
   ASSERT_NE(video, take.streams.end());
   EXPECT_DOUBLE_EQ(video->offset_s, 0.25);
   EXPECT_NE(video->method.find("operator override by ana"), std::string::npos);

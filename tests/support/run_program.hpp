@@ -37,7 +37,10 @@ class Program {
  public:
   Program(const std::vector<std::string>& argv, const std::vector<std::string>& extra_env = {}) {
     static int counter = 0;
-    const std::string stem = (std::filesystem::temp_directory_path() / ("swh_program_" + std::to_string(::getpid()) + "_" + std::to_string(++counter))).string();
+    const std::string stem =
+        (std::filesystem::temp_directory_path() /
+         ("swh_program_" + std::to_string(::getpid()) + "_" + std::to_string(++counter)))
+            .string();
     out_ = stem + ".out";
     err_ = stem + ".err";
     std::vector<std::string> env;
@@ -90,7 +93,9 @@ class Program {
 
  private:
   void finish(int status) {
-    result_.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : WIFSIGNALED(status) ? -WTERMSIG(status) : -1;
+    result_.exit_code = WIFEXITED(status)     ? WEXITSTATUS(status)
+                        : WIFSIGNALED(status) ? -WTERMSIG(status)
+                                              : -1;
     pid_ = -1;
   }
   pid_t pid_ = -1;
@@ -98,7 +103,8 @@ class Program {
   ProgramResult result_;
 };
 
-inline ProgramResult run_program(const std::vector<std::string>& argv, const std::vector<std::string>& extra_env = {}) {
+inline ProgramResult run_program(const std::vector<std::string>& argv,
+                                 const std::vector<std::string>& extra_env = {}) {
   return Program(argv, extra_env).wait();
 }
 

@@ -20,7 +20,8 @@ inline bool skeleton_available() {
 // The session folder of the tutor grammar's script performed `renditions` times at `rate`.
 inline const std::string& simulated_session(const std::string& rate = "25", int renditions = 1) {
   struct Sessions {
-    std::filesystem::path root = std::filesystem::temp_directory_path() / ("swh_simulated_" + std::to_string(::getpid()));
+    std::filesystem::path root =
+        std::filesystem::temp_directory_path() / ("swh_simulated_" + std::to_string(::getpid()));
     std::map<std::string, std::string> made;
     ~Sessions() { std::filesystem::remove_all(root); }
   };
