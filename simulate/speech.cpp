@@ -29,7 +29,7 @@ struct Capture {
   std::vector<short> samples;
   struct Event {
     bool word;
-    int text_position;  // 1-based character offset in the SSML, for words
+    int text_position;  // 1-based character offset in the SSML of the word (of the phone's word)
     std::string phone;
     int sample;         // at the engine's rate
   };
@@ -47,7 +47,7 @@ int on_synth(short* wav, int count, espeak_EVENT* events) {
     } else if (e->type == espeakEVENT_PHONEME) {
       char name[9] = {};
       std::memcpy(name, e->id.string, 8);
-      capture->events.push_back({false, 0, name, sample});
+      capture->events.push_back({false, e->text_position, name, sample});
     }
   }
   return 0;
@@ -220,35 +220,35 @@ SpeechRendition speak_line(const std::vector<std::vector<std::string>>& phrases,
   out.samples.resize(produced);
   const double engine_rate = capture.rate;
 
-  // Word starts from the word events, in text order; ends where the next word (or a pause)
-  // begins. Phones belong to the word whose span holds them.
-  std::size_t next_word = 0;
-  int current_word = -1;
+  // Each phone belongs to the word at its own text position (espeak-ng's word events can
+  // run a word ahead of the phones, so their times are not used); a word lasts from its first
+  // phone to the end of its last, and the pause after it is not part of it.
+  auto word_at = [&](int text_position) -> int {
+    auto after = std::upper_bound(word_offsets.begin(), word_offsets.end(), text_position);
+    return after == word_offsets.begin() ? -1 : static_cast<int>(after - word_offsets.begin()) - 1;
+  };
   for (const Capture::Event& e : capture.events) {
     double t = e.sample / engine_rate;
     if (!out.phones.empty() && out.phones.back().end_s == 0) out.phones.back().end_s = t;  // any event ends the open phone
-    if (e.word) {
-      while (next_word < word_offsets.size() && word_offsets[next_word] < e.text_position) ++next_word;
-      if (next_word >= out.words.size()) continue;
-      current_word = static_cast<int>(next_word);
-      out.words[next_word].start_s = t;
-      ++next_word;
-    } else if (current_word >= 0) {
-      if (is_pause(e.phone)) continue;
-      out.phones.push_back({e.phone, t, 0, current_word});
-    }
+    if (e.word || is_pause(e.phone)) continue;
+    int word = word_at(e.text_position);
+    if (word < 0) continue;
+    out.phones.push_back({e.phone, t, 0, word});
   }
   double end = out.duration_s();
   if (!out.phones.empty() && out.phones.back().end_s == 0) out.phones.back().end_s = end;
-  // A word ends with its last phone (the pause after it is not part of it), or where the next
-  // word begins if espeak-ng reported no phone for it.
+  std::vector<bool> heard(out.words.size(), false);
+  for (const SpokenPhone& p : out.phones) {
+    SpokenWord& w = out.words[static_cast<std::size_t>(p.word)];
+    if (!heard[static_cast<std::size_t>(p.word)]) w.start_s = p.start_s;
+    heard[static_cast<std::size_t>(p.word)] = true;
+    w.end_s = p.end_s;
+  }
   for (std::size_t w = 0; w < out.words.size(); ++w) {
-    double end_of_phones = out.words[w].start_s;
-    for (const SpokenPhone& p : out.phones) {
-      if (p.word == static_cast<int>(w)) end_of_phones = std::max(end_of_phones, p.end_s);
-    }
-    double next_start = w + 1 < out.words.size() ? out.words[w + 1].start_s : end;
-    out.words[w].end_s = std::min(end_of_phones > out.words[w].start_s ? end_of_phones : next_start, next_start);
+    if (heard[w]) continue;
+    // No phone of its own (espeak-ng merged it into a neighbour): an empty span where it is.
+    double at = w > 0 ? out.words[w - 1].end_s : 0;
+    out.words[w].start_s = out.words[w].end_s = at;
   }
   for (SpokenPhrase& p : out.phrases) {
     p.start_s = out.words[static_cast<std::size_t>(p.first_word)].start_s;

@@ -43,7 +43,12 @@ swh_add_test(ingest_tests LIBS swh_ingest SOURCES
   ingest/probe_test.cpp
   ingest/video_test.cpp
 )
-swh_add_test(align_tests LIBS swh_align SOURCES align/script_words_test.cpp)
+swh_add_test(align_tests LIBS swh_align swh_ingest swh_simulate nlohmann_json::nlohmann_json SOURCES
+  align/aligner_test.cpp
+  align/normalise_test.cpp
+  align/script_words_test.cpp
+  align/textgrid_test.cpp
+)
 swh_add_test(prosody_tests LIBS swh_prosody SOURCES prosody/zero_phase_filter_test.cpp)
 swh_add_test(db_tests LIBS swh_db SQLite::SQLite3 SOURCES db/catalog_test.cpp db/sqlite_test.cpp)
 # Linked against swh_synth alone, so that its link-closure test sees what a game would load.

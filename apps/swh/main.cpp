@@ -68,6 +68,7 @@ int main(int argc, char** argv) {
   swh::cli::add_probe_command(app, options);
   swh::cli::add_simulate_command(app, options);
   swh::cli::add_store_commands(app, options);
+  swh::cli::add_align_command(app, options);
 
   try {
     app.parse(argc, argv);

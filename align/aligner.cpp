@@ -1,0 +1,353 @@
+// pocketsphinx forced alignment: word pass, phone pass, free phone loop.
+#include "align/aligner.hpp"
+
+#include <pocketsphinx.h>
+#include <soxr.h>
+#include <sphinxbase/ckd_alloc.h>
+#include <sphinxbase/err.h>
+#include <sphinxbase/fsg_model.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <set>
+
+#include "align/pronouncer.hpp"
+#include "core/error.hpp"
+
+namespace swh::align {
+namespace {
+
+constexpr int kRate = 16000;
+constexpr double kFrame_s = 0.01;  // pocketsphinx's -frate 100
+
+// The context-independent phones of the en-us model, each added as a one-phone "word" for the
+// phone pass.
+const char* const kPhones[] = {"AA", "AE", "AH", "AO", "AW", "AY", "B",  "CH", "D",  "DH",
+                               "EH", "ER", "EY", "F",  "G",  "HH", "IH", "IY", "JH", "K",
+                               "L",  "M",  "N",  "NG", "OW", "OY", "P",  "R",  "S",  "SH",
+                               "T",  "TH", "UH", "UW", "V",  "W",  "Y",  "Z",  "ZH"};
+
+const std::pair<const char*, const char*> kReducedForms[] = {
+    {"your(3)", "Y ER"}, {"you(2)", "Y AH"}, {"and(3)", "AH N"}, {"them(3)", "AH M"}};
+
+std::string phone_word(const std::string& phone) {
+  std::string w = "ph_";
+  for (char c : phone) w += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return w;
+}
+
+struct Segment {
+  std::string word;
+  int first = 0, last = 0;  // frames, inclusive
+  int ascr = 0;
+};
+
+struct Decode {
+  bool matched = false;
+  int score = 0;
+  int frames = 0;
+  std::vector<Segment> segments;
+  long long acoustic() const {
+    long long sum = 0;
+    for (const Segment& s : segments) sum += s.ascr;
+    return sum;
+  }
+};
+
+// 16-bit samples with triangular dither of one step, from a fixed seed so that an alignment
+// repeats exactly: stretches of digital silence (exact zeros, as synthetic or gated audio has)
+// give the cepstra -inf energy, and the FSG search then loses its final state.
+std::vector<std::int16_t> to_int16(std::span<const float> x) {
+  std::vector<std::int16_t> out(x.size());
+  std::uint32_t state = 0x9e3779b9u;
+  auto uniform = [&] {
+    state ^= state << 13;
+    state ^= state >> 17;
+    state ^= state << 5;
+    return static_cast<double>(state) / 4294967296.0;
+  };
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    double v = std::clamp(static_cast<double>(x[i]), -1.0, 1.0) * 32766.0 + (uniform() - uniform());
+    out[i] = static_cast<std::int16_t>(std::lround(std::clamp(v, -32768.0, 32767.0)));
+  }
+  return out;
+}
+
+std::vector<std::string> split_phones(const std::string& text) {
+  std::vector<std::string> phones;
+  std::string piece;
+  for (char c : text) {
+    if (c == ' ') {
+      if (!piece.empty()) phones.push_back(piece);
+      piece.clear();
+    } else {
+      piece += c;
+    }
+  }
+  if (!piece.empty()) phones.push_back(piece);
+  return phones;
+}
+
+}  // namespace
+
+std::vector<float> resample_to_16k(std::span<const float> samples, int sample_rate) {
+  if (sample_rate == kRate) return std::vector<float>(samples.begin(), samples.end());
+  if (sample_rate <= 0) throw Error(Errc::invalid_argument, "the audio has no sample rate");
+  std::vector<float> out(static_cast<std::size_t>(std::ceil(static_cast<double>(samples.size()) * kRate / sample_rate)) + 16);
+  std::size_t done = 0;
+  soxr_io_spec_t io = soxr_io_spec(SOXR_FLOAT32_I, SOXR_FLOAT32_I);
+  soxr_quality_spec_t quality = soxr_quality_spec(SOXR_HQ, 0);
+  soxr_error_t error = soxr_oneshot(sample_rate, kRate, 1, samples.data(), samples.size(), nullptr, out.data(),
+                                    out.size(), &done, &io, &quality, nullptr);
+  if (error) throw Error(Errc::invalid_argument, std::string("resampling to 16 kHz failed: ") + error);
+  out.resize(done);
+  return out;
+}
+
+struct Aligner::Decoder {
+  cmd_ln_t* config = nullptr;
+  ps_decoder_t* ps = nullptr;
+  std::vector<std::string> generated;  // by espeak-ng in this call
+
+  ~Decoder() {
+    if (ps) ps_free(ps);
+    if (config) cmd_ln_free_r(config);
+  }
+
+  std::string lookup(const std::string& word) {
+    char* phones = ps_lookup_word(ps, word.c_str());
+    if (!phones) return "";
+    std::string out(phones);
+    ckd_free(phones);
+    return out;
+  }
+
+  // Every word in the dictionary, or pronounced by espeak-ng and added.
+  void ensure(const std::string& word) {
+    if (!lookup(word).empty()) return;
+    Pronunciation p = espeak_pronunciation(word);
+    if (ps_add_word(ps, word.c_str(), p.phones.c_str(), TRUE) < 0) {
+      ErrorPosition where;
+      where.source = word;
+      throw Error(Errc::unsupported, "pocketsphinx refused the pronunciation \"" + p.phones + "\" of \"" + word + "\"", where,
+                  "spell the word as it is said");
+    }
+    generated.push_back(word + ": " + p.phones);
+  }
+
+  // A chain of words with an optional pause (<sil>) before the first and after the words
+  // listed (`pause_after[i]`; empty: after every word), as a self-loop on the state between.
+  void set_chain(const char* name, const std::vector<std::string>& words, double pause_probability,
+                 std::vector<bool> pause_after = {}) {
+    const float lw = cmd_ln_float32_r(ps_get_config(ps), "-lw");
+    const int n = static_cast<int>(words.size());
+    if (pause_after.empty()) pause_after.assign(words.size(), true);
+    fsg_model_t* fsg = fsg_model_init(name, ps_get_logmath(ps), lw, n + 1);
+    fsg->start_state = 0;
+    fsg->final_state = n;
+    for (int i = 0; i < n; ++i)
+      fsg_model_trans_add(fsg, i, i + 1, 0, fsg_model_word_add(fsg, words[static_cast<std::size_t>(i)].c_str()));
+    const float p = static_cast<float>(pause_probability);
+    fsg_model_add_silence(fsg, "<sil>", 0, p);
+    for (int i = 0; i < n; ++i)
+      if (pause_after[static_cast<std::size_t>(i)]) fsg_model_add_silence(fsg, "<sil>", i + 1, p);
+    int rc = ps_set_fsg(ps, name, fsg);
+    fsg_model_free(fsg);
+    if (rc < 0) throw Error(Errc::unsupported, std::string("pocketsphinx could not build the ") + name + " grammar");
+  }
+
+  Decode run(const std::vector<std::int16_t>& audio, const char* search) {
+    ps_set_search(ps, search);
+    Decode d;
+    // The whole utterance at once, so that cepstral mean normalisation sees all of it.
+    ps_start_utt(ps);
+    ps_process_raw(ps, audio.data(), audio.size(), FALSE, TRUE);
+    ps_end_utt(ps);
+    int32 score = 0;
+    const char* hyp = ps_get_hyp(ps, &score);
+    d.matched = hyp != nullptr;
+    d.score = score;
+    d.frames = ps_get_n_frames(ps);
+    for (ps_seg_t* s = ps_seg_iter(ps); s; s = ps_seg_next(s)) {
+      Segment seg;
+      seg.word = ps_seg_word(s);
+      ps_seg_frames(s, &seg.first, &seg.last);
+      int32 ascr = 0, lscr = 0, lback = 0;
+      ps_seg_prob(s, &ascr, &lscr, &lback);
+      seg.ascr = ascr;
+      d.segments.push_back(std::move(seg));
+    }
+    return d;
+  }
+};
+
+Aligner::Aligner(const AlignerModel& model) : decoder_(std::make_unique<Decoder>()) {
+  for (const std::string& path : {model.acoustic_model, model.dictionary}) {
+    if (!std::filesystem::exists(path)) {
+      ErrorPosition where;
+      where.source = path;
+      throw Error(Errc::not_found, "the speech model is missing", where, "install pocketsphinx-en-us (scripts/bootstrap does)");
+    }
+  }
+  err_set_logfp(nullptr);
+  // -remove_silence no: its voice activity detection drops frames and shifts every time.
+  // -bestpath no: the Viterbi backtrace, not a lattice's best path. -fsgusefiller no: no
+  // [NOISE] loops; pauses are the grammar's own. -compallsen yes: every senone scored in
+  // every frame, so that the forced and the free-loop scores are comparable. -allphone_ci
+  // yes: the free loop over context-independent phones, ten times faster than over triphones.
+  std::vector<std::string> settings = {"-hmm", model.acoustic_model, "-dict", model.dictionary, "-samprate", "16000",
+                                       "-remove_silence", "no", "-bestpath", "no", "-fsgusefiller", "no",
+                                       "-compallsen", "yes", "-allphone_ci", "yes", "-logfn", "/dev/null"};
+  std::vector<char*> argv;
+  for (std::string& s : settings) argv.push_back(s.data());
+  decoder_->config = cmd_ln_parse_r(nullptr, ps_args(), static_cast<int32>(argv.size()), argv.data(), TRUE);
+  if (decoder_->config) decoder_->ps = ps_init(decoder_->config);
+  if (!decoder_->ps) {
+    ErrorPosition where;
+    where.source = model.acoustic_model;
+    throw Error(Errc::unsupported, "pocketsphinx could not load the model", where, "reinstall pocketsphinx-en-us");
+  }
+  // Reduced forms of function words that read speech uses and CMUdict lacks ("had your" said
+  // as "hadjer"): alternates, so that the search picks whichever was said.
+  for (const auto& [variant, phones] : kReducedForms) {
+    if (decoder_->lookup(variant).empty()) ps_add_word(decoder_->ps, variant, phones, FALSE);
+  }
+  const std::size_t count = std::size(kPhones);
+  for (std::size_t i = 0; i < count; ++i)
+    ps_add_word(decoder_->ps, phone_word(kPhones[i]).c_str(), kPhones[i], i + 1 == count ? TRUE : FALSE);
+  if (ps_set_allphone(decoder_->ps, "loop", nullptr) < 0) {
+    throw Error(Errc::unsupported, "pocketsphinx could not build its phone loop");
+  }
+}
+
+Aligner::~Aligner() = default;
+
+std::string Aligner::pronunciation(const std::string& word) {
+  decoder_->generated.clear();
+  decoder_->ensure(word);
+  return decoder_->lookup(word);
+}
+
+double Aligner::fit(std::span<const float> samples, int sample_rate, const std::vector<std::string>& words) {
+  if (words.empty() || samples.empty()) throw Error(Errc::invalid_argument, "nothing to fit: no words or no audio");
+  for (const std::string& w : words) decoder_->ensure(w);
+  decoder_->set_chain("words", words, AlignOptions{}.pause_probability);
+  Decode d = decoder_->run(to_int16(resample_to_16k(samples, sample_rate)), "words");
+  if (!d.matched || d.frames == 0) return -1e9;
+  return static_cast<double>(d.acoustic()) / d.frames;
+}
+
+Alignment Aligner::align(std::span<const float> samples, int sample_rate, const std::vector<std::string>& words,
+                         const AlignOptions& options) {
+  if (words.empty()) throw Error(Errc::invalid_argument, "there are no words to align");
+  if (samples.empty()) throw Error(Errc::invalid_argument, "there is no audio to align");
+  Decoder& d = *decoder_;
+  d.generated.clear();
+  for (const std::string& w : words) d.ensure(w);
+  const std::vector<std::int16_t> audio = to_int16(resample_to_16k(samples, sample_rate));
+
+  d.set_chain("words", words, options.pause_probability);
+  Decode pass = d.run(audio, "words");
+  if (!pass.matched) {
+    throw Error(Errc::format_error, "the speech could not be fitted to the words at all", {},
+                "check that the take holds this line, or align it against the right text");
+  }
+  Alignment out;
+  out.frames = pass.frames;
+  out.duration_s = static_cast<double>(audio.size()) / kRate;
+  out.generated = d.generated;
+  std::vector<int> word_ascr;
+  for (const Segment& s : pass.segments) {
+    if (s.word == "<sil>" || s.word == "(NULL)") continue;
+    AlignedWord w;
+    w.variant = s.word;
+    w.token = s.word.substr(0, s.word.find('('));
+    w.pronunciation = d.lookup(s.word);
+    w.start_s = s.first * kFrame_s;
+    w.end_s = (s.last + 1) * kFrame_s;
+    word_ascr.push_back(s.ascr);
+    out.words.push_back(std::move(w));
+  }
+  if (out.words.size() != words.size()) {
+    throw Error(Errc::format_error,
+                "the alignment found " + std::to_string(out.words.size()) + " of the " + std::to_string(words.size()) + " words",
+                {}, "check the text against the recording");
+  }
+  out.score = pass.frames > 0 ? static_cast<double>(pass.acoustic()) / pass.frames : 0;
+
+  if (options.phones) {
+    // One phone per "word", pauses allowed only between the words of the first pass.
+    std::vector<std::string> phones;
+    std::vector<int> word_of_phone;
+    std::vector<bool> ends_word;
+    for (std::size_t i = 0; i < out.words.size(); ++i) {
+      for (const std::string& p : split_phones(out.words[i].pronunciation)) {
+        phones.push_back(phone_word(p));
+        word_of_phone.push_back(static_cast<int>(i));
+        ends_word.push_back(false);
+      }
+      if (!ends_word.empty()) ends_word.back() = true;
+    }
+    d.set_chain("phones", phones, options.pause_probability, ends_word);
+    Decode phone_pass = d.run(audio, "phones");
+    std::size_t k = 0;
+    for (const Segment& s : phone_pass.segments) {
+      if (!s.word.starts_with("ph_") || k >= phones.size()) continue;
+      AlignedWord& w = out.words[static_cast<std::size_t>(word_of_phone[k])];
+      std::string phone = s.word.substr(3);
+      for (char& c : phone) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+      // Kept inside the word the first pass placed, and in order.
+      double start = std::clamp(s.first * kFrame_s, w.start_s, w.end_s);
+      double end = std::clamp((s.last + 1) * kFrame_s, start, w.end_s);
+      if (!w.phones.empty()) start = std::max(start, w.phones.back().end_s);
+      w.phones.push_back({phone, start, std::max(start, end)});
+      ++k;
+    }
+    for (AlignedWord& w : out.words) {
+      if (w.phones.empty()) continue;
+      w.phones.front().start_s = w.start_s;
+      w.phones.back().end_s = w.end_s;
+    }
+  }
+
+  if (options.check) {
+    Decode loop = d.run(audio, "loop");
+    if (loop.matched && loop.frames > 0) {
+      out.loop_score = static_cast<double>(loop.score) / loop.frames;
+      out.mismatch = out.loop_score - out.score;
+      out.suspect = out.mismatch > options.suspect_mismatch;
+      // Each word against the loop's phones over the same frames.
+      std::vector<std::pair<double, std::size_t>> worst;
+      for (std::size_t i = 0; i < out.words.size(); ++i) {
+        const int first = static_cast<int>(std::lround(out.words[i].start_s / kFrame_s));
+        const int last = static_cast<int>(std::lround(out.words[i].end_s / kFrame_s)) - 1;
+        double loop_ascr = 0;
+        for (const Segment& s : loop.segments) {
+          int overlap = std::min(last, s.last) - std::max(first, s.first) + 1;
+          if (overlap > 0) loop_ascr += static_cast<double>(s.ascr) * overlap / (s.last - s.first + 1);
+        }
+        const int frames = std::max(1, last - first + 1);
+        out.words[i].mismatch = (loop_ascr - word_ascr[i]) / frames;
+        worst.push_back({out.words[i].mismatch, i});
+      }
+      std::sort(worst.begin(), worst.end(), std::greater<>());
+      // A misread word stands out against the take's own typical word, whatever the voice.
+      std::vector<double> values;
+      for (const AlignedWord& w : out.words) values.push_back(w.mismatch);
+      std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2), values.end());
+      const double typical = values[values.size() / 2];
+      for (const auto& [m, i] : worst) {
+        // Below 120 ms a word's own score is too noisy to accuse it alone.
+        const bool long_enough = out.words[i].end_s - out.words[i].start_s >= 0.12;
+        if (long_enough && m - typical > options.suspect_word_excess && out.suspect_words.size() < 3) out.suspect_words.push_back(i);
+      }
+      if (out.suspect && out.suspect_words.empty() && !worst.empty()) out.suspect_words.push_back(worst.front().second);
+      out.suspect = out.suspect || !out.suspect_words.empty();
+    }
+  }
+  return out;
+}
+
+}  // namespace swh::align

@@ -1,0 +1,103 @@
+// Forced alignment of speech to its text with pocketsphinx (Debian's pocketsphinx 5prealpha,
+// the en-us acoustic model and CMU dictionary): the words as a finite-state grammar with an
+// optional pause between any two, alternate pronunciations, `-remove_silence no` (its voice
+// activity detection drops frames and shifts every time), the audio resampled to 16 kHz by
+// soxr. Phone times come from a second pass over the chosen pronunciations with one phone per
+// "word". A free phone-loop decode of the same audio gives the score the best phones would
+// have: how far the forced score falls below it tells speech that is not the text. Words the
+// dictionary lacks are pronounced by espeak-ng and reported. Long takes are aligned piecewise
+// between pauses so that an error cannot drift.
+//
+//   Aligner aligner;                       // loads the model once (about half a second)
+//   Alignment a = aligner.align(samples, 48000, {"she", "had", "your", "dark", "suit"});
+//   a.words[1].start_s                     // seconds from the first sample
+#pragma once
+
+#include <cstddef>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace swh::align {
+
+// Written into every stored alignment, so that results of another aligner are told apart.
+inline constexpr const char* kAlignerVersion = "swh-align 1 (pocketsphinx 5prealpha, en-us, soxr HQ)";
+
+struct AlignerModel {
+  std::string acoustic_model = "/usr/share/pocketsphinx/model/en-us/en-us";
+  std::string dictionary = "/usr/share/pocketsphinx/model/en-us/cmudict-en-us.dict";
+};
+
+struct AlignOptions {
+  double pause_probability = 0.1;  // of a pause between two words
+  bool phones = true;              // the phone pass
+  bool check = true;               // the free phone-loop pass (mismatch and suspect words)
+  // Mean shortfall of the forced score below the free loop's, per 10 ms frame in pocketsphinx
+  // log units (1.0001 base, >> 10), above which the speech is taken not to be the text: read
+  // speech that matches falls 5–15 below, a wrong line 40 and more.
+  double suspect_mismatch = 25;
+  // A word whose own mismatch exceeds the take's median word by more than this is taken to be
+  // misread (a substituted word scores 50–80 above; synthetic voices spread to 35).
+  double suspect_word_excess = 40;
+  // Takes longer than this are aligned piecewise between pauses.
+  double piece_s = 40;
+};
+
+struct AlignedPhone {
+  std::string phone;  // CMU phone
+  double start_s = 0, end_s = 0;
+};
+
+struct AlignedWord {
+  std::string token;          // as given
+  std::string variant;        // the dictionary entry the decoder chose: "was(2)"
+  std::string pronunciation;  // its CMU phones
+  double start_s = 0, end_s = 0;
+  double mismatch = 0;        // as Alignment::mismatch, over this word's frames
+  std::vector<AlignedPhone> phones;
+};
+
+struct Alignment {
+  std::vector<AlignedWord> words;
+  double duration_s = 0;
+  int frames = 0;
+  double score = 0;       // forced acoustic score per frame
+  double loop_score = 0;  // free phone-loop score per frame
+  double mismatch = 0;    // loop_score − score: ≥ 0, small when the speech is the text
+  bool suspect = false;   // mismatch above AlignOptions::suspect_mismatch, or a word misread
+  std::vector<std::size_t> suspect_words;  // indexes of the words most likely wrong, worst first
+  std::vector<std::string> generated;      // "word: PH ON ES" pronounced by espeak-ng
+  int pieces = 1;                          // parts a long take was aligned in
+};
+
+class Aligner {
+ public:
+  // Throws swh::Error (not_found: the model; unsupported: pocketsphinx refused it).
+  explicit Aligner(const AlignerModel& model = {});
+  ~Aligner();
+  Aligner(const Aligner&) = delete;
+  Aligner& operator=(const Aligner&) = delete;
+
+  // `samples`: mono at `sample_rate`; `words`: lower-case tokens (align/normalise.hpp spells
+  // out numbers). Throws swh::Error (invalid_argument: no words or no audio; format_error: the
+  // speech could not be fitted to the words at all).
+  Alignment align(std::span<const float> samples, int sample_rate, const std::vector<std::string>& words,
+                  const AlignOptions& options = {});
+
+  // The forced score per frame of the words over the audio, without phones or checks: for
+  // choosing which script line a take holds. Lower (more negative) fits worse.
+  double fit(std::span<const float> samples, int sample_rate, const std::vector<std::string>& words);
+
+  // The pronunciation the dictionary (or espeak-ng, then added) gives a word.
+  std::string pronunciation(const std::string& word);
+
+ private:
+  struct Decoder;
+  std::unique_ptr<Decoder> decoder_;
+};
+
+// Mono audio at any rate to 16 kHz (soxr, high quality, linear phase: no delay).
+std::vector<float> resample_to_16k(std::span<const float> samples, int sample_rate);
+
+}  // namespace swh::align

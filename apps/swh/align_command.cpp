@@ -1,0 +1,128 @@
+// `swh align FILE --text "..."`: forced alignment of one recording.
+#include <fstream>
+#include <iostream>
+
+#include "align/aligner.hpp"
+#include "align/evaluate.hpp"
+#include "align/normalise.hpp"
+#include "align/script_words.hpp"
+#include "align/textgrid.hpp"
+#include "apps/swh/cli.hpp"
+#include "core/file.hpp"
+#include "ingest/audio.hpp"
+
+namespace swh::cli {
+namespace {
+
+nlohmann::json alignment_json(const align::Alignment& a, const std::vector<align::AlignedToken>& tokens) {
+  nlohmann::json words = nlohmann::json::array();
+  for (std::size_t i = 0; i < a.words.size(); ++i) {
+    const align::AlignedWord& w = a.words[i];
+    nlohmann::json phones = nlohmann::json::array();
+    for (const align::AlignedPhone& p : w.phones) phones.push_back({{"phone", p.phone}, {"start_s", p.start_s}, {"end_s", p.end_s}});
+    words.push_back({{"word", w.token}, {"display", tokens[i].display}, {"variant", w.variant}, {"pronunciation", w.pronunciation},
+                     {"start_s", w.start_s}, {"end_s", w.end_s}, {"mismatch", w.mismatch}, {"phones", phones}});
+  }
+  nlohmann::json suspect = nlohmann::json::array();
+  for (std::size_t i : a.suspect_words) suspect.push_back(a.words[i].token);
+  return {{"aligner", align::kAlignerVersion}, {"duration_s", a.duration_s}, {"score", a.score},
+          {"loop_score", a.loop_score}, {"mismatch", a.mismatch}, {"suspect", a.suspect},
+          {"suspect_words", suspect}, {"generated_pronunciations", a.generated}, {"pieces", a.pieces},
+          {"words", words}};
+}
+
+nlohmann::json errors_json(const align::BoundaryErrors& e) {
+  return {{"words", e.words}, {"unmatched", e.unmatched}, {"boundaries", e.errors_s.size()},
+          {"within_10ms", e.within_10ms}, {"within_25ms", e.within_25ms}, {"within_50ms", e.within_50ms},
+          {"median_ms", e.median_ms}, {"mean_ms", e.mean_ms}};
+}
+
+void add_eval_command(CLI::App* align, GlobalOptions& options) {
+  struct Args {
+    std::vector<std::string> pairs;
+    std::string tier = "words";
+  };
+  auto args = std::make_shared<Args>();
+  CLI::App* cmd = align->add_subcommand("eval", "Compare alignments with gold boundaries");
+  cmd->add_option("pairs", args->pairs, "GOLD TEST pairs: TIMIT .wrd/.phn, .TextGrid or `swh align --json` files")->required();
+  cmd->add_option("--tier", args->tier, "the TextGrid tier compared")->capture_default_str();
+  cmd->add_flag("--json", options.json, "print the figures as JSON");
+  cmd->footer("Example:\n  swh align eval sa1.wrd sa1.TextGrid\n"
+              "Every start and end of a word is a boundary; words are paired by their texts.");
+  cmd->callback([args, &options] {
+    if (args->pairs.size() % 2 != 0) throw CLI::ValidationError("pairs", "give GOLD TEST pairs");
+    std::vector<align::BoundaryErrors> parts;
+    nlohmann::json each = nlohmann::json::array();
+    for (std::size_t i = 0; i < args->pairs.size(); i += 2) {
+      parts.push_back(align::compare_boundaries(align::read_labels(args->pairs[i], args->tier),
+                                                align::read_labels(args->pairs[i + 1], args->tier)));
+      nlohmann::json j = errors_json(parts.back());
+      j["gold"] = args->pairs[i];
+      j["test"] = args->pairs[i + 1];
+      each.push_back(j);
+    }
+    align::BoundaryErrors all = align::pool(parts);
+    if (options.json) {
+      print_json({{"pairs", each}, {"all", errors_json(all)}});
+    } else {
+      std::printf("%zu words, %zu boundaries (%zu words unmatched)\n", all.words, all.errors_s.size(), all.unmatched);
+      std::printf("within 10 ms %5.1f%%   25 ms %5.1f%%   50 ms %5.1f%%   median %.1f ms   mean %.1f ms\n",
+                  100 * all.within_10ms, 100 * all.within_25ms, 100 * all.within_50ms, all.median_ms, all.mean_ms);
+    }
+  });
+}
+
+}  // namespace
+
+void add_align_command(CLI::App& app, GlobalOptions& options) {
+  struct Args {
+    std::string file, text, text_file, textgrid;
+    int channel = 1;
+  };
+  auto args = std::make_shared<Args>();
+  CLI::App* cmd = app.add_subcommand("align", "Align speech to its text: word and phone times (pocketsphinx)");
+  cmd->add_option("file", args->file, "the recording (WAV, BWF, FLAC, AIFF; any rate)");
+  cmd->add_option("--text,-t", args->text, "what is said");
+  cmd->add_option("--text-file", args->text_file, "what is said, from a file");
+  cmd->add_option("--channel", args->channel, "the channel that holds the speech (1-based)")->capture_default_str();
+  cmd->add_option("--textgrid", args->textgrid, "also write a Praat TextGrid (words and phones tiers)");
+  cmd->add_flag("--json", options.json, "print the alignment as JSON");
+  cmd->footer("Examples:\n  swh align take.wav --text \"she had your dark suit in greasy wash water all year\"\n"
+              "  swh align take.wav --text-file line.txt --textgrid take.TextGrid --json\n"
+              "Numbers and abbreviations are spelled out; words the CMU dictionary lacks are pronounced\n"
+              "by espeak-ng and listed. Exit code 0; 1 when the speech does not fit the text at all;\n"
+              "5 when it fits but looks like other words (suspect).");
+  add_eval_command(cmd, options);
+  cmd->callback([args, cmd, &options] {
+    if (!cmd->get_subcommands().empty()) return;
+    if (args->file.empty()) throw CLI::ValidationError("file", "give the recording to align");
+    std::string text = args->text;
+    if (!args->text_file.empty()) text = read_file(args->text_file);
+    if (text.empty()) throw CLI::ValidationError("--text", "give the words with --text or --text-file");
+    std::vector<align::AlignedToken> tokens = align::alignment_tokens(text);
+    std::vector<std::string> words;
+    for (const align::AlignedToken& t : tokens) words.push_back(t.token);
+    std::vector<float> samples = ingest::read_audio_channel(args->file, args->channel - 1);
+    ingest::AudioInfo info = ingest::read_audio_info(args->file);
+    align::Aligner aligner;
+    align::Alignment a = aligner.align(samples, info.sample_rate, words);
+    if (!args->textgrid.empty()) {
+      write_file(args->textgrid, align::textgrid_text(align::alignment_textgrid(a, tokens)));
+    }
+    if (options.json) {
+      print_json(alignment_json(a, tokens));
+    } else {
+      for (std::size_t i = 0; i < a.words.size(); ++i) {
+        const align::AlignedWord& w = a.words[i];
+        std::printf("%8.3f %8.3f  %-16s %s\n", w.start_s, w.end_s, tokens[i].display.c_str(), w.pronunciation.c_str());
+      }
+      std::printf("fit: %.1f below the free phone loop per frame%s\n", a.mismatch,
+                  a.suspect ? " — SUSPECT: the speech may not be this text" : "");
+      for (std::size_t i : a.suspect_words) std::printf("  most likely wrong: %s at %.3f s\n", a.words[i].token.c_str(), a.words[i].start_s);
+      for (const std::string& g : a.generated) std::printf("  pronounced by espeak-ng: %s\n", g.c_str());
+    }
+    if (a.suspect) options.exit_code = exit_code_for(Errc::conflict);
+  });
+}
+
+}  // namespace swh::cli

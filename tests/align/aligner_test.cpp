@@ -1,0 +1,168 @@
+// Forced alignment on real speech: TIMIT's hand-labelled sentence, the pocketsphinx test
+// utterances, the simulator's espeak-ng takes against their exact phone times; misreadings
+// flagged; words missing from the dictionary pronounced by espeak-ng.
+#include "align/aligner.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "align/evaluate.hpp"
+#include "align/normalise.hpp"
+#include "align/pronouncer.hpp"
+#include "core/error.hpp"
+#include "core/file.hpp"
+#include "ingest/audio.hpp"
+#include "support/simulated_session.hpp"
+
+namespace swh::align {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kLibrivox = "/usr/share/pocketsphinx/test/data/librivox";
+
+Aligner& aligner() {
+  static Aligner shared;  // the model loads once per test program
+  return shared;
+}
+
+std::vector<std::string> tokens_of(const std::string& text) {
+  std::vector<std::string> words;
+  for (const AlignedToken& t : alignment_tokens(text)) words.push_back(t.token);
+  return words;
+}
+
+Alignment align_file(const std::string& path, const std::string& text, int channel = 0) {
+  ingest::AudioInfo info = ingest::read_audio_info(path);
+  return aligner().align(ingest::read_audio_channel(path, channel), info.sample_rate, tokens_of(text));
+}
+
+std::vector<TimedLabel> labels(const Alignment& a) {
+  std::vector<TimedLabel> out;
+  for (const AlignedWord& w : a.words) out.push_back({w.token, w.start_s, w.end_s});
+  return out;
+}
+
+std::map<std::string, std::string> librivox_transcripts() {
+  std::map<std::string, std::string> out;
+  std::istringstream in(read_file(kLibrivox + "/transcription"));
+  for (std::string line; std::getline(in, line);) {
+    std::size_t open = line.rfind('('), close = line.rfind(')');
+    std::string text = line.substr(0, open);
+    text = text.substr(text.find("<s>") + 3);
+    text = text.substr(0, text.find("</s>"));
+    out[line.substr(open + 1, close - open - 1)] = text;
+  }
+  return out;
+}
+
+TEST(Aligner, TimitSentenceAgainstHandLabels) {
+  const std::string dir = SWH_SHARED_FIXTURES "/speech/timit-fvmh0";
+  if (!fs::exists(dir)) GTEST_SKIP() << "../shared/fixtures is absent: skipped";
+  Alignment a = align_file(dir + "/sa1.wav", "She had your dark suit in greasy wash water all year.");
+  ASSERT_EQ(a.words.size(), 11u);
+  EXPECT_FALSE(a.suspect) << a.mismatch;
+  BoundaryErrors e = compare_boundaries(read_timit_labels(dir + "/sa1.wrd"), labels(a));
+  EXPECT_EQ(e.words, 11u);
+  // This sentence's figures (bench/align_bench.cpp reports them): 72.7% within 25 ms, median
+  // 6.9 ms; the reduced "your" (Y ER) is what brings "had your dark" within 10 ms.
+  EXPECT_GE(e.within_25ms, 0.7);
+  EXPECT_LE(e.median_ms, 15);
+  EXPECT_EQ(a.words[2].pronunciation, "Y ER");
+  // Every word has its phones, in order and inside it.
+  for (const AlignedWord& w : a.words) {
+    ASSERT_FALSE(w.phones.empty()) << w.token;
+    EXPECT_DOUBLE_EQ(w.phones.front().start_s, w.start_s);
+    EXPECT_DOUBLE_EQ(w.phones.back().end_s, w.end_s);
+    for (std::size_t i = 1; i < w.phones.size(); ++i) EXPECT_GE(w.phones[i].start_s, w.phones[i - 1].end_s - 1e-9);
+  }
+}
+
+TEST(Aligner, PocketsphinxTestUtterancesFitTheirTranscripts) {
+  if (!fs::exists(kLibrivox)) GTEST_SKIP() << "pocketsphinx-testdata is absent: skipped";
+  for (const auto& [id, text] : librivox_transcripts()) {
+    Alignment a = align_file(kLibrivox + "/" + id + ".wav", text);
+    EXPECT_EQ(a.words.size(), tokens_of(text).size()) << id;
+    EXPECT_FALSE(a.suspect) << id << ": mismatch " << a.mismatch;
+    EXPECT_LT(a.mismatch, 10) << id;
+    EXPECT_GT(a.words.front().start_s, 0.05) << id << ": the leading pause is not a word";
+  }
+}
+
+TEST(Aligner, MisreadingsAreFlaggedWithTheWord) {
+  if (!fs::exists(kLibrivox)) GTEST_SKIP() << "pocketsphinx-testdata is absent: skipped";
+  const std::string file = kLibrivox + "/sense_and_sensibility_01_austen_64kb-0880.wav";
+  Alignment right = align_file(file, "he was not an ill disposed young man");
+  EXPECT_FALSE(right.suspect);
+  Alignment one_word = align_file(file, "he was not an ill disposed old man");
+  ASSERT_TRUE(one_word.suspect);
+  ASSERT_FALSE(one_word.suspect_words.empty());
+  EXPECT_EQ(one_word.words[one_word.suspect_words.front()].token, "old");
+  // Another utterance's text altogether: refused or flagged, never taken.
+  try {
+    Alignment other = align_file(file, "ten of clubs");
+    EXPECT_TRUE(other.suspect) << other.mismatch;
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), Errc::format_error);
+  }
+}
+
+TEST(Aligner, SimulatedTakesAgainstTheirPhoneTimes) {
+  if (!swh::testing::skeleton_available()) GTEST_SKIP() << "assimp-testmodels is absent: skipped";
+  const std::string& session = swh::testing::simulated_session();
+  std::vector<BoundaryErrors> parts;
+  for (const auto& entry : fs::directory_iterator(session)) {
+    if (!entry.is_directory()) continue;
+    nlohmann::json truth = nlohmann::json::parse(read_file((entry.path() / "truth.json").string()));
+    std::string text;
+    std::vector<TimedLabel> gold;
+    for (const nlohmann::json& w : truth["words"]) {
+      text += w["text"].get<std::string>() + " ";
+      gold.push_back({w["text"], w["start_s"], w["end_s"]});
+    }
+    Alignment a = align_file((entry.path() / truth["streams"]["audio"]["file"].get<std::string>()).string(), text);
+    EXPECT_FALSE(a.suspect) << entry.path() << " mismatch " << a.mismatch;
+    parts.push_back(compare_boundaries(gold, labels(a)));
+  }
+  BoundaryErrors all = pool(parts);
+  ASSERT_GT(all.words, 30u);
+  EXPECT_EQ(all.unmatched, 0u);
+  // espeak-ng is far from the voices the model was trained on; see bench/align_bench.cpp.
+  EXPECT_GE(all.within_50ms, 0.7);
+  EXPECT_LE(all.median_ms, 30);
+}
+
+TEST(Aligner, UnknownWordsArePronouncedByEspeak) {
+  EXPECT_EQ(cmu_phones_of_espeak("'aI"), (std::vector<std::string>{"AY"}));
+  EXPECT_EQ(cmu_phones_of_espeak("A@"), (std::vector<std::string>{"AA", "R"}));
+  Pronunciation p = espeak_pronunciation("blorptastic");
+  EXPECT_EQ(p.phones.substr(0, 4), "B L ");
+  EXPECT_TRUE(p.unmapped.empty()) << p.espeak;
+  // The aligner adds it to the dictionary and reports it.
+  EXPECT_EQ(aligner().pronunciation("blorptastic"), p.phones);
+  EXPECT_EQ(aligner().pronunciation("hello"), "HH AH L OW");
+}
+
+TEST(Aligner, RefusesEmptyInput) {
+  std::vector<float> silence(16000, 0.0f);
+  EXPECT_THROW(aligner().align(silence, 16000, {}), Error);
+  EXPECT_THROW(aligner().align({}, 16000, {"hello"}), Error);
+}
+
+TEST(Aligner, ResamplesWithoutDelay) {
+  // A click at 0.5 s at 48 kHz stays at 0.5 s at 16 kHz.
+  std::vector<float> x(48000, 0.0f);
+  x[24000] = 1.0f;
+  std::vector<float> y = resample_to_16k(x, 48000);
+  EXPECT_NEAR(static_cast<double>(y.size()), 16000, 2);
+  std::size_t peak = static_cast<std::size_t>(std::max_element(y.begin(), y.end()) - y.begin());
+  EXPECT_NEAR(static_cast<double>(peak), 8000, 1);
+}
+
+}  // namespace
+}  // namespace swh::align
