@@ -17,7 +17,8 @@ swh_add_library(swh_align SOURCES
   normalise.cpp
   pronouncer.cpp
   script_words.cpp
+  session_alignment.cpp
   textgrid.cpp
-  PUBLIC_DEPS swh_core
-  PRIVATE_DEPS nlohmann_json::nlohmann_json swh_pocketsphinx PkgConfig::SOXR ${ESPEAK_NG}
+  PUBLIC_DEPS swh_core swh_ingest
+  PRIVATE_DEPS swh_author nlohmann_json::nlohmann_json swh_pocketsphinx PkgConfig::SOXR ${ESPEAK_NG}
 )

@@ -183,7 +183,47 @@ struct Aligner::Decoder {
   }
 };
 
-Aligner::Aligner(const AlignerModel& model) : decoder_(std::make_unique<Decoder>()) {
+// -remove_silence no: its voice activity detection drops frames and shifts every time.
+// -bestpath no: the Viterbi backtrace, not a lattice's best path. -fsgusefiller no: no [NOISE]
+// loops; pauses are the grammar's own. -compallsen yes: every senone scored in every frame, so
+// that the forced and the free-loop scores are comparable. -allphone_ci yes: the free loop over
+// context-independent phones, ten times faster than over triphones. -topn 2 Gaussians per
+// codebook (the model's default is 4) halves the time; the careful decoder, used for the rare
+// utterance the fast one cannot fit, keeps 4 and wider beams.
+std::unique_ptr<Aligner::Decoder> Aligner::make_decoder(bool careful) const {
+  auto decoder = std::make_unique<Decoder>();
+  std::vector<std::string> settings = {"-hmm", model_.acoustic_model, "-dict", model_.dictionary, "-samprate", "16000",
+                                       "-remove_silence", "no", "-bestpath", "no", "-fsgusefiller", "no",
+                                       "-compallsen", "yes", "-allphone_ci", "yes", "-logfn", "/dev/null"};
+  if (careful) {
+    settings.insert(settings.end(), {"-beam", "1e-80", "-pbeam", "1e-80", "-wbeam", "1e-60"});
+  } else {
+    settings.insert(settings.end(), {"-topn", "2"});
+  }
+  std::vector<char*> argv;
+  for (std::string& s : settings) argv.push_back(s.data());
+  decoder->config = cmd_ln_parse_r(nullptr, ps_args(), static_cast<int32>(argv.size()), argv.data(), TRUE);
+  if (decoder->config) decoder->ps = ps_init(decoder->config);
+  if (!decoder->ps) {
+    ErrorPosition where;
+    where.source = model_.acoustic_model;
+    throw Error(Errc::unsupported, "pocketsphinx could not load the model", where, "reinstall pocketsphinx-en-us");
+  }
+  // Reduced forms of function words that read speech uses and CMUdict lacks ("had your" said
+  // as "hadjer"): alternates, so that the search picks whichever was said.
+  for (const auto& [variant, phones] : kReducedForms) {
+    if (decoder->lookup(variant).empty()) ps_add_word(decoder->ps, variant, phones, FALSE);
+  }
+  const std::size_t count = std::size(kPhones);
+  for (std::size_t i = 0; i < count; ++i)
+    ps_add_word(decoder->ps, phone_word(kPhones[i]).c_str(), kPhones[i], i + 1 == count ? TRUE : FALSE);
+  if (ps_set_allphone(decoder->ps, "loop", nullptr) < 0) {
+    throw Error(Errc::unsupported, "pocketsphinx could not build its phone loop");
+  }
+  return decoder;
+}
+
+Aligner::Aligner(const AlignerModel& model) : model_(model) {
   for (const std::string& path : {model.acoustic_model, model.dictionary}) {
     if (!std::filesystem::exists(path)) {
       ErrorPosition where;
@@ -192,34 +232,7 @@ Aligner::Aligner(const AlignerModel& model) : decoder_(std::make_unique<Decoder>
     }
   }
   err_set_logfp(nullptr);
-  // -remove_silence no: its voice activity detection drops frames and shifts every time.
-  // -bestpath no: the Viterbi backtrace, not a lattice's best path. -fsgusefiller no: no
-  // [NOISE] loops; pauses are the grammar's own. -compallsen yes: every senone scored in
-  // every frame, so that the forced and the free-loop scores are comparable. -allphone_ci
-  // yes: the free loop over context-independent phones, ten times faster than over triphones.
-  std::vector<std::string> settings = {"-hmm", model.acoustic_model, "-dict", model.dictionary, "-samprate", "16000",
-                                       "-remove_silence", "no", "-bestpath", "no", "-fsgusefiller", "no",
-                                       "-compallsen", "yes", "-allphone_ci", "yes", "-logfn", "/dev/null"};
-  std::vector<char*> argv;
-  for (std::string& s : settings) argv.push_back(s.data());
-  decoder_->config = cmd_ln_parse_r(nullptr, ps_args(), static_cast<int32>(argv.size()), argv.data(), TRUE);
-  if (decoder_->config) decoder_->ps = ps_init(decoder_->config);
-  if (!decoder_->ps) {
-    ErrorPosition where;
-    where.source = model.acoustic_model;
-    throw Error(Errc::unsupported, "pocketsphinx could not load the model", where, "reinstall pocketsphinx-en-us");
-  }
-  // Reduced forms of function words that read speech uses and CMUdict lacks ("had your" said
-  // as "hadjer"): alternates, so that the search picks whichever was said.
-  for (const auto& [variant, phones] : kReducedForms) {
-    if (decoder_->lookup(variant).empty()) ps_add_word(decoder_->ps, variant, phones, FALSE);
-  }
-  const std::size_t count = std::size(kPhones);
-  for (std::size_t i = 0; i < count; ++i)
-    ps_add_word(decoder_->ps, phone_word(kPhones[i]).c_str(), kPhones[i], i + 1 == count ? TRUE : FALSE);
-  if (ps_set_allphone(decoder_->ps, "loop", nullptr) < 0) {
-    throw Error(Errc::unsupported, "pocketsphinx could not build its phone loop");
-  }
+  decoder_ = make_decoder(false);
 }
 
 Aligner::~Aligner() = default;
@@ -243,13 +256,21 @@ Alignment Aligner::align(std::span<const float> samples, int sample_rate, const 
                          const AlignOptions& options) {
   if (words.empty()) throw Error(Errc::invalid_argument, "there are no words to align");
   if (samples.empty()) throw Error(Errc::invalid_argument, "there is no audio to align");
-  Decoder& d = *decoder_;
-  d.generated.clear();
-  for (const std::string& w : words) d.ensure(w);
   const std::vector<std::int16_t> audio = to_int16(resample_to_16k(samples, sample_rate));
-
-  d.set_chain("words", words, options.pause_probability);
-  Decode pass = d.run(audio, "words");
+  Decoder* chosen = decoder_.get();
+  auto word_pass = [&](Decoder& d) {
+    d.generated.clear();
+    for (const std::string& w : words) d.ensure(w);
+    d.set_chain("words", words, options.pause_probability);
+    return d.run(audio, "words");
+  };
+  Decode pass = word_pass(*chosen);
+  if (!pass.matched) {
+    if (!careful_) careful_ = make_decoder(true);
+    chosen = careful_.get();
+    pass = word_pass(*chosen);
+  }
+  Decoder& d = *chosen;
   if (!pass.matched) {
     throw Error(Errc::format_error, "the speech could not be fitted to the words at all", {},
                 "check that the take holds this line, or align it against the right text");
@@ -290,8 +311,15 @@ Alignment Aligner::align(std::span<const float> samples, int sample_rate, const 
       }
       if (!ends_word.empty()) ends_word.back() = true;
     }
-    d.set_chain("phones", phones, options.pause_probability, ends_word);
-    Decode phone_pass = d.run(audio, "phones");
+    auto phone_pass_with = [&](Decoder& decoder) {
+      decoder.set_chain("phones", phones, options.pause_probability, ends_word);
+      return decoder.run(audio, "phones");
+    };
+    Decode phone_pass = phone_pass_with(d);
+    if (!phone_pass.matched && &d == decoder_.get()) {
+      if (!careful_) careful_ = make_decoder(true);
+      phone_pass = phone_pass_with(*careful_);
+    }
     std::size_t k = 0;
     for (const Segment& s : phone_pass.segments) {
       if (!s.word.starts_with("ph_") || k >= phones.size()) continue;

@@ -38,8 +38,9 @@ struct AlignOptions {
   // speech that matches falls 5–15 below, a wrong line 40 and more.
   double suspect_mismatch = 25;
   // A word whose own mismatch exceeds the take's median word by more than this is taken to be
-  // misread (a substituted word scores 50–80 above; synthetic voices spread to 35).
-  double suspect_word_excess = 40;
+  // misread (a substituted word in read speech scores 70–80 above, a correct one under 25;
+  // espeak-ng's synthetic voice spreads up to 60).
+  double suspect_word_excess = 60;
   // Takes longer than this are aligned piecewise between pauses.
   double piece_s = 40;
 };
@@ -94,7 +95,10 @@ class Aligner {
 
  private:
   struct Decoder;
-  std::unique_ptr<Decoder> decoder_;
+  std::unique_ptr<Decoder> make_decoder(bool careful) const;
+  AlignerModel model_;
+  std::unique_ptr<Decoder> decoder_;  // fast
+  std::unique_ptr<Decoder> careful_;  // made on first need
 };
 
 // Mono audio at any rate to 16 kHz (soxr, high quality, linear phase: no delay).

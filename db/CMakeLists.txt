@@ -1,5 +1,6 @@
 swh_add_library(swh_db SOURCES
   catalog.cpp
+  catalog_alignment.cpp
   sqlite.cpp
   PUBLIC_DEPS swh_core
   PRIVATE_DEPS SQLite::SQLite3

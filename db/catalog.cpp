@@ -120,6 +120,63 @@ CREATE TABLE source_files (
   sha256 TEXT NOT NULL REFERENCES objects(sha256)
 );
 )sql",
+    // 2: forced alignment (issue 7); script lines keep their network edges, sessions the
+    // options their script was written with.
+    R"sql(
+ALTER TABLE sessions ADD COLUMN renditions INTEGER NOT NULL DEFAULT 1;
+ALTER TABLE sessions ADD COLUMN seed INTEGER NOT NULL DEFAULT 1;
+ALTER TABLE script_lines ADD COLUMN edges TEXT NOT NULL DEFAULT '';
+CREATE TABLE alignments (
+  id INTEGER PRIMARY KEY,
+  take_id INTEGER NOT NULL REFERENCES takes(id),
+  stream_id INTEGER NOT NULL REFERENCES streams(id),
+  aligner TEXT NOT NULL,
+  text TEXT NOT NULL,
+  duration_s REAL NOT NULL,
+  score REAL NOT NULL,
+  loop_score REAL NOT NULL,
+  mismatch REAL NOT NULL,
+  suspect INTEGER NOT NULL CHECK (suspect IN (0, 1)),
+  suspect_words TEXT NOT NULL,
+  generated TEXT NOT NULL,
+  note TEXT NOT NULL,
+  created_at TEXT NOT NULL
+);
+CREATE INDEX alignments_by_take ON alignments(take_id);
+CREATE TABLE aligned_words (
+  alignment_id INTEGER NOT NULL REFERENCES alignments(id),
+  position INTEGER NOT NULL,
+  token TEXT NOT NULL,
+  display TEXT NOT NULL,
+  variant TEXT NOT NULL,
+  pronunciation TEXT NOT NULL,
+  start_s REAL NOT NULL,
+  end_s REAL NOT NULL,
+  mismatch REAL NOT NULL,
+  phrase INTEGER NOT NULL,
+  PRIMARY KEY (alignment_id, position)
+);
+CREATE TABLE aligned_phones (
+  alignment_id INTEGER NOT NULL REFERENCES alignments(id),
+  word INTEGER NOT NULL,
+  position INTEGER NOT NULL,
+  phone TEXT NOT NULL,
+  start_s REAL NOT NULL,
+  end_s REAL NOT NULL,
+  PRIMARY KEY (alignment_id, word, position)
+);
+CREATE TABLE aligned_phrases (
+  alignment_id INTEGER NOT NULL REFERENCES alignments(id),
+  position INTEGER NOT NULL,
+  edge_id TEXT NOT NULL,
+  text TEXT NOT NULL,
+  start_s REAL NOT NULL,
+  end_s REAL NOT NULL,
+  first_word INTEGER NOT NULL,
+  last_word INTEGER NOT NULL,
+  PRIMARY KEY (alignment_id, position)
+);
+)sql",
 };
 constexpr int kMigrationCount = static_cast<int>(std::size(kMigrations));
 static_assert(kMigrationCount == kCatalogSchemaVersion);
@@ -142,11 +199,13 @@ SessionRecord session_row(const Statement& row) {
   s.mocap_origin = row.column_text(8);
   s.drop_folder = row.column_text(9);
   s.created_at = row.column_text(10);
+  s.renditions = static_cast<int>(row.column_int(11));
+  s.seed = static_cast<std::uint64_t>(row.column_int(12));
   return s;
 }
 constexpr const char* kSessionColumns =
     "SELECT id, name, date, performer, grammar_path, grammar_sha256, script_sha256, timecode_rate, "
-    "mocap_origin, drop_folder, created_at FROM sessions ";
+    "mocap_origin, drop_folder, created_at, renditions, seed FROM sessions ";
 
 TakeRecord take_row(const Statement& row) {
   TakeRecord t;
@@ -236,18 +295,21 @@ std::int64_t Catalog::add_session(const SessionRecord& s,
                                   const std::vector<ScriptLineRecord>& lines) {
   Statement insert = db_.prepare(
       "INSERT INTO sessions (name, date, performer, grammar_path, grammar_sha256, script_sha256, "
-      "timecode_rate, mocap_origin, drop_folder, created_at) VALUES (?,?,?,?,?,?,?,?,?,?)");
+      "timecode_rate, mocap_origin, drop_folder, created_at, renditions, seed) "
+      "VALUES (?,?,?,?,?,?,?,?,?,?,?,?)");
   insert.bind(1, s.name).bind(2, s.date).bind(3, s.performer).bind(4, s.grammar_path);
   insert.bind(5, s.grammar_sha256).bind(6, s.script_sha256).bind(7, s.timecode_rate);
   insert.bind(8, s.mocap_origin)
       .bind(9, s.drop_folder)
-      .bind(10, s.created_at.empty() ? utc_now() : s.created_at);
+      .bind(10, s.created_at.empty() ? utc_now() : s.created_at)
+      .bind(11, static_cast<std::int64_t>(s.renditions))
+      .bind(12, static_cast<std::int64_t>(s.seed));
   insert.run();
   std::int64_t id = db_.last_insert_rowid();
   Statement line =
-      db_.prepare("INSERT INTO script_lines (session_id, line, line_id, text) VALUES (?,?,?,?)");
+      db_.prepare("INSERT INTO script_lines (session_id, line, line_id, text, edges) VALUES (?,?,?,?,?)");
   for (const ScriptLineRecord& l : lines) {
-    line.bind(1, id).bind(2, static_cast<std::int64_t>(l.line)).bind(3, l.line_id).bind(4, l.text);
+    line.bind(1, id).bind(2, static_cast<std::int64_t>(l.line)).bind(3, l.line_id).bind(4, l.text).bind(5, l.edges);
     line.run();
     line.reset();
   }
@@ -270,22 +332,22 @@ std::vector<SessionRecord> Catalog::sessions() {
 
 std::vector<ScriptLineRecord> Catalog::script_lines(std::int64_t session_id) {
   Statement query = db_.prepare(
-      "SELECT line, line_id, text FROM script_lines WHERE session_id = ? ORDER BY line");
+      "SELECT line, line_id, text, edges FROM script_lines WHERE session_id = ? ORDER BY line");
   query.bind(1, session_id);
   std::vector<ScriptLineRecord> out;
   while (query.step())
-    out.push_back(
-        {static_cast<int>(query.column_int(0)), query.column_text(1), query.column_text(2)});
+    out.push_back({static_cast<int>(query.column_int(0)), query.column_text(1), query.column_text(2),
+                   query.column_text(3)});
   return out;
 }
 
 std::optional<ScriptLineRecord> Catalog::script_line(std::int64_t session_id, int line) {
   Statement query =
-      db_.prepare("SELECT line, line_id, text FROM script_lines WHERE session_id = ? AND line = ?");
+      db_.prepare("SELECT line, line_id, text, edges FROM script_lines WHERE session_id = ? AND line = ?");
   query.bind(1, session_id).bind(2, static_cast<std::int64_t>(line));
   if (!query.step()) return std::nullopt;
   return ScriptLineRecord{static_cast<int>(query.column_int(0)), query.column_text(1),
-                          query.column_text(2)};
+                          query.column_text(2), query.column_text(3)};
 }
 
 std::int64_t Catalog::add_take(const TakeRecord& t) {

@@ -22,7 +22,7 @@
 namespace swh::db {
 
 // The version this build writes; older catalogs are migrated when opened for writing.
-inline constexpr int kCatalogSchemaVersion = 1;
+inline constexpr int kCatalogSchemaVersion = 2;
 
 struct SessionRecord {
   std::int64_t id = 0;
@@ -38,12 +38,15 @@ struct SessionRecord {
   std::string mocap_origin;
   std::string drop_folder;  // where the recorders deliver takes, watched by swh-ingestd
   std::string created_at;
+  int renditions = 1;      // the options the script was written with
+  std::uint64_t seed = 1;
 };
 
 struct ScriptLineRecord {
   int line = 0;
   std::string line_id;  // the script's identifier of the line
   std::string text;
+  std::string edges;    // JSON array of the line's network edge ids, in order
 };
 
 struct TakeRecord {
@@ -122,6 +125,40 @@ struct SourceRecord {  // a delivered file already ingested, to skip it without 
   std::string sha256;
 };
 
+struct AlignmentRecord {
+  std::int64_t id = 0;
+  std::int64_t take_id = 0;
+  std::int64_t stream_id = 0;  // the audio aligned
+  std::string aligner;         // align::kAlignerVersion
+  std::string text;
+  double duration_s = 0, score = 0, loop_score = 0, mismatch = 0;
+  bool suspect = false;
+  std::string suspect_words;  // JSON array
+  std::string generated;      // JSON array: pronunciations made by espeak-ng
+  std::string note;
+  std::string created_at;
+};
+
+struct AlignedWordRecord {
+  int position = 0;
+  std::string token, display, variant, pronunciation;
+  double start_s = 0, end_s = 0, mismatch = 0;
+  int phrase = 0;
+};
+
+struct AlignedPhoneRecord {
+  int word = 0, position = 0;
+  std::string phone;
+  double start_s = 0, end_s = 0;
+};
+
+struct AlignedPhraseRecord {
+  int position = 0;
+  std::string edge_id, text;
+  double start_s = 0, end_s = 0;
+  int first_word = 0, last_word = 0;
+};
+
 class Catalog {
  public:
   enum class Mode { read_only, read_write, create };
@@ -170,6 +207,15 @@ class Catalog {
   std::int64_t begin_pending(const PendingIngest& pending);
   void end_pending(std::int64_t id);
   std::vector<PendingIngest> pending();
+
+  // Alignments are history: each run appends one; the latest is the take's current one.
+  std::int64_t add_alignment(const AlignmentRecord& alignment, const std::vector<AlignedWordRecord>& words,
+                             const std::vector<AlignedPhoneRecord>& phones,
+                             const std::vector<AlignedPhraseRecord>& phrases);
+  std::optional<AlignmentRecord> latest_alignment(std::int64_t take_id);
+  std::vector<AlignedWordRecord> aligned_words(std::int64_t alignment_id);
+  std::vector<AlignedPhoneRecord> aligned_phones(std::int64_t alignment_id);
+  std::vector<AlignedPhraseRecord> aligned_phrases(std::int64_t alignment_id);
 
   void remember_source(const SourceRecord& source);
   std::optional<SourceRecord> find_source(const std::string& path);

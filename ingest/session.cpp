@@ -5,6 +5,8 @@
 #include <ctime>
 #include <filesystem>
 
+#include <nlohmann/json.hpp>
+
 #include "author/generator.hpp"
 #include "author/grammar.hpp"
 #include "author/network.hpp"
@@ -91,13 +93,17 @@ db::SessionRecord create_session(Store& store, const SessionSpec& spec) {
   record.script_sha256 = sha256_hex(author::script_text(network, script));
   record.timecode_rate = rate.name();
   record.mocap_origin = spec.mocap_origin;
+  record.renditions = spec.renditions;
+  record.seed = spec.seed;
   record.drop_folder =
       spec.drop_folder.empty()
           ? ""
           : std::filesystem::absolute(spec.drop_folder).lexically_normal().string();
   std::vector<db::ScriptLineRecord> lines;
   for (const author::ScriptLine& line : script.lines) {
-    lines.push_back({line.number, line.id, author::path_text(network, line.edges, " ")});
+    nlohmann::json edges = nlohmann::json::array();
+    for (int e : line.edges) edges.push_back(network.edges[static_cast<std::size_t>(e)].id);
+    lines.push_back({line.number, line.id, author::path_text(network, line.edges, " "), edges.dump()});
   }
   db::Transaction change(catalog.database());
   record.id = catalog.add_session(record, lines);

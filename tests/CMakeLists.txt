@@ -43,9 +43,10 @@ swh_add_test(ingest_tests LIBS swh_ingest SOURCES
   ingest/probe_test.cpp
   ingest/video_test.cpp
 )
-swh_add_test(align_tests LIBS swh_align swh_ingest swh_simulate nlohmann_json::nlohmann_json SOURCES
+swh_add_test(align_tests LIBS swh_align swh_ingest swh_simulate swh_author nlohmann_json::nlohmann_json SOURCES
   align/aligner_test.cpp
   align/normalise_test.cpp
+  align/session_alignment_test.cpp
   align/script_words_test.cpp
   align/textgrid_test.cpp
 )

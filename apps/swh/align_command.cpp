@@ -1,4 +1,6 @@
 // `swh align FILE --text "..."`: forced alignment of one recording.
+#include <unistd.h>
+
 #include <fstream>
 #include <iostream>
 
@@ -6,10 +8,12 @@
 #include "align/evaluate.hpp"
 #include "align/normalise.hpp"
 #include "align/script_words.hpp"
+#include "align/session_alignment.hpp"
 #include "align/textgrid.hpp"
 #include "apps/swh/cli.hpp"
 #include "core/file.hpp"
 #include "ingest/audio.hpp"
+#include "ingest/store.hpp"
 
 namespace swh::cli {
 namespace {
@@ -76,8 +80,9 @@ void add_eval_command(CLI::App* align, GlobalOptions& options) {
 
 void add_align_command(CLI::App& app, GlobalOptions& options) {
   struct Args {
-    std::string file, text, text_file, textgrid;
+    std::string file, text, text_file, textgrid, session, take, store;
     int channel = 1;
+    bool force = false;
   };
   auto args = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand("align", "Align speech to its text: word and phone times (pocketsphinx)");
@@ -86,8 +91,16 @@ void add_align_command(CLI::App& app, GlobalOptions& options) {
   cmd->add_option("--text-file", args->text_file, "what is said, from a file");
   cmd->add_option("--channel", args->channel, "the channel that holds the speech (1-based)")->capture_default_str();
   cmd->add_option("--textgrid", args->textgrid, "also write a Praat TextGrid (words and phones tiers)");
+  cmd->add_option("--session,-s", args->session,
+                  "align the session's takes in the store (with FILE and no --text: which line FILE holds)");
+  cmd->add_option("--take", args->take, "with --session: this take only, e.g. L003_T02");
+  cmd->add_flag("--force", args->force, "with --session: align again what this aligner already aligned");
+  cmd->add_option("--store", args->store, "the session store (else SWH_STORE, the config file, the default)");
   cmd->add_flag("--json", options.json, "print the alignment as JSON");
   cmd->footer("Examples:\n  swh align take.wav --text \"she had your dark suit in greasy wash water all year\"\n"
+              "  swh align --session day1                 # every take, stored in the catalog\n"
+              "  swh align --session day1 --take L003_T02 --json\n"
+              "  swh align mystery.wav --session day1     # which script line it holds\n"
               "  swh align take.wav --text-file line.txt --textgrid take.TextGrid --json\n"
               "Numbers and abbreviations are spelled out; words the CMU dictionary lacks are pronounced\n"
               "by espeak-ng and listed. Exit code 0; 1 when the speech does not fit the text at all;\n"
@@ -95,6 +108,51 @@ void add_align_command(CLI::App& app, GlobalOptions& options) {
   add_eval_command(cmd, options);
   cmd->callback([args, cmd, &options] {
     if (!cmd->get_subcommands().empty()) return;
+    if (!args->session.empty()) {
+      ingest::StoreLocation where = ingest::resolve_store_location(args->store.empty() ? std::nullopt : std::optional(args->store));
+      ingest::Store store = ingest::Store::open(where.root, ingest::Store::Mode::read_write);
+      align::Aligner aligner;
+      if (!args->file.empty() && args->text.empty() && args->text_file.empty()) {
+        ingest::AudioInfo info = ingest::read_audio_info(args->file);
+        std::vector<std::pair<int, double>> fits =
+            align::identify_line(store, aligner, args->session, ingest::read_audio_channel(args->file, args->channel - 1), info.sample_rate);
+        if (options.json) {
+          nlohmann::json all = nlohmann::json::array();
+          for (const auto& [line, fit] : fits) all.push_back({{"line", line}, {"fit", fit}});
+          print_json({{"file", args->file}, {"lines", all}});
+        } else {
+          for (const auto& [line, fit] : fits) std::printf("line %3d  fit %.1f\n", line, fit);
+        }
+        return;
+      }
+      align::SessionAlignOptions session_options;
+      if (!args->take.empty()) session_options.take = args->take;
+      session_options.force = args->force;
+      auto say = [&](const std::string& text) {
+        if (!options.json && isatty(STDERR_FILENO)) std::cerr << "  " << text << "\r\x1b[K" << std::flush;
+      };
+      std::vector<align::TakeAlignment> done = align::align_session(store, aligner, args->session, session_options, say);
+      nlohmann::json all = nlohmann::json::array();
+      for (const align::TakeAlignment& t : done) {
+        if (t.suspect) options.exit_code = exit_code_for(Errc::conflict);
+        if (options.json) {
+          nlohmann::json phrases = nlohmann::json::array();
+          for (const align::PhraseSpan& p : t.phrases)
+            phrases.push_back({{"edge", p.edge_id}, {"text", p.text}, {"start_s", p.start_s}, {"end_s", p.end_s}});
+          all.push_back({{"take", t.take}, {"line", t.line}, {"skipped", t.skipped}, {"fitted", t.fitted},
+                         {"suspect", t.suspect}, {"mismatch", t.mismatch}, {"words", t.words}, {"phrases", phrases},
+                         {"suspect_words", t.suspect_words}, {"generated_pronunciations", t.generated}, {"note", t.note}});
+          continue;
+        }
+        std::printf("%s line %d: %s%zu words, %zu phrases, fit %.1f%s\n", t.take.c_str(), t.line,
+                    t.skipped ? "(already aligned) " : "", t.words, t.phrases.size(), t.mismatch,
+                    t.suspect ? ("  SUSPECT: " + t.note).c_str() : "");
+        for (const align::PhraseSpan& p : t.phrases) std::printf("    %7.3f %7.3f  %s  %s\n", p.start_s, p.end_s, p.edge_id.c_str(), p.text.c_str());
+        for (const std::string& g : t.generated) std::printf("    pronounced by espeak-ng: %s\n", g.c_str());
+      }
+      if (options.json) print_json(all);
+      return;
+    }
     if (args->file.empty()) throw CLI::ValidationError("file", "give the recording to align");
     std::string text = args->text;
     if (!args->text_file.empty()) text = read_file(args->text_file);

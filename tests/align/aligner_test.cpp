@@ -127,6 +127,7 @@ TEST(Aligner, SimulatedTakesAgainstTheirPhoneTimes) {
     }
     Alignment a = align_file((entry.path() / truth["streams"]["audio"]["file"].get<std::string>()).string(), text);
     EXPECT_FALSE(a.suspect) << entry.path() << " mismatch " << a.mismatch;
+    for (const AlignedWord& w : a.words) EXPECT_FALSE(w.phones.empty()) << entry.path() << " " << w.token;
     parts.push_back(compare_boundaries(gold, labels(a)));
   }
   BoundaryErrors all = pool(parts);

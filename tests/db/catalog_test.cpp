@@ -18,7 +18,7 @@ class CatalogTest : public swh::testing::TempFolderTest {
     s.date = "2026-12-14";
     s.timecode_rate = "25";
     Transaction change(catalog.database());
-    std::int64_t id = catalog.add_session(s, {{1, "s1", "hello there"}, {2, "s2", "goodbye"}});
+    std::int64_t id = catalog.add_session(s, {{1, "s1", "hello there", "[\"e1\"]"}, {2, "s2", "goodbye", ""}});
     change.commit();
     return id;
   }
@@ -35,6 +35,29 @@ TEST_F(CatalogTest, NewCatalogHasTheCurrentSchema) {
   // Reopened, it is the same catalog, not migrated again.
   Catalog again = Catalog::open(path("c.sqlite"), Catalog::Mode::read_write);
   EXPECT_EQ(again.sessions().size(), 1u);
+}
+
+TEST_F(CatalogTest, MigratesAVersionOneCatalogKeepingItsData) {
+  {
+    Catalog catalog = Catalog::open(path("c.sqlite"), Catalog::Mode::create);
+    session_with_lines(catalog);
+    // Back to what version 1 wrote: no alignment tables, no edges, renditions or seed.
+    catalog.database().exec(
+        "DROP TABLE aligned_phrases; DROP TABLE aligned_phones; DROP TABLE aligned_words; DROP TABLE alignments;"
+        "ALTER TABLE script_lines DROP COLUMN edges; ALTER TABLE sessions DROP COLUMN renditions;"
+        "ALTER TABLE sessions DROP COLUMN seed; PRAGMA user_version=1");
+  }
+  EXPECT_THROW(Catalog::open(path("c.sqlite"), Catalog::Mode::read_only), Error) << "read-only cannot migrate";
+  Catalog migrated = Catalog::open(path("c.sqlite"), Catalog::Mode::read_write);
+  EXPECT_EQ(migrated.schema_version(), 2);
+  std::optional<SessionRecord> day1 = migrated.find_session("day1");
+  ASSERT_TRUE(day1);
+  EXPECT_EQ(day1->renditions, 1);
+  std::vector<ScriptLineRecord> lines = migrated.script_lines(day1->id);
+  ASSERT_EQ(lines.size(), 2u);
+  EXPECT_EQ(lines[0].text, "hello there");
+  EXPECT_EQ(lines[0].edges, "") << "edges of older sessions are found again from the script";
+  EXPECT_FALSE(migrated.latest_alignment(1));
 }
 
 TEST_F(CatalogTest, TakesMustNameALineOfTheirSession) {

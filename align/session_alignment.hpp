@@ -1,0 +1,57 @@
+// Aligning the takes of a session in the store (`swh align --session S`): each take's
+// recorder audio against its script line, the line's words grouped into its intonation
+// phrases — one per non-empty network edge, tied to the edge's id — and everything stored in
+// the catalog with the aligner's version, as history. A take whose speech does not fit its
+// line, or fits with a word most likely misread, is stored and reported as suspect.
+//
+//   Aligner aligner;
+//   for (const TakeAlignment& t : align_session(store, aligner, "day1", {})) ...
+#pragma once
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "align/aligner.hpp"
+#include "ingest/store.hpp"
+
+namespace swh::align {
+
+struct SessionAlignOptions {
+  std::optional<std::string> take;  // one take ("L003_T02"), else all
+  bool force = false;               // align again what this aligner already aligned
+  AlignOptions align;
+};
+
+struct PhraseSpan {
+  std::string edge_id, text;
+  double start_s = 0, end_s = 0;
+};
+
+struct TakeAlignment {
+  std::string take;
+  int line = 0;
+  bool skipped = false;  // already aligned by this aligner, with the same audio and text
+  bool fitted = false;   // false: the speech could not be fitted to the line at all
+  bool suspect = false;
+  double mismatch = 0;
+  std::size_t words = 0;
+  std::vector<PhraseSpan> phrases;
+  std::vector<std::string> suspect_words;
+  std::vector<std::string> generated;  // pronunciations made by espeak-ng
+  std::string note;
+};
+
+// Throws swh::Error: not_found (session, take), conflict (the grammar file changed since the
+// session was created: its phrases could no longer be trusted).
+std::vector<TakeAlignment> align_session(ingest::Store& store, Aligner& aligner, const std::string& session,
+                                         const SessionAlignOptions& options,
+                                         const std::function<void(const std::string&)>& progress = {});
+
+// The script line a recording most likely holds, of the session's lines: each is fitted and
+// the best score per frame wins. Returns the line numbers with their fit, best first.
+std::vector<std::pair<int, double>> identify_line(ingest::Store& store, Aligner& aligner, const std::string& session,
+                                                  std::span<const float> samples, int sample_rate);
+
+}  // namespace swh::align
