@@ -190,15 +190,23 @@ struct Aligner::Decoder {
 // context-independent phones, ten times faster than over triphones. -topn 2 Gaussians per
 // codebook (the model's default is 4) halves the time; the careful decoder, used for the rare
 // utterance the fast one cannot fit, keeps 4 and wider beams.
-std::unique_ptr<Aligner::Decoder> Aligner::make_decoder(bool careful) const {
+// The phone pass needs no comparable scores: its decoder scores only the senones its search
+// keeps active (-compallsen no), a fraction of the cost.
+std::unique_ptr<Aligner::Decoder> Aligner::make_decoder(DecoderKind kind) const {
   auto decoder = std::make_unique<Decoder>();
   std::vector<std::string> settings = {"-hmm", model_.acoustic_model, "-dict", model_.dictionary, "-samprate", "16000",
                                        "-remove_silence", "no", "-bestpath", "no", "-fsgusefiller", "no",
-                                       "-compallsen", "yes", "-allphone_ci", "yes", "-logfn", "/dev/null"};
-  if (careful) {
-    settings.insert(settings.end(), {"-beam", "1e-80", "-pbeam", "1e-80", "-wbeam", "1e-60"});
-  } else {
-    settings.insert(settings.end(), {"-topn", "2"});
+                                       "-allphone_ci", "yes", "-logfn", "/dev/null"};
+  switch (kind) {
+    case DecoderKind::fast:
+      settings.insert(settings.end(), {"-compallsen", "yes", "-topn", "2"});
+      break;
+    case DecoderKind::careful:
+      settings.insert(settings.end(), {"-compallsen", "yes", "-beam", "1e-80", "-pbeam", "1e-80", "-wbeam", "1e-60"});
+      break;
+    case DecoderKind::phones:
+      settings.insert(settings.end(), {"-compallsen", "no", "-topn", "2"});
+      break;
   }
   std::vector<char*> argv;
   for (std::string& s : settings) argv.push_back(s.data());
@@ -232,7 +240,7 @@ Aligner::Aligner(const AlignerModel& model) : model_(model) {
     }
   }
   err_set_logfp(nullptr);
-  decoder_ = make_decoder(false);
+  decoder_ = make_decoder(DecoderKind::fast);
 }
 
 Aligner::~Aligner() = default;
@@ -266,7 +274,7 @@ Alignment Aligner::align(std::span<const float> samples, int sample_rate, const 
   };
   Decode pass = word_pass(*chosen);
   if (!pass.matched) {
-    if (!careful_) careful_ = make_decoder(true);
+    if (!careful_) careful_ = make_decoder(DecoderKind::careful);
     chosen = careful_.get();
     pass = word_pass(*chosen);
   }
@@ -315,9 +323,10 @@ Alignment Aligner::align(std::span<const float> samples, int sample_rate, const 
       decoder.set_chain("phones", phones, options.pause_probability, ends_word);
       return decoder.run(audio, "phones");
     };
-    Decode phone_pass = phone_pass_with(d);
-    if (!phone_pass.matched && &d == decoder_.get()) {
-      if (!careful_) careful_ = make_decoder(true);
+    if (!phones_) phones_ = make_decoder(DecoderKind::phones);
+    Decode phone_pass = phone_pass_with(*phones_);
+    if (!phone_pass.matched) {
+      if (!careful_) careful_ = make_decoder(DecoderKind::careful);
       phone_pass = phone_pass_with(*careful_);
     }
     std::size_t k = 0;

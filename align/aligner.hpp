@@ -95,10 +95,12 @@ class Aligner {
 
  private:
   struct Decoder;
-  std::unique_ptr<Decoder> make_decoder(bool careful) const;
+  enum class DecoderKind { fast, careful, phones };
+  std::unique_ptr<Decoder> make_decoder(DecoderKind kind) const;
   AlignerModel model_;
-  std::unique_ptr<Decoder> decoder_;  // fast
-  std::unique_ptr<Decoder> careful_;  // made on first need
+  std::unique_ptr<Decoder> decoder_;  // words and the free loop
+  std::unique_ptr<Decoder> careful_;  // for what the fast one cannot fit; made on first need
+  std::unique_ptr<Decoder> phones_;   // the phone pass; made on first need
 };
 
 // Mono audio at any rate to 16 kHz (soxr, high quality, linear phase: no delay).

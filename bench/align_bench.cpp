@@ -1,0 +1,130 @@
+// Forced alignment (issue 7): speed as a fraction of real time on one core (target ≤ 0.05, the
+// counter `rtf`), and accuracy against gold word boundaries (`within_25ms`, `median_ms`): the
+// TIMIT sentence of ../shared/fixtures (hand labels), the pocketsphinx test utterances (speed
+// only: they have transcripts, not times), the simulator's espeak-ng takes (exact phone times).
+// The model is loaded once, outside the timing, as the session aligner does.
+#include <benchmark/benchmark.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "align/aligner.hpp"
+#include "align/evaluate.hpp"
+#include "align/normalise.hpp"
+#include "core/file.hpp"
+#include "ingest/audio.hpp"
+#include "simulate/session.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Utterance {
+  std::vector<float> samples;
+  int rate = 0;
+  std::vector<std::string> words;
+  std::vector<swh::align::TimedLabel> gold;  // empty when there is none
+};
+
+swh::align::Aligner& aligner() {
+  static swh::align::Aligner shared;
+  return shared;
+}
+
+Utterance load(const std::string& path, const std::string& text, std::vector<swh::align::TimedLabel> gold = {}) {
+  Utterance u;
+  u.rate = swh::ingest::read_audio_info(path).sample_rate;
+  u.samples = swh::ingest::read_audio_channel(path, 0);
+  for (const swh::align::AlignedToken& t : swh::align::alignment_tokens(text)) u.words.push_back(t.token);
+  u.gold = std::move(gold);
+  return u;
+}
+
+void run(benchmark::State& state, const std::vector<Utterance>& utterances) {
+  if (utterances.empty()) {
+    state.SkipWithError("no recordings");
+    return;
+  }
+  double audio_s = 0;
+  std::vector<swh::align::BoundaryErrors> parts;
+  for (auto _ : state) {
+    parts.clear();
+    audio_s = 0;
+    for (const Utterance& u : utterances) {
+      swh::align::Alignment a = aligner().align(u.samples, u.rate, u.words);
+      audio_s += a.duration_s;
+      if (!u.gold.empty()) {
+        std::vector<swh::align::TimedLabel> test;
+        for (const swh::align::AlignedWord& w : a.words) test.push_back({w.token, w.start_s, w.end_s});
+        parts.push_back(swh::align::compare_boundaries(u.gold, test));
+      }
+    }
+  }
+  state.counters["audio_s"] = audio_s;
+  // Seconds of work per second of audio.
+  state.counters["rtf"] = benchmark::Counter(audio_s, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  if (!parts.empty()) {
+    swh::align::BoundaryErrors all = swh::align::pool(parts);
+    state.counters["boundaries"] = static_cast<double>(all.errors_s.size());
+    state.counters["within_10ms"] = all.within_10ms;
+    state.counters["within_25ms"] = all.within_25ms;
+    state.counters["within_50ms"] = all.within_50ms;
+    state.counters["median_ms"] = all.median_ms;
+  }
+}
+
+void BM_AlignTimit(benchmark::State& state) {
+  const std::string dir = SWH_SOURCE_ROOT "/../shared/fixtures/speech/timit-fvmh0";
+  std::vector<Utterance> u;
+  if (fs::exists(dir)) u.push_back(load(dir + "/sa1.wav", "she had your dark suit in greasy wash water all year", swh::align::read_timit_labels(dir + "/sa1.wrd")));
+  run(state, u);
+}
+BENCHMARK(BM_AlignTimit)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_AlignPocketsphinxTestdata(benchmark::State& state) {
+  const std::string dir = "/usr/share/pocketsphinx/test/data/librivox";
+  std::vector<Utterance> u;
+  if (fs::exists(dir)) {
+    std::istringstream in(swh::read_file(dir + "/transcription"));
+    for (std::string line; std::getline(in, line);) {
+      std::string id = line.substr(line.rfind('(') + 1);
+      id.pop_back();
+      std::string text = line.substr(line.find("<s>") + 3);
+      text = text.substr(0, text.find("</s>"));
+      u.push_back(load(dir + "/" + id + ".wav", text));
+    }
+  }
+  run(state, u);
+}
+BENCHMARK(BM_AlignPocketsphinxTestdata)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_AlignSimulatedKitchenTakes(benchmark::State& state) {
+  const fs::path folder = fs::path(SWH_BENCH_DATA) / "align-kitchen";
+  std::vector<Utterance> u;
+  if (fs::exists(swh::simulate::SimulateOptions{}.skeleton)) {
+    if (!fs::exists(folder / "session.json")) {
+      swh::simulate::SimulateOptions o;
+      o.grammar = SWH_PROJECT_FIXTURES "/grammars/kitchen.grammar";
+      o.out = folder.string();
+      swh::simulate::simulate_session(o);
+    }
+    for (const auto& entry : fs::directory_iterator(folder)) {
+      if (!entry.is_directory()) continue;
+      nlohmann::json truth = nlohmann::json::parse(swh::read_file((entry.path() / "truth.json").string()));
+      std::string text;
+      std::vector<swh::align::TimedLabel> gold;
+      for (const nlohmann::json& w : truth["words"]) {
+        text += w["text"].get<std::string>() + " ";
+        gold.push_back({w["text"], w["start_s"], w["end_s"]});
+      }
+      u.push_back(load((entry.path() / truth["streams"]["audio"]["file"].get<std::string>()).string(), text, gold));
+    }
+  }
+  run(state, u);
+}
+BENCHMARK(BM_AlignSimulatedKitchenTakes)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+
+}  // namespace
