@@ -95,13 +95,16 @@ std::vector<std::string> split_phones(const std::string& text) {
 std::vector<float> resample_to_16k(std::span<const float> samples, int sample_rate) {
   if (sample_rate == kRate) return std::vector<float>(samples.begin(), samples.end());
   if (sample_rate <= 0) throw Error(Errc::invalid_argument, "the audio has no sample rate");
-  std::vector<float> out(static_cast<std::size_t>(std::ceil(static_cast<double>(samples.size()) * kRate / sample_rate)) + 16);
+  std::vector<float> out(static_cast<std::size_t>(
+                             std::ceil(static_cast<double>(samples.size()) * kRate / sample_rate)) +
+                         16);
   std::size_t done = 0;
   soxr_io_spec_t io = soxr_io_spec(SOXR_FLOAT32_I, SOXR_FLOAT32_I);
   soxr_quality_spec_t quality = soxr_quality_spec(SOXR_HQ, 0);
-  soxr_error_t error = soxr_oneshot(sample_rate, kRate, 1, samples.data(), samples.size(), nullptr, out.data(),
-                                    out.size(), &done, &io, &quality, nullptr);
-  if (error) throw Error(Errc::invalid_argument, std::string("resampling to 16 kHz failed: ") + error);
+  soxr_error_t error = soxr_oneshot(sample_rate, kRate, 1, samples.data(), samples.size(), nullptr,
+                                    out.data(), out.size(), &done, &io, &quality, nullptr);
+  if (error)
+    throw Error(Errc::invalid_argument, std::string("resampling to 16 kHz failed: ") + error);
   out.resize(done);
   return out;
 }
@@ -127,14 +130,31 @@ struct Aligner::Decoder {
   // Every word in the dictionary, or pronounced by espeak-ng and added.
   void ensure(const std::string& word) {
     if (!lookup(word).empty()) return;
-    Pronunciation p = espeak_pronunciation(word);
+    Pronunciation p;
+    // A hyphenated compound the dictionary lacks is its parts said in a row ("ill-disposed").
+    std::string parts;
+    bool all_known = word.find('-') != std::string::npos;
+    for (std::size_t begin = 0; all_known && begin <= word.size();) {
+      std::size_t end = std::min(word.find('-', begin), word.size());
+      std::string part = word.substr(begin, end - begin);
+      std::string phones = part.empty() ? "" : lookup(part);
+      if (!part.empty() && phones.empty()) all_known = false;
+      if (!phones.empty()) parts += (parts.empty() ? "" : " ") + phones;
+      begin = end + 1;
+    }
+    if (all_known && !parts.empty()) {
+      p.phones = parts;
+    } else {
+      p = espeak_pronunciation(word);
+    }
     if (ps_add_word(ps, word.c_str(), p.phones.c_str(), TRUE) < 0) {
       ErrorPosition where;
       where.source = word;
-      throw Error(Errc::unsupported, "pocketsphinx refused the pronunciation \"" + p.phones + "\" of \"" + word + "\"", where,
-                  "spell the word as it is said");
+      throw Error(Errc::unsupported,
+                  "pocketsphinx refused the pronunciation \"" + p.phones + "\" of \"" + word + "\"",
+                  where, "spell the word as it is said");
     }
-    generated.push_back(word + ": " + p.phones);
+    if (!all_known) generated.push_back(word + ": " + p.phones);
   }
 
   // A chain of words with an optional pause (<sil>) before the first and after the words
@@ -148,14 +168,17 @@ struct Aligner::Decoder {
     fsg->start_state = 0;
     fsg->final_state = n;
     for (int i = 0; i < n; ++i)
-      fsg_model_trans_add(fsg, i, i + 1, 0, fsg_model_word_add(fsg, words[static_cast<std::size_t>(i)].c_str()));
+      fsg_model_trans_add(fsg, i, i + 1, 0,
+                          fsg_model_word_add(fsg, words[static_cast<std::size_t>(i)].c_str()));
     const float p = static_cast<float>(pause_probability);
     fsg_model_add_silence(fsg, "<sil>", 0, p);
     for (int i = 0; i < n; ++i)
       if (pause_after[static_cast<std::size_t>(i)]) fsg_model_add_silence(fsg, "<sil>", i + 1, p);
     int rc = ps_set_fsg(ps, name, fsg);
     fsg_model_free(fsg);
-    if (rc < 0) throw Error(Errc::unsupported, std::string("pocketsphinx could not build the ") + name + " grammar");
+    if (rc < 0)
+      throw Error(Errc::unsupported,
+                  std::string("pocketsphinx could not build the ") + name + " grammar");
   }
 
   Decode run(const std::vector<std::int16_t>& audio, const char* search) {
@@ -194,15 +217,29 @@ struct Aligner::Decoder {
 // keeps active (-compallsen no), a fraction of the cost.
 std::unique_ptr<Aligner::Decoder> Aligner::make_decoder(DecoderKind kind) const {
   auto decoder = std::make_unique<Decoder>();
-  std::vector<std::string> settings = {"-hmm", model_.acoustic_model, "-dict", model_.dictionary, "-samprate", "16000",
-                                       "-remove_silence", "no", "-bestpath", "no", "-fsgusefiller", "no",
-                                       "-allphone_ci", "yes", "-logfn", "/dev/null"};
+  std::vector<std::string> settings = {"-hmm",
+                                       model_.acoustic_model,
+                                       "-dict",
+                                       model_.dictionary,
+                                       "-samprate",
+                                       "16000",
+                                       "-remove_silence",
+                                       "no",
+                                       "-bestpath",
+                                       "no",
+                                       "-fsgusefiller",
+                                       "no",
+                                       "-allphone_ci",
+                                       "yes",
+                                       "-logfn",
+                                       "/dev/null"};
   switch (kind) {
     case DecoderKind::fast:
       settings.insert(settings.end(), {"-compallsen", "yes", "-topn", "2"});
       break;
     case DecoderKind::careful:
-      settings.insert(settings.end(), {"-compallsen", "yes", "-beam", "1e-80", "-pbeam", "1e-80", "-wbeam", "1e-60"});
+      settings.insert(settings.end(), {"-compallsen", "yes", "-beam", "1e-80", "-pbeam", "1e-80",
+                                       "-wbeam", "1e-60"});
       break;
     case DecoderKind::phones:
       settings.insert(settings.end(), {"-compallsen", "no", "-topn", "2"});
@@ -210,12 +247,14 @@ std::unique_ptr<Aligner::Decoder> Aligner::make_decoder(DecoderKind kind) const 
   }
   std::vector<char*> argv;
   for (std::string& s : settings) argv.push_back(s.data());
-  decoder->config = cmd_ln_parse_r(nullptr, ps_args(), static_cast<int32>(argv.size()), argv.data(), TRUE);
+  decoder->config =
+      cmd_ln_parse_r(nullptr, ps_args(), static_cast<int32>(argv.size()), argv.data(), TRUE);
   if (decoder->config) decoder->ps = ps_init(decoder->config);
   if (!decoder->ps) {
     ErrorPosition where;
     where.source = model_.acoustic_model;
-    throw Error(Errc::unsupported, "pocketsphinx could not load the model", where, "reinstall pocketsphinx-en-us");
+    throw Error(Errc::unsupported, "pocketsphinx could not load the model", where,
+                "reinstall pocketsphinx-en-us");
   }
   // Reduced forms of function words that read speech uses and CMUdict lacks ("had your" said
   // as "hadjer"): alternates, so that the search picks whichever was said.
@@ -224,7 +263,8 @@ std::unique_ptr<Aligner::Decoder> Aligner::make_decoder(DecoderKind kind) const 
   }
   const std::size_t count = std::size(kPhones);
   for (std::size_t i = 0; i < count; ++i)
-    ps_add_word(decoder->ps, phone_word(kPhones[i]).c_str(), kPhones[i], i + 1 == count ? TRUE : FALSE);
+    ps_add_word(decoder->ps, phone_word(kPhones[i]).c_str(), kPhones[i],
+                i + 1 == count ? TRUE : FALSE);
   if (ps_set_allphone(decoder->ps, "loop", nullptr) < 0) {
     throw Error(Errc::unsupported, "pocketsphinx could not build its phone loop");
   }
@@ -236,7 +276,8 @@ Aligner::Aligner(const AlignerModel& model) : model_(model) {
     if (!std::filesystem::exists(path)) {
       ErrorPosition where;
       where.source = path;
-      throw Error(Errc::not_found, "the speech model is missing", where, "install pocketsphinx-en-us (scripts/bootstrap does)");
+      throw Error(Errc::not_found, "the speech model is missing", where,
+                  "install pocketsphinx-en-us (scripts/bootstrap does)");
     }
   }
   err_set_logfp(nullptr);
@@ -251,8 +292,10 @@ std::string Aligner::pronunciation(const std::string& word) {
   return decoder_->lookup(word);
 }
 
-double Aligner::fit(std::span<const float> samples, int sample_rate, const std::vector<std::string>& words) {
-  if (words.empty() || samples.empty()) throw Error(Errc::invalid_argument, "nothing to fit: no words or no audio");
+double Aligner::fit(std::span<const float> samples, int sample_rate,
+                    const std::vector<std::string>& words) {
+  if (words.empty() || samples.empty())
+    throw Error(Errc::invalid_argument, "nothing to fit: no words or no audio");
   for (const std::string& w : words) decoder_->ensure(w);
   decoder_->set_chain("words", words, AlignOptions{}.pause_probability);
   Decode d = decoder_->run(to_int16(resample_to_16k(samples, sample_rate)), "words");
@@ -260,8 +303,8 @@ double Aligner::fit(std::span<const float> samples, int sample_rate, const std::
   return static_cast<double>(d.acoustic()) / d.frames;
 }
 
-Alignment Aligner::align(std::span<const float> samples, int sample_rate, const std::vector<std::string>& words,
-                         const AlignOptions& options) {
+Alignment Aligner::align(std::span<const float> samples, int sample_rate,
+                         const std::vector<std::string>& words, const AlignOptions& options) {
   if (words.empty()) throw Error(Errc::invalid_argument, "there are no words to align");
   if (samples.empty()) throw Error(Errc::invalid_argument, "there is no audio to align");
   const std::vector<std::int16_t> audio = to_int16(resample_to_16k(samples, sample_rate));
@@ -301,7 +344,8 @@ Alignment Aligner::align(std::span<const float> samples, int sample_rate, const 
   }
   if (out.words.size() != words.size()) {
     throw Error(Errc::format_error,
-                "the alignment found " + std::to_string(out.words.size()) + " of the " + std::to_string(words.size()) + " words",
+                "the alignment found " + std::to_string(out.words.size()) + " of the " +
+                    std::to_string(words.size()) + " words",
                 {}, "check the text against the recording");
   }
   out.score = pass.frames > 0 ? static_cast<double>(pass.acoustic()) / pass.frames : 0;
@@ -363,7 +407,8 @@ Alignment Aligner::align(std::span<const float> samples, int sample_rate, const 
         double loop_ascr = 0;
         for (const Segment& s : loop.segments) {
           int overlap = std::min(last, s.last) - std::max(first, s.first) + 1;
-          if (overlap > 0) loop_ascr += static_cast<double>(s.ascr) * overlap / (s.last - s.first + 1);
+          if (overlap > 0)
+            loop_ascr += static_cast<double>(s.ascr) * overlap / (s.last - s.first + 1);
         }
         const int frames = std::max(1, last - first + 1);
         out.words[i].mismatch = (loop_ascr - word_ascr[i]) / frames;
@@ -373,14 +418,19 @@ Alignment Aligner::align(std::span<const float> samples, int sample_rate, const 
       // A misread word stands out against the take's own typical word, whatever the voice.
       std::vector<double> values;
       for (const AlignedWord& w : out.words) values.push_back(w.mismatch);
-      std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2), values.end());
+      std::nth_element(values.begin(),
+                       values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2),
+                       values.end());
       const double typical = values[values.size() / 2];
       for (const auto& [m, i] : worst) {
         // Below 120 ms a word's own score is too noisy to accuse it alone.
         const bool long_enough = out.words[i].end_s - out.words[i].start_s >= 0.12;
-        if (long_enough && m - typical > options.suspect_word_excess && out.suspect_words.size() < 3) out.suspect_words.push_back(i);
+        if (long_enough && m - typical > options.suspect_word_excess &&
+            out.suspect_words.size() < 3)
+          out.suspect_words.push_back(i);
       }
-      if (out.suspect && out.suspect_words.empty() && !worst.empty()) out.suspect_words.push_back(worst.front().second);
+      if (out.suspect && out.suspect_words.empty() && !worst.empty())
+        out.suspect_words.push_back(worst.front().second);
       out.suspect = out.suspect || !out.suspect_words.empty();
     }
   }

@@ -22,7 +22,8 @@
 namespace swh::align {
 
 // Written into every stored alignment, so that results of another aligner are told apart.
-inline constexpr const char* kAlignerVersion = "swh-align 1 (pocketsphinx 5prealpha, en-us, soxr HQ)";
+inline constexpr const char* kAlignerVersion =
+    "swh-align 1 (pocketsphinx 5prealpha, en-us, soxr HQ)";
 
 struct AlignerModel {
   std::string acoustic_model = "/usr/share/pocketsphinx/model/en-us/en-us";
@@ -55,7 +56,7 @@ struct AlignedWord {
   std::string variant;        // the dictionary entry the decoder chose: "was(2)"
   std::string pronunciation;  // its CMU phones
   double start_s = 0, end_s = 0;
-  double mismatch = 0;        // as Alignment::mismatch, over this word's frames
+  double mismatch = 0;  // as Alignment::mismatch, over this word's frames
   std::vector<AlignedPhone> phones;
 };
 
@@ -83,12 +84,13 @@ class Aligner {
   // `samples`: mono at `sample_rate`; `words`: lower-case tokens (align/normalise.hpp spells
   // out numbers). Throws swh::Error (invalid_argument: no words or no audio; format_error: the
   // speech could not be fitted to the words at all).
-  Alignment align(std::span<const float> samples, int sample_rate, const std::vector<std::string>& words,
-                  const AlignOptions& options = {});
+  Alignment align(std::span<const float> samples, int sample_rate,
+                  const std::vector<std::string>& words, const AlignOptions& options = {});
 
   // The forced score per frame of the words over the audio, without phones or checks: for
   // choosing which script line a take holds. Lower (more negative) fits worse.
-  double fit(std::span<const float> samples, int sample_rate, const std::vector<std::string>& words);
+  double fit(std::span<const float> samples, int sample_rate,
+             const std::vector<std::string>& words);
 
   // The pronunciation the dictionary (or espeak-ng, then added) gives a word.
   std::string pronunciation(const std::string& word);

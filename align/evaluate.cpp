@@ -17,8 +17,8 @@ namespace swh::align {
 namespace {
 
 bool is_silence(const std::string& label) {
-  return label.empty() || label == "sil" || label == "sp" || label == "<sil>" || label == "h#" || label == "pau" ||
-         label == "SIL";
+  return label.empty() || label == "sil" || label == "sp" || label == "<sil>" || label == "h#" ||
+         label == "pau" || label == "SIL";
 }
 
 void summarise(BoundaryErrors& e) {
@@ -27,7 +27,9 @@ void summarise(BoundaryErrors& e) {
   std::sort(sorted.begin(), sorted.end());
   const double n = static_cast<double>(sorted.size());
   auto share = [&](double limit) {
-    return static_cast<double>(std::count_if(sorted.begin(), sorted.end(), [&](double x) { return x <= limit + 1e-9; })) / n;
+    return static_cast<double>(std::count_if(sorted.begin(), sorted.end(),
+                                             [&](double x) { return x <= limit + 1e-9; })) /
+           n;
   };
   e.within_10ms = share(0.010);
   e.within_25ms = share(0.025);
@@ -54,11 +56,13 @@ std::vector<TimedLabel> read_timit_labels(const std::string& path, int sample_ra
       ErrorPosition where;
       where.source = path;
       where.line = number;
-      throw Error(Errc::parse_error, "expected \"start end label\" in samples, found \"" + line + "\"", where,
+      throw Error(Errc::parse_error,
+                  "expected \"start end label\" in samples, found \"" + line + "\"", where,
                   "TIMIT label files have one interval per line");
     }
     if (is_silence(label)) continue;
-    labels.push_back({label, static_cast<double>(start) / sample_rate, static_cast<double>(end) / sample_rate});
+    labels.push_back(
+        {label, static_cast<double>(start) / sample_rate, static_cast<double>(end) / sample_rate});
   }
   return labels;
 }
@@ -68,7 +72,8 @@ std::vector<TimedLabel> tier_labels(const TextGrid& grid, const std::string& tie
   if (!found) {
     std::string names;
     for (const TextGridTier& t : grid.tiers) names += (names.empty() ? "" : ", ") + t.name;
-    throw Error(Errc::not_found, "the TextGrid has no tier \"" + tier + "\"", {}, "its tiers are: " + names);
+    throw Error(Errc::not_found, "the TextGrid has no tier \"" + tier + "\"", {},
+                "its tiers are: " + names);
   }
   std::vector<TimedLabel> labels;
   for (const TextGridInterval& i : found->intervals)
@@ -81,27 +86,34 @@ std::vector<TimedLabel> alignment_json_labels(const std::string& path) {
   if (j.is_discarded() || !j.contains("words")) {
     ErrorPosition where;
     where.source = path;
-    throw Error(Errc::parse_error, "not an alignment JSON (no \"words\")", where, "write one with `swh align FILE --json`");
+    throw Error(Errc::parse_error, "not an alignment JSON (no \"words\")", where,
+                "write one with `swh align FILE --json`");
   }
   std::vector<TimedLabel> labels;
   // swh align --json names the word "word"; the simulator's truth.json names it "text".
-  for (const nlohmann::json& w : j["words"]) labels.push_back({w.value("word", w.value("text", "")), w.value("start_s", 0.0), w.value("end_s", 0.0)});
+  for (const nlohmann::json& w : j["words"])
+    labels.push_back(
+        {w.value("word", w.value("text", "")), w.value("start_s", 0.0), w.value("end_s", 0.0)});
   return labels;
 }
 
 std::vector<TimedLabel> read_labels(const std::string& path, const std::string& tier) {
   std::string extension = std::filesystem::path(path).extension().string();
-  std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  std::transform(extension.begin(), extension.end(), extension.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   if (extension == ".wrd" || extension == ".phn") return read_timit_labels(path);
   if (extension == ".json") return alignment_json_labels(path);
   return tier_labels(read_textgrid(path), tier);
 }
 
-BoundaryErrors compare_boundaries(const std::vector<TimedLabel>& gold, const std::vector<TimedLabel>& test) {
+BoundaryErrors compare_boundaries(const std::vector<TimedLabel>& gold,
+                                  const std::vector<TimedLabel>& test) {
   // Pair the words by their texts (longest common subsequence), case and punctuation aside.
   const std::size_t n = gold.size(), m = test.size();
   std::vector<std::vector<int>> lcs(n + 1, std::vector<int>(m + 1, 0));
-  auto same = [&](std::size_t i, std::size_t j) { return spoken_form(gold[i].label) == spoken_form(test[j].label); };
+  auto same = [&](std::size_t i, std::size_t j) {
+    return spoken_form(gold[i].label) == spoken_form(test[j].label);
+  };
   for (std::size_t i = n; i-- > 0;)
     for (std::size_t j = m; j-- > 0;)
       lcs[i][j] = same(i, j) ? lcs[i + 1][j + 1] + 1 : std::max(lcs[i + 1][j], lcs[i][j + 1]);

@@ -30,14 +30,15 @@ std::vector<TimedLabel> alignment_json_labels(const std::string& path);
 std::vector<TimedLabel> read_labels(const std::string& path, const std::string& tier = "words");
 
 struct BoundaryErrors {
-  std::size_t words = 0;        // paired
-  std::size_t unmatched = 0;    // words on either side without a partner
-  std::vector<double> errors_s; // absolute, per boundary
+  std::size_t words = 0;         // paired
+  std::size_t unmatched = 0;     // words on either side without a partner
+  std::vector<double> errors_s;  // absolute, per boundary
   double within_10ms = 0, within_25ms = 0, within_50ms = 0;  // shares, 0–1
   double median_ms = 0, mean_ms = 0;
 };
 
-BoundaryErrors compare_boundaries(const std::vector<TimedLabel>& gold, const std::vector<TimedLabel>& test);
+BoundaryErrors compare_boundaries(const std::vector<TimedLabel>& gold,
+                                  const std::vector<TimedLabel>& test);
 // Pools the boundaries of several comparisons.
 BoundaryErrors pool(const std::vector<BoundaryErrors>& parts);
 

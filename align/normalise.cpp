@@ -10,15 +10,17 @@
 namespace swh::align {
 namespace {
 
-const char* const kOnes[] = {"zero", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine",
-                             "ten", "eleven", "twelve", "thirteen", "fourteen", "fifteen", "sixteen",
-                             "seventeen", "eighteen", "nineteen"};
-const char* const kTens[] = {"", "", "twenty", "thirty", "forty", "fifty", "sixty", "seventy", "eighty", "ninety"};
+const char* const kOnes[] = {"zero",    "one",     "two",       "three",    "four",
+                             "five",    "six",     "seven",     "eight",    "nine",
+                             "ten",     "eleven",  "twelve",    "thirteen", "fourteen",
+                             "fifteen", "sixteen", "seventeen", "eighteen", "nineteen"};
+const char* const kTens[] = {"",      "",      "twenty",  "thirty", "forty",
+                             "fifty", "sixty", "seventy", "eighty", "ninety"};
 
 // The ordinal of a cardinal's last word: "one" → "first", "twenty" → "twentieth".
 std::string ordinal_of(const std::string& word) {
   static const std::map<std::string, std::string> irregular = {
-      {"one", "first"}, {"two", "second"}, {"three", "third"}, {"five", "fifth"},
+      {"one", "first"},    {"two", "second"}, {"three", "third"},   {"five", "fifth"},
       {"eight", "eighth"}, {"nine", "ninth"}, {"twelve", "twelfth"}};
   if (auto it = irregular.find(word); it != irregular.end()) return it->second;
   if (word.ends_with("y")) return word.substr(0, word.size() - 1) + "ieth";
@@ -26,7 +28,8 @@ std::string ordinal_of(const std::string& word) {
 }
 
 bool all_digits(std::string_view s) {
-  return !s.empty() && std::all_of(s.begin(), s.end(), [](unsigned char c) { return std::isdigit(c); });
+  return !s.empty() &&
+         std::all_of(s.begin(), s.end(), [](unsigned char c) { return std::isdigit(c); });
 }
 
 void append(std::vector<std::string>& to, const std::vector<std::string>& words) {
@@ -50,12 +53,28 @@ std::vector<std::string> year_words(unsigned long long n) {
 
 const std::map<std::string, std::vector<std::string>>& abbreviations() {
   static const std::map<std::string, std::vector<std::string>> table = {
-      {"mr", {"mister"}},     {"mrs", {"missus"}},   {"ms", {"miz"}},        {"dr", {"doctor"}},
-      {"st", {"saint"}},      {"jr", {"junior"}},    {"sr", {"senior"}},     {"prof", {"professor"}},
-      {"vs", {"versus"}},     {"etc", {"et", "cetera"}}, {"approx", {"approximately"}},
-      {"&", {"and"}},        {"%", {"percent"}},     {"ok", {"okay"}},
-      {"tv", {"t", "v"}},     {"usa", {"u", "s", "a"}}, {"uk", {"u", "k"}},   {"km", {"kilometers"}},
-      {"kg", {"kilograms"}},  {"cm", {"centimeters"}}, {"mm", {"millimeters"}},};
+      {"mr", {"mister"}},
+      {"mrs", {"missus"}},
+      {"ms", {"miz"}},
+      {"dr", {"doctor"}},
+      {"st", {"saint"}},
+      {"jr", {"junior"}},
+      {"sr", {"senior"}},
+      {"prof", {"professor"}},
+      {"vs", {"versus"}},
+      {"etc", {"et", "cetera"}},
+      {"approx", {"approximately"}},
+      {"&", {"and"}},
+      {"%", {"percent"}},
+      {"ok", {"okay"}},
+      {"tv", {"t", "v"}},
+      {"usa", {"u", "s", "a"}},
+      {"uk", {"u", "k"}},
+      {"km", {"kilometers"}},
+      {"kg", {"kilograms"}},
+      {"cm", {"centimeters"}},
+      {"mm", {"millimeters"}},
+  };
   return table;
 }
 
@@ -72,8 +91,11 @@ std::vector<std::string> number_words(unsigned long long n) {
     unsigned long long value;
     const char* name;
   };
-  static const Scale scales[] = {{1000000000000ULL, "trillion"}, {1000000000ULL, "billion"}, {1000000ULL, "million"},
-                                 {1000ULL, "thousand"}, {100ULL, "hundred"}};
+  static const Scale scales[] = {{1000000000000ULL, "trillion"},
+                                 {1000000000ULL, "billion"},
+                                 {1000000ULL, "million"},
+                                 {1000ULL, "thousand"},
+                                 {100ULL, "hundred"}};
   for (const Scale& scale : scales) {
     if (n < scale.value) continue;
     std::vector<std::string> words = number_words(n / scale.value);
@@ -100,7 +122,8 @@ std::vector<std::string> spoken_words(std::string_view token) {
   }
   // Ordinals: 1st 2nd 3rd 4th 21st.
   for (const char* suffix : {"st", "nd", "rd", "th"}) {
-    if (t.size() > 2 && t.ends_with(suffix) && all_digits(t.substr(0, t.size() - 2)) && t.size() <= 20) {
+    if (t.size() > 2 && t.ends_with(suffix) && all_digits(t.substr(0, t.size() - 2)) &&
+        t.size() <= 20) {
       std::vector<std::string> words = number_words(std::stoull(t.substr(0, t.size() - 2)));
       words.back() = ordinal_of(words.back());
       return words;
@@ -120,7 +143,8 @@ std::vector<std::string> spoken_words(std::string_view token) {
     return number_words(n);
   }
   // Digits with a decimal point: "3.5" → three point five.
-  if (std::size_t dot = t.find('.'); dot != std::string::npos && dot > 0 && all_digits(t.substr(0, dot)) &&
+  if (std::size_t dot = t.find('.'); dot != std::string::npos && dot > 0 &&
+                                     all_digits(t.substr(0, dot)) &&
                                      all_digits(t.substr(dot + 1)) && t.size() <= 18) {
     std::vector<std::string> words = number_words(std::stoull(t.substr(0, dot)));
     words.push_back("point");
@@ -134,7 +158,8 @@ std::vector<AlignedToken> alignment_tokens(std::string_view text) {
   std::vector<AlignedToken> tokens;
   std::vector<ScriptWord> written = split_script_words(text);
   for (std::size_t i = 0; i < written.size(); ++i) {
-    for (std::string& word : spoken_words(written[i].token)) tokens.push_back({std::move(word), written[i].display, i});
+    for (std::string& word : spoken_words(written[i].token))
+      tokens.push_back({std::move(word), written[i].display, i});
   }
   return tokens;
 }

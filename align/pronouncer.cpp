@@ -15,22 +15,26 @@ namespace {
 // phones closest to each. Rhotic vowels become the vowel and R, syllabic consonants AH + it.
 const std::map<std::string, std::vector<std::string>, std::less<>>& table() {
   static const std::map<std::string, std::vector<std::string>, std::less<>> t = {
-      {"a", {"AE"}},   {"aa", {"AE"}},  {"a#", {"AH"}},  {"A:", {"AA"}},       {"A@", {"AA", "R"}},
-      {"A", {"AA"}},   {"0", {"AA"}},   {"aI", {"AY"}},  {"aI@", {"AY", "ER"}}, {"aI3", {"AY", "ER"}},
-      {"aU", {"AW"}},  {"aU@", {"AW", "ER"}}, {"e", {"EH"}}, {"E", {"EH"}},    {"e@", {"EH", "R"}},
-      {"E@", {"EH", "R"}}, {"eI", {"EY"}}, {"@", {"AH"}},  {"@2", {"AH"}},     {"@5", {"AH"}},
-      {"@L", {"AH", "L"}}, {"3", {"ER"}}, {"3:", {"ER"}},  {"@r", {"ER"}},     {"i", {"IY"}},
-      {"i:", {"IY"}},  {"I", {"IH"}},   {"I2", {"IH"}},  {"I#", {"IH"}},       {"i@", {"IY", "AH"}},
-      {"i@3", {"IH", "R"}}, {"I@", {"IH", "R"}}, {"O", {"AO"}}, {"O:", {"AO"}}, {"O@", {"AO", "R"}},
-      {"o@", {"AO", "R"}}, {"OI", {"OY"}}, {"oU", {"OW"}}, {"oU#", {"OW"}},    {"o", {"OW"}},
-      {"U", {"UH"}},   {"u:", {"UW"}},  {"u", {"UW"}},   {"U@", {"UH", "R"}},  {"V", {"AH"}},
-      {"p", {"P"}},    {"b", {"B"}},    {"t", {"T"}},    {"d", {"D"}},         {"k", {"K"}},
-      {"g", {"G"}},    {"f", {"F"}},    {"v", {"V"}},    {"T", {"TH"}},        {"D", {"DH"}},
-      {"s", {"S"}},    {"z", {"Z"}},    {"S", {"SH"}},   {"Z", {"ZH"}},        {"h", {"HH"}},
-      {"tS", {"CH"}},  {"dZ", {"JH"}},  {"m", {"M"}},    {"n", {"N"}},         {"N", {"NG"}},
-      {"l", {"L"}},    {"r", {"R"}},    {"r-", {"R"}},   {"w", {"W"}},         {"j", {"Y"}},
-      {"?", {"T"}},    {"t#", {"T"}},   {"*", {"T"}},    {"x", {"K"}},         {"n-", {"AH", "N"}},
-      {"m-", {"AH", "M"}}, {"l-", {"AH", "L"}}, {"z#", {"Z"}}, {"W", {"W"}},   {"C", {"HH"}}};
+      {"a", {"AE"}},         {"aa", {"AE"}},        {"a#", {"AH"}},       {"A:", {"AA"}},
+      {"A@", {"AA", "R"}},   {"A", {"AA"}},         {"0", {"AA"}},        {"aI", {"AY"}},
+      {"aI@", {"AY", "ER"}}, {"aI3", {"AY", "ER"}}, {"aU", {"AW"}},       {"aU@", {"AW", "ER"}},
+      {"e", {"EH"}},         {"E", {"EH"}},         {"e@", {"EH", "R"}},  {"E@", {"EH", "R"}},
+      {"eI", {"EY"}},        {"@", {"AH"}},         {"@2", {"AH"}},       {"@5", {"AH"}},
+      {"@L", {"AH", "L"}},   {"3", {"ER"}},         {"3:", {"ER"}},       {"@r", {"ER"}},
+      {"i", {"IY"}},         {"i:", {"IY"}},        {"I", {"IH"}},        {"I2", {"IH"}},
+      {"I#", {"IH"}},        {"i@", {"IY", "AH"}},  {"i@3", {"IH", "R"}}, {"I@", {"IH", "R"}},
+      {"O", {"AO"}},         {"O:", {"AO"}},        {"O@", {"AO", "R"}},  {"o@", {"AO", "R"}},
+      {"OI", {"OY"}},        {"oU", {"OW"}},        {"oU#", {"OW"}},      {"o", {"OW"}},
+      {"U", {"UH"}},         {"u:", {"UW"}},        {"u", {"UW"}},        {"U@", {"UH", "R"}},
+      {"V", {"AH"}},         {"p", {"P"}},          {"b", {"B"}},         {"t", {"T"}},
+      {"d", {"D"}},          {"k", {"K"}},          {"g", {"G"}},         {"f", {"F"}},
+      {"v", {"V"}},          {"T", {"TH"}},         {"D", {"DH"}},        {"s", {"S"}},
+      {"z", {"Z"}},          {"S", {"SH"}},         {"Z", {"ZH"}},        {"h", {"HH"}},
+      {"tS", {"CH"}},        {"dZ", {"JH"}},        {"m", {"M"}},         {"n", {"N"}},
+      {"N", {"NG"}},         {"l", {"L"}},          {"r", {"R"}},         {"r-", {"R"}},
+      {"w", {"W"}},          {"j", {"Y"}},          {"?", {"T"}},         {"t#", {"T"}},
+      {"*", {"T"}},          {"x", {"K"}},          {"n-", {"AH", "N"}},  {"m-", {"AH", "M"}},
+      {"l-", {"AH", "L"}},   {"z#", {"Z"}},         {"W", {"W"}},         {"C", {"HH"}}};
   return t;
 }
 
@@ -51,8 +55,9 @@ std::vector<std::string> cmu_phones_of_espeak(std::string_view mnemonic) {
 Pronunciation espeak_pronunciation(std::string_view word) {
   std::call_once(initialised, [] {
     // No audio device: phonemes only. DONT_EXIT: a missing voice is an error, not an exit.
-    available = espeak_Initialize(AUDIO_OUTPUT_SYNCHRONOUS, 0, nullptr, espeakINITIALIZE_DONT_EXIT) > 0 &&
-                (espeak_SetVoiceByName("en-us") == EE_OK || espeak_SetVoiceByName("en") == EE_OK);
+    available =
+        espeak_Initialize(AUDIO_OUTPUT_SYNCHRONOUS, 0, nullptr, espeakINITIALIZE_DONT_EXIT) > 0 &&
+        (espeak_SetVoiceByName("en-us") == EE_OK || espeak_SetVoiceByName("en") == EE_OK);
   });
   if (!available) {
     throw Error(Errc::unsupported, "espeak-ng could not be initialised for pronunciations", {},
@@ -94,7 +99,8 @@ Pronunciation espeak_pronunciation(std::string_view word) {
   if (out.phones.empty()) {
     ErrorPosition where;
     where.source = std::string(word);
-    throw Error(Errc::unsupported, "espeak-ng gives no pronunciation for \"" + std::string(word) + "\"", where,
+    throw Error(Errc::unsupported,
+                "espeak-ng gives no pronunciation for \"" + std::string(word) + "\"", where,
                 "spell the word as it is said in the script, or add it to the dictionary");
   }
   return out;

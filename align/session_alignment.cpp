@@ -30,19 +30,23 @@ author::Network session_network(const db::SessionRecord& session) {
   if (sha256_hex(text) != session.grammar_sha256) {
     ErrorPosition where;
     where.source = session.grammar_path;
-    throw Error(Errc::conflict, "the grammar changed since session " + session.name + " was created", where,
-                "restore the grammar the session was recorded with (SHA-256 " + session.grammar_sha256.substr(0, 12) + "…)");
+    throw Error(Errc::conflict,
+                "the grammar changed since session " + session.name + " was created", where,
+                "restore the grammar the session was recorded with (SHA-256 " +
+                    session.grammar_sha256.substr(0, 12) + "…)");
   }
   return author::compile_network(author::parse_grammar(text, session.grammar_path));
 }
 
 // The line's edges: stored with the line, or (sessions from before they were stored) from the
 // script written again with the session's options, checked by the line's id.
-std::vector<std::string> line_edges(const author::Network& network, const db::SessionRecord& session,
+std::vector<std::string> line_edges(const author::Network& network,
+                                    const db::SessionRecord& session,
                                     const db::ScriptLineRecord& line) {
   std::vector<std::string> edges;
   if (!line.edges.empty()) {
-    for (const nlohmann::json& e : nlohmann::json::parse(line.edges)) edges.push_back(e.get<std::string>());
+    for (const nlohmann::json& e : nlohmann::json::parse(line.edges))
+      edges.push_back(e.get<std::string>());
     return edges;
   }
   author::Script script = author::write_script(network, {session.renditions, session.seed});
@@ -51,7 +55,9 @@ std::vector<std::string> line_edges(const author::Network& network, const db::Se
     for (int e : l.edges) edges.push_back(network.edges[static_cast<std::size_t>(e)].id);
     return edges;
   }
-  throw Error(Errc::conflict, "line " + std::to_string(line.line) + " of session " + session.name + " is not in its script any more",
+  throw Error(Errc::conflict,
+              "line " + std::to_string(line.line) + " of session " + session.name +
+                  " is not in its script any more",
               {}, "recreate the session");
 }
 
@@ -61,7 +67,8 @@ LinePhrases phrases_of(const author::Network& network, const std::vector<std::st
   LinePhrases out;
   for (const std::string& id : edge_ids) {
     auto found = by_id.find(id);
-    if (found == by_id.end()) throw Error(Errc::conflict, "edge " + id + " of the script is not in the grammar's network");
+    if (found == by_id.end())
+      throw Error(Errc::conflict, "edge " + id + " of the script is not in the grammar's network");
     const author::Edge& edge = *found->second;
     if (edge.empty()) continue;
     const int phrase = static_cast<int>(out.phrases.size());
@@ -74,11 +81,14 @@ LinePhrases phrases_of(const author::Network& network, const std::vector<std::st
   return out;
 }
 
-std::string json_array(const std::vector<std::string>& items) { return nlohmann::json(items).dump(); }
+std::string json_array(const std::vector<std::string>& items) {
+  return nlohmann::json(items).dump();
+}
 
 }  // namespace
 
-std::vector<TakeAlignment> align_session(ingest::Store& store, Aligner& aligner, const std::string& session_name,
+std::vector<TakeAlignment> align_session(ingest::Store& store, Aligner& aligner,
+                                         const std::string& session_name,
                                          const SessionAlignOptions& options,
                                          const std::function<void(const std::string&)>& progress) {
   db::Catalog& catalog = store.catalog();
@@ -98,7 +108,8 @@ std::vector<TakeAlignment> align_session(ingest::Store& store, Aligner& aligner,
   bool found_take = !options.take;
   for (std::size_t i = 0; i < takes.size(); ++i) {
     const db::TakeRecord& take = takes[i];
-    if (i + 1 < takes.size() && takes[i + 1].line == take.line && takes[i + 1].take == take.take) continue;  // older version
+    if (i + 1 < takes.size() && takes[i + 1].line == take.line && takes[i + 1].take == take.take)
+      continue;  // older version
     if (options.take && take.name != *options.take) continue;
     found_take = true;
     TakeAlignment result;
@@ -122,19 +133,22 @@ std::vector<TakeAlignment> align_session(ingest::Store& store, Aligner& aligner,
     std::string text;
     for (const AlignedToken& t : line_phrases.tokens) text += (text.empty() ? "" : " ") + t.token;
     if (std::optional<db::AlignmentRecord> before = catalog.latest_alignment(take.id);
-        before && !options.force && before->aligner == kAlignerVersion && before->stream_id == audio->id && before->text == text) {
+        before && !options.force && before->aligner == kAlignerVersion &&
+        before->stream_id == audio->id && before->text == text) {
       result.skipped = true;
       result.fitted = !before->note.starts_with("not fitted");
       result.suspect = before->suspect;
       result.mismatch = before->mismatch;
-      for (const db::AlignedPhraseRecord& p : catalog.aligned_phrases(before->id)) result.phrases.push_back({p.edge_id, p.text, p.start_s, p.end_s});
+      for (const db::AlignedPhraseRecord& p : catalog.aligned_phrases(before->id))
+        result.phrases.push_back({p.edge_id, p.text, p.start_s, p.end_s});
       result.words = catalog.aligned_words(before->id).size();
       results.push_back(std::move(result));
       continue;
     }
     if (progress) progress("aligning " + take.name);
     std::optional<db::ObjectRecord> object = catalog.find_object(audio->sha256);
-    ingest::TakeStream sound = ingest::read_take_stream(store.absolute(object->path), audio->file_name, context);
+    ingest::TakeStream sound =
+        ingest::read_take_stream(store.absolute(object->path), audio->file_name, context);
     std::vector<std::string> words;
     for (const AlignedToken& t : line_phrases.tokens) words.push_back(t.token);
 
@@ -161,10 +175,12 @@ std::vector<TakeAlignment> align_session(ingest::Store& store, Aligner& aligner,
       record.suspect = a.suspect;
       for (std::size_t w = 0; w < a.words.size(); ++w) {
         const AlignedWord& aw = a.words[w];
-        word_rows.push_back({static_cast<int>(w), aw.token, line_phrases.tokens[w].display, aw.variant, aw.pronunciation,
-                             aw.start_s, aw.end_s, aw.mismatch, line_phrases.phrase_of_token[w]});
+        word_rows.push_back({static_cast<int>(w), aw.token, line_phrases.tokens[w].display,
+                             aw.variant, aw.pronunciation, aw.start_s, aw.end_s, aw.mismatch,
+                             line_phrases.phrase_of_token[w]});
         for (std::size_t p = 0; p < aw.phones.size(); ++p)
-          phone_rows.push_back({static_cast<int>(w), static_cast<int>(p), aw.phones[p].phone, aw.phones[p].start_s, aw.phones[p].end_s});
+          phone_rows.push_back({static_cast<int>(w), static_cast<int>(p), aw.phones[p].phone,
+                                aw.phones[p].start_s, aw.phones[p].end_s});
       }
       for (std::size_t p = 0; p < line_phrases.phrases.size(); ++p) {
         int first = -1, last = -1;
@@ -175,13 +191,17 @@ std::vector<TakeAlignment> align_session(ingest::Store& store, Aligner& aligner,
         }
         if (first < 0) continue;
         PhraseSpan span{line_phrases.phrases[p].first, line_phrases.phrases[p].second,
-                        a.words[static_cast<std::size_t>(first)].start_s, a.words[static_cast<std::size_t>(last)].end_s};
-        phrase_rows.push_back({static_cast<int>(p), span.edge_id, span.text, span.start_s, span.end_s, first, last});
+                        a.words[static_cast<std::size_t>(first)].start_s,
+                        a.words[static_cast<std::size_t>(last)].end_s};
+        phrase_rows.push_back(
+            {static_cast<int>(p), span.edge_id, span.text, span.start_s, span.end_s, first, last});
         result.phrases.push_back(std::move(span));
       }
       if (a.suspect) {
-        result.note = "the speech may not be the line" + std::string(result.suspect_words.empty() ? "" : "; most likely wrong: ");
-        for (std::size_t k = 0; k < result.suspect_words.size(); ++k) result.note += (k ? ", " : "") + result.suspect_words[k];
+        result.note = "the speech may not be the line" +
+                      std::string(result.suspect_words.empty() ? "" : "; most likely wrong: ");
+        for (std::size_t k = 0; k < result.suspect_words.size(); ++k)
+          result.note += (k ? ", " : "") + result.suspect_words[k];
       }
     } catch (const Error& e) {
       if (e.code() != Errc::format_error) throw;
@@ -207,11 +227,13 @@ std::vector<TakeAlignment> align_session(ingest::Store& store, Aligner& aligner,
   return results;
 }
 
-std::vector<std::pair<int, double>> identify_line(ingest::Store& store, Aligner& aligner, const std::string& session_name,
+std::vector<std::pair<int, double>> identify_line(ingest::Store& store, Aligner& aligner,
+                                                  const std::string& session_name,
                                                   std::span<const float> samples, int sample_rate) {
   db::Catalog& catalog = store.catalog();
   std::optional<db::SessionRecord> session = catalog.find_session(session_name);
-  if (!session) throw Error(Errc::not_found, "there is no session \"" + session_name + "\" in the store");
+  if (!session)
+    throw Error(Errc::not_found, "there is no session \"" + session_name + "\" in the store");
   const author::Network network = session_network(*session);
   std::vector<std::pair<int, double>> fits;
   for (const db::ScriptLineRecord& line : catalog.script_lines(session->id)) {
@@ -220,7 +242,8 @@ std::vector<std::pair<int, double>> identify_line(ingest::Store& store, Aligner&
     for (const AlignedToken& t : phrases.tokens) words.push_back(t.token);
     if (!words.empty()) fits.push_back({line.line, aligner.fit(samples, sample_rate, words)});
   }
-  std::sort(fits.begin(), fits.end(), [](const auto& a, const auto& b) { return a.second > b.second; });
+  std::sort(fits.begin(), fits.end(),
+            [](const auto& a, const auto& b) { return a.second > b.second; });
   return fits;
 }
 

@@ -45,13 +45,15 @@ struct TakeAlignment {
 
 // Throws swh::Error: not_found (session, take), conflict (the grammar file changed since the
 // session was created: its phrases could no longer be trusted).
-std::vector<TakeAlignment> align_session(ingest::Store& store, Aligner& aligner, const std::string& session,
-                                         const SessionAlignOptions& options,
-                                         const std::function<void(const std::string&)>& progress = {});
+std::vector<TakeAlignment> align_session(
+    ingest::Store& store, Aligner& aligner, const std::string& session,
+    const SessionAlignOptions& options,
+    const std::function<void(const std::string&)>& progress = {});
 
 // The script line a recording most likely holds, of the session's lines: each is fitted and
 // the best score per frame wins. Returns the line numbers with their fit, best first.
-std::vector<std::pair<int, double>> identify_line(ingest::Store& store, Aligner& aligner, const std::string& session,
+std::vector<std::pair<int, double>> identify_line(ingest::Store& store, Aligner& aligner,
+                                                  const std::string& session,
                                                   std::span<const float> samples, int sample_rate);
 
 }  // namespace swh::align

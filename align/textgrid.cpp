@@ -50,7 +50,8 @@ std::string as_utf8(std::string_view bytes) {
     utf16 = true;
   }
   if (!utf16) {
-    if (bytes.size() >= 3 && byte(0) == 0xEF && byte(1) == 0xBB && byte(2) == 0xBF) bytes.remove_prefix(3);
+    if (bytes.size() >= 3 && byte(0) == 0xEF && byte(1) == 0xBB && byte(2) == 0xBF)
+      bytes.remove_prefix(3);
     return std::string(bytes);
   }
   std::string out;
@@ -72,7 +73,8 @@ std::string as_utf8(std::string_view bytes) {
 // bracketed indexes ("intervals [3]:") and "!" comments between them are for people.
 class Values {
  public:
-  Values(std::string text, std::string source) : text_(std::move(text)), source_(std::move(source)) {}
+  Values(std::string text, std::string source)
+      : text_(std::move(text)), source_(std::move(source)) {}
 
   std::string string(const char* what) {
     Token t = next(what);
@@ -98,7 +100,8 @@ class Values {
     ErrorPosition where;
     where.source = source_;
     where.line = line_;
-    throw Error(Errc::parse_error, what + " in a TextGrid", where, "save it again from Praat as a text file");
+    throw Error(Errc::parse_error, what + " in a TextGrid", where,
+                "save it again from Praat as a text file");
   }
 
  private:
@@ -188,14 +191,17 @@ const TextGridTier* TextGrid::tier(std::string_view name) const {
 
 std::string textgrid_text(const TextGrid& grid) {
   std::string out = "File type = \"ooTextFile\"\nObject class = \"TextGrid\"\n\n";
-  out += "xmin = " + number_text(grid.start_s) + "\nxmax = " + number_text(grid.end_s) + "\ntiers? <exists>\n";
+  out += "xmin = " + number_text(grid.start_s) + "\nxmax = " + number_text(grid.end_s) +
+         "\ntiers? <exists>\n";
   out += "size = " + std::to_string(grid.tiers.size()) + "\nitem []:\n";
   for (std::size_t t = 0; t < grid.tiers.size(); ++t) {
     const TextGridTier& tier = grid.tiers[t];
     out += "    item [" + std::to_string(t + 1) + "]:\n";
-    out += std::string("        class = \"") + (tier.is_points ? "TextTier" : "IntervalTier") + "\"\n";
+    out +=
+        std::string("        class = \"") + (tier.is_points ? "TextTier" : "IntervalTier") + "\"\n";
     out += "        name = " + quoted(tier.name) + "\n";
-    out += "        xmin = " + number_text(grid.start_s) + "\n        xmax = " + number_text(grid.end_s) + "\n";
+    out += "        xmin = " + number_text(grid.start_s) +
+           "\n        xmax = " + number_text(grid.end_s) + "\n";
     if (tier.is_points) {
       out += "        points: size = " + std::to_string(tier.points.size()) + "\n";
       for (std::size_t i = 0; i < tier.points.size(); ++i) {
@@ -237,7 +243,8 @@ TextGrid parse_textgrid(std::string_view bytes, const std::string& source) {
   for (int t = 0; t < static_cast<int>(tiers); ++t) {
     TextGridTier tier;
     std::string kind = v.string("the tier class");
-    if (kind != "IntervalTier" && kind != "TextTier") v.fail("the tier class \"" + kind + "\" is neither IntervalTier nor TextTier");
+    if (kind != "IntervalTier" && kind != "TextTier")
+      v.fail("the tier class \"" + kind + "\" is neither IntervalTier nor TextTier");
     tier.is_points = kind == "TextTier";
     tier.name = v.string("the tier name");
     v.number("the tier's xmin");
@@ -260,7 +267,9 @@ TextGrid parse_textgrid(std::string_view bytes, const std::string& source) {
   return grid;
 }
 
-TextGrid read_textgrid(const std::string& path) { return parse_textgrid(read_file(path), path); }
+TextGrid read_textgrid(const std::string& path) {
+  return parse_textgrid(read_file(path), path);
+}
 
 TextGrid alignment_textgrid(const Alignment& alignment, const std::vector<AlignedToken>& tokens) {
   TextGrid grid;
@@ -269,13 +278,16 @@ TextGrid alignment_textgrid(const Alignment& alignment, const std::vector<Aligne
   // Written words spanning several spoken ones ("21" → twenty one) are one interval.
   for (std::size_t i = 0; i < alignment.words.size(); ++i) {
     const AlignedWord& w = alignment.words[i];
-    const bool continues = i > 0 && i < tokens.size() && tokens[i].word == tokens[i - 1].word && !words.intervals.empty();
+    const bool continues = i > 0 && i < tokens.size() && tokens[i].word == tokens[i - 1].word &&
+                           !words.intervals.empty();
     if (continues) {
       words.intervals.back().end_s = w.end_s;
     } else {
-      words.intervals.push_back({w.start_s, w.end_s, i < tokens.size() ? tokens[i].display : w.token});
+      words.intervals.push_back(
+          {w.start_s, w.end_s, i < tokens.size() ? tokens[i].display : w.token});
     }
-    for (const AlignedPhone& p : w.phones) phones.intervals.push_back({p.start_s, p.end_s, p.phone});
+    for (const AlignedPhone& p : w.phones)
+      phones.intervals.push_back({p.start_s, p.end_s, p.phone});
   }
   grid.tiers = {words, phones};
   return grid;

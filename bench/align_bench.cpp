@@ -34,11 +34,13 @@ swh::align::Aligner& aligner() {
   return shared;
 }
 
-Utterance load(const std::string& path, const std::string& text, std::vector<swh::align::TimedLabel> gold = {}) {
+Utterance load(const std::string& path, const std::string& text,
+               std::vector<swh::align::TimedLabel> gold = {}) {
   Utterance u;
   u.rate = swh::ingest::read_audio_info(path).sample_rate;
   u.samples = swh::ingest::read_audio_channel(path, 0);
-  for (const swh::align::AlignedToken& t : swh::align::alignment_tokens(text)) u.words.push_back(t.token);
+  for (const swh::align::AlignedToken& t : swh::align::alignment_tokens(text))
+    u.words.push_back(t.token);
   u.gold = std::move(gold);
   return u;
 }
@@ -58,14 +60,16 @@ void run(benchmark::State& state, const std::vector<Utterance>& utterances) {
       audio_s += a.duration_s;
       if (!u.gold.empty()) {
         std::vector<swh::align::TimedLabel> test;
-        for (const swh::align::AlignedWord& w : a.words) test.push_back({w.token, w.start_s, w.end_s});
+        for (const swh::align::AlignedWord& w : a.words)
+          test.push_back({w.token, w.start_s, w.end_s});
         parts.push_back(swh::align::compare_boundaries(u.gold, test));
       }
     }
   }
   state.counters["audio_s"] = audio_s;
   // Seconds of work per second of audio.
-  state.counters["rtf"] = benchmark::Counter(audio_s, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.counters["rtf"] = benchmark::Counter(
+      audio_s, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
   if (!parts.empty()) {
     swh::align::BoundaryErrors all = swh::align::pool(parts);
     state.counters["boundaries"] = static_cast<double>(all.errors_s.size());
@@ -79,7 +83,9 @@ void run(benchmark::State& state, const std::vector<Utterance>& utterances) {
 void BM_AlignTimit(benchmark::State& state) {
   const std::string dir = SWH_SOURCE_ROOT "/../shared/fixtures/speech/timit-fvmh0";
   std::vector<Utterance> u;
-  if (fs::exists(dir)) u.push_back(load(dir + "/sa1.wav", "she had your dark suit in greasy wash water all year", swh::align::read_timit_labels(dir + "/sa1.wrd")));
+  if (fs::exists(dir))
+    u.push_back(load(dir + "/sa1.wav", "she had your dark suit in greasy wash water all year",
+                     swh::align::read_timit_labels(dir + "/sa1.wrd")));
   run(state, u);
 }
 BENCHMARK(BM_AlignTimit)->Unit(benchmark::kMillisecond)->UseRealTime();
@@ -113,18 +119,24 @@ void BM_AlignSimulatedKitchenTakes(benchmark::State& state) {
     }
     for (const auto& entry : fs::directory_iterator(folder)) {
       if (!entry.is_directory()) continue;
-      nlohmann::json truth = nlohmann::json::parse(swh::read_file((entry.path() / "truth.json").string()));
+      nlohmann::json truth =
+          nlohmann::json::parse(swh::read_file((entry.path() / "truth.json").string()));
       std::string text;
       std::vector<swh::align::TimedLabel> gold;
       for (const nlohmann::json& w : truth["words"]) {
         text += w["text"].get<std::string>() + " ";
         gold.push_back({w["text"], w["start_s"], w["end_s"]});
       }
-      u.push_back(load((entry.path() / truth["streams"]["audio"]["file"].get<std::string>()).string(), text, gold));
+      u.push_back(
+          load((entry.path() / truth["streams"]["audio"]["file"].get<std::string>()).string(), text,
+               gold));
     }
   }
   run(state, u);
 }
-BENCHMARK(BM_AlignSimulatedKitchenTakes)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+BENCHMARK(BM_AlignSimulatedKitchenTakes)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(1);
 
 }  // namespace

@@ -3,40 +3,67 @@
 
 namespace swh::db {
 
-std::int64_t Catalog::add_alignment(const AlignmentRecord& a, const std::vector<AlignedWordRecord>& words,
+std::int64_t Catalog::add_alignment(const AlignmentRecord& a,
+                                    const std::vector<AlignedWordRecord>& words,
                                     const std::vector<AlignedPhoneRecord>& phones,
                                     const std::vector<AlignedPhraseRecord>& phrases) {
   Statement insert = db_.prepare(
-      "INSERT INTO alignments (take_id, stream_id, aligner, text, duration_s, score, loop_score, mismatch, "
+      "INSERT INTO alignments (take_id, stream_id, aligner, text, duration_s, score, loop_score, "
+      "mismatch, "
       "suspect, suspect_words, generated, note, created_at) VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?)");
-  insert.bind(1, a.take_id).bind(2, a.stream_id).bind(3, a.aligner).bind(4, a.text).bind(5, a.duration_s);
-  insert.bind(6, a.score).bind(7, a.loop_score).bind(8, a.mismatch).bind(9, static_cast<std::int64_t>(a.suspect ? 1 : 0));
-  insert.bind(10, a.suspect_words).bind(11, a.generated).bind(12, a.note).bind(13, a.created_at.empty() ? utc_now() : a.created_at);
+  insert.bind(1, a.take_id)
+      .bind(2, a.stream_id)
+      .bind(3, a.aligner)
+      .bind(4, a.text)
+      .bind(5, a.duration_s);
+  insert.bind(6, a.score)
+      .bind(7, a.loop_score)
+      .bind(8, a.mismatch)
+      .bind(9, static_cast<std::int64_t>(a.suspect ? 1 : 0));
+  insert.bind(10, a.suspect_words)
+      .bind(11, a.generated)
+      .bind(12, a.note)
+      .bind(13, a.created_at.empty() ? utc_now() : a.created_at);
   insert.run();
   const std::int64_t id = db_.last_insert_rowid();
   Statement word = db_.prepare(
-      "INSERT INTO aligned_words (alignment_id, position, token, display, variant, pronunciation, start_s, end_s, "
+      "INSERT INTO aligned_words (alignment_id, position, token, display, variant, pronunciation, "
+      "start_s, end_s, "
       "mismatch, phrase) VALUES (?,?,?,?,?,?,?,?,?,?)");
   for (const AlignedWordRecord& w : words) {
-    word.bind(1, id).bind(2, static_cast<std::int64_t>(w.position)).bind(3, w.token).bind(4, w.display);
-    word.bind(5, w.variant).bind(6, w.pronunciation).bind(7, w.start_s).bind(8, w.end_s).bind(9, w.mismatch);
+    word.bind(1, id)
+        .bind(2, static_cast<std::int64_t>(w.position))
+        .bind(3, w.token)
+        .bind(4, w.display);
+    word.bind(5, w.variant)
+        .bind(6, w.pronunciation)
+        .bind(7, w.start_s)
+        .bind(8, w.end_s)
+        .bind(9, w.mismatch);
     word.bind(10, static_cast<std::int64_t>(w.phrase));
     word.run();
     word.reset();
   }
   Statement phone = db_.prepare(
-      "INSERT INTO aligned_phones (alignment_id, word, position, phone, start_s, end_s) VALUES (?,?,?,?,?,?)");
+      "INSERT INTO aligned_phones (alignment_id, word, position, phone, start_s, end_s) VALUES "
+      "(?,?,?,?,?,?)");
   for (const AlignedPhoneRecord& p : phones) {
-    phone.bind(1, id).bind(2, static_cast<std::int64_t>(p.word)).bind(3, static_cast<std::int64_t>(p.position));
+    phone.bind(1, id)
+        .bind(2, static_cast<std::int64_t>(p.word))
+        .bind(3, static_cast<std::int64_t>(p.position));
     phone.bind(4, p.phone).bind(5, p.start_s).bind(6, p.end_s);
     phone.run();
     phone.reset();
   }
   Statement phrase = db_.prepare(
-      "INSERT INTO aligned_phrases (alignment_id, position, edge_id, text, start_s, end_s, first_word, last_word) "
+      "INSERT INTO aligned_phrases (alignment_id, position, edge_id, text, start_s, end_s, "
+      "first_word, last_word) "
       "VALUES (?,?,?,?,?,?,?,?)");
   for (const AlignedPhraseRecord& p : phrases) {
-    phrase.bind(1, id).bind(2, static_cast<std::int64_t>(p.position)).bind(3, p.edge_id).bind(4, p.text);
+    phrase.bind(1, id)
+        .bind(2, static_cast<std::int64_t>(p.position))
+        .bind(3, p.edge_id)
+        .bind(4, p.text);
     phrase.bind(5, p.start_s).bind(6, p.end_s).bind(7, static_cast<std::int64_t>(p.first_word));
     phrase.bind(8, static_cast<std::int64_t>(p.last_word));
     phrase.run();
@@ -47,8 +74,10 @@ std::int64_t Catalog::add_alignment(const AlignmentRecord& a, const std::vector<
 
 std::optional<AlignmentRecord> Catalog::latest_alignment(std::int64_t take_id) {
   Statement query = db_.prepare(
-      "SELECT id, take_id, stream_id, aligner, text, duration_s, score, loop_score, mismatch, suspect, "
-      "suspect_words, generated, note, created_at FROM alignments WHERE take_id = ? ORDER BY id DESC LIMIT 1");
+      "SELECT id, take_id, stream_id, aligner, text, duration_s, score, loop_score, mismatch, "
+      "suspect, "
+      "suspect_words, generated, note, created_at FROM alignments WHERE take_id = ? ORDER BY id "
+      "DESC LIMIT 1");
   query.bind(1, take_id);
   if (!query.step()) return std::nullopt;
   AlignmentRecord a;
@@ -76,21 +105,23 @@ std::vector<AlignedWordRecord> Catalog::aligned_words(std::int64_t alignment_id)
   query.bind(1, alignment_id);
   std::vector<AlignedWordRecord> out;
   while (query.step()) {
-    out.push_back({static_cast<int>(query.column_int(0)), query.column_text(1), query.column_text(2),
-                   query.column_text(3), query.column_text(4), query.column_double(5), query.column_double(6),
-                   query.column_double(7), static_cast<int>(query.column_int(8))});
+    out.push_back({static_cast<int>(query.column_int(0)), query.column_text(1),
+                   query.column_text(2), query.column_text(3), query.column_text(4),
+                   query.column_double(5), query.column_double(6), query.column_double(7),
+                   static_cast<int>(query.column_int(8))});
   }
   return out;
 }
 
 std::vector<AlignedPhoneRecord> Catalog::aligned_phones(std::int64_t alignment_id) {
   Statement query = db_.prepare(
-      "SELECT word, position, phone, start_s, end_s FROM aligned_phones WHERE alignment_id = ? ORDER BY word, position");
+      "SELECT word, position, phone, start_s, end_s FROM aligned_phones WHERE alignment_id = ? "
+      "ORDER BY word, position");
   query.bind(1, alignment_id);
   std::vector<AlignedPhoneRecord> out;
   while (query.step()) {
-    out.push_back({static_cast<int>(query.column_int(0)), static_cast<int>(query.column_int(1)), query.column_text(2),
-                   query.column_double(3), query.column_double(4)});
+    out.push_back({static_cast<int>(query.column_int(0)), static_cast<int>(query.column_int(1)),
+                   query.column_text(2), query.column_double(3), query.column_double(4)});
   }
   return out;
 }
@@ -102,9 +133,9 @@ std::vector<AlignedPhraseRecord> Catalog::aligned_phrases(std::int64_t alignment
   query.bind(1, alignment_id);
   std::vector<AlignedPhraseRecord> out;
   while (query.step()) {
-    out.push_back({static_cast<int>(query.column_int(0)), query.column_text(1), query.column_text(2),
-                   query.column_double(3), query.column_double(4), static_cast<int>(query.column_int(5)),
-                   static_cast<int>(query.column_int(6))});
+    out.push_back({static_cast<int>(query.column_int(0)), query.column_text(1),
+                   query.column_text(2), query.column_double(3), query.column_double(4),
+                   static_cast<int>(query.column_int(5)), static_cast<int>(query.column_int(6))});
   }
   return out;
 }

@@ -18,27 +18,46 @@
 namespace swh::cli {
 namespace {
 
-nlohmann::json alignment_json(const align::Alignment& a, const std::vector<align::AlignedToken>& tokens) {
+nlohmann::json alignment_json(const align::Alignment& a,
+                              const std::vector<align::AlignedToken>& tokens) {
   nlohmann::json words = nlohmann::json::array();
   for (std::size_t i = 0; i < a.words.size(); ++i) {
     const align::AlignedWord& w = a.words[i];
     nlohmann::json phones = nlohmann::json::array();
-    for (const align::AlignedPhone& p : w.phones) phones.push_back({{"phone", p.phone}, {"start_s", p.start_s}, {"end_s", p.end_s}});
-    words.push_back({{"word", w.token}, {"display", tokens[i].display}, {"variant", w.variant}, {"pronunciation", w.pronunciation},
-                     {"start_s", w.start_s}, {"end_s", w.end_s}, {"mismatch", w.mismatch}, {"phones", phones}});
+    for (const align::AlignedPhone& p : w.phones)
+      phones.push_back({{"phone", p.phone}, {"start_s", p.start_s}, {"end_s", p.end_s}});
+    words.push_back({{"word", w.token},
+                     {"display", tokens[i].display},
+                     {"variant", w.variant},
+                     {"pronunciation", w.pronunciation},
+                     {"start_s", w.start_s},
+                     {"end_s", w.end_s},
+                     {"mismatch", w.mismatch},
+                     {"phones", phones}});
   }
   nlohmann::json suspect = nlohmann::json::array();
   for (std::size_t i : a.suspect_words) suspect.push_back(a.words[i].token);
-  return {{"aligner", align::kAlignerVersion}, {"duration_s", a.duration_s}, {"score", a.score},
-          {"loop_score", a.loop_score}, {"mismatch", a.mismatch}, {"suspect", a.suspect},
-          {"suspect_words", suspect}, {"generated_pronunciations", a.generated}, {"pieces", a.pieces},
+  return {{"aligner", align::kAlignerVersion},
+          {"duration_s", a.duration_s},
+          {"score", a.score},
+          {"loop_score", a.loop_score},
+          {"mismatch", a.mismatch},
+          {"suspect", a.suspect},
+          {"suspect_words", suspect},
+          {"generated_pronunciations", a.generated},
+          {"pieces", a.pieces},
           {"words", words}};
 }
 
 nlohmann::json errors_json(const align::BoundaryErrors& e) {
-  return {{"words", e.words}, {"unmatched", e.unmatched}, {"boundaries", e.errors_s.size()},
-          {"within_10ms", e.within_10ms}, {"within_25ms", e.within_25ms}, {"within_50ms", e.within_50ms},
-          {"median_ms", e.median_ms}, {"mean_ms", e.mean_ms}};
+  return {{"words", e.words},
+          {"unmatched", e.unmatched},
+          {"boundaries", e.errors_s.size()},
+          {"within_10ms", e.within_10ms},
+          {"within_25ms", e.within_25ms},
+          {"within_50ms", e.within_50ms},
+          {"median_ms", e.median_ms},
+          {"mean_ms", e.mean_ms}};
 }
 
 void add_eval_command(CLI::App* align, GlobalOptions& options) {
@@ -48,18 +67,22 @@ void add_eval_command(CLI::App* align, GlobalOptions& options) {
   };
   auto args = std::make_shared<Args>();
   CLI::App* cmd = align->add_subcommand("eval", "Compare alignments with gold boundaries");
-  cmd->add_option("pairs", args->pairs, "GOLD TEST pairs: TIMIT .wrd/.phn, .TextGrid or `swh align --json` files")->required();
+  cmd->add_option("pairs", args->pairs,
+                  "GOLD TEST pairs: TIMIT .wrd/.phn, .TextGrid or `swh align --json` files")
+      ->required();
   cmd->add_option("--tier", args->tier, "the TextGrid tier compared")->capture_default_str();
   cmd->add_flag("--json", options.json, "print the figures as JSON");
-  cmd->footer("Example:\n  swh align eval sa1.wrd sa1.TextGrid\n"
-              "Every start and end of a word is a boundary; words are paired by their texts.");
+  cmd->footer(
+      "Example:\n  swh align eval sa1.wrd sa1.TextGrid\n"
+      "Every start and end of a word is a boundary; words are paired by their texts.");
   cmd->callback([args, &options] {
     if (args->pairs.size() % 2 != 0) throw CLI::ValidationError("pairs", "give GOLD TEST pairs");
     std::vector<align::BoundaryErrors> parts;
     nlohmann::json each = nlohmann::json::array();
     for (std::size_t i = 0; i < args->pairs.size(); i += 2) {
-      parts.push_back(align::compare_boundaries(align::read_labels(args->pairs[i], args->tier),
-                                                align::read_labels(args->pairs[i + 1], args->tier)));
+      parts.push_back(
+          align::compare_boundaries(align::read_labels(args->pairs[i], args->tier),
+                                    align::read_labels(args->pairs[i + 1], args->tier)));
       nlohmann::json j = errors_json(parts.back());
       j["gold"] = args->pairs[i];
       j["test"] = args->pairs[i + 1];
@@ -69,9 +92,12 @@ void add_eval_command(CLI::App* align, GlobalOptions& options) {
     if (options.json) {
       print_json({{"pairs", each}, {"all", errors_json(all)}});
     } else {
-      std::printf("%zu words, %zu boundaries (%zu words unmatched)\n", all.words, all.errors_s.size(), all.unmatched);
-      std::printf("within 10 ms %5.1f%%   25 ms %5.1f%%   50 ms %5.1f%%   median %.1f ms   mean %.1f ms\n",
-                  100 * all.within_10ms, 100 * all.within_25ms, 100 * all.within_50ms, all.median_ms, all.mean_ms);
+      std::printf("%zu words, %zu boundaries (%zu words unmatched)\n", all.words,
+                  all.errors_s.size(), all.unmatched);
+      std::printf(
+          "within 10 ms %5.1f%%   25 ms %5.1f%%   50 ms %5.1f%%   median %.1f ms   mean %.1f ms\n",
+          100 * all.within_10ms, 100 * all.within_25ms, 100 * all.within_50ms, all.median_ms,
+          all.mean_ms);
     }
   });
 }
@@ -85,37 +111,47 @@ void add_align_command(CLI::App& app, GlobalOptions& options) {
     bool force = false;
   };
   auto args = std::make_shared<Args>();
-  CLI::App* cmd = app.add_subcommand("align", "Align speech to its text: word and phone times (pocketsphinx)");
+  CLI::App* cmd =
+      app.add_subcommand("align", "Align speech to its text: word and phone times (pocketsphinx)");
   cmd->add_option("file", args->file, "the recording (WAV, BWF, FLAC, AIFF; any rate)");
   cmd->add_option("--text,-t", args->text, "what is said");
   cmd->add_option("--text-file", args->text_file, "what is said, from a file");
-  cmd->add_option("--channel", args->channel, "the channel that holds the speech (1-based)")->capture_default_str();
-  cmd->add_option("--textgrid", args->textgrid, "also write a Praat TextGrid (words and phones tiers)");
-  cmd->add_option("--session,-s", args->session,
-                  "align the session's takes in the store (with FILE and no --text: which line FILE holds)");
+  cmd->add_option("--channel", args->channel, "the channel that holds the speech (1-based)")
+      ->capture_default_str();
+  cmd->add_option("--textgrid", args->textgrid,
+                  "also write a Praat TextGrid (words and phones tiers)");
+  cmd->add_option(
+      "--session,-s", args->session,
+      "align the session's takes in the store (with FILE and no --text: which line FILE holds)");
   cmd->add_option("--take", args->take, "with --session: this take only, e.g. L003_T02");
-  cmd->add_flag("--force", args->force, "with --session: align again what this aligner already aligned");
-  cmd->add_option("--store", args->store, "the session store (else SWH_STORE, the config file, the default)");
+  cmd->add_flag("--force", args->force,
+                "with --session: align again what this aligner already aligned");
+  cmd->add_option("--store", args->store,
+                  "the session store (else SWH_STORE, the config file, the default)");
   cmd->add_flag("--json", options.json, "print the alignment as JSON");
-  cmd->footer("Examples:\n  swh align take.wav --text \"she had your dark suit in greasy wash water all year\"\n"
-              "  swh align --session day1                 # every take, stored in the catalog\n"
-              "  swh align --session day1 --take L003_T02 --json\n"
-              "  swh align mystery.wav --session day1     # which script line it holds\n"
-              "  swh align take.wav --text-file line.txt --textgrid take.TextGrid --json\n"
-              "Numbers and abbreviations are spelled out; words the CMU dictionary lacks are pronounced\n"
-              "by espeak-ng and listed. Exit code 0; 1 when the speech does not fit the text at all;\n"
-              "5 when it fits but looks like other words (suspect).");
+  cmd->footer(
+      "Examples:\n  swh align take.wav --text \"she had your dark suit in greasy wash water all "
+      "year\"\n"
+      "  swh align --session day1                 # every take, stored in the catalog\n"
+      "  swh align --session day1 --take L003_T02 --json\n"
+      "  swh align mystery.wav --session day1     # which script line it holds\n"
+      "  swh align take.wav --text-file line.txt --textgrid take.TextGrid --json\n"
+      "Numbers and abbreviations are spelled out; words the CMU dictionary lacks are pronounced\n"
+      "by espeak-ng and listed. Exit code 0; 1 when the speech does not fit the text at all;\n"
+      "5 when it fits but looks like other words (suspect).");
   add_eval_command(cmd, options);
   cmd->callback([args, cmd, &options] {
     if (!cmd->get_subcommands().empty()) return;
     if (!args->session.empty()) {
-      ingest::StoreLocation where = ingest::resolve_store_location(args->store.empty() ? std::nullopt : std::optional(args->store));
+      ingest::StoreLocation where = ingest::resolve_store_location(
+          args->store.empty() ? std::nullopt : std::optional(args->store));
       ingest::Store store = ingest::Store::open(where.root, ingest::Store::Mode::read_write);
       align::Aligner aligner;
       if (!args->file.empty() && args->text.empty() && args->text_file.empty()) {
         ingest::AudioInfo info = ingest::read_audio_info(args->file);
-        std::vector<std::pair<int, double>> fits =
-            align::identify_line(store, aligner, args->session, ingest::read_audio_channel(args->file, args->channel - 1), info.sample_rate);
+        std::vector<std::pair<int, double>> fits = align::identify_line(
+            store, aligner, args->session,
+            ingest::read_audio_channel(args->file, args->channel - 1), info.sample_rate);
         if (options.json) {
           nlohmann::json all = nlohmann::json::array();
           for (const auto& [line, fit] : fits) all.push_back({{"line", line}, {"fit", fit}});
@@ -129,26 +165,42 @@ void add_align_command(CLI::App& app, GlobalOptions& options) {
       if (!args->take.empty()) session_options.take = args->take;
       session_options.force = args->force;
       auto say = [&](const std::string& text) {
-        if (!options.json && isatty(STDERR_FILENO)) std::cerr << "  " << text << "\r\x1b[K" << std::flush;
+        if (!options.json && isatty(STDERR_FILENO))
+          std::cerr << "  " << text << "\r\x1b[K" << std::flush;
       };
-      std::vector<align::TakeAlignment> done = align::align_session(store, aligner, args->session, session_options, say);
+      std::vector<align::TakeAlignment> done =
+          align::align_session(store, aligner, args->session, session_options, say);
       nlohmann::json all = nlohmann::json::array();
       for (const align::TakeAlignment& t : done) {
         if (t.suspect) options.exit_code = exit_code_for(Errc::conflict);
         if (options.json) {
           nlohmann::json phrases = nlohmann::json::array();
           for (const align::PhraseSpan& p : t.phrases)
-            phrases.push_back({{"edge", p.edge_id}, {"text", p.text}, {"start_s", p.start_s}, {"end_s", p.end_s}});
-          all.push_back({{"take", t.take}, {"line", t.line}, {"skipped", t.skipped}, {"fitted", t.fitted},
-                         {"suspect", t.suspect}, {"mismatch", t.mismatch}, {"words", t.words}, {"phrases", phrases},
-                         {"suspect_words", t.suspect_words}, {"generated_pronunciations", t.generated}, {"note", t.note}});
+            phrases.push_back({{"edge", p.edge_id},
+                               {"text", p.text},
+                               {"start_s", p.start_s},
+                               {"end_s", p.end_s}});
+          all.push_back({{"take", t.take},
+                         {"line", t.line},
+                         {"skipped", t.skipped},
+                         {"fitted", t.fitted},
+                         {"suspect", t.suspect},
+                         {"mismatch", t.mismatch},
+                         {"words", t.words},
+                         {"phrases", phrases},
+                         {"suspect_words", t.suspect_words},
+                         {"generated_pronunciations", t.generated},
+                         {"note", t.note}});
           continue;
         }
         std::printf("%s line %d: %s%zu words, %zu phrases, fit %.1f%s\n", t.take.c_str(), t.line,
                     t.skipped ? "(already aligned) " : "", t.words, t.phrases.size(), t.mismatch,
                     t.suspect ? ("  SUSPECT: " + t.note).c_str() : "");
-        for (const align::PhraseSpan& p : t.phrases) std::printf("    %7.3f %7.3f  %s  %s\n", p.start_s, p.end_s, p.edge_id.c_str(), p.text.c_str());
-        for (const std::string& g : t.generated) std::printf("    pronounced by espeak-ng: %s\n", g.c_str());
+        for (const align::PhraseSpan& p : t.phrases)
+          std::printf("    %7.3f %7.3f  %s  %s\n", p.start_s, p.end_s, p.edge_id.c_str(),
+                      p.text.c_str());
+        for (const std::string& g : t.generated)
+          std::printf("    pronounced by espeak-ng: %s\n", g.c_str());
       }
       if (options.json) print_json(all);
       return;
@@ -156,7 +208,8 @@ void add_align_command(CLI::App& app, GlobalOptions& options) {
     if (args->file.empty()) throw CLI::ValidationError("file", "give the recording to align");
     std::string text = args->text;
     if (!args->text_file.empty()) text = read_file(args->text_file);
-    if (text.empty()) throw CLI::ValidationError("--text", "give the words with --text or --text-file");
+    if (text.empty())
+      throw CLI::ValidationError("--text", "give the words with --text or --text-file");
     std::vector<align::AlignedToken> tokens = align::alignment_tokens(text);
     std::vector<std::string> words;
     for (const align::AlignedToken& t : tokens) words.push_back(t.token);
@@ -172,12 +225,16 @@ void add_align_command(CLI::App& app, GlobalOptions& options) {
     } else {
       for (std::size_t i = 0; i < a.words.size(); ++i) {
         const align::AlignedWord& w = a.words[i];
-        std::printf("%8.3f %8.3f  %-16s %s\n", w.start_s, w.end_s, tokens[i].display.c_str(), w.pronunciation.c_str());
+        std::printf("%8.3f %8.3f  %-16s %s\n", w.start_s, w.end_s, tokens[i].display.c_str(),
+                    w.pronunciation.c_str());
       }
       std::printf("fit: %.1f below the free phone loop per frame%s\n", a.mismatch,
                   a.suspect ? " — SUSPECT: the speech may not be this text" : "");
-      for (std::size_t i : a.suspect_words) std::printf("  most likely wrong: %s at %.3f s\n", a.words[i].token.c_str(), a.words[i].start_s);
-      for (const std::string& g : a.generated) std::printf("  pronounced by espeak-ng: %s\n", g.c_str());
+      for (std::size_t i : a.suspect_words)
+        std::printf("  most likely wrong: %s at %.3f s\n", a.words[i].token.c_str(),
+                    a.words[i].start_s);
+      for (const std::string& g : a.generated)
+        std::printf("  pronounced by espeak-ng: %s\n", g.c_str());
     }
     if (a.suspect) options.exit_code = exit_code_for(Errc::conflict);
   });

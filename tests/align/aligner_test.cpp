@@ -39,7 +39,8 @@ std::vector<std::string> tokens_of(const std::string& text) {
 
 Alignment align_file(const std::string& path, const std::string& text, int channel = 0) {
   ingest::AudioInfo info = ingest::read_audio_info(path);
-  return aligner().align(ingest::read_audio_channel(path, channel), info.sample_rate, tokens_of(text));
+  return aligner().align(ingest::read_audio_channel(path, channel), info.sample_rate,
+                         tokens_of(text));
 }
 
 std::vector<TimedLabel> labels(const Alignment& a) {
@@ -64,7 +65,8 @@ std::map<std::string, std::string> librivox_transcripts() {
 TEST(Aligner, TimitSentenceAgainstHandLabels) {
   const std::string dir = SWH_SHARED_FIXTURES "/speech/timit-fvmh0";
   if (!fs::exists(dir)) GTEST_SKIP() << "../shared/fixtures is absent: skipped";
-  Alignment a = align_file(dir + "/sa1.wav", "She had your dark suit in greasy wash water all year.");
+  Alignment a =
+      align_file(dir + "/sa1.wav", "She had your dark suit in greasy wash water all year.");
   ASSERT_EQ(a.words.size(), 11u);
   EXPECT_FALSE(a.suspect) << a.mismatch;
   BoundaryErrors e = compare_boundaries(read_timit_labels(dir + "/sa1.wrd"), labels(a));
@@ -79,7 +81,8 @@ TEST(Aligner, TimitSentenceAgainstHandLabels) {
     ASSERT_FALSE(w.phones.empty()) << w.token;
     EXPECT_DOUBLE_EQ(w.phones.front().start_s, w.start_s);
     EXPECT_DOUBLE_EQ(w.phones.back().end_s, w.end_s);
-    for (std::size_t i = 1; i < w.phones.size(); ++i) EXPECT_GE(w.phones[i].start_s, w.phones[i - 1].end_s - 1e-9);
+    for (std::size_t i = 1; i < w.phones.size(); ++i)
+      EXPECT_GE(w.phones[i].start_s, w.phones[i - 1].end_s - 1e-9);
   }
 }
 
@@ -125,9 +128,11 @@ TEST(Aligner, SimulatedTakesAgainstTheirPhoneTimes) {
       text += w["text"].get<std::string>() + " ";
       gold.push_back({w["text"], w["start_s"], w["end_s"]});
     }
-    Alignment a = align_file((entry.path() / truth["streams"]["audio"]["file"].get<std::string>()).string(), text);
+    Alignment a = align_file(
+        (entry.path() / truth["streams"]["audio"]["file"].get<std::string>()).string(), text);
     EXPECT_FALSE(a.suspect) << entry.path() << " mismatch " << a.mismatch;
-    for (const AlignedWord& w : a.words) EXPECT_FALSE(w.phones.empty()) << entry.path() << " " << w.token;
+    for (const AlignedWord& w : a.words)
+      EXPECT_FALSE(w.phones.empty()) << entry.path() << " " << w.token;
     parts.push_back(compare_boundaries(gold, labels(a)));
   }
   BoundaryErrors all = pool(parts);

@@ -57,7 +57,8 @@ TEST_F(SessionAlignment, EveryTakeIsCutIntoItsEdgesPhrases) {
   for (int line = 1; line <= 4; ++line) ingest(take(line));
   std::vector<TakeAlignment> done = align_session(*store_, aligner(), "day1", {});
   ASSERT_EQ(done.size(), 4u);
-  author::Network network = author::compile_network(author::parse_grammar(read_file(kGrammar), kGrammar));
+  author::Network network =
+      author::compile_network(author::parse_grammar(read_file(kGrammar), kGrammar));
   std::set<std::string> edge_ids;
   for (const author::Edge& e : network.edges) edge_ids.insert(e.id);
   for (const TakeAlignment& t : done) {
@@ -75,13 +76,16 @@ TEST_F(SessionAlignment, EveryTakeIsCutIntoItsEdgesPhrases) {
   }
   // Against the simulator's truth: each phrase where it was spoken.
   for (const TakeAlignment& t : done) {
-    nlohmann::json truth = nlohmann::json::parse(read_file(session_ + "/S01_" + t.take + "/truth.json"));
+    nlohmann::json truth =
+        nlohmann::json::parse(read_file(session_ + "/S01_" + t.take + "/truth.json"));
     ASSERT_EQ(truth["phrases"].size(), t.phrases.size());
     for (std::size_t p = 0; p < t.phrases.size(); ++p) {
       EXPECT_EQ(truth["phrases"][p]["edge"], t.phrases[p].edge_id);
-      EXPECT_NEAR(truth["phrases"][p]["start_s"].get<double>(), t.phrases[p].start_s, 0.08) << t.take << " phrase " << p;
+      EXPECT_NEAR(truth["phrases"][p]["start_s"].get<double>(), t.phrases[p].start_s, 0.08)
+          << t.take << " phrase " << p;
       // espeak-ng ends a phrase's last phone where its pause event begins, after the release.
-      EXPECT_NEAR(truth["phrases"][p]["end_s"].get<double>(), t.phrases[p].end_s, 0.25) << t.take << " phrase " << p;
+      EXPECT_NEAR(truth["phrases"][p]["end_s"].get<double>(), t.phrases[p].end_s, 0.25)
+          << t.take << " phrase " << p;
     }
   }
   // Stored with the aligner's version, and not aligned again unless asked.
@@ -102,7 +106,8 @@ TEST_F(SessionAlignment, EveryTakeIsCutIntoItsEdgesPhrases) {
   std::vector<TakeAlignment> forced = align_session(*store_, aligner(), "day1", force);
   ASSERT_EQ(forced.size(), 1u);
   EXPECT_FALSE(forced[0].skipped);
-  db::Statement history = catalog.database().prepare("SELECT count(*) FROM alignments WHERE take_id = ?");
+  db::Statement history =
+      catalog.database().prepare("SELECT count(*) FROM alignments WHERE take_id = ?");
   history.bind(1, first.id);
   ASSERT_TRUE(history.step());
   EXPECT_EQ(history.column_int(0), 2) << "an alignment run is appended, never overwritten";
@@ -120,7 +125,8 @@ TEST_F(SessionAlignment, TheLineARecordingHoldsIsFound) {
   for (int line = 1; line <= 4; ++line) {
     std::string wav = take(line) + "/S01_L00" + std::to_string(line) + "_T01.wav";
     ingest::AudioInfo info = ingest::read_audio_info(wav);
-    std::vector<std::pair<int, double>> fits = identify_line(*store_, aligner(), "day1", ingest::read_audio_channel(wav, 0), info.sample_rate);
+    std::vector<std::pair<int, double>> fits = identify_line(
+        *store_, aligner(), "day1", ingest::read_audio_channel(wav, 0), info.sample_rate);
     ASSERT_FALSE(fits.empty());
     EXPECT_EQ(fits.front().first, line);
   }

@@ -35,7 +35,8 @@ TEST(TextGrid, LongFormatRoundTrip) {
 
 TEST(TextGrid, ShortFormat) {
   const char* text =
-      "File type = \"ooTextFile\"\nObject class = \"TextGrid\"\n\n0\n3\n<exists>\n1\n\"IntervalTier\"\n\"words\"\n0\n3\n2\n"
+      "File type = \"ooTextFile\"\nObject class = "
+      "\"TextGrid\"\n\n0\n3\n<exists>\n1\n\"IntervalTier\"\n\"words\"\n0\n3\n2\n"
       "0\n1.5\n\"she\"\n1.5\n3\n\"\"\n";
   TextGrid g = parse_textgrid(text, "short.TextGrid");
   ASSERT_EQ(g.tiers.size(), 1u);
@@ -55,7 +56,8 @@ std::string utf16(const std::string& ascii_or_utf8, bool big_endian, bool bom) {
     if (c < 0x80) {
       unit(c);
     } else {  // two-byte UTF-8 sequences are enough for this test
-      unit(static_cast<char16_t>(((c & 0x1F) << 6) | (static_cast<unsigned char>(ascii_or_utf8[++i]) & 0x3F)));
+      unit(static_cast<char16_t>(((c & 0x1F) << 6) |
+                                 (static_cast<unsigned char>(ascii_or_utf8[++i]) & 0x3F)));
     }
   }
   return out;
@@ -73,13 +75,16 @@ TEST(TextGrid, Utf16WithAndWithoutMark) {
 
 TEST(TextGrid, ErrorsNameTheLine) {
   try {
-    parse_textgrid("File type = \"ooTextFile\"\nObject class = \"TextGrid\"\n0\n3\n<exists>\n1\n\"Tier\"\n", "bad.TextGrid");
+    parse_textgrid(
+        "File type = \"ooTextFile\"\nObject class = \"TextGrid\"\n0\n3\n<exists>\n1\n\"Tier\"\n",
+        "bad.TextGrid");
     FAIL();
   } catch (const Error& e) {
     EXPECT_EQ(e.code(), Errc::parse_error);
     EXPECT_EQ(e.where().line, 7);
   }
-  EXPECT_THROW(parse_textgrid("File type = \"ooTextFile\"\nObject class = \"Pitch\"\n", "p"), Error);
+  EXPECT_THROW(parse_textgrid("File type = \"ooTextFile\"\nObject class = \"Pitch\"\n", "p"),
+               Error);
   EXPECT_THROW(parse_textgrid("", "empty"), Error);
 }
 

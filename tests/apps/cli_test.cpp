@@ -253,4 +253,23 @@ TEST(Cli, ProbeDescribesFilesAndKeepsGoingPastFailures) {
   EXPECT_TRUE(j[1]["start_timecode"].is_null());
 }
 
+TEST(Cli, AlignFileAsJsonAndExitCodes) {
+  const std::string file = "/usr/share/pocketsphinx/test/data/librivox/sense_and_sensibility_01_austen_64kb-0880.wav";
+  if (!std::filesystem::exists(file)) GTEST_SKIP() << "pocketsphinx-testdata is absent: skipped";
+  CommandResult right = swh({"align", file, "--text", "He was not an ill-disposed young man.", "--json"});
+  ASSERT_EQ(right.exit_code, 0) << right.err;
+  nlohmann::json j = nlohmann::json::parse(right.out);
+  EXPECT_EQ(j["suspect"], false);
+  ASSERT_EQ(j["words"].size(), 7u) << "ill-disposed is one written word, said as its parts";
+  EXPECT_EQ(j["words"][4]["pronunciation"], "IH L D IH S P OW Z D");
+  EXPECT_TRUE(j["generated_pronunciations"].empty());
+  EXPECT_EQ(j["words"][0]["display"], "He");
+  EXPECT_LT(j["words"][0]["start_s"].get<double>(), j["words"][0]["end_s"].get<double>());
+  CommandResult misread = swh({"align", file, "--text", "he was not an ill disposed old man"});
+  EXPECT_EQ(misread.exit_code, 5) << misread.out;
+  EXPECT_NE(misread.out.find("most likely wrong: old"), std::string::npos) << misread.out;
+  EXPECT_EQ(swh({"align", "/nonexistent.wav", "--text", "hello"}).exit_code, 3);
+  EXPECT_EQ(swh({"align", file}).exit_code, 2) << "no text and no session is a usage error";
+}
+
 }  // namespace
