@@ -5,8 +5,7 @@
 // soxr. Phone times come from a second pass over the chosen pronunciations with one phone per
 // "word". A free phone-loop decode of the same audio gives the score the best phones would
 // have: how far the forced score falls below it tells speech that is not the text. Words the
-// dictionary lacks are pronounced by espeak-ng and reported. Long takes are aligned piecewise
-// between pauses so that an error cannot drift.
+// dictionary lacks are pronounced by espeak-ng and reported.
 //
 //   Aligner aligner;                       // loads the model once (about half a second)
 //   Alignment a = aligner.align(samples, 48000, {"she", "had", "your", "dark", "suit"});
@@ -42,8 +41,6 @@ struct AlignOptions {
   // misread (a substituted word in read speech scores 70–80 above, a correct one under 25;
   // espeak-ng's synthetic voice spreads up to 60).
   double suspect_word_excess = 60;
-  // Takes longer than this are aligned piecewise between pauses.
-  double piece_s = 40;
 };
 
 struct AlignedPhone {
@@ -70,7 +67,6 @@ struct Alignment {
   bool suspect = false;   // mismatch above AlignOptions::suspect_mismatch, or a word misread
   std::vector<std::size_t> suspect_words;  // indexes of the words most likely wrong, worst first
   std::vector<std::string> generated;      // "word: PH ON ES" pronounced by espeak-ng
-  int pieces = 1;                          // parts a long take was aligned in
 };
 
 class Aligner {

@@ -45,7 +45,7 @@ nlohmann::json alignment_json(const align::Alignment& a,
           {"suspect", a.suspect},
           {"suspect_words", suspect},
           {"generated_pronunciations", a.generated},
-          {"pieces", a.pieces},
+          
           {"words", words}};
 }
 

@@ -143,6 +143,40 @@ TEST(Aligner, SimulatedTakesAgainstTheirPhoneTimes) {
   EXPECT_LE(all.median_ms, 30);
 }
 
+TEST(Aligner, SeveralTakesInOneRecordingAlignAsOne) {
+  if (!swh::testing::skeleton_available()) GTEST_SKIP() << "assimp-testmodels is absent: skipped";
+  // The session's takes one after another as one 25 s recording, and their words in order.
+  const std::string& session = swh::testing::simulated_session();
+  std::vector<float> samples;
+  std::string text;
+  std::vector<TimedLabel> gold;
+  int rate = 0;
+  std::vector<fs::path> folders;
+  for (const auto& entry : fs::directory_iterator(session))
+    if (entry.is_directory()) folders.push_back(entry.path());
+  std::sort(folders.begin(), folders.end());
+  for (const fs::path& folder : folders) {
+    nlohmann::json truth = nlohmann::json::parse(read_file((folder / "truth.json").string()));
+    const std::string wav =
+        (folder / truth["streams"]["audio"]["file"].get<std::string>()).string();
+    rate = ingest::read_audio_info(wav).sample_rate;
+    const double offset = static_cast<double>(samples.size()) / rate;
+    std::vector<float> speech = ingest::read_audio_channel(wav, 0);
+    samples.insert(samples.end(), speech.begin(), speech.end());
+    for (const nlohmann::json& w : truth["words"]) {
+      text += w["text"].get<std::string>() + " ";
+      gold.push_back(
+          {w["text"], offset + w["start_s"].get<double>(), offset + w["end_s"].get<double>()});
+    }
+  }
+  Alignment a = aligner().align(samples, rate, tokens_of(text));
+  ASSERT_EQ(a.words.size(), gold.size());
+  EXPECT_FALSE(a.suspect) << a.mismatch;
+  BoundaryErrors e = compare_boundaries(gold, labels(a));
+  EXPECT_GE(e.within_50ms, 0.7);
+  EXPECT_LE(e.median_ms, 30);
+}
+
 TEST(Aligner, UnknownWordsArePronouncedByEspeak) {
   EXPECT_EQ(cmu_phones_of_espeak("'aI"), (std::vector<std::string>{"AY"}));
   EXPECT_EQ(cmu_phones_of_espeak("A@"), (std::vector<std::string>{"AA", "R"}));
