@@ -13,6 +13,7 @@
 #include "core/error.hpp"
 #include "core/file.hpp"
 #include "core/sha256.hpp"
+#include "ingest/session.hpp"
 #include "ingest/take_stream.hpp"
 
 namespace swh::align {
@@ -92,13 +93,7 @@ std::vector<TakeAlignment> align_session(ingest::Store& store, Aligner& aligner,
                                          const SessionAlignOptions& options,
                                          const std::function<void(const std::string&)>& progress) {
   db::Catalog& catalog = store.catalog();
-  std::optional<db::SessionRecord> session = catalog.find_session(session_name);
-  if (!session) {
-    ErrorPosition where;
-    where.source = session_name;
-    throw Error(Errc::not_found, "there is no session \"" + session_name + "\" in the store", where,
-                "`swh session list` shows the store's sessions");
-  }
+  const std::optional<db::SessionRecord> session = ingest::require_session(store, session_name);
   const author::Network network = session_network(*session);
   ingest::TakeStreamContext context;
   context.session_rate = FrameRate::parse(session->timecode_rate);
@@ -231,9 +226,7 @@ std::vector<std::pair<int, double>> identify_line(ingest::Store& store, Aligner&
                                                   const std::string& session_name,
                                                   std::span<const float> samples, int sample_rate) {
   db::Catalog& catalog = store.catalog();
-  std::optional<db::SessionRecord> session = catalog.find_session(session_name);
-  if (!session)
-    throw Error(Errc::not_found, "there is no session \"" + session_name + "\" in the store");
+  const std::optional<db::SessionRecord> session = ingest::require_session(store, session_name);
   const author::Network network = session_network(*session);
   std::vector<std::pair<int, double>> fits;
   for (const db::ScriptLineRecord& line : catalog.script_lines(session->id)) {

@@ -13,6 +13,7 @@
 #include <filesystem>
 
 #include "core/error.hpp"
+#include "ingest/session.hpp"
 
 namespace swh::ingest {
 namespace fs = std::filesystem;
@@ -51,15 +52,8 @@ std::string summary(const IngestOutcome& o) {
 
 DropFolderWatcher::DropFolderWatcher(Store& store, DropFolderOptions options, LogSink log)
     : store_(store), options_(std::move(options)), log_(std::move(log)) {
-  std::optional<db::SessionRecord> session = store_.catalog().find_session(options_.session);
-  if (!session) {
-    ErrorPosition where;
-    where.source = options_.session;
-    throw Error(Errc::not_found,
-                "there is no session \"" + options_.session + "\" in the store " + store_.root(),
-                where, "create it with `swh session create`, or give the right --store");
-  }
-  folder_ = options_.folder.empty() ? session->drop_folder : options_.folder;
+  const db::SessionRecord session = require_session(store_, options_.session);
+  folder_ = options_.folder.empty() ? session.drop_folder : options_.folder;
   if (folder_.empty()) {
     throw Error(Errc::not_found, "session " + options_.session + " has no drop folder", {},
                 "pass --folder, or create the session with --drop-folder");

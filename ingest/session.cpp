@@ -54,6 +54,20 @@ int SessionStatus::flagged_takes() const {
   return n;
 }
 
+db::SessionRecord require_session(Store& store, const std::string& name) {
+  db::Catalog& catalog = store.catalog();
+  if (std::optional<db::SessionRecord> found = catalog.find_session(name)) return *found;
+  std::string known;
+  for (const db::SessionRecord& s : catalog.sessions())
+    known += (known.empty() ? "" : ", ") + s.name;
+  ErrorPosition where;
+  where.source = name;
+  throw Error(Errc::not_found, "there is no session \"" + name + "\" in the store " + store.root(),
+              where,
+              known.empty() ? "create it with `swh session create`, or give the right --store"
+                            : "the store's sessions are: " + known);
+}
+
 db::SessionRecord create_session(Store& store, const SessionSpec& spec) {
   if (spec.name.empty() || spec.name.find_first_of("/\\ \t\n") != std::string::npos) {
     throw Error(Errc::invalid_argument,
@@ -103,7 +117,8 @@ db::SessionRecord create_session(Store& store, const SessionSpec& spec) {
   for (const author::ScriptLine& line : script.lines) {
     nlohmann::json edges = nlohmann::json::array();
     for (int e : line.edges) edges.push_back(network.edges[static_cast<std::size_t>(e)].id);
-    lines.push_back({line.number, line.id, author::path_text(network, line.edges, " "), edges.dump()});
+    lines.push_back(
+        {line.number, line.id, author::path_text(network, line.edges, " "), edges.dump()});
   }
   db::Transaction change(catalog.database());
   record.id = catalog.add_session(record, lines);
@@ -113,18 +128,12 @@ db::SessionRecord create_session(Store& store, const SessionSpec& spec) {
 
 SessionStatus session_status(Store& store, const std::string& name) {
   db::Catalog& catalog = store.catalog();
-  std::optional<db::SessionRecord> session = catalog.find_session(name);
-  if (!session) {
-    ErrorPosition where;
-    where.source = name;
-    throw Error(Errc::not_found, "there is no session \"" + name + "\" in the store", where,
-                "`swh session list` shows the store's sessions");
-  }
+  const db::SessionRecord session = require_session(store, name);
   SessionStatus status;
-  status.session = *session;
-  for (const db::ScriptLineRecord& l : catalog.script_lines(session->id))
+  status.session = session;
+  for (const db::ScriptLineRecord& l : catalog.script_lines(session.id))
     status.lines.push_back({l.line, l.line_id, l.text, {}});
-  std::vector<db::TakeRecord> takes = catalog.takes(session->id);  // by line, take, version
+  std::vector<db::TakeRecord> takes = catalog.takes(session.id);  // by line, take, version
   for (std::size_t i = 0; i < takes.size(); ++i) {
     const db::TakeRecord& t = takes[i];
     if (i + 1 < takes.size() && takes[i + 1].line == t.line && takes[i + 1].take == t.take)

@@ -29,6 +29,9 @@ struct SessionSpec {
   std::string drop_folder = "";   // where recorders deliver the takes
 };
 
+// The session of that name; throws swh::Error (not_found, naming the store's sessions).
+db::SessionRecord require_session(Store& store, const std::string& name);
+
 // Throws swh::Error: conflict (the name is taken), and the grammar's own errors.
 db::SessionRecord create_session(Store& store, const SessionSpec& spec);
 

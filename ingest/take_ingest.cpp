@@ -17,6 +17,7 @@
 #include "core/crash_point.hpp"
 #include "core/error.hpp"
 #include "core/timecode.hpp"
+#include "ingest/session.hpp"
 
 namespace swh::ingest {
 namespace fs = std::filesystem;
@@ -26,18 +27,6 @@ std::string take_label(int line, int take) {
   char name[32];
   std::snprintf(name, sizeof name, "L%03d_T%02d", line, take);
   return name;
-}
-
-db::SessionRecord find_session(db::Catalog& catalog, const std::string& name) {
-  if (std::optional<db::SessionRecord> found = catalog.find_session(name)) return *found;
-  std::string known;
-  for (const db::SessionRecord& s : catalog.sessions())
-    known += (known.empty() ? "" : ", ") + s.name;
-  ErrorPosition where;
-  where.source = name;
-  throw Error(
-      Errc::not_found, "there is no session \"" + name + "\" in the store", where,
-      known.empty() ? "create it with `swh session create`" : "the store's sessions are: " + known);
 }
 
 db::TakeRecord find_take(db::Catalog& catalog, const db::SessionRecord& session,
@@ -253,7 +242,7 @@ IngestOutcome ingest_take(Store& store, const IngestRequest& request,
     if (progress) progress(text);
   };
   db::Catalog& catalog = store.catalog();
-  db::SessionRecord session = find_session(catalog, request.session);
+  db::SessionRecord session = require_session(store, request.session);
   Expanded input = expand(request.paths);
 
   // Which line and take: as asked, else from the folder's name, else from the files' names.
@@ -490,7 +479,7 @@ void override_sync(Store& store, const std::string& session_name, const std::str
                    const std::string& stream, double offset_s, double drift,
                    const std::string& operator_name, const std::string& reason) {
   db::Catalog& catalog = store.catalog();
-  db::SessionRecord session = find_session(catalog, session_name);
+  db::SessionRecord session = require_session(store, session_name);
   db::TakeRecord take = find_take(catalog, session, take_name);
   std::vector<db::StreamRecord> streams = catalog.streams(take.id);
   auto found = std::find_if(streams.begin(), streams.end(),
@@ -529,7 +518,7 @@ void mark_take(Store& store, const std::string& session_name, const std::string&
                 "a take is marked good, bad or unmarked, not \"" + mark + "\"");
   }
   db::Catalog& catalog = store.catalog();
-  db::SessionRecord session = find_session(catalog, session_name);
+  db::SessionRecord session = require_session(store, session_name);
   db::TakeRecord take = find_take(catalog, session, take_name);
   db::Transaction change(catalog.database());
   catalog.add_mark(take.id, {mark, note, operator_name, ""});
