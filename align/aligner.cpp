@@ -292,14 +292,14 @@ std::string Aligner::pronunciation(const std::string& word) {
   return decoder_->lookup(word);
 }
 
-double Aligner::fit(std::span<const float> samples, int sample_rate,
-                    const std::vector<std::string>& words) {
+std::optional<double> Aligner::fit(std::span<const float> samples, int sample_rate,
+                                   const std::vector<std::string>& words) {
   if (words.empty() || samples.empty())
     throw Error(Errc::invalid_argument, "nothing to fit: no words or no audio");
   for (const std::string& w : words) decoder_->ensure(w);
   decoder_->set_chain("words", words, AlignOptions{}.pause_probability);
   Decode d = decoder_->run(to_int16(resample_to_16k(samples, sample_rate)), "words");
-  if (!d.matched || d.frames == 0) return -1e9;
+  if (!d.matched || d.frames == 0) return std::nullopt;
   return static_cast<double>(d.acoustic()) / d.frames;
 }
 

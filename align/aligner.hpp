@@ -14,6 +14,7 @@
 
 #include <cstddef>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -84,9 +85,10 @@ class Aligner {
                   const std::vector<std::string>& words, const AlignOptions& options = {});
 
   // The forced score per frame of the words over the audio, without phones or checks: for
-  // choosing which script line a take holds. Lower (more negative) fits worse.
-  double fit(std::span<const float> samples, int sample_rate,
-             const std::vector<std::string>& words);
+  // choosing which script line a take holds. Lower (more negative) fits worse; nullopt when
+  // the words cannot be fitted at all.
+  std::optional<double> fit(std::span<const float> samples, int sample_rate,
+                            const std::vector<std::string>& words);
 
   // The pronunciation the dictionary (or espeak-ng, then added) gives a word.
   std::string pronunciation(const std::string& word);

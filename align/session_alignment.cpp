@@ -2,6 +2,7 @@
 #include "align/session_alignment.hpp"
 
 #include <algorithm>
+#include <filesystem>
 #include <map>
 
 #include <nlohmann/json.hpp>
@@ -13,6 +14,7 @@
 #include "core/error.hpp"
 #include "core/file.hpp"
 #include "core/sha256.hpp"
+#include "ingest/probe.hpp"
 #include "ingest/session.hpp"
 #include "ingest/take_stream.hpp"
 
@@ -233,11 +235,56 @@ std::vector<std::pair<int, double>> identify_line(ingest::Store& store, Aligner&
     LinePhrases phrases = phrases_of(network, line_edges(network, *session, line));
     std::vector<std::string> words;
     for (const AlignedToken& t : phrases.tokens) words.push_back(t.token);
-    if (!words.empty()) fits.push_back({line.line, aligner.fit(samples, sample_rate, words)});
+    if (words.empty()) continue;
+    if (std::optional<double> fit = aligner.fit(samples, sample_rate, words))
+      fits.push_back({line.line, *fit});
   }
   std::sort(fits.begin(), fits.end(),
             [](const auto& a, const auto& b) { return a.second > b.second; });
   return fits;
+}
+
+LineGuess guess_line(ingest::Store& store, Aligner& aligner, const std::string& session,
+                     const std::vector<std::string>& paths) {
+  std::vector<std::string> files;
+  for (const std::string& p : paths) {
+    if (!std::filesystem::is_directory(p)) {
+      files.push_back(p);
+      continue;
+    }
+    std::vector<std::string> inside;
+    for (const auto& entry : std::filesystem::directory_iterator(p))
+      if (entry.is_regular_file()) inside.push_back(entry.path().string());
+    std::sort(inside.begin(), inside.end());
+    files.insert(files.end(), inside.begin(), inside.end());
+  }
+  ingest::TakeStreamContext context;
+  context.session_rate = FrameRate::parse(ingest::require_session(store, session).timecode_rate);
+  for (const std::string& file : files) {
+    if (ingest::recognise_stream(file) != ingest::StreamKind::audio) continue;
+    ingest::TakeStream audio =
+        ingest::read_take_stream(file, std::filesystem::path(file).filename().string(), context);
+    if (audio.sound.empty()) continue;
+    std::vector<std::pair<int, double>> fits =
+        identify_line(store, aligner, session, audio.sound, audio.sound_rate);
+    if (fits.empty()) {
+      ErrorPosition where;
+      where.source = file;
+      throw Error(Errc::invalid_argument,
+                  "no line of session " + session + "'s script fits this recording", where,
+                  "check the session, or pass --line N");
+    }
+    LineGuess guess{fits[0].first, fits[0].second, 0, 0, file};
+    if (fits.size() > 1) {
+      guess.runner_up = fits[1].first;
+      guess.runner_up_fit = fits[1].second;
+    }
+    return guess;
+  }
+  ErrorPosition where;
+  where.source = paths.empty() ? "" : paths.front();
+  throw Error(Errc::not_found, "no audio with speech among the take's files to tell its line by",
+              where, "pass --line N");
 }
 
 }  // namespace swh::align

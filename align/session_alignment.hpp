@@ -51,9 +51,22 @@ std::vector<TakeAlignment> align_session(
     const std::function<void(const std::string&)>& progress = {});
 
 // The script line a recording most likely holds, of the session's lines: each is fitted and
-// the best score per frame wins. Returns the line numbers with their fit, best first.
+// the best score per frame wins. Returns the lines that fit at all with their fit, best first.
 std::vector<std::pair<int, double>> identify_line(ingest::Store& store, Aligner& aligner,
                                                   const std::string& session,
                                                   std::span<const float> samples, int sample_rate);
+
+struct LineGuess {
+  int line = 0;
+  double fit = 0;
+  int runner_up = 0;  // the next best line (0 when the script has one line)
+  double runner_up_fit = 0;
+  std::string audio;  // the file it was heard in
+};
+
+// The line a take's files (a take folder, or its files) most likely hold, from their first
+// audio file with speech. Throws swh::Error (not_found: no audio among them).
+LineGuess guess_line(ingest::Store& store, Aligner& aligner, const std::string& session,
+                     const std::vector<std::string>& paths);
 
 }  // namespace swh::align

@@ -9,6 +9,7 @@
 #include <iostream>
 #include <thread>
 
+#include "align/session_alignment.hpp"
 #include "apps/swh/cli.hpp"
 #include "ingest/session.hpp"
 #include "ingest/store.hpp"
@@ -312,7 +313,8 @@ void add_ingest_command(CLI::App& app, GlobalOptions& options) {
     std::string store;
     ingest::IngestRequest request;
     std::vector<std::string> paths;
-    int line = 0, take = 0;
+    std::string line_text;
+    int take = 0;
     bool resume = false;
   };
   auto args = std::make_shared<Args>();
@@ -320,9 +322,9 @@ void add_ingest_command(CLI::App& app, GlobalOptions& options) {
       "ingest", "Copy a take's media into the store, read, sync and register it");
   cmd->add_option("paths", args->paths, "take folders (one take each), or the files of one take");
   cmd->add_option("--session,-s", args->request.session, "the session the takes belong to");
-  cmd->add_option("--line", args->line,
-                  "the script line (default: from the folder's name, like S01_L003_T02)")
-      ->check(CLI::PositiveNumber);
+  cmd->add_option("--line", args->line_text,
+                  "the script line, or `auto` to hear which line the take holds (default: from the "
+                  "folder's name, like S01_L003_T02)");
   cmd->add_option("--take", args->take, "the take number (default: from the name)")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--tolerance-frames", args->request.tolerance_frames,
@@ -394,17 +396,41 @@ void add_ingest_command(CLI::App& app, GlobalOptions& options) {
       }
     }
     if (!loose.empty()) takes.push_back(loose);
-    if ((args->line > 0 || args->take > 0) && takes.size() > 1) {
+    const bool guess_lines = args->line_text == "auto";
+    int line = 0;
+    if (!args->line_text.empty() && !guess_lines) {
+      try {
+        line = std::stoi(args->line_text);
+      } catch (const std::exception&) {
+        line = 0;
+      }
+      if (line <= 0) throw CLI::ValidationError("--line", "a line number from 1, or auto");
+    }
+    if ((line > 0 || args->take > 0) && takes.size() > 1) {
       throw CLI::ValidationError(
           "--line", "--line and --take name one take: ingest one folder, or the files of one take");
     }
     args->request.operator_name = operator_name();
-    if (args->line > 0) args->request.line = args->line;
+    if (line > 0) args->request.line = line;
     if (args->take > 0) args->request.take = args->take;
+    std::optional<align::Aligner> aligner;
     for (const std::vector<std::string>& files : takes) {
       ingest::IngestRequest request = args->request;
       request.paths = files;
       try {
+        if (guess_lines) {
+          if (!aligner) aligner.emplace();
+          align::LineGuess guess = align::guess_line(store, *aligner, request.session, files);
+          request.line = guess.line;
+          if (!options.json) {
+            std::cout << files.front() << ": heard line " << guess.line << " (fit "
+                      << fixed(guess.fit, 1)
+                      << (guess.runner_up ? "; next best line " + std::to_string(guess.runner_up) +
+                                                ", fit " + fixed(guess.runner_up_fit, 1)
+                                          : "")
+                      << ")\n";
+          }
+        }
         report(ingest::ingest_take(store, request, say));
       } catch (const Error& e) {
         failed(files.front(), e);

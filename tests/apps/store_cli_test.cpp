@@ -147,6 +147,18 @@ TEST_F(StoreCli, ErrorsHaveExitCodes) {
   EXPECT_NE(run_program({SWH_BINARY, "ingest", "--help"}).out.find("Examples:"), std::string::npos);
 }
 
+TEST_F(StoreCli, ATakeWithoutALineNumberIsHeard) {
+  create_session(path("store"));
+  fs::create_directories(path("take17"));
+  fs::copy_file(take(3) + "/S01_L003_T01.wav", path("take17/recorder.wav"));
+  ProgramResult r =
+      swh({"ingest", path("take17"), "--session", "day1", "--line", "auto", "--take", "1"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("heard line 3"), std::string::npos) << r.out;
+  EXPECT_EQ(status()["lines"][2]["takes"].size(), 1u);
+  EXPECT_EQ(swh({"ingest", path("take17"), "--session", "day1", "--line", "three"}).exit_code, 2);
+}
+
 TEST_F(StoreCli, StatusWatchRefreshesUntilInterrupted) {
   create_session(path("store"));
   Program watch(
