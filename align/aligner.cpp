@@ -90,6 +90,48 @@ std::vector<std::string> split_phones(const std::string& text) {
   return phones;
 }
 
+// Word edges next to a pause moved, within ±30 ms, to where the level crosses halfway (in dB)
+// between the pause and the word: below the 10 ms frame.
+void refine_pause_edges(const std::vector<std::int16_t>& audio, Alignment& out,
+                        const std::vector<bool>& after_pause,
+                        const std::vector<bool>& before_pause) {
+  constexpr int kWindow = 80, kHop = 16;  // 5 ms windows every 1 ms
+  auto level_at = [&](double t) {
+    const std::ptrdiff_t centre = static_cast<std::ptrdiff_t>(t * kRate);
+    double sum = 1;
+    for (std::ptrdiff_t i = centre - kWindow / 2; i < centre + kWindow / 2; ++i) {
+      if (i < 0 || i >= static_cast<std::ptrdiff_t>(audio.size())) continue;
+      sum += static_cast<double>(audio[static_cast<std::size_t>(i)]) *
+             audio[static_cast<std::size_t>(i)];
+    }
+    return 10 * std::log10(sum / kWindow);
+  };
+  auto crossing = [&](double around, bool rising) {
+    std::vector<double> times, levels;
+    for (double t = around - 0.03; t <= around + 0.03 + 1e-9;
+         t += static_cast<double>(kHop) / kRate) {
+      times.push_back(t);
+      levels.push_back(level_at(t));
+    }
+    const auto [lo, hi] = std::minmax_element(levels.begin(), levels.end());
+    if (*hi - *lo < 10) return around;  // no clear edge here
+    const double half = 0.5 * (*lo + *hi);
+    if (rising) {
+      for (std::size_t i = 0; i < levels.size(); ++i)
+        if (levels[i] >= half) return times[i];
+    } else {
+      for (std::size_t i = levels.size(); i-- > 0;)
+        if (levels[i] >= half) return times[i];
+    }
+    return around;
+  };
+  for (std::size_t i = 0; i < out.words.size(); ++i) {
+    AlignedWord& w = out.words[i];
+    if (after_pause[i]) w.start_s = std::min(crossing(w.start_s, true), w.end_s);
+    if (before_pause[i]) w.end_s = std::max(crossing(w.end_s, false), w.start_s);
+  }
+}
+
 }  // namespace
 
 std::vector<float> resample_to_16k(std::span<const float> samples, int sample_rate) {
@@ -331,8 +373,17 @@ Alignment Aligner::align(std::span<const float> samples, int sample_rate,
   out.duration_s = static_cast<double>(audio.size()) / kRate;
   out.generated = d.generated;
   std::vector<int> word_ascr;
+  std::vector<bool> after_pause, before_pause;
+  bool pause = true;  // the utterance's start counts as one
   for (const Segment& s : pass.segments) {
-    if (s.word == "<sil>" || s.word == "(NULL)") continue;
+    if (s.word == "<sil>" || s.word == "(NULL)") {
+      pause = true;
+      if (!before_pause.empty()) before_pause.back() = true;
+      continue;
+    }
+    after_pause.push_back(pause);
+    before_pause.push_back(false);
+    pause = false;
     AlignedWord w;
     w.variant = s.word;
     w.token = s.word.substr(0, s.word.find('('));
@@ -349,6 +400,8 @@ Alignment Aligner::align(std::span<const float> samples, int sample_rate,
                 {}, "check the text against the recording");
   }
   out.score = pass.frames > 0 ? static_cast<double>(pass.acoustic()) / pass.frames : 0;
+  if (!before_pause.empty()) before_pause.back() = true;  // so does its end
+  if (options.refine) refine_pause_edges(audio, out, after_pause, before_pause);
 
   if (options.phones) {
     // One phone per "word", pauses allowed only between the words of the first pass.

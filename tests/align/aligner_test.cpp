@@ -118,7 +118,9 @@ TEST(Aligner, MisreadingsAreFlaggedWithTheWord) {
 TEST(Aligner, SimulatedTakesAgainstTheirPhoneTimes) {
   if (!swh::testing::skeleton_available()) GTEST_SKIP() << "assimp-testmodels is absent: skipped";
   const std::string& session = swh::testing::simulated_session();
-  std::vector<BoundaryErrors> parts;
+  std::vector<BoundaryErrors> refined_parts, frame_parts;
+  AlignOptions unrefined;
+  unrefined.refine = false;
   for (const auto& entry : fs::directory_iterator(session)) {
     if (!entry.is_directory()) continue;
     nlohmann::json truth = nlohmann::json::parse(read_file((entry.path() / "truth.json").string()));
@@ -128,19 +130,27 @@ TEST(Aligner, SimulatedTakesAgainstTheirPhoneTimes) {
       text += w["text"].get<std::string>() + " ";
       gold.push_back({w["text"], w["start_s"], w["end_s"]});
     }
-    Alignment a = align_file(
-        (entry.path() / truth["streams"]["audio"]["file"].get<std::string>()).string(), text);
+    const std::string wav =
+        (entry.path() / truth["streams"]["audio"]["file"].get<std::string>()).string();
+    Alignment a = align_file(wav, text);
     EXPECT_FALSE(a.suspect) << entry.path() << " mismatch " << a.mismatch;
     for (const AlignedWord& w : a.words)
       EXPECT_FALSE(w.phones.empty()) << entry.path() << " " << w.token;
-    parts.push_back(compare_boundaries(gold, labels(a)));
+    refined_parts.push_back(compare_boundaries(gold, labels(a)));
+    const int rate = ingest::read_audio_info(wav).sample_rate;
+    frame_parts.push_back(
+        compare_boundaries(gold, labels(aligner().align(ingest::read_audio_channel(wav, 0), rate,
+                                                        tokens_of(text), unrefined))));
   }
-  BoundaryErrors all = pool(parts);
-  ASSERT_GT(all.words, 30u);
-  EXPECT_EQ(all.unmatched, 0u);
+  BoundaryErrors refined = pool(refined_parts), frames = pool(frame_parts);
+  ASSERT_GT(refined.words, 30u);
+  EXPECT_EQ(refined.unmatched, 0u);
   // espeak-ng is far from the voices the model was trained on; see bench/align_bench.cpp.
-  EXPECT_GE(all.within_50ms, 0.7);
-  EXPECT_LE(all.median_ms, 30);
+  EXPECT_GE(refined.within_50ms, 0.7);
+  EXPECT_LE(refined.median_ms, 25);
+  // The refinement of edges next to pauses is kept because it helps.
+  EXPECT_GT(refined.within_25ms, frames.within_25ms);
+  EXPECT_LT(refined.median_ms, frames.median_ms);
 }
 
 TEST(Aligner, SeveralTakesInOneRecordingAlignAsOne) {
