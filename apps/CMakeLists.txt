@@ -14,6 +14,6 @@ target_link_libraries(swh PRIVATE swh_core swh_author swh_align swh_ingest swh_s
 find_package(spdlog REQUIRED)
 pkg_check_modules(SYSTEMD REQUIRED IMPORTED_TARGET libsystemd)
 add_executable(swh-ingestd swh-ingestd/main.cpp)
-target_link_libraries(swh-ingestd PRIVATE swh_ingest CLI11::CLI11 spdlog::spdlog PkgConfig::SYSTEMD)
+target_link_libraries(swh-ingestd PRIVATE swh_ingest swh_align CLI11::CLI11 spdlog::spdlog PkgConfig::SYSTEMD)
 install(TARGETS swh swh-ingestd RUNTIME DESTINATION bin)
 install(FILES swh-ingestd/swh-ingestd@.service DESTINATION lib/systemd/system)

@@ -172,6 +172,14 @@ void DropFolderWatcher::scan() {
   }
 }
 
+int DropFolderWatcher::next_take_number(int line) {
+  const db::SessionRecord session = require_session(store_, options_.session);
+  int highest = 0;
+  for (const db::TakeRecord& t : store_.catalog().takes(session.id))
+    if (t.line == line) highest = std::max(highest, t.take);
+  return highest + 1;
+}
+
 bool DropFolderWatcher::already_ingested(const std::vector<std::string>& paths) {
   std::vector<fs::path> files;
   std::error_code ec;
@@ -222,6 +230,16 @@ std::vector<IngestOutcome> DropFolderWatcher::poll(std::chrono::milliseconds wai
     request.operator_name = "swh-ingestd";
     request.tolerance_frames = options_.tolerance_frames;
     try {
+      bool named = false;
+      for (const std::string& p : c.paths)
+        named = named || line_and_take_from_name(fs::path(p).stem().string()).has_value();
+      if (!named && options_.guess_line) {
+        request.line = options_.guess_line(c.paths);
+        request.take = next_take_number(*request.line);
+        log_(LogLevel::info, key + ": no line in its name; heard line " +
+                                 std::to_string(*request.line) + ", take " +
+                                 std::to_string(*request.take));
+      }
       IngestOutcome outcome = ingest_take(store_, request);
       log_(outcome.flagged ? LogLevel::warning : LogLevel::info, summary(outcome) + " from " + key);
       for (const std::string& w : outcome.warnings)

@@ -36,6 +36,10 @@ struct DropFolderOptions {
   double settle_s = 2.0;  // quiet time after the last change before a take counts as complete
   double rescan_s = 5.0;  // full rescans, whatever inotify says
   double tolerance_frames = 1.0;  // see SyncSettings
+  // For a take whose names carry no line and take: the script line its files most likely
+  // hold (swh-ingestd hands in the aligner's; swh_ingest cannot depend on swh_align). Such a
+  // take is given the line's next free take number. Unset: such takes are not ingested.
+  std::function<int(const std::vector<std::string>& paths)> guess_line;
 };
 
 class DropFolderWatcher {
@@ -68,6 +72,7 @@ class DropFolderWatcher {
   void read_events(std::chrono::milliseconds wait);
   void scan();
   bool already_ingested(const std::vector<std::string>& files);
+  int next_take_number(int line);
 
   Store& store_;
   DropFolderOptions options_;

@@ -58,7 +58,7 @@ swh_add_test(synth_tests LIBS swh_synth SOURCES
   synth/link_closure_test.cpp
 )
 # Sync is tested on simulated takes, whose truth says the offsets.
-swh_add_test(sync_tests LIBS swh_ingest swh_simulate SOURCES
+swh_add_test(sync_tests LIBS swh_ingest swh_align swh_simulate SOURCES
   ingest/audio_lag_test.cpp
   ingest/drop_folder_test.cpp
   ingest/sync_test.cpp

@@ -10,6 +10,7 @@
 #include <csignal>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 
 #include <spdlog/sinks/ansicolor_sink.h>
 #include <spdlog/sinks/rotating_file_sink.h>
@@ -17,6 +18,7 @@
 #include <spdlog/spdlog.h>
 #include <CLI/CLI.hpp>
 
+#include "align/session_alignment.hpp"
 #include "core/error.hpp"
 #include "ingest/drop_folder.hpp"
 #include "ingest/store.hpp"
@@ -109,8 +111,14 @@ int main(int argc, char** argv) {
           break;
       }
     };
-    swh::ingest::DropFolderWatcher watcher(store, {session, folder, settle, rescan, tolerance},
-                                           log);
+    swh::ingest::DropFolderOptions watch{session, folder, settle, rescan, tolerance, {}};
+    // Takes whose names carry no line are heard: the aligner is loaded on first need.
+    std::optional<swh::align::Aligner> aligner;
+    watch.guess_line = [&](const std::vector<std::string>& paths) {
+      if (!aligner) aligner.emplace();
+      return swh::align::guess_line(store, *aligner, session, paths).line;
+    };
+    swh::ingest::DropFolderWatcher watcher(store, watch, log);
     std::signal(SIGTERM, [](int) { stop_requested = true; });
     std::signal(SIGINT, [](int) { stop_requested = true; });
     sd_notify(0, "READY=1");

@@ -5,11 +5,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <thread>
 
 #include <nlohmann/json.hpp>
 
+#include "align/session_alignment.hpp"
 #include "core/error.hpp"
 #include "core/file.hpp"
 #include "ingest/session.hpp"
@@ -146,6 +148,29 @@ TEST_F(DropFolderTest, FlatDeliveryIsGroupedByName) {
   EXPECT_EQ(done[0].streams.size(), 4u);
   ASSERT_FALSE(warnings.empty());
   EXPECT_NE(warnings[0].find("notes.wav"), std::string::npos);
+}
+
+TEST_F(DropFolderTest, ATakeFolderWithoutALineInItsNameIsHeard) {
+  const std::string& made = swh::testing::simulated_session();
+  fs::create_directories(path("drop/take17"));
+  fs::copy_file(made + "/S01_L002_T01/S01_L002_T01.wav", path("drop/take17/recorder.wav"));
+  DropFolderOptions o = options();
+  align::Aligner aligner;  // the real one, as swh-ingestd hands it in
+  o.guess_line = [&](const std::vector<std::string>& paths) {
+    return align::guess_line(*store_, aligner, "day1", paths).line;
+  };
+  std::vector<std::string> infos;
+  DropFolderWatcher watcher(*store_, o, [&](LogLevel level, const std::string& text) {
+    if (level == LogLevel::info) infos.push_back(text);
+    if (level == LogLevel::error) errors.push_back(text);
+  });
+  std::vector<IngestOutcome> done = poll_until(watcher, 1);
+  ASSERT_EQ(done.size(), 1u) << (errors.empty() ? "" : errors.front());
+  EXPECT_EQ(done[0].line, 2);
+  EXPECT_EQ(done[0].take, 1) << "the line's next free take";
+  EXPECT_TRUE(std::any_of(infos.begin(), infos.end(), [](const std::string& t) {
+    return t.find("heard line 2") != std::string::npos;
+  }));
 }
 
 TEST_F(DropFolderTest, SessionWithoutDropFolderIsRefused) {
