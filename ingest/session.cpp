@@ -166,6 +166,15 @@ SessionStatus session_status(Store& store, const std::string& name) {
       take.streams.push_back(std::move(stream));
     }
     take.warnings = catalog.warnings(t.id);
+    if (std::optional<db::AlignmentRecord> aligned = catalog.latest_alignment(t.id)) {
+      take.alignment_suspect = aligned->suspect;
+      take.alignment =
+          aligned->suspect
+              ? "SUSPECT: " + (aligned->note.empty() ? std::string("the speech may not be the line")
+                                                     : aligned->note)
+              : "aligned: " + std::to_string(catalog.aligned_phrases(aligned->id).size()) +
+                    " phrases";
+    }
     line->takes.push_back(std::move(take));
   }
   for (const db::PendingIngest& p : catalog.pending())

@@ -48,6 +48,9 @@ struct TakeStatus {
   int take = 0, version = 0, versions = 0;
   std::string mark = "unmarked", mark_note;
   std::string ingested_at;
+  // "not aligned", "aligned: 3 phrases", or "SUSPECT: " and what the aligner found.
+  std::string alignment = "not aligned";
+  bool alignment_suspect = false;
   std::vector<StreamStatus> streams;
   std::vector<std::string> warnings;
   double worst_confidence() const;

@@ -123,6 +123,8 @@ nlohmann::json status_json(const ingest::SessionStatus& status) {
                        {"ingested_at", t.ingested_at},
                        {"flagged", t.flagged()},
                        {"worst_confidence", t.worst_confidence()},
+                       {"alignment", t.alignment},
+                       {"alignment_suspect", t.alignment_suspect},
                        {"streams", streams},
                        {"warnings", t.warnings}});
     }
@@ -179,8 +181,8 @@ void print_status(const ingest::SessionStatus& status) {
       std::string sync = t.flagged()
                              ? "SYNC FLAGGED"
                              : "sync ok, worst confidence " + fixed(t.worst_confidence(), 2);
-      std::printf("    %s v%d  %-8s  %s %s\n", t.name.c_str(), t.version, t.mark.c_str(),
-                  streams_present(t).c_str(), sync.c_str());
+      std::printf("    %s v%d  %-8s  %s %s; %s\n", t.name.c_str(), t.version, t.mark.c_str(),
+                  streams_present(t).c_str(), sync.c_str(), t.alignment.c_str());
       std::fflush(stdout);
       for (const std::string& w : t.warnings) warnings.push_back(t.name + ": " + w);
     }

@@ -97,6 +97,8 @@ TEST_F(SessionAlignment, EveryTakeIsCutIntoItsEdgesPhrases) {
   EXPECT_EQ(stored->aligner, kAlignerVersion);
   EXPECT_EQ(catalog.aligned_words(stored->id).size(), done[0].words);
   EXPECT_FALSE(catalog.aligned_phones(stored->id).empty());
+  EXPECT_EQ(ingest::session_status(*store_, "day1").lines[0].takes[0].alignment,
+            "aligned: " + std::to_string(done[0].phrases.size()) + " phrases");
   std::vector<TakeAlignment> again = align_session(*store_, aligner(), "day1", {});
   EXPECT_TRUE(again[0].skipped);
   EXPECT_EQ(again[0].phrases.size(), done[0].phrases.size());
@@ -115,10 +117,15 @@ TEST_F(SessionAlignment, EveryTakeIsCutIntoItsEdgesPhrases) {
 
 TEST_F(SessionAlignment, TakeUnderTheWrongLineIsFlagged) {
   ingest(take(1), 4);  // line 1 performed, registered as line 4
+  EXPECT_EQ(ingest::session_status(*store_, "day1").lines[3].takes[0].alignment, "not aligned");
   std::vector<TakeAlignment> done = align_session(*store_, aligner(), "day1", {});
   ASSERT_EQ(done.size(), 1u);
   EXPECT_TRUE(done[0].suspect) << done[0].note;
   EXPECT_FALSE(done[0].note.empty());
+  // The operator sees it at a glance.
+  const ingest::TakeStatus status = ingest::session_status(*store_, "day1").lines[3].takes[0];
+  EXPECT_TRUE(status.alignment_suspect);
+  EXPECT_EQ(status.alignment.substr(0, 8), "SUSPECT:");
 }
 
 TEST_F(SessionAlignment, TheLineARecordingHoldsIsFound) {
