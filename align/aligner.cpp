@@ -44,18 +44,6 @@ struct Segment {
   int ascr = 0;
 };
 
-struct Decode {
-  bool matched = false;
-  int score = 0;
-  int frames = 0;
-  std::vector<Segment> segments;
-  long long acoustic() const {
-    long long sum = 0;
-    for (const Segment& s : segments) sum += s.ascr;
-    return sum;
-  }
-};
-
 // 16-bit samples with triangular dither of one step, from a fixed seed so that an alignment
 // repeats exactly: stretches of digital silence (exact zeros, as synthetic or gated audio has)
 // give the cepstra -inf energy, and the FSG search then loses its final state.
@@ -133,6 +121,19 @@ void refine_pause_edges(const std::vector<std::int16_t>& audio, Alignment& out,
 }
 
 }  // namespace
+
+// One search over one utterance: whether it reached the grammar's end, and its segments.
+struct Aligner::Decode {
+  bool matched = false;
+  int score = 0;
+  int frames = 0;
+  std::vector<Segment> segments;
+  long long acoustic() const {
+    long long sum = 0;
+    for (const Segment& s : segments) sum += s.ascr;
+    return sum;
+  }
+};
 
 std::vector<float> resample_to_16k(std::span<const float> samples, int sample_rate) {
   if (sample_rate == kRate) return std::vector<float>(samples.begin(), samples.end());
@@ -338,6 +339,8 @@ std::optional<double> Aligner::fit(std::span<const float> samples, int sample_ra
                                    const std::vector<std::string>& words) {
   if (words.empty() || samples.empty())
     throw Error(Errc::invalid_argument, "nothing to fit: no words or no audio");
+  // The fast decoder alone, never the careful one: fits of different lines are compared, and
+  // scores of decoders with different Gaussians are not comparable.
   for (const std::string& w : words) decoder_->ensure(w);
   decoder_->set_chain("words", words, AlignOptions{}.pause_probability);
   Decode d = decoder_->run(to_int16(resample_to_16k(samples, sample_rate)), "words");
@@ -345,25 +348,29 @@ std::optional<double> Aligner::fit(std::span<const float> samples, int sample_ra
   return static_cast<double>(d.acoustic()) / d.frames;
 }
 
+Aligner::Decoder& Aligner::word_pass(const std::vector<std::int16_t>& audio,
+                                     const std::vector<std::string>& words,
+                                     double pause_probability, Decode& pass) {
+  auto run = [&](Decoder& d) {
+    d.generated.clear();
+    for (const std::string& w : words) d.ensure(w);
+    d.set_chain("words", words, pause_probability);
+    pass = d.run(audio, "words");
+  };
+  run(*decoder_);
+  if (pass.matched) return *decoder_;
+  if (!careful_) careful_ = make_decoder(DecoderKind::careful);
+  run(*careful_);
+  return *careful_;
+}
+
 Alignment Aligner::align(std::span<const float> samples, int sample_rate,
                          const std::vector<std::string>& words, const AlignOptions& options) {
   if (words.empty()) throw Error(Errc::invalid_argument, "there are no words to align");
   if (samples.empty()) throw Error(Errc::invalid_argument, "there is no audio to align");
   const std::vector<std::int16_t> audio = to_int16(resample_to_16k(samples, sample_rate));
-  Decoder* chosen = decoder_.get();
-  auto word_pass = [&](Decoder& d) {
-    d.generated.clear();
-    for (const std::string& w : words) d.ensure(w);
-    d.set_chain("words", words, options.pause_probability);
-    return d.run(audio, "words");
-  };
-  Decode pass = word_pass(*chosen);
-  if (!pass.matched) {
-    if (!careful_) careful_ = make_decoder(DecoderKind::careful);
-    chosen = careful_.get();
-    pass = word_pass(*chosen);
-  }
-  Decoder& d = *chosen;
+  Decode pass;
+  Decoder& d = word_pass(audio, words, options.pause_probability, pass);
   if (!pass.matched) {
     throw Error(Errc::format_error, "the speech could not be fitted to the words at all", {},
                 "check that the take holds this line, or align it against the right text");

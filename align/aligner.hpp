@@ -99,7 +99,12 @@ class Aligner {
 
  private:
   struct Decoder;
+  struct Decode;
   enum class DecoderKind { fast, careful, phones };
+  // The word pass, by the fast decoder or, when it cannot fit the words, the careful one;
+  // returns the decoder that ran it (its dictionary holds the words' pronunciations).
+  Decoder& word_pass(const std::vector<std::int16_t>& audio, const std::vector<std::string>& words,
+                     double pause_probability, Decode& pass);
   std::unique_ptr<Decoder> make_decoder(DecoderKind kind) const;
   AlignerModel model_;
   std::unique_ptr<Decoder> decoder_;  // words and the free loop

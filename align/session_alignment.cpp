@@ -95,18 +95,14 @@ std::vector<TakeAlignment> align_session(ingest::Store& store, Aligner& aligner,
                                          const SessionAlignOptions& options,
                                          const std::function<void(const std::string&)>& progress) {
   db::Catalog& catalog = store.catalog();
-  const std::optional<db::SessionRecord> session = ingest::require_session(store, session_name);
-  const author::Network network = session_network(*session);
+  const db::SessionRecord session = ingest::require_session(store, session_name);
+  const author::Network network = session_network(session);
   ingest::TakeStreamContext context;
-  context.session_rate = FrameRate::parse(session->timecode_rate);
+  context.session_rate = FrameRate::parse(session.timecode_rate);
 
-  std::vector<db::TakeRecord> takes = catalog.takes(session->id);
   std::vector<TakeAlignment> results;
   bool found_take = !options.take;
-  for (std::size_t i = 0; i < takes.size(); ++i) {
-    const db::TakeRecord& take = takes[i];
-    if (i + 1 < takes.size() && takes[i + 1].line == take.line && takes[i + 1].take == take.take)
-      continue;  // older version
+  for (const db::TakeRecord& take : catalog.latest_takes(session.id)) {
     if (options.take && take.name != *options.take) continue;
     found_take = true;
     TakeAlignment result;
@@ -125,8 +121,8 @@ std::vector<TakeAlignment> align_session(ingest::Store& store, Aligner& aligner,
       results.push_back(std::move(result));
       continue;
     }
-    std::optional<db::ScriptLineRecord> line = catalog.script_line(session->id, take.line);
-    LinePhrases line_phrases = phrases_of(network, line_edges(network, *session, *line));
+    std::optional<db::ScriptLineRecord> line = catalog.script_line(session.id, take.line);
+    LinePhrases line_phrases = phrases_of(network, line_edges(network, session, *line));
     std::string text;
     for (const AlignedToken& t : line_phrases.tokens) text += (text.empty() ? "" : " ") + t.token;
     if (std::optional<db::AlignmentRecord> before = catalog.latest_alignment(take.id);
@@ -228,11 +224,11 @@ std::vector<std::pair<int, double>> identify_line(ingest::Store& store, Aligner&
                                                   const std::string& session_name,
                                                   std::span<const float> samples, int sample_rate) {
   db::Catalog& catalog = store.catalog();
-  const std::optional<db::SessionRecord> session = ingest::require_session(store, session_name);
-  const author::Network network = session_network(*session);
+  const db::SessionRecord session = ingest::require_session(store, session_name);
+  const author::Network network = session_network(session);
   std::vector<std::pair<int, double>> fits;
-  for (const db::ScriptLineRecord& line : catalog.script_lines(session->id)) {
-    LinePhrases phrases = phrases_of(network, line_edges(network, *session, line));
+  for (const db::ScriptLineRecord& line : catalog.script_lines(session.id)) {
+    LinePhrases phrases = phrases_of(network, line_edges(network, session, line));
     std::vector<std::string> words;
     for (const AlignedToken& t : phrases.tokens) words.push_back(t.token);
     if (words.empty()) continue;

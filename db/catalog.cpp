@@ -306,10 +306,14 @@ std::int64_t Catalog::add_session(const SessionRecord& s,
       .bind(12, static_cast<std::int64_t>(s.seed));
   insert.run();
   std::int64_t id = db_.last_insert_rowid();
-  Statement line =
-      db_.prepare("INSERT INTO script_lines (session_id, line, line_id, text, edges) VALUES (?,?,?,?,?)");
+  Statement line = db_.prepare(
+      "INSERT INTO script_lines (session_id, line, line_id, text, edges) VALUES (?,?,?,?,?)");
   for (const ScriptLineRecord& l : lines) {
-    line.bind(1, id).bind(2, static_cast<std::int64_t>(l.line)).bind(3, l.line_id).bind(4, l.text).bind(5, l.edges);
+    line.bind(1, id)
+        .bind(2, static_cast<std::int64_t>(l.line))
+        .bind(3, l.line_id)
+        .bind(4, l.text)
+        .bind(5, l.edges);
     line.run();
     line.reset();
   }
@@ -336,14 +340,14 @@ std::vector<ScriptLineRecord> Catalog::script_lines(std::int64_t session_id) {
   query.bind(1, session_id);
   std::vector<ScriptLineRecord> out;
   while (query.step())
-    out.push_back({static_cast<int>(query.column_int(0)), query.column_text(1), query.column_text(2),
-                   query.column_text(3)});
+    out.push_back({static_cast<int>(query.column_int(0)), query.column_text(1),
+                   query.column_text(2), query.column_text(3)});
   return out;
 }
 
 std::optional<ScriptLineRecord> Catalog::script_line(std::int64_t session_id, int line) {
-  Statement query =
-      db_.prepare("SELECT line, line_id, text, edges FROM script_lines WHERE session_id = ? AND line = ?");
+  Statement query = db_.prepare(
+      "SELECT line, line_id, text, edges FROM script_lines WHERE session_id = ? AND line = ?");
   query.bind(1, session_id).bind(2, static_cast<std::int64_t>(line));
   if (!query.step()) return std::nullopt;
   return ScriptLineRecord{static_cast<int>(query.column_int(0)), query.column_text(1),
@@ -383,11 +387,17 @@ std::optional<TakeRecord> Catalog::latest_take(std::int64_t session_id, int line
   return take_row(query);
 }
 
-std::optional<TakeRecord> Catalog::take_by_id(std::int64_t take_id) {
-  Statement query = db_.prepare(std::string(kTakeColumns) + "WHERE id = ?");
-  query.bind(1, take_id);
-  if (!query.step()) return std::nullopt;
-  return take_row(query);
+std::vector<TakeRecord> Catalog::latest_takes(std::int64_t session_id) {
+  Statement query = db_.prepare(
+      std::string(kTakeColumns) +
+      "WHERE session_id = ? AND version = (SELECT max(version) FROM takes AS later WHERE "
+      "later.session_id = takes.session_id AND later.line = takes.line AND later.take = "
+      "takes.take) "
+      "ORDER BY line, take");
+  query.bind(1, session_id);
+  std::vector<TakeRecord> out;
+  while (query.step()) out.push_back(take_row(query));
+  return out;
 }
 
 void Catalog::add_object(const ObjectRecord& o) {

@@ -38,7 +38,7 @@ struct SessionRecord {
   std::string mocap_origin;
   std::string drop_folder;  // where the recorders deliver takes, watched by swh-ingestd
   std::string created_at;
-  int renditions = 1;      // the options the script was written with
+  int renditions = 1;  // the options the script was written with
   std::uint64_t seed = 1;
 };
 
@@ -46,7 +46,7 @@ struct ScriptLineRecord {
   int line = 0;
   std::string line_id;  // the script's identifier of the line
   std::string text;
-  std::string edges;    // JSON array of the line's network edge ids, in order
+  std::string edges;  // JSON array of the line's network edge ids, in order
 };
 
 struct TakeRecord {
@@ -181,7 +181,8 @@ class Catalog {
   // Every version of every take of a session, by line, take and version.
   std::vector<TakeRecord> takes(std::int64_t session_id);
   std::optional<TakeRecord> latest_take(std::int64_t session_id, int line, int take);
-  std::optional<TakeRecord> take_by_id(std::int64_t take_id);
+  // The latest version of each take of a session, by line and take.
+  std::vector<TakeRecord> latest_takes(std::int64_t session_id);
 
   void add_object(const ObjectRecord& object);  // no change when it is already there
   std::optional<ObjectRecord> find_object(const std::string& sha256);
@@ -209,7 +210,8 @@ class Catalog {
   std::vector<PendingIngest> pending();
 
   // Alignments are history: each run appends one; the latest is the take's current one.
-  std::int64_t add_alignment(const AlignmentRecord& alignment, const std::vector<AlignedWordRecord>& words,
+  std::int64_t add_alignment(const AlignmentRecord& alignment,
+                             const std::vector<AlignedWordRecord>& words,
                              const std::vector<AlignedPhoneRecord>& phones,
                              const std::vector<AlignedPhraseRecord>& phrases);
   std::optional<AlignmentRecord> latest_alignment(std::int64_t take_id);

@@ -180,7 +180,7 @@ int DropFolderWatcher::next_take_number(int line) {
   return highest + 1;
 }
 
-bool DropFolderWatcher::already_ingested(const std::vector<std::string>& paths) {
+bool DropFolderWatcher::take_already_ingested(const std::vector<std::string>& paths) {
   std::vector<fs::path> files;
   std::error_code ec;
   for (const std::string& p : paths) {
@@ -194,15 +194,9 @@ bool DropFolderWatcher::already_ingested(const std::vector<std::string>& paths) 
     }
   }
   if (files.empty()) return true;  // nothing that looks like media (yet)
-  for (const fs::path& f : files) {
-    std::optional<db::SourceRecord> known = store_.catalog().find_source(f.string());
-    struct stat st {};
-    if (!known || ::stat(f.c_str(), &st) != 0) return false;
-    const std::int64_t mtime =
-        static_cast<std::int64_t>(st.st_mtim.tv_sec) * 1000000000 + st.st_mtim.tv_nsec;
-    if (known->size != st.st_size || known->mtime_ns != mtime) return false;
-  }
-  return true;
+  return std::all_of(files.begin(), files.end(), [&](const fs::path& f) {
+    return ingest::already_ingested(store_, f.string());
+  });
 }
 
 std::vector<IngestOutcome> DropFolderWatcher::poll(std::chrono::milliseconds wait) {
@@ -220,7 +214,7 @@ std::vector<IngestOutcome> DropFolderWatcher::poll(std::chrono::milliseconds wai
                  std::find(c.paths.begin(), c.paths.end(), f) != c.paths.end();
         });
     if (writing) continue;  // a recorder still holds a file open
-    if (already_ingested(c.paths)) {
+    if (take_already_ingested(c.paths)) {
       c.done_signature = c.signature;
       continue;
     }

@@ -71,7 +71,7 @@ class DropFolderWatcher {
   void watch_folder(const std::string& path);
   void read_events(std::chrono::milliseconds wait);
   void scan();
-  bool already_ingested(const std::vector<std::string>& files);
+  bool take_already_ingested(const std::vector<std::string>& files);
   int next_take_number(int line);
 
   Store& store_;

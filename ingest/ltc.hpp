@@ -92,6 +92,9 @@ struct LtcChannel {
   int channel = 0;  // 0-based
   LtcTrack track;
 };
+// How far into a recording LTC is looked for: a recorder writes it from its first frame.
+inline constexpr int kLtcSearchSeconds = 10;
+
 // The first channel of interleaved audio that carries LTC: at least five frames decoded at an
 // LTC rate. nullopt when none does.
 std::optional<LtcChannel> find_ltc_channel(std::span<const float> interleaved, int channels,

@@ -2,12 +2,12 @@
 #include "ingest/probe.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <cctype>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <iterator>
 #include <fstream>
+#include <iterator>
 
 #include "core/error.hpp"
 #include "core/file.hpp"
@@ -19,8 +19,6 @@
 
 namespace swh::ingest {
 namespace {
-
-constexpr int kLtcSearchSeconds = 10;
 
 std::string first_bytes(const std::string& path, std::size_t count) {
   std::ifstream in(path, std::ios::binary);
@@ -159,7 +157,8 @@ ProbeReport probe_audio(const std::string& path) {
   if (audio.sample_rate > 0 && audio.channels > 0) {
     std::vector<float> head =
         read_audio_samples(path, std::int64_t{audio.sample_rate} * kLtcSearchSeconds);
-    if (std::optional<LtcChannel> found = find_ltc_channel(head, audio.channels, audio.sample_rate)) {
+    if (std::optional<LtcChannel> found =
+            find_ltc_channel(head, audio.channels, audio.sample_rate)) {
       const LtcTrack& ltc = found->track;
       const std::string channel = std::to_string(found->channel + 1);
       std::optional<Timecode> at_zero = ltc.timecode_at_sample(0);
@@ -297,7 +296,8 @@ std::optional<StreamKind> recognise_stream(const std::string& path) {
     return StreamKind::markers;
   }
   std::size_t start = head.find_first_not_of(" \t\r\n\xEF\xBB\xBF");
-  if (start != std::string::npos && head.compare(start, 9, "HIERARCHY") == 0) return StreamKind::motion;
+  if (start != std::string::npos && head.compare(start, 9, "HIERARCHY") == 0)
+    return StreamKind::motion;
   if (is_audio(head)) return StreamKind::audio;
   // Everything else FFmpeg reads and that has a video stream is camcorder video.
   try {
@@ -309,9 +309,9 @@ std::optional<StreamKind> recognise_stream(const std::string& path) {
 }
 
 bool has_media_extension(const std::string& path) {
-  static const char* const kExtensions[] = {".wav", ".bwf", ".rf64", ".w64", ".flac", ".aif", ".aiff",
-                                            ".mov", ".mp4", ".m4v", ".mxf", ".avi", ".dv", ".mkv",
-                                            ".mts", ".c3d", ".bvh"};
+  static const char* const kExtensions[] = {".wav",  ".bwf", ".rf64", ".w64", ".flac", ".aif",
+                                            ".aiff", ".mov", ".mp4",  ".m4v", ".mxf",  ".avi",
+                                            ".dv",   ".mkv", ".mts",  ".c3d", ".bvh"};
   std::string extension = std::filesystem::path(path).extension().string();
   std::transform(extension.begin(), extension.end(), extension.begin(),
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });

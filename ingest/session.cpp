@@ -133,18 +133,14 @@ SessionStatus session_status(Store& store, const std::string& name) {
   status.session = session;
   for (const db::ScriptLineRecord& l : catalog.script_lines(session.id))
     status.lines.push_back({l.line, l.line_id, l.text, {}});
-  std::vector<db::TakeRecord> takes = catalog.takes(session.id);  // by line, take, version
-  for (std::size_t i = 0; i < takes.size(); ++i) {
-    const db::TakeRecord& t = takes[i];
-    if (i + 1 < takes.size() && takes[i + 1].line == t.line && takes[i + 1].take == t.take)
-      continue;  // a later version follows
+  for (const db::TakeRecord& t : catalog.latest_takes(session.id)) {
     auto line = std::find_if(status.lines.begin(), status.lines.end(),
                              [&](const LineStatus& l) { return l.line == t.line; });
     if (line == status.lines.end()) continue;
     TakeStatus take;
     take.name = t.name;
     take.take = t.take;
-    take.version = take.versions = t.version;
+    take.version = t.version;
     take.ingested_at = t.ingested_at;
     if (std::optional<db::MarkRecord> mark = catalog.latest_mark(t.id)) {
       take.mark = mark->mark;

@@ -45,7 +45,7 @@ struct StreamStatus {
 
 struct TakeStatus {
   std::string name;  // "L003_T02"
-  int take = 0, version = 0, versions = 0;
+  int take = 0, version = 0;
   std::string mark = "unmarked", mark_note;
   std::string ingested_at;
   // "not aligned", "aligned: 3 phrases", or "SUSPECT: " and what the aligner found.

@@ -141,6 +141,10 @@ std::optional<std::string> parse_store_config(std::string_view text, const std::
   return store;
 }
 
+bool process_running(std::int64_t pid) {
+  return pid > 0 && (pid == ::getpid() || ::kill(static_cast<pid_t>(pid), 0) == 0);
+}
+
 StoreLocation resolve_store_location(const std::optional<std::string>& flag) {
   if (flag && !flag->empty()) return {*flag, "--store"};
   if (const char* env = std::getenv("SWH_STORE"); env && *env) return {env, "SWH_STORE"};
@@ -273,9 +277,7 @@ std::size_t Store::clear_partial_copies() {
   for (const auto& entry : fs::directory_iterator(fs::path(root_) / "partial", ec)) {
     // A copy belongs to a live ingest while its process runs: its name starts with the pid.
     std::string name = entry.path().filename().string();
-    pid_t pid = static_cast<pid_t>(std::atoll(name.c_str()));
-    if (pid > 0 && pid != ::getpid() && ::kill(pid, 0) == 0) continue;
-    if (pid == ::getpid()) continue;
+    if (process_running(std::atoll(name.c_str()))) continue;
     if (fs::remove(entry.path(), ec)) ++removed;
   }
   return removed;

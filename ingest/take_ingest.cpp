@@ -71,7 +71,7 @@ Expanded expand(const std::vector<std::string>& paths) {
         if (name.starts_with(".")) continue;  // hidden: a recorder's or the OS's own
         if (!fs::is_regular_file(entry, ec)) {
           out.ignored.push_back(name + ": not a regular file");
-        } else if (recognise_stream(entry.string()) || has_media_extension(name)) {
+        } else if (has_media_extension(name) || recognise_stream(entry.string())) {
           out.files.push_back(entry.string());
         } else {
           out.ignored.push_back(name + ": not capture media");
@@ -98,10 +98,6 @@ std::string request_json(const IngestRequest& request, const std::vector<std::st
   if (request.line) j["line"] = *request.line;
   if (request.take) j["take"] = *request.take;
   return j.dump();
-}
-
-bool process_alive(std::int64_t pid) {
-  return pid > 0 && (pid == ::getpid() || ::kill(static_cast<pid_t>(pid), 0) == 0);
 }
 
 std::int64_t mtime_ns(const struct stat& st) {
@@ -226,6 +222,13 @@ const char* take_change_name(TakeChange change) {
   return "?";
 }
 
+bool already_ingested(Store& store, const std::string& path) {
+  std::optional<db::SourceRecord> known = store.catalog().find_source(path);
+  struct stat st {};
+  if (!known || ::stat(path.c_str(), &st) != 0) return false;
+  return known->size == static_cast<std::int64_t>(st.st_size) && known->mtime_ns == mtime_ns(st);
+}
+
 std::optional<std::pair<int, int>> line_and_take_from_name(const std::string& name) {
   static const std::regex pattern(
       R"((?:^|[^A-Za-z0-9])[Ll](\d{1,6})[^A-Za-z0-9]{0,2}[Tt](\d{1,4})(?:[^0-9]|$))");
@@ -297,7 +300,7 @@ IngestOutcome ingest_take(Store& store, const IngestRequest& request,
   const std::string request_text = request_json(request, input.files);
   std::vector<std::int64_t> finished_journal;
   for (const db::PendingIngest& p : catalog.pending()) {
-    if (p.session == session.name && p.request == request_text && !process_alive(p.pid))
+    if (p.session == session.name && p.request == request_text && !process_running(p.pid))
       finished_journal.push_back(p.id);
   }
   const std::int64_t journal =
@@ -451,7 +454,7 @@ ResumeReport resume_interrupted_ingests(Store& store,
                                         const std::function<void(const std::string&)>& progress) {
   ResumeReport report;
   for (const db::PendingIngest& p : store.catalog().pending()) {
-    if (process_alive(p.pid)) continue;
+    if (process_running(p.pid)) continue;
     nlohmann::json j = nlohmann::json::parse(p.request, nullptr, false);
     if (j.is_discarded() || !j.contains("paths")) {
       report.failures.push_back("ingest #" + std::to_string(p.id) +

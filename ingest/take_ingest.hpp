@@ -51,6 +51,10 @@ struct IngestOutcome {
   bool flagged = false;              // a stream's placements disagree
 };
 
+// Whether a delivered file was ingested as it is now (same path, size and modification time),
+// so that a watcher can skip it without reading it.
+bool already_ingested(Store& store, const std::string& path);
+
 // The line and take a name such as "S01_L003_T02" or "l3-t2.wav" carries.
 std::optional<std::pair<int, int>> line_and_take_from_name(const std::string& name);
 

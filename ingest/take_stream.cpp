@@ -17,8 +17,6 @@
 namespace swh::ingest {
 namespace {
 
-constexpr int kLtcSearchSeconds = 10;
-
 double time_of_day(const Timecode& timecode) {
   return frame_start_seconds(timecode.frame_count(), timecode.rate).to_double();
 }

@@ -45,7 +45,7 @@ nlohmann::json alignment_json(const align::Alignment& a,
           {"suspect", a.suspect},
           {"suspect_words", suspect},
           {"generated_pronunciations", a.generated},
-          
+
           {"words", words}};
 }
 
@@ -126,8 +126,7 @@ void add_align_command(CLI::App& app, GlobalOptions& options) {
   cmd->add_option("--take", args->take, "with --session: this take only, e.g. L003_T02");
   cmd->add_flag("--force", args->force,
                 "with --session: align again what this aligner already aligned");
-  cmd->add_option("--store", args->store,
-                  "the session store (else SWH_STORE, the config file, the default)");
+  add_store_option(cmd, args->store);
   cmd->add_flag("--json", options.json, "print the alignment as JSON");
   cmd->footer(
       "Examples:\n  swh align take.wav --text \"she had your dark suit in greasy wash water all "
@@ -143,9 +142,7 @@ void add_align_command(CLI::App& app, GlobalOptions& options) {
   cmd->callback([args, cmd, &options] {
     if (!cmd->get_subcommands().empty()) return;
     if (!args->session.empty()) {
-      ingest::StoreLocation where = ingest::resolve_store_location(
-          args->store.empty() ? std::nullopt : std::optional(args->store));
-      ingest::Store store = ingest::Store::open(where.root, ingest::Store::Mode::read_write);
+      ingest::Store store = open_store(args->store, ingest::Store::Mode::read_write);
       align::Aligner aligner;
       if (!args->file.empty() && args->text.empty() && args->text_file.empty()) {
         ingest::AudioInfo info = ingest::read_audio_info(args->file);
@@ -164,10 +161,7 @@ void add_align_command(CLI::App& app, GlobalOptions& options) {
       align::SessionAlignOptions session_options;
       if (!args->take.empty()) session_options.take = args->take;
       session_options.force = args->force;
-      auto say = [&](const std::string& text) {
-        if (!options.json && isatty(STDERR_FILENO))
-          std::cerr << "  " << text << "\r\x1b[K" << std::flush;
-      };
+      auto say = progress_line(options);
       std::vector<align::TakeAlignment> done =
           align::align_session(store, aligner, args->session, session_options, say);
       nlohmann::json all = nlohmann::json::array();

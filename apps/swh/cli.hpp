@@ -5,7 +5,11 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include <functional>
+#include <string>
+
 #include "core/error.hpp"
+#include "ingest/store.hpp"
 
 namespace swh::cli {
 
@@ -20,6 +24,13 @@ int exit_code_for(Errc code);
 
 // Pretty-printed JSON on standard output.
 void print_json(const nlohmann::json& value);
+
+// --store on a command, and the store it names (else SWH_STORE, the config file, the default).
+void add_store_option(CLI::App* cmd, std::string& store);
+ingest::Store open_store(const std::string& flag, ingest::Store::Mode mode);
+// Progress of long work as one self-erasing line on a terminal's standard error; silent with
+// --json or when standard error is not a terminal.
+std::function<void(const std::string&)> progress_line(const GlobalOptions& options);
 
 // One registration function per library's group of commands.
 void add_timecode_command(CLI::App& app, GlobalOptions& options);  // swh_core

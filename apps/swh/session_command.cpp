@@ -31,18 +31,6 @@ std::string fixed(double value, int digits) {
   return text;
 }
 
-void add_store_option(CLI::App* cmd, std::string& store) {
-  cmd->add_option("--store", store,
-                  "the session store folder (else SWH_STORE, the config file's `store =`, or "
-                  "~/.local/share/swh/store)");
-}
-
-ingest::Store open_store(const std::string& flag, ingest::Store::Mode mode) {
-  ingest::StoreLocation where =
-      ingest::resolve_store_location(flag.empty() ? std::nullopt : std::optional(flag));
-  return ingest::Store::open(where.root, mode);
-}
-
 nlohmann::json session_json(const db::SessionRecord& s) {
   return {{"name", s.name},
           {"date", s.date},
@@ -346,10 +334,7 @@ void add_ingest_command(CLI::App& app, GlobalOptions& options) {
       "are still ingested); 5 when a take's sync is flagged.");
   cmd->callback([args, &options] {
     ingest::Store store = open_store(args->store, ingest::Store::Mode::read_write);
-    auto say = [&](const std::string& text) {
-      if (!options.json && isatty(STDERR_FILENO))
-        std::cerr << "  " << text << "\r\x1b[K" << std::flush;
-    };
+    auto say = progress_line(options);
     nlohmann::json all = nlohmann::json::array();
     auto report = [&](const ingest::IngestOutcome& outcome) {
       if (options.json) {
@@ -549,6 +534,25 @@ void add_store_command(CLI::App& app, GlobalOptions& options) {
 }
 
 }  // namespace
+
+void add_store_option(CLI::App* cmd, std::string& store) {
+  cmd->add_option("--store", store,
+                  "the session store folder (else SWH_STORE, the config file's `store =`, or "
+                  "~/.local/share/swh/store)");
+}
+
+ingest::Store open_store(const std::string& flag, ingest::Store::Mode mode) {
+  ingest::StoreLocation where =
+      ingest::resolve_store_location(flag.empty() ? std::nullopt : std::optional(flag));
+  return ingest::Store::open(where.root, mode);
+}
+
+std::function<void(const std::string&)> progress_line(const GlobalOptions& options) {
+  return [&options](const std::string& text) {
+    if (!options.json && isatty(STDERR_FILENO))
+      std::cerr << "  " << text << "\r\x1b[K" << std::flush;
+  };
+}
 
 void add_store_commands(CLI::App& app, GlobalOptions& options) {
   add_session_commands(app, options);
