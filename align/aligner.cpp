@@ -80,7 +80,7 @@ std::vector<std::string> split_phones(const std::string& text) {
 
 // Word edges next to a pause moved, within ±30 ms, to where the level crosses halfway (in dB)
 // between the pause and the word: below the 10 ms frame.
-void refine_pause_edges(const std::vector<std::int16_t>& audio, Alignment& out,
+void refine_pause_edges(std::span<const std::int16_t> audio, Alignment& out,
                         const std::vector<bool>& after_pause,
                         const std::vector<bool>& before_pause) {
   constexpr int kWindow = 80, kHop = 16;  // 5 ms windows every 1 ms
@@ -224,7 +224,7 @@ struct Aligner::Decoder {
                   std::string("pocketsphinx could not build the ") + name + " grammar");
   }
 
-  Decode run(const std::vector<std::int16_t>& audio, const char* search) {
+  Decode run(std::span<const std::int16_t> audio, const char* search) {
     ps_set_search(ps, search);
     Decode d;
     // The whole utterance at once, so that cepstral mean normalisation sees all of it.
@@ -278,14 +278,14 @@ std::unique_ptr<Aligner::Decoder> Aligner::make_decoder(DecoderKind kind) const 
                                        "/dev/null"};
   switch (kind) {
     case DecoderKind::fast:
-      settings.insert(settings.end(), {"-compallsen", "yes", "-topn", "2"});
+      settings.insert(settings.end(), {"-compallsen", "yes", "-topn", "2", "-wbeam", "1e-60"});
       break;
     case DecoderKind::careful:
       settings.insert(settings.end(), {"-compallsen", "yes", "-beam", "1e-80", "-pbeam", "1e-80",
                                        "-wbeam", "1e-60"});
       break;
     case DecoderKind::phones:
-      settings.insert(settings.end(), {"-compallsen", "no", "-topn", "2"});
+      settings.insert(settings.end(), {"-compallsen", "no", "-topn", "2", "-wbeam", "1e-60"});
       break;
   }
   std::vector<char*> argv;
@@ -324,15 +324,16 @@ Aligner::Aligner(const AlignerModel& model) : model_(model) {
     }
   }
   err_set_logfp(nullptr);
-  decoder_ = make_decoder(DecoderKind::fast);
+  decoder(DecoderKind::fast);
 }
 
 Aligner::~Aligner() = default;
 
 std::string Aligner::pronunciation(const std::string& word) {
-  decoder_->generated.clear();
-  decoder_->ensure(word);
-  return decoder_->lookup(word);
+  Decoder& d = decoder(DecoderKind::fast);
+  d.generated.clear();
+  d.ensure(word);
+  return d.lookup(word);
 }
 
 std::optional<double> Aligner::fit(std::span<const float> samples, int sample_rate,
@@ -341,40 +342,134 @@ std::optional<double> Aligner::fit(std::span<const float> samples, int sample_ra
     throw Error(Errc::invalid_argument, "nothing to fit: no words or no audio");
   // The fast decoder alone, never the careful one: fits of different lines are compared, and
   // scores of decoders with different Gaussians are not comparable.
-  for (const std::string& w : words) decoder_->ensure(w);
-  decoder_->set_chain("words", words, AlignOptions{}.pause_probability);
-  Decode d = decoder_->run(to_int16(resample_to_16k(samples, sample_rate)), "words");
+  Decoder& fast = decoder(DecoderKind::fast);
+  for (const std::string& w : words) fast.ensure(w);
+  fast.set_chain("words", words, AlignOptions{}.pause_probability);
+  Decode d = fast.run(to_int16(resample_to_16k(samples, sample_rate)), "words");
   if (!d.matched || d.frames == 0) return std::nullopt;
   return static_cast<double>(d.acoustic()) / d.frames;
 }
 
-Aligner::Decoder& Aligner::word_pass(const std::vector<std::int16_t>& audio,
+Aligner::Decoder& Aligner::decoder(DecoderKind kind) {
+  std::unique_ptr<Decoder>& slot = decoders_[static_cast<std::size_t>(kind)];
+  if (!slot) slot = make_decoder(kind);
+  return *slot;
+}
+
+Aligner::Decoder& Aligner::word_pass(std::span<const std::int16_t> audio,
                                      const std::vector<std::string>& words,
-                                     double pause_probability, Decode& pass) {
+                                     double pause_probability, Decode& pass, DecoderKind first) {
   auto run = [&](Decoder& d) {
     d.generated.clear();
     for (const std::string& w : words) d.ensure(w);
     d.set_chain("words", words, pause_probability);
     pass = d.run(audio, "words");
   };
-  run(*decoder_);
-  if (pass.matched) return *decoder_;
-  if (!careful_) careful_ = make_decoder(DecoderKind::careful);
-  run(*careful_);
-  return *careful_;
+  run(decoder(first));
+  if (pass.matched) return decoder(first);
+  run(decoder(DecoderKind::careful));
+  return decoder(DecoderKind::careful);
 }
+
+namespace {
+
+[[noreturn]] void throw_unfitted() {
+  throw Error(Errc::format_error, "the speech could not be fitted to the words at all", {},
+              "check that the take holds this line, or align it against the right text");
+}
+
+// Where a long take is cut: in the middle of pauses the whole-take pass found between words,
+// each piece at least `piece_s` long and the last one too (a short tail stays with the piece
+// before it). Each cut is a frame and the number of words before it.
+std::vector<std::pair<int, std::size_t>> piece_cuts(const std::vector<Segment>& segments,
+                                                    int frames, double piece_s) {
+  constexpr int kMinPauseFrames = 15;  // 150 ms: a real pause, not a stop closure
+  const int piece_frames = static_cast<int>(piece_s / kFrame_s);
+  std::vector<std::pair<int, std::size_t>> cuts;
+  int last_cut = 0;
+  std::size_t words = 0;
+  for (const Segment& s : segments) {
+    if (s.word != "<sil>") {
+      if (s.word != "(NULL)") ++words;
+      continue;
+    }
+    const int middle = (s.first + s.last + 1) / 2;
+    const bool between_words = words > 0;
+    if (between_words && s.last - s.first + 1 >= kMinPauseFrames &&
+        middle - last_cut >= piece_frames && frames - middle >= piece_frames) {
+      cuts.push_back({middle, words});
+      last_cut = middle;
+    }
+  }
+  return cuts;
+}
+
+}  // namespace
 
 Alignment Aligner::align(std::span<const float> samples, int sample_rate,
                          const std::vector<std::string>& words, const AlignOptions& options) {
   if (words.empty()) throw Error(Errc::invalid_argument, "there are no words to align");
   if (samples.empty()) throw Error(Errc::invalid_argument, "there is no audio to align");
   const std::vector<std::int16_t> audio = to_int16(resample_to_16k(samples, sample_rate));
-  Decode pass;
-  Decoder& d = word_pass(audio, words, options.pause_probability, pass);
-  if (!pass.matched) {
-    throw Error(Errc::format_error, "the speech could not be fitted to the words at all", {},
-                "check that the take holds this line, or align it against the right text");
+  const double duration_s = static_cast<double>(audio.size()) / kRate;
+  if (duration_s < 2 * options.piece_s) return align_piece(audio, words, options);
+
+  // A long take: one pass over all of it finds pauses between words; each piece between two
+  // of them is then aligned alone (its own cepstral mean, its own search), so that an error in
+  // one part cannot pull the rest along.
+  // Only its pauses are wanted, not its scores: the decoder that scores only what it searches.
+  Decode whole;
+  word_pass(audio, words, options.pause_probability, whole, DecoderKind::phones);
+  if (!whole.matched) throw_unfitted();
+  const auto cuts = piece_cuts(whole.segments, whole.frames, options.piece_s);
+  if (cuts.empty()) return align_piece(audio, words, options);
+  constexpr std::size_t kSamplesPerFrame = kRate / 100;
+  Alignment out;
+  out.duration_s = duration_s;
+  double score_sum = 0, loop_sum = 0;
+  std::size_t first_word = 0, first_sample = 0;
+  for (std::size_t k = 0; k <= cuts.size(); ++k) {
+    const std::size_t end_word = k < cuts.size() ? cuts[k].second : words.size();
+    const std::size_t end_sample =
+        k < cuts.size() ? static_cast<std::size_t>(cuts[k].first) * kSamplesPerFrame : audio.size();
+    const std::vector<std::string> piece_words(
+        words.begin() + static_cast<std::ptrdiff_t>(first_word),
+        words.begin() + static_cast<std::ptrdiff_t>(end_word));
+    Alignment piece = align_piece(std::span(audio).subspan(first_sample, end_sample - first_sample),
+                                  piece_words, options);
+    const double offset_s = static_cast<double>(first_sample) / kRate;
+    for (AlignedWord& w : piece.words) {
+      w.start_s += offset_s;
+      w.end_s += offset_s;
+      for (AlignedPhone& p : w.phones) {
+        p.start_s += offset_s;
+        p.end_s += offset_s;
+      }
+    }
+    for (std::size_t i : piece.suspect_words) out.suspect_words.push_back(first_word + i);
+    out.suspect = out.suspect || piece.suspect;
+    out.generated.insert(out.generated.end(), piece.generated.begin(), piece.generated.end());
+    out.words.insert(out.words.end(), std::make_move_iterator(piece.words.begin()),
+                     std::make_move_iterator(piece.words.end()));
+    out.frames += piece.frames;
+    score_sum += piece.score * piece.frames;
+    loop_sum += piece.loop_score * piece.frames;
+    if (k < cuts.size()) out.cuts_s.push_back(static_cast<double>(end_sample) / kRate);
+    first_word = end_word;
+    first_sample = end_sample;
   }
+  out.score = score_sum / std::max(1, out.frames);
+  out.loop_score = loop_sum / std::max(1, out.frames);
+  out.mismatch = out.loop_score - out.score;
+  if (out.mismatch > options.suspect_mismatch) out.suspect = true;
+  return out;
+}
+
+Alignment Aligner::align_piece(std::span<const std::int16_t> audio,
+                               const std::vector<std::string>& words, const AlignOptions& options) {
+  Decode pass;
+  Decoder& d = word_pass(audio, words, options.pause_probability, pass, DecoderKind::fast);
+  if (!pass.matched) throw_unfitted();
   Alignment out;
   out.frames = pass.frames;
   out.duration_s = static_cast<double>(audio.size()) / kRate;
@@ -427,12 +522,8 @@ Alignment Aligner::align(std::span<const float> samples, int sample_rate,
       decoder.set_chain("phones", phones, options.pause_probability, ends_word);
       return decoder.run(audio, "phones");
     };
-    if (!phones_) phones_ = make_decoder(DecoderKind::phones);
-    Decode phone_pass = phone_pass_with(*phones_);
-    if (!phone_pass.matched) {
-      if (!careful_) careful_ = make_decoder(DecoderKind::careful);
-      phone_pass = phone_pass_with(*careful_);
-    }
+    Decode phone_pass = phone_pass_with(decoder(DecoderKind::phones));
+    if (!phone_pass.matched) phone_pass = phone_pass_with(decoder(DecoderKind::careful));
     std::size_t k = 0;
     for (const Segment& s : phone_pass.segments) {
       if (!s.word.starts_with("ph_") || k >= phones.size()) continue;

@@ -46,6 +46,9 @@ struct AlignOptions {
   // misread (a substituted word in read speech scores 70–80 above, a correct one under 25;
   // espeak-ng's synthetic voice spreads up to 60).
   double suspect_word_excess = 60;
+  // Takes at least twice this long are cut at pauses into pieces of at least this length and
+  // aligned piece by piece.
+  double piece_s = 15;
 };
 
 struct AlignedPhone {
@@ -72,6 +75,7 @@ struct Alignment {
   bool suspect = false;   // mismatch above AlignOptions::suspect_mismatch, or a word misread
   std::vector<std::size_t> suspect_words;  // indexes of the words most likely wrong, worst first
   std::vector<std::string> generated;      // "word: PH ON ES" pronounced by espeak-ng
+  std::vector<double> cuts_s;  // where a long take was cut into pieces; empty: aligned whole
 };
 
 class Aligner {
@@ -101,15 +105,20 @@ class Aligner {
   struct Decoder;
   struct Decode;
   enum class DecoderKind { fast, careful, phones };
-  // The word pass, by the fast decoder or, when it cannot fit the words, the careful one;
+  // Made on first need.
+  Decoder& decoder(DecoderKind kind);
+  // The word pass, by the `first` decoder or, when it cannot fit the words, the careful one;
   // returns the decoder that ran it (its dictionary holds the words' pronunciations).
-  Decoder& word_pass(const std::vector<std::int16_t>& audio, const std::vector<std::string>& words,
-                     double pause_probability, Decode& pass);
+  Decoder& word_pass(std::span<const std::int16_t> audio, const std::vector<std::string>& words,
+                     double pause_probability, Decode& pass, DecoderKind first);
+  // Every pass over one stretch of audio that is aligned as a whole.
+  Alignment align_piece(std::span<const std::int16_t> audio, const std::vector<std::string>& words,
+                        const AlignOptions& options);
   std::unique_ptr<Decoder> make_decoder(DecoderKind kind) const;
   AlignerModel model_;
-  std::unique_ptr<Decoder> decoder_;  // words and the free loop
-  std::unique_ptr<Decoder> careful_;  // for what the fast one cannot fit; made on first need
-  std::unique_ptr<Decoder> phones_;   // the phone pass; made on first need
+  // fast: words and the free loop, every senone scored so that their scores compare;
+  // careful: wider beams for what the fast one cannot fit; phones: scores only what it searches.
+  std::unique_ptr<Decoder> decoders_[3];
 };
 
 // Mono audio at any rate to 16 kHz (soxr, high quality, linear phase: no delay).

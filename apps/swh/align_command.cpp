@@ -45,7 +45,7 @@ nlohmann::json alignment_json(const align::Alignment& a,
           {"suspect", a.suspect},
           {"suspect_words", suspect},
           {"generated_pronunciations", a.generated},
-
+          {"cuts_s", a.cuts_s},
           {"words", words}};
 }
 

@@ -5,8 +5,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -153,38 +155,96 @@ TEST(Aligner, SimulatedTakesAgainstTheirPhoneTimes) {
   EXPECT_LT(refined.median_ms, frames.median_ms);
 }
 
-TEST(Aligner, SeveralTakesInOneRecordingAlignAsOne) {
-  if (!swh::testing::skeleton_available()) GTEST_SKIP() << "assimp-testmodels is absent: skipped";
-  // The session's takes one after another as one 25 s recording, and their words in order.
-  const std::string& session = swh::testing::simulated_session();
+// The simulated session's takes one after another as one recording (25 s), with their words in
+// order, `copies` times over; copy k at `gain_per_copy` to the power k.
+struct Recording {
   std::vector<float> samples;
+  int rate = 0;
   std::string text;
   std::vector<TimedLabel> gold;
-  int rate = 0;
+};
+
+Recording session_takes_in_a_row(int copies, float gain_per_copy = 1) {
   std::vector<fs::path> folders;
-  for (const auto& entry : fs::directory_iterator(session))
+  for (const auto& entry : fs::directory_iterator(swh::testing::simulated_session()))
     if (entry.is_directory()) folders.push_back(entry.path());
   std::sort(folders.begin(), folders.end());
-  for (const fs::path& folder : folders) {
-    nlohmann::json truth = nlohmann::json::parse(read_file((folder / "truth.json").string()));
-    const std::string wav =
-        (folder / truth["streams"]["audio"]["file"].get<std::string>()).string();
-    rate = ingest::read_audio_info(wav).sample_rate;
-    const double offset = static_cast<double>(samples.size()) / rate;
-    std::vector<float> speech = ingest::read_audio_channel(wav, 0);
-    samples.insert(samples.end(), speech.begin(), speech.end());
-    for (const nlohmann::json& w : truth["words"]) {
-      text += w["text"].get<std::string>() + " ";
-      gold.push_back(
-          {w["text"], offset + w["start_s"].get<double>(), offset + w["end_s"].get<double>()});
+  Recording r;
+  float gain = 1;
+  for (int copy = 0; copy < copies; ++copy, gain *= gain_per_copy) {
+    for (const fs::path& folder : folders) {
+      nlohmann::json truth = nlohmann::json::parse(read_file((folder / "truth.json").string()));
+      const std::string wav =
+          (folder / truth["streams"]["audio"]["file"].get<std::string>()).string();
+      r.rate = ingest::read_audio_info(wav).sample_rate;
+      const double offset = static_cast<double>(r.samples.size()) / r.rate;
+      for (float x : ingest::read_audio_channel(wav, 0)) r.samples.push_back(gain * x);
+      for (const nlohmann::json& w : truth["words"]) {
+        r.text += w["text"].get<std::string>() + " ";
+        r.gold.push_back(
+            {w["text"], offset + w["start_s"].get<double>(), offset + w["end_s"].get<double>()});
+      }
     }
   }
-  Alignment a = aligner().align(samples, rate, tokens_of(text));
-  ASSERT_EQ(a.words.size(), gold.size());
+  return r;
+}
+
+TEST(Aligner, SeveralTakesInOneRecordingAlignAsOne) {
+  if (!swh::testing::skeleton_available()) GTEST_SKIP() << "assimp-testmodels is absent: skipped";
+  const Recording r = session_takes_in_a_row(1);
+  Alignment a = aligner().align(r.samples, r.rate, tokens_of(r.text));
+  ASSERT_EQ(a.words.size(), r.gold.size());
+  EXPECT_TRUE(a.cuts_s.empty()) << "under 30 s: aligned whole";
   EXPECT_FALSE(a.suspect) << a.mismatch;
-  BoundaryErrors e = compare_boundaries(gold, labels(a));
+  BoundaryErrors e = compare_boundaries(r.gold, labels(a));
   EXPECT_GE(e.within_50ms, 0.7);
   EXPECT_LE(e.median_ms, 30);
+}
+
+double worst_ms(const BoundaryErrors& e) {
+  return 1000 * *std::max_element(e.errors_s.begin(), e.errors_s.end());
+}
+
+TEST(Aligner, LongTakeIsAlignedPieceByPieceBetweenPauses) {
+  if (!swh::testing::skeleton_available()) GTEST_SKIP() << "assimp-testmodels is absent: skipped";
+  // 50 s whose level falls by 3 dB after 25 s, as when a performer turns from the microphone,
+  // and in whose middle the performer said three words other than the script's.
+  const Recording r = session_takes_in_a_row(2, 0.7f);
+  std::vector<std::string> words = tokens_of(r.text);
+  std::set<std::size_t> misread;
+  for (std::size_t i = words.size() / 2; misread.size() < 3; i += 4) {
+    words[i] = "elephant";
+    misread.insert(i);
+  }
+  Alignment pieces = aligner().align(r.samples, r.rate, words);
+  ASSERT_EQ(pieces.words.size(), r.gold.size());
+  ASSERT_GE(pieces.cuts_s.size(), 2u);
+  for (double cut : pieces.cuts_s) {
+    // Every cut falls in a pause: no word of the truth spans it.
+    for (const TimedLabel& g : r.gold)
+      EXPECT_FALSE(g.start_s < cut && cut < g.end_s) << "cut at " << cut << " inside " << g.label;
+  }
+  for (std::size_t i = 0; i < words.size(); ++i) EXPECT_EQ(pieces.words[i].token, words[i]);
+  EXPECT_TRUE(pieces.suspect);
+  ASSERT_FALSE(pieces.suspect_words.empty());
+  for (std::size_t i : pieces.suspect_words) EXPECT_TRUE(misread.count(i)) << words[i];
+
+  AlignOptions whole_take;
+  whole_take.piece_s = 1000;
+  Alignment whole = aligner().align(r.samples, r.rate, words, whole_take);
+  ASSERT_TRUE(whole.cuts_s.empty());
+  const BoundaryErrors by_piece = compare_boundaries(r.gold, labels(pieces));
+  const BoundaryErrors at_once = compare_boundaries(r.gold, labels(whole));
+  std::printf(
+      "long take: by piece %.1f%% within 25 ms, median %.1f ms, worst %.0f ms; "
+      "whole %.1f%%, %.1f ms, worst %.0f ms\n",
+      100 * by_piece.within_25ms, by_piece.median_ms, worst_ms(by_piece), 100 * at_once.within_25ms,
+      at_once.median_ms, worst_ms(at_once));
+  EXPECT_GE(by_piece.within_50ms, 0.8);
+  EXPECT_LE(by_piece.median_ms, 20);
+  // The misreading disturbs its own piece only, and the pieces are as good as one pass.
+  EXPECT_LT(worst_ms(by_piece), 250);
+  EXPECT_GE(by_piece.within_25ms, at_once.within_25ms - 0.03);
 }
 
 TEST(Aligner, UnknownWordsArePronouncedByEspeak) {
