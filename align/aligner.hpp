@@ -5,7 +5,8 @@
 // soxr. Phone times come from a second pass over the chosen pronunciations with one phone per
 // "word". A free phone-loop decode of the same audio gives the score the best phones would
 // have: how far the forced score falls below it tells speech that is not the text. Words the
-// dictionary lacks are pronounced by espeak-ng and reported.
+// dictionary lacks are pronounced by espeak-ng and reported. A long take is cut at pauses and
+// aligned piece by piece, so that a misreading or a lost path stays in its piece.
 //
 //   Aligner aligner;                       // loads the model once (about half a second)
 //   Alignment a = aligner.align(samples, 48000, {"she", "had", "your", "dark", "suit"});

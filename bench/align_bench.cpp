@@ -5,6 +5,7 @@
 // The model is loaded once, outside the timing, as the session aligner does.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -107,36 +108,57 @@ void BM_AlignPocketsphinxTestdata(benchmark::State& state) {
 }
 BENCHMARK(BM_AlignPocketsphinxTestdata)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-void BM_AlignSimulatedKitchenTakes(benchmark::State& state) {
+// The simulated kitchen session's takes, one utterance per take.
+std::vector<Utterance> kitchen_takes() {
   const fs::path folder = fs::path(SWH_BENCH_DATA) / "align-kitchen";
   std::vector<Utterance> u;
-  if (fs::exists(swh::simulate::SimulateOptions{}.skeleton)) {
-    if (!fs::exists(folder / "session.json")) {
-      swh::simulate::SimulateOptions o;
-      o.grammar = SWH_PROJECT_FIXTURES "/grammars/kitchen.grammar";
-      o.out = folder.string();
-      swh::simulate::simulate_session(o);
-    }
-    for (const auto& entry : fs::directory_iterator(folder)) {
-      if (!entry.is_directory()) continue;
-      nlohmann::json truth =
-          nlohmann::json::parse(swh::read_file((entry.path() / "truth.json").string()));
-      std::string text;
-      std::vector<swh::align::TimedLabel> gold;
-      for (const nlohmann::json& w : truth["words"]) {
-        text += w["text"].get<std::string>() + " ";
-        gold.push_back({w["text"], w["start_s"], w["end_s"]});
-      }
-      u.push_back(
-          load((entry.path() / truth["streams"]["audio"]["file"].get<std::string>()).string(), text,
-               gold));
-    }
+  if (!fs::exists(swh::simulate::SimulateOptions{}.skeleton)) return u;
+  if (!fs::exists(folder / "session.json")) {
+    swh::simulate::SimulateOptions o;
+    o.grammar = SWH_PROJECT_FIXTURES "/grammars/kitchen.grammar";
+    o.out = folder.string();
+    swh::simulate::simulate_session(o);
   }
-  run(state, u);
+  std::vector<fs::path> takes;
+  for (const auto& entry : fs::directory_iterator(folder))
+    if (entry.is_directory()) takes.push_back(entry.path());
+  std::sort(takes.begin(), takes.end());
+  for (const fs::path& take : takes) {
+    nlohmann::json truth = nlohmann::json::parse(swh::read_file((take / "truth.json").string()));
+    std::string text;
+    std::vector<swh::align::TimedLabel> gold;
+    for (const nlohmann::json& w : truth["words"]) {
+      text += w["text"].get<std::string>() + " ";
+      gold.push_back({w["text"], w["start_s"], w["end_s"]});
+    }
+    u.push_back(
+        load((take / truth["streams"]["audio"]["file"].get<std::string>()).string(), text, gold));
+  }
+  return u;
+}
+
+void BM_AlignSimulatedKitchenTakes(benchmark::State& state) {
+  run(state, kitchen_takes());
 }
 BENCHMARK(BM_AlignSimulatedKitchenTakes)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->Iterations(1);
+
+// The same takes as one long recording (about 200 s), aligned piece by piece between pauses.
+void BM_AlignLongTake(benchmark::State& state) {
+  std::vector<Utterance> long_take;
+  for (Utterance& u : kitchen_takes()) {
+    if (long_take.empty()) long_take.push_back({{}, u.rate, {}, {}});
+    Utterance& all = long_take.front();
+    const double offset_s = static_cast<double>(all.samples.size()) / all.rate;
+    all.samples.insert(all.samples.end(), u.samples.begin(), u.samples.end());
+    all.words.insert(all.words.end(), u.words.begin(), u.words.end());
+    for (swh::align::TimedLabel& g : u.gold)
+      all.gold.push_back({g.label, g.start_s + offset_s, g.end_s + offset_s});
+  }
+  run(state, long_take);
+}
+BENCHMARK(BM_AlignLongTake)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 
 }  // namespace
