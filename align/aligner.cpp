@@ -7,8 +7,13 @@
 #include <sphinxbase/err.h>
 #include <sphinxbase/fsg_model.h>
 
+#include <unistd.h>
+
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <map>
 #include <set>
@@ -156,6 +161,10 @@ struct Aligner::Decoder {
   cmd_ln_t* config = nullptr;
   ps_decoder_t* ps = nullptr;
   std::vector<std::string> generated;  // by espeak-ng in this call
+  // A decoder with -senlogdir writes every utterance's senone scores to DIR/NNNNNNNNN.sen,
+  // numbered from 0 by utterance; the file is closed when the next utterance starts.
+  std::filesystem::path score_dir;
+  unsigned utterances = 0;
 
   ~Decoder() {
     if (ps) ps_free(ps);
@@ -226,11 +235,43 @@ struct Aligner::Decoder {
 
   Decode run(std::span<const std::int16_t> audio, const char* search) {
     ps_set_search(ps, search);
-    Decode d;
     // The whole utterance at once, so that cepstral mean normalisation sees all of it.
     ps_start_utt(ps);
+    ++utterances;
     ps_process_raw(ps, audio.data(), audio.size(), FALSE, TRUE);
     ps_end_utt(ps);
+    return result();
+  }
+
+  // The senone scores of the last utterance `run` decoded, complete on disk: an empty
+  // utterance closes its file.
+  std::filesystem::path last_scores() {
+    ps_start_utt(ps);
+    ++utterances;
+    ps_end_utt(ps);
+    char name[16];
+    std::snprintf(name, sizeof name, "%09u.sen", utterances - 2);
+    return score_dir / name;
+  }
+
+  // A search over senone scores another decoder of the same model wrote: no Gaussian is
+  // evaluated again.
+  Decode replay(const std::filesystem::path& scores, const char* search) {
+    ps_set_search(ps, search);
+    FILE* file = std::fopen(scores.c_str(), "rb");
+    if (!file) {
+      ErrorPosition where;
+      where.source = scores.string();
+      throw Error(Errc::io_error, "the aligner's senone scores could not be read back", where,
+                  "check that the temporary folder (TMPDIR) is writable and has room");
+    }
+    ps_decode_senscr(ps, file);
+    std::fclose(file);
+    return result();
+  }
+
+  Decode result() {
+    Decode d;
     int32 score = 0;
     const char* hyp = ps_get_hyp(ps, &score);
     d.matched = hyp != nullptr;
@@ -276,16 +317,36 @@ std::unique_ptr<Aligner::Decoder> Aligner::make_decoder(DecoderKind kind) const 
                                        "yes",
                                        "-logfn",
                                        "/dev/null"};
+  // The decoders that score every senone write the scores down (-senlogdir) for the replay
+  // decoder, which searches them again (-pl_window 0: with a phone lookahead the replayed
+  // frames come back misaligned).
+  auto write_scores = [&](const char* name) {
+    decoder->score_dir = scores_dir_ / name;
+    std::error_code error;
+    std::filesystem::create_directory(decoder->score_dir, error);
+    if (error) {
+      ErrorPosition where;
+      where.source = decoder->score_dir.string();
+      throw Error(Errc::io_error, "the aligner cannot make a folder: " + error.message(), where,
+                  "point TMPDIR at a writable folder with room");
+    }
+    settings.insert(settings.end(), {"-senlogdir", decoder->score_dir.string(), "-pl_window", "0"});
+  };
   switch (kind) {
     case DecoderKind::fast:
       settings.insert(settings.end(), {"-compallsen", "yes", "-topn", "2", "-wbeam", "1e-60"});
+      write_scores("fast");
       break;
     case DecoderKind::careful:
       settings.insert(settings.end(), {"-compallsen", "yes", "-beam", "1e-80", "-pbeam", "1e-80",
                                        "-wbeam", "1e-60"});
+      write_scores("careful");
       break;
     case DecoderKind::phones:
       settings.insert(settings.end(), {"-compallsen", "no", "-topn", "2", "-wbeam", "1e-60"});
+      break;
+    case DecoderKind::replay:
+      settings.insert(settings.end(), {"-wbeam", "1e-60", "-pl_window", "0"});
       break;
   }
   std::vector<char*> argv;
@@ -314,7 +375,43 @@ std::unique_ptr<Aligner::Decoder> Aligner::make_decoder(DecoderKind kind) const 
   return decoder;
 }
 
-Aligner::Aligner(const AlignerModel& model) : model_(model) {
+namespace {
+
+std::filesystem::path new_scores_dir() {
+  static std::atomic<unsigned> aligners{0};
+  const std::string name =
+      "swh-align-" + std::to_string(::getpid()) + "-" + std::to_string(aligners++);
+  // The scores are read back within milliseconds and removed: memory (/dev/shm) suits them
+  // better than a disk, unless TMPDIR says where they go.
+  std::error_code error;
+  std::filesystem::path dir =
+      (!std::getenv("TMPDIR") && std::filesystem::is_directory("/dev/shm", error)
+           ? std::filesystem::path("/dev/shm")
+           : std::filesystem::temp_directory_path(error)) /
+      name;
+  if (!error) std::filesystem::create_directories(dir, error);
+  if (error) {
+    ErrorPosition where;
+    where.source = dir.string();
+    throw Error(Errc::io_error,
+                "the aligner cannot make its folder of senone scores: " + error.message(), where,
+                "point TMPDIR at a writable folder with room (about 1 MB per second of audio)");
+  }
+  return dir;
+}
+
+// A file of senone scores, removed when done with.
+struct ScoreFile {
+  std::filesystem::path path;
+  ~ScoreFile() {
+    std::error_code ignored;
+    std::filesystem::remove(path, ignored);
+  }
+};
+
+}  // namespace
+
+Aligner::Aligner(const AlignerModel& model) : model_(model), scores_dir_(new_scores_dir()) {
   for (const std::string& path : {model.acoustic_model, model.dictionary}) {
     if (!std::filesystem::exists(path)) {
       ErrorPosition where;
@@ -327,7 +424,11 @@ Aligner::Aligner(const AlignerModel& model) : model_(model) {
   decoder(DecoderKind::fast);
 }
 
-Aligner::~Aligner() = default;
+Aligner::~Aligner() {
+  for (std::unique_ptr<Decoder>& d : decoders_) d.reset();  // closes their score files
+  std::error_code ignored;
+  std::filesystem::remove_all(scores_dir_, ignored);
+}
 
 std::string Aligner::pronunciation(const std::string& word) {
   Decoder& d = decoder(DecoderKind::fast);
@@ -336,18 +437,28 @@ std::string Aligner::pronunciation(const std::string& word) {
   return d.lookup(word);
 }
 
-std::optional<double> Aligner::fit(std::span<const float> samples, int sample_rate,
-                                   const std::vector<std::string>& words) {
-  if (words.empty() || samples.empty())
-    throw Error(Errc::invalid_argument, "nothing to fit: no words or no audio");
-  // The fast decoder alone, never the careful one: fits of different lines are compared, and
-  // scores of decoders with different Gaussians are not comparable.
+std::vector<std::optional<double>> Aligner::fit(
+    std::span<const float> samples, int sample_rate,
+    const std::vector<std::vector<std::string>>& candidates) {
+  if (samples.empty()) throw Error(Errc::invalid_argument, "nothing to fit: no audio");
+  // One evaluation of the audio by the fast decoder, never the careful one (scores of
+  // decoders with different Gaussians do not compare); each text is then searched over it.
   Decoder& fast = decoder(DecoderKind::fast);
-  for (const std::string& w : words) fast.ensure(w);
-  fast.set_chain("words", words, AlignOptions{}.pause_probability);
-  Decode d = fast.run(to_int16(resample_to_16k(samples, sample_rate)), "words");
-  if (!d.matched || d.frames == 0) return std::nullopt;
-  return static_cast<double>(d.acoustic()) / d.frames;
+  fast.run(to_int16(resample_to_16k(samples, sample_rate)), "loop");
+  const ScoreFile scores{fast.last_scores()};
+  Decoder& replay = decoder(DecoderKind::replay);
+  std::vector<std::optional<double>> fits;
+  for (const std::vector<std::string>& words : candidates) {
+    if (words.empty()) throw Error(Errc::invalid_argument, "nothing to fit: a text has no words");
+    for (const std::string& w : words) replay.ensure(w);
+    replay.set_chain("words", words, AlignOptions{}.pause_probability);
+    Decode d = replay.replay(scores.path, "words");
+    if (d.matched && d.frames > 0)
+      fits.push_back(static_cast<double>(d.acoustic()) / d.frames);
+    else
+      fits.push_back(std::nullopt);
+  }
+  return fits;
 }
 
 Aligner::Decoder& Aligner::decoder(DecoderKind kind) {
@@ -470,6 +581,8 @@ Alignment Aligner::align_piece(std::span<const std::int16_t> audio,
   Decode pass;
   Decoder& d = word_pass(audio, words, options.pause_probability, pass, DecoderKind::fast);
   if (!pass.matched) throw_unfitted();
+  // The phone pass and the check search the word pass's senone scores again.
+  const ScoreFile scores{d.last_scores()};
   Alignment out;
   out.frames = pass.frames;
   out.duration_s = static_cast<double>(audio.size()) / kRate;
@@ -518,12 +631,14 @@ Alignment Aligner::align_piece(std::span<const std::int16_t> audio,
       }
       if (!ends_word.empty()) ends_word.back() = true;
     }
-    auto phone_pass_with = [&](Decoder& decoder) {
-      decoder.set_chain("phones", phones, options.pause_probability, ends_word);
-      return decoder.run(audio, "phones");
-    };
-    Decode phone_pass = phone_pass_with(decoder(DecoderKind::phones));
-    if (!phone_pass.matched) phone_pass = phone_pass_with(decoder(DecoderKind::careful));
+    Decoder& replay = decoder(DecoderKind::replay);
+    replay.set_chain("phones", phones, options.pause_probability, ends_word);
+    Decode phone_pass = replay.replay(scores.path, "phones");
+    if (!phone_pass.matched) {
+      Decoder& careful = decoder(DecoderKind::careful);
+      careful.set_chain("phones", phones, options.pause_probability, ends_word);
+      phone_pass = careful.run(audio, "phones");
+    }
     std::size_t k = 0;
     for (const Segment& s : phone_pass.segments) {
       if (!s.word.starts_with("ph_") || k >= phones.size()) continue;
@@ -545,7 +660,7 @@ Alignment Aligner::align_piece(std::span<const std::int16_t> audio,
   }
 
   if (options.check) {
-    Decode loop = d.run(audio, "loop");
+    Decode loop = decoder(DecoderKind::replay).replay(scores.path, "loop");
     if (loop.matched && loop.frames > 0) {
       out.loop_score = static_cast<double>(loop.score) / loop.frames;
       out.mismatch = out.loop_score - out.score;

@@ -14,6 +14,7 @@
 #pragma once
 
 #include <cstddef>
+#include <filesystem>
 #include <memory>
 #include <optional>
 #include <span>
@@ -93,11 +94,11 @@ class Aligner {
   Alignment align(std::span<const float> samples, int sample_rate,
                   const std::vector<std::string>& words, const AlignOptions& options = {});
 
-  // The forced score per frame of the words over the audio, without phones or checks: for
-  // choosing which script line a take holds. Lower (more negative) fits worse; nullopt when
-  // the words cannot be fitted at all.
-  std::optional<double> fit(std::span<const float> samples, int sample_rate,
-                            const std::vector<std::string>& words);
+  // The forced score per frame of each candidate text over the audio, without phones or
+  // checks: for choosing which script line a take holds. Lower (more negative) fits worse;
+  // nullopt when a text cannot be fitted at all. The audio is evaluated once for all of them.
+  std::vector<std::optional<double>> fit(std::span<const float> samples, int sample_rate,
+                                         const std::vector<std::vector<std::string>>& candidates);
 
   // The pronunciation the dictionary (or espeak-ng, then added) gives a word.
   std::string pronunciation(const std::string& word);
@@ -105,7 +106,7 @@ class Aligner {
  private:
   struct Decoder;
   struct Decode;
-  enum class DecoderKind { fast, careful, phones };
+  enum class DecoderKind { fast, careful, phones, replay };
   // Made on first need.
   Decoder& decoder(DecoderKind kind);
   // The word pass, by the `first` decoder or, when it cannot fit the words, the careful one;
@@ -117,9 +118,12 @@ class Aligner {
                         const AlignOptions& options);
   std::unique_ptr<Decoder> make_decoder(DecoderKind kind) const;
   AlignerModel model_;
-  // fast: words and the free loop, every senone scored so that their scores compare;
-  // careful: wider beams for what the fast one cannot fit; phones: scores only what it searches.
-  std::unique_ptr<Decoder> decoders_[3];
+  // fast: the word pass, every senone scored and written down; careful: wider beams for what
+  // the fast one cannot fit; phones: scores only what it searches (a long take's first pass);
+  // replay: the phone pass and the free loop over the scores the word pass wrote, so that the
+  // loop's score compares with the word pass's and no Gaussian is evaluated twice.
+  std::unique_ptr<Decoder> decoders_[4];
+  std::filesystem::path scores_dir_;  // the decoders' senone scores, removed with the aligner
 };
 
 // Mono audio at any rate to 16 kHz (soxr, high quality, linear phase: no delay).

@@ -226,15 +226,21 @@ std::vector<std::pair<int, double>> identify_line(ingest::Store& store, Aligner&
   db::Catalog& catalog = store.catalog();
   const db::SessionRecord session = ingest::require_session(store, session_name);
   const author::Network network = session_network(session);
-  std::vector<std::pair<int, double>> fits;
+  std::vector<int> lines;
+  std::vector<std::vector<std::string>> texts;
   for (const db::ScriptLineRecord& line : catalog.script_lines(session.id)) {
     LinePhrases phrases = phrases_of(network, line_edges(network, session, line));
     std::vector<std::string> words;
     for (const AlignedToken& t : phrases.tokens) words.push_back(t.token);
     if (words.empty()) continue;
-    if (std::optional<double> fit = aligner.fit(samples, sample_rate, words))
-      fits.push_back({line.line, *fit});
+    lines.push_back(line.line);
+    texts.push_back(std::move(words));
   }
+  std::vector<std::pair<int, double>> fits;
+  if (texts.empty()) return fits;
+  const std::vector<std::optional<double>> scores = aligner.fit(samples, sample_rate, texts);
+  for (std::size_t i = 0; i < lines.size(); ++i)
+    if (scores[i]) fits.push_back({lines[i], *scores[i]});
   std::sort(fits.begin(), fits.end(),
             [](const auto& a, const auto& b) { return a.second > b.second; });
   return fits;

@@ -169,7 +169,7 @@ class Values {
   int line_ = 1;
 };
 
-std::string quoted(const std::string& text) {
+std::string praat_quoted(const std::string& text) {
   std::string out = "\"";
   for (char c : text) out += c == '"' ? std::string("\"\"") : std::string(1, c);
   return out + "\"";
@@ -199,7 +199,7 @@ std::string textgrid_text(const TextGrid& grid) {
     out += "    item [" + std::to_string(t + 1) + "]:\n";
     out +=
         std::string("        class = \"") + (tier.is_points ? "TextTier" : "IntervalTier") + "\"\n";
-    out += "        name = " + quoted(tier.name) + "\n";
+    out += "        name = " + praat_quoted(tier.name) + "\n";
     out += "        xmin = " + number_text(grid.start_s) +
            "\n        xmax = " + number_text(grid.end_s) + "\n";
     if (tier.is_points) {
@@ -207,7 +207,7 @@ std::string textgrid_text(const TextGrid& grid) {
       for (std::size_t i = 0; i < tier.points.size(); ++i) {
         out += "        points [" + std::to_string(i + 1) + "]:\n";
         out += "            number = " + number_text(tier.points[i].time_s) + "\n";
-        out += "            mark = " + quoted(tier.points[i].mark) + "\n";
+        out += "            mark = " + praat_quoted(tier.points[i].mark) + "\n";
       }
       continue;
     }
@@ -224,7 +224,7 @@ std::string textgrid_text(const TextGrid& grid) {
       out += "        intervals [" + std::to_string(i + 1) + "]:\n";
       out += "            xmin = " + number_text(filled[i].start_s) + "\n";
       out += "            xmax = " + number_text(filled[i].end_s) + "\n";
-      out += "            text = " + quoted(filled[i].text) + "\n";
+      out += "            text = " + praat_quoted(filled[i].text) + "\n";
     }
   }
   return out;

@@ -51,6 +51,8 @@ void run(benchmark::State& state, const std::vector<Utterance>& utterances) {
     state.SkipWithError("no recordings");
     return;
   }
+  // Every decoder the aligner makes on first need is made before the timing.
+  aligner().align(utterances.front().samples, utterances.front().rate, utterances.front().words);
   double audio_s = 0;
   std::vector<swh::align::BoundaryErrors> parts;
   for (auto _ : state) {

@@ -6,10 +6,13 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
+
+#include <unistd.h>
 
 #include <nlohmann/json.hpp>
 
@@ -256,6 +259,51 @@ TEST(Aligner, UnknownWordsArePronouncedByEspeak) {
   // The aligner adds it to the dictionary and reports it.
   EXPECT_EQ(aligner().pronunciation("blorptastic"), p.phones);
   EXPECT_EQ(aligner().pronunciation("hello"), "HH AH L OW");
+}
+
+// The folders of senone scores this process's aligners have (in /dev/shm or TMPDIR).
+std::size_t score_folders() {
+  const std::string prefix = "swh-align-" + std::to_string(::getpid()) + "-";
+  std::size_t n = 0;
+  for (const fs::path& dir : {fs::path("/dev/shm"), fs::temp_directory_path()}) {
+    if (!fs::is_directory(dir)) continue;
+    for (const auto& entry : fs::directory_iterator(dir))
+      if (entry.path().filename().string().starts_with(prefix)) ++n;
+  }
+  return n;
+}
+
+TEST(Aligner, SenoneScoresAreTemporary) {
+  if (!fs::exists(kLibrivox)) GTEST_SKIP() << "pocketsphinx-testdata is absent: skipped";
+  const std::size_t before = score_folders();
+  {
+    Aligner own;
+    const std::string wav = kLibrivox + "/sense_and_sensibility_01_austen_64kb-0870.wav";
+    ingest::AudioInfo info = ingest::read_audio_info(wav);
+    Alignment a =
+        own.align(ingest::read_audio_channel(wav, 0), info.sample_rate,
+                  tokens_of(librivox_transcripts()["sense_and_sensibility_01_austen_64kb-0870"]));
+    EXPECT_FALSE(a.suspect);
+    EXPECT_EQ(score_folders(), before + 1);
+  }
+  EXPECT_EQ(score_folders(), before) << "the aligner leaves its scores behind";
+}
+
+TEST(Aligner, NeedsAWritableTemporaryFolder) {
+  const char* saved = std::getenv("TMPDIR");
+  const std::string restore = saved ? saved : "";
+  ::setenv("TMPDIR", "/proc/version/not-a-folder", 1);
+  try {
+    Aligner refused;
+    ADD_FAILURE() << "made an aligner without a temporary folder";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), Errc::io_error);
+    EXPECT_NE(e.hint().find("TMPDIR"), std::string::npos) << e.hint();
+  }
+  if (saved)
+    ::setenv("TMPDIR", restore.c_str(), 1);
+  else
+    ::unsetenv("TMPDIR");
 }
 
 TEST(Aligner, RefusesEmptyInput) {
