@@ -294,11 +294,13 @@ struct Aligner::Decoder {
 // -bestpath no: the Viterbi backtrace, not a lattice's best path. -fsgusefiller no: no [NOISE]
 // loops; pauses are the grammar's own. -compallsen yes: every senone scored in every frame, so
 // that the forced and the free-loop scores are comparable. -allphone_ci yes: the free loop over
-// context-independent phones, ten times faster than over triphones. -topn 2 Gaussians per
-// codebook (the model's default is 4) halves the time; the careful decoder, used for the rare
-// utterance the fast one cannot fit, keeps 4 and wider beams.
-// The phone pass needs no comparable scores: its decoder scores only the senones its search
-// keeps active (-compallsen no), a fraction of the cost.
+// context-independent phones, ten times faster than over triphones. -topn 3 Gaussians per
+// codebook (the model's default is 4): on the simulated takes 72.6% of boundaries within 25 ms
+// with 2, 73.9% with 3, 74.4% with 4, at 0.036, 0.045 and 0.050 × real time; the careful
+// decoder, used for the rare utterance the fast one cannot fit, keeps 4 and wider beams.
+// -wbeam 1e-60: the default word-exit beam (7e-29) loses the path in takes of minutes.
+// The cheap decoder (a long take's first pass, whose scores are not wanted) scores only the
+// senones its search keeps active (-compallsen no), a fraction of the cost.
 std::unique_ptr<Aligner::Decoder> Aligner::make_decoder(DecoderKind kind) const {
   auto decoder = std::make_unique<Decoder>();
   std::vector<std::string> settings = {"-hmm",
@@ -334,7 +336,7 @@ std::unique_ptr<Aligner::Decoder> Aligner::make_decoder(DecoderKind kind) const 
   };
   switch (kind) {
     case DecoderKind::fast:
-      settings.insert(settings.end(), {"-compallsen", "yes", "-topn", "2", "-wbeam", "1e-60"});
+      settings.insert(settings.end(), {"-compallsen", "yes", "-topn", "3", "-wbeam", "1e-60"});
       write_scores("fast");
       break;
     case DecoderKind::careful:
