@@ -300,7 +300,9 @@ struct Aligner::Decoder {
 // decoder, used for the rare utterance the fast one cannot fit, keeps 4 and wider beams.
 // -wbeam 1e-60: the default word-exit beam (7e-29) loses the path in takes of minutes.
 // The cheap decoder (a long take's first pass, whose scores are not wanted) scores only the
-// senones its search keeps active (-compallsen no), a fraction of the cost.
+// senones its search keeps active (-compallsen no), a fraction of the cost, with the careful
+// decoder's wider beams: with the default ones the pass over 200 s of takes lost its path and
+// fell back to the careful decoder (0.11 → 0.065 × real time for the long take).
 std::unique_ptr<Aligner::Decoder> Aligner::make_decoder(DecoderKind kind) const {
   auto decoder = std::make_unique<Decoder>();
   std::vector<std::string> settings = {"-hmm",
@@ -345,7 +347,8 @@ std::unique_ptr<Aligner::Decoder> Aligner::make_decoder(DecoderKind kind) const 
       write_scores("careful");
       break;
     case DecoderKind::phones:
-      settings.insert(settings.end(), {"-compallsen", "no", "-topn", "2", "-wbeam", "1e-60"});
+      settings.insert(settings.end(), {"-compallsen", "no", "-topn", "2", "-beam", "1e-80",
+                                       "-pbeam", "1e-80", "-wbeam", "1e-60"});
       break;
     case DecoderKind::replay:
       settings.insert(settings.end(), {"-wbeam", "1e-60", "-pl_window", "0"});
