@@ -1,4 +1,8 @@
+pkg_check_modules(FFTWF REQUIRED IMPORTED_TARGET fftw3f)
+
 swh_add_library(swh_prosody SOURCES
+  pitch.cpp
   zero_phase_filter.cpp
   PUBLIC_DEPS swh_core
+  PRIVATE_DEPS PkgConfig::FFTWF
 )

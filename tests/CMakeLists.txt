@@ -50,7 +50,10 @@ swh_add_test(align_tests LIBS swh_align swh_ingest swh_simulate swh_author nlohm
   align/script_words_test.cpp
   align/textgrid_test.cpp
 )
-swh_add_test(prosody_tests LIBS swh_prosody SOURCES prosody/zero_phase_filter_test.cpp)
+swh_add_test(prosody_tests LIBS swh_prosody swh_ingest SOURCES
+  prosody/pitch_test.cpp
+  prosody/zero_phase_filter_test.cpp
+)
 swh_add_test(db_tests LIBS swh_db SQLite::SQLite3 SOURCES db/catalog_test.cpp db/sqlite_test.cpp)
 # Linked against swh_synth alone, so that its link-closure test sees what a game would load.
 swh_add_test(synth_tests LIBS swh_synth SOURCES

@@ -60,6 +60,7 @@ int main(int argc, char** argv) {
       "  swh session create day1 --grammar tutor.grammar --drop-folder /srv/drop\n"
       "  swh ingest /srv/drop/S01_L001_T01 --session day1\n"
       "  swh session status day1 --watch\n"
+      "  swh pitch take.wav --json\n"
       "\nRun 'swh COMMAND --help' for a command's options. Exit codes: docs/cli.md.");
 
   swh::cli::GlobalOptions options;
@@ -69,6 +70,7 @@ int main(int argc, char** argv) {
   swh::cli::add_simulate_command(app, options);
   swh::cli::add_store_commands(app, options);
   swh::cli::add_align_command(app, options);
+  swh::cli::add_prosody_commands(app, options);
 
   try {
     app.parse(argc, argv);

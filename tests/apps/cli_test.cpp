@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -254,9 +255,11 @@ TEST(Cli, ProbeDescribesFilesAndKeepsGoingPastFailures) {
 }
 
 TEST(Cli, AlignFileAsJsonAndExitCodes) {
-  const std::string file = "/usr/share/pocketsphinx/test/data/librivox/sense_and_sensibility_01_austen_64kb-0880.wav";
+  const std::string file =
+      "/usr/share/pocketsphinx/test/data/librivox/sense_and_sensibility_01_austen_64kb-0880.wav";
   if (!std::filesystem::exists(file)) GTEST_SKIP() << "pocketsphinx-testdata is absent: skipped";
-  CommandResult right = swh({"align", file, "--text", "He was not an ill-disposed young man.", "--json"});
+  CommandResult right =
+      swh({"align", file, "--text", "He was not an ill-disposed young man.", "--json"});
   ASSERT_EQ(right.exit_code, 0) << right.err;
   nlohmann::json j = nlohmann::json::parse(right.out);
   EXPECT_EQ(j["suspect"], false);
@@ -270,6 +273,35 @@ TEST(Cli, AlignFileAsJsonAndExitCodes) {
   EXPECT_NE(misread.out.find("most likely wrong: old"), std::string::npos) << misread.out;
   EXPECT_EQ(swh({"align", "/nonexistent.wav", "--text", "hello"}).exit_code, 3);
   EXPECT_EQ(swh({"align", file}).exit_code, 2) << "no text and no session is a usage error";
+}
+
+TEST(Cli, PitchTableJsonAndOptions) {
+  const std::string file =
+      "/usr/share/pocketsphinx/test/data/librivox/sense_and_sensibility_01_austen_64kb-0880.wav";
+  if (!std::filesystem::exists(file)) GTEST_SKIP() << "pocketsphinx-testdata is absent: skipped";
+  CommandResult json = swh({"pitch", file, "--json"});
+  ASSERT_EQ(json.exit_code, 0) << json.err;
+  nlohmann::json j = nlohmann::json::parse(json.out);
+  EXPECT_DOUBLE_EQ(j["time_step_s"].get<double>(), 0.01);
+  std::size_t voiced = 0;
+  for (const nlohmann::json& f : j["frames"]) {
+    const double f0 = f["f0_hz"];
+    if (f0 > 0) {
+      ++voiced;
+      EXPECT_GT(f0, 70) << "near the 75 Hz floor at most";
+      EXPECT_LT(f0, 600);
+    }
+  }
+  EXPECT_GT(voiced, 100u) << "a man reading";
+  CommandResult table = swh({"pitch", file, "--time-step", "0.005"});
+  ASSERT_EQ(table.exit_code, 0) << table.err;
+  EXPECT_EQ(table.out.rfind("# time_s", 0), 0u);
+  const auto rows = static_cast<std::size_t>(std::count(table.out.begin(), table.out.end(), '\n'));
+  EXPECT_NEAR(static_cast<double>(rows - 1), 2.0 * static_cast<double>(j["frames"].size()), 3);
+  EXPECT_EQ(swh({"pitch", file, "--floor", "400", "--ceiling", "100"}).exit_code, 1);
+  EXPECT_EQ(swh({"pitch", file, "--channel", "2"}).exit_code, 2);
+  EXPECT_EQ(swh({"pitch", "/nonexistent.wav"}).exit_code, 3);
+  EXPECT_EQ(swh({"pitch", "--help"}).exit_code, 0);
 }
 
 }  // namespace
