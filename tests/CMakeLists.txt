@@ -51,6 +51,7 @@ swh_add_test(align_tests LIBS swh_align swh_ingest swh_simulate swh_author nlohm
   align/textgrid_test.cpp
 )
 swh_add_test(prosody_tests LIBS swh_prosody swh_ingest SOURCES
+  prosody/intensity_test.cpp
   prosody/pitch_test.cpp
   prosody/zero_phase_filter_test.cpp
 )
