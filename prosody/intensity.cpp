@@ -21,14 +21,6 @@ IntensityTrack track_intensity(std::span<const float> samples, int sample_rate,
   const double dx = 1.0 / sample_rate;
   const double dt = options.time_step_s > 0 ? options.time_step_s : 0.8 / options.minimum_pitch_hz;
   const double window_s = 6.4 / options.minimum_pitch_hz;
-  // As Praat reckons it, so that frames fall where its do.
-  const double duration = static_cast<double>(samples.size()) * dx;
-  if (duration < window_s) {
-    throw Error(Errc::invalid_argument,
-                "the sound (" + std::to_string(duration) +
-                    " s) is shorter than one intensity window (" + std::to_string(window_s) + " s)",
-                {}, "raise the minimum pitch, or analyse a longer sound");
-  }
   const auto half = static_cast<std::ptrdiff_t>(std::floor(0.5 * window_s / dx));
   std::vector<double> window(static_cast<std::size_t>(2 * half + 1));
   const double beta = 2 * std::numbers::pi * std::numbers::pi + 0.5;
@@ -38,15 +30,14 @@ IntensityTrack track_intensity(std::span<const float> samples, int sample_rate,
     window[static_cast<std::size_t>(i + half)] =
         root <= 0 ? 0 : std::cyl_bessel_i(0.0, beta * std::sqrt(root));
   }
-  const auto frames = static_cast<std::size_t>(std::floor((duration - window_s) / dt)) + 1;
-  const double first = 0.5 * duration - 0.5 * static_cast<double>(frames) * dt + 0.5 * dt;
+  const FrameGrid grid = frame_grid(samples.size(), sample_rate, window_s, dt, "intensity");
   const auto count = static_cast<std::ptrdiff_t>(samples.size());
 
   IntensityTrack track;
   track.time_step_s = dt;
-  track.frames.resize(frames);
-  for (std::size_t f = 0; f < frames; ++f) {
-    const double t = first + static_cast<double>(f) * dt;
+  track.frames.resize(grid.count);
+  for (std::size_t f = 0; f < grid.count; ++f) {
+    const double t = grid.time(f);
     const auto middle = static_cast<std::ptrdiff_t>(std::lround(t / dx - 0.5));
     const std::ptrdiff_t from = std::max<std::ptrdiff_t>(middle - half, 0);
     const std::ptrdiff_t to = std::min<std::ptrdiff_t>(middle + half, count - 1);

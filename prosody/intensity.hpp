@@ -7,7 +7,8 @@
 #pragma once
 
 #include <span>
-#include <vector>
+
+#include "prosody/frame_grid.hpp"
 
 namespace swh::prosody {
 
@@ -22,10 +23,7 @@ struct IntensityFrame {
   double db = 0;  // −300 for digital silence
 };
 
-struct IntensityTrack {
-  double time_step_s = 0;
-  std::vector<IntensityFrame> frames;
-};
+using IntensityTrack = Track<IntensityFrame>;
 
 // Throws swh::Error (invalid_argument) for a non-positive pitch or rate, or a sound shorter
 // than one window.

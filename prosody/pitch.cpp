@@ -37,8 +37,7 @@ struct Geometry {
   std::size_t window = 0, half_window = 0;
   std::size_t max_lag = 0;  // lags searched, and for which the quotient is reliable
   std::size_t fft = 0;
-  std::size_t frames = 0;
-  double first_time = 0;
+  FrameGrid grid;
 };
 
 std::size_t smooth_size_at_least(std::size_t n) {
@@ -71,16 +70,7 @@ Geometry geometry(std::size_t samples, int rate, const PitchOptions& o) {
   // Long enough that the lags wanted do not wrap around, and a product of 2, 3 and 5, which
   // FFTW transforms fastest: 864 points at 16 kHz instead of 1024, 2560 at 48 kHz for 4096.
   g.fft = smooth_size_at_least(g.window + reliable + 1);
-  // As Praat reckons it (samples times the sample period), so that frames fall where its do.
-  const double duration = static_cast<double>(samples) * (1.0 / rate);
-  if (duration < g.window_s) {
-    throw Error(Errc::invalid_argument,
-                "the sound (" + std::to_string(duration) +
-                    " s) is shorter than one pitch window (" + std::to_string(g.window_s) + " s)",
-                {}, "raise the pitch floor, or analyse a longer sound");
-  }
-  g.frames = static_cast<std::size_t>(std::floor((duration - g.window_s) / g.dt)) + 1;
-  g.first_time = 0.5 * duration - 0.5 * static_cast<double>(g.frames) * g.dt + 0.5 * g.dt;
+  g.grid = frame_grid(samples, rate, g.window_s, g.dt, "pitch");
   return g;
 }
 
@@ -164,12 +154,12 @@ PitchTrack track_pitch(std::span<const float> samples, int sample_rate,
     window_r[k] = static_cast<double>(time[k]) / time[0];
 
   const double dx = 1.0 / sample_rate;
-  std::vector<std::vector<Candidate>> frames(g.frames);
+  std::vector<std::vector<Candidate>> frames(g.grid.count);
   std::vector<double> r(g.max_lag + 2);
   double sum = 0;
   std::ptrdiff_t summed_from = 0, summed_to = 0;  // the samples in `sum`
-  for (std::size_t f = 0; f < g.frames; ++f) {
-    const double t = g.first_time + static_cast<double>(f) * g.dt;
+  for (std::size_t f = 0; f < g.grid.count; ++f) {
+    const double t = g.grid.time(f);
     // The sample whose centre is at or before t, and the one after it.
     const auto left = static_cast<std::ptrdiff_t>(std::floor(t / dx - 0.5));
     const std::ptrdiff_t right = left + 1;
@@ -244,9 +234,9 @@ PitchTrack track_pitch(std::span<const float> samples, int sample_rate,
   const double per_step = 0.01 / g.dt;
   const double jump_cost = options.octave_jump_cost * per_step;
   const double voicing_cost = options.voiced_unvoiced_cost * per_step;
-  std::vector<std::vector<double>> score(g.frames);
-  std::vector<std::vector<std::size_t>> from(g.frames);
-  for (std::size_t f = 0; f < g.frames; ++f) {
+  std::vector<std::vector<double>> score(g.grid.count);
+  std::vector<std::vector<std::size_t>> from(g.grid.count);
+  for (std::size_t f = 0; f < g.grid.count; ++f) {
     const std::vector<Candidate>& here = frames[f];
     score[f].resize(here.size());
     from[f].assign(here.size(), 0);
@@ -268,14 +258,13 @@ PitchTrack track_pitch(std::span<const float> samples, int sample_rate,
   }
   PitchTrack track;
   track.time_step_s = g.dt;
-  track.frames.resize(g.frames);
-  if (g.frames == 0) return track;
+  track.frames.resize(g.grid.count);
+  if (g.grid.count == 0) return track;
   std::size_t c = static_cast<std::size_t>(
       std::max_element(score.back().begin(), score.back().end()) - score.back().begin());
-  for (std::size_t f = g.frames; f-- > 0;) {
+  for (std::size_t f = g.grid.count; f-- > 0;) {
     const Candidate& chosen = frames[f][c];
-    track.frames[f] = {g.first_time + static_cast<double>(f) * g.dt, chosen.frequency,
-                       chosen.strength};
+    track.frames[f] = {g.grid.time(f), chosen.frequency, chosen.strength};
     c = from[f][c];
   }
   return track;

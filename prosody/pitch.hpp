@@ -10,7 +10,8 @@
 #pragma once
 
 #include <span>
-#include <vector>
+
+#include "prosody/frame_grid.hpp"
 
 namespace swh::prosody {
 
@@ -33,10 +34,7 @@ struct PitchFrame {
   double strength = 0;  // the chosen candidate's normalised autocorrelation (0 unvoiced)
 };
 
-struct PitchTrack {
-  double time_step_s = 0;
-  std::vector<PitchFrame> frames;
-};
+using PitchTrack = Track<PitchFrame>;
 
 // `samples`: mono at `sample_rate`. Throws swh::Error (invalid_argument) for options Praat
 // refuses too (a floor not below the ceiling, a non-positive rate) and a sound shorter than
