@@ -13,6 +13,7 @@ swh_add_library(swh_ingest SOURCES
   c3d_reader.cpp
   c3d_writer.cpp
   ltc.cpp
+  point_tracks.cpp
   probe.cpp
   session.cpp
   store.cpp

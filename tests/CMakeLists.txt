@@ -50,7 +50,8 @@ swh_add_test(align_tests LIBS swh_align swh_ingest swh_simulate swh_author nlohm
   align/script_words_test.cpp
   align/textgrid_test.cpp
 )
-swh_add_test(prosody_tests LIBS swh_prosody swh_ingest SOURCES
+swh_add_test(prosody_tests LIBS swh_prosody swh_ingest swh_simulate nlohmann_json::nlohmann_json SOURCES
+  prosody/effort_test.cpp
   prosody/intensity_test.cpp
   prosody/pitch_test.cpp
   prosody/zero_phase_filter_test.cpp

@@ -1,6 +1,7 @@
 // C3D reading and writing: the C3D.ORG sample sets in every processor and storage, moved
 // sections, a damaged file, Debian's dart-doc captures, round trips, and malformed input.
 #include "ingest/c3d.hpp"
+#include "ingest/point_tracks.hpp"
 
 #include <gtest/gtest.h>
 
@@ -87,6 +88,23 @@ TEST(C3d, Eb015InSixEncodingsReadsTheSame) {
     EXPECT_EQ(f.events[1].label, "RHS");
     EXPECT_NEAR(f.events[1].time_s, 5.40, 1e-4);
   }
+}
+
+TEST(C3d, PointTracksInMetresWithOcclusions) {
+  REQUIRE_FILE(kShared + "Eb015pi.c3d");
+  const C3dFile file = read_c3d(kShared + "Eb015pi.c3d");
+  const PointTracks t = point_tracks(file);
+  ASSERT_EQ(t.frames, static_cast<std::size_t>(file.frame_count));
+  ASSERT_EQ(t.labels, file.point_labels);
+  EXPECT_DOUBLE_EQ(t.rate_hz, 50);
+  EXPECT_NEAR(t.positions[t.index(0, 0)][0], 0.24858, 1e-5);  // 248.58 mm
+  EXPECT_NEAR(t.positions[t.index(0, 0)][2], 0.03742, 1e-5);
+  for (std::size_t f = 0; f < t.frames; ++f)
+    for (std::size_t p = 0; p < t.labels.size(); ++p)
+      ASSERT_EQ(t.seen[t.index(f, p)], file.valid(static_cast<std::int64_t>(f), p));
+  C3dFile inches = file;
+  inches.point_units = "in";
+  EXPECT_THROW(point_tracks(inches), Error);
 }
 
 TEST(C3d, SecondSixWaySet) {
