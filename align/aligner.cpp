@@ -260,9 +260,8 @@ struct Aligner::Decoder {
     ps_set_search(ps, search);
     FILE* file = std::fopen(scores.c_str(), "rb");
     if (!file) {
-      ErrorPosition where;
-      where.source = scores.string();
-      throw Error(Errc::io_error, "the aligner's senone scores could not be read back", where,
+      throw Error(Errc::io_error, "the aligner's senone scores could not be read back",
+                  ErrorPosition::of(scores.string()),
                   "check that the temporary folder (TMPDIR) is writable and has room");
     }
     ps_decode_senscr(ps, file);
@@ -329,9 +328,8 @@ std::unique_ptr<Aligner::Decoder> Aligner::make_decoder(DecoderKind kind) const 
     std::error_code error;
     std::filesystem::create_directory(decoder->score_dir, error);
     if (error) {
-      ErrorPosition where;
-      where.source = decoder->score_dir.string();
-      throw Error(Errc::io_error, "the aligner cannot make a folder: " + error.message(), where,
+      throw Error(Errc::io_error, "the aligner cannot make a folder: " + error.message(),
+                  ErrorPosition::of(decoder->score_dir.string()),
                   "point TMPDIR at a writable folder with room");
     }
     settings.insert(settings.end(), {"-senlogdir", decoder->score_dir.string(), "-pl_window", "0"});
@@ -360,10 +358,8 @@ std::unique_ptr<Aligner::Decoder> Aligner::make_decoder(DecoderKind kind) const 
       cmd_ln_parse_r(nullptr, ps_args(), static_cast<int32>(argv.size()), argv.data(), TRUE);
   if (decoder->config) decoder->ps = ps_init(decoder->config);
   if (!decoder->ps) {
-    ErrorPosition where;
-    where.source = model_.acoustic_model;
-    throw Error(Errc::unsupported, "pocketsphinx could not load the model", where,
-                "reinstall pocketsphinx-en-us");
+    throw Error(Errc::unsupported, "pocketsphinx could not load the model",
+                ErrorPosition::of(model_.acoustic_model), "reinstall pocketsphinx-en-us");
   }
   // Reduced forms of function words that read speech uses and CMUdict lacks ("had your" said
   // as "hadjer"): alternates, so that the search picks whichever was said.
@@ -419,9 +415,7 @@ struct ScoreFile {
 Aligner::Aligner(const AlignerModel& model) : model_(model), scores_dir_(new_scores_dir()) {
   for (const std::string& path : {model.acoustic_model, model.dictionary}) {
     if (!std::filesystem::exists(path)) {
-      ErrorPosition where;
-      where.source = path;
-      throw Error(Errc::not_found, "the speech model is missing", where,
+      throw Error(Errc::not_found, "the speech model is missing", ErrorPosition::of(path),
                   "install pocketsphinx-en-us (scripts/bootstrap does)");
     }
   }

@@ -6,6 +6,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace swh {
 
@@ -32,6 +33,12 @@ struct ErrorPosition {
   std::optional<std::int64_t> frame;
   std::optional<double> time_s;
 
+  // A position that names only its input.
+  static ErrorPosition of(std::string input) {
+    ErrorPosition p;
+    p.source = std::move(input);
+    return p;
+  }
   std::string describe() const;
 };
 

@@ -11,10 +11,8 @@ PointTracks point_tracks(const C3dFile& file) {
   if (file.point_units == "cm") scale = 0.01;
   if (file.point_units == "m") scale = 1;
   if (scale == 0) {
-    ErrorPosition where;
-    where.source = file.source;
-    throw Error(Errc::unsupported, "POINT:UNITS is \"" + file.point_units + "\"", where,
-                "swh reads marker positions in mm, cm or m");
+    throw Error(Errc::unsupported, "POINT:UNITS is \"" + file.point_units + "\"",
+                ErrorPosition::of(file.source), "swh reads marker positions in mm, cm or m");
   }
   PointTracks t;
   t.source = file.source;

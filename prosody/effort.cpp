@@ -126,9 +126,8 @@ Effort motion_effort(const PointTracks& tracks, const EffortOptions& options) {
     for (const std::string& label : named) {
       const auto it = std::find(tracks.labels.begin(), tracks.labels.end(), label);
       if (it == tracks.labels.end()) {
-        ErrorPosition where;
-        where.source = tracks.source;
-        throw Error(Errc::invalid_argument, "the motion has no point \"" + label + "\"", where,
+        throw Error(Errc::invalid_argument, "the motion has no point \"" + label + "\"",
+                    ErrorPosition::of(tracks.source),
                     "name points the take has (swh probe lists them)");
       }
       points.push_back(static_cast<std::size_t>(it - tracks.labels.begin()));
@@ -178,9 +177,8 @@ Effort motion_effort(const PointTracks& tracks, const EffortOptions& options) {
     e.hands.push_back(std::move(hand));
   }
   if (e.hands.empty()) {
-    ErrorPosition where;
-    where.source = tracks.source;
-    throw Error(Errc::not_found, "no hand or wrist point among the motion's points", where,
+    throw Error(Errc::not_found, "no hand or wrist point among the motion's points",
+                ErrorPosition::of(tracks.source),
                 "name them with the hand options (e.g. LWRA,LWRB,LFIN)");
   }
   return e;
