@@ -3,6 +3,7 @@ pkg_check_modules(FFTWF REQUIRED IMPORTED_TARGET fftw3f)
 swh_add_library(swh_prosody SOURCES
   effort.cpp
   frame_grid.cpp
+  gestures.cpp
   intensity.cpp
   pitch.cpp
   zero_phase_filter.cpp

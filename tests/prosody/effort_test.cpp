@@ -2,6 +2,7 @@
 // an occluded stretch, real motion capture (dart-doc's freeform C3D, the A.R.T. hands file),
 // and the simulator's gestures, whose strokes it knows.
 #include "prosody/effort.hpp"
+#include "prosody/gestures.hpp"
 
 #include <gtest/gtest.h>
 
@@ -119,6 +120,19 @@ void expect_plausible(const Effort& e, const std::string& file) {
     EXPECT_LT(fastest, 15) << file << ": no hand moves faster than a thrown ball";
     for (double v : hand.energy) ASSERT_TRUE(std::isfinite(v)) << file;
   }
+  // Gestures proposed on real motion, their phases in order.
+  const std::vector<GestureProposal> gestures = propose_gestures(e);
+  EXPECT_FALSE(gestures.empty()) << file;
+  for (const GestureProposal& g : gestures) {
+    EXPECT_LE(g.preparation_start_s, g.stroke_start_s) << file;
+    EXPECT_LE(g.stroke_start_s, g.stroke_peak_s) << file;
+    EXPECT_LE(g.stroke_peak_s, g.stroke_end_s) << file;
+    EXPECT_LE(g.stroke_end_s, g.hold_end_s) << file;
+    EXPECT_LE(g.hold_end_s, g.retraction_end_s) << file;
+    EXPECT_GT(g.score, 0) << file;
+    EXPECT_LE(g.score, 1) << file;
+  }
+  std::printf("%s: %zu gestures proposed\n", file.c_str(), gestures.size());
 }
 
 TEST(Effort, RealMotionCapture) {
@@ -166,6 +180,55 @@ TEST(Effort, PeaksInTheSimulatedStrokes) {
   std::printf("effort peaks within 100 ms of the stroke: %zu of %zu gestures\n", in_stroke,
               gestures);
   EXPECT_GE(static_cast<double>(in_stroke), 0.8 * static_cast<double>(gestures));
+}
+
+TEST(Gestures, ProposalsAgainstTheSimulatedGestures) {
+  if (!swh::testing::skeleton_available()) GTEST_SKIP() << "assimp-testmodels is absent: skipped";
+  std::size_t gestures = 0, peaks = 0, boundaries = 0, close_boundaries = 0, proposals = 0;
+  double worst_boundary = 0;
+  for (const auto& entry : fs::directory_iterator(swh::testing::simulated_session())) {
+    if (!entry.is_directory()) continue;
+    const nlohmann::json truth =
+        nlohmann::json::parse(read_file((entry.path() / "truth.json").string()));
+    const fs::path bvh = entry.path() / truth["streams"]["motion"]["file"].get<std::string>();
+    const double offset = truth["streams"]["motion"]["offset_s"];
+    const std::vector<GestureProposal> proposed =
+        propose_gestures(motion_effort(ingest::point_tracks(ingest::read_bvh(bvh.string()))));
+    proposals += proposed.size();
+    for (const nlohmann::json& g : truth["gestures"]) {
+      const Side side = g["arm"] == "left" ? Side::left : Side::right;
+      const double peak = g["stroke_peak_s"];
+      const GestureProposal* nearest = nullptr;
+      for (const GestureProposal& p : proposed)
+        if (p.side == side && (!nearest || std::abs(p.stroke_peak_s + offset - peak) <
+                                               std::abs(nearest->stroke_peak_s + offset - peak)))
+          nearest = &p;
+      ++gestures;
+      if (!nearest) continue;
+      peaks += std::abs(nearest->stroke_peak_s + offset - peak) <= 0.05;
+      const nlohmann::json& ph = g["phases"];
+      const std::pair<double, double> pairs[] = {
+          {nearest->preparation_start_s, ph["preparation"][0]},
+          {nearest->stroke_start_s, ph["stroke"][0]},
+          {nearest->stroke_end_s, ph["stroke"][1]},
+          {nearest->hold_end_s, ph["hold"][1]},
+          {nearest->retraction_end_s, ph["retraction"][1]}};
+      for (const auto& [ours, theirs] : pairs) {
+        ++boundaries;
+        const double error = std::abs(ours + offset - theirs);
+        worst_boundary = std::max(worst_boundary, error);
+        close_boundaries += error <= 0.1;
+      }
+    }
+  }
+  ASSERT_GT(gestures, 5u);
+  std::printf(
+      "gesture proposals: %zu for %zu gestures; stroke peaks within 50 ms: %zu; phase "
+      "boundaries within 100 ms: %zu of %zu (worst %.0f ms)\n",
+      proposals, gestures, peaks, close_boundaries, boundaries, 1000 * worst_boundary);
+  EXPECT_GE(static_cast<double>(peaks), 0.9 * static_cast<double>(gestures));
+  EXPECT_GE(static_cast<double>(close_boundaries), 0.9 * static_cast<double>(boundaries));
+  EXPECT_LE(proposals, gestures + gestures / 10) << "retractions and the idle sway are not strokes";
 }
 
 }  // namespace
