@@ -1,4 +1,7 @@
-// swh pitch: the f0 track of any audio file (prosody/pitch.hpp).
+// swh pitch: the f0 track of any audio file (prosody/pitch.hpp); swh gestures: the hands'
+// effort and the gestures proposed from it for a motion file (prosody/effort.hpp,
+// prosody/gestures.hpp).
+#include <algorithm>
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -6,12 +9,104 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/swh/cli.hpp"
+#include "core/error.hpp"
 #include "ingest/audio.hpp"
+#include "ingest/point_tracks.hpp"
+#include "ingest/probe.hpp"
+#include "prosody/effort.hpp"
+#include "prosody/gestures.hpp"
 #include "prosody/pitch.hpp"
 
 namespace swh::cli {
 
+namespace {
+
+void add_gestures_command(CLI::App& app, GlobalOptions& options) {
+  struct Args {
+    std::string file;
+    double bvh_metres_per_unit = 0.01;
+    prosody::EffortOptions effort;
+  };
+  auto args = std::make_shared<Args>();
+  CLI::App* cmd = app.add_subcommand(
+      "gestures",
+      "The gestures a motion file's hands make: strokes with their phases, from effort");
+  cmd->add_option("file", args->file, "the motion (C3D markers or BVH skeleton)")->required();
+  cmd->add_option("--left-hand", args->effort.left_hand,
+                  "the left hand's points (else found by name: LWRA, LFIN, LHAN, LeftHand, ...)")
+      ->delimiter(',');
+  cmd->add_option("--right-hand", args->effort.right_hand, "the right hand's points")
+      ->delimiter(',');
+  cmd->add_option("--cutoff", args->effort.cutoff_hz, "low-pass of the positions, Hz")
+      ->capture_default_str();
+  cmd->add_option("--bvh-unit", args->bvh_metres_per_unit, "metres per BVH unit")
+      ->capture_default_str();
+  cmd->add_flag("--json", options.json,
+                "print {hands[{side, points, peak_speed_m_s}], gaps, notes, gestures[...]}");
+  cmd->footer(
+      "Examples:\n"
+      "  swh gestures take.c3d                     # stroke peak, score, phases per gesture\n"
+      "  swh gestures take.c3d --left-hand Sub:LWRA,Sub:LWRB --json\n"
+      "  swh gestures take.bvh --bvh-unit 0.0254   # a skeleton in inches");
+  cmd->callback([args, &options] {
+    const std::optional<ingest::StreamKind> kind = ingest::recognise_stream(args->file);
+    if (kind != ingest::StreamKind::markers && kind != ingest::StreamKind::motion)
+      throw Error(Errc::unsupported, "not a motion file", ErrorPosition::of(args->file),
+                  "give a C3D or BVH file");
+    const PointTracks tracks =
+        kind == ingest::StreamKind::markers
+            ? ingest::point_tracks(ingest::read_c3d(args->file))
+            : ingest::point_tracks(ingest::read_bvh(args->file), args->bvh_metres_per_unit);
+    const prosody::Effort effort = prosody::motion_effort(tracks, args->effort);
+    const std::vector<prosody::GestureProposal> gestures = prosody::propose_gestures(effort);
+    auto side_name = [](prosody::Side s) { return s == prosody::Side::left ? "left" : "right"; };
+    if (options.json) {
+      nlohmann::json hands = nlohmann::json::array(), gaps = nlohmann::json::array(),
+                     proposals = nlohmann::json::array();
+      for (const prosody::HandEffort& h : effort.hands)
+        hands.push_back({{"side", side_name(h.side)},
+                         {"points", h.labels},
+                         {"peak_speed_m_s", *std::max_element(h.speed.begin(), h.speed.end())}});
+      for (const prosody::TrackGap& g : effort.gaps)
+        gaps.push_back({{"point", g.label}, {"first_frame", g.first_frame}, {"frames", g.frames}});
+      for (const prosody::GestureProposal& g : gestures)
+        proposals.push_back({{"side", side_name(g.side)},
+                             {"stroke_peak_s", g.stroke_peak_s},
+                             {"score", g.score},
+                             {"preparation", {g.preparation_start_s, g.stroke_start_s}},
+                             {"stroke", {g.stroke_start_s, g.stroke_end_s}},
+                             {"hold", {g.stroke_end_s, g.hold_end_s}},
+                             {"retraction", {g.hold_end_s, g.retraction_end_s}}});
+      print_json({{"file", args->file},
+                  {"rate_hz", effort.rate_hz},
+                  {"hands", hands},
+                  {"gaps", gaps},
+                  {"notes", effort.notes},
+                  {"gestures", proposals}});
+      return;
+    }
+    for (const prosody::HandEffort& h : effort.hands) {
+      std::printf("%s hand:", side_name(h.side));
+      for (const std::string& l : h.labels) std::printf(" %s", l.c_str());
+      std::printf("\n");
+    }
+    for (const std::string& n : effort.notes) std::printf("note: %s\n", n.c_str());
+    if (!effort.gaps.empty())
+      std::printf("%zu occluded stretches filled in (--json lists them)\n", effort.gaps.size());
+    std::printf(
+        "# side   peak_s  score  preparation    stroke         hold           retraction\n");
+    for (const prosody::GestureProposal& g : gestures)
+      std::printf("%-6s %7.3f  %5.2f  %6.3f-%6.3f  %6.3f-%6.3f  %6.3f-%6.3f  %6.3f-%6.3f\n",
+                  side_name(g.side), g.stroke_peak_s, g.score, g.preparation_start_s,
+                  g.stroke_start_s, g.stroke_start_s, g.stroke_end_s, g.stroke_end_s, g.hold_end_s,
+                  g.hold_end_s, g.retraction_end_s);
+  });
+}
+
+}  // namespace
+
 void add_prosody_commands(CLI::App& app, GlobalOptions& options) {
+  add_gestures_command(app, options);
   struct Args {
     std::string file;
     int channel = 1;

@@ -304,4 +304,29 @@ TEST(Cli, PitchTableJsonAndOptions) {
   EXPECT_EQ(swh({"pitch", "--help"}).exit_code, 0);
 }
 
+TEST(Cli, GesturesOfAMotionFile) {
+  const std::string file = "/usr/share/doc/dart/data/c3d/nick_freeform_001.c3d";
+  if (!std::filesystem::exists(file)) GTEST_SKIP() << "dart-doc is absent: skipped";
+  CommandResult r = swh({"gestures", file, "--json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  nlohmann::json j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j["hands"].size(), 2u);
+  EXPECT_EQ(j["hands"][0]["points"].size(), 5u);
+  EXPECT_FALSE(j["gaps"].empty()) << "6.6% of its marker samples are occluded";
+  ASSERT_FALSE(j["gestures"].empty());
+  for (const nlohmann::json& g : j["gestures"]) {
+    EXPECT_LE(g["stroke"][0].get<double>(), g["stroke_peak_s"].get<double>());
+    EXPECT_GE(g["stroke"][1].get<double>(), g["stroke_peak_s"].get<double>());
+  }
+  CommandResult named = swh({"gestures", file, "--left-hand", "Nick01:LOWR", "--json"});
+  ASSERT_EQ(named.exit_code, 0) << named.err;
+  EXPECT_EQ(nlohmann::json::parse(named.out)["hands"][0]["points"].size(), 1u);
+  EXPECT_EQ(swh({"gestures", file, "--left-hand", "NoSuchMarker"}).exit_code, 1);
+  const std::string audio =
+      "/usr/share/pocketsphinx/test/data/librivox/sense_and_sensibility_01_austen_64kb-0880.wav";
+  if (std::filesystem::exists(audio)) {
+    EXPECT_EQ(swh({"gestures", audio}).exit_code, 6);
+  }
+}
+
 }  // namespace
