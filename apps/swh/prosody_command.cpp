@@ -21,17 +21,32 @@ namespace swh::cli {
 
 namespace {
 
+struct GesturesArgs {
+  std::string file;
+  double bvh_metres_per_unit = 0.01;
+  prosody::EffortOptions effort;
+};
+
+struct PitchArgs {
+  std::string file;
+  int channel = 1;
+  prosody::PitchOptions pitch;
+};
+
+// A command that analyses one file, given first.
+CLI::App* file_command(CLI::App& app, const char* name, const char* what, std::string& file,
+                       const char* file_help) {
+  CLI::App* cmd = app.add_subcommand(name, what);
+  cmd->add_option("file", file, file_help)->required();
+  return cmd;
+}
+
 void add_gestures_command(CLI::App& app, GlobalOptions& options) {
-  struct Args {
-    std::string file;
-    double bvh_metres_per_unit = 0.01;
-    prosody::EffortOptions effort;
-  };
-  auto args = std::make_shared<Args>();
-  CLI::App* cmd = app.add_subcommand(
-      "gestures",
-      "The gestures a motion file's hands make: strokes with their phases, from effort");
-  cmd->add_option("file", args->file, "the motion (C3D markers or BVH skeleton)")->required();
+  auto args = std::make_shared<GesturesArgs>();
+  CLI::App* cmd = file_command(
+      app, "gestures",
+      "The gestures a motion file's hands make: strokes with their phases, from effort", args->file,
+      "the motion (C3D markers or BVH skeleton)");
   cmd->add_option("--left-hand", args->effort.left_hand,
                   "the left hand's points (else found by name: LWRA, LFIN, LHAN, LeftHand, ...)")
       ->delimiter(',');
@@ -103,20 +118,12 @@ void add_gestures_command(CLI::App& app, GlobalOptions& options) {
   });
 }
 
-}  // namespace
-
-void add_prosody_commands(CLI::App& app, GlobalOptions& options) {
-  add_gestures_command(app, options);
-  struct Args {
-    std::string file;
-    int channel = 1;
-    prosody::PitchOptions pitch;
-  };
-  auto args = std::make_shared<Args>();
-  CLI::App* cmd = app.add_subcommand(
-      "pitch",
-      "The f0 track of a recording (Boersma's autocorrelation method, as Praat's To Pitch (ac))");
-  cmd->add_option("file", args->file, "the recording (WAV, BWF, FLAC, AIFF; any rate)")->required();
+void add_pitch_command(CLI::App& app, GlobalOptions& options) {
+  auto args = std::make_shared<PitchArgs>();
+  CLI::App* cmd = file_command(
+      app, "pitch",
+      "The f0 track of a recording (Boersma's autocorrelation method, as Praat's To Pitch (ac))",
+      args->file, "the recording (WAV, BWF, FLAC, AIFF; any rate)");
   cmd->add_option("--channel", args->channel, "the channel to analyse (1-based)")
       ->capture_default_str();
   prosody::PitchOptions& p = args->pitch;
@@ -155,6 +162,13 @@ void add_prosody_commands(CLI::App& app, GlobalOptions& options) {
     for (const prosody::PitchFrame& f : track.frames)
       std::printf("%8.4f %8.2f %8.4f\n", f.time_s, f.f0_hz, f.strength);
   });
+}
+
+}  // namespace
+
+void add_prosody_commands(CLI::App& app, GlobalOptions& options) {
+  add_pitch_command(app, options);
+  add_gestures_command(app, options);
 }
 
 }  // namespace swh::cli
