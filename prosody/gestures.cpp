@@ -2,6 +2,7 @@
 #include "prosody/gestures.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace swh::prosody {
 namespace {
@@ -43,7 +44,42 @@ std::size_t movement_peak(const std::vector<double>& speed, std::size_t from, in
   return at;
 }
 
+// The value below which `share` of `values` lie.
+double percentile(std::vector<double> values, double share) {
+  const auto at =
+      values.begin() + static_cast<std::ptrdiff_t>(share * static_cast<double>(values.size() - 1));
+  std::nth_element(values.begin(), at, values.end());
+  return *at;
+}
+
 }  // namespace
+
+std::vector<TransitionPoint> propose_transitions(
+    const Effort& effort, const std::vector<std::pair<double, double>>& phrases, double reach_s) {
+  std::vector<TransitionPoint> out;
+  for (const HandEffort& hand : effort.hands) {
+    if (hand.energy.empty()) continue;
+    const double high = percentile(hand.energy, 0.99);
+    for (std::size_t j = 0; j + 1 < phrases.size(); ++j) {
+      const double middle = 0.5 * (phrases[j].second + phrases[j + 1].first);
+      const auto frame = [&](double t) {
+        return static_cast<std::size_t>(std::clamp(std::lround(t * effort.rate_hz), 0L,
+                                                   static_cast<long>(hand.energy.size()) - 1));
+      };
+      const std::size_t from = frame(middle - reach_s), to = frame(middle + reach_s);
+      const auto calmest =
+          std::min_element(hand.energy.begin() + static_cast<std::ptrdiff_t>(from),
+                           hand.energy.begin() + static_cast<std::ptrdiff_t>(to) + 1);
+      TransitionPoint p;
+      p.side = hand.side;
+      p.join = j;
+      p.time_s = static_cast<double>(calmest - hand.energy.begin()) / effort.rate_hz;
+      p.score = high > 0 ? std::clamp(1 - *calmest / high, 0.0, 1.0) : 1;
+      out.push_back(p);
+    }
+  }
+  return out;
+}
 
 std::vector<GestureProposal> propose_gestures(const Effort& effort, const GestureOptions& options) {
   std::vector<GestureProposal> out;
@@ -51,11 +87,7 @@ std::vector<GestureProposal> propose_gestures(const Effort& effort, const Gestur
   for (const HandEffort& hand : effort.hands) {
     const std::vector<double>& speed = hand.speed;
     if (speed.size() < 3) continue;
-    std::vector<double> sorted = speed;
-    const auto p99 =
-        sorted.begin() + static_cast<std::ptrdiff_t>(0.99 * static_cast<double>(sorted.size() - 1));
-    std::nth_element(sorted.begin(), p99, sorted.end());
-    const double typical_fast = *p99;
+    const double typical_fast = percentile(speed, 0.99);
     if (!(typical_fast > 0)) continue;
     auto time = [&](std::size_t f) { return static_cast<double>(f) / effort.rate_hz; };
     for (std::size_t f = 1; f + 1 < speed.size(); ++f) {

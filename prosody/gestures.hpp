@@ -6,6 +6,8 @@
 //   for (const GestureProposal& g : propose_gestures(effort)) g.stroke_peak_s;
 #pragma once
 
+#include <cstddef>
+#include <utility>
 #include <vector>
 
 #include "prosody/effort.hpp"
@@ -33,5 +35,20 @@ struct GestureProposal {
 // Ordered by time, both hands together.
 std::vector<GestureProposal> propose_gestures(const Effort& effort,
                                               const GestureOptions& options = {});
+
+// Where a hand is calmest near a join of two phrases: the synthesis blends one phrase's motion
+// into the next's there.
+struct TransitionPoint {
+  Side side = Side::left;
+  std::size_t join = 0;  // between phrase `join` and `join + 1`
+  double time_s = 0;     // from the motion's first frame
+  double score = 0;      // 1 − its energy over the hand's 99th-percentile energy, 0–1
+};
+
+// `phrases`: [start, end] seconds on the motion's clock, in order; each join is looked at
+// within `reach_s` of the middle of the pause between the two phrases.
+std::vector<TransitionPoint> propose_transitions(
+    const Effort& effort, const std::vector<std::pair<double, double>>& phrases,
+    double reach_s = 0.3);
 
 }  // namespace swh::prosody

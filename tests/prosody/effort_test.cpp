@@ -231,5 +231,38 @@ TEST(Gestures, ProposalsAgainstTheSimulatedGestures) {
   EXPECT_LE(proposals, gestures + gestures / 10) << "retractions and the idle sway are not strokes";
 }
 
+TEST(Gestures, TransitionsAtCalmPointsBetweenPhrases) {
+  if (!swh::testing::skeleton_available()) GTEST_SKIP() << "assimp-testmodels is absent: skipped";
+  std::size_t transitions = 0, in_strokes = 0, calm = 0;
+  for (const auto& entry : fs::directory_iterator(swh::testing::simulated_session())) {
+    if (!entry.is_directory()) continue;
+    const nlohmann::json truth =
+        nlohmann::json::parse(read_file((entry.path() / "truth.json").string()));
+    const fs::path bvh = entry.path() / truth["streams"]["motion"]["file"].get<std::string>();
+    const double offset = truth["streams"]["motion"]["offset_s"];
+    std::vector<std::pair<double, double>> phrases;
+    for (const nlohmann::json& p : truth["phrases"])
+      phrases.push_back({p["start_s"].get<double>() - offset, p["end_s"].get<double>() - offset});
+    const Effort e = motion_effort(ingest::point_tracks(ingest::read_bvh(bvh.string())));
+    const std::vector<TransitionPoint> points = propose_transitions(e, phrases);
+    ASSERT_EQ(points.size(), 2 * (phrases.size() - 1)) << "one per join and hand";
+    for (const TransitionPoint& t : points) {
+      ++transitions;
+      const double at = t.time_s + offset;
+      for (const nlohmann::json& g : truth["gestures"]) {
+        const bool same_arm = (g["arm"] == "left") == (t.side == Side::left);
+        in_strokes += same_arm && at > g["phases"]["stroke"][0].get<double>() &&
+                      at < g["phases"]["stroke"][1].get<double>();
+      }
+      calm += t.score > 0.9;
+    }
+  }
+  ASSERT_GT(transitions, 10u);
+  std::printf("transition points: %zu, in a stroke: %zu, calm (score > 0.9): %zu\n", transitions,
+              in_strokes, calm);
+  EXPECT_EQ(in_strokes, 0u);
+  EXPECT_GE(static_cast<double>(calm), 0.8 * static_cast<double>(transitions));
+}
+
 }  // namespace
 }  // namespace swh::prosody
