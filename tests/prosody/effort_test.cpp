@@ -149,16 +149,38 @@ TEST(Effort, RealMotionCapture) {
     expect_plausible(motion_effort(ingest::point_tracks(ingest::read_c3d(hands))), hands);
 }
 
+// The shared simulated session's takes: their truth, and the effort of their BVH motion with
+// the offset of its first frame on the take's clock.
+struct SimulatedTake {
+  nlohmann::json truth;
+  Effort effort;
+  double offset_s = 0;
+};
+
+const std::vector<SimulatedTake>& simulated_takes() {
+  static const std::vector<SimulatedTake> takes = [] {
+    std::vector<SimulatedTake> out;
+    for (const auto& entry : fs::directory_iterator(swh::testing::simulated_session())) {
+      if (!entry.is_directory()) continue;
+      SimulatedTake t;
+      t.truth = nlohmann::json::parse(read_file((entry.path() / "truth.json").string()));
+      const fs::path bvh = entry.path() / t.truth["streams"]["motion"]["file"].get<std::string>();
+      t.effort = motion_effort(ingest::point_tracks(ingest::read_bvh(bvh.string())));
+      t.offset_s = t.truth["streams"]["motion"]["offset_s"];
+      out.push_back(std::move(t));
+    }
+    return out;
+  }();
+  return takes;
+}
+
 TEST(Effort, PeaksInTheSimulatedStrokes) {
   if (!swh::testing::skeleton_available()) GTEST_SKIP() << "assimp-testmodels is absent: skipped";
   std::size_t gestures = 0, in_stroke = 0;
-  for (const auto& entry : fs::directory_iterator(swh::testing::simulated_session())) {
-    if (!entry.is_directory()) continue;
-    const nlohmann::json truth =
-        nlohmann::json::parse(read_file((entry.path() / "truth.json").string()));
-    const fs::path bvh = entry.path() / truth["streams"]["motion"]["file"].get<std::string>();
-    const Effort e = motion_effort(ingest::point_tracks(ingest::read_bvh(bvh.string())));
-    const double offset = truth["streams"]["motion"]["offset_s"];
+  for (const SimulatedTake& take : simulated_takes()) {
+    const nlohmann::json& truth = take.truth;
+    const Effort& e = take.effort;
+    const double offset = take.offset_s;
     for (const nlohmann::json& g : truth["gestures"]) {
       const Side side = g["arm"] == "left" ? Side::left : Side::right;
       const auto hand = std::find_if(e.hands.begin(), e.hands.end(),
@@ -186,14 +208,10 @@ TEST(Gestures, ProposalsAgainstTheSimulatedGestures) {
   if (!swh::testing::skeleton_available()) GTEST_SKIP() << "assimp-testmodels is absent: skipped";
   std::size_t gestures = 0, peaks = 0, boundaries = 0, close_boundaries = 0, proposals = 0;
   double worst_boundary = 0;
-  for (const auto& entry : fs::directory_iterator(swh::testing::simulated_session())) {
-    if (!entry.is_directory()) continue;
-    const nlohmann::json truth =
-        nlohmann::json::parse(read_file((entry.path() / "truth.json").string()));
-    const fs::path bvh = entry.path() / truth["streams"]["motion"]["file"].get<std::string>();
-    const double offset = truth["streams"]["motion"]["offset_s"];
-    const std::vector<GestureProposal> proposed =
-        propose_gestures(motion_effort(ingest::point_tracks(ingest::read_bvh(bvh.string()))));
+  for (const SimulatedTake& take : simulated_takes()) {
+    const nlohmann::json& truth = take.truth;
+    const double offset = take.offset_s;
+    const std::vector<GestureProposal> proposed = propose_gestures(take.effort);
     proposals += proposed.size();
     for (const nlohmann::json& g : truth["gestures"]) {
       const Side side = g["arm"] == "left" ? Side::left : Side::right;
@@ -234,17 +252,13 @@ TEST(Gestures, ProposalsAgainstTheSimulatedGestures) {
 TEST(Gestures, TransitionsAtCalmPointsBetweenPhrases) {
   if (!swh::testing::skeleton_available()) GTEST_SKIP() << "assimp-testmodels is absent: skipped";
   std::size_t transitions = 0, in_strokes = 0, calm = 0;
-  for (const auto& entry : fs::directory_iterator(swh::testing::simulated_session())) {
-    if (!entry.is_directory()) continue;
-    const nlohmann::json truth =
-        nlohmann::json::parse(read_file((entry.path() / "truth.json").string()));
-    const fs::path bvh = entry.path() / truth["streams"]["motion"]["file"].get<std::string>();
-    const double offset = truth["streams"]["motion"]["offset_s"];
+  for (const SimulatedTake& take : simulated_takes()) {
+    const nlohmann::json& truth = take.truth;
+    const double offset = take.offset_s;
     std::vector<std::pair<double, double>> phrases;
     for (const nlohmann::json& p : truth["phrases"])
       phrases.push_back({p["start_s"].get<double>() - offset, p["end_s"].get<double>() - offset});
-    const Effort e = motion_effort(ingest::point_tracks(ingest::read_bvh(bvh.string())));
-    const std::vector<TransitionPoint> points = propose_transitions(e, phrases);
+    const std::vector<TransitionPoint> points = propose_transitions(take.effort, phrases);
     ASSERT_EQ(points.size(), 2 * (phrases.size() - 1)) << "one per join and hand";
     for (const TransitionPoint& t : points) {
       ++transitions;
