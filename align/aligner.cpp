@@ -20,12 +20,14 @@
 
 #include "align/pronouncer.hpp"
 #include "core/error.hpp"
+#include "core/text.hpp"
 
 namespace swh::align {
 namespace {
 
 constexpr int kRate = 16000;
-constexpr double kFrame_s = 0.01;  // pocketsphinx's -frate 100
+constexpr std::size_t kSamplesPerFrame = 160;  // pocketsphinx's -frate 100
+constexpr double kFrame_s = static_cast<double>(kSamplesPerFrame) / kRate;
 
 // The context-independent phones of the en-us model, each added as a one-phone "word" for the
 // phone pass.
@@ -38,9 +40,7 @@ const std::pair<const char*, const char*> kReducedForms[] = {
     {"your(3)", "Y ER"}, {"you(2)", "Y AH"}, {"and(3)", "AH N"}, {"them(3)", "AH M"}};
 
 std::string phone_word(const std::string& phone) {
-  std::string w = "ph_";
-  for (char c : phone) w += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return w;
+  return "ph_" + ascii_lowercase(phone);
 }
 
 struct Segment {
@@ -162,9 +162,27 @@ struct Aligner::Decoder {
   ps_decoder_t* ps = nullptr;
   std::vector<std::string> generated;  // by espeak-ng in this call
   // A decoder with -senlogdir writes every utterance's senone scores to DIR/NNNNNNNNN.sen,
-  // numbered from 0 by utterance; the file is closed when the next utterance starts.
+  // numbered from 0 by utterance; the file is closed when the next utterance starts. Only the
+  // scores handed out by last_scores() are kept (their reader removes them): the others are
+  // removed once closed, so that a long-lived aligner holds at most two such files.
   std::filesystem::path score_dir;
   unsigned utterances = 0;
+  std::optional<unsigned> handed_out;
+
+  std::filesystem::path score_file(unsigned utterance) const {
+    char name[16];
+    std::snprintf(name, sizeof name, "%09u.sen", utterance);
+    return score_dir / name;
+  }
+
+  void start_utterance() {
+    ps_start_utt(ps);
+    if (!score_dir.empty() && utterances > 0 && handed_out != utterances - 1) {
+      std::error_code ignored;
+      std::filesystem::remove(score_file(utterances - 1), ignored);
+    }
+    ++utterances;
+  }
 
   ~Decoder() {
     if (ps) ps_free(ps);
@@ -236,8 +254,7 @@ struct Aligner::Decoder {
   Decode run(std::span<const std::int16_t> audio, const char* search) {
     ps_set_search(ps, search);
     // The whole utterance at once, so that cepstral mean normalisation sees all of it.
-    ps_start_utt(ps);
-    ++utterances;
+    start_utterance();
     ps_process_raw(ps, audio.data(), audio.size(), FALSE, TRUE);
     ps_end_utt(ps);
     return result();
@@ -246,12 +263,10 @@ struct Aligner::Decoder {
   // The senone scores of the last utterance `run` decoded, complete on disk: an empty
   // utterance closes its file.
   std::filesystem::path last_scores() {
-    ps_start_utt(ps);
-    ++utterances;
+    handed_out = utterances - 1;
+    start_utterance();
     ps_end_utt(ps);
-    char name[16];
-    std::snprintf(name, sizeof name, "%09u.sen", utterances - 2);
-    return score_dir / name;
+    return score_file(*handed_out);
   }
 
   // A search over senone scores another decoder of the same model wrote: no Gaussian is
@@ -533,7 +548,6 @@ Alignment Aligner::align(std::span<const float> samples, int sample_rate,
   if (!whole.matched) throw_unfitted();
   const auto cuts = piece_cuts(whole.segments, whole.frames, options.piece_s);
   if (cuts.empty()) return align_piece(audio, words, options);
-  constexpr std::size_t kSamplesPerFrame = kRate / 100;
   Alignment out;
   out.duration_s = duration_s;
   double score_sum = 0, loop_sum = 0;
@@ -642,8 +656,7 @@ Alignment Aligner::align_piece(std::span<const std::int16_t> audio,
     for (const Segment& s : phone_pass.segments) {
       if (!s.word.starts_with("ph_") || k >= phones.size()) continue;
       AlignedWord& w = out.words[static_cast<std::size_t>(word_of_phone[k])];
-      std::string phone = s.word.substr(3);
-      for (char& c : phone) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+      const std::string phone = ascii_uppercase(s.word.substr(3));
       // Kept inside the word the first pass placed, and in order.
       double start = std::clamp(s.first * kFrame_s, w.start_s, w.end_s);
       double end = std::clamp((s.last + 1) * kFrame_s, start, w.end_s);

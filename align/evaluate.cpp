@@ -98,9 +98,7 @@ std::vector<TimedLabel> alignment_json_labels(const std::string& path) {
 }
 
 std::vector<TimedLabel> read_labels(const std::string& path, const std::string& tier) {
-  std::string extension = std::filesystem::path(path).extension().string();
-  std::transform(extension.begin(), extension.end(), extension.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  const std::string extension = ascii_lowercase(std::filesystem::path(path).extension().string());
   if (extension == ".wrd" || extension == ".phn") return read_timit_labels(path);
   if (extension == ".json") return alignment_json_labels(path);
   return tier_labels(read_textgrid(path), tier);

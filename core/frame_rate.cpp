@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "core/error.hpp"
+#include "core/text.hpp"
 
 namespace swh {
 namespace {
@@ -19,13 +20,6 @@ bool is_ntsc(const Rational& fps) {
   return fps.den == 1001 && fps.num % 1000 == 0;
 }
 
-std::string lowercase(std::string_view text) {
-  std::string out(text);
-  std::transform(out.begin(), out.end(), out.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return out;
-}
-
 // Splits "29.97df" / "29.97 DF" / "30000/1001-drop" into number and drop-frame suffix.
 struct RateText {
   std::string number;
@@ -33,7 +27,7 @@ struct RateText {
 };
 
 RateText split_rate_text(std::string_view text) {
-  std::string lower = lowercase(text);
+  std::string lower = ascii_lowercase(text);
   std::size_t end = lower.find_first_not_of("0123456789./");
   RateText parts{lower.substr(0, end), end == std::string::npos ? "" : lower.substr(end)};
   parts.suffix.erase(std::remove_if(parts.suffix.begin(), parts.suffix.end(),

@@ -13,6 +13,11 @@ namespace swh {
 // that are not UTF-8 count as letters. Empty when nothing is left ("—", "...").
 std::string spoken_form(std::string_view word);
 
+// `text` with its ASCII letters in lower or upper case, other bytes as they are: for names
+// compared regardless of case (rates, file extensions, marker labels, phones).
+std::string ascii_lowercase(std::string_view text);
+std::string ascii_uppercase(std::string_view text);
+
 // `text` with & < > " written as XML/HTML entities, for DOT labels and iXML documents.
 std::string escape_markup(std::string_view text);
 

@@ -98,46 +98,58 @@ std::optional<AlignmentRecord> Catalog::latest_alignment(std::int64_t take_id) {
   return a;
 }
 
-std::vector<AlignedWordRecord> Catalog::aligned_words(std::int64_t alignment_id) {
-  Statement query = db_.prepare(
-      "SELECT position, token, display, variant, pronunciation, start_s, end_s, mismatch, phrase "
-      "FROM aligned_words WHERE alignment_id = ? ORDER BY position");
+namespace {
+
+// Every row a query over one alignment's id returns, each made into a record by `record`.
+template <typename Record, typename Make>
+std::vector<Record> rows_of_alignment(Database& db, const char* sql, std::int64_t alignment_id,
+                                      Make record) {
+  Statement query = db.prepare(sql);
   query.bind(1, alignment_id);
-  std::vector<AlignedWordRecord> out;
-  while (query.step()) {
-    out.push_back({static_cast<int>(query.column_int(0)), query.column_text(1),
-                   query.column_text(2), query.column_text(3), query.column_text(4),
-                   query.column_double(5), query.column_double(6), query.column_double(7),
-                   static_cast<int>(query.column_int(8))});
-  }
+  std::vector<Record> out;
+  while (query.step()) out.push_back(record(query));
   return out;
+}
+
+int int_column(const Statement& row, int column) {
+  return static_cast<int>(row.column_int(column));
+}
+
+}  // namespace
+
+std::vector<AlignedWordRecord> Catalog::aligned_words(std::int64_t alignment_id) {
+  return rows_of_alignment<AlignedWordRecord>(
+      db_,
+      "SELECT position, token, display, variant, pronunciation, start_s, end_s, mismatch, phrase "
+      "FROM aligned_words WHERE alignment_id = ? ORDER BY position",
+      alignment_id, [](const Statement& row) {
+        return AlignedWordRecord{int_column(row, 0),   row.column_text(1),   row.column_text(2),
+                                 row.column_text(3),   row.column_text(4),   row.column_double(5),
+                                 row.column_double(6), row.column_double(7), int_column(row, 8)};
+      });
 }
 
 std::vector<AlignedPhoneRecord> Catalog::aligned_phones(std::int64_t alignment_id) {
-  Statement query = db_.prepare(
+  return rows_of_alignment<AlignedPhoneRecord>(
+      db_,
       "SELECT word, position, phone, start_s, end_s FROM aligned_phones WHERE alignment_id = ? "
-      "ORDER BY word, position");
-  query.bind(1, alignment_id);
-  std::vector<AlignedPhoneRecord> out;
-  while (query.step()) {
-    out.push_back({static_cast<int>(query.column_int(0)), static_cast<int>(query.column_int(1)),
-                   query.column_text(2), query.column_double(3), query.column_double(4)});
-  }
-  return out;
+      "ORDER BY word, position",
+      alignment_id, [](const Statement& row) {
+        return AlignedPhoneRecord{int_column(row, 0), int_column(row, 1), row.column_text(2),
+                                  row.column_double(3), row.column_double(4)};
+      });
 }
 
 std::vector<AlignedPhraseRecord> Catalog::aligned_phrases(std::int64_t alignment_id) {
-  Statement query = db_.prepare(
+  return rows_of_alignment<AlignedPhraseRecord>(
+      db_,
       "SELECT position, edge_id, text, start_s, end_s, first_word, last_word FROM aligned_phrases "
-      "WHERE alignment_id = ? ORDER BY position");
-  query.bind(1, alignment_id);
-  std::vector<AlignedPhraseRecord> out;
-  while (query.step()) {
-    out.push_back({static_cast<int>(query.column_int(0)), query.column_text(1),
-                   query.column_text(2), query.column_double(3), query.column_double(4),
-                   static_cast<int>(query.column_int(5)), static_cast<int>(query.column_int(6))});
-  }
-  return out;
+      "WHERE alignment_id = ? ORDER BY position",
+      alignment_id, [](const Statement& row) {
+        return AlignedPhraseRecord{int_column(row, 0),   row.column_text(1),   row.column_text(2),
+                                   row.column_double(3), row.column_double(4), int_column(row, 5),
+                                   int_column(row, 6)};
+      });
 }
 
 }  // namespace swh::db

@@ -11,6 +11,7 @@
 
 #include "core/error.hpp"
 #include "core/file.hpp"
+#include "core/text.hpp"
 #include "ingest/audio.hpp"
 #include "ingest/bvh.hpp"
 #include "ingest/c3d.hpp"
@@ -312,9 +313,7 @@ bool has_media_extension(const std::string& path) {
   static const char* const kExtensions[] = {".wav",  ".bwf", ".rf64", ".w64", ".flac", ".aif",
                                             ".aiff", ".mov", ".mp4",  ".m4v", ".mxf",  ".avi",
                                             ".dv",   ".mkv", ".mts",  ".c3d", ".bvh"};
-  std::string extension = std::filesystem::path(path).extension().string();
-  std::transform(extension.begin(), extension.end(), extension.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  const std::string extension = ascii_lowercase(std::filesystem::path(path).extension().string());
   return std::any_of(std::begin(kExtensions), std::end(kExtensions),
                      [&](const char* known) { return extension == known; });
 }

@@ -6,15 +6,11 @@
 #include <cmath>
 
 #include "core/error.hpp"
+#include "core/text.hpp"
 #include "prosody/zero_phase_filter.hpp"
 
 namespace swh::prosody {
 namespace {
-
-std::string upper(std::string s) {
-  for (char& c : s) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-  return s;
-}
 
 // The side a point's name gives, and the name without it; nullopt-like: `found` false.
 struct SidedName {
@@ -24,7 +20,7 @@ struct SidedName {
 };
 
 SidedName sided(const std::string& label) {
-  const std::string name = upper(label.substr(label.rfind(':') + 1));
+  const std::string name = ascii_uppercase(label.substr(label.rfind(':') + 1));
   SidedName s;
   for (const auto& [prefix, side] :
        {std::pair{"LEFT", Side::left}, std::pair{"RIGHT", Side::right}, std::pair{"L_", Side::left},

@@ -262,31 +262,41 @@ TEST(Aligner, UnknownWordsArePronouncedByEspeak) {
 }
 
 // The folders of senone scores this process's aligners have (in /dev/shm or TMPDIR).
-std::size_t score_folders() {
+std::vector<fs::path> score_folders() {
   const std::string prefix = "swh-align-" + std::to_string(::getpid()) + "-";
-  std::size_t n = 0;
+  std::vector<fs::path> out;
   for (const fs::path& dir : {fs::path("/dev/shm"), fs::temp_directory_path()}) {
     if (!fs::is_directory(dir)) continue;
     for (const auto& entry : fs::directory_iterator(dir))
-      if (entry.path().filename().string().starts_with(prefix)) ++n;
+      if (entry.path().filename().string().starts_with(prefix)) out.push_back(entry.path());
   }
-  return n;
+  return out;
 }
 
 TEST(Aligner, SenoneScoresAreTemporary) {
   if (!fs::exists(kLibrivox)) GTEST_SKIP() << "pocketsphinx-testdata is absent: skipped";
-  const std::size_t before = score_folders();
+  const std::vector<fs::path> before = score_folders();
   {
     Aligner own;
     const std::string wav = kLibrivox + "/sense_and_sensibility_01_austen_64kb-0870.wav";
     ingest::AudioInfo info = ingest::read_audio_info(wav);
-    Alignment a =
-        own.align(ingest::read_audio_channel(wav, 0), info.sample_rate,
-                  tokens_of(librivox_transcripts()["sense_and_sensibility_01_austen_64kb-0870"]));
-    EXPECT_FALSE(a.suspect);
-    EXPECT_EQ(score_folders(), before + 1);
+    const std::vector<float> samples = ingest::read_audio_channel(wav, 0);
+    const std::vector<std::string> words =
+        tokens_of(librivox_transcripts()["sense_and_sensibility_01_austen_64kb-0870"]);
+    for (int take = 0; take < 3; ++take)
+      EXPECT_FALSE(own.align(samples, info.sample_rate, words).suspect);
+    EXPECT_TRUE(own.fit(samples, info.sample_rate, {words}).front().has_value());
+    std::vector<fs::path> now = score_folders();
+    ASSERT_EQ(now.size(), before.size() + 1);
+    std::size_t files = 0;
+    for (const fs::path& folder : now) {
+      if (std::find(before.begin(), before.end(), folder) != before.end()) continue;
+      for (const auto& entry : fs::recursive_directory_iterator(folder))
+        files += entry.is_regular_file();
+    }
+    EXPECT_LE(files, 2u) << "scores of earlier takes are left behind";
   }
-  EXPECT_EQ(score_folders(), before) << "the aligner leaves its scores behind";
+  EXPECT_EQ(score_folders().size(), before.size()) << "the aligner leaves its scores behind";
 }
 
 TEST(Aligner, NeedsAWritableTemporaryFolder) {
