@@ -122,6 +122,11 @@ std::vector<TakeAlignment> align_session(ingest::Store& store, Aligner& aligner,
       continue;
     }
     std::optional<db::ScriptLineRecord> line = catalog.script_line(session.id, take.line);
+    if (!line) {
+      result.note = "line " + std::to_string(take.line) + " is not in the session's script";
+      results.push_back(std::move(result));
+      continue;
+    }
     LinePhrases line_phrases = phrases_of(network, line_edges(network, session, *line));
     std::string text;
     for (const AlignedToken& t : line_phrases.tokens) text += (text.empty() ? "" : " ") + t.token;
@@ -140,6 +145,10 @@ std::vector<TakeAlignment> align_session(ingest::Store& store, Aligner& aligner,
     }
     if (progress) progress("aligning " + take.name);
     std::optional<db::ObjectRecord> object = catalog.find_object(audio->sha256);
+    if (!object) {
+      throw Error(Errc::not_found, "the catalog lists no stored object for " + audio->file_name,
+                  ErrorPosition::of(store.root()), "run `swh store check`");
+    }
     ingest::TakeStream sound =
         ingest::read_take_stream(store.absolute(object->path), audio->file_name, context);
     std::vector<std::string> words;
