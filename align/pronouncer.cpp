@@ -5,6 +5,7 @@
 
 #include <map>
 #include <mutex>
+#include <set>
 
 #include "core/error.hpp"
 
@@ -23,18 +24,19 @@ const std::map<std::string, std::vector<std::string>, std::less<>>& table() {
       {"@L", {"AH", "L"}},   {"3", {"ER"}},         {"3:", {"ER"}},       {"@r", {"ER"}},
       {"i", {"IY"}},         {"i:", {"IY"}},        {"I", {"IH"}},        {"I2", {"IH"}},
       {"I#", {"IH"}},        {"i@", {"IY", "AH"}},  {"i@3", {"IH", "R"}}, {"I@", {"IH", "R"}},
-      {"O", {"AO"}},         {"O:", {"AO"}},        {"O@", {"AO", "R"}},  {"o@", {"AO", "R"}},
-      {"OI", {"OY"}},        {"oU", {"OW"}},        {"oU#", {"OW"}},      {"o", {"OW"}},
-      {"U", {"UH"}},         {"u:", {"UW"}},        {"u", {"UW"}},        {"U@", {"UH", "R"}},
-      {"V", {"AH"}},         {"p", {"P"}},          {"b", {"B"}},         {"t", {"T"}},
-      {"d", {"D"}},          {"k", {"K"}},          {"g", {"G"}},         {"f", {"F"}},
-      {"v", {"V"}},          {"T", {"TH"}},         {"D", {"DH"}},        {"s", {"S"}},
-      {"z", {"Z"}},          {"S", {"SH"}},         {"Z", {"ZH"}},        {"h", {"HH"}},
-      {"tS", {"CH"}},        {"dZ", {"JH"}},        {"m", {"M"}},         {"n", {"N"}},
-      {"N", {"NG"}},         {"l", {"L"}},          {"r", {"R"}},         {"r-", {"R"}},
-      {"w", {"W"}},          {"j", {"Y"}},          {"?", {"T"}},         {"t#", {"T"}},
-      {"*", {"T"}},          {"x", {"K"}},          {"n-", {"AH", "N"}},  {"m-", {"AH", "M"}},
-      {"l-", {"AH", "L"}},   {"z#", {"Z"}},         {"W", {"W"}},         {"C", {"HH"}}};
+      {"O", {"AO"}},         {"O2", {"AO"}},        {"O:", {"AO"}},       {"O@", {"AO", "R"}},
+      {"o@", {"AO", "R"}},   {"OI", {"OY"}},        {"oU", {"OW"}},       {"oU#", {"OW"}},
+      {"o", {"OW"}},         {"U", {"UH"}},         {"u:", {"UW"}},       {"u", {"UW"}},
+      {"U@", {"UH", "R"}},   {"V", {"AH"}},         {"p", {"P"}},         {"b", {"B"}},
+      {"t", {"T"}},          {"d", {"D"}},          {"k", {"K"}},         {"g", {"G"}},
+      {"f", {"F"}},          {"v", {"V"}},          {"T", {"TH"}},        {"D", {"DH"}},
+      {"s", {"S"}},          {"z", {"Z"}},          {"S", {"SH"}},        {"Z", {"ZH"}},
+      {"h", {"HH"}},         {"tS", {"CH"}},        {"dZ", {"JH"}},       {"m", {"M"}},
+      {"n", {"N"}},          {"N", {"NG"}},         {"l", {"L"}},         {"r", {"R"}},
+      {"r-", {"R"}},         {"w", {"W"}},          {"j", {"Y"}},         {"?", {"T"}},
+      {"t#", {"T"}},         {"*", {"T"}},          {"x", {"K"}},         {"n-", {"AH", "N"}},
+      {"m-", {"AH", "M"}},   {"l-", {"AH", "L"}},   {"z#", {"Z"}},        {"W", {"W"}},
+      {"C", {"HH"}}};
   return t;
 }
 
@@ -42,17 +44,26 @@ std::once_flag initialised;
 bool available = false;
 std::mutex espeak_lock;  // espeak-ng keeps global state
 
+bool is_stress_mark(char c) {
+  return c == '\'' || c == ',' || c == '%' || c == '=';
+}
+
 }  // namespace
 
 std::vector<std::string> cmu_phones_of_espeak(std::string_view mnemonic) {
   std::string bare;
   for (char c : mnemonic)
-    if (c != '\'' && c != ',' && c != '%' && c != '=') bare += c;
+    if (!is_stress_mark(c)) bare += c;
   auto it = table().find(bare);
   return it == table().end() ? std::vector<std::string>{} : it->second;
 }
 
-Pronunciation espeak_pronunciation(std::string_view word) {
+namespace {
+
+// espeak-ng's phonemes of a text, '_' between the phonemes of a word and ' ' between words,
+// stress marks before vowels ("j_u: w_'eI_t#_I#_d"). Words in a phrase are stressed as they
+// are said together: function words lose theirs.
+std::string espeak_phonemes(std::string_view text) {
   std::call_once(initialised, [] {
     // No audio device: phonemes only. DONT_EXIT: a missing voice is an error, not an exit.
     available =
@@ -64,17 +75,72 @@ Pronunciation espeak_pronunciation(std::string_view word) {
                 "install espeak-ng-data (scripts/bootstrap does)");
   }
   std::lock_guard<std::mutex> hold(espeak_lock);
-  std::string text(word);
-  const void* cursor = text.c_str();
-  Pronunciation out;
+  std::string copy(text);
+  const void* cursor = copy.c_str();
+  std::string out;
   // Phoneme names separated by '_' (bits 8–23 of the mode), ASCII mnemonics.
   const int mode = ('_' << 8);
   while (cursor) {
     const char* phonemes = espeak_TextToPhonemes(&cursor, espeakCHARS_UTF8, mode);
     if (!phonemes) break;
-    if (!out.espeak.empty()) out.espeak += " ";
-    out.espeak += phonemes;
+    if (!out.empty()) out += " ";
+    out += phonemes;
   }
+  return out;
+}
+
+std::vector<std::string> split(const std::string& text, char by) {
+  std::vector<std::string> parts;
+  std::string piece;
+  for (char c : text) {
+    if (c == by) {
+      if (!piece.empty()) parts.push_back(piece);
+      piece.clear();
+    } else {
+      piece += c;
+    }
+  }
+  if (!piece.empty()) parts.push_back(piece);
+  return parts;
+}
+
+// Of one word's espeak-ng phonemes, the ordinal among its vowels of the one with primary
+// stress, -1 when none has it.
+int primary_stress(const std::string& word_phonemes) {
+  int vowel = 0;
+  for (const std::string& phoneme : split(word_phonemes, '_')) {
+    std::vector<std::string> cmu = cmu_phones_of_espeak(phoneme);
+    if (cmu.empty() || !is_cmu_vowel(cmu.front())) continue;
+    if (phoneme.find('\'') != std::string::npos) return vowel;
+    ++vowel;
+  }
+  return -1;
+}
+
+}  // namespace
+
+bool is_cmu_vowel(std::string_view phone) {
+  static const std::set<std::string, std::less<>> vowels = {
+      "AA", "AE", "AH", "AO", "AW", "AY", "EH", "ER", "EY", "IH", "IY", "OW", "OY", "UH", "UW"};
+  return vowels.contains(phone.substr(0, 2));
+}
+
+std::vector<int> stressed_vowels(const std::vector<std::string>& words) {
+  std::string text;
+  for (const std::string& w : words) text += (text.empty() ? "" : " ") + w;
+  std::vector<std::string> said = split(espeak_phonemes(text), ' ');
+  std::vector<int> out;
+  for (std::size_t w = 0; w < words.size(); ++w) {
+    // espeak-ng may join or split words of a phrase; then each word is looked up alone.
+    out.push_back(
+        primary_stress(said.size() == words.size() ? said[w] : espeak_phonemes(words[w])));
+  }
+  return out;
+}
+
+Pronunciation espeak_pronunciation(std::string_view word) {
+  Pronunciation out;
+  out.espeak = espeak_phonemes(word);
   std::string piece;
   auto flush = [&] {
     if (piece.empty()) return;
@@ -82,7 +148,7 @@ Pronunciation espeak_pronunciation(std::string_view word) {
     if (phones.empty()) {
       std::string bare;
       for (char c : piece)
-        if (c != '\'' && c != ',' && c != '%' && c != '=') bare += c;
+        if (!is_stress_mark(c)) bare += c;
       if (!bare.empty()) out.unmapped.push_back(bare);
     }
     for (const std::string& p : phones) out.phones += (out.phones.empty() ? "" : " ") + p;

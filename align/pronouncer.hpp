@@ -24,4 +24,13 @@ Pronunciation espeak_pronunciation(std::string_view word);
 // "R"}; empty when there is none.
 std::vector<std::string> cmu_phones_of_espeak(std::string_view mnemonic);
 
+// Whether a CMU phone (with or without its stress digit) is a vowel.
+bool is_cmu_vowel(std::string_view phone);
+
+// For each word of a phrase, which of its vowels carries primary stress as espeak-ng says the
+// phrase (ordinal among the word's vowels), or -1 when the word is unstressed there, as
+// function words usually are: {"you", "waited", "too", "long"} -> {-1, 0, 0, 0}. Throws as
+// espeak_pronunciation does.
+std::vector<int> stressed_vowels(const std::vector<std::string>& words);
+
 }  // namespace swh::align

@@ -177,6 +177,45 @@ CREATE TABLE aligned_phrases (
   PRIMARY KEY (alignment_id, position)
 );
 )sql",
+    // 3: proposals for analysts (issue 8) and the decisions about them, both appended only.
+    R"sql(
+CREATE TABLE proposal_runs (
+  id INTEGER PRIMARY KEY,
+  take_id INTEGER NOT NULL REFERENCES takes(id),
+  alignment_id INTEGER NOT NULL REFERENCES alignments(id),
+  algorithm TEXT NOT NULL,
+  inputs TEXT NOT NULL,
+  note TEXT NOT NULL,
+  created_at TEXT NOT NULL
+);
+CREATE INDEX proposal_runs_by_take ON proposal_runs(take_id);
+CREATE TABLE proposals (
+  id INTEGER PRIMARY KEY,
+  run_id INTEGER NOT NULL REFERENCES proposal_runs(id),
+  kind TEXT NOT NULL CHECK (kind IN ('pitch_accent', 'stroke', 'phase', 'transition')),
+  phrase INTEGER NOT NULL,
+  side TEXT NOT NULL CHECK (side IN ('', 'left', 'right')),
+  label TEXT NOT NULL,
+  time_s REAL NOT NULL,
+  end_s REAL NOT NULL CHECK (end_s >= time_s),
+  score REAL NOT NULL,
+  rank INTEGER NOT NULL,
+  gesture INTEGER NOT NULL,
+  details TEXT NOT NULL
+);
+CREATE INDEX proposals_by_run ON proposals(run_id);
+CREATE TABLE proposal_decisions (
+  id INTEGER PRIMARY KEY,
+  proposal_id INTEGER NOT NULL REFERENCES proposals(id),
+  analyst TEXT NOT NULL,
+  action TEXT NOT NULL CHECK (action IN ('confirmed', 'moved', 'rejected')),
+  time_s REAL NOT NULL,
+  end_s REAL NOT NULL,
+  note TEXT NOT NULL,
+  decided_at TEXT NOT NULL
+);
+CREATE INDEX proposal_decisions_by_proposal ON proposal_decisions(proposal_id);
+)sql",
 };
 constexpr int kMigrationCount = static_cast<int>(std::size(kMigrations));
 static_assert(kMigrationCount == kCatalogSchemaVersion);

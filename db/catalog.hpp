@@ -22,7 +22,7 @@
 namespace swh::db {
 
 // The version this build writes; older catalogs are migrated when opened for writing.
-inline constexpr int kCatalogSchemaVersion = 2;
+inline constexpr int kCatalogSchemaVersion = 3;
 
 struct SessionRecord {
   std::int64_t id = 0;
@@ -159,6 +159,44 @@ struct AlignedPhraseRecord {
   int first_word = 0, last_word = 0;
 };
 
+// One run of the proposer over a take: what it read and which version proposed.
+struct ProposalRunRecord {
+  std::int64_t id = 0;
+  std::int64_t take_id = 0;
+  std::int64_t alignment_id = 0;  // the phrases proposed within
+  std::string algorithm;          // review::kProposerVersion
+  std::string inputs;             // JSON: what was read (alignment, streams by SHA-256)
+  std::string note;
+  std::string created_at;
+};
+
+// A proposed point or span for analysts. Its state is derived from the decisions about it:
+// "proposed" until an analyst confirms, moves or rejects it.
+struct ProposalRecord {
+  std::int64_t id = 0;
+  std::int64_t run_id = 0;
+  std::string kind;   // "pitch_accent", "stroke", "phase", "transition"
+  int phrase = -1;    // position in the alignment's phrases; -1 when outside every phrase
+  std::string side;   // "left", "right"; empty for speech
+  std::string label;  // the word of an accent; a phase's name (preparation, stroke, ...)
+  double time_s = 0, end_s = 0;  // on the take's clock (its audio); equal for points
+  double score = 0;              // 0–1
+  int rank = 0;                  // 1 = the best of its kind in its phrase
+  int gesture = -1;              // the stroke and phases of one gesture share it
+  std::string details;           // JSON: the parts of the score, landmark flags
+  std::string state = "proposed";  // derived: the latest decision, else "proposed"
+};
+
+// An analyst's decision about a proposal, appended; the latest one is its state.
+struct DecisionRecord {
+  std::int64_t proposal_id = 0;
+  std::string analyst;
+  std::string action;  // "confirmed", "moved", "rejected"
+  double time_s = 0, end_s = 0;  // where it now is ("moved"), else the proposal's
+  std::string note;
+  std::string decided_at;
+};
+
 class Catalog {
  public:
   enum class Mode { read_only, read_write, create };
@@ -218,6 +256,16 @@ class Catalog {
   std::vector<AlignedWordRecord> aligned_words(std::int64_t alignment_id);
   std::vector<AlignedPhoneRecord> aligned_phones(std::int64_t alignment_id);
   std::vector<AlignedPhraseRecord> aligned_phrases(std::int64_t alignment_id);
+
+  // Proposal runs are history: each appends one with its proposals.
+  std::int64_t add_proposal_run(const ProposalRunRecord& run,
+                                const std::vector<ProposalRecord>& proposals);
+  std::optional<ProposalRunRecord> latest_proposal_run(std::int64_t take_id);
+  std::vector<ProposalRecord> proposals(std::int64_t run_id);  // by kind, phrase, rank, time
+  void add_decision(const DecisionRecord& decision);
+  std::vector<DecisionRecord> decisions(std::int64_t proposal_id);  // oldest first
+  // How many of a take's proposals, in any run, an analyst has decided about.
+  std::int64_t decided_proposals(std::int64_t take_id);
 
   void remember_source(const SourceRecord& source);
   std::optional<SourceRecord> find_source(const std::string& path);

@@ -6,6 +6,7 @@ swh_add_library(swh_prosody SOURCES
   gestures.cpp
   intensity.cpp
   pitch.cpp
+  prominence.cpp
   zero_phase_filter.cpp
   PUBLIC_DEPS swh_core
   PRIVATE_DEPS PkgConfig::FFTWF

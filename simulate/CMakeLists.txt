@@ -11,5 +11,5 @@ swh_add_library(swh_simulate SOURCES
   session.cpp
   speech.cpp
   PUBLIC_DEPS swh_core swh_author swh_ingest
-  PRIVATE_DEPS PkgConfig::SOXR ${ESPEAK_NG} PkgConfig::LIBAV_ENCODE opencv_imgproc
+  PRIVATE_DEPS swh_prosody PkgConfig::SOXR ${ESPEAK_NG} PkgConfig::LIBAV_ENCODE opencv_imgproc
 )

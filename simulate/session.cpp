@@ -148,9 +148,8 @@ SimulatedSession simulate_session(const SimulateOptions& options, const std::fun
     for (std::size_t p = 0; p < speech.phrases.size(); ++p) {
       const SpokenPhrase& phrase = speech.phrases[p];
       const author::Edge& edge = network.edges[static_cast<std::size_t>(phrase_edges[p])];
-      const SpokenWord& accent = speech.words[static_cast<std::size_t>(phrase.accent_word)];
       truth_phrases.push_back({{"edge", edge.id}, {"text", edge.text()}, {"start_s", phrase.start_s + kLeadIn_s}, {"end_s", phrase.end_s + kLeadIn_s},
-                               {"accent_word", phrase.accent_word}, {"accent_time_s", 0.5 * (accent.start_s + accent.end_s) + kLeadIn_s}});
+                               {"accent_word", phrase.accent_word}, {"accent_time_s", phrase.accent_s + kLeadIn_s}});
     }
     nlohmann::json truth = {
         {"take", name}, {"line", line.number}, {"line_id", line.id}, {"take_number", take},
@@ -165,8 +164,7 @@ SimulatedSession simulate_session(const SimulateOptions& options, const std::fun
     std::vector<PhraseCue> cues;
     for (std::size_t p = 0; p < speech.phrases.size(); ++p) {
       const author::Edge& edge = network.edges[static_cast<std::size_t>(phrase_edges[p])];
-      const SpokenWord& accent = speech.words[static_cast<std::size_t>(speech.phrases[p].accent_word)];
-      cues.push_back({speech.phrases[p].start_s + kLeadIn_s, speech.phrases[p].end_s + kLeadIn_s, 0.5 * (accent.start_s + accent.end_s) + kLeadIn_s, edge.content_key, edge.functions});
+      cues.push_back({speech.phrases[p].start_s + kLeadIn_s, speech.phrases[p].end_s + kLeadIn_s, speech.phrases[p].accent_s + kLeadIn_s, edge.content_key, edge.functions});
     }
     // The optical system runs its own 120 Hz frame clock, numbered from midnight: the take's
     // first frame is the first of that clock at or after the recorder's first sample, and the

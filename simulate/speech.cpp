@@ -16,6 +16,7 @@
 
 #include "core/error.hpp"
 #include "core/text.hpp"
+#include "prosody/pitch.hpp"
 
 namespace swh::simulate {
 namespace {
@@ -34,6 +35,9 @@ struct Capture {
     int sample;         // at the engine's rate
   };
   std::vector<Event> events;
+  // espeak-ng's phonemes of each accented word alone, '_' between phonemes, stress marks on
+  // the vowels ("p_@_t_'eI_t#_oU"): which syllable its emphasis raises.
+  std::vector<std::string> accented_phonemes;
 };
 
 int on_synth(short* wav, int count, espeak_EVENT* events) {
@@ -91,7 +95,8 @@ bool read_all(int fd, void* data, std::size_t size) {
 // comes out differently the second time; only the first utterance after it starts repeats
 // exactly. Each line is therefore spoken by a fresh child process, which sends back the
 // samples and events through a pipe: the simulator stays deterministic for a seed.
-Capture synthesize_in_child(const std::string& ssml, const SpeechStyle& style) {
+Capture synthesize_in_child(const std::string& ssml, const SpeechStyle& style,
+                            const std::vector<std::string>& accented_words) {
   int fds[2];
   if (::pipe(fds) != 0) throw Error(Errc::io_error, "cannot create a pipe for espeak-ng");
   pid_t child = ::fork();
@@ -109,6 +114,16 @@ Capture synthesize_in_child(const std::string& ssml, const SpeechStyle& style) {
     espeak_SetParameter(espeakRANGE, style.range, 0);
     espeak_Synth(ssml.c_str(), ssml.size() + 1, 0, POS_CHARACTER, 0, espeakCHARS_UTF8 | espeakSSML, nullptr, &capture);
     espeak_Synchronize();
+    for (const std::string& word : accented_words) {
+      std::string phonemes;
+      const void* cursor = word.c_str();
+      while (cursor) {
+        const char* piece = espeak_TextToPhonemes(&cursor, espeakCHARS_UTF8, '_' << 8);
+        if (!piece) break;
+        phonemes += (phonemes.empty() ? "" : "_") + std::string(piece);
+      }
+      capture.accented_phonemes.push_back(phonemes);
+    }
     std::uint64_t counts[3] = {static_cast<std::uint64_t>(g_engine_rate), capture.samples.size(), capture.events.size()};
     write_all(fds[1], counts, sizeof counts);
     write_all(fds[1], capture.samples.data(), capture.samples.size() * sizeof(short));
@@ -118,6 +133,11 @@ Capture synthesize_in_child(const std::string& ssml, const SpeechStyle& style) {
       std::int32_t fields[3] = {e.word ? 1 : 0, e.text_position, e.sample};
       write_all(fds[1], fields, sizeof fields);
       write_all(fds[1], phone, sizeof phone);
+    }
+    for (const std::string& phonemes : capture.accented_phonemes) {
+      std::uint32_t size = static_cast<std::uint32_t>(phonemes.size());
+      write_all(fds[1], &size, sizeof size);
+      write_all(fds[1], phonemes.data(), size);
     }
     ::close(fds[1]);
     _exit(0);
@@ -137,6 +157,13 @@ Capture synthesize_in_child(const std::string& ssml, const SpeechStyle& style) {
       ok = read_all(fds[0], fields, sizeof fields) && read_all(fds[0], phone, 8);
       capture.events.push_back({fields[0] != 0, fields[1], phone, fields[2]});
     }
+    for (std::size_t w = 0; ok && w < accented_words.size(); ++w) {
+      std::uint32_t size = 0;
+      ok = read_all(fds[0], &size, sizeof size) && size < 4096;
+      std::string phonemes(ok ? size : 0, '\0');
+      ok = ok && read_all(fds[0], phonemes.data(), size);
+      capture.accented_phonemes.push_back(phonemes);
+    }
   }
   ::close(fds[0]);
   int status = 0;
@@ -149,6 +176,68 @@ Capture synthesize_in_child(const std::string& ssml, const SpeechStyle& style) {
 }
 
 bool is_pause(const std::string& phone) { return !phone.empty() && phone[0] == '_'; }
+
+// The phone of a word's phones that carries its primary stress, from espeak-ng's phonemes of
+// the word alone (secondary stress when it marks no primary); the longest phone when the two
+// cannot be matched; -1 when the word has no phone.
+int stressed_phone(const std::vector<int>& word_phones, const std::vector<SpokenPhone>& phones,
+                   const std::string& phonemes) {
+  if (word_phones.empty()) return -1;
+  std::vector<std::string> names;
+  int primary = -1, secondary = -1;
+  std::size_t from = 0;
+  while (from <= phonemes.size()) {
+    std::size_t to = std::min(phonemes.find('_', from), phonemes.size());
+    std::string name = phonemes.substr(from, to - from);
+    from = to + 1;
+    bool stressed = !name.empty() && name[0] == '\'';
+    bool weaker = !name.empty() && name[0] == ',';
+    while (!name.empty() && std::strchr("',%=", name[0])) name.erase(0, 1);
+    if (name.empty()) continue;
+    if (stressed && primary < 0) primary = static_cast<int>(names.size());
+    if (weaker && secondary < 0) secondary = static_cast<int>(names.size());
+    names.push_back(name);
+  }
+  int chosen = primary >= 0 ? primary : secondary;
+  if (chosen >= 0 && names.size() == word_phones.size()) return word_phones[static_cast<std::size_t>(chosen)];
+  for (int p : word_phones) {
+    if (chosen >= 0 && phones[static_cast<std::size_t>(p)].phone == names[static_cast<std::size_t>(chosen)]) return p;
+  }
+  return *std::max_element(word_phones.begin(), word_phones.end(), [&](int a, int b) {
+    const SpokenPhone& x = phones[static_cast<std::size_t>(a)];
+    const SpokenPhone& y = phones[static_cast<std::size_t>(b)];
+    return x.end_s - x.start_s < y.end_s - y.start_s;
+  });
+}
+
+// Each phrase's accent is where an analyst would mark it: the f0 peak of the stressed vowel
+// of its accented word (where espeak-ng's emphasis raises the pitch), measured on the
+// synthesized speech; the vowel's middle when no frame of it is voiced.
+void place_accents(SpeechRendition& out, const std::vector<std::string>& accented_phonemes) {
+  const prosody::PitchTrack pitch = prosody::track_pitch(out.samples, out.sample_rate);
+  for (std::size_t p = 0; p < out.phrases.size(); ++p) {
+    SpokenPhrase& phrase = out.phrases[p];
+    const SpokenWord& word = out.words[static_cast<std::size_t>(phrase.accent_word)];
+    std::vector<int> word_phones;
+    for (std::size_t i = 0; i < out.phones.size(); ++i) {
+      if (out.phones[i].word == phrase.accent_word) word_phones.push_back(static_cast<int>(i));
+    }
+    phrase.accent_phone = stressed_phone(word_phones, out.phones, p < accented_phonemes.size() ? accented_phonemes[p] : "");
+    if (phrase.accent_phone < 0) {
+      phrase.accent_s = word.start_s;
+      continue;
+    }
+    const SpokenPhone& vowel = out.phones[static_cast<std::size_t>(phrase.accent_phone)];
+    phrase.accent_s = 0.5 * (vowel.start_s + vowel.end_s);
+    double highest = 0;
+    for (const prosody::PitchFrame& f : pitch.frames) {
+      if (f.time_s >= vowel.start_s && f.time_s <= vowel.end_s && f.f0_hz > highest) {
+        highest = f.f0_hz;
+        phrase.accent_s = f.time_s;
+      }
+    }
+  }
+}
 
 }  // namespace
 
@@ -203,7 +292,11 @@ SpeechRendition speak_line(const std::vector<std::vector<std::string>>& phrases,
   ssml += "</speak>";
   if (out.words.empty()) throw Error(Errc::invalid_argument, "a line with no words to speak");
 
-  Capture capture = synthesize_in_child(ssml, style);
+  std::vector<std::string> accented_words;
+  for (const SpokenPhrase& phrase : out.phrases) {
+    accented_words.push_back(out.words[static_cast<std::size_t>(phrase.accent_word)].text);
+  }
+  Capture capture = synthesize_in_child(ssml, style, accented_words);
   if (capture.samples.empty()) throw Error(Errc::unsupported, "espeak-ng produced no audio", {}, "check its installation");
 
   // 16-bit samples at the engine's rate → floats at 48 kHz.
@@ -254,6 +347,7 @@ SpeechRendition speak_line(const std::vector<std::vector<std::string>>& phrases,
     p.start_s = out.words[static_cast<std::size_t>(p.first_word)].start_s;
     p.end_s = out.words[static_cast<std::size_t>(p.first_word + p.word_count - 1)].end_s;
   }
+  place_accents(out, capture.accented_phonemes);
   return out;
 }
 

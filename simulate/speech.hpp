@@ -1,7 +1,8 @@
 // Synthetic speech for the capture simulator: a script line spoken by espeak-ng through its C
 // API, one intonation phrase after another with a pause at each prosodic break and a pitch
 // accent on one word of each phrase, at 48 kHz, with the exact time of every word and phone
-// as ground truth. Renditions differ in rate, pitch and pause length, drawn from a seed.
+// as ground truth, and each accent's time: the f0 peak of its word's stressed vowel.
+// Renditions differ in rate, pitch and pause length, drawn from a seed.
 //
 //   SpeechStyle style = vary_style(seed, rendition);
 //   SpeechRendition take = speak_line({{"on", "that", "run"}, {"you", "still", ...}}, style);
@@ -42,6 +43,8 @@ struct SpokenPhrase {
   double start_s = 0, end_s = 0;
   int first_word = 0, word_count = 0;
   int accent_word = 0;  // index into words
+  int accent_phone = -1;  // the accented word's stressed vowel, index into phones
+  double accent_s = 0;    // the f0 peak of that vowel: the accent's time
 };
 
 struct SpeechRendition {

@@ -261,6 +261,17 @@ TEST(Aligner, UnknownWordsArePronouncedByEspeak) {
   EXPECT_EQ(aligner().pronunciation("hello"), "HH AH L OW");
 }
 
+TEST(Aligner, LexicalStressAsThePhraseIsSaid) {
+  // Function words lose their stress in a phrase; "waited" is stressed on its first vowel,
+  // "potato" on its second, "remember" on its second of three.
+  EXPECT_EQ(stressed_vowels({"you", "waited", "too", "long"}),
+            (std::vector<int>{-1, 0, 0, 0}));
+  EXPECT_EQ(stressed_vowels({"a", "potato"}), (std::vector<int>{-1, 1}));
+  EXPECT_EQ(stressed_vowels({"remember"}), (std::vector<int>{1}));
+  EXPECT_TRUE(is_cmu_vowel("EY1"));
+  EXPECT_FALSE(is_cmu_vowel("T"));
+}
+
 // The folders of senone scores this process's aligners have (in /dev/shm or TMPDIR).
 std::vector<fs::path> score_folders() {
   const std::string prefix = "swh-align-" + std::to_string(::getpid()) + "-";

@@ -43,13 +43,14 @@ TEST_F(CatalogTest, MigratesAVersionOneCatalogKeepingItsData) {
     session_with_lines(catalog);
     // Back to what version 1 wrote: no alignment tables, no edges, renditions or seed.
     catalog.database().exec(
+        "DROP TABLE proposal_decisions; DROP TABLE proposals; DROP TABLE proposal_runs;"
         "DROP TABLE aligned_phrases; DROP TABLE aligned_phones; DROP TABLE aligned_words; DROP TABLE alignments;"
         "ALTER TABLE script_lines DROP COLUMN edges; ALTER TABLE sessions DROP COLUMN renditions;"
         "ALTER TABLE sessions DROP COLUMN seed; PRAGMA user_version=1");
   }
   EXPECT_THROW(Catalog::open(path("c.sqlite"), Catalog::Mode::read_only), Error) << "read-only cannot migrate";
   Catalog migrated = Catalog::open(path("c.sqlite"), Catalog::Mode::read_write);
-  EXPECT_EQ(migrated.schema_version(), 2);
+  EXPECT_EQ(migrated.schema_version(), kCatalogSchemaVersion);
   std::optional<SessionRecord> day1 = migrated.find_session("day1");
   ASSERT_TRUE(day1);
   EXPECT_EQ(day1->renditions, 1);
@@ -58,6 +59,59 @@ TEST_F(CatalogTest, MigratesAVersionOneCatalogKeepingItsData) {
   EXPECT_EQ(lines[0].text, "hello there");
   EXPECT_EQ(lines[0].edges, "") << "edges of older sessions are found again from the script";
   EXPECT_FALSE(migrated.latest_alignment(1));
+  EXPECT_FALSE(migrated.latest_proposal_run(1));
+}
+
+TEST_F(CatalogTest, ProposalsAreProposedUntilAnAnalystDecides) {
+  Catalog catalog = Catalog::open(path("c.sqlite"), Catalog::Mode::create);
+  std::int64_t session = session_with_lines(catalog);
+  std::int64_t take = catalog.add_take({0, session, 1, 1, 1, "L001_T01", "/drop", ""});
+  catalog.add_object({"ab", 1, "objects/ab"});
+  StreamRecord stream;
+  stream.take_id = take;
+  stream.kind = "audio";
+  stream.file_name = "a.wav";
+  stream.sha256 = "ab";
+  AlignmentRecord alignment;
+  alignment.take_id = take;
+  alignment.stream_id = catalog.add_stream(stream);
+  alignment.aligner = "test";
+  const std::int64_t aligned = catalog.add_alignment(alignment, {}, {}, {});
+
+  ProposalRecord accent;
+  accent.kind = "pitch_accent";
+  accent.phrase = 0;
+  accent.label = "hello";
+  accent.time_s = accent.end_s = 1.25;
+  accent.score = 0.8;
+  accent.rank = 1;
+  ProposalRecord phase = accent;
+  phase.kind = "phase";
+  phase.side = "left";
+  phase.label = "stroke";
+  phase.end_s = 1.5;
+  phase.gesture = 0;
+  const std::int64_t run = catalog.add_proposal_run({0, take, aligned, "v1", "{}", "", ""}, {accent, phase});
+  std::vector<ProposalRecord> stored = catalog.proposals(run);
+  ASSERT_EQ(stored.size(), 2u);
+  EXPECT_EQ(stored[0].kind, "phase");
+  EXPECT_EQ(stored[0].end_s, 1.5);
+  EXPECT_EQ(stored[1].label, "hello");
+  EXPECT_EQ(stored[1].state, "proposed");
+  EXPECT_EQ(catalog.latest_proposal_run(take)->id, run);
+  EXPECT_EQ(catalog.decided_proposals(take), 0);
+
+  catalog.add_decision({stored[1].id, "ana", "moved", 1.3, 1.3, "peak is later", ""});
+  catalog.add_decision({stored[1].id, "ben", "confirmed", 1.3, 1.3, "", ""});
+  EXPECT_EQ(catalog.proposals(run)[1].state, "confirmed") << "the latest decision is the state";
+  ASSERT_EQ(catalog.decisions(stored[1].id).size(), 2u) << "both decisions are kept";
+  EXPECT_EQ(catalog.decisions(stored[1].id)[0].analyst, "ana");
+  EXPECT_EQ(catalog.decided_proposals(take), 1);
+  // The schema refuses what no proposer or analyst can mean.
+  ProposalRecord backwards = accent;
+  backwards.end_s = 1.0;
+  EXPECT_THROW(catalog.add_proposal_run({0, take, aligned, "v1", "{}", "", ""}, {backwards}), Error);
+  EXPECT_THROW(catalog.add_decision({stored[1].id, "ana", "deleted", 0, 0, "", ""}), Error);
 }
 
 TEST_F(CatalogTest, TakesMustNameALineOfTheirSession) {

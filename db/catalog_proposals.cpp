@@ -1,0 +1,102 @@
+// The catalog's proposals for analysts and the decisions about them, appended as history.
+#include "db/catalog.hpp"
+
+namespace swh::db {
+
+std::int64_t Catalog::add_proposal_run(const ProposalRunRecord& run,
+                                       const std::vector<ProposalRecord>& proposals) {
+  Statement insert = db_.prepare(
+      "INSERT INTO proposal_runs (take_id, alignment_id, algorithm, inputs, note, created_at) "
+      "VALUES (?,?,?,?,?,?)");
+  insert.bind(1, run.take_id).bind(2, run.alignment_id).bind(3, run.algorithm);
+  insert.bind(4, run.inputs).bind(5, run.note);
+  insert.bind(6, run.created_at.empty() ? utc_now() : run.created_at);
+  insert.run();
+  const std::int64_t id = db_.last_insert_rowid();
+  Statement row = db_.prepare(
+      "INSERT INTO proposals (run_id, kind, phrase, side, label, time_s, end_s, score, rank, "
+      "gesture, details) VALUES (?,?,?,?,?,?,?,?,?,?,?)");
+  for (const ProposalRecord& p : proposals) {
+    row.bind(1, id).bind(2, p.kind).bind(3, static_cast<std::int64_t>(p.phrase));
+    row.bind(4, p.side).bind(5, p.label).bind(6, p.time_s).bind(7, p.end_s).bind(8, p.score);
+    row.bind(9, static_cast<std::int64_t>(p.rank)).bind(10, static_cast<std::int64_t>(p.gesture));
+    row.bind(11, p.details);
+    row.run();
+    row.reset();
+  }
+  return id;
+}
+
+std::optional<ProposalRunRecord> Catalog::latest_proposal_run(std::int64_t take_id) {
+  Statement query = db_.prepare(
+      "SELECT id, take_id, alignment_id, algorithm, inputs, note, created_at FROM proposal_runs "
+      "WHERE take_id = ? ORDER BY id DESC LIMIT 1");
+  query.bind(1, take_id);
+  if (!query.step()) return std::nullopt;
+  return ProposalRunRecord{query.column_int(0),  query.column_int(1),  query.column_int(2),
+                           query.column_text(3), query.column_text(4), query.column_text(5),
+                           query.column_text(6)};
+}
+
+std::vector<ProposalRecord> Catalog::proposals(std::int64_t run_id) {
+  // The state is the latest decision's action, else "proposed".
+  Statement query = db_.prepare(
+      "SELECT p.id, p.run_id, p.kind, p.phrase, p.side, p.label, p.time_s, p.end_s, p.score, "
+      "p.rank, p.gesture, p.details, coalesce((SELECT d.action FROM proposal_decisions AS d "
+      "WHERE d.proposal_id = p.id ORDER BY d.id DESC LIMIT 1), 'proposed') "
+      "FROM proposals AS p WHERE p.run_id = ? ORDER BY p.kind, p.phrase, p.rank, p.time_s");
+  query.bind(1, run_id);
+  std::vector<ProposalRecord> out;
+  while (query.step()) {
+    ProposalRecord p;
+    p.id = query.column_int(0);
+    p.run_id = query.column_int(1);
+    p.kind = query.column_text(2);
+    p.phrase = static_cast<int>(query.column_int(3));
+    p.side = query.column_text(4);
+    p.label = query.column_text(5);
+    p.time_s = query.column_double(6);
+    p.end_s = query.column_double(7);
+    p.score = query.column_double(8);
+    p.rank = static_cast<int>(query.column_int(9));
+    p.gesture = static_cast<int>(query.column_int(10));
+    p.details = query.column_text(11);
+    p.state = query.column_text(12);
+    out.push_back(std::move(p));
+  }
+  return out;
+}
+
+void Catalog::add_decision(const DecisionRecord& d) {
+  Statement insert = db_.prepare(
+      "INSERT INTO proposal_decisions (proposal_id, analyst, action, time_s, end_s, note, "
+      "decided_at) VALUES (?,?,?,?,?,?,?)");
+  insert.bind(1, d.proposal_id).bind(2, d.analyst).bind(3, d.action).bind(4, d.time_s);
+  insert.bind(5, d.end_s).bind(6, d.note);
+  insert.bind(7, d.decided_at.empty() ? utc_now() : d.decided_at);
+  insert.run();
+}
+
+std::vector<DecisionRecord> Catalog::decisions(std::int64_t proposal_id) {
+  Statement query = db_.prepare(
+      "SELECT proposal_id, analyst, action, time_s, end_s, note, decided_at FROM "
+      "proposal_decisions WHERE proposal_id = ? ORDER BY id");
+  query.bind(1, proposal_id);
+  std::vector<DecisionRecord> out;
+  while (query.step()) {
+    out.push_back({query.column_int(0), query.column_text(1), query.column_text(2),
+                   query.column_double(3), query.column_double(4), query.column_text(5),
+                   query.column_text(6)});
+  }
+  return out;
+}
+
+std::int64_t Catalog::decided_proposals(std::int64_t take_id) {
+  Statement query = db_.prepare(
+      "SELECT count(DISTINCT d.proposal_id) FROM proposal_decisions AS d JOIN proposals AS p ON "
+      "p.id = d.proposal_id JOIN proposal_runs AS r ON r.id = p.run_id WHERE r.take_id = ?");
+  query.bind(1, take_id);
+  return query.step() ? query.column_int(0) : 0;
+}
+
+}  // namespace swh::db
