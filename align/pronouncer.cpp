@@ -61,8 +61,7 @@ std::vector<std::string> cmu_phones_of_espeak(std::string_view mnemonic) {
 namespace {
 
 // espeak-ng's phonemes of a text, '_' between the phonemes of a word and ' ' between words,
-// stress marks before vowels ("j_u: w_'eI_t#_I#_d"). Words in a phrase are stressed as they
-// are said together: function words lose theirs.
+// stress marks before vowels ("w_'eI_t#_I#_d").
 std::string espeak_phonemes(std::string_view text) {
   std::call_once(initialised, [] {
     // No audio device: phonemes only. DONT_EXIT: a missing voice is an error, not an exit.
@@ -105,7 +104,7 @@ std::vector<std::string> split(const std::string& text, char by) {
 }
 
 // Of one word's espeak-ng phonemes, the ordinal among its vowels of the one with primary
-// stress, -1 when none has it.
+// stress, else 0.
 int primary_stress(const std::string& word_phonemes) {
   int vowel = 0;
   for (const std::string& phoneme : split(word_phonemes, '_')) {
@@ -114,7 +113,7 @@ int primary_stress(const std::string& word_phonemes) {
     if (phoneme.find('\'') != std::string::npos) return vowel;
     ++vowel;
   }
-  return -1;
+  return 0;
 }
 
 }  // namespace
@@ -125,17 +124,8 @@ bool is_cmu_vowel(std::string_view phone) {
   return vowels.contains(phone.substr(0, 2));
 }
 
-std::vector<int> stressed_vowels(const std::vector<std::string>& words) {
-  std::string text;
-  for (const std::string& w : words) text += (text.empty() ? "" : " ") + w;
-  std::vector<std::string> said = split(espeak_phonemes(text), ' ');
-  std::vector<int> out;
-  for (std::size_t w = 0; w < words.size(); ++w) {
-    // espeak-ng may join or split words of a phrase; then each word is looked up alone.
-    out.push_back(
-        primary_stress(said.size() == words.size() ? said[w] : espeak_phonemes(words[w])));
-  }
-  return out;
+int stressed_vowel(std::string_view word) {
+  return primary_stress(espeak_phonemes(word));
 }
 
 Pronunciation espeak_pronunciation(std::string_view word) {

@@ -27,10 +27,10 @@ std::vector<std::string> cmu_phones_of_espeak(std::string_view mnemonic);
 // Whether a CMU phone (with or without its stress digit) is a vowel.
 bool is_cmu_vowel(std::string_view phone);
 
-// For each word of a phrase, which of its vowels carries primary stress as espeak-ng says the
-// phrase (ordinal among the word's vowels), or -1 when the word is unstressed there, as
-// function words usually are: {"you", "waited", "too", "long"} -> {-1, 0, 0, 0}. Throws as
-// espeak_pronunciation does.
-std::vector<int> stressed_vowels(const std::vector<std::string>& words);
+// Which of a word's vowels carries its primary stress, as espeak-ng says the word (ordinal
+// among its vowels; 0 when it marks none): "waited" 0, "potato" 1, "remember" 1. Stress in a
+// word said alone, not in its phrase: an emphasised function word is accented where its
+// stress would be. Throws as espeak_pronunciation does.
+int stressed_vowel(std::string_view word);
 
 }  // namespace swh::align

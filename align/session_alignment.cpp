@@ -108,14 +108,8 @@ std::vector<TakeAlignment> align_session(ingest::Store& store, Aligner& aligner,
     TakeAlignment result;
     result.take = take.name;
     result.line = take.line;
-    // The audio recorder's stream: the sync reference, else the first audio stream.
     std::vector<db::StreamRecord> streams = catalog.streams(take.id);
-    const db::StreamRecord* audio = nullptr;
-    for (const db::StreamRecord& s : streams) {
-      if (s.kind != "audio") continue;
-      std::optional<db::SyncRecord> placed = catalog.sync(s.id);
-      if (!audio || (placed && placed->method.starts_with("reference"))) audio = &s;
-    }
+    const db::StreamRecord* audio = ingest::reference_audio(catalog, streams);
     if (!audio) {
       result.note = "no audio stream to align";
       results.push_back(std::move(result));

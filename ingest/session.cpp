@@ -178,4 +178,15 @@ SessionStatus session_status(Store& store, const std::string& name) {
   return status;
 }
 
+const db::StreamRecord* reference_audio(db::Catalog& catalog,
+                                        const std::vector<db::StreamRecord>& streams) {
+  const db::StreamRecord* audio = nullptr;
+  for (const db::StreamRecord& s : streams) {
+    if (s.kind != "audio") continue;
+    std::optional<db::SyncRecord> placed = catalog.sync(s.id);
+    if (!audio || (placed && placed->method.starts_with("reference"))) audio = &s;
+  }
+  return audio;
+}
+
 }  // namespace swh::ingest

@@ -32,6 +32,11 @@ struct SessionSpec {
 // The session of that name; throws swh::Error (not_found, naming the store's sessions).
 db::SessionRecord require_session(Store& store, const std::string& name);
 
+// A take's audio recorder among its streams: the stream the take is synced to, else its first
+// audio stream; null when it has none.
+const db::StreamRecord* reference_audio(db::Catalog& catalog,
+                                        const std::vector<db::StreamRecord>& streams);
+
 // Throws swh::Error: conflict (the name is taken), and the grammar's own errors.
 db::SessionRecord create_session(Store& store, const SessionSpec& spec);
 

@@ -29,20 +29,6 @@ std::string take_label(int line, int take) {
   return name;
 }
 
-db::TakeRecord find_take(db::Catalog& catalog, const db::SessionRecord& session,
-                         const std::string& take_name) {
-  std::optional<std::pair<int, int>> numbers = line_and_take_from_name(take_name);
-  std::optional<db::TakeRecord> take;
-  if (numbers) take = catalog.latest_take(session.id, numbers->first, numbers->second);
-  if (!take) {
-    ErrorPosition where;
-    where.source = take_name;
-    throw Error(Errc::not_found, "session " + session.name + " has no take " + take_name, where,
-                "name a take as `swh session status " + session.name + "` lists it, e.g. L003_T02");
-  }
-  return *take;
-}
-
 struct Expanded {
   std::vector<std::string> files;  // absolute paths
   std::vector<std::string> ignored;
@@ -207,6 +193,20 @@ bool same_version(const std::optional<db::TakeRecord>& a, const std::optional<db
 }
 
 }  // namespace
+
+db::TakeRecord require_take(db::Catalog& catalog, const db::SessionRecord& session,
+                            const std::string& take_name) {
+  std::optional<std::pair<int, int>> numbers = line_and_take_from_name(take_name);
+  std::optional<db::TakeRecord> take;
+  if (numbers) take = catalog.latest_take(session.id, numbers->first, numbers->second);
+  if (!take) {
+    ErrorPosition where;
+    where.source = take_name;
+    throw Error(Errc::not_found, "session " + session.name + " has no take " + take_name, where,
+                "name a take as `swh session status " + session.name + "` lists it, e.g. L003_T02");
+  }
+  return *take;
+}
 
 const char* take_change_name(TakeChange change) {
   switch (change) {
@@ -483,7 +483,7 @@ void override_sync(Store& store, const std::string& session_name, const std::str
                    const std::string& operator_name, const std::string& reason) {
   db::Catalog& catalog = store.catalog();
   db::SessionRecord session = require_session(store, session_name);
-  db::TakeRecord take = find_take(catalog, session, take_name);
+  db::TakeRecord take = require_take(catalog, session, take_name);
   std::vector<db::StreamRecord> streams = catalog.streams(take.id);
   auto found = std::find_if(streams.begin(), streams.end(),
                             [&](const db::StreamRecord& s) { return s.file_name == stream; });
@@ -522,7 +522,7 @@ void mark_take(Store& store, const std::string& session_name, const std::string&
   }
   db::Catalog& catalog = store.catalog();
   db::SessionRecord session = require_session(store, session_name);
-  db::TakeRecord take = find_take(catalog, session, take_name);
+  db::TakeRecord take = require_take(catalog, session, take_name);
   db::Transaction change(catalog.database());
   catalog.add_mark(take.id, {mark, note, operator_name, ""});
   change.commit();

@@ -58,6 +58,11 @@ bool already_ingested(Store& store, const std::string& path);
 // The line and take a name such as "S01_L003_T02" or "l3-t2.wav" carries.
 std::optional<std::pair<int, int>> line_and_take_from_name(const std::string& name);
 
+// The latest version of a session's take by its name ("L003_T02"); throws swh::Error
+// (not_found) saying how takes are named.
+db::TakeRecord require_take(db::Catalog& catalog, const db::SessionRecord& session,
+                            const std::string& take_name);
+
 // Throws swh::Error: not_found (session, files), invalid_argument (unknown line, no line or
 // take, streams not overlapping), format_error (damaged media), conflict (a file still being
 // written), io_error. `progress` receives one line per step.

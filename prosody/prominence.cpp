@@ -63,17 +63,25 @@ std::vector<PhraseProminence> propose_prominence(const PitchTrack& pitch,
     if (voiced.empty() || phrase.nuclei.empty()) continue;
     const Line line = declination(voiced);
 
+    // A vowel's length is its voiced part: a devoiced or creaky vowel carries no accent.
+    auto voiced_length = [&](const Nucleus& n) {
+      return pitch.time_step_s * static_cast<double>(std::count_if(
+                                     voiced.begin(), voiced.end(), [&](const PitchFrame* f) {
+                                       return f->time_s >= n.start_s && f->time_s <= n.end_s;
+                                     }));
+    };
     double mean_length = 0, loudest = -300;
     for (const Nucleus& n : phrase.nuclei) {
-      mean_length += (n.end_s - n.start_s) / static_cast<double>(phrase.nuclei.size());
+      mean_length += voiced_length(n) / static_cast<double>(phrase.nuclei.size());
       loudest = std::max(loudest, loudest_db(intensity, n.start_s, n.end_s));
     }
 
     for (const Nucleus& n : phrase.nuclei) {
-      // The vowel's highest voiced frame; a vowel whose f0 is still climbing at its end is a
+      // The syllable's highest voiced frame; one whose f0 is still climbing at its end is a
       // rise into what follows.
+      const double syllable_end = std::max(n.end_s, n.syllable_end_s);
       auto inside = [&](const PitchFrame* f) {
-        return f->time_s >= n.start_s && f->time_s <= n.end_s;
+        return f->time_s >= n.start_s && f->time_s <= syllable_end;
       };
       auto first = std::find_if(voiced.begin(), voiced.end(), inside);
       if (first == voiced.end()) continue;
@@ -81,13 +89,24 @@ std::vector<PhraseProminence> propose_prominence(const PitchTrack& pitch,
       auto top = std::max_element(first, past, [](const PitchFrame* a, const PitchFrame* b) {
         return a->f0_hz < b->f0_hz;
       });
+      const bool climbing = top + 1 == past && past != voiced.end() &&
+                            (*past)->time_s - (*top)->time_s < 2.5 * pitch.time_step_s &&
+                            (*past)->f0_hz > (*top)->f0_hz;
+      // A rise runs on to its top while the voice goes on (a continuation rise can outlast
+      // the aligned word by tens of milliseconds).
+      if (climbing) {
+        while (top + 1 != voiced.end() &&
+               (*(top + 1))->time_s - (*top)->time_s < 2.5 * pitch.time_step_s &&
+               (*(top + 1))->time_s <= syllable_end + options.rise_reach_s &&
+               (*(top + 1))->f0_hz >= (*top)->f0_hz) {
+          ++top;
+        }
+      }
       AccentCandidate c;
       c.time_s = (*top)->time_s;
       c.f0_hz = (*top)->f0_hz;
       c.word = n.word;
-      const bool climbing = top + 1 == past && past != voiced.end() &&
-                            (*past)->time_s - (*top)->time_s < 2.5 * pitch.time_step_s &&
-                            (*past)->f0_hz > c.f0_hz;
+      c.stressed = n.stressed;
       c.shape = climbing ? AccentCandidate::Shape::rise : AccentCandidate::Shape::peak;
 
       double lowest = semitones(c.f0_hz);
@@ -99,9 +118,15 @@ std::vector<PhraseProminence> propose_prominence(const PitchTrack& pitch,
       c.height = unit((semitones(c.f0_hz) - line(c.time_s) + 1) / 4);
       c.rise = unit((semitones(c.f0_hz) - lowest) / 3);
       c.loudness = unit(1 + (loudest_db(intensity, n.start_s, n.end_s) - loudest) / 12);
-      c.length = mean_length > 0 ? unit(0.5 + std::log2((n.end_s - n.start_s) / mean_length)) : 0;
-      c.score = (0.3 * c.height + 0.25 * c.rise + 0.2 * c.loudness + 0.25 * c.length) *
-                (n.stressed ? 1.0 : options.unstressed);
+      const double length = voiced_length(n);
+      c.length =
+          mean_length > 0 && length > 0 ? unit(0.5 + 0.5 * std::log2(length / mean_length)) : 0;
+      const double span = phrase.end_s - phrase.start_s;
+      c.position = span > 0 ? unit((c.time_s - phrase.start_s) / span) : 1;
+      c.score = (options.weights.height * c.height + options.weights.rise * c.rise +
+                 options.weights.loudness * c.loudness + options.weights.length * c.length) *
+                (n.stressed ? 1.0 : options.unstressed) *
+                (1 - options.nuclear + options.nuclear * c.position);
       result.accents.push_back(c);
     }
     if (result.accents.empty()) continue;

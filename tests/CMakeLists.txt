@@ -56,6 +56,9 @@ swh_add_test(prosody_tests LIBS swh_prosody swh_ingest swh_simulate nlohmann_jso
   prosody/pitch_test.cpp
   prosody/zero_phase_filter_test.cpp
 )
+swh_add_test(review_tests LIBS swh_review swh_align swh_ingest swh_simulate nlohmann_json::nlohmann_json SOURCES
+  review/session_proposals_test.cpp
+)
 swh_add_test(db_tests LIBS swh_db SQLite::SQLite3 SOURCES db/catalog_test.cpp db/sqlite_test.cpp)
 # Linked against swh_synth alone, so that its link-closure test sees what a game would load.
 swh_add_test(synth_tests LIBS swh_synth SOURCES

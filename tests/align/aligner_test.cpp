@@ -261,13 +261,12 @@ TEST(Aligner, UnknownWordsArePronouncedByEspeak) {
   EXPECT_EQ(aligner().pronunciation("hello"), "HH AH L OW");
 }
 
-TEST(Aligner, LexicalStressAsThePhraseIsSaid) {
-  // Function words lose their stress in a phrase; "waited" is stressed on its first vowel,
-  // "potato" on its second, "remember" on its second of three.
-  EXPECT_EQ(stressed_vowels({"you", "waited", "too", "long"}),
-            (std::vector<int>{-1, 0, 0, 0}));
-  EXPECT_EQ(stressed_vowels({"a", "potato"}), (std::vector<int>{-1, 1}));
-  EXPECT_EQ(stressed_vowels({"remember"}), (std::vector<int>{1}));
+TEST(Aligner, LexicalStressOfAWord) {
+  EXPECT_EQ(stressed_vowel("waited"), 0);
+  EXPECT_EQ(stressed_vowel("potato"), 1);
+  EXPECT_EQ(stressed_vowel("remember"), 1);
+  EXPECT_EQ(stressed_vowel("long"), 0) << "espeak-ng's O2 is a vowel";
+  EXPECT_EQ(stressed_vowel("understand"), 2);
   EXPECT_TRUE(is_cmu_vowel("EY1"));
   EXPECT_FALSE(is_cmu_vowel("T"));
 }

@@ -1,0 +1,97 @@
+// Proposals for analysts over a simulated kitchen session (two renditions of its script,
+// ingested and aligned as a capture day's takes are): how fast the proposer runs per second of
+// take, and how its pitch-accent, stroke and phase proposals meet the simulator's truth.
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <filesystem>
+
+#include "align/aligner.hpp"
+#include "align/session_alignment.hpp"
+#include "ingest/session.hpp"
+#include "ingest/take_ingest.hpp"
+#include "review/session_proposals.hpp"
+#include "review/truth_score.hpp"
+#include "simulate/session.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+void BM_ProposeSimulatedKitchenSession(benchmark::State& state) {
+  if (!fs::exists(swh::simulate::SimulateOptions{}.skeleton)) {
+    state.SkipWithError("assimp-testmodels is absent");
+    return;
+  }
+  // Made afresh each run: the simulator's truth changes with the simulator.
+  const fs::path root = fs::path(SWH_BENCH_DATA) / "propose-kitchen";
+  fs::remove_all(root);
+  swh::simulate::SimulateOptions o;
+  o.grammar = SWH_PROJECT_FIXTURES "/grammars/kitchen.grammar";
+  o.out = (root / "session").string();
+  o.renditions = 2;
+  o.seed = 5;
+  swh::simulate::simulate_session(o);
+  swh::ingest::Store store =
+      swh::ingest::Store::open((root / "store").string(), swh::ingest::Store::Mode::create);
+  swh::ingest::SessionSpec spec;
+  spec.name = "kitchen";
+  spec.grammar = o.grammar;
+  spec.renditions = o.renditions;
+  spec.seed = o.seed;
+  spec.mocap_origin = "00:00:00:00";
+  swh::ingest::create_session(store, spec);
+  double audio_s = 0;
+  for (const auto& entry : fs::directory_iterator(o.out)) {
+    if (!entry.is_directory()) continue;
+    swh::ingest::IngestRequest r;
+    r.session = "kitchen";
+    r.paths = {entry.path().string()};
+    const swh::ingest::IngestOutcome took = swh::ingest::ingest_take(store, r);
+    for (const swh::db::StreamRecord& s : store.catalog().streams(took.take_id)) {
+      if (s.kind == "audio") audio_s += s.duration_s;
+    }
+  }
+  swh::align::Aligner aligner;
+  swh::align::align_session(store, aligner, "kitchen", {});
+
+  swh::review::SessionProposeOptions again;
+  again.force = true;
+  std::vector<swh::review::TakeProposals> done;
+  for (auto _ : state) done = swh::review::propose_session(store, "kitchen", again);
+
+  swh::review::ProposalScore score;
+  swh::db::Catalog& catalog = store.catalog();
+  const swh::db::SessionRecord session = swh::ingest::require_session(store, "kitchen");
+  for (const swh::review::TakeProposals& t : done) {
+    const swh::db::TakeRecord take = swh::ingest::require_take(catalog, session, t.take);
+    score += swh::review::score_against_truth(
+        catalog.proposals(catalog.latest_proposal_run(take.id)->id),
+        o.out + "/S01_" + t.take + "/truth.json", t.take);
+  }
+  auto share = [](std::size_t met, std::size_t of) {
+    return of ? static_cast<double>(met) / static_cast<double>(of) : 0.0;
+  };
+  auto median_ms = [](std::vector<double> errors) {
+    if (errors.empty()) return 0.0;
+    std::nth_element(errors.begin(), errors.begin() + errors.size() / 2, errors.end());
+    return 1000 * errors[errors.size() / 2];
+  };
+  state.counters["takes"] = static_cast<double>(done.size());
+  state.counters["audio_s"] = audio_s;
+  state.counters["rtf"] = benchmark::Counter(
+      audio_s, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.counters["phrases"] = static_cast<double>(score.phrases);
+  state.counters["accents_50ms"] = share(score.accents_met, score.phrases);
+  state.counters["accent_median_ms"] = median_ms(score.accent_errors_s);
+  state.counters["gestures"] = static_cast<double>(score.gestures);
+  state.counters["strokes_50ms"] = share(score.strokes_met, score.gestures);
+  state.counters["phases_100ms"] = share(score.phase_boundaries_met, score.phase_boundaries);
+  for (const std::string& miss : score.misses) std::fprintf(stderr, "%s\n", miss.c_str());
+}
+BENCHMARK(BM_ProposeSimulatedKitchenSession)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(1);
+
+}  // namespace

@@ -1,0 +1,103 @@
+// A stored take's speech, alignment and motion, measured for its analysts.
+#include "review/take_analysis.hpp"
+
+#include "core/error.hpp"
+#include "ingest/bvh.hpp"
+#include "ingest/c3d.hpp"
+#include "ingest/point_tracks.hpp"
+#include "ingest/session.hpp"
+#include "ingest/take_stream.hpp"
+
+namespace swh::review {
+namespace {
+
+std::string stored_path(ingest::Store& store, const db::StreamRecord& stream) {
+  std::optional<db::ObjectRecord> object = store.catalog().find_object(stream.sha256);
+  if (!object) {
+    throw Error(Errc::not_found, "the catalog lists no stored object for " + stream.file_name,
+                ErrorPosition::of(store.root()), "run `swh store check`");
+  }
+  return store.absolute(object->path);
+}
+
+// The skeleton when there is one (what the synthesis will play), else the markers.
+const db::StreamRecord* motion_stream(const std::vector<db::StreamRecord>& streams) {
+  const db::StreamRecord* markers = nullptr;
+  for (const db::StreamRecord& s : streams) {
+    if (s.kind == "motion") return &s;
+    if (s.kind == "markers" && !markers) markers = &s;
+  }
+  return markers;
+}
+
+void measure_motion(ingest::Store& store, const db::StreamRecord& stream, TakeAnalysis& out) {
+  db::Catalog& catalog = store.catalog();
+  std::optional<db::SyncRecord> placed = catalog.sync(stream.id);
+  if (std::optional<db::OverrideRecord> set = catalog.latest_override(stream.id)) {
+    out.motion_offset_s = set->offset_s;
+    out.motion_drift = set->drift;
+  } else if (placed && !placed->flagged) {
+    out.motion_offset_s = placed->offset_s;
+    out.motion_drift = placed->drift;
+  } else {
+    out.notes.push_back(stream.file_name +
+                        (placed ? ": its sync is flagged; an operator must decide it first"
+                                : ": not synced to the take's audio"));
+    return;
+  }
+  const std::string path = stored_path(store, stream);
+  const PointTracks tracks = stream.kind == "markers"
+                                 ? ingest::point_tracks(ingest::read_c3d(path))
+                                 : ingest::point_tracks(ingest::read_bvh(path));
+  try {
+    out.effort = prosody::motion_effort(tracks);
+    out.motion = stream;
+    for (const std::string& note : out.effort->notes)
+      out.notes.push_back(stream.file_name + ": " + note);
+  } catch (const Error& e) {
+    if (e.code() != Errc::not_found) throw;
+    out.notes.push_back(stream.file_name + ": " + e.message());
+  }
+}
+
+}  // namespace
+
+TakeAnalysis analyse_take(ingest::Store& store, const db::TakeRecord& take) {
+  db::Catalog& catalog = store.catalog();
+  TakeAnalysis out;
+  out.take = take;
+  const std::vector<db::StreamRecord> streams = catalog.streams(take.id);
+  const db::StreamRecord* audio = ingest::reference_audio(catalog, streams);
+  if (!audio) {
+    ErrorPosition where;
+    where.source = take.name;
+    throw Error(Errc::not_found, "take " + take.name + " has no audio stream", where,
+                "ingest the take's recorder audio with `swh ingest`");
+  }
+  out.audio = *audio;
+  ingest::TakeStream sound =
+      ingest::read_take_stream(stored_path(store, *audio), audio->file_name, {});
+  out.speech = std::move(sound.sound);
+  out.sample_rate = sound.sound_rate;
+  out.pitch = prosody::track_pitch(out.speech, out.sample_rate);
+  out.intensity = prosody::track_intensity(out.speech, out.sample_rate);
+
+  out.alignment = catalog.latest_alignment(take.id);
+  if (out.alignment && out.alignment->stream_id == audio->id) {
+    out.words = catalog.aligned_words(out.alignment->id);
+    out.phones = catalog.aligned_phones(out.alignment->id);
+    out.phrases = catalog.aligned_phrases(out.alignment->id);
+  } else {
+    out.alignment.reset();
+    out.notes.push_back("not aligned: `swh align --session` first");
+  }
+
+  if (const db::StreamRecord* motion = motion_stream(streams)) {
+    measure_motion(store, *motion, out);
+  } else {
+    out.notes.push_back("no motion stream");
+  }
+  return out;
+}
+
+}  // namespace swh::review

@@ -1,0 +1,54 @@
+// Everything swh measures of one stored take for its analysts, on the take's clock (seconds
+// from the first sample of its audio recorder): the speech, its pitch and intensity, the
+// current alignment (words, phones, phrases), and the hands' effort from its motion (the
+// skeleton if there is one, else the markers), placed by the motion stream's sync.
+//
+//   TakeAnalysis a = analyse_take(store, take);
+//   a.pitch.frames[i].f0_hz;  a.effort->hands[0].energy[f];  a.motion_time(f)
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "db/catalog.hpp"
+#include "ingest/store.hpp"
+#include "prosody/effort.hpp"
+#include "prosody/intensity.hpp"
+#include "prosody/pitch.hpp"
+
+namespace swh::review {
+
+struct TakeAnalysis {
+  db::TakeRecord take;
+  db::StreamRecord audio;
+  std::vector<float> speech;  // mono, the recorder's first channel that is not LTC
+  int sample_rate = 0;
+  prosody::PitchTrack pitch;
+  prosody::IntensityTrack intensity;
+
+  std::optional<db::AlignmentRecord> alignment;  // none when the take is not aligned
+  std::vector<db::AlignedWordRecord> words;
+  std::vector<db::AlignedPhoneRecord> phones;
+  std::vector<db::AlignedPhraseRecord> phrases;
+
+  std::optional<db::StreamRecord> motion;  // the stream the effort was measured on
+  std::optional<prosody::Effort> effort;
+  double motion_offset_s = 0, motion_drift = 0;  // its placement on the take's clock
+
+  std::vector<std::string> notes;  // what could not be measured, and why
+
+  // A time on the motion's own clock (seconds from its first frame) on the take's clock.
+  double motion_time(double motion_s) const {
+    return motion_offset_s + motion_s / (1 + motion_drift);
+  }
+  double frame_time(std::size_t frame) const {
+    return motion_time(static_cast<double>(frame) / effort->rate_hz);
+  }
+};
+
+// Throws swh::Error: not_found when the catalog lists a stream whose object is missing,
+// format_error for damaged media, and as prosody's analyses do.
+TakeAnalysis analyse_take(ingest::Store& store, const db::TakeRecord& take);
+
+}  // namespace swh::review
