@@ -54,6 +54,7 @@ swh_add_test(prosody_tests LIBS swh_prosody swh_ingest swh_simulate nlohmann_jso
   prosody/effort_test.cpp
   prosody/intensity_test.cpp
   prosody/pitch_test.cpp
+  prosody/prominence_test.cpp
   prosody/zero_phase_filter_test.cpp
 )
 swh_add_test(review_tests LIBS swh_review swh_align swh_ingest swh_simulate nlohmann_json::nlohmann_json SOURCES
