@@ -1,8 +1,12 @@
-# What analysts review: the measurements of a stored take and the proposals made from them.
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
+
+# What analysts review: the measurements of a stored take, the proposals made from them, and
+# the take's picture.
 swh_add_library(swh_review SOURCES
   session_proposals.cpp
   take_analysis.cpp
+  take_plot.cpp
   truth_score.cpp
   PUBLIC_DEPS swh_core swh_db swh_ingest swh_prosody
-  PRIVATE_DEPS swh_align nlohmann_json::nlohmann_json
+  PRIVATE_DEPS swh_align nlohmann_json::nlohmann_json opencv_imgproc opencv_imgcodecs
 )

@@ -147,6 +147,35 @@ TEST_F(StoreCli, ErrorsHaveExitCodes) {
   EXPECT_NE(run_program({SWH_BINARY, "ingest", "--help"}).out.find("Examples:"), std::string::npos);
 }
 
+// The analyst's flow as programs: align, propose (again: nothing to do), plot.
+TEST_F(StoreCli, AlignProposePlot) {
+  create_session(path("store"));
+  ASSERT_EQ(swh({"ingest", take(1), "--session", "day1"}).exit_code, 0);
+  ASSERT_EQ(swh({"align", "--session", "day1"}).exit_code, 0);
+  ProgramResult proposed = swh({"propose", "--session", "day1", "--json"});
+  ASSERT_EQ(proposed.exit_code, 0) << proposed.err;
+  nlohmann::json first = nlohmann::json::parse(proposed.out)["takes"][0];
+  EXPECT_EQ(first["take"], "L001_T01");
+  EXPECT_EQ(first["proposed"], true);
+  EXPECT_EQ(first["accents"], first["phrases"]) << "a best accent for every phrase";
+  ProgramResult again = swh({"propose", "--session", "day1"});
+  EXPECT_NE(again.out.find("already proposed by this version"), std::string::npos) << again.out;
+
+  ProgramResult plot = swh({"plot", "--session", "day1", "--take", "L001_T01", "--out",
+                            path("take.png"), "--json"});
+  ASSERT_EQ(plot.exit_code, 0) << plot.err;
+  EXPECT_GT(nlohmann::json::parse(plot.out)["proposals"].get<int>(), 5);
+  EXPECT_GT(fs::file_size(path("take.png")), 10000u);
+  EXPECT_EQ(swh({"plot", "--session", "day1", "--take", "L009_T01"}).exit_code, 3);
+  EXPECT_EQ(swh({"plot", "--session", "day1", "--take", "L001_T01", "--from", "99"}).exit_code, 1);
+  EXPECT_EQ(swh({"propose", "--session", "nosuch"}).exit_code, 3);
+  for (const char* command : {"propose", "plot"}) {
+    ProgramResult help = run_program({SWH_BINARY, command, "--help"});
+    EXPECT_EQ(help.exit_code, 0) << command;
+    EXPECT_NE(help.out.find("Example"), std::string::npos) << command;
+  }
+}
+
 TEST_F(StoreCli, ATakeWithoutALineNumberIsHeard) {
   create_session(path("store"));
   fs::create_directories(path("take17"));

@@ -2,6 +2,7 @@
 // accents and gesture strokes against the simulator's truth, phases within 100 ms, runs kept
 // as history, and nothing an analyst decided touched when the session is proposed again.
 #include "review/session_proposals.hpp"
+#include "review/take_plot.hpp"
 #include "review/truth_score.hpp"
 
 #include <gtest/gtest.h>
@@ -130,6 +131,78 @@ TEST_F(SessionProposals, UnknownTakeIsNamed) {
   } catch (const Error& e) {
     EXPECT_EQ(e.code(), Errc::not_found);
     EXPECT_NE(std::string(e.what()).find("L009_T01"), std::string::npos);
+  }
+}
+
+// Real read speech (TIMIT sa1) with real motion capture (dart-doc's freeform C3D, the A.R.T.
+// hands file), each pair ingested as a take of a one-line script and placed by hand, as an
+// operator does for recorders without a common clock.
+class RealTakes : public swh::testing::TempFolderTest {};
+
+TEST_F(RealTakes, AreProposedAndPlotted) {
+  const std::string speech = SWH_SHARED_FIXTURES "/speech/timit-fvmh0/sa1.wav";
+  if (!fs::exists(speech)) GTEST_SKIP() << speech << " is absent: skipped";
+  std::vector<std::string> motions = {SWH_SHARED_FIXTURES "/c3d/ART-Human_hands_real_no6dof.c3d"};
+  if (fs::exists("/usr/share/doc/dart/data/c3d/nick_freeform_001.c3d")) {
+    motions.push_back("/usr/share/doc/dart/data/c3d/nick_freeform_001.c3d");
+  }
+  ingest::Store store = ingest::Store::open(path("store"), ingest::Store::Mode::create);
+  ingest::SessionSpec spec;
+  spec.name = "real";
+  spec.grammar = SWH_PROJECT_FIXTURES "/grammars/timit-sa1.grammar";
+  ingest::create_session(store, spec);
+  for (std::size_t m = 0; m < motions.size(); ++m) {
+    const fs::path take = path("take" + std::to_string(m));
+    fs::create_directories(take);
+    fs::copy_file(speech, take / "sa1.wav");
+    fs::copy_file(motions[m], take / fs::path(motions[m]).filename());
+    ingest::IngestRequest r;
+    r.session = "real";
+    r.paths = {take.string()};
+    r.line = 1;
+    r.take = static_cast<int>(m) + 1;
+    const ingest::IngestOutcome took = ingest::ingest_take(store, r);
+    EXPECT_TRUE(took.flagged) << "the markers have no clock in common with the audio";
+    ingest::override_sync(store, "real", took.take_name, "markers", 0, 0, "tester",
+                          "two recordings put together");
+  }
+  align::Aligner aligner;
+  align::align_session(store, aligner, "real", {});
+  const std::vector<TakeProposals> done = propose_session(store, "real", {});
+  ASSERT_EQ(done.size(), motions.size());
+  db::Catalog& catalog = store.catalog();
+  for (const TakeProposals& t : done) {
+    ASSERT_TRUE(t.proposed) << t.take;
+    EXPECT_EQ(t.phrases, 2u);
+    EXPECT_EQ(t.accents, 2u) << "a best candidate in each phrase";
+    EXPECT_GE(t.strokes, 2u) << t.take;
+    const db::TakeRecord take =
+        ingest::require_take(catalog, *catalog.find_session("real"), t.take);
+    const std::vector<db::ProposalRecord> proposals =
+        catalog.proposals(catalog.latest_proposal_run(take.id)->id);
+    const TakeAnalysis analysis = analyse_take(store, take);
+    ASSERT_TRUE(analysis.effort) << t.take;
+    for (const db::ProposalRecord& p : proposals) {
+      EXPECT_LE(p.time_s, p.end_s);
+      EXPECT_GE(p.score, 0);
+      EXPECT_LE(p.score, 1);
+      if (p.kind == "pitch_accent") {
+        const db::AlignedPhraseRecord& phrase =
+            analysis.phrases[static_cast<std::size_t>(p.phrase)];
+        EXPECT_GE(p.time_s, phrase.start_s) << p.label;
+        EXPECT_LE(p.time_s, phrase.end_s + 0.15) << p.label;
+      }
+    }
+    // The picture: a PNG as wide as asked, as tall as its panels.
+    PlotOptions plot;
+    plot.width = 1200;
+    const std::vector<std::uint8_t> png = take_plot_png(analysis, proposals, plot);
+    ASSERT_GT(png.size(), 24u);
+    EXPECT_EQ(std::string(png.begin() + 1, png.begin() + 4), "PNG");
+    const std::uint32_t width = (png[16] << 24) | (png[17] << 16) | (png[18] << 8) | png[19];
+    EXPECT_EQ(width, 1200u);
+    plot.from_s = 5;
+    EXPECT_THROW(take_plot_png(analysis, proposals, plot), Error) << "past the take's end";
   }
 }
 
