@@ -1,6 +1,7 @@
-// Proposals for analysts over a simulated kitchen session (two renditions of its script,
-// ingested and aligned as a capture day's takes are): how fast the proposer runs per second of
-// take, and how its pitch-accent, stroke and phase proposals meet the simulator's truth.
+// Proposals for analysts over simulated sessions (the kitchen grammar's script twice, the
+// tutor's four times, each with two seeds; ingested and aligned as a capture day's takes are):
+// how fast the proposer runs per second of take, and how its pitch-accent, stroke and phase
+// proposals meet the simulator's truth.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -18,24 +19,27 @@ namespace {
 
 namespace fs = std::filesystem;
 
-void BM_ProposeSimulatedKitchenSession(benchmark::State& state) {
+// state.range(0): 0 the kitchen grammar (two renditions), 1 the tutor (four); range(1): seed.
+void BM_ProposeSimulatedSession(benchmark::State& state) {
   if (!fs::exists(swh::simulate::SimulateOptions{}.skeleton)) {
     state.SkipWithError("assimp-testmodels is absent");
     return;
   }
   // Made afresh each run: the simulator's truth changes with the simulator.
-  const fs::path root = fs::path(SWH_BENCH_DATA) / "propose-kitchen";
+  const bool kitchen = state.range(0) == 0;
+  const fs::path root = fs::path(SWH_BENCH_DATA) / "propose-session";
   fs::remove_all(root);
   swh::simulate::SimulateOptions o;
-  o.grammar = SWH_PROJECT_FIXTURES "/grammars/kitchen.grammar";
+  o.grammar = kitchen ? SWH_PROJECT_FIXTURES "/grammars/kitchen.grammar"
+                      : SWH_PROJECT_FIXTURES "/grammars/tutor.grammar";
   o.out = (root / "session").string();
-  o.renditions = 2;
-  o.seed = 5;
+  o.renditions = kitchen ? 2 : 4;
+  o.seed = static_cast<std::uint64_t>(state.range(1));
   swh::simulate::simulate_session(o);
   swh::ingest::Store store =
       swh::ingest::Store::open((root / "store").string(), swh::ingest::Store::Mode::create);
   swh::ingest::SessionSpec spec;
-  spec.name = "kitchen";
+  spec.name = "simulated";
   spec.grammar = o.grammar;
   spec.renditions = o.renditions;
   spec.seed = o.seed;
@@ -45,7 +49,7 @@ void BM_ProposeSimulatedKitchenSession(benchmark::State& state) {
   for (const auto& entry : fs::directory_iterator(o.out)) {
     if (!entry.is_directory()) continue;
     swh::ingest::IngestRequest r;
-    r.session = "kitchen";
+    r.session = "simulated";
     r.paths = {entry.path().string()};
     const swh::ingest::IngestOutcome took = swh::ingest::ingest_take(store, r);
     for (const swh::db::StreamRecord& s : store.catalog().streams(took.take_id)) {
@@ -53,16 +57,16 @@ void BM_ProposeSimulatedKitchenSession(benchmark::State& state) {
     }
   }
   swh::align::Aligner aligner;
-  swh::align::align_session(store, aligner, "kitchen", {});
+  swh::align::align_session(store, aligner, "simulated", {});
 
   swh::review::SessionProposeOptions again;
   again.force = true;
   std::vector<swh::review::TakeProposals> done;
-  for (auto _ : state) done = swh::review::propose_session(store, "kitchen", again);
+  for (auto _ : state) done = swh::review::propose_session(store, "simulated", again);
 
   swh::review::ProposalScore score;
   swh::db::Catalog& catalog = store.catalog();
-  const swh::db::SessionRecord session = swh::ingest::require_session(store, "kitchen");
+  const swh::db::SessionRecord session = swh::ingest::require_session(store, "simulated");
   for (const swh::review::TakeProposals& t : done) {
     const swh::db::TakeRecord take = swh::ingest::require_take(catalog, session, t.take);
     score += swh::review::score_against_truth(
@@ -89,7 +93,12 @@ void BM_ProposeSimulatedKitchenSession(benchmark::State& state) {
   state.counters["phases_100ms"] = share(score.phase_boundaries_met, score.phase_boundaries);
   for (const std::string& miss : score.misses) std::fprintf(stderr, "%s\n", miss.c_str());
 }
-BENCHMARK(BM_ProposeSimulatedKitchenSession)
+BENCHMARK(BM_ProposeSimulatedSession)
+    ->ArgNames({"kitchen0_tutor1", "seed"})
+    ->Args({0, 5})
+    ->Args({0, 11})
+    ->Args({1, 3})
+    ->Args({1, 8})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->Iterations(1);

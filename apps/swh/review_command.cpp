@@ -79,7 +79,8 @@ void add_plot_command(CLI::App& app, GlobalOptions& options) {
   auto args = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand(
       "plot", "Draw a take for its analysts: sound, pitch, tiers, effort, proposals");
-  cmd->add_option("--session,-s", args->session, "the take's session")->required();
+  cmd->add_option("--session,-s", args->session,
+                  "the take's session (may be left out when the store has only one)");
   cmd->add_option("--take", args->take, "the take, e.g. L003_T02")->required();
   cmd->add_option("--out,-o", args->out, "the PNG to write (default: the take's name .png)");
   cmd->add_option("--from", args->plot.from_s, "start of the span shown, s")->capture_default_str();
@@ -89,11 +90,22 @@ void add_plot_command(CLI::App& app, GlobalOptions& options) {
   cmd->add_flag("--json", options.json, "print {take, file, proposals, notes}");
   cmd->footer(
       "Examples:\n  swh plot --session day1 --take L003_T02\n"
+      "  swh plot --take L001_T01                 # the store's only session\n"
       "  swh plot -s day1 --take L003_T02 --from 1.5 --to 4 -o detail.png\n"
       "Shows the latest proposals of the take (`swh propose`) with their states.");
   cmd->callback([args, &options] {
     ingest::Store store = open_store(args->store, ingest::Store::Mode::read_only);
     db::Catalog& catalog = store.catalog();
+    if (args->session.empty()) {
+      const std::vector<db::SessionRecord> sessions = catalog.sessions();
+      if (sessions.size() != 1) {
+        std::string names;
+        for (const db::SessionRecord& s : sessions) names += (names.empty() ? "" : ", ") + s.name;
+        throw CLI::ValidationError("--session", "the store has " + std::to_string(sessions.size()) +
+                                                    " sessions; name one (" + names + ")");
+      }
+      args->session = sessions.front().name;
+    }
     const db::TakeRecord take =
         ingest::require_take(catalog, ingest::require_session(store, args->session), args->take);
     const review::TakeAnalysis analysis = review::analyse_take(store, take);

@@ -161,12 +161,14 @@ TEST_F(StoreCli, AlignProposePlot) {
   ProgramResult again = swh({"propose", "--session", "day1"});
   EXPECT_NE(again.out.find("already proposed by this version"), std::string::npos) << again.out;
 
-  ProgramResult plot = swh({"plot", "--session", "day1", "--take", "L001_T01", "--out",
-                            path("take.png"), "--json"});
+  ProgramResult plot =
+      swh({"plot", "--session", "day1", "--take", "L001_T01", "--out", path("take.png"), "--json"});
   ASSERT_EQ(plot.exit_code, 0) << plot.err;
   EXPECT_GT(nlohmann::json::parse(plot.out)["proposals"].get<int>(), 5);
   EXPECT_GT(fs::file_size(path("take.png")), 10000u);
   EXPECT_EQ(swh({"plot", "--session", "day1", "--take", "L009_T01"}).exit_code, 3);
+  EXPECT_EQ(swh({"plot", "--take", "L001_T01", "--out", path("only.png")}).exit_code, 0)
+      << "the store's only session";
   EXPECT_EQ(swh({"plot", "--session", "day1", "--take", "L001_T01", "--from", "99"}).exit_code, 1);
   EXPECT_EQ(swh({"propose", "--session", "nosuch"}).exit_code, 3);
   for (const char* command : {"propose", "plot"}) {
