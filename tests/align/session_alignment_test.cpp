@@ -28,12 +28,7 @@ class SessionAlignment : public swh::testing::TempFolderTest {
   void SetUp() override {
     swh::testing::TempFolderTest::SetUp();
     if (!swh::testing::skeleton_available()) GTEST_SKIP() << "assimp-testmodels is absent: skipped";
-    store_.emplace(ingest::Store::open(path("store"), ingest::Store::Mode::create));
-    ingest::SessionSpec spec;
-    spec.name = "day1";
-    spec.grammar = kGrammar;
-    spec.mocap_origin = "00:00:00:00";
-    ingest::create_session(*store_, spec);
+    store_.emplace(swh::testing::tutor_store(path("store")));
     session_ = swh::testing::simulated_session();
   }
   std::string take(int line) const { return session_ + "/S01_L00" + std::to_string(line) + "_T01"; }

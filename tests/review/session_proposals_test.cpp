@@ -33,13 +33,7 @@ class SessionProposals : public swh::testing::TempFolderTest {
   void SetUp() override {
     swh::testing::TempFolderTest::SetUp();
     if (!swh::testing::skeleton_available()) GTEST_SKIP() << "assimp-testmodels is absent: skipped";
-    store_.emplace(ingest::Store::open(path("store"), ingest::Store::Mode::create));
-    ingest::SessionSpec spec;
-    spec.name = "day1";
-    spec.grammar = SWH_PROJECT_FIXTURES "/grammars/tutor.grammar";
-    spec.mocap_origin = "00:00:00:00";
-    spec.renditions = 2;
-    ingest::create_session(*store_, spec);
+    store_.emplace(swh::testing::tutor_store(path("store"), 2));
     session_ = swh::testing::simulated_session("25", 2);
     for (const auto& entry : fs::directory_iterator(session_)) {
       if (!entry.is_directory()) continue;
