@@ -1,6 +1,7 @@
 swh_add_library(swh_db SOURCES
   catalog.cpp
   catalog_alignment.cpp
+  catalog_annotations.cpp
   catalog_proposals.cpp
   sqlite.cpp
   PUBLIC_DEPS swh_core

@@ -216,6 +216,53 @@ CREATE TABLE proposal_decisions (
 );
 CREATE INDEX proposal_decisions_by_proposal ON proposal_decisions(proposal_id);
 )sql",
+    // 4: analysts' annotations (issue 9): items (a changed proposal, an added point, a
+    // phrase's gesture class, a note) and their changes with versions, appended only; the
+    // decisions of schema 3 become the changes of their proposals' items.
+    R"sql(
+CREATE TABLE annotation_items (
+  id INTEGER PRIMARY KEY,
+  take_id INTEGER NOT NULL REFERENCES takes(id),
+  proposal_id INTEGER UNIQUE REFERENCES proposals(id),
+  kind TEXT NOT NULL CHECK (kind IN ('pitch_accent', 'stroke', 'phase', 'transition',
+                                     'gesture_class', 'note')),
+  phrase INTEGER NOT NULL,
+  side TEXT NOT NULL CHECK (side IN ('', 'left', 'right')),
+  created_at TEXT NOT NULL
+);
+CREATE INDEX annotation_items_by_take ON annotation_items(take_id);
+CREATE TABLE annotation_changes (
+  id INTEGER PRIMARY KEY,
+  item_id INTEGER NOT NULL REFERENCES annotation_items(id),
+  version INTEGER NOT NULL CHECK (version > 0),
+  base_version INTEGER NOT NULL CHECK (base_version >= 0 AND base_version < version),
+  conflict INTEGER NOT NULL CHECK (conflict IN (0, 1)),
+  analyst TEXT NOT NULL CHECK (analyst <> ''),
+  action TEXT NOT NULL CHECK (action IN ('added', 'confirmed', 'moved', 'rejected',
+                                         'classified', 'noted')),
+  time_s REAL NOT NULL,
+  end_s REAL NOT NULL CHECK (end_s >= time_s),
+  label TEXT NOT NULL,
+  note TEXT NOT NULL,
+  source TEXT NOT NULL,
+  at TEXT NOT NULL,
+  UNIQUE (item_id, version)
+);
+INSERT INTO annotation_items (take_id, proposal_id, kind, phrase, side, created_at)
+  SELECT r.take_id, p.id, p.kind, p.phrase, p.side, min(d.decided_at)
+  FROM proposal_decisions AS d JOIN proposals AS p ON p.id = d.proposal_id
+  JOIN proposal_runs AS r ON r.id = p.run_id GROUP BY p.id;
+INSERT INTO annotation_changes (item_id, version, base_version, conflict, analyst, action,
+                                time_s, end_s, label, note, source, at)
+  SELECT i.id, (SELECT count(*) FROM proposal_decisions AS e WHERE e.proposal_id = d.proposal_id
+                AND e.id <= d.id),
+         (SELECT count(*) FROM proposal_decisions AS e WHERE e.proposal_id = d.proposal_id
+                AND e.id < d.id),
+         0, coalesce(nullif(d.analyst, ''), 'unknown'), d.action, d.time_s, d.end_s, '', d.note,
+         'catalog schema 3', d.decided_at
+  FROM proposal_decisions AS d JOIN annotation_items AS i ON i.proposal_id = d.proposal_id;
+DROP TABLE proposal_decisions;
+)sql",
 };
 constexpr int kMigrationCount = static_cast<int>(std::size(kMigrations));
 static_assert(kMigrationCount == kCatalogSchemaVersion);

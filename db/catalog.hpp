@@ -22,7 +22,7 @@
 namespace swh::db {
 
 // The version this build writes; older catalogs are migrated when opened for writing.
-inline constexpr int kCatalogSchemaVersion = 3;
+inline constexpr int kCatalogSchemaVersion = 4;
 
 struct SessionRecord {
   std::int64_t id = 0;
@@ -170,8 +170,8 @@ struct ProposalRunRecord {
   std::string created_at;
 };
 
-// A proposed point or span for analysts. Its state is derived from the decisions about it:
-// "proposed" until an analyst confirms, moves or rejects it.
+// A proposed point or span for analysts. Its state is derived from the analysts' changes to
+// the annotation item made of it: "proposed" until one confirms, moves or rejects it.
 struct ProposalRecord {
   std::int64_t id = 0;
   std::int64_t run_id = 0;
@@ -184,17 +184,49 @@ struct ProposalRecord {
   int rank = 0;                  // 1 = the best of its kind in its phrase
   int gesture = -1;              // the stroke and phases of one gesture share it
   std::string details;           // JSON: the parts of the score, landmark flags
-  std::string state = "proposed";  // derived: the latest decision, else "proposed"
+  std::string state = "proposed";  // derived: the latest change's action, else "proposed"
 };
 
-// An analyst's decision about a proposal, appended; the latest one is its state.
-struct DecisionRecord {
-  std::int64_t proposal_id = 0;
+// What analysts annotate: a proposal they changed, a point or span they added, a phrase's
+// gesture class, a note. Its history is a list of changes; its state is the latest change.
+struct AnnotationItemRecord {
+  std::int64_t id = 0;
+  std::int64_t take_id = 0;
+  std::int64_t proposal_id = 0;  // 0: added by an analyst
+  std::string kind;  // a proposal's kind, or "gesture_class", "note"
+  int phrase = -1;
+  std::string side;
+  std::string created_at;
+};
+
+// One change to an item, appended. `base_version` is the version the analyst changed (0: the
+// item as proposed or just added); when it is not the latest, the change conflicts with one
+// made meanwhile: both are kept and the item is listed until a change based on the latest
+// version resolves it.
+struct AnnotationChangeRecord {
+  std::int64_t id = 0;
+  std::int64_t item_id = 0;
+  int version = 0;       // this change makes the item's version
+  int base_version = 0;  // the version the analyst saw
+  bool conflict = false;
   std::string analyst;
-  std::string action;  // "confirmed", "moved", "rejected"
-  double time_s = 0, end_s = 0;  // where it now is ("moved"), else the proposal's
+  std::string action;  // "added", "confirmed", "moved", "rejected", "classified", "noted"
+  double time_s = 0, end_s = 0;  // where the item now is
+  std::string label;   // a class, a note's text, an added point's label
   std::string note;
-  std::string decided_at;
+  std::string source;  // where it came from: "textgrid FILE", "eaf FILE", "demo analyst (automatic)"
+  std::string at;
+};
+
+// An item as it stands: its latest change, or the proposal it was made from when none.
+struct AnnotationState {
+  AnnotationItemRecord item;
+  int version = 0;
+  std::string state;  // "proposed", or the latest change's action
+  double time_s = 0, end_s = 0;
+  std::string label;
+  std::string analyst;  // of the latest change
+  bool conflict = false;  // its latest change conflicts with one made meanwhile
 };
 
 class Catalog {
@@ -262,9 +294,19 @@ class Catalog {
                                 const std::vector<ProposalRecord>& proposals);
   std::optional<ProposalRunRecord> latest_proposal_run(std::int64_t take_id);
   std::vector<ProposalRecord> proposals(std::int64_t run_id);  // by kind, phrase, rank, time
-  void add_decision(const DecisionRecord& decision);
-  std::vector<DecisionRecord> decisions(std::int64_t proposal_id);  // oldest first
-  // How many of a take's proposals, in any run, an analyst has decided about.
+  // The item of a proposal, made on first use.
+  std::int64_t item_of_proposal(std::int64_t proposal_id);
+  std::int64_t add_item(const AnnotationItemRecord& item);
+  std::optional<AnnotationItemRecord> item(std::int64_t item_id);
+  // Appends a change to an item: its version is the next, and it conflicts when its base is not
+  // the latest version. Returns the change as stored.
+  AnnotationChangeRecord add_change(AnnotationChangeRecord change);
+  std::vector<AnnotationChangeRecord> changes(std::int64_t item_id);  // oldest first
+  std::optional<AnnotationState> annotation(std::int64_t item_id);
+  // Every item of a take as it stands: the latest run's proposals (as proposed when no analyst
+  // changed them) and the items analysts added, by kind, phrase and time.
+  std::vector<AnnotationState> annotations(std::int64_t take_id);
+  // How many of a take's proposals, in any run, analysts have changed.
   std::int64_t decided_proposals(std::int64_t take_id);
 
   void remember_source(const SourceRecord& source);

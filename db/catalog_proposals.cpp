@@ -1,4 +1,4 @@
-// The catalog's proposals for analysts and the decisions about them, appended as history.
+// The catalog's proposals for analysts, appended as runs.
 #include "db/catalog.hpp"
 
 namespace swh::db {
@@ -39,11 +39,12 @@ std::optional<ProposalRunRecord> Catalog::latest_proposal_run(std::int64_t take_
 }
 
 std::vector<ProposalRecord> Catalog::proposals(std::int64_t run_id) {
-  // The state is the latest decision's action, else "proposed".
+  // The state is the latest change's action, else "proposed".
   Statement query = db_.prepare(
       "SELECT p.id, p.run_id, p.kind, p.phrase, p.side, p.label, p.time_s, p.end_s, p.score, "
-      "p.rank, p.gesture, p.details, coalesce((SELECT d.action FROM proposal_decisions AS d "
-      "WHERE d.proposal_id = p.id ORDER BY d.id DESC LIMIT 1), 'proposed') "
+      "p.rank, p.gesture, p.details, coalesce((SELECT c.action FROM annotation_changes AS c "
+      "JOIN annotation_items AS i ON i.id = c.item_id WHERE i.proposal_id = p.id ORDER BY "
+      "c.version DESC LIMIT 1), 'proposed') "
       "FROM proposals AS p WHERE p.run_id = ? ORDER BY p.kind, p.phrase, p.rank, p.time_s");
   query.bind(1, run_id);
   std::vector<ProposalRecord> out;
@@ -65,38 +66,6 @@ std::vector<ProposalRecord> Catalog::proposals(std::int64_t run_id) {
     out.push_back(std::move(p));
   }
   return out;
-}
-
-void Catalog::add_decision(const DecisionRecord& d) {
-  Statement insert = db_.prepare(
-      "INSERT INTO proposal_decisions (proposal_id, analyst, action, time_s, end_s, note, "
-      "decided_at) VALUES (?,?,?,?,?,?,?)");
-  insert.bind(1, d.proposal_id).bind(2, d.analyst).bind(3, d.action).bind(4, d.time_s);
-  insert.bind(5, d.end_s).bind(6, d.note);
-  insert.bind(7, d.decided_at.empty() ? utc_now() : d.decided_at);
-  insert.run();
-}
-
-std::vector<DecisionRecord> Catalog::decisions(std::int64_t proposal_id) {
-  Statement query = db_.prepare(
-      "SELECT proposal_id, analyst, action, time_s, end_s, note, decided_at FROM "
-      "proposal_decisions WHERE proposal_id = ? ORDER BY id");
-  query.bind(1, proposal_id);
-  std::vector<DecisionRecord> out;
-  while (query.step()) {
-    out.push_back({query.column_int(0), query.column_text(1), query.column_text(2),
-                   query.column_double(3), query.column_double(4), query.column_text(5),
-                   query.column_text(6)});
-  }
-  return out;
-}
-
-std::int64_t Catalog::decided_proposals(std::int64_t take_id) {
-  Statement query = db_.prepare(
-      "SELECT count(DISTINCT d.proposal_id) FROM proposal_decisions AS d JOIN proposals AS p ON "
-      "p.id = d.proposal_id JOIN proposal_runs AS r ON r.id = p.run_id WHERE r.take_id = ?");
-  query.bind(1, take_id);
-  return query.step() ? query.column_int(0) : 0;
 }
 
 }  // namespace swh::db

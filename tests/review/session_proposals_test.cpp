@@ -99,8 +99,9 @@ TEST_F(SessionProposals, RunsAreHistoryAndAnalystsDecisionsStay) {
   db::Catalog& catalog = store_->catalog();
   const std::vector<db::ProposalRecord> before = current("L001_T01");
   ASSERT_FALSE(before.empty());
-  catalog.add_decision({before.front().id, "ana", "moved", before.front().time_s + 0.02,
-                        before.front().end_s + 0.02, "", ""});
+  catalog.add_change({0, catalog.item_of_proposal(before.front().id), 0, 0, false, "ana", "moved",
+                      before.front().time_s + 0.02, before.front().end_s + 0.02, "", "", "test",
+                      ""});
   SessionProposeOptions force;
   force.force = true;
   const std::vector<TakeProposals> again = propose_session(*store_, "day1", force);
