@@ -294,6 +294,7 @@ class Catalog {
                                 const std::vector<ProposalRecord>& proposals);
   std::optional<ProposalRunRecord> latest_proposal_run(std::int64_t take_id);
   std::vector<ProposalRecord> proposals(std::int64_t run_id);  // by kind, phrase, rank, time
+  std::optional<ProposalRecord> proposal(std::int64_t proposal_id);
   // The item of a proposal, made on first use.
   std::int64_t item_of_proposal(std::int64_t proposal_id);
   std::int64_t add_item(const AnnotationItemRecord& item);
@@ -303,6 +304,8 @@ class Catalog {
   AnnotationChangeRecord add_change(AnnotationChangeRecord change);
   std::vector<AnnotationChangeRecord> changes(std::int64_t item_id);  // oldest first
   std::optional<AnnotationState> annotation(std::int64_t item_id);
+  // An item as it stood at a version of its history (0: as proposed).
+  std::optional<AnnotationState> annotation_at(std::int64_t item_id, int version);
   // Every item of a take as it stands: the latest run's proposals (as proposed when no analyst
   // changed them) and the items analysts added, by kind, phrase and time.
   std::vector<AnnotationState> annotations(std::int64_t take_id);

@@ -145,6 +145,33 @@ std::optional<AnnotationState> Catalog::annotation(std::int64_t item_id) {
   return s;
 }
 
+std::optional<AnnotationState> Catalog::annotation_at(std::int64_t item_id, int version) {
+  std::optional<AnnotationState> s = annotation(item_id);
+  if (!s || version == s->version) return s;
+  if (version > s->version || version < 0) return std::nullopt;
+  s->version = version;
+  s->conflict = false;
+  if (version == 0) {
+    std::optional<ProposalRecord> p =
+        s->item.proposal_id ? proposal(s->item.proposal_id) : std::nullopt;
+    if (!p) return std::nullopt;  // an added item has no version 0
+    s->state = "proposed";
+    s->time_s = p->time_s;
+    s->end_s = p->end_s;
+    s->label = p->label;
+    s->analyst.clear();
+    return s;
+  }
+  const AnnotationChangeRecord c = changes(item_id)[static_cast<std::size_t>(version - 1)];
+  s->state = c.action;
+  s->time_s = c.time_s;
+  s->end_s = c.end_s;
+  if (!c.label.empty() || s->item.proposal_id == 0) s->label = c.label;
+  s->analyst = c.analyst;
+  s->conflict = c.conflict;
+  return s;
+}
+
 std::vector<AnnotationState> Catalog::annotations(std::int64_t take_id) {
   std::vector<AnnotationState> out;
   // The latest run's proposals, each as its item stands or as proposed.

@@ -38,6 +38,15 @@ std::optional<ProposalRunRecord> Catalog::latest_proposal_run(std::int64_t take_
                            query.column_text(6)};
 }
 
+std::optional<ProposalRecord> Catalog::proposal(std::int64_t proposal_id) {
+  Statement query = db_.prepare("SELECT run_id FROM proposals WHERE id = ?");
+  query.bind(1, proposal_id);
+  if (!query.step()) return std::nullopt;
+  for (ProposalRecord& p : proposals(query.column_int(0)))
+    if (p.id == proposal_id) return std::move(p);
+  return std::nullopt;
+}
+
 std::vector<ProposalRecord> Catalog::proposals(std::int64_t run_id) {
   // The state is the latest change's action, else "proposed".
   Statement query = db_.prepare(

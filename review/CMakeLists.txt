@@ -3,6 +3,8 @@ find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
 # What analysts review: the measurements of a stored take, the proposals made from them, and
 # the take's picture.
 swh_add_library(swh_review SOURCES
+  review_changes.cpp
+  review_textgrid.cpp
   session_proposals.cpp
   take_analysis.cpp
   take_plot.cpp

@@ -1,0 +1,215 @@
+// A take out to Praat and back: export, scripted edits as an analyst makes them in Praat, import
+// as changes, the state that results; a change made on an old export kept as a conflict; UTF-16
+// files; files of another take or edited beyond recognition refused.
+#include "review/review_textgrid.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <map>
+
+#include "align/aligner.hpp"
+#include "align/session_alignment.hpp"
+#include "align/textgrid.hpp"
+#include "core/error.hpp"
+#include "ingest/session.hpp"
+#include "ingest/take_ingest.hpp"
+#include "review/session_proposals.hpp"
+#include "support/simulated_session.hpp"
+#include "support/temp_folder.hpp"
+
+namespace swh::review {
+namespace {
+
+class ReviewTextGrid : public swh::testing::TempFolderTest {
+ protected:
+  void SetUp() override {
+    swh::testing::TempFolderTest::SetUp();
+    if (!swh::testing::skeleton_available()) GTEST_SKIP() << "assimp-testmodels is absent: skipped";
+    store_.emplace(swh::testing::tutor_store(path("store")));
+    const std::string session = swh::testing::simulated_session();
+    for (int line : {1, 2}) {
+      ingest::IngestRequest r;
+      r.session = "day1";
+      r.paths = {session + "/S01_L00" + std::to_string(line) + "_T01"};
+      ingest::ingest_take(*store_, r);
+    }
+    align::Aligner aligner;
+    align::align_session(*store_, aligner, "day1", {});
+    propose_session(*store_, "day1", {});
+  }
+  db::TakeRecord take(const std::string& name) {
+    return ingest::require_take(store_->catalog(), ingest::require_session(*store_, "day1"), name);
+  }
+  std::vector<db::AnnotationState> items(const db::TakeRecord& t) {
+    return store_->catalog().annotations(t.id);
+  }
+  std::optional<ingest::Store> store_;
+};
+
+align::TextGridTier& tier(align::TextGrid& grid, const char* name) {
+  for (align::TextGridTier& t : grid.tiers)
+    if (t.name == name) return t;
+  throw std::runtime_error(std::string("no tier ") + name);
+}
+
+std::string replace_first_word(const std::string& label, const std::string& word) {
+  return word + label.substr(label.find(' '));
+}
+
+std::map<std::string, int> count_actions(const std::vector<PlannedChange>& plan) {
+  std::map<std::string, int> out;
+  for (const PlannedChange& c : plan) ++out[c.action];
+  return out;
+}
+
+std::string utf16le(const std::string& ascii) {
+  std::string out = "\xFF\xFE";
+  for (char c : ascii) {
+    out += c;
+    out += '\0';
+  }
+  return out;
+}
+
+TEST_F(ReviewTextGrid, EditsInPraatBecomeChanges) {
+  const db::TakeRecord t = take("L001_T01");
+  const TakeAnalysis analysis = analyse_take(*store_, t);
+  const std::string exported = review_textgrid(analysis, items(t), "day1");
+  // Untouched, the file changes nothing.
+  EXPECT_TRUE(
+      textgrid_changes(store_->catalog(), analysis, "day1", exported, "a.TextGrid").empty());
+
+  align::TextGrid grid = align::parse_textgrid(exported, "a.TextGrid");
+  ASSERT_EQ(grid.tiers.size(), 7u);
+  EXPECT_EQ(tier(grid, kTierWords).intervals.size() >= analysis.words.size(), true);
+  std::vector<align::TextGridPoint>& accents = tier(grid, kTierAccents).points;
+  ASSERT_GE(accents.size(), 4u);
+  // The analyst confirms one accent, moves a second by 30 ms, deletes a third, adds one.
+  accents[0].mark = replace_first_word(accents[0].mark, "ok");
+  accents[1].time_s += 0.03;
+  const double deleted_at = accents[2].time_s;
+  accents.erase(accents.begin() + 2);
+  accents.push_back({analysis.phrases.back().end_s - 0.1, "an accent swh missed"});
+  std::sort(accents.begin(), accents.end(),
+            [](const auto& a, const auto& b) { return a.time_s < b.time_s; });
+  // Rejects the first stroke, classifies two phrases.
+  std::vector<align::TextGridPoint>& strokes = tier(grid, kTierStrokes).points;
+  ASSERT_FALSE(strokes.empty());
+  strokes[0].mark = replace_first_word(strokes[0].mark, "x");
+  std::vector<align::TextGridInterval>& classes = tier(grid, kTierGestureClass).intervals;
+  int classified = 0;
+  for (align::TextGridInterval& i : classes) {
+    // Each phrase's own interval; the gaps between them are empty intervals.
+    const bool a_phrase =
+        std::any_of(analysis.phrases.begin(), analysis.phrases.end(),
+                    [&](const auto& p) { return std::abs(p.start_s - i.start_s) < 1e-6; });
+    if (!a_phrase) continue;
+    i.text = classified++ == 0 ? "d" : "expressive";
+    if (classified == 2) break;
+  }
+  const std::string edited = align::textgrid_text(grid);
+
+  const std::vector<PlannedChange> plan =
+      textgrid_changes(store_->catalog(), analysis, "day1", edited, "a.TextGrid");
+  const std::map<std::string, int> actions = count_actions(plan);
+  EXPECT_EQ(actions,
+            (std::map<std::string, int>{
+                {"added", 1}, {"classified", 2}, {"confirmed", 1}, {"moved", 1}, {"rejected", 2}}));
+  for (const PlannedChange& c : plan) EXPECT_FALSE(describe(c).empty());
+  // Praat saves a file with a non-ASCII label as UTF-16: the same changes.
+  EXPECT_EQ(
+      textgrid_changes(store_->catalog(), analysis, "day1", utf16le(edited), "a.TextGrid").size(),
+      plan.size());
+
+  const AppliedChanges done =
+      apply_changes(store_->catalog(), t, plan, "ana", "textgrid a.TextGrid");
+  EXPECT_EQ(done.changes, plan.size());
+  EXPECT_EQ(done.conflicts, 0u);
+  std::map<std::string, int> states;
+  bool deleted_rejected = false;
+  for (const db::AnnotationState& s : items(t)) {
+    ++states[s.item.kind + " " + s.state];
+    if (s.item.kind == "pitch_accent" && s.state == "rejected" &&
+        std::abs(s.time_s - deleted_at) < 1e-6)
+      deleted_rejected = true;
+    if (s.state != "proposed") {
+      EXPECT_EQ(s.analyst, "ana");
+    }
+  }
+  EXPECT_EQ(states["pitch_accent confirmed"], 1);
+  EXPECT_EQ(states["pitch_accent moved"], 1);
+  EXPECT_EQ(states["pitch_accent added"], 1);
+  EXPECT_EQ(states["stroke rejected"], 1);
+  EXPECT_EQ(states["gesture_class classified"], 2);
+  EXPECT_TRUE(deleted_rejected) << "a deleted point is a rejection";
+  // Exported again, the file shows the new state and changes nothing.
+  const std::string again = review_textgrid(analysis, items(t), "day1");
+  EXPECT_NE(again.find("expressive #i"), std::string::npos);
+  EXPECT_TRUE(textgrid_changes(store_->catalog(), analysis, "day1", again, "b.TextGrid").empty());
+
+  // A second analyst edits the first export, unaware: the change is kept as a conflict.
+  align::TextGrid stale = align::parse_textgrid(exported, "old.TextGrid");
+  tier(stale, kTierAccents).points[0].time_s += 0.05;  // the point ana confirmed
+  const std::vector<PlannedChange> late = textgrid_changes(
+      store_->catalog(), analysis, "day1", align::textgrid_text(stale), "old.TextGrid");
+  ASSERT_EQ(late.size(), 1u);
+  EXPECT_EQ(apply_changes(store_->catalog(), t, late, "ben", "textgrid old.TextGrid").conflicts,
+            1u);
+  std::size_t conflicts = 0;
+  for (const db::AnnotationState& s : items(t)) conflicts += s.conflict;
+  EXPECT_EQ(conflicts, 1u);
+}
+
+TEST_F(ReviewTextGrid, FilesOfAnotherTakeOrBeyondRecognitionAreRefused) {
+  const db::TakeRecord one = take("L001_T01"), two = take("L002_T01");
+  const TakeAnalysis first = analyse_take(*store_, one), second = analyse_take(*store_, two);
+  const std::string of_two = review_textgrid(second, items(two), "day1");
+  try {
+    textgrid_changes(store_->catalog(), first, "day1", of_two, "two.TextGrid");
+    FAIL() << "a file of L002_T01 imported into L001_T01";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), Errc::conflict);
+    EXPECT_NE(std::string(e.what()).find("of take L002_T01"), std::string::npos) << e.what();
+  }
+  align::TextGrid grid =
+      align::parse_textgrid(review_textgrid(first, items(one), "day1"), "a.TextGrid");
+  for (align::TextGridInterval& i : tier(grid, kTierWords).intervals)
+    if (!i.text.empty()) {
+      i.text = "banana";
+      break;
+    }
+  try {
+    textgrid_changes(store_->catalog(), first, "day1", align::textgrid_text(grid), "a.TextGrid");
+    FAIL() << "a file whose words were rewritten";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), Errc::conflict);
+    EXPECT_NE(std::string(e.what()).find("\"banana\""), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(textgrid_changes(store_->catalog(), first, "day1", "not a TextGrid", "x.TextGrid"),
+               Error);
+  const std::string plain =
+      "File type = \"ooTextFile\"\nObject class = \"TextGrid\"\n\nxmin = 0\nxmax = 1\ntiers? "
+      "<absent>\n";
+  EXPECT_THROW(textgrid_changes(store_->catalog(), first, "day1", plain, "y.TextGrid"), Error);
+}
+
+TEST(ReviewWords, StatesAndClassesAsAnalystsTypeThem) {
+  EXPECT_EQ(state_of_word("OK"), "confirmed");
+  EXPECT_EQ(state_of_word("x"), "rejected");
+  EXPECT_EQ(state_of_word("proposed"), "proposed");
+  EXPECT_EQ(state_of_word("maybe"), "");
+  EXPECT_EQ(gesture_class_of("D"), "descriptive");
+  EXPECT_EQ(gesture_class_of("expressive #i3.1"), "expressive");
+  EXPECT_EQ(gesture_class_of("beat"), "");
+  ItemKey key;
+  EXPECT_TRUE(parse_item_key("proposed 0.74 long #p12.3", key));
+  EXPECT_TRUE(key.proposal);
+  EXPECT_EQ(key.id, 12);
+  EXPECT_EQ(key.version, 3);
+  EXPECT_FALSE(parse_item_key("proposed #p12", key));
+  EXPECT_FALSE(parse_item_key("#p12.3 trailing", key));
+}
+
+}  // namespace
+}  // namespace swh::review
