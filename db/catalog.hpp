@@ -227,6 +227,8 @@ struct AnnotationState {
   std::string label;
   std::string analyst;  // of the latest change
   bool conflict = false;  // its latest change conflicts with one made meanwhile
+  double score = 0;       // of the proposal it was made from
+  int rank = 0;
 };
 
 class Catalog {

@@ -121,12 +121,15 @@ std::optional<AnnotationState> Catalog::annotation(std::int64_t item_id) {
   s.item = *found;
   s.state = "proposed";
   if (found->proposal_id != 0) {
-    Statement p = db_.prepare("SELECT time_s, end_s, label FROM proposals WHERE id = ?");
+    Statement p =
+        db_.prepare("SELECT time_s, end_s, label, score, rank FROM proposals WHERE id = ?");
     p.bind(1, found->proposal_id);
     if (p.step()) {
       s.time_s = p.column_double(0);
       s.end_s = p.column_double(1);
       s.label = p.column_text(2);
+      s.score = p.column_double(3);
+      s.rank = static_cast<int>(p.column_int(4));
     }
   }
   Statement latest =
@@ -189,6 +192,8 @@ std::vector<AnnotationState> Catalog::annotations(std::int64_t take_id) {
       s.time_s = p.time_s;
       s.end_s = p.end_s;
       s.label = p.label;
+      s.score = p.score;
+      s.rank = p.rank;
       out.push_back(std::move(s));
     }
   }

@@ -4,6 +4,7 @@ find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
 # the take's picture.
 swh_add_library(swh_review SOURCES
   review_changes.cpp
+  review_status.cpp
   review_textgrid.cpp
   session_proposals.cpp
   take_analysis.cpp

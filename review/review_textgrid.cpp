@@ -148,7 +148,6 @@ std::string review_textgrid(const TakeAnalysis& a, const std::vector<db::Annotat
   grid.tiers.push_back(words);
   grid.tiers.push_back(phones);
 
-  std::map<std::int64_t, double> scores;  // of the proposals, for the labels
   align::TextGridTier accents{kTierAccents, true, {}, {}}, strokes{kTierStrokes, true, {}, {}};
   align::TextGridTier classes{kTierGestureClass, false, {}, {}};
   std::map<int, const db::AnnotationState*> class_of_phrase;
@@ -158,9 +157,11 @@ std::string review_textgrid(const TakeAnalysis& a, const std::vector<db::Annotat
       continue;
     }
     if (s.item.kind != "pitch_accent" && s.item.kind != "stroke") continue;
+    // "proposed 0.74 r1 long #p3.0": state, score and rank (of a proposal), word or side, key.
     std::string label = s.state;
-    if (s.item.proposal_id != 0 && !s.label.empty()) label += " " + s.label;
-    if (s.item.kind == "stroke") label = s.state + " " + s.item.side;
+    if (s.item.proposal_id != 0) label += " " + score_text(s.score) + " r" + std::to_string(s.rank);
+    label += " " + (s.item.kind == "stroke" ? s.item.side : s.label);
+    while (label.back() == ' ') label.pop_back();
     label += " #" + item_key(s);
     (s.item.kind == "pitch_accent" ? accents : strokes).points.push_back({s.time_s, label});
   }

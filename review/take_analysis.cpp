@@ -52,6 +52,7 @@ void measure_motion(ingest::Store& store, const db::StreamRecord& stream, TakeAn
   try {
     out.effort = prosody::motion_effort(tracks);
     out.motion = stream;
+    out.motion_path = path;
     for (const std::string& note : out.effort->notes)
       out.notes.push_back(stream.file_name + ": " + note);
   } catch (const Error& e) {
@@ -75,8 +76,8 @@ TakeAnalysis analyse_take(ingest::Store& store, const db::TakeRecord& take) {
                 "ingest the take's recorder audio with `swh ingest`");
   }
   out.audio = *audio;
-  ingest::TakeStream sound =
-      ingest::read_take_stream(stored_path(store, *audio), audio->file_name, {});
+  out.audio_path = stored_path(store, *audio);
+  ingest::TakeStream sound = ingest::read_take_stream(out.audio_path, audio->file_name, {});
   out.speech = std::move(sound.sound);
   out.sample_rate = sound.sound_rate;
   out.pitch = prosody::track_pitch(out.speech, out.sample_rate);

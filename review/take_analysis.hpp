@@ -22,6 +22,7 @@ namespace swh::review {
 struct TakeAnalysis {
   db::TakeRecord take;
   db::StreamRecord audio;
+  std::string audio_path;     // the stored object, read-only
   std::vector<float> speech;  // mono, the recorder's first channel that is not LTC
   int sample_rate = 0;
   prosody::PitchTrack pitch;
@@ -33,6 +34,7 @@ struct TakeAnalysis {
   std::vector<db::AlignedPhraseRecord> phrases;
 
   std::optional<db::StreamRecord> motion;  // the stream the effort was measured on
+  std::string motion_path;                 // its stored object
   std::optional<prosody::Effort> effort;
   double motion_offset_s = 0, motion_drift = 0;  // its placement on the take's clock
 

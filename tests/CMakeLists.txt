@@ -84,7 +84,7 @@ target_compile_definitions(cli_tests PRIVATE SWH_BINARY="$<TARGET_FILE:swh>")
 add_dependencies(cli_tests swh)
 
 # The store's commands, the daemon and crash safety, driven as programs.
-swh_add_test(store_cli_tests LIBS nlohmann_json::nlohmann_json SOURCES apps/store_cli_test.cpp)
+swh_add_test(store_cli_tests LIBS swh_core nlohmann_json::nlohmann_json SOURCES apps/store_cli_test.cpp)
 target_compile_definitions(store_cli_tests PRIVATE SWH_BINARY="$<TARGET_FILE:swh>" SWH_INGESTD="$<TARGET_FILE:swh-ingestd>")
 add_dependencies(store_cli_tests swh swh-ingestd)
 

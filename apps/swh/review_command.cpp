@@ -1,14 +1,18 @@
 // swh propose: proposals for a session's analysts (review/session_proposals.hpp); swh plot: the
 // picture of one take they would rather look at than read (review/take_plot.hpp).
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 #include <string>
 
 #include <nlohmann/json.hpp>
 
 #include "apps/swh/cli.hpp"
+#include "core/file.hpp"
 #include "ingest/session.hpp"
 #include "ingest/take_ingest.hpp"
+#include "review/review_status.hpp"
+#include "review/review_textgrid.hpp"
 #include "review/session_proposals.hpp"
 #include "review/take_plot.hpp"
 
@@ -127,11 +131,171 @@ void add_plot_command(CLI::App& app, GlobalOptions& options) {
   });
 }
 
+struct ReviewTakeArgs {
+  std::string session, take, store;
+};
+
+void add_take_options(CLI::App* cmd, ReviewTakeArgs& args) {
+  cmd->add_option("--session,-s", args.session, "the session")->required();
+  cmd->add_option("--take", args.take, "the take, e.g. L003_T02")->required();
+  add_store_option(cmd, args.store);
+}
+
+void add_review_export(CLI::App* review, GlobalOptions& options) {
+  struct Args : ReviewTakeArgs {
+    std::string out = ".";
+  };
+  auto args = std::make_shared<Args>();
+  CLI::App* cmd = review->add_subcommand("export", "Write a take for review in Praat");
+  add_take_options(cmd, *args);
+  cmd->add_option("--out,-o", args->out, "the folder to write into")->capture_default_str();
+  cmd->add_flag("--json", options.json, "print {take, textgrid, audio, items}");
+  cmd->footer(
+      "Example:\n  swh review export -s day1 --take L001_T01 --out ~/review\n"
+      "Writes L001_T01.TextGrid and the take's recorder audio L001_T01.wav beside it: open\n"
+      "both in Praat (Read from file, select both, View & Edit). Move points, begin a label\n"
+      "with ok or x, delete or add points, type d or e in a phrase's gesture class; then\n"
+      "`swh review import`. Leave the \"swh\" tier as it is.");
+  cmd->callback([args, &options] {
+    ingest::Store store = open_store(args->store, ingest::Store::Mode::read_only);
+    db::Catalog& catalog = store.catalog();
+    const db::TakeRecord take =
+        ingest::require_take(catalog, ingest::require_session(store, args->session), args->take);
+    const review::TakeAnalysis analysis = review::analyse_take(store, take);
+    const std::vector<db::AnnotationState> items = catalog.annotations(take.id);
+    std::filesystem::create_directories(args->out);
+    const std::string grid =
+        (std::filesystem::path(args->out) / (take.name + ".TextGrid")).string();
+    const std::string audio = (std::filesystem::path(args->out) / (take.name + ".wav")).string();
+    write_file(grid, review::review_textgrid(analysis, items, args->session));
+    std::filesystem::copy_file(analysis.audio_path, audio,
+                               std::filesystem::copy_options::overwrite_existing);
+    std::filesystem::permissions(audio, std::filesystem::perms::owner_write,
+                                 std::filesystem::perm_options::add);
+    if (options.json) {
+      print_json(
+          {{"take", take.name}, {"textgrid", grid}, {"audio", audio}, {"items", items.size()}});
+    } else {
+      std::printf("%s: %s (%zu items), %s\n", take.name.c_str(), grid.c_str(), items.size(),
+                  audio.c_str());
+    }
+  });
+}
+
+void add_review_import(CLI::App* review, GlobalOptions& options) {
+  struct Args : ReviewTakeArgs {
+    std::string file, analyst;
+    bool dry_run = false;
+  };
+  auto args = std::make_shared<Args>();
+  CLI::App* cmd =
+      review->add_subcommand("import", "Read an edited TextGrid back as an analyst's changes");
+  cmd->add_option("file", args->file, "the edited TextGrid")->required();
+  add_take_options(cmd, *args);
+  cmd->add_option("--analyst,-a", args->analyst, "who made the edits")->required();
+  cmd->add_flag("--dry-run,-n", args->dry_run, "print the changes, store nothing");
+  cmd->add_flag("--json", options.json, "print {take, changes[...], stored, conflicts}");
+  cmd->footer(
+      "Examples:\n  swh review import L001_T01.TextGrid -s day1 --take L001_T01 -a ana --dry-run\n"
+      "  swh review import L001_T01.TextGrid -s day1 --take L001_T01 -a ana\n"
+      "Every change is appended with the analyst and the time; nothing is overwritten. A change\n"
+      "to an item someone changed since the export is kept and listed as a conflict (exit 5).\n"
+      "A file of another take, an older alignment, or edited beyond recognition is refused (5).");
+  cmd->callback([args, &options] {
+    ingest::Store store = open_store(args->store, args->dry_run ? ingest::Store::Mode::read_only
+                                                                : ingest::Store::Mode::read_write);
+    db::Catalog& catalog = store.catalog();
+    const db::TakeRecord take =
+        ingest::require_take(catalog, ingest::require_session(store, args->session), args->take);
+    const review::TakeAnalysis analysis = review::analyse_take(store, take);
+    const std::vector<review::PlannedChange> plan = review::textgrid_changes(
+        catalog, analysis, args->session, read_file(args->file), args->file);
+    review::AppliedChanges done;
+    if (!args->dry_run && !plan.empty()) {
+      done = review::apply_changes(catalog, take, plan, args->analyst, "textgrid " + args->file);
+      if (done.conflicts) options.exit_code = exit_code_for(Errc::conflict);
+    }
+    if (options.json) {
+      nlohmann::json changes = nlohmann::json::array();
+      for (const review::PlannedChange& c : plan) changes.push_back(review::describe(c));
+      print_json({{"take", take.name},
+                  {"changes", changes},
+                  {"stored", !args->dry_run},
+                  {"conflicts", done.conflicts}});
+      return;
+    }
+    for (const review::PlannedChange& c : plan) std::printf("%s\n", review::describe(c).c_str());
+    if (args->dry_run) {
+      std::printf("%zu changes; nothing stored (--dry-run)\n", plan.size());
+    } else {
+      std::printf("%zu changes stored for %s by %s%s\n", done.changes, take.name.c_str(),
+                  args->analyst.c_str(),
+                  done.conflicts ? (", " + std::to_string(done.conflicts) +
+                                    " in conflict with changes made since the export")
+                                       .c_str()
+                                 : "");
+    }
+  });
+}
+
+void add_review_status(CLI::App* review, GlobalOptions& options) {
+  struct Args {
+    std::string session, store;
+  };
+  auto args = std::make_shared<Args>();
+  CLI::App* cmd = review->add_subcommand("status", "How far a session's review has come");
+  cmd->add_option("--session,-s", args->session, "the session")->required();
+  add_store_option(cmd, args->store);
+  cmd->add_flag("--json", options.json, "print {takes[...], analysts{}}");
+  cmd->footer("Example:\n  swh review status -s day1");
+  cmd->callback([args, &options] {
+    ingest::Store store = open_store(args->store, ingest::Store::Mode::read_only);
+    const review::SessionReview r = review::review_status(store, args->session);
+    if (options.json) {
+      nlohmann::json takes = nlohmann::json::array();
+      for (const review::TakeReview& t : r.takes) {
+        takes.push_back({{"take", t.take},
+                         {"proposed", t.proposed},
+                         {"phrases", t.phrases},
+                         {"phrases_with_accent", t.phrases_with_accent},
+                         {"phrases_classified", t.phrases_classified},
+                         {"proposals", t.proposals},
+                         {"decided", t.decided},
+                         {"conflicts", t.conflicts},
+                         {"done", t.done()}});
+      }
+      print_json({{"session", args->session}, {"takes", takes}, {"analysts", r.analysts}});
+      return;
+    }
+    std::size_t done = 0;
+    for (const review::TakeReview& t : r.takes) {
+      done += t.done();
+      if (!t.proposed) {
+        std::printf("%s  not proposed yet (swh propose)\n", t.take.c_str());
+        continue;
+      }
+      std::printf("%s  accents %zu/%zu phrases  classes %zu/%zu  decided %zu/%zu proposals%s\n",
+                  t.take.c_str(), t.phrases_with_accent, t.phrases, t.phrases_classified, t.phrases,
+                  t.decided, t.proposals, t.done() ? "  DONE" : "");
+      for (const std::string& c : t.conflicts) std::printf("    CONFLICT %s\n", c.c_str());
+    }
+    std::printf("%zu of %zu takes reviewed\n", done, r.takes.size());
+    for (const auto& [analyst, changes] : r.analysts)
+      std::printf("  %s: %zu changes\n", analyst.c_str(), changes);
+  });
+}
+
 }  // namespace
 
 void add_review_commands(CLI::App& app, GlobalOptions& options) {
   add_propose_command(app, options);
   add_plot_command(app, options);
+  CLI::App* review =
+      app.add_subcommand("review", "Analysts' review: export a take, import the edits, status");
+  review->require_subcommand(1);
+  add_review_export(review, options);
+  add_review_import(review, options);
+  add_review_status(review, options);
 }
 
 }  // namespace swh::cli

@@ -11,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/file.hpp"
 #include "support/run_program.hpp"
 #include "support/temp_folder.hpp"
 
@@ -171,7 +172,37 @@ TEST_F(StoreCli, AlignProposePlot) {
       << "the store's only session";
   EXPECT_EQ(swh({"plot", "--session", "day1", "--take", "L001_T01", "--from", "99"}).exit_code, 1);
   EXPECT_EQ(swh({"propose", "--session", "nosuch"}).exit_code, 3);
-  for (const char* command : {"propose", "plot"}) {
+
+  // Review in Praat: export, an edit (the first accent confirmed), a dry run, the import.
+  ProgramResult exported = swh(
+      {"review", "export", "-s", "day1", "--take", "L001_T01", "--out", path("review"), "--json"});
+  ASSERT_EQ(exported.exit_code, 0) << exported.err;
+  const std::string grid = nlohmann::json::parse(exported.out)["textgrid"];
+  EXPECT_TRUE(fs::exists(path("review/L001_T01.wav")));
+  std::string text = swh::read_file(grid);
+  const std::size_t label = text.find("\"proposed 0.");
+  ASSERT_NE(label, std::string::npos);
+  text.replace(label + 1, 8, "ok");
+  swh::write_file(grid, text);
+  ProgramResult dry =
+      swh({"review", "import", grid, "-s", "day1", "--take", "L001_T01", "-a", "ana", "--dry-run"});
+  EXPECT_EQ(dry.exit_code, 0) << dry.err;
+  EXPECT_NE(dry.out.find("confirmed pitch accent"), std::string::npos) << dry.out;
+  EXPECT_NE(dry.out.find("nothing stored"), std::string::npos) << dry.out;
+  EXPECT_EQ(nlohmann::json::parse(
+                swh({"review", "status", "-s", "day1", "--json"}).out)["takes"][0]["decided"],
+            0);
+  ASSERT_EQ(
+      swh({"review", "import", grid, "-s", "day1", "--take", "L001_T01", "-a", "ana"}).exit_code,
+      0);
+  nlohmann::json review =
+      nlohmann::json::parse(swh({"review", "status", "-s", "day1", "--json"}).out);
+  EXPECT_EQ(review["takes"][0]["decided"], 1);
+  EXPECT_EQ(review["analysts"]["ana"], 1);
+  ProgramResult wrong =
+      swh({"review", "import", grid, "-s", "day1", "--take", "L002_T01", "-a", "ana"});
+  EXPECT_NE(wrong.exit_code, 0) << "a file of L001_T01 into another take";
+  for (const char* command : {"propose", "plot", "review"}) {
     ProgramResult help = run_program({SWH_BINARY, command, "--help"});
     EXPECT_EQ(help.exit_code, 0) << command;
     EXPECT_NE(help.out.find("Example"), std::string::npos) << command;

@@ -1,0 +1,51 @@
+// A session's review, take by take and analyst by analyst.
+#include "review/review_status.hpp"
+
+#include <set>
+
+#include "ingest/session.hpp"
+#include "review/review_changes.hpp"
+
+namespace swh::review {
+
+SessionReview review_status(ingest::Store& store, const std::string& session_name) {
+  db::Catalog& catalog = store.catalog();
+  const db::SessionRecord session = ingest::require_session(store, session_name);
+  SessionReview out;
+  for (const db::TakeRecord& take : catalog.latest_takes(session.id)) {
+    TakeReview& r = out.takes.emplace_back();
+    r.take = take.name;
+    const std::optional<db::ProposalRunRecord> run = catalog.latest_proposal_run(take.id);
+    r.proposed = run.has_value();
+    if (!run) continue;
+    r.phrases = catalog.aligned_phrases(run->alignment_id).size();
+    std::set<int> accented, classified;
+    for (const db::AnnotationState& s : catalog.annotations(take.id)) {
+      const bool decided = s.state != "proposed";
+      if (s.item.kind == "pitch_accent" || s.item.kind == "stroke") {
+        r.proposals += s.item.proposal_id != 0;
+        r.decided += s.item.proposal_id != 0 && decided;
+      }
+      if (s.item.kind == "pitch_accent" &&
+          (s.state == "confirmed" || s.state == "moved" || s.state == "added")) {
+        accented.insert(s.item.phrase);
+      }
+      if (s.item.kind == "gesture_class" && !s.label.empty()) classified.insert(s.item.phrase);
+      if (s.conflict) {
+        r.conflicts.push_back("#" + item_key(s) + " (" + s.item.kind + ", phrase " +
+                              std::to_string(s.item.phrase) + "): " + s.state + " by " + s.analyst +
+                              " on an older version");
+      }
+      if (s.item.id == 0) continue;
+      for (const db::AnnotationChangeRecord& c : catalog.changes(s.item.id))
+        ++out.analysts[c.analyst];
+    }
+    accented.erase(-1);
+    classified.erase(-1);
+    r.phrases_with_accent = accented.size();
+    r.phrases_classified = classified.size();
+  }
+  return out;
+}
+
+}  // namespace swh::review
