@@ -10,10 +10,12 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "db/catalog.hpp"
+#include "review/take_analysis.hpp"
 
 namespace swh::review {
 
@@ -42,6 +44,55 @@ struct AppliedChanges {
 AppliedChanges apply_changes(db::Catalog& catalog, const db::TakeRecord& take,
                              const std::vector<PlannedChange>& changes, const std::string& analyst,
                              const std::string& source);
+
+// Tier names, the contract between export and import (TextGrid tiers, EAF tier ids).
+inline constexpr const char* kTierSwh = "swh";
+inline constexpr const char* kTierPhrases = "phrases";
+inline constexpr const char* kTierWords = "words";
+inline constexpr const char* kTierPhones = "phones";
+inline constexpr const char* kTierAccents = "pitch accents";
+inline constexpr const char* kTierStrokes = "strokes";
+inline constexpr const char* kTierGestureClass = "gesture class";
+
+// What an exported file holds once read back, whatever its format.
+struct ReviewMarks {
+  std::string format;  // "TextGrid", "EAF": for messages
+  std::string header;  // the swh header (review_header) the file was exported with
+  std::optional<double> end_s;
+  std::vector<std::string> words;
+  struct Point {
+    double time_s = 0;
+    std::string label;
+  };
+  struct Span {
+    double start_s = 0, end_s = 0;
+    std::string label;
+  };
+  std::optional<std::vector<Point>> accents, strokes;  // none: the tier is gone
+  std::optional<std::vector<Span>> classes;
+};
+
+// The header every exported file carries: session, take, alignment and the version of every
+// item exported ("swh review | session day1 | take L001_T01 v1 | alignment 5 | items p12.0").
+std::string review_header(const TakeAnalysis& analysis,
+                          const std::vector<db::AnnotationState>& items,
+                          const std::string& session);
+
+// The changes a file read back makes: each item is compared with the file as it was exported
+// (the item at the version the header names), so that an old file changes only what its
+// analyst changed. Points: moved, state word changed ("ok", "x"), deleted (rejected), added;
+// classes typed. Throws swh::Error: conflict for a file of another take or an older alignment,
+// or one edited beyond recognition (its words or its length changed, a tier gone), saying
+// what differs; invalid_argument for a label swh cannot read.
+std::vector<PlannedChange> marks_changes(db::Catalog& catalog, const TakeAnalysis& analysis,
+                                         const std::string& session, const ReviewMarks& marks,
+                                         const std::string& source);
+
+// The state an analyst's word means: "confirmed" for confirmed, confirm, ok, yes, y; "rejected"
+// for rejected, reject, no, n, x; "proposed" for proposed; empty for anything else.
+std::string state_of_word(std::string word);
+// A gesture class as typed: "descriptive" (d, desc), "expressive" (e, expr), or empty.
+std::string gesture_class_of(std::string text);
 
 // How items are named in exported files: "p12.0" (proposal 12 at version 0), "i7.2" (item 7
 // at version 2).

@@ -7,6 +7,7 @@
 //   a.pitch.frames[i].f0_hz;  a.effort->hands[0].energy[f];  a.motion_time(f)
 #pragma once
 
+#include <algorithm>
 #include <optional>
 #include <string>
 #include <vector>
@@ -39,6 +40,10 @@ struct TakeAnalysis {
   double motion_offset_s = 0, motion_drift = 0;  // its placement on the take's clock
 
   std::vector<std::string> notes;  // what could not be measured, and why
+
+  double duration_s() const {
+    return static_cast<double>(speech.size()) / std::max(1, sample_rate);
+  }
 
   // A time on the motion's own clock (seconds from its first frame) on the take's clock.
   double motion_time(double motion_s) const {

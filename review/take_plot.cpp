@@ -66,7 +66,8 @@ class Canvas {
   // crossed rejected.
   void mark(cv::Point at, int radius, const cv::Scalar& colour, const std::string& state) {
     const bool decided = state == "confirmed" || state == "moved";
-    cv::circle(image_, at, radius, colour, decided ? cv::FILLED : (radius > 6 ? 2 : 1), cv::LINE_AA);
+    cv::circle(image_, at, radius, colour, decided ? cv::FILLED : (radius > 6 ? 2 : 1),
+               cv::LINE_AA);
     if (state == "rejected") {
       cv::line(image_, at - cv::Point(radius, radius), at + cv::Point(radius, radius), kInk, 2);
       cv::line(image_, at - cv::Point(radius, -radius), at + cv::Point(radius, -radius), kInk, 2);
