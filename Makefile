@@ -44,7 +44,7 @@ demo: build
 # Builds the libFuzzer targets with clang; run one with e.g.
 #   build-fuzz/tests/fuzz/c3d_fuzz -max_total_time=60 /tmp/c3d-corpus fixtures/fuzz/c3d_fuzz
 fuzz: bootstrap build-fuzz/build.ninja
-	cmake --build build-fuzz -j $(JOBS) --target timecode_fuzz grammar_fuzz c3d_fuzz bvh_fuzz audio_fuzz textgrid_fuzz
+	cmake --build build-fuzz -j $(JOBS) --target timecode_fuzz grammar_fuzz c3d_fuzz bvh_fuzz audio_fuzz textgrid_fuzz eaf_fuzz
 
 format:
 	find core author ingest align prosody review db synth apps tests bench -name '*.[ch]pp' | xargs clang-format -i

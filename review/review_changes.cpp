@@ -14,10 +14,6 @@
 namespace swh::review {
 namespace {
 
-// Praat writes times with enough digits; a point an analyst did not touch comes back within
-// this.
-constexpr double kUnmoved_s = 0.0005;
-
 std::string score_text(double score) {
   char text[16];
   std::snprintf(text, sizeof text, "%.2f", score);
@@ -183,6 +179,14 @@ AppliedChanges apply_changes(db::Catalog& catalog, const db::TakeRecord& take,
   return done;
 }
 
+std::string point_label(const db::AnnotationState& s) {
+  std::string label = s.state;
+  if (s.item.proposal_id != 0) label += " " + score_text(s.score) + " r" + std::to_string(s.rank);
+  label += " " + (s.item.kind == "stroke" ? s.item.side : s.label);
+  while (label.back() == ' ') label.pop_back();
+  return label + " #" + item_key(s);
+}
+
 std::string item_key(const db::AnnotationState& s) {
   return s.item.proposal_id != 0
              ? "p" + std::to_string(s.item.proposal_id) + "." + std::to_string(s.version)
@@ -327,7 +331,7 @@ std::vector<PlannedChange> marks_changes(db::Catalog& catalog, const TakeAnalysi
                     ErrorPosition::of(source),
                     "begin its label with confirmed (ok) or rejected (x), or leave proposed");
       }
-      const bool moved = std::abs(point.time_s - was->time_s) > kUnmoved_s;
+      const bool moved = std::abs(point.time_s - was->time_s) > marks.unmoved_s;
       PlannedChange c;
       c.proposal_id = was->item.proposal_id;
       c.item_id = was->item.proposal_id ? 0 : was->item.id;

@@ -70,6 +70,9 @@ struct ReviewMarks {
   };
   std::optional<std::vector<Point>> accents, strokes;  // none: the tier is gone
   std::optional<std::vector<Span>> classes;
+  // A point an analyst did not touch comes back within this of where it was (a TextGrid keeps
+  // many digits, an EAF milliseconds).
+  double unmoved_s = 0.0005;
 };
 
 // The header every exported file carries: session, take, alignment and the version of every
@@ -93,6 +96,10 @@ std::vector<PlannedChange> marks_changes(db::Catalog& catalog, const TakeAnalysi
 std::string state_of_word(std::string word);
 // A gesture class as typed: "descriptive" (d, desc), "expressive" (e, expr), or empty.
 std::string gesture_class_of(std::string text);
+
+// A point's label in an exported file: state, score and rank of a proposal, its word (an
+// accent) or side (a stroke), its key: "proposed 0.74 r1 long #p12.0".
+std::string point_label(const db::AnnotationState& state);
 
 // How items are named in exported files: "p12.0" (proposal 12 at version 0), "i7.2" (item 7
 // at version 2).

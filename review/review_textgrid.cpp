@@ -9,15 +9,6 @@
 #include "core/error.hpp"
 
 namespace swh::review {
-namespace {
-
-std::string score_text(double score) {
-  char text[16];
-  std::snprintf(text, sizeof text, "%.2f", score);
-  return text;
-}
-
-}  // namespace
 
 std::string review_textgrid(const TakeAnalysis& a, const std::vector<db::AnnotationState>& items,
                             const std::string& session) {
@@ -51,13 +42,8 @@ std::string review_textgrid(const TakeAnalysis& a, const std::vector<db::Annotat
       continue;
     }
     if (s.item.kind != "pitch_accent" && s.item.kind != "stroke") continue;
-    // "proposed 0.74 r1 long #p3.0": state, score and rank (of a proposal), word or side, key.
-    std::string label = s.state;
-    if (s.item.proposal_id != 0) label += " " + score_text(s.score) + " r" + std::to_string(s.rank);
-    label += " " + (s.item.kind == "stroke" ? s.item.side : s.label);
-    while (label.back() == ' ') label.pop_back();
-    label += " #" + item_key(s);
-    (s.item.kind == "pitch_accent" ? accents : strokes).points.push_back({s.time_s, label});
+    (s.item.kind == "pitch_accent" ? accents : strokes)
+        .points.push_back({s.time_s, point_label(s)});
   }
   for (align::TextGridTier* t : {&accents, &strokes}) {
     // Praat keeps a point tier's points in time order, one per time.

@@ -58,6 +58,7 @@ swh_add_test(prosody_tests LIBS swh_prosody swh_ingest swh_simulate nlohmann_jso
   prosody/zero_phase_filter_test.cpp
 )
 swh_add_test(review_tests LIBS swh_review swh_align swh_ingest swh_simulate nlohmann_json::nlohmann_json SOURCES
+  review/review_eaf_test.cpp
   review/review_textgrid_test.cpp
   review/session_proposals_test.cpp
 )

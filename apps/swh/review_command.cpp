@@ -11,6 +11,7 @@
 #include "core/file.hpp"
 #include "ingest/session.hpp"
 #include "ingest/take_ingest.hpp"
+#include "review/review_eaf.hpp"
 #include "review/review_status.hpp"
 #include "review/review_textgrid.hpp"
 #include "review/session_proposals.hpp"
@@ -144,18 +145,23 @@ void add_take_options(CLI::App* cmd, ReviewTakeArgs& args) {
 void add_review_export(CLI::App* review, GlobalOptions& options) {
   struct Args : ReviewTakeArgs {
     std::string out = ".";
+    std::string format = "textgrid";
   };
   auto args = std::make_shared<Args>();
-  CLI::App* cmd = review->add_subcommand("export", "Write a take for review in Praat");
+  CLI::App* cmd = review->add_subcommand("export", "Write a take for review in Praat or ELAN");
   add_take_options(cmd, *args);
   cmd->add_option("--out,-o", args->out, "the folder to write into")->capture_default_str();
-  cmd->add_flag("--json", options.json, "print {take, textgrid, audio, items}");
+  cmd->add_option("--format,-f", args->format, "textgrid (Praat) or eaf (ELAN)")
+      ->check(CLI::IsMember({"textgrid", "eaf"}))
+      ->capture_default_str();
+  cmd->add_flag("--json", options.json, "print {take, file, audio, effort, items}");
   cmd->footer(
-      "Example:\n  swh review export -s day1 --take L001_T01 --out ~/review\n"
-      "Writes L001_T01.TextGrid and the take's recorder audio L001_T01.wav beside it: open\n"
-      "both in Praat (Read from file, select both, View & Edit). Move points, begin a label\n"
-      "with ok or x, delete or add points, type d or e in a phrase's gesture class; then\n"
-      "`swh review import`. Leave the \"swh\" tier as it is.");
+      "Examples:\n  swh review export -s day1 --take L001_T01 --out ~/review\n"
+      "  swh review export -s day1 --take L001_T01 --format eaf --out ~/review\n"
+      "Writes L001_T01.TextGrid (or .eaf, with the effort curves as L001_T01_effort.csv) and\n"
+      "the take's recorder audio L001_T01.wav beside it: open them in Praat or ELAN. Move\n"
+      "points, begin a label with ok or x, delete or add points, give a phrase's gesture class\n"
+      "(d or e; in ELAN from its vocabulary); then `swh review import`. Leave the \"swh\" tier.");
   cmd->callback([args, &options] {
     ingest::Store store = open_store(args->store, ingest::Store::Mode::read_only);
     db::Catalog& catalog = store.catalog();
@@ -164,20 +170,37 @@ void add_review_export(CLI::App* review, GlobalOptions& options) {
     const review::TakeAnalysis analysis = review::analyse_take(store, take);
     const std::vector<db::AnnotationState> items = catalog.annotations(take.id);
     std::filesystem::create_directories(args->out);
-    const std::string grid =
-        (std::filesystem::path(args->out) / (take.name + ".TextGrid")).string();
-    const std::string audio = (std::filesystem::path(args->out) / (take.name + ".wav")).string();
-    write_file(grid, review::review_textgrid(analysis, items, args->session));
+    const std::filesystem::path folder = std::filesystem::absolute(args->out);
+    const std::string audio = (folder / (take.name + ".wav")).string();
     std::filesystem::copy_file(analysis.audio_path, audio,
                                std::filesystem::copy_options::overwrite_existing);
     std::filesystem::permissions(audio, std::filesystem::perms::owner_write,
                                  std::filesystem::perm_options::add);
-    if (options.json) {
-      print_json(
-          {{"take", take.name}, {"textgrid", grid}, {"audio", audio}, {"items", items.size()}});
+    std::string file, effort;
+    if (args->format == "eaf") {
+      file = (folder / (take.name + ".eaf")).string();
+      effort = (folder / (take.name + "_effort.csv")).string();
+      const review::EafExport e = review::review_eaf(
+          analysis, items, args->session, review::take_media(store, analysis, audio), effort);
+      write_file(file, e.eaf);
+      if (e.effort_csv.empty()) {
+        effort.clear();
+      } else {
+        write_file(effort, e.effort_csv);
+      }
     } else {
-      std::printf("%s: %s (%zu items), %s\n", take.name.c_str(), grid.c_str(), items.size(),
-                  audio.c_str());
+      file = (folder / (take.name + ".TextGrid")).string();
+      write_file(file, review::review_textgrid(analysis, items, args->session));
+    }
+    if (options.json) {
+      print_json({{"take", take.name},
+                  {"file", file},
+                  {"audio", audio},
+                  {"effort", effort},
+                  {"items", items.size()}});
+    } else {
+      std::printf("%s: %s (%zu items), %s%s\n", take.name.c_str(), file.c_str(), items.size(),
+                  audio.c_str(), effort.empty() ? "" : (", " + effort).c_str());
     }
   });
 }
@@ -189,8 +212,8 @@ void add_review_import(CLI::App* review, GlobalOptions& options) {
   };
   auto args = std::make_shared<Args>();
   CLI::App* cmd =
-      review->add_subcommand("import", "Read an edited TextGrid back as an analyst's changes");
-  cmd->add_option("file", args->file, "the edited TextGrid")->required();
+      review->add_subcommand("import", "Read an edited TextGrid or EAF back as analysts' changes");
+  cmd->add_option("file", args->file, "the edited TextGrid or EAF")->required();
   add_take_options(cmd, *args);
   cmd->add_option("--analyst,-a", args->analyst, "who made the edits")->required();
   cmd->add_flag("--dry-run,-n", args->dry_run, "print the changes, store nothing");
@@ -208,11 +231,16 @@ void add_review_import(CLI::App* review, GlobalOptions& options) {
     const db::TakeRecord take =
         ingest::require_take(catalog, ingest::require_session(store, args->session), args->take);
     const review::TakeAnalysis analysis = review::analyse_take(store, take);
-    const std::vector<review::PlannedChange> plan = review::textgrid_changes(
-        catalog, analysis, args->session, read_file(args->file), args->file);
+    // An ELAN document is XML; anything else is read as a TextGrid.
+    const std::string bytes = read_file(args->file);
+    const bool eaf = bytes.find("<ANNOTATION_DOCUMENT") != std::string::npos;
+    const std::vector<review::PlannedChange> plan =
+        eaf ? review::eaf_changes(catalog, analysis, args->session, bytes, args->file)
+            : review::textgrid_changes(catalog, analysis, args->session, bytes, args->file);
     review::AppliedChanges done;
     if (!args->dry_run && !plan.empty()) {
-      done = review::apply_changes(catalog, take, plan, args->analyst, "textgrid " + args->file);
+      done = review::apply_changes(catalog, take, plan, args->analyst,
+                                   std::string(eaf ? "eaf " : "textgrid ") + args->file);
       if (done.conflicts) options.exit_code = exit_code_for(Errc::conflict);
     }
     if (options.json) {

@@ -177,7 +177,7 @@ TEST_F(StoreCli, AlignProposePlot) {
   ProgramResult exported = swh(
       {"review", "export", "-s", "day1", "--take", "L001_T01", "--out", path("review"), "--json"});
   ASSERT_EQ(exported.exit_code, 0) << exported.err;
-  const std::string grid = nlohmann::json::parse(exported.out)["textgrid"];
+  const std::string grid = nlohmann::json::parse(exported.out)["file"];
   EXPECT_TRUE(fs::exists(path("review/L001_T01.wav")));
   std::string text = swh::read_file(grid);
   const std::size_t label = text.find("\"proposed 0.");
