@@ -17,8 +17,8 @@ namespace swh::simulate {
 
 struct SpeechStyle {
   int words_per_minute = 160;
-  int pitch = 50;  // espeak-ng's 0–100
-  int range = 50;  // pitch range, 0–100
+  int pitch = 50;      // espeak-ng's 0–100
+  int range = 50;      // pitch range, 0–100
   int break_ms = 350;  // pause at each prosodic break
 };
 
@@ -42,7 +42,7 @@ struct SpokenPhone {
 struct SpokenPhrase {
   double start_s = 0, end_s = 0;
   int first_word = 0, word_count = 0;
-  int accent_word = 0;  // index into words
+  int accent_word = 0;    // index into words
   int accent_phone = -1;  // the accented word's stressed vowel, index into phones
   double accent_s = 0;    // the f0 peak of that vowel: the accent's time
 };
@@ -61,8 +61,12 @@ struct SpeechRendition {
 // nuclear accent there by default), else the last word.
 int accent_position(const std::vector<std::string>& phrase);
 
-// Speaks the phrases in order. Throws swh::Error (unsupported) when espeak-ng or its English
-// voice is missing, (invalid_argument) when there are no words.
-SpeechRendition speak_line(const std::vector<std::vector<std::string>>& phrases, const SpeechStyle& style);
+// Speaks the phrases in order, in a child process forked for the line: call it where no other
+// thread of the process is allocating (a fork copies an allocator lock another thread holds;
+// glibc's malloc guards against that, AddressSanitizer's does not). Recorders in tests are
+// `swh simulate` processes for that reason. Throws swh::Error (unsupported) when espeak-ng or its
+// English voice is missing, (invalid_argument) when there are no words.
+SpeechRendition speak_line(const std::vector<std::vector<std::string>>& phrases,
+                           const SpeechStyle& style);
 
 }  // namespace swh::simulate

@@ -75,6 +75,9 @@ swh_add_test(sync_tests LIBS swh_ingest swh_align swh_simulate SOURCES
   ingest/sync_test.cpp
   ingest/take_ingest_test.cpp
 )
+# The drop-folder test runs `swh simulate --realtime` as the recorders.
+target_compile_definitions(sync_tests PRIVATE SWH_BINARY="$<TARGET_FILE:swh>")
+add_dependencies(sync_tests swh)
 swh_add_test(simulate_tests LIBS swh_simulate SOURCES
   simulate/motion_test.cpp
   simulate/session_test.cpp

@@ -136,6 +136,19 @@ struct ReviewTakeArgs {
   std::string session, take, store;
 };
 
+// The store and the take the arguments name.
+struct StoredTake {
+  ingest::Store store;
+  db::TakeRecord take;
+};
+
+StoredTake open_take(const ReviewTakeArgs& args, ingest::Store::Mode mode) {
+  ingest::Store store = open_store(args.store, mode);
+  db::TakeRecord take =
+      ingest::require_take(store.catalog(), ingest::require_session(store, args.session), args.take);
+  return {std::move(store), std::move(take)};
+}
+
 void add_take_options(CLI::App* cmd, ReviewTakeArgs& args) {
   cmd->add_option("--session,-s", args.session, "the session")->required();
   cmd->add_option("--take", args.take, "the take, e.g. L003_T02")->required();
@@ -163,12 +176,9 @@ void add_review_export(CLI::App* review, GlobalOptions& options) {
       "points, begin a label with ok or x, delete or add points, give a phrase's gesture class\n"
       "(d or e; in ELAN from its vocabulary); then `swh review import`. Leave the \"swh\" tier.");
   cmd->callback([args, &options] {
-    ingest::Store store = open_store(args->store, ingest::Store::Mode::read_only);
-    db::Catalog& catalog = store.catalog();
-    const db::TakeRecord take =
-        ingest::require_take(catalog, ingest::require_session(store, args->session), args->take);
+    auto [store, take] = open_take(*args, ingest::Store::Mode::read_only);
     const review::TakeAnalysis analysis = review::analyse_take(store, take);
-    const std::vector<db::AnnotationState> items = catalog.annotations(take.id);
+    const std::vector<db::AnnotationState> items = store.catalog().annotations(take.id);
     std::filesystem::create_directories(args->out);
     const std::filesystem::path folder = std::filesystem::absolute(args->out);
     const std::string audio = (folder / (take.name + ".wav")).string();
@@ -225,11 +235,9 @@ void add_review_import(CLI::App* review, GlobalOptions& options) {
       "to an item someone changed since the export is kept and listed as a conflict (exit 5).\n"
       "A file of another take, an older alignment, or edited beyond recognition is refused (5).");
   cmd->callback([args, &options] {
-    ingest::Store store = open_store(args->store, args->dry_run ? ingest::Store::Mode::read_only
-                                                                : ingest::Store::Mode::read_write);
+    auto [store, take] = open_take(*args, args->dry_run ? ingest::Store::Mode::read_only
+                                                        : ingest::Store::Mode::read_write);
     db::Catalog& catalog = store.catalog();
-    const db::TakeRecord take =
-        ingest::require_take(catalog, ingest::require_session(store, args->session), args->take);
     const review::TakeAnalysis analysis = review::analyse_take(store, take);
     // An ELAN document is XML; anything else is read as a TextGrid.
     const std::string bytes = read_file(args->file);

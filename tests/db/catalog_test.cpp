@@ -23,6 +23,22 @@ class CatalogTest : public swh::testing::TempFolderTest {
     change.commit();
     return id;
   }
+  // A take of line 1 with an audio stream and an (empty) alignment of it: what proposals need.
+  std::pair<std::int64_t, std::int64_t> aligned_take(Catalog& catalog) {
+    const std::int64_t take =
+        catalog.add_take({0, session_with_lines(catalog), 1, 1, 1, "L001_T01", "/drop", ""});
+    catalog.add_object({"ab", 1, "objects/ab"});
+    StreamRecord stream;
+    stream.take_id = take;
+    stream.kind = "audio";
+    stream.file_name = "a.wav";
+    stream.sha256 = "ab";
+    AlignmentRecord alignment;
+    alignment.take_id = take;
+    alignment.stream_id = catalog.add_stream(stream);
+    alignment.aligner = "test";
+    return {take, catalog.add_alignment(alignment, {}, {}, {})};
+  }
 };
 
 TEST_F(CatalogTest, NewCatalogHasTheCurrentSchema) {
@@ -68,19 +84,7 @@ TEST_F(CatalogTest, MigratesAVersionOneCatalogKeepingItsData) {
 
 TEST_F(CatalogTest, ProposalsAreProposedUntilAnAnalystDecides) {
   Catalog catalog = Catalog::open(path("c.sqlite"), Catalog::Mode::create);
-  std::int64_t session = session_with_lines(catalog);
-  std::int64_t take = catalog.add_take({0, session, 1, 1, 1, "L001_T01", "/drop", ""});
-  catalog.add_object({"ab", 1, "objects/ab"});
-  StreamRecord stream;
-  stream.take_id = take;
-  stream.kind = "audio";
-  stream.file_name = "a.wav";
-  stream.sha256 = "ab";
-  AlignmentRecord alignment;
-  alignment.take_id = take;
-  alignment.stream_id = catalog.add_stream(stream);
-  alignment.aligner = "test";
-  const std::int64_t aligned = catalog.add_alignment(alignment, {}, {}, {});
+  const auto [take, aligned] = aligned_take(catalog);
 
   ProposalRecord accent;
   accent.kind = "pitch_accent";
@@ -167,22 +171,11 @@ TEST_F(CatalogTest, ConcurrentChangesAreBothKeptAndTheConflictListed) {
 TEST_F(CatalogTest, MigratesSchemaThreeDecisionsIntoChanges) {
   {
     Catalog catalog = Catalog::open(path("c.sqlite"), Catalog::Mode::create);
-    std::int64_t session = session_with_lines(catalog);
-    std::int64_t take = catalog.add_take({0, session, 1, 1, 1, "L001_T01", "/drop", ""});
-    catalog.add_object({"ab", 1, "objects/ab"});
-    StreamRecord stream;
-    stream.take_id = take;
-    stream.kind = "audio";
-    stream.file_name = "a.wav";
-    stream.sha256 = "ab";
-    AlignmentRecord alignment;
-    alignment.take_id = take;
-    alignment.stream_id = catalog.add_stream(stream);
+    const auto [take, aligned] = aligned_take(catalog);
     ProposalRecord accent;
     accent.kind = "pitch_accent";
     accent.time_s = accent.end_s = 1;
-    const std::int64_t run = catalog.add_proposal_run(
-        {0, take, catalog.add_alignment(alignment, {}, {}, {}), "v1", "{}", "", ""}, {accent});
+    const std::int64_t run = catalog.add_proposal_run({0, take, aligned, "v1", "{}", "", ""}, {accent});
     // Back to schema 3, with two decisions about the proposal.
     catalog.database().exec(
         "DROP TABLE annotation_changes; DROP TABLE annotation_items;"

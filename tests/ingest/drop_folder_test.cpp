@@ -7,7 +7,6 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <thread>
 
 #include <nlohmann/json.hpp>
 
@@ -15,8 +14,8 @@
 #include "core/error.hpp"
 #include "core/file.hpp"
 #include "ingest/session.hpp"
-#include "simulate/session.hpp"
 #include "support/simulated_session.hpp"
+#include "support/run_program.hpp"
 #include "support/temp_folder.hpp"
 
 namespace swh::ingest {
@@ -79,18 +78,15 @@ class DropFolderTest : public swh::testing::TempFolderTest {
 
 TEST_F(DropFolderTest, RealtimeSessionIsIngestedOnceAsEachTakeCompletes) {
   DropFolderWatcher watcher(*store_, options(), log());
-  std::atomic<bool> delivering{true};
-  std::thread recorder([&] {
-    simulate::SimulateOptions o;
-    o.grammar = SWH_PROJECT_FIXTURES "/grammars/tutor.grammar";
-    o.out = path("drop");
-    o.realtime = true;
-    o.speed = 8;  // each take's files grow over about 0.7 s
-    simulate::simulate_session(o);
-    delivering = false;
-  });
-  std::vector<IngestOutcome> done = poll_until(watcher, 4, [&] { return delivering.load(); });
-  recorder.join();
+  // The recorders are other programs: `swh simulate --realtime` delivers each take's files,
+  // growing while they are written (about 0.7 s a take at 8 times capture pace). A program,
+  // not a thread of this one: the simulator forks espeak-ng, which a threaded process must not.
+  swh::testing::Program recorder({SWH_BINARY, "simulate", "--grammar",
+                                  SWH_PROJECT_FIXTURES "/grammars/tutor.grammar", "--out",
+                                  path("drop"), "--realtime", "--speed", "8"});
+  std::vector<IngestOutcome> done = poll_until(watcher, 4, [&] { return recorder.running(); });
+  const swh::testing::ProgramResult delivered = recorder.wait();
+  EXPECT_EQ(delivered.exit_code, 0) << delivered.err;
   for (IngestOutcome& o : watcher.poll(500ms))
     done.push_back(std::move(o));                 // nothing more may come
   EXPECT_TRUE(errors.empty()) << errors.front();  // never tried on a half-written take

@@ -158,8 +158,11 @@ TEST_F(Session, RealtimeFilesGrowWhileTheTakeIsRecorded) {
   o.speed = 8;  // four takes of about 6 s each, in about 3 s
   std::atomic<bool> finished = false;
   std::atomic<bool> saw_growing = false;
+  // The watcher allocates nothing while the simulator forks espeak-ng's processes (a fork can
+  // copy an allocator lock another thread holds; ASan's allocator does not guard against it).
+  const std::filesystem::path wav =
+      std::filesystem::path(o.out) / "S01_L001_T01" / "S01_L001_T01.wav";
   std::thread watcher([&] {
-    std::filesystem::path wav = std::filesystem::path(o.out) / "S01_L001_T01" / "S01_L001_T01.wav";
     std::uintmax_t last = 0;
     while (!finished) {
       std::error_code ec;
