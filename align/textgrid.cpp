@@ -2,6 +2,7 @@
 #include "align/textgrid.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <optional>
@@ -84,6 +85,7 @@ class Values {
   double number(const char* what) {
     Token t = next(what);
     if (t.kind != Kind::number) fail(std::string("expected ") + what + " (a number)");
+    if (!std::isfinite(t.value)) fail(std::string(what) + " is not a finite number");
     return t.value;
   }
   // A <flag>, if one comes next.
@@ -215,8 +217,10 @@ std::string textgrid_text(const TextGrid& grid) {
     double at = grid.start_s;
     for (const TextGridInterval& i : tier.intervals) {
       if (i.start_s > at) filled.push_back({at, i.start_s, ""});
-      filled.push_back({std::max(i.start_s, at), i.end_s, i.text});
-      at = i.end_s;
+      // Intervals that overlap by a rounding error are made to meet.
+      const double start = std::max(i.start_s, at);
+      filled.push_back({start, std::max(i.end_s, start), i.text});
+      at = filled.back().end_s;
     }
     if (at < grid.end_s || filled.empty()) filled.push_back({at, grid.end_s, ""});
     out += "        intervals: size = " + std::to_string(filled.size()) + "\n";
@@ -237,6 +241,11 @@ TextGrid parse_textgrid(std::string_view bytes, const std::string& source) {
   TextGrid grid;
   grid.start_s = v.number("xmin");
   grid.end_s = v.number("xmax");
+  if (grid.end_s < grid.start_s) v.fail("a TextGrid that ends before it starts");
+  // Praat keeps every interval and point within the grid's time range, intervals in order (a
+  // microsecond of slack for rounding in files other programs wrote).
+  constexpr double slack = 1e-6;
+  auto within = [&](double t) { return t >= grid.start_s - slack && t <= grid.end_s + slack; };
   if (!v.flag()) return grid;  // <absent>: no tiers
   const double tiers = v.number("the number of tiers");
   if (tiers < 0 || tiers > 100000) v.fail("an impossible number of tiers");
@@ -254,11 +263,15 @@ TextGrid parse_textgrid(std::string_view bytes, const std::string& source) {
     for (int i = 0; i < static_cast<int>(count); ++i) {
       if (tier.is_points) {
         double time = v.number("a point's time");
+        if (!within(time)) v.fail("a point outside the TextGrid's time range");
         tier.points.push_back({time, v.string("a point's mark")});
       } else {
         double start = v.number("an interval's xmin");
         double end = v.number("an interval's xmax");
         if (end < start) v.fail("an interval that ends before it starts");
+        if (!within(start) || !within(end)) v.fail("an interval outside the TextGrid's time range");
+        if (!tier.intervals.empty() && start < tier.intervals.back().end_s - slack)
+          v.fail("an interval that begins before the one before it ends");
         tier.intervals.push_back({start, end, v.string("an interval's text")});
       }
     }

@@ -208,10 +208,12 @@ std::vector<IngestOutcome> DropFolderWatcher::poll(std::chrono::milliseconds wai
   for (auto& [key, c] : candidates_) {
     if (c.signature == c.done_signature || c.signature == c.failed_signature) continue;
     if (now - c.changed < settle) continue;
+    // Named, not captured: clang 14 (the fuzz build) cannot capture structured bindings.
+    const std::string folder = key + "/";
+    const std::vector<std::string>& paths = c.paths;
     bool writing =
         std::any_of(open_for_writing_.begin(), open_for_writing_.end(), [&](const std::string& f) {
-          return f.starts_with(key + "/") ||
-                 std::find(c.paths.begin(), c.paths.end(), f) != c.paths.end();
+          return f.starts_with(folder) || std::find(paths.begin(), paths.end(), f) != paths.end();
         });
     if (writing) continue;  // a recorder still holds a file open
     if (take_already_ingested(c.paths)) {

@@ -88,5 +88,28 @@ TEST(TextGrid, ErrorsNameTheLine) {
   EXPECT_THROW(parse_textgrid("", "empty"), Error);
 }
 
+// What Praat never writes, found by fuzzing: times outside the grid, intervals out of order,
+// infinite times. Refused, so that what swh reads it can also write and read again.
+TEST(TextGrid, ImpossibleTimesAreRefused) {
+  auto grid = [](const std::string& body) {
+    return "File type = \"ooTextFile\"\nObject class = \"TextGrid\"\n0\n2\n<exists>\n1\n" + body;
+  };
+  const std::string fine = grid("\"IntervalTier\"\n\"w\"\n0\n2\n2\n0\n1\n\"a\"\n1\n2\n\"b\"\n");
+  EXPECT_EQ(parse_textgrid(fine, "fine").tiers[0].intervals.size(), 2u);
+  for (const std::string& bad :
+       {grid("\"IntervalTier\"\n\"w\"\n0\n2\n1\n0\n3\n\"past the end\"\n"),
+        grid("\"IntervalTier\"\n\"w\"\n0\n2\n2\n0\n1.5\n\"a\"\n1\n2\n\"overlaps\"\n"),
+        grid("\"TextTier\"\n\"p\"\n0\n2\n1\n-1\n\"before the start\"\n"),
+        grid("\"TextTier\"\n\"p\"\n0\n2\n1\n1e999\n\"infinite\"\n")}) {
+    try {
+      parse_textgrid(bad, "bad.TextGrid");
+      ADD_FAILURE() << bad;
+    } catch (const Error& e) {
+      EXPECT_EQ(e.code(), Errc::parse_error);
+      EXPECT_TRUE(e.where().line.has_value());
+    }
+  }
+}
+
 }  // namespace
 }  // namespace swh::align
