@@ -311,8 +311,9 @@ class Catalog {
   // Every item of a take as it stands: the latest run's proposals (as proposed when no analyst
   // changed them) and the items analysts added, by kind, phrase and time.
   std::vector<AnnotationState> annotations(std::int64_t take_id);
-  // How many of a take's proposals, in any run, analysts have changed.
-  std::int64_t decided_proposals(std::int64_t take_id);
+  // How many of a take's items analysts have changed: proposals of any run, points they added,
+  // gesture classes, notes.
+  std::int64_t changed_items(std::int64_t take_id);
 
   void remember_source(const SourceRecord& source);
   std::optional<SourceRecord> find_source(const std::string& path);

@@ -210,10 +210,10 @@ std::vector<AnnotationState> Catalog::annotations(std::int64_t take_id) {
   return out;
 }
 
-std::int64_t Catalog::decided_proposals(std::int64_t take_id) {
+std::int64_t Catalog::changed_items(std::int64_t take_id) {
   Statement query = db_.prepare(
       "SELECT count(DISTINCT i.id) FROM annotation_items AS i JOIN annotation_changes AS c ON "
-      "c.item_id = i.id WHERE i.take_id = ? AND i.proposal_id IS NOT NULL");
+      "c.item_id = i.id WHERE i.take_id = ?");
   query.bind(1, take_id);
   return query.step() ? query.column_int(0) : 0;
 }

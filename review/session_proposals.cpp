@@ -184,7 +184,7 @@ std::vector<TakeProposals> propose_session(
   for (const db::TakeRecord& take : takes) {
     TakeProposals& result = results.emplace_back();
     result.take = take.name;
-    if (catalog.decided_proposals(take.id) > 0) {
+    if (catalog.changed_items(take.id) > 0) {
       result.decided = true;
       result.notes.push_back("analysts have decided about its proposals: left as they are");
       continue;

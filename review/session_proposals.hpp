@@ -4,8 +4,9 @@
 // one phrase's motion can be blended into the next (prosody/gestures.hpp), all on the take's
 // clock and stored in the catalog as one run of the proposer, every item "proposed".
 //
-// Nothing an analyst decided is touched: runs are only ever appended, and a take with a
-// decision about any of its proposals is not proposed again, even when forced.
+// Nothing an analyst decided is touched: runs are only ever appended, and a take an analyst has
+// changed anything of (a proposal, an added point, a class) is not proposed again, even when
+// forced.
 //
 //   for (const TakeProposals& t : propose_session(store, "day1", {})) t.accents;
 #pragma once

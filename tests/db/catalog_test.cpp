@@ -108,7 +108,7 @@ TEST_F(CatalogTest, ProposalsAreProposedUntilAnAnalystDecides) {
   EXPECT_EQ(stored[1].label, "hello");
   EXPECT_EQ(stored[1].state, "proposed");
   EXPECT_EQ(catalog.latest_proposal_run(take)->id, run);
-  EXPECT_EQ(catalog.decided_proposals(take), 0);
+  EXPECT_EQ(catalog.changed_items(take), 0);
 
   const std::int64_t item = catalog.item_of_proposal(stored[1].id);
   EXPECT_EQ(catalog.item_of_proposal(stored[1].id), item) << "one item per proposal";
@@ -121,7 +121,7 @@ TEST_F(CatalogTest, ProposalsAreProposedUntilAnAnalystDecides) {
   EXPECT_EQ(catalog.proposals(run)[1].state, "confirmed") << "the latest change is the state";
   ASSERT_EQ(catalog.changes(item).size(), 2u) << "both changes are kept";
   EXPECT_EQ(catalog.changes(item)[0].analyst, "ana");
-  EXPECT_EQ(catalog.decided_proposals(take), 1);
+  EXPECT_EQ(catalog.changed_items(take), 1);
   // The schema refuses what no proposer or analyst can mean.
   ProposalRecord backwards = accent;
   backwards.end_s = 1.0;
@@ -166,6 +166,7 @@ TEST_F(CatalogTest, ConcurrentChangesAreBothKeptAndTheConflictListed) {
   std::vector<AnnotationState> all = catalog.annotations(take);
   ASSERT_EQ(all.size(), 1u);
   EXPECT_EQ(all[0].version, 3);
+  EXPECT_EQ(catalog.changed_items(take), 1) << "a class is an analyst's decision too";
 }
 
 TEST_F(CatalogTest, MigratesSchemaThreeDecisionsIntoChanges) {
