@@ -1,6 +1,8 @@
 // Analysts' annotation items and their changes, appended with versions; states derived.
 #include "db/catalog.hpp"
 
+#include <map>
+
 #include "core/error.hpp"
 
 namespace swh::db {
@@ -40,6 +42,18 @@ AnnotationChangeRecord change_row(const Statement& row) {
   c.source = row.column_text(11);
   c.at = row.column_text(12);
   return c;
+}
+
+// The item as a change left it. A change to a proposal's item keeps the proposal's label
+// unless it gives one; an added item's label is always its change's.
+void take_change(AnnotationState& s, const AnnotationChangeRecord& c) {
+  s.version = c.version;
+  s.state = c.action;
+  s.time_s = c.time_s;
+  s.end_s = c.end_s;
+  if (!c.label.empty() || s.item.proposal_id == 0) s.label = c.label;
+  s.analyst = c.analyst;
+  s.conflict = c.conflict;
 }
 
 }  // namespace
@@ -121,29 +135,19 @@ std::optional<AnnotationState> Catalog::annotation(std::int64_t item_id) {
   s.item = *found;
   s.state = "proposed";
   if (found->proposal_id != 0) {
-    Statement p =
-        db_.prepare("SELECT time_s, end_s, label, score, rank FROM proposals WHERE id = ?");
-    p.bind(1, found->proposal_id);
-    if (p.step()) {
-      s.time_s = p.column_double(0);
-      s.end_s = p.column_double(1);
-      s.label = p.column_text(2);
-      s.score = p.column_double(3);
-      s.rank = static_cast<int>(p.column_int(4));
+    if (std::optional<ProposalRecord> p = proposal(found->proposal_id)) {
+      s.time_s = p->time_s;
+      s.end_s = p->end_s;
+      s.label = p->label;
+      s.score = p->score;
+      s.rank = p->rank;
     }
   }
   Statement latest =
       db_.prepare(std::string(kChangeColumns) + "WHERE item_id = ? ORDER BY version DESC LIMIT 1");
   latest.bind(1, item_id);
   if (latest.step()) {
-    const AnnotationChangeRecord c = change_row(latest);
-    s.version = c.version;
-    s.state = c.action;
-    s.time_s = c.time_s;
-    s.end_s = c.end_s;
-    if (!c.label.empty() || found->proposal_id == 0) s.label = c.label;
-    s.analyst = c.analyst;
-    s.conflict = c.conflict;
+    take_change(s, change_row(latest));
   }
   return s;
 }
@@ -165,13 +169,7 @@ std::optional<AnnotationState> Catalog::annotation_at(std::int64_t item_id, int 
     s->analyst.clear();
     return s;
   }
-  const AnnotationChangeRecord c = changes(item_id)[static_cast<std::size_t>(version - 1)];
-  s->state = c.action;
-  s->time_s = c.time_s;
-  s->end_s = c.end_s;
-  if (!c.label.empty() || s->item.proposal_id == 0) s->label = c.label;
-  s->analyst = c.analyst;
-  s->conflict = c.conflict;
+  take_change(*s, changes(item_id)[static_cast<std::size_t>(version - 1)]);
   return s;
 }
 
@@ -179,11 +177,16 @@ std::vector<AnnotationState> Catalog::annotations(std::int64_t take_id) {
   std::vector<AnnotationState> out;
   // The latest run's proposals, each as its item stands or as proposed.
   if (std::optional<ProposalRunRecord> run = latest_proposal_run(take_id)) {
+    // The run's proposals that analysts changed, by proposal, in one query.
+    Statement changed = db_.prepare(
+        "SELECT i.proposal_id, i.id FROM annotation_items AS i JOIN proposals AS p ON p.id = "
+        "i.proposal_id WHERE p.run_id = ?");
+    changed.bind(1, run->id);
+    std::map<std::int64_t, std::int64_t> item_of;
+    while (changed.step()) item_of[changed.column_int(0)] = changed.column_int(1);
     for (const ProposalRecord& p : proposals(run->id)) {
-      Statement find = db_.prepare("SELECT id FROM annotation_items WHERE proposal_id = ?");
-      find.bind(1, p.id);
-      if (find.step()) {
-        out.push_back(*annotation(find.column_int(0)));
+      if (auto found = item_of.find(p.id); found != item_of.end()) {
+        out.push_back(*annotation(found->second));
         continue;
       }
       AnnotationState s;

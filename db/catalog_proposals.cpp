@@ -38,42 +38,48 @@ std::optional<ProposalRunRecord> Catalog::latest_proposal_run(std::int64_t take_
                            query.column_text(6)};
 }
 
+namespace {
+
+// A proposal's columns, its state being the latest change's action, else "proposed".
+constexpr const char* kProposalColumns =
+    "SELECT p.id, p.run_id, p.kind, p.phrase, p.side, p.label, p.time_s, p.end_s, p.score, "
+    "p.rank, p.gesture, p.details, coalesce((SELECT c.action FROM annotation_changes AS c "
+    "JOIN annotation_items AS i ON i.id = c.item_id WHERE i.proposal_id = p.id ORDER BY "
+    "c.version DESC LIMIT 1), 'proposed') FROM proposals AS p ";
+
+ProposalRecord proposal_row(const Statement& row) {
+  ProposalRecord p;
+  p.id = row.column_int(0);
+  p.run_id = row.column_int(1);
+  p.kind = row.column_text(2);
+  p.phrase = static_cast<int>(row.column_int(3));
+  p.side = row.column_text(4);
+  p.label = row.column_text(5);
+  p.time_s = row.column_double(6);
+  p.end_s = row.column_double(7);
+  p.score = row.column_double(8);
+  p.rank = static_cast<int>(row.column_int(9));
+  p.gesture = static_cast<int>(row.column_int(10));
+  p.details = row.column_text(11);
+  p.state = row.column_text(12);
+  return p;
+}
+
+}  // namespace
+
 std::optional<ProposalRecord> Catalog::proposal(std::int64_t proposal_id) {
-  Statement query = db_.prepare("SELECT run_id FROM proposals WHERE id = ?");
+  Statement query = db_.prepare(std::string(kProposalColumns) + "WHERE p.id = ?");
   query.bind(1, proposal_id);
   if (!query.step()) return std::nullopt;
-  for (ProposalRecord& p : proposals(query.column_int(0)))
-    if (p.id == proposal_id) return std::move(p);
-  return std::nullopt;
+  return proposal_row(query);
 }
 
 std::vector<ProposalRecord> Catalog::proposals(std::int64_t run_id) {
-  // The state is the latest change's action, else "proposed".
-  Statement query = db_.prepare(
-      "SELECT p.id, p.run_id, p.kind, p.phrase, p.side, p.label, p.time_s, p.end_s, p.score, "
-      "p.rank, p.gesture, p.details, coalesce((SELECT c.action FROM annotation_changes AS c "
-      "JOIN annotation_items AS i ON i.id = c.item_id WHERE i.proposal_id = p.id ORDER BY "
-      "c.version DESC LIMIT 1), 'proposed') "
-      "FROM proposals AS p WHERE p.run_id = ? ORDER BY p.kind, p.phrase, p.rank, p.time_s");
+  Statement query = db_.prepare(std::string(kProposalColumns) +
+                                "WHERE p.run_id = ? ORDER BY p.kind, p.phrase, p.rank, p.time_s");
   query.bind(1, run_id);
   std::vector<ProposalRecord> out;
-  while (query.step()) {
-    ProposalRecord p;
-    p.id = query.column_int(0);
-    p.run_id = query.column_int(1);
-    p.kind = query.column_text(2);
-    p.phrase = static_cast<int>(query.column_int(3));
-    p.side = query.column_text(4);
-    p.label = query.column_text(5);
-    p.time_s = query.column_double(6);
-    p.end_s = query.column_double(7);
-    p.score = query.column_double(8);
-    p.rank = static_cast<int>(query.column_int(9));
-    p.gesture = static_cast<int>(query.column_int(10));
-    p.details = query.column_text(11);
-    p.state = query.column_text(12);
-    out.push_back(std::move(p));
-  }
+  while (query.step()) out.push_back(proposal_row(query));
   return out;
 }
 

@@ -142,8 +142,7 @@ void add_gestures(const TakeAnalysis& a, std::vector<db::ProposalRecord>& out) {
   // Where each hand is calmest near every join of two phrases, on the motion's clock.
   std::vector<std::pair<double, double>> spans;
   for (const db::AlignedPhraseRecord& p : a.phrases) {
-    spans.push_back({(p.start_s - a.motion_offset_s) * (1 + a.motion_drift),
-                     (p.end_s - a.motion_offset_s) * (1 + a.motion_drift)});
+    spans.push_back({a.motion_clock(p.start_s), a.motion_clock(p.end_s)});
   }
   for (const prosody::TransitionPoint& t : prosody::propose_transitions(*a.effort, spans)) {
     db::ProposalRecord r;

@@ -49,6 +49,10 @@ struct TakeAnalysis {
   double motion_time(double motion_s) const {
     return motion_offset_s + motion_s / (1 + motion_drift);
   }
+  // And back: a time on the take's clock on the motion's own.
+  double motion_clock(double take_s) const {
+    return (take_s - motion_offset_s) * (1 + motion_drift);
+  }
   double frame_time(std::size_t frame) const {
     return motion_time(static_cast<double>(frame) / effort->rate_hz);
   }

@@ -172,10 +172,10 @@ void draw_pitch(Canvas& c, const Panel& p, const TakeAnalysis& a,
   c.text(scale, {6, p.bottom() - 4}, kPitch);
   for (const db::ProposalRecord& r : proposals) {
     if (r.kind != "pitch_accent" || !c.shown(r.time_s)) continue;
-    const double hz = nlohmann::json::parse(r.details).value("f0_hz", low);
+    const nlohmann::json details = nlohmann::json::parse(r.details);
+    const double hz = details.value("f0_hz", low);
     const cv::Point at(c.x(r.time_s), y_of_hz(std::clamp(hz, low, high)));
     c.mark(at, r.rank == 1 ? 8 : 5, kInk, r.state);
-    const nlohmann::json details = nlohmann::json::parse(r.details);
     if (details.value("first", false) || details.value("last", false)) {
       // A landmark: a tick under the mark, as the playback window's bound.
       cv::line(c.image(), at + cv::Point(0, 10), at + cv::Point(0, 22), kInk, 2);

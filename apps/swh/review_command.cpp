@@ -38,8 +38,8 @@ void add_propose_command(CLI::App& app, GlobalOptions& options) {
       "Examples:\n  swh propose --session day1\n  swh propose --session day1 --take L003_T02 "
       "--json\n"
       "Run after `swh align --session`. Every proposal is stored in the catalog as proposed,\n"
-      "with the proposer's version and score; a take an analyst has decided about is left as\n"
-      "it is, even with --force. Exit code 0; 3 when the session or take is unknown.");
+      "with the proposer's version and score; a take in which analysts changed anything is\n"
+      "left as it is, even with --force. Exit code 0; 3 when the session or take is unknown.");
   cmd->callback([args, &options] {
     ingest::Store store = open_store(args->store, ingest::Store::Mode::read_write);
     review::SessionProposeOptions o;
@@ -144,8 +144,8 @@ struct StoredTake {
 
 StoredTake open_take(const ReviewTakeArgs& args, ingest::Store::Mode mode) {
   ingest::Store store = open_store(args.store, mode);
-  db::TakeRecord take =
-      ingest::require_take(store.catalog(), ingest::require_session(store, args.session), args.take);
+  db::TakeRecord take = ingest::require_take(
+      store.catalog(), ingest::require_session(store, args.session), args.take);
   return {std::move(store), std::move(take)};
 }
 
@@ -235,8 +235,8 @@ void add_review_import(CLI::App* review, GlobalOptions& options) {
       "to an item someone changed since the export is kept and listed as a conflict (exit 5).\n"
       "A file of another take, an older alignment, or edited beyond recognition is refused (5).");
   cmd->callback([args, &options] {
-    auto [store, take] = open_take(*args, args->dry_run ? ingest::Store::Mode::read_only
-                                                        : ingest::Store::Mode::read_write);
+    auto [store, take] = open_take(
+        *args, args->dry_run ? ingest::Store::Mode::read_only : ingest::Store::Mode::read_write);
     db::Catalog& catalog = store.catalog();
     const review::TakeAnalysis analysis = review::analyse_take(store, take);
     // An ELAN document is XML; anything else is read as a TextGrid.
