@@ -1,6 +1,7 @@
 add_executable(swh
   swh/main.cpp
   swh/align_command.cpp
+  swh/db_command.cpp
   swh/grammar_command.cpp
   swh/probe_command.cpp
   swh/prosody_command.cpp
@@ -10,7 +11,7 @@ add_executable(swh
   swh/timecode_command.cpp
 )
 target_compile_definitions(swh PRIVATE SWH_VERSION="${PROJECT_VERSION}")
-target_link_libraries(swh PRIVATE swh_core swh_author swh_align swh_ingest swh_prosody swh_review swh_simulate CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(swh PRIVATE swh_core swh_author swh_align swh_ingest swh_prosody swh_review swh_simulate swh_units CLI11::CLI11 nlohmann_json::nlohmann_json)
 
 # The ingest daemon; its systemd unit is installed beside it.
 find_package(spdlog REQUIRED)

@@ -1,6 +1,10 @@
 // Whole-file reads.
 #include "core/file.hpp"
 
+#include <fcntl.h>
+#include <signal.h>
+#include <unistd.h>
+
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
@@ -46,6 +50,37 @@ void write_file(const std::string& path, std::string_view bytes) {
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
   out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
   finish_writing(out, path);
+}
+
+void sync_folder(const std::string& folder) {
+  const int fd = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd < 0) return;
+  ::fsync(fd);
+  ::close(fd);
+}
+
+void replace_file(const std::string& from, const std::string& to) {
+  ErrorPosition where;
+  where.source = from;
+  const int fd = ::open(from.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0 || ::fsync(fd) != 0) {
+    const int error = errno;
+    if (fd >= 0) ::close(fd);
+    throw Error(Errc::io_error, std::string("cannot flush the file to disk: ") + std::strerror(error),
+                where, "check the disk");
+  }
+  ::close(fd);
+  if (std::rename(from.c_str(), to.c_str()) != 0) {
+    throw Error(Errc::io_error,
+                "cannot rename it to " + to + ": " + std::strerror(errno), where,
+                "check that the folder is writable and both lie on one file system");
+  }
+  const std::string folder = std::filesystem::path(to).parent_path().string();
+  sync_folder(folder.empty() ? "." : folder);
+}
+
+bool process_running(std::int64_t pid) {
+  return pid > 0 && (pid == ::getpid() || ::kill(static_cast<pid_t>(pid), 0) == 0);
 }
 
 }  // namespace swh

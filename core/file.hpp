@@ -1,6 +1,7 @@
 // Whole-file reads with errors that name the file and say what to check.
 #pragma once
 
+#include <cstdint>
 #include <fstream>
 #include <string>
 #include <string_view>
@@ -14,5 +15,16 @@ std::string read_file(const std::string& path);
 void write_file(const std::string& path, std::string_view bytes);
 // Closes a stream written by the caller and throws swh::Error (io_error) if any write failed.
 void finish_writing(std::ofstream& out, const std::string& path);
+
+// Puts a finished file in the place of another: flushes `from` to disk, renames it over `to`
+// and flushes the folder, so that after a crash `to` is the old file or the new one, whole.
+// Throws swh::Error (io_error) naming the file; `to` is untouched then.
+void replace_file(const std::string& from, const std::string& to);
+// Flushes a folder's entries (a rename into it) to disk; best effort, as the rename itself is
+// atomic.
+void sync_folder(const std::string& folder);
+
+// Whether the process is running (this process counts as running).
+bool process_running(std::int64_t pid);
 
 }  // namespace swh

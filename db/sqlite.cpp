@@ -37,7 +37,8 @@ namespace {
 
 }  // namespace
 
-Database Database::open(const std::string& path, OpenMode mode, int busy_timeout_ms) {
+Database Database::open(const std::string& path, OpenMode mode, Journal journal,
+                        int busy_timeout_ms) {
   int flags = SQLITE_OPEN_NOMUTEX;
   switch (mode) {
     case OpenMode::read_only:
@@ -56,7 +57,8 @@ Database Database::open(const std::string& path, OpenMode mode, int busy_timeout
   if (rc != SQLITE_OK) fail(handle, path, "cannot open the database");
   sqlite3_extended_result_codes(handle, 1);
   sqlite3_busy_timeout(handle, busy_timeout_ms);
-  if (mode != OpenMode::read_only) db.exec("PRAGMA journal_mode=WAL");
+  if (mode != OpenMode::read_only)
+    db.exec(journal == Journal::wal ? "PRAGMA journal_mode=WAL" : "PRAGMA journal_mode=DELETE");
   db.exec("PRAGMA foreign_keys=ON");
   return db;
 }
@@ -132,6 +134,15 @@ Statement& Statement::bind_null(int index) {
   return *this;
 }
 
+Statement& Statement::bind_blob(int index, std::span<const std::byte> bytes) {
+  // A zero-length blob with a null pointer would bind NULL: give SQLite a valid pointer.
+  static constexpr std::byte kNothing{};
+  check_bind(sqlite3_bind_blob64(stmt_, index, bytes.empty() ? &kNothing : bytes.data(),
+                                 bytes.size(), SQLITE_TRANSIENT),
+             index);
+  return *this;
+}
+
 bool Statement::step() {
   int rc = sqlite3_step(stmt_);
   if (rc == SQLITE_ROW) return true;
@@ -164,6 +175,13 @@ std::string Statement::column_text(int column) const {
   int size = sqlite3_column_bytes(stmt_, column);
   return text ? std::string(reinterpret_cast<const char*>(text), static_cast<std::size_t>(size))
               : std::string();
+}
+
+std::span<const std::byte> Statement::column_blob(int column) const {
+  const void* data = sqlite3_column_blob(stmt_, column);
+  const int size = sqlite3_column_bytes(stmt_, column);
+  if (!data || size <= 0) return {};
+  return {static_cast<const std::byte*>(data), static_cast<std::size_t>(size)};
 }
 
 Transaction::Transaction(Database& db) : db_(db) {

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 
@@ -16,12 +17,16 @@ namespace swh::db {
 class Statement;
 
 enum class OpenMode { read_only, read_write, create };
+// WAL suits a catalog many processes write; a file that is shipped and opened read-only (the
+// unit database) keeps a rollback journal, so that reading it needs no -wal or -shm beside it.
+enum class Journal { wal, rollback };
 
 class Database {
  public:
-  // read_write and create use journal_mode=WAL and foreign_keys=ON; every mode waits up to
+  // read_write and create set the journal mode and foreign_keys=ON; every mode waits up to
   // busy_timeout_ms for a lock held by another process before failing.
-  static Database open(const std::string& path, OpenMode mode, int busy_timeout_ms = 5000);
+  static Database open(const std::string& path, OpenMode mode, Journal journal = Journal::wal,
+                       int busy_timeout_ms = 5000);
 
   Database(Database&& other) noexcept;
   Database& operator=(Database&& other) noexcept;
@@ -55,6 +60,7 @@ class Statement {
   Statement& bind(int index, double value);
   Statement& bind(int index, std::string_view text);
   Statement& bind_null(int index);
+  Statement& bind_blob(int index, std::span<const std::byte> bytes);
 
   // Advances to the next row; false when there are no more.
   bool step();
@@ -66,6 +72,8 @@ class Statement {
   std::int64_t column_int(int column) const;
   double column_double(int column) const;
   std::string column_text(int column) const;
+  // Valid until the statement steps, resets or is destroyed.
+  std::span<const std::byte> column_blob(int column) const;
 
  private:
   friend class Database;

@@ -120,10 +120,38 @@ db::SessionRecord create_session(Store& store, const SessionSpec& spec) {
     lines.push_back(
         {line.number, line.id, author::path_text(network, line.edges, " "), edges.dump()});
   }
+  // The grammar is kept in the store too: the unit database is built from it long after the
+  // file it was read from may have changed.
+  const StoredObject kept = store.put(spec.grammar);
+  if (kept.sha256 != record.grammar_sha256) {
+    throw Error(Errc::conflict, "the grammar changed while the session was being created",
+                ErrorPosition::of(spec.grammar), "create the session again");
+  }
   db::Transaction change(catalog.database());
+  catalog.add_object({kept.sha256, kept.size, kept.path});
   record.id = catalog.add_session(record, lines);
   change.commit();
   return *catalog.find_session(spec.name);
+}
+
+std::string session_grammar(Store& store, const db::SessionRecord& session) {
+  if (std::optional<db::ObjectRecord> kept = store.catalog().find_object(session.grammar_sha256))
+    return read_file(store.absolute(kept->path));
+  // Sessions created before the store kept grammars: the file, if it is still the same.
+  std::string text;
+  try {
+    text = read_file(session.grammar_path);
+  } catch (const Error&) {
+  }
+  if (text.empty() || sha256_hex(text) != session.grammar_sha256) {
+    throw Error(Errc::not_found,
+                "session " + session.name + " was created from " + session.grammar_path +
+                    ", which is gone or has changed since, and the store keeps no copy of it",
+                ErrorPosition::of(session.grammar_path),
+                "give the grammar the session was created from (its SHA-256 is " +
+                    session.grammar_sha256 + ")");
+  }
+  return text;
 }
 
 SessionStatus session_status(Store& store, const std::string& name) {

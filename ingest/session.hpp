@@ -37,8 +37,13 @@ db::SessionRecord require_session(Store& store, const std::string& name);
 const db::StreamRecord* reference_audio(db::Catalog& catalog,
                                         const std::vector<db::StreamRecord>& streams);
 
-// Throws swh::Error: conflict (the name is taken), and the grammar's own errors.
+// Throws swh::Error: conflict (the name is taken), and the grammar's own errors. The grammar
+// file is kept in the store.
 db::SessionRecord create_session(Store& store, const SessionSpec& spec);
+
+// The text of the grammar a session was created from: the store's copy, else (sessions of
+// older stores) the file if it has not changed. Throws swh::Error (not_found) otherwise.
+std::string session_grammar(Store& store, const db::SessionRecord& session);
 
 struct StreamStatus {
   std::string kind, file_name;

@@ -2,7 +2,6 @@
 #include "ingest/store.hpp"
 
 #include <fcntl.h>
-#include <signal.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -18,6 +17,7 @@
 
 #include "core/crash_point.hpp"
 #include "core/error.hpp"
+#include "core/file.hpp"
 #include "core/sha256.hpp"
 
 namespace swh::ingest {
@@ -80,13 +80,6 @@ void read_blocks(const FileHandle& in, const std::string& path,
   }
 }
 
-void sync_folder(const fs::path& folder) {
-  int fd = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-  if (fd < 0) return;  // best effort: the rename itself is atomic
-  ::fsync(fd);
-  ::close(fd);
-}
-
 std::string home_based(const char* xdg_variable, const std::string& below_home) {
   if (const char* xdg = std::getenv(xdg_variable); xdg && *xdg) return xdg;
   const char* home = std::getenv("HOME");
@@ -139,10 +132,6 @@ std::optional<std::string> parse_store_config(std::string_view text, const std::
     store = value;
   }
   return store;
-}
-
-bool process_running(std::int64_t pid) {
-  return pid > 0 && (pid == ::getpid() || ::kill(static_cast<pid_t>(pid), 0) == 0);
 }
 
 StoreLocation resolve_store_location(const std::optional<std::string>& flag) {
@@ -267,7 +256,7 @@ StoredObject Store::put(const std::string& source,
     fs::remove(partial);
     io_failure(final_path.string(), "cannot store the copy", error);
   }
-  sync_folder(final_path.parent_path());
+  sync_folder(final_path.parent_path().string());
   return object;
 }
 
@@ -305,6 +294,8 @@ StoreCheck Store::check(bool rehash) {
                                        " names an object the catalog lacks"});
       }
     }
+    db::Statement grammars = catalog_.database().prepare("SELECT grammar_sha256 FROM sessions");
+    while (grammars.step()) referenced.insert(grammars.column_text(0));
     db::Statement takes = catalog_.database().prepare(
         "SELECT takes.name, sessions.name FROM takes JOIN sessions ON sessions.id = "
         "takes.session_id "

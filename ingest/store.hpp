@@ -59,10 +59,6 @@ struct StoreCheck {
   bool sound() const { return problems.empty(); }
 };
 
-// Whether the process that owns a journal entry or a partial copy is still running (this
-// process counts as running).
-bool process_running(std::int64_t pid);
-
 class Store {
  public:
   enum class Mode { read_only, read_write, create };

@@ -16,6 +16,7 @@
 
 #include "core/crash_point.hpp"
 #include "core/error.hpp"
+#include "core/file.hpp"
 #include "core/timecode.hpp"
 #include "ingest/session.hpp"
 

@@ -4,6 +4,7 @@ pkg_check_modules(LIBXML2 REQUIRED IMPORTED_TARGET libxml-2.0)
 # What analysts review: the measurements of a stored take, the proposals made from them, and
 # the take's picture.
 swh_add_library(swh_review SOURCES
+  demo_analyst.cpp
   eaf.cpp
   review_changes.cpp
   review_eaf.cpp

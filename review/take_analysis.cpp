@@ -46,11 +46,13 @@ void measure_motion(ingest::Store& store, const db::StreamRecord& stream, TakeAn
     return;
   }
   const std::string path = stored_path(store, stream);
-  const PointTracks tracks = stream.kind == "markers"
-                                 ? ingest::point_tracks(ingest::read_c3d(path))
-                                 : ingest::point_tracks(ingest::read_bvh(path));
+  std::optional<ingest::BvhMotion> skeleton;
+  if (stream.kind == "motion") skeleton = ingest::read_bvh(path);
+  const PointTracks tracks = skeleton ? ingest::point_tracks(*skeleton)
+                                      : ingest::point_tracks(ingest::read_c3d(path));
   try {
     out.effort = prosody::motion_effort(tracks);
+    out.skeleton = std::move(skeleton);
     out.motion = stream;
     out.motion_path = path;
     for (const std::string& note : out.effort->notes)

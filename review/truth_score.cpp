@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 
 #include <nlohmann/json.hpp>
 
@@ -32,7 +33,44 @@ const db::ProposalRecord* nearest_stroke(const std::vector<db::ProposalRecord>& 
   return best;
 }
 
+nlohmann::json read_truth(const std::string& truth_file) {
+  try {
+    return nlohmann::json::parse(read_file(truth_file));
+  } catch (const nlohmann::json::exception& e) {
+    throw Error(Errc::parse_error, std::string("not a simulator's truth file: ") + e.what(),
+                ErrorPosition::of(truth_file), "give the truth.json that `swh simulate` wrote");
+  }
+}
+
 }  // namespace
+
+std::string truth_file_for(const std::string& simulated_folder, const std::string& take) {
+  std::error_code ec;
+  for (const auto& entry : std::filesystem::directory_iterator(simulated_folder, ec)) {
+    const std::string name = entry.path().filename().string();
+    if (entry.is_directory() && name.size() > take.size() &&
+        name.compare(name.size() - take.size(), take.size(), take) == 0 &&
+        name[name.size() - take.size() - 1] == '_' &&
+        std::filesystem::exists(entry.path() / "truth.json"))
+      return (entry.path() / "truth.json").string();
+  }
+  throw Error(Errc::not_found, "no truth.json for take " + take + " in the simulated session",
+              ErrorPosition::of(simulated_folder),
+              "give the folder `swh simulate` wrote for this session");
+}
+
+std::map<int, std::string> truth_gesture_classes(const std::string& truth_file) {
+  const nlohmann::json truth = read_truth(truth_file);
+  std::map<int, std::string> classes;
+  try {
+    for (const nlohmann::json& g : truth.at("gestures"))
+      classes[g.at("phrase").get<int>()] = g.at("class").get<std::string>();
+  } catch (const nlohmann::json::exception& e) {
+    throw Error(Errc::parse_error, std::string("its gestures are not a simulator's: ") + e.what(),
+                ErrorPosition::of(truth_file), "give the truth.json that `swh simulate` wrote");
+  }
+  return classes;
+}
 
 ProposalScore& ProposalScore::operator+=(const ProposalScore& o) {
   phrases += o.phrases;
@@ -49,13 +87,7 @@ ProposalScore& ProposalScore::operator+=(const ProposalScore& o) {
 
 ProposalScore score_against_truth(const std::vector<db::ProposalRecord>& proposals,
                                   const std::string& truth_file, const std::string& take) {
-  nlohmann::json truth;
-  try {
-    truth = nlohmann::json::parse(read_file(truth_file));
-  } catch (const nlohmann::json::exception& e) {
-    throw Error(Errc::parse_error, std::string("not a simulator's truth file: ") + e.what(),
-                ErrorPosition::of(truth_file), "give the truth.json that `swh simulate` wrote");
-  }
+  const nlohmann::json truth = read_truth(truth_file);
   ProposalScore score;
   for (std::size_t p = 0; p < truth["phrases"].size(); ++p) {
     const double accent = truth["phrases"][p]["accent_time_s"];

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <cstddef>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -28,5 +29,13 @@ struct ProposalScore {
 // Throws swh::Error (not_found, parse_error) for a truth file that cannot be read.
 ProposalScore score_against_truth(const std::vector<db::ProposalRecord>& proposals,
                                   const std::string& truth_file, const std::string& take);
+
+// The truth file of a take in the folder `swh simulate` wrote ("S01_L001_T01/truth.json" for
+// take L001_T01). Throws swh::Error (not_found).
+std::string truth_file_for(const std::string& simulated_folder, const std::string& take);
+
+// The class ("descriptive", "expressive") of the gesture the simulator performed in each phrase
+// of a take, by phrase position. Throws swh::Error (not_found, parse_error).
+std::map<int, std::string> truth_gesture_classes(const std::string& truth_file);
 
 }  // namespace swh::review

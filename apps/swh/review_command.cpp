@@ -11,6 +11,7 @@
 #include "core/file.hpp"
 #include "ingest/session.hpp"
 #include "ingest/take_ingest.hpp"
+#include "review/demo_analyst.hpp"
 #include "review/review_eaf.hpp"
 #include "review/review_status.hpp"
 #include "review/review_textgrid.hpp"
@@ -321,6 +322,45 @@ void add_review_status(CLI::App* review, GlobalOptions& options) {
   });
 }
 
+void add_review_auto_confirm(CLI::App* review, GlobalOptions& options) {
+  struct Args {
+    std::string session, store, simulated;
+  };
+  auto args = std::make_shared<Args>();
+  CLI::App* cmd = review->add_subcommand(
+      "auto-confirm", "Confirm the best proposals automatically, as a demo stand-in for analysts");
+  cmd->add_option("--session,-s", args->session, "the session")->required();
+  cmd->add_option("--classes-from", args->simulated,
+                  "the folder `swh simulate` wrote: each phrase's gesture class from its truth");
+  add_store_option(cmd, args->store);
+  cmd->add_flag("--json", options.json, "print {analyst, takes, accents, strokes, ...}");
+  cmd->footer(
+      "Example:\n  swh review auto-confirm -s day1 --classes-from /tmp/sim\n"
+      "For demos and tests, not for shipping characters: per phrase the best-ranked accent and\n"
+      "stroke (with its phases) and every transition are confirmed under the analyst name\n"
+      "\"" + std::string(review::kDemoAnalyst) + "\", so they are never mistaken for a person's.\n"
+      "What a person already decided is left alone. Exit code 0; 3 no such session or truth.");
+  cmd->callback([args, &options] {
+    ingest::Store store = open_store(args->store, ingest::Store::Mode::read_write);
+    const review::AutomaticReview r =
+        review::confirm_automatically(store, args->session, args->simulated);
+    if (options.json) {
+      print_json({{"analyst", review::kDemoAnalyst},
+                  {"takes", r.takes},
+                  {"accents", r.accents},
+                  {"strokes", r.strokes},
+                  {"phases", r.phases},
+                  {"transitions", r.transitions},
+                  {"classes", r.classes}});
+      return;
+    }
+    std::printf(
+        "%s confirmed in %zu takes: %zu accents, %zu strokes, %zu phases, %zu transitions; "
+        "classified %zu gestures\n",
+        review::kDemoAnalyst, r.takes, r.accents, r.strokes, r.phases, r.transitions, r.classes);
+  });
+}
+
 }  // namespace
 
 void add_review_commands(CLI::App& app, GlobalOptions& options) {
@@ -332,6 +372,7 @@ void add_review_commands(CLI::App& app, GlobalOptions& options) {
   add_review_export(review, options);
   add_review_import(review, options);
   add_review_status(review, options);
+  add_review_auto_confirm(review, options);
 }
 
 }  // namespace swh::cli

@@ -1,0 +1,7 @@
+# The nightly build of the unit database from the session store.
+swh_add_library(swh_units SOURCES
+  unit_build.cpp
+  unit_cuts.cpp
+  PUBLIC_DEPS swh_core swh_db swh_ingest swh_review
+  PRIVATE_DEPS swh_author
+)

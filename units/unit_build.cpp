@@ -1,0 +1,312 @@
+// The unit database built from the store: which takes and phrases are usable, what analysts
+// confirmed about each, and what no unit covers.
+#include "units/unit_build.hpp"
+
+#include <algorithm>
+#include <filesystem>
+#include <map>
+#include <set>
+
+#include "author/grammar.hpp"
+#include "author/network.hpp"
+#include "core/error.hpp"
+#include "core/file.hpp"
+#include "core/sha256.hpp"
+#include "ingest/session.hpp"
+#include "review/take_analysis.hpp"
+#include "units/unit_cuts.hpp"
+
+namespace swh::units {
+namespace {
+
+bool decided_for(const db::AnnotationState& s) {
+  return !s.conflict && (s.state == "confirmed" || s.state == "moved" || s.state == "added");
+}
+
+// The items of one kind in one phrase that the unit keeps: those analysts confirmed, moved
+// there or added; with `include_proposed`, when analysts decided none of the phrase's (and
+// rejected not all of them), its best-ranked proposal stands in, unconfirmed.
+std::vector<db::UnitMark> chosen_marks(const std::vector<db::AnnotationState>& states,
+                                       const std::string& kind, int phrase, const char* mark_kind,
+                                       bool include_proposed) {
+  std::vector<db::UnitMark> marks;
+  const db::AnnotationState* best_proposed = nullptr;
+  bool any_decided = false;
+  for (const db::AnnotationState& s : states) {
+    if (s.item.kind != kind || s.item.phrase != phrase) continue;
+    any_decided |= s.state != "proposed";
+    if (decided_for(s)) {
+      marks.push_back({mark_kind, s.item.side, s.label, s.time_s, s.end_s, 0, true});
+    } else if (s.state == "proposed" && s.rank >= 1 &&
+               (!best_proposed || s.rank < best_proposed->rank)) {
+      best_proposed = &s;
+    }
+  }
+  if (marks.empty() && include_proposed && best_proposed && !any_decided) {
+    const db::AnnotationState& s = *best_proposed;
+    marks.push_back({mark_kind, s.item.side, s.label, s.time_s, s.end_s, 0, false});
+  }
+  return marks;
+}
+
+db::UnitNetwork unit_network(const author::Network& network, const std::string& name,
+                             const std::string& text) {
+  db::UnitNetwork out;
+  out.grammar_name = name;
+  out.grammar_sha256 = sha256_hex(text);
+  out.grammar_text = text;
+  out.state_count = network.state_count;
+  out.start = network.start;
+  out.final = network.final;
+  for (const author::Edge& e : network.edges) {
+    out.edges.push_back({e.id, e.from, e.to, e.text(), db::unit_word_key(e.text()),
+                         e.content_key, e.functions, network.condition_text(e)});
+  }
+  return out;
+}
+
+// Why a take gives no units at all, or empty when it may.
+std::string reason_to_leave_out(db::Catalog& catalog, const db::TakeRecord& take) {
+  if (std::optional<db::MarkRecord> mark = catalog.latest_mark(take.id); mark && mark->mark == "bad")
+    return "marked bad by " + mark->operator_name + (mark->note.empty() ? "" : ": " + mark->note);
+  const std::optional<db::AlignmentRecord> alignment = catalog.latest_alignment(take.id);
+  if (!alignment) return "not aligned: run `swh align --session`";
+  if (alignment->suspect)
+    return "its alignment is suspect (" + alignment->note +
+           "): check the take, then align it again or mark it bad";
+  const std::optional<db::ProposalRunRecord> run = catalog.latest_proposal_run(take.id);
+  if (!run) return "nothing proposed for its analysts: run `swh propose --session`";
+  if (run->alignment_id != alignment->id)
+    return "aligned again since its proposals were made, so its annotations may not fit the "
+           "phrases: propose again (`swh propose --force`) and review it";
+  return "";
+}
+
+class Builder {
+ public:
+  Builder(ingest::Store& store, const UnitBuildOptions& options, const author::Network& network,
+          db::UnitDatabaseWriter& writer, UnitBuildReport& report)
+      : store_(store), options_(options), network_(network), writer_(writer), report_(report) {}
+
+  void add_take(const db::SessionRecord& session, const db::TakeRecord& take);
+  void report_uncovered_edges();
+
+ private:
+  void note(const std::string& kind, const std::string& session, const std::string& take,
+            const std::string& edge, const std::string& detail) {
+    db::UnitReportEntry entry{kind, session, take, edge, detail};
+    writer_.add_report(entry);
+    report_.missing.push_back(std::move(entry));
+  }
+
+  ingest::Store& store_;
+  const UnitBuildOptions& options_;
+  const author::Network& network_;
+  db::UnitDatabaseWriter& writer_;
+  UnitBuildReport& report_;
+  std::set<std::string> sound_words_, motion_edges_, expressive_functions_, descriptive_content_;
+  std::map<std::string, std::int64_t> skeleton_ids_;  // by the take's motion object
+};
+
+void Builder::add_take(const db::SessionRecord& session, const db::TakeRecord& take) {
+  db::Catalog& catalog = store_.catalog();
+  if (const std::string why = reason_to_leave_out(catalog, take); !why.empty()) {
+    note("take left out", session.name, take.name, "", why);
+    ++report_.takes_left_out;
+    return;
+  }
+  std::optional<review::TakeAnalysis> analysed;
+  try {
+    analysed = review::analyse_take(store_, take);
+  } catch (const Error& e) {
+    // One damaged take must not stop the nightly build of all the others.
+    note("take left out", session.name, take.name, "", std::string("cannot be read: ") + e.what());
+    ++report_.takes_left_out;
+    return;
+  }
+  const review::TakeAnalysis& a = *analysed;
+  const std::vector<db::AnnotationState> states = catalog.annotations(take.id);
+  std::size_t conflicts = 0;
+  for (const db::AnnotationState& s : states) conflicts += s.conflict;
+  if (conflicts > 0) {
+    note("conflicts", session.name, take.name, "",
+         std::to_string(conflicts) +
+             " annotations are in conflict and count as undecided until resolved "
+             "(`swh review status`)");
+  }
+
+  bool motion_usable = a.skeleton.has_value();
+  if (!motion_usable) {
+    const bool markers = a.motion && a.motion->kind == "markers";
+    std::string detail;
+    for (const std::string& n : a.notes) detail += (detail.empty() ? "" : "; ") + n;
+    if (markers) {
+      note("needs skeleton solve", session.name, take.name, "",
+           "its motion is optical markers only: solve a skeleton (BVH) from them and ingest it "
+           "into the take; its sound units are built meanwhile");
+    } else {
+      note("motion left out", session.name, take.name, "",
+           "no motion units: " + (detail.empty() ? std::string("no skeleton stream") : detail));
+    }
+  }
+
+  std::vector<std::vector<db::UnitMark>> peaks(a.phrases.size());
+  for (std::size_t p = 0; p < a.phrases.size(); ++p) {
+    peaks[p] = chosen_marks(states, "pitch_accent", a.phrases[p].position, "pitch_peak",
+                            options_.include_proposed);
+  }
+  std::size_t units = 0;
+  for (std::size_t p = 0; p < a.phrases.size(); ++p) {
+    const db::AlignedPhraseRecord& phrase = a.phrases[p];
+    const int edge_index = network_.find_edge(phrase.edge_id);
+    if (edge_index < 0) {
+      note("phrase left out", session.name, take.name, phrase.edge_id,
+           "phrase " + std::to_string(phrase.position) + " \"" + phrase.text +
+               "\" was recorded for an edge the network does not have (the grammar changed)");
+      continue;
+    }
+    const author::Edge& edge = network_.edges[static_cast<std::size_t>(edge_index)];
+    const db::UnitOrigin origin{session.name, take.name, phrase.position, edge.id};
+    const std::string where = "phrase " + std::to_string(phrase.position) + " \"" + phrase.text + "\"";
+
+    if (peaks[p].empty()) {
+      note("phrase left out", session.name, take.name, edge.id,
+           where + ": no confirmed pitch peak, so no sound unit; confirm one in review");
+    } else {
+      SoundCut sound = cut_sound_unit(a, phrase, peaks[p], options_.sound_margin_s);
+      sound.unit.origin = origin;
+      if (p + 1 < a.phrases.size() && !peaks[p + 1].empty())
+        sound.unit.next_peak_f0_hz = f0_near(a.pitch, peaks[p + 1].front().time_s);
+      writer_.add_sound_unit(sound.unit, sound.samples);
+      sound_words_.insert(sound.unit.word_key);
+      report_.speech_s += phrase.end_s - phrase.start_s;
+      ++units;
+    }
+
+    if (!motion_usable) continue;
+    std::vector<db::UnitMark> marks = chosen_marks(states, "stroke", phrase.position,
+                                                   "effort_peak", options_.include_proposed);
+    if (marks.empty()) {
+      note("phrase left out", session.name, take.name, edge.id,
+           where + ": no confirmed effort peak (stroke), so no motion unit; confirm one in review");
+      continue;
+    }
+    for (const db::AnnotationState& s : states) {
+      if (s.item.phrase != phrase.position) continue;
+      // A gesture's phases are edited in ELAN but not yet read back: they come with the
+      // phrase, marked as confirmed only when an analyst confirmed them.
+      if (s.item.kind == "phase" && s.state != "rejected")
+        marks.push_back({"phase", s.item.side, s.label, s.time_s, s.end_s, 0, decided_for(s)});
+      if (s.item.kind == "transition" && (decided_for(s) || (options_.include_proposed &&
+                                                              s.state == "proposed")))
+        marks.push_back({"transition", s.item.side, s.label, s.time_s, s.end_s, 0,
+                         decided_for(s)});
+    }
+    MotionCut motion = cut_motion_unit(a, phrase, std::move(marks), options_.motion_margin_s);
+    motion.unit.origin = origin;
+    motion.unit.content_key = edge.content_key;
+    motion.unit.functions = edge.functions;
+    for (const db::AnnotationState& s : states) {
+      if (s.item.kind == "gesture_class" && s.item.phrase == phrase.position && !s.conflict)
+        motion.unit.gesture_class = s.label;
+    }
+    auto known = skeleton_ids_.find(a.motion->sha256);
+    if (known == skeleton_ids_.end())
+      known = skeleton_ids_.emplace(a.motion->sha256, writer_.add_skeleton(motion.skeleton)).first;
+    motion.unit.skeleton_id = known->second;
+    writer_.add_motion_unit(motion.unit, motion.frames);
+    motion_edges_.insert(edge.id);
+    if (motion.unit.gesture_class == "expressive")
+      expressive_functions_.insert(edge.functions.begin(), edge.functions.end());
+    if (motion.unit.gesture_class == "descriptive") descriptive_content_.insert(edge.content_key);
+    ++units;
+  }
+  if (units > 0)
+    ++report_.takes_used;
+  else
+    ++report_.takes_left_out;
+}
+
+// Edges the synthesis could not realise: no recording of their words, or no motion of their
+// own, of a function they serve (expressive) or of their content (descriptive).
+void Builder::report_uncovered_edges() {
+  for (const author::Edge& edge : network_.edges) {
+    if (edge.empty()) continue;
+    if (!sound_words_.count(db::unit_word_key(edge.text()))) {
+      note("edge without sound", "", "", edge.id,
+           "\"" + edge.text() + "\": no sound unit has these words; record or review a take of it");
+    }
+    bool motion = motion_edges_.count(edge.id) || descriptive_content_.count(edge.content_key);
+    for (const std::string& function : edge.functions) motion |= expressive_functions_.count(function) > 0;
+    if (!motion) {
+      note("edge without motion", "", "", edge.id,
+           "\"" + edge.text() +
+               "\": no motion unit of it, of its content (descriptive) or of its functions "
+               "(expressive)");
+    }
+  }
+}
+
+}  // namespace
+
+UnitBuildReport build_unit_database(ingest::Store& store, const UnitBuildOptions& options,
+                                    const std::function<void(const std::string&)>& progress) {
+  db::Catalog& catalog = store.catalog();
+  std::vector<db::SessionRecord> sessions;
+  if (options.sessions.empty()) {
+    sessions = catalog.sessions();
+  } else {
+    for (const std::string& name : options.sessions)
+      sessions.push_back(ingest::require_session(store, name));
+  }
+  if (sessions.empty()) {
+    throw Error(Errc::not_found, "the store has no sessions to build units from",
+                ErrorPosition::of(store.root()), "create a session and ingest its takes first");
+  }
+  std::string grammar_name, grammar_text;
+  if (!options.grammar.empty()) {
+    grammar_name = std::filesystem::path(options.grammar).filename().string();
+    grammar_text = read_file(options.grammar);
+  } else {
+    const db::SessionRecord& newest = *std::max_element(
+        sessions.begin(), sessions.end(),
+        [](const db::SessionRecord& x, const db::SessionRecord& y) { return x.id < y.id; });
+    grammar_name = std::filesystem::path(newest.grammar_path).filename().string();
+    grammar_text = ingest::session_grammar(store, newest);
+  }
+  const author::Network network =
+      author::compile_network(author::parse_grammar(grammar_text, grammar_name));
+
+  UnitBuildReport report;
+  report.out = options.out;
+  db::UnitDatabaseInfo info;
+  info.built_at = db::utc_now();
+  info.builder = options.builder;
+  info.include_proposed = options.include_proposed;
+  for (const db::SessionRecord& s : sessions) info.sessions.push_back(s.name);
+  db::UnitDatabaseWriter writer = db::UnitDatabaseWriter::begin(options.out, info);
+  writer.set_network(unit_network(network, grammar_name, grammar_text));
+
+  Builder builder(store, options, network, writer, report);
+  std::size_t done = 0, total = 0;
+  std::vector<std::vector<db::TakeRecord>> takes;
+  for (const db::SessionRecord& s : sessions) {
+    takes.push_back(catalog.latest_takes(s.id));
+    total += takes.back().size();
+  }
+  for (std::size_t i = 0; i < sessions.size(); ++i) {
+    for (const db::TakeRecord& take : takes[i]) {
+      if (progress) {
+        progress("units: " + sessions[i].name + " " + take.name + " (" + std::to_string(++done) +
+                 " of " + std::to_string(total) + ")");
+      }
+      builder.add_take(sessions[i], take);
+    }
+  }
+  builder.report_uncovered_edges();
+  writer.finish();
+  report.info = db::UnitDatabase::open(options.out).info();
+  return report;
+}
+
+}  // namespace swh::units
