@@ -58,6 +58,7 @@ CREATE TABLE sound_units (
   take TEXT NOT NULL,
   phrase INTEGER NOT NULL,
   edge_id TEXT NOT NULL,
+  clip_start_s REAL NOT NULL,
   text TEXT NOT NULL,
   word_key TEXT NOT NULL,
   sample_rate INTEGER NOT NULL CHECK (sample_rate > 0),
@@ -100,6 +101,7 @@ CREATE TABLE motion_units (
   take TEXT NOT NULL,
   phrase INTEGER NOT NULL,
   edge_id TEXT NOT NULL,
+  clip_start_s REAL NOT NULL,
   content_key TEXT NOT NULL,
   gesture_class TEXT NOT NULL CHECK (gesture_class IN ('', 'descriptive', 'expressive')),
   skeleton INTEGER NOT NULL REFERENCES skeletons(id),
@@ -190,22 +192,23 @@ void remove_abandoned_partials(const std::string& path) {
   for (const fs::directory_entry& entry : fs::directory_iterator(folder, ec)) {
     const std::string name = entry.path().filename().string();
     if (name.rfind(prefix, 0) != 0) continue;
-    const std::string pid = name.substr(prefix.size());
+    std::string pid = name.substr(prefix.size());
+    if (pid.ends_with("-journal")) pid.resize(pid.size() - 8);
     if (pid.empty() || pid.find_first_not_of("0123456789") != std::string::npos) continue;
     if (!process_running(std::stoll(pid))) fs::remove(entry.path(), ec);
   }
 }
 
 const char* kSoundColumns =
-    "id, session, take, phrase, edge_id, text, word_key, sample_rate, sample_count, "
+    "id, session, take, phrase, edge_id, clip_start_s, text, word_key, sample_rate, sample_count, "
     "phrase_start_s, phrase_end_s, f0_start_hz, f0_end_hz, next_peak_f0_hz, loudness_db";
 const char* kMotionColumns =
-    "id, session, take, phrase, edge_id, content_key, gesture_class, skeleton, frame_rate, "
+    "id, session, take, phrase, edge_id, clip_start_s, content_key, gesture_class, skeleton, frame_rate, "
     "frame_count, phrase_start_s, phrase_end_s, start_positions, end_positions";
 
 UnitOrigin origin_of(const Statement& s) {
   return {s.column_text(1), s.column_text(2), static_cast<int>(s.column_int(3)),
-          s.column_text(4)};
+          s.column_text(4), s.column_double(5)};
 }
 
 std::vector<UnitMark> marks_of(Database& db, const char* table, std::int64_t unit) {
@@ -251,6 +254,11 @@ UnitDatabaseWriter UnitDatabaseWriter::begin(const std::string& path,
   UnitDatabaseWriter writer(path, partial, Database::open(partial, OpenMode::create,
                                                           Journal::rollback));
   Database& db = *writer.db_;
+  // No journal while it is built: a failed build deletes the whole file, and finish() flushes
+  // it to disk before it takes the old one's place. Readers use a rollback journal (the mode is
+  // not kept in the file).
+  db.exec("PRAGMA journal_mode=OFF");
+  db.exec("PRAGMA synchronous=OFF");
   db.exec("PRAGMA application_id=" + std::to_string(kApplicationId));
   db.exec("PRAGMA user_version=" + std::to_string(kUnitDatabaseSchemaVersion));
   db.exec("BEGIN");
@@ -362,7 +370,7 @@ std::int64_t UnitDatabaseWriter::add_sound_unit(const SoundUnit& u, std::span<co
   Statement s = db.prepare(
       "INSERT INTO sound_units (session, take, phrase, edge_id, text, word_key, sample_rate, "
       "sample_count, phrase_start_s, phrase_end_s, f0_start_hz, f0_end_hz, next_peak_f0_hz, "
-      "loudness_db, samples) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+      "loudness_db, samples, clip_start_s) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
   s.bind(1, u.origin.session).bind(2, u.origin.take).bind(3, static_cast<std::int64_t>(u.origin.phrase));
   s.bind(4, u.origin.edge_id).bind(5, u.text).bind(6, u.word_key);
   s.bind(7, static_cast<std::int64_t>(u.sample_rate))
@@ -372,7 +380,7 @@ std::int64_t UnitDatabaseWriter::add_sound_unit(const SoundUnit& u, std::span<co
     s.bind(13, *u.next_peak_f0_hz);
   else
     s.bind_null(13);
-  s.bind(14, u.loudness_db).bind_blob(15, bytes_of(samples));
+  s.bind(14, u.loudness_db).bind_blob(15, bytes_of(samples)).bind(16, u.origin.clip_start_s);
   s.run();
   const std::int64_t id = db.last_insert_rowid();
   Statement w = db.prepare(
@@ -391,13 +399,13 @@ std::int64_t UnitDatabaseWriter::add_motion_unit(const MotionUnit& u, std::span<
   Statement s = db.prepare(
       "INSERT INTO motion_units (session, take, phrase, edge_id, content_key, gesture_class, "
       "skeleton, frame_rate, frame_count, phrase_start_s, phrase_end_s, start_positions, "
-      "end_positions, frames) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+      "end_positions, frames, clip_start_s) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
   s.bind(1, u.origin.session).bind(2, u.origin.take).bind(3, static_cast<std::int64_t>(u.origin.phrase));
   s.bind(4, u.origin.edge_id).bind(5, u.content_key).bind(6, u.gesture_class);
   s.bind(7, u.skeleton_id).bind(8, u.frame_rate).bind(9, u.frame_count);
   s.bind(10, u.phrase_start_s).bind(11, u.phrase_end_s);
   s.bind_blob(12, bytes_of(u.start_positions)).bind_blob(13, bytes_of(u.end_positions));
-  s.bind_blob(14, bytes_of(frames));
+  s.bind_blob(14, bytes_of(frames)).bind(15, u.origin.clip_start_s);
   s.run();
   const std::int64_t id = db.last_insert_rowid();
   Statement f = db.prepare("INSERT INTO motion_functions (unit, function) VALUES (?, ?)");
@@ -535,16 +543,16 @@ std::vector<SoundUnit> UnitDatabase::query_sound(const std::string& where, const
     SoundUnit& u = units.emplace_back();
     u.id = s.column_int(0);
     u.origin = origin_of(s);
-    u.text = s.column_text(5);
-    u.word_key = s.column_text(6);
-    u.sample_rate = static_cast<int>(s.column_int(7));
-    u.sample_count = s.column_int(8);
-    u.phrase_start_s = s.column_double(9);
-    u.phrase_end_s = s.column_double(10);
-    u.f0_start_hz = s.column_double(11);
-    u.f0_end_hz = s.column_double(12);
-    if (!s.is_null(13)) u.next_peak_f0_hz = s.column_double(13);
-    u.loudness_db = s.column_double(14);
+    u.text = s.column_text(6);
+    u.word_key = s.column_text(7);
+    u.sample_rate = static_cast<int>(s.column_int(8));
+    u.sample_count = s.column_int(9);
+    u.phrase_start_s = s.column_double(10);
+    u.phrase_end_s = s.column_double(11);
+    u.f0_start_hz = s.column_double(12);
+    u.f0_end_hz = s.column_double(13);
+    if (!s.is_null(14)) u.next_peak_f0_hz = s.column_double(14);
+    u.loudness_db = s.column_double(15);
   }
   Statement w =
       db_.prepare("SELECT text, start_s, end_s FROM sound_words WHERE unit = ? ORDER BY position");
@@ -567,15 +575,15 @@ std::vector<MotionUnit> UnitDatabase::query_motion(const std::string& where,
     MotionUnit& u = units.emplace_back();
     u.id = s.column_int(0);
     u.origin = origin_of(s);
-    u.content_key = s.column_text(5);
-    u.gesture_class = s.column_text(6);
-    u.skeleton_id = s.column_int(7);
-    u.frame_rate = s.column_double(8);
-    u.frame_count = s.column_int(9);
-    u.phrase_start_s = s.column_double(10);
-    u.phrase_end_s = s.column_double(11);
-    u.start_positions = floats_of(s.column_blob(12));
-    u.end_positions = floats_of(s.column_blob(13));
+    u.content_key = s.column_text(6);
+    u.gesture_class = s.column_text(7);
+    u.skeleton_id = s.column_int(8);
+    u.frame_rate = s.column_double(9);
+    u.frame_count = s.column_int(10);
+    u.phrase_start_s = s.column_double(11);
+    u.phrase_end_s = s.column_double(12);
+    u.start_positions = floats_of(s.column_blob(13));
+    u.end_positions = floats_of(s.column_blob(14));
   }
   Statement f =
       db_.prepare("SELECT function FROM motion_functions WHERE unit = ? ORDER BY function");

@@ -74,6 +74,7 @@ struct UnitOrigin {
   std::string take;  // "L003_T02"
   int phrase = 0;    // position in the take's phrases
   std::string edge_id;
+  double clip_start_s = 0;  // where the unit's clip begins in the take, on the take's clock
 };
 
 // A pitch peak (sound) or an effort peak, gesture phase or transition point (motion).

@@ -62,7 +62,17 @@ swh_add_test(review_tests LIBS swh_review swh_align swh_ingest swh_simulate nloh
   review/review_textgrid_test.cpp
   review/session_proposals_test.cpp
 )
-swh_add_test(db_tests LIBS swh_db SQLite::SQLite3 SOURCES db/catalog_test.cpp db/sqlite_test.cpp)
+swh_add_test(units_tests LIBS swh_units swh_review swh_align swh_ingest swh_simulate nlohmann_json::nlohmann_json SOURCES
+  units/unit_build_test.cpp
+)
+# The crash test runs `swh db build` and kills it midway.
+target_compile_definitions(units_tests PRIVATE SWH_BINARY="$<TARGET_FILE:swh>")
+add_dependencies(units_tests swh)
+swh_add_test(db_tests LIBS swh_db SQLite::SQLite3 SOURCES
+  db/catalog_test.cpp
+  db/sqlite_test.cpp
+  db/unit_database_test.cpp
+)
 # Linked against swh_synth alone, so that its link-closure test sees what a game would load.
 swh_add_test(synth_tests LIBS swh_synth SOURCES
   synth/time_warp_test.cpp

@@ -9,6 +9,7 @@
 
 #include "author/grammar.hpp"
 #include "author/network.hpp"
+#include "core/crash_point.hpp"
 #include "core/error.hpp"
 #include "core/file.hpp"
 #include "core/sha256.hpp"
@@ -46,6 +47,8 @@ std::vector<db::UnitMark> chosen_marks(const std::vector<db::AnnotationState>& s
     const db::AnnotationState& s = *best_proposed;
     marks.push_back({mark_kind, s.item.side, s.label, s.time_s, s.end_s, 0, false});
   }
+  std::sort(marks.begin(), marks.end(),
+            [](const db::UnitMark& x, const db::UnitMark& y) { return x.time_s < y.time_s; });
   return marks;
 }
 
@@ -166,7 +169,7 @@ void Builder::add_take(const db::SessionRecord& session, const db::TakeRecord& t
       continue;
     }
     const author::Edge& edge = network_.edges[static_cast<std::size_t>(edge_index)];
-    const db::UnitOrigin origin{session.name, take.name, phrase.position, edge.id};
+    const db::UnitOrigin origin{session.name, take.name, phrase.position, edge.id, 0};
     const std::string where = "phrase " + std::to_string(phrase.position) + " \"" + phrase.text + "\"";
 
     if (peaks[p].empty()) {
@@ -174,7 +177,8 @@ void Builder::add_take(const db::SessionRecord& session, const db::TakeRecord& t
            where + ": no confirmed pitch peak, so no sound unit; confirm one in review");
     } else {
       SoundCut sound = cut_sound_unit(a, phrase, peaks[p], options_.sound_margin_s);
-      sound.unit.origin = origin;
+      sound.unit.origin = {origin.session, origin.take, origin.phrase, origin.edge_id,
+                           sound.unit.origin.clip_start_s};
       if (p + 1 < a.phrases.size() && !peaks[p + 1].empty())
         sound.unit.next_peak_f0_hz = f0_near(a.pitch, peaks[p + 1].front().time_s);
       writer_.add_sound_unit(sound.unit, sound.samples);
@@ -203,7 +207,8 @@ void Builder::add_take(const db::SessionRecord& session, const db::TakeRecord& t
                          decided_for(s)});
     }
     MotionCut motion = cut_motion_unit(a, phrase, std::move(marks), options_.motion_margin_s);
-    motion.unit.origin = origin;
+    motion.unit.origin = {origin.session, origin.take, origin.phrase, origin.edge_id,
+                          motion.unit.origin.clip_start_s};
     motion.unit.content_key = edge.content_key;
     motion.unit.functions = edge.functions;
     for (const db::AnnotationState& s : states) {
@@ -301,6 +306,7 @@ UnitBuildReport build_unit_database(ingest::Store& store, const UnitBuildOptions
                  " of " + std::to_string(total) + ")");
       }
       builder.add_take(sessions[i], take);
+      crash_point("units.take_written");
     }
   }
   builder.report_uncovered_edges();

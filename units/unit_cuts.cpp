@@ -96,6 +96,7 @@ SoundCut cut_sound_unit(const review::TakeAnalysis& a, const db::AlignedPhraseRe
   const double clip_start_s = static_cast<double>(first) / rate;
   cut.samples.assign(a.speech.begin() + static_cast<std::ptrdiff_t>(first),
                      a.speech.begin() + static_cast<std::ptrdiff_t>(first + count));
+  u.origin.clip_start_s = clip_start_s;
   u.text = phrase.text;
   u.word_key = db::unit_word_key(phrase.text);
   u.sample_rate = a.sample_rate;
@@ -139,6 +140,7 @@ MotionCut cut_motion_unit(const review::TakeAnalysis& a, const db::AlignedPhrase
                           .subspan(first * motion.channel_count, count * motion.channel_count);
   cut.frames.assign(values.begin(), values.end());
   cut.skeleton = unit_skeleton(motion);
+  u.origin.clip_start_s = a.motion_time(clip_start_s);
   u.frame_rate = rate;
   u.frame_count = static_cast<std::int64_t>(count);
   u.phrase_start_s = start_s - clip_start_s;

@@ -1,0 +1,374 @@
+// The unit database built from a simulated session, ingested, aligned and proposed by swh and
+// confirmed by the automatic analyst: every unit checked against the session's truth and its
+// recordings, the indexes against the network, confirmed-only against --include-proposed,
+// takes that cannot give motion reported, and a build killed midway against the old file.
+#include "units/unit_build.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <set>
+
+#include <nlohmann/json.hpp>
+
+#include "align/aligner.hpp"
+#include "align/session_alignment.hpp"
+#include "core/error.hpp"
+#include "core/file.hpp"
+#include "ingest/bvh.hpp"
+#include "ingest/session.hpp"
+#include "ingest/take_ingest.hpp"
+#include "ingest/take_stream.hpp"
+#include "review/demo_analyst.hpp"
+#include "review/session_proposals.hpp"
+#include "review/truth_score.hpp"
+#include "support/run_program.hpp"
+#include "support/simulated_session.hpp"
+#include "support/temp_folder.hpp"
+
+namespace swh::units {
+namespace {
+
+namespace fs = std::filesystem;
+
+// The tutor script performed twice, ingested, aligned and proposed once per test program;
+// each test works on its own copy of that store.
+const std::string& proposed_store() {
+  static const std::string root = [] {
+    const std::string folder =
+        (fs::temp_directory_path() / ("swh_units_store_" + std::to_string(::getpid()))).string();
+    fs::remove_all(folder);
+    ingest::Store store = swh::testing::tutor_store(folder, 2);
+    for (const auto& entry : fs::directory_iterator(swh::testing::simulated_session("25", 2))) {
+      if (!entry.is_directory()) continue;
+      ingest::IngestRequest r;
+      r.session = "day1";
+      r.paths = {entry.path().string()};
+      ingest::ingest_take(store, r);
+    }
+    align::Aligner aligner;
+    align::align_session(store, aligner, "day1", {});
+    review::propose_session(store, "day1", {});
+    return folder;
+  }();
+  static const struct Cleanup {
+    ~Cleanup() { fs::remove_all(root); }
+  } cleanup;
+  return root;
+}
+
+nlohmann::json truth_of(const std::string& take) {
+  return nlohmann::json::parse(
+      read_file(review::truth_file_for(swh::testing::simulated_session("25", 2), take)));
+}
+
+class UnitBuild : public swh::testing::TempFolderTest {
+ protected:
+  void SetUp() override {
+    swh::testing::TempFolderTest::SetUp();
+    if (!swh::testing::skeleton_available()) GTEST_SKIP() << "assimp-testmodels is absent: skipped";
+    fs::copy(proposed_store(), path("store"), fs::copy_options::recursive);
+    store_.emplace(ingest::Store::open(path("store"), ingest::Store::Mode::read_write));
+  }
+  UnitBuildReport build(bool include_proposed = false) {
+    UnitBuildOptions o;
+    o.out = path("units.sqlite");
+    o.include_proposed = include_proposed;
+    return build_unit_database(*store_, o);
+  }
+  void confirm() {
+    review::confirm_automatically(*store_, "day1", swh::testing::simulated_session("25", 2));
+  }
+  static std::size_t count(const std::vector<db::UnitReportEntry>& report, const std::string& kind) {
+    return static_cast<std::size_t>(std::count_if(
+        report.begin(), report.end(), [&](const db::UnitReportEntry& e) { return e.kind == kind; }));
+  }
+  std::optional<ingest::Store> store_;
+};
+
+TEST_F(UnitBuild, SoundUnitsAreThePhrasesAsRecordedWithTheirConfirmedPeaks) {
+  confirm();
+  const UnitBuildReport report = build();
+  EXPECT_EQ(report.takes_used, 8u);
+  EXPECT_EQ(report.takes_left_out, 0u);
+  db::UnitDatabase units = db::UnitDatabase::open(path("units.sqlite"));
+  EXPECT_FALSE(units.info().include_proposed);
+  const std::vector<db::SoundUnit> sounds = units.sound_units();
+  ASSERT_EQ(sounds.size(), 24u) << "every phrase of the 8 takes";
+  std::size_t starts_met = 0, accents_met = 0;
+  for (const db::SoundUnit& s : sounds) {
+    const std::string what = s.origin.take + " phrase " + std::to_string(s.origin.phrase);
+    const nlohmann::json truth = truth_of(s.origin.take);
+    const nlohmann::json& phrase = truth["phrases"][static_cast<std::size_t>(s.origin.phrase)];
+    EXPECT_EQ(s.origin.edge_id, phrase["edge"]) << what;
+    EXPECT_EQ(s.word_key, db::unit_word_key(phrase["text"].get<std::string>())) << what;
+    EXPECT_EQ(s.sample_rate, 48000);
+    // The phrase where the truth has it (alignment error allowed), with its margin around it.
+    const double start = s.origin.clip_start_s + s.phrase_start_s;
+    const double end = s.origin.clip_start_s + s.phrase_end_s;
+    // The aligner ends phrase-final words up to ~90 ms before espeak-ng's last phone does; the
+    // clip's margin keeps the whole phrase as spoken all the same.
+    starts_met += std::abs(start - phrase["start_s"].get<double>()) <= 0.05;
+    EXPECT_NEAR(end, phrase["end_s"].get<double>(), 0.1) << what;
+    EXPECT_LE(s.origin.clip_start_s, phrase["start_s"].get<double>()) << what;
+    EXPECT_GE(s.origin.clip_start_s + s.duration_s(), phrase["end_s"].get<double>()) << what;
+    EXPECT_NEAR(s.phrase_start_s, 0.1, 1.0 / 48000) << what;
+    EXPECT_GE(s.duration_s(), s.phrase_end_s + 0.1 - 1.0 / 48000) << what;
+    ASSERT_EQ(s.words.size(), static_cast<std::size_t>(std::count_if(
+                                  truth["words"].begin(), truth["words"].end(),
+                                  [&](const nlohmann::json& w) { return w["phrase"] == s.origin.phrase; })))
+        << what;
+    // One confirmed peak, the accent the analyst confirmed, with the voice's pitch there.
+    ASSERT_EQ(s.peaks.size(), 1u) << what;
+    EXPECT_TRUE(s.peaks[0].confirmed);
+    EXPECT_GT(s.peaks[0].value, 60.0) << what;
+    EXPECT_LT(s.peaks[0].value, 400.0) << what;
+    accents_met += std::abs(s.origin.clip_start_s + s.peaks[0].time_s -
+                            phrase["accent_time_s"].get<double>()) <= 0.05;
+    EXPECT_GT(s.f0_start_hz, 0) << what;
+    EXPECT_GT(s.f0_end_hz, 0) << what;
+    EXPECT_LT(s.loudness_db, 0);
+    EXPECT_GT(s.loudness_db, -40);
+    // The audio is the recorder's speech channel, sample for sample.
+    const std::string recorded = "S01_" + s.origin.take + ".wav";
+    const ingest::TakeStream wav = ingest::read_take_stream(
+        swh::testing::simulated_session("25", 2) + "/S01_" + s.origin.take + "/" + recorded,
+        recorded, {});
+    const auto first = static_cast<std::size_t>(std::llround(s.origin.clip_start_s * 48000));
+    const std::vector<float> samples = units.sound_samples(s.id);
+    ASSERT_EQ(samples.size(), static_cast<std::size_t>(s.sample_count));
+    ASSERT_LE(first + samples.size(), wav.sound.size());
+    EXPECT_TRUE(std::equal(samples.begin(), samples.end(), wav.sound.begin() + static_cast<std::ptrdiff_t>(first)))
+        << what;
+  }
+  EXPECT_GE(starts_met, 22u) << "phrase starts within 50 ms of the truth";
+  EXPECT_GE(accents_met, 22u) << "confirmed accents within 50 ms of the truth";
+  // The pitch of the peak that followed, for the splice cost: the next phrase's own peak.
+  for (const db::SoundUnit& s : sounds) {
+    const auto next = std::find_if(sounds.begin(), sounds.end(), [&](const db::SoundUnit& n) {
+      return n.origin.take == s.origin.take && n.origin.phrase == s.origin.phrase + 1;
+    });
+    if (next == sounds.end()) {
+      EXPECT_FALSE(s.next_peak_f0_hz) << s.origin.take << " ends with phrase " << s.origin.phrase;
+    } else {
+      ASSERT_TRUE(s.next_peak_f0_hz);
+      EXPECT_DOUBLE_EQ(*s.next_peak_f0_hz, next->peaks[0].value);
+    }
+  }
+}
+
+TEST_F(UnitBuild, MotionUnitsAreTheSkeletonsFramesWithClassEffortAndPhases) {
+  confirm();
+  build();
+  db::UnitDatabase units = db::UnitDatabase::open(path("units.sqlite"));
+  const std::vector<db::MotionUnit> motions = units.motion_units();
+  ASSERT_EQ(motions.size(), 24u);
+  std::size_t strokes_met = 0, phase_bounds = 0, phase_bounds_met = 0;
+  for (const db::MotionUnit& m : motions) {
+    const std::string what = m.origin.take + " phrase " + std::to_string(m.origin.phrase);
+    const nlohmann::json truth = truth_of(m.origin.take);
+    const nlohmann::json* gesture = nullptr;
+    for (const nlohmann::json& g : truth["gestures"])
+      if (g["phrase"] == m.origin.phrase) gesture = &g;
+    ASSERT_TRUE(gesture) << what;
+    EXPECT_EQ(m.gesture_class, (*gesture)["class"]) << what;
+    EXPECT_DOUBLE_EQ(m.frame_rate, 120);
+    // A second of frames either side of the phrase, for blending (less at a take's ends).
+    EXPECT_LE(m.phrase_start_s, 1.0 + 1.0 / 120) << what;
+    EXPECT_GE(m.duration_s(), m.phrase_end_s) << what;
+
+    std::vector<const db::UnitMark*> peaks, phases;
+    for (const db::UnitMark& mark : m.marks) {
+      if (mark.kind == "effort_peak") peaks.push_back(&mark);
+      if (mark.kind == "phase") phases.push_back(&mark);
+    }
+    ASSERT_EQ(peaks.size(), 1u) << what;
+    EXPECT_EQ(peaks[0]->side, (*gesture)["arm"]) << what;
+    EXPECT_GT(peaks[0]->value, 0) << what << ": the hand's energy at its peak";
+    strokes_met += std::abs(m.origin.clip_start_s + peaks[0]->time_s -
+                            (*gesture)["stroke_peak_s"].get<double>()) <= 0.05;
+    for (const db::UnitMark* p : phases) {
+      EXPECT_TRUE(p->confirmed) << what;
+      const nlohmann::json& span = (*gesture)["phases"][p->label];
+      phase_bounds += 2;
+      phase_bounds_met +=
+          (std::abs(m.origin.clip_start_s + p->time_s - span[0].get<double>()) <= 0.1) +
+          (std::abs(m.origin.clip_start_s + p->end_s - span[1].get<double>()) <= 0.1);
+    }
+    EXPECT_GE(phases.size(), 3u) << what;
+
+    // The frames are the skeleton's, value for value, from the frame the clip starts at.
+    const std::string sim = swh::testing::simulated_session("25", 2);
+    const ingest::BvhMotion bvh =
+        ingest::read_bvh(sim + "/S01_" + m.origin.take + "/S01_" + m.origin.take + ".bvh");
+    const double motion_offset = truth["streams"]["motion"]["offset_s"];
+    const auto first = static_cast<std::size_t>(std::llround((m.origin.clip_start_s - motion_offset) * 120));
+    const std::vector<float> frames = units.motion_frames(m.id);
+    ASSERT_EQ(frames.size(), static_cast<std::size_t>(m.frame_count) * bvh.channel_count);
+    for (std::size_t i = 0; i < frames.size(); ++i) {
+      ASSERT_EQ(frames[i], static_cast<float>(bvh.values[first * bvh.channel_count + i]))
+          << what << " value " << i;
+    }
+    const auto phrase_frame = first + static_cast<std::size_t>(std::llround(m.phrase_start_s * 120));
+    const ingest::BvhPose pose = ingest::forward_kinematics(bvh, phrase_frame);
+    ASSERT_EQ(m.start_positions.size(), pose.positions.size() * 3);
+    for (std::size_t j = 0; j < pose.positions.size(); ++j)
+      EXPECT_NEAR(m.start_positions[3 * j + 1], pose.positions[j].y(), 1e-4) << what;
+    const db::UnitSkeleton skeleton = units.skeleton(m.skeleton_id);
+    EXPECT_EQ(skeleton.channel_count, bvh.channel_count);
+    EXPECT_EQ(skeleton.joints.size(), bvh.joints.size());
+  }
+  EXPECT_GE(strokes_met, 22u) << "confirmed strokes within 50 ms of the truth's peaks";
+  EXPECT_GE(phase_bounds_met, phase_bounds * 9 / 10) << "phase boundaries within 100 ms";
+}
+
+TEST_F(UnitBuild, TheIndexesCoverTheNetworkAndTheFileStandsAlone) {
+  confirm();
+  const UnitBuildReport report = build();
+  EXPECT_EQ(count(report.missing, "edge without sound"), 0u);
+  EXPECT_EQ(count(report.missing, "edge without motion"), 0u);
+  db::UnitDatabase units = db::UnitDatabase::open(path("units.sqlite"));
+  const db::UnitNetwork network = units.network();
+  EXPECT_EQ(network.grammar_text, read_file(SWH_PROJECT_FIXTURES "/grammars/tutor.grammar"));
+  std::size_t phrases = 0;
+  for (const db::UnitEdge& e : network.edges) {
+    if (e.text.empty()) continue;
+    ++phrases;
+    EXPECT_FALSE(units.sound_units_with_words(e.word_key).empty()) << e.text;
+    EXPECT_FALSE(units.motion_units_of_edge(e.id).empty()) << e.text;
+  }
+  EXPECT_EQ(phrases, 7u);
+  std::size_t expressive = 0, descriptive = 0;
+  for (const db::MotionUnit& m : units.motion_units()) {
+    const auto has = [&](const std::vector<db::MotionUnit>& found) {
+      return std::any_of(found.begin(), found.end(),
+                         [&](const db::MotionUnit& f) { return f.id == m.id; });
+    };
+    if (m.gesture_class == "expressive") {
+      ++expressive;
+      ASSERT_FALSE(m.functions.empty());
+      for (const std::string& f : m.functions)
+        EXPECT_TRUE(has(units.expressive_motion_for_function(f))) << f;
+      EXPECT_FALSE(has(units.descriptive_motion_for_content(m.content_key)));
+    } else {
+      ++descriptive;
+      EXPECT_TRUE(has(units.descriptive_motion_for_content(m.content_key)));
+    }
+  }
+  EXPECT_GT(expressive, 0u);
+  EXPECT_GT(descriptive, 0u);
+  // No reference back to the store: a game ships this file alone.
+  const std::string bytes = read_file(path("units.sqlite"));
+  EXPECT_EQ(bytes.find(path("store")), std::string::npos);
+  EXPECT_EQ(bytes.find("objects/"), std::string::npos);
+}
+
+TEST_F(UnitBuild, OnlyConfirmedAnnotationsUnlessProposalsAreAsked) {
+  // Nothing reviewed: no units, and the report says what is missing everywhere.
+  UnitBuildReport report = build();
+  EXPECT_EQ(report.info.sound_units, 0u);
+  EXPECT_EQ(report.info.motion_units, 0u);
+  EXPECT_EQ(count(report.missing, "phrase left out"), 48u) << "24 without a peak, 24 without a stroke";
+  EXPECT_EQ(count(report.missing, "edge without sound"), 7u);
+  EXPECT_EQ(count(report.missing, "edge without motion"), 7u);
+
+  // An analyst rejects every accent proposed for one phrase: that phrase stays without a
+  // sound unit even when proposals stand in elsewhere.
+  db::Catalog& catalog = store_->catalog();
+  const db::TakeRecord take =
+      ingest::require_take(catalog, ingest::require_session(*store_, "day1"), "L001_T01");
+  for (const db::AnnotationState& s : catalog.annotations(take.id)) {
+    if (s.item.kind != "pitch_accent" || s.item.phrase != 0) continue;
+    catalog.add_change({0, catalog.item_of_proposal(s.item.proposal_id), 0, 0, false, "ana",
+                        "rejected", s.time_s, s.end_s, "", "", "test", ""});
+  }
+  report = build(true);
+  EXPECT_TRUE(report.info.include_proposed);
+  EXPECT_EQ(report.info.sound_units, 23u);
+  EXPECT_EQ(report.info.motion_units, 24u);
+  db::UnitDatabase units = db::UnitDatabase::open(path("units.sqlite"));
+  EXPECT_TRUE(units.info().include_proposed) << "the file says it holds proposals";
+  for (const db::SoundUnit& s : units.sound_units()) {
+    ASSERT_EQ(s.peaks.size(), 1u);
+    EXPECT_FALSE(s.peaks[0].confirmed) << "a proposal standing in is marked as such";
+    EXPECT_FALSE(s.origin.take == "L001_T01" && s.origin.phrase == 0);
+  }
+}
+
+TEST_F(UnitBuild, TakesThatCannotGiveUnitsAreReported) {
+  confirm();
+  db::Catalog& catalog = store_->catalog();
+  ingest::mark_take(*store_, "day1", "L002_T01", "bad", "laughed in the middle", "op");
+  // A second session whose only take has markers but no skeleton.
+  ingest::SessionSpec spec;
+  spec.name = "day2";
+  spec.grammar = SWH_PROJECT_FIXTURES "/grammars/tutor.grammar";
+  spec.renditions = 2;
+  spec.mocap_origin = "00:00:00:00";
+  ingest::create_session(*store_, spec);
+  const std::string sim = swh::testing::simulated_session("25", 2);
+  fs::create_directories(path("markers_only/S01_L001_T01"));
+  for (const char* ext : {".wav", ".c3d"})
+    fs::copy(sim + "/S01_L001_T01/S01_L001_T01" + ext,
+             path("markers_only/S01_L001_T01/S01_L001_T01") + ext);
+  ingest::IngestRequest r;
+  r.session = "day2";
+  r.paths = {path("markers_only/S01_L001_T01")};
+  ingest::ingest_take(*store_, r);
+  align::Aligner aligner;
+  align::align_session(*store_, aligner, "day2", {});
+  review::propose_session(*store_, "day2", {});
+  review::confirm_automatically(*store_, "day2", sim);
+  ASSERT_FALSE(catalog.find_session("day2") == std::nullopt);
+
+  const UnitBuildReport report = build();
+  EXPECT_EQ(report.info.sessions, (std::vector<std::string>{"day1", "day2"}));
+  EXPECT_EQ(count(report.missing, "take left out"), 1u);
+  EXPECT_EQ(count(report.missing, "needs skeleton solve"), 1u);
+  for (const db::UnitReportEntry& e : report.missing) {
+    if (e.kind == "take left out") {
+      EXPECT_EQ(e.take, "L002_T01");
+      EXPECT_NE(e.detail.find("laughed"), std::string::npos) << e.detail;
+    }
+    if (e.kind == "needs skeleton solve") {
+      EXPECT_EQ(e.session, "day2");
+    }
+  }
+  db::UnitDatabase units = db::UnitDatabase::open(path("units.sqlite"));
+  std::size_t day2_sounds = 0;
+  for (const db::SoundUnit& s : units.sound_units()) {
+    EXPECT_NE(s.origin.take + s.origin.session, "L002_T01day1") << "a bad take gives nothing";
+    day2_sounds += s.origin.session == "day2";
+  }
+  EXPECT_EQ(day2_sounds, 3u) << "a markers-only take still gives its sound";
+  for (const db::MotionUnit& m : units.motion_units()) EXPECT_EQ(m.origin.session, "day1");
+  EXPECT_EQ(units.report().size(), report.missing.size());
+}
+
+TEST_F(UnitBuild, AKilledBuildLeavesTheOldDatabase) {
+  confirm();
+  build();
+  const std::string before = db::UnitDatabase::open(path("units.sqlite")).info().built_at;
+  const std::vector<std::string> command = {SWH_BINARY, "db", "build", "--out", path("units.sqlite"),
+                                            "--store", path("store")};
+  const swh::testing::ProgramResult killed =
+      swh::testing::run_program(command, {"SWH_CRASH_AT=units.take_written"});
+  EXPECT_EQ(killed.exit_code, -9) << killed.err;
+  EXPECT_EQ(db::UnitDatabase::open(path("units.sqlite")).info().built_at, before);
+  std::size_t partials = 0;
+  for (const fs::directory_entry& e : fs::directory_iterator(path("")))
+    partials += e.path().filename().string().find(".partial-") != std::string::npos;
+  EXPECT_EQ(partials, 1u) << "the killed build's partial file";
+
+  const swh::testing::ProgramResult again = swh::testing::run_program(command);
+  EXPECT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_NE(db::UnitDatabase::open(path("units.sqlite")).info().built_at, before);
+  for (const fs::directory_entry& e : fs::directory_iterator(path("")))
+    EXPECT_EQ(e.path().filename().string().find(".partial-"), std::string::npos)
+        << "the next build removed what the killed one left";
+}
+
+}  // namespace
+}  // namespace swh::units
