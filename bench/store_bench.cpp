@@ -1,16 +1,15 @@
-// Ingest throughput of a simulated capture hour (issue 6): every take of an hour of the tutor
-// script — Broadcast WAV with LTC, camcorder MOV, C3D markers, BVH — read whole, copied into
-// the store under its SHA-256, synced (timecode + GCC-PHAT) and registered, take by take, as
-// swh-ingestd does. The hour is simulated once and kept under the build folder
-// (SWH_BENCH_HOURS=0.1 for a shorter one); the files are then in the page cache, so the figure
-// is swh's own cost, not a card reader's.
+// Ingest throughput of a simulated capture hour (issue 6; bench/capture_hour.hpp): every take of
+// an hour of the tutor script — Broadcast WAV with LTC, camcorder MOV, C3D markers, BVH — read
+// whole, copied into the store under its SHA-256, synced (timecode + GCC-PHAT) and registered,
+// take by take, as swh-ingestd does. The files are in the page cache by then, so the figure is
+// swh's own cost, not a card reader's.
 #include <benchmark/benchmark.h>
 
 #include <unistd.h>
 
-#include <cstdlib>
 #include <filesystem>
 
+#include "bench/capture_hour.hpp"
 #include "ingest/session.hpp"
 #include "ingest/take_ingest.hpp"
 #include "simulate/session.hpp"
@@ -19,30 +18,13 @@ namespace {
 
 namespace fs = std::filesystem;
 
-double bench_hours() {
-  const char* hours = std::getenv("SWH_BENCH_HOURS");
-  return hours ? std::atof(hours) : 1.0;
-}
-
-std::string capture_hour(double hours) {
-  const fs::path folder = fs::path(SWH_BENCH_DATA) / ("capture-" + std::to_string(hours) + "h");
-  if (fs::exists(folder / "session.json")) return folder.string();
-  fs::remove_all(folder);
-  swh::simulate::SimulateOptions options;
-  options.grammar = SWH_PROJECT_FIXTURES "/grammars/tutor.grammar";
-  options.out = folder.string();
-  options.hours = hours;
-  swh::simulate::simulate_session(options);
-  return folder.string();
-}
-
 void BM_IngestCaptureHour(benchmark::State& state) {
   if (!fs::exists(swh::simulate::SimulateOptions{}.skeleton)) {
     state.SkipWithError("assimp-testmodels is absent");
     return;
   }
-  const double hours = bench_hours();
-  const std::string session = capture_hour(hours);
+  const double hours = swh::bench::bench_hours();
+  const std::string session = swh::bench::capture_hour(hours);
   std::vector<std::string> takes;
   std::uintmax_t bytes = 0;
   double recorded_s = 0;

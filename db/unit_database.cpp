@@ -5,6 +5,7 @@
 
 #include <bit>
 #include <cctype>
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <map>
@@ -122,20 +123,6 @@ CREATE TABLE motion_functions (
   PRIMARY KEY (unit, function)
 );
 CREATE INDEX motion_by_function ON motion_functions (function);
-CREATE TABLE sound_marks (
-  unit INTEGER NOT NULL REFERENCES sound_units(id),
-  kind TEXT NOT NULL, side TEXT NOT NULL, label TEXT NOT NULL,
-  time_s REAL NOT NULL, end_s REAL NOT NULL, value REAL NOT NULL,
-  confirmed INTEGER NOT NULL
-);
-CREATE INDEX sound_marks_of_unit ON sound_marks (unit);
-CREATE TABLE motion_marks (
-  unit INTEGER NOT NULL REFERENCES motion_units(id),
-  kind TEXT NOT NULL, side TEXT NOT NULL, label TEXT NOT NULL,
-  time_s REAL NOT NULL, end_s REAL NOT NULL, value REAL NOT NULL,
-  confirmed INTEGER NOT NULL
-);
-CREATE INDEX motion_marks_of_unit ON motion_marks (unit);
 CREATE TABLE report (
   position INTEGER PRIMARY KEY,
   kind TEXT NOT NULL,
@@ -145,6 +132,15 @@ CREATE TABLE report (
   detail TEXT NOT NULL
 );
 )sql";
+
+// The marks of sound units and of motion units have the same columns.
+std::string marks_table(const std::string& kind) {
+  return "CREATE TABLE " + kind + "_marks (\n  unit INTEGER NOT NULL REFERENCES " + kind +
+         "_units(id),\n  kind TEXT NOT NULL, side TEXT NOT NULL, label TEXT NOT NULL,\n"
+         "  time_s REAL NOT NULL, end_s REAL NOT NULL, value REAL NOT NULL,\n"
+         "  confirmed INTEGER NOT NULL\n);\nCREATE INDEX " +
+         kind + "_marks_of_unit ON " + kind + "_marks (unit);\n";
+}
 
 std::span<const std::byte> bytes_of(std::span<const float> values) {
   return std::as_bytes(values);
@@ -263,6 +259,7 @@ UnitDatabaseWriter UnitDatabaseWriter::begin(const std::string& path,
   db.exec("PRAGMA user_version=" + std::to_string(kUnitDatabaseSchemaVersion));
   db.exec("BEGIN");
   db.exec(kSchema);
+  db.exec(marks_table("sound") + marks_table("motion"));
   Statement meta = db.prepare("INSERT INTO meta (key, value) VALUES (?, ?)");
   const std::pair<const char*, std::string> entries[] = {
       {"format", "swh unit database"},
@@ -553,6 +550,7 @@ std::vector<SoundUnit> UnitDatabase::query_sound(const std::string& where, const
     u.f0_end_hz = s.column_double(13);
     if (!s.is_null(14)) u.next_peak_f0_hz = s.column_double(14);
     u.loudness_db = s.column_double(15);
+    if (u.sample_rate <= 0 || u.sample_count < 0) damaged("sound unit", u.id);
   }
   Statement w =
       db_.prepare("SELECT text, start_s, end_s FROM sound_words WHERE unit = ? ORDER BY position");
@@ -584,6 +582,9 @@ std::vector<MotionUnit> UnitDatabase::query_motion(const std::string& where,
     u.phrase_end_s = s.column_double(12);
     u.start_positions = floats_of(s.column_blob(13));
     u.end_positions = floats_of(s.column_blob(14));
+    if (!(u.frame_rate > 0) || !std::isfinite(u.frame_rate) || u.frame_count < 0 ||
+        u.start_positions.size() != u.end_positions.size() || u.start_positions.size() % 3 != 0)
+      damaged("motion unit", u.id);
   }
   Statement f =
       db_.prepare("SELECT function FROM motion_functions WHERE unit = ? ORDER BY function");
@@ -594,6 +595,12 @@ std::vector<MotionUnit> UnitDatabase::query_motion(const std::string& where,
     u.marks = marks_of(db_, "motion_marks", u.id);
   }
   return units;
+}
+
+void UnitDatabase::damaged(const char* what, std::int64_t id) const {
+  throw Error(Errc::format_error, std::string("the ") + what + " " + std::to_string(id) +
+                                      " is damaged: its counts or rates are impossible",
+              ErrorPosition::of(db_.path()), "build the database again with `swh db build`");
 }
 
 std::vector<SoundUnit> UnitDatabase::sound_units() { return query_sound("", ""); }
@@ -658,6 +665,7 @@ UnitSkeleton UnitDatabase::skeleton(std::int64_t skeleton_id) {
   }
   UnitSkeleton skeleton;
   skeleton.id = skeleton_id;
+  if (s.column_int(0) < 0) damaged("skeleton", skeleton_id);
   skeleton.channel_count = static_cast<std::size_t>(s.column_int(0));
   Statement j = db_.prepare(
       "SELECT name, parent, offset_x, offset_y, offset_z, channels, end_site FROM skeleton_joints "
@@ -670,6 +678,8 @@ UnitSkeleton UnitDatabase::skeleton(std::int64_t skeleton_id) {
     for (int axis = 0; axis < 3; ++axis) joint.offset[axis] = j.column_double(2 + axis);
     joint.channels = j.column_text(5);
     joint.end_site = j.column_int(6) != 0;
+    if (joint.parent < -1 || joint.parent >= static_cast<int>(skeleton.joints.size()) - 1)
+      damaged("skeleton", skeleton_id);
   }
   return skeleton;
 }

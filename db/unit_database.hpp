@@ -177,6 +177,7 @@ class UnitDatabase {
   std::vector<SoundUnit> query_sound(const std::string& where, const std::string& key);
   std::vector<MotionUnit> query_motion(const std::string& where, const std::string& key);
   std::vector<float> unit_values(const std::string& sql, std::int64_t unit, const char* what);
+  [[noreturn]] void damaged(const char* what, std::int64_t id) const;
   Database db_;
   UnitDatabaseInfo info_;
 };

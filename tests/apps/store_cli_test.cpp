@@ -125,7 +125,7 @@ TEST_F(StoreCli, CreateIngestStatusAsJson) {
 
   nlohmann::json report = check();
   EXPECT_EQ(report["sound"], true);
-  EXPECT_EQ(report["objects"], 8);
+  EXPECT_EQ(report["objects"], 9) << "eight media files and the session's grammar";
 }
 
 TEST_F(StoreCli, ErrorsHaveExitCodes) {
@@ -308,7 +308,7 @@ TEST_F(StoreCli, KillNineAnywhereLeavesAConsistentStoreThatTheNextRunCompletes) 
     nlohmann::json final_check = check();
     EXPECT_EQ(final_check["sound"], true);
     EXPECT_TRUE(final_check["explained"].empty()) << final_check.dump(2);
-    EXPECT_EQ(final_check["objects"], 4);
+    EXPECT_EQ(final_check["objects"], 5) << "four media files and the session's grammar";
     fs::remove_all(store_);
   }
   EXPECT_GE(killed, 12) << "too few runs were still going when killed to test anything";

@@ -113,6 +113,30 @@ TEST_F(StoreTest, LocationFromFlagEnvironmentConfigOrDefault) {
   EXPECT_FALSE(parse_store_config("# nothing set\n", "c"));
 }
 
+TEST_F(StoreTest, TheSessionsGrammarIsKeptWhenItsFileChanges) {
+  const std::string original = read_file(SWH_PROJECT_FIXTURES "/grammars/tutor.grammar");
+  const std::string grammar = write("tutor.grammar", original);
+  SessionSpec spec;
+  spec.name = "day1";
+  spec.grammar = grammar;
+  const db::SessionRecord session = create_session(store(), spec);
+  write("tutor.grammar", original + "\n# edited after the session was recorded\n");
+  EXPECT_EQ(session_grammar(store(), session), original);
+  EXPECT_TRUE(store().check(true).sound());
+  // A session of an older store, whose catalog has no copy: the file only while unchanged.
+  db::SessionRecord older = session;
+  older.grammar_sha256 = sha256_hex(read_file(grammar));
+  EXPECT_EQ(session_grammar(store(), older), read_file(grammar));
+  older.grammar_sha256 = std::string(64, '0');
+  try {
+    session_grammar(store(), older);
+    FAIL() << "a changed grammar was taken for the session's";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), Errc::not_found);
+    EXPECT_NE(e.message().find("has changed"), std::string::npos) << e.message();
+  }
+}
+
 TEST_F(StoreTest, NameCarriesLineAndTake) {
   EXPECT_EQ(line_and_take_from_name("S01_L003_T02"), (std::pair{3, 2}));
   EXPECT_EQ(line_and_take_from_name("l12-t4.wav"), (std::pair{12, 4}));
@@ -198,7 +222,7 @@ TEST_F(IngestTest, DifferentFileUnderTheSameNameIsANewVersion) {
   db::SessionRecord session = *store().catalog().find_session("day1");
   EXPECT_EQ(store().catalog().takes(session.id).size(), 2u);
   EXPECT_EQ(session_status(store(), "day1").lines[0].takes[0].version, 2);
-  EXPECT_EQ(store().catalog().objects().size(), 5u);
+  EXPECT_EQ(store().catalog().objects().size(), 6u) << "five media files and the session's grammar";
   EXPECT_TRUE(store().check(true).sound());
 }
 

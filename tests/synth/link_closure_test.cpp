@@ -1,17 +1,21 @@
-// A game links swh_synth: this test binary links swh_synth alone and checks, from the shared
-// objects the loader actually mapped, that no capture dependency came along.
+// A game links swh_synth (with the unit database's read API in swh_db): this test binary links
+// swh_synth alone and checks, from the shared objects the loader actually mapped, that no
+// capture dependency came along.
 #include <gtest/gtest.h>
 
 #include <fstream>
 #include <string>
 
+#include "core/error.hpp"
+#include "db/unit_database.hpp"
 #include "synth/time_warp.hpp"
 
 namespace {
 
 TEST(SynthLinkClosure, LoadsNoCaptureDependency) {
-  // Use the library so that the linker cannot drop it.
+  // Use the library and the unit database's read API so that the linker cannot drop them.
   EXPECT_DOUBLE_EQ(swh::synth::TimeWarp::through({0, 1}, {0, 2}).to_target(1), 2.0);
+  EXPECT_THROW(swh::db::UnitDatabase::open("/nonexistent/units.sqlite"), swh::Error);
   std::ifstream maps("/proc/self/maps");
   ASSERT_TRUE(maps) << "needs /proc (Linux)";
   std::string line;

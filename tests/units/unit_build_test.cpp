@@ -370,5 +370,40 @@ TEST_F(UnitBuild, AKilledBuildLeavesTheOldDatabase) {
         << "the next build removed what the killed one left";
 }
 
+TEST_F(UnitBuild, CommandsPrintTheBuildAndWhatIsInside) {
+  using swh::testing::run_program;
+  const std::string out = path("units.sqlite");
+  // Before review, a dry run says loudly what it holds.
+  swh::testing::ProgramResult r = run_program(
+      {SWH_BINARY, "db", "build", "--out", out, "--store", path("store"), "--include-proposed"});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("WITH UNCONFIRMED PROPOSALS"), std::string::npos) << r.out;
+
+  confirm();
+  r = run_program({SWH_BINARY, "db", "build", "--out", out, "--store", path("store"), "--json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json built = nlohmann::json::parse(r.out);
+  EXPECT_EQ(built["sound_units"], 24);
+  EXPECT_EQ(built["motion_units"], 24);
+  EXPECT_FALSE(built["include_proposed"].get<bool>());
+  EXPECT_TRUE(built["missing"].empty()) << built["missing"].dump();
+
+  r = run_program({SWH_BINARY, "db", "info", out, "--json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json info = nlohmann::json::parse(r.out);
+  EXPECT_EQ(info["grammar"], "tutor.grammar");
+  ASSERT_EQ(info["edges"].size(), 7u);
+  for (const nlohmann::json& e : info["edges"]) {
+    EXPECT_GE(e["sound_units"].get<int>(), 2) << e.dump();
+    EXPECT_GE(e["motion_units"].get<int>(), 2) << e.dump();
+  }
+  r = run_program({SWH_BINARY, "db", "info", path("store/catalog.sqlite")});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("not an swh unit database"), std::string::npos) << r.err;
+  EXPECT_EQ(run_program({SWH_BINARY, "db", "info", path("absent.sqlite")}).exit_code, 3);
+  r = run_program({SWH_BINARY, "db", "build", "--out", out, "--store", path("store"), "-s", "nope"});
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+}
+
 }  // namespace
 }  // namespace swh::units
