@@ -27,7 +27,8 @@ std::string reviewed_store(double hours) {
   const fs::path root = fs::path(SWH_BENCH_DATA) / ("units-store-" + std::to_string(hours) + "h");
   if (fs::exists(root / "reviewed")) return root.string();
   fs::remove_all(root);
-  swh::ingest::Store store = swh::ingest::Store::open(root.string(), swh::ingest::Store::Mode::create);
+  swh::ingest::Store store =
+      swh::ingest::Store::open(root.string(), swh::ingest::Store::Mode::create);
   swh::ingest::SessionSpec spec;
   spec.name = "hour";
   spec.grammar = SWH_PROJECT_FIXTURES "/grammars/tutor.grammar";

@@ -66,13 +66,13 @@ void replace_file(const std::string& from, const std::string& to) {
   if (fd < 0 || ::fsync(fd) != 0) {
     const int error = errno;
     if (fd >= 0) ::close(fd);
-    throw Error(Errc::io_error, std::string("cannot flush the file to disk: ") + std::strerror(error),
-                where, "check the disk");
+    throw Error(Errc::io_error,
+                std::string("cannot flush the file to disk: ") + std::strerror(error), where,
+                "check the disk");
   }
   ::close(fd);
   if (std::rename(from.c_str(), to.c_str()) != 0) {
-    throw Error(Errc::io_error,
-                "cannot rename it to " + to + ": " + std::strerror(errno), where,
+    throw Error(Errc::io_error, "cannot rename it to " + to + ": " + std::strerror(errno), where,
                 "check that the folder is writable and both lie on one file system");
   }
   const std::string folder = std::filesystem::path(to).parent_path().string();

@@ -181,8 +181,8 @@ std::string partial_prefix(const std::string& path) {
 }
 
 void remove_abandoned_partials(const std::string& path) {
-  const fs::path folder = fs::path(path).parent_path().empty() ? fs::path(".")
-                                                                : fs::path(path).parent_path();
+  const fs::path folder =
+      fs::path(path).parent_path().empty() ? fs::path(".") : fs::path(path).parent_path();
   const std::string prefix = partial_prefix(path);
   std::error_code ec;
   for (const fs::directory_entry& entry : fs::directory_iterator(folder, ec)) {
@@ -199,12 +199,19 @@ const char* kSoundColumns =
     "id, session, take, phrase, edge_id, clip_start_s, text, word_key, sample_rate, sample_count, "
     "phrase_start_s, phrase_end_s, f0_start_hz, f0_end_hz, next_peak_f0_hz, loudness_db";
 const char* kMotionColumns =
-    "id, session, take, phrase, edge_id, clip_start_s, content_key, gesture_class, skeleton, frame_rate, "
+    "id, session, take, phrase, edge_id, clip_start_s, content_key, gesture_class, skeleton, "
+    "frame_rate, "
     "frame_count, phrase_start_s, phrase_end_s, start_positions, end_positions";
 
+// Parameters 1–5 of a unit's insert, columns 1–5 of its select.
+void bind_origin(Statement& s, const UnitOrigin& o) {
+  s.bind(1, o.session).bind(2, o.take).bind(3, static_cast<std::int64_t>(o.phrase));
+  s.bind(4, o.edge_id).bind(5, o.clip_start_s);
+}
+
 UnitOrigin origin_of(const Statement& s) {
-  return {s.column_text(1), s.column_text(2), static_cast<int>(s.column_int(3)),
-          s.column_text(4), s.column_double(5)};
+  return {s.column_text(1), s.column_text(2), static_cast<int>(s.column_int(3)), s.column_text(4),
+          s.column_double(5)};
 }
 
 std::vector<UnitMark> marks_of(Database& db, const char* table, std::int64_t unit) {
@@ -247,8 +254,8 @@ UnitDatabaseWriter UnitDatabaseWriter::begin(const std::string& path,
   const std::string partial = path + ".partial-" + std::to_string(::getpid());
   std::error_code ec;
   fs::remove(partial, ec);
-  UnitDatabaseWriter writer(path, partial, Database::open(partial, OpenMode::create,
-                                                          Journal::rollback));
+  UnitDatabaseWriter writer(path, partial,
+                            Database::open(partial, OpenMode::create, Journal::rollback));
   Database& db = *writer.db_;
   // No journal while it is built: a failed build deletes the whole file, and finish() flushes
   // it to disk before it takes the old one's place. Readers use a rollback journal (the mode is
@@ -341,7 +348,10 @@ std::int64_t UnitDatabaseWriter::add_skeleton(const UnitSkeleton& skeleton) {
       "offset_z, channels, end_site) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?)");
   std::int64_t position = 0;
   for (const UnitJoint& j : skeleton.joints) {
-    joint.bind(1, id).bind(2, position++).bind(3, j.name).bind(4, static_cast<std::int64_t>(j.parent));
+    joint.bind(1, id)
+        .bind(2, position++)
+        .bind(3, j.name)
+        .bind(4, static_cast<std::int64_t>(j.parent));
     joint.bind(5, j.offset[0]).bind(6, j.offset[1]).bind(7, j.offset[2]).bind(8, j.channels);
     joint.bind(9, static_cast<std::int64_t>(j.end_site));
     joint.run();
@@ -362,22 +372,24 @@ void UnitDatabaseWriter::add_marks(const char* table, std::int64_t unit,
   }
 }
 
-std::int64_t UnitDatabaseWriter::add_sound_unit(const SoundUnit& u, std::span<const float> samples) {
+std::int64_t UnitDatabaseWriter::add_sound_unit(const SoundUnit& u,
+                                                std::span<const float> samples) {
   Database& db = *db_;
   Statement s = db.prepare(
-      "INSERT INTO sound_units (session, take, phrase, edge_id, text, word_key, sample_rate, "
-      "sample_count, phrase_start_s, phrase_end_s, f0_start_hz, f0_end_hz, next_peak_f0_hz, "
-      "loudness_db, samples, clip_start_s) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
-  s.bind(1, u.origin.session).bind(2, u.origin.take).bind(3, static_cast<std::int64_t>(u.origin.phrase));
-  s.bind(4, u.origin.edge_id).bind(5, u.text).bind(6, u.word_key);
-  s.bind(7, static_cast<std::int64_t>(u.sample_rate))
-      .bind(8, static_cast<std::int64_t>(samples.size()));
-  s.bind(9, u.phrase_start_s).bind(10, u.phrase_end_s).bind(11, u.f0_start_hz).bind(12, u.f0_end_hz);
+      "INSERT INTO sound_units (session, take, phrase, edge_id, clip_start_s, text, word_key, "
+      "sample_rate, sample_count, phrase_start_s, phrase_end_s, f0_start_hz, f0_end_hz, "
+      "next_peak_f0_hz, loudness_db, samples) "
+      "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+  bind_origin(s, u.origin);
+  s.bind(6, u.text).bind(7, u.word_key).bind(8, static_cast<std::int64_t>(u.sample_rate));
+  s.bind(9, static_cast<std::int64_t>(samples.size()));
+  s.bind(10, u.phrase_start_s).bind(11, u.phrase_end_s);
+  s.bind(12, u.f0_start_hz).bind(13, u.f0_end_hz);
   if (u.next_peak_f0_hz)
-    s.bind(13, *u.next_peak_f0_hz);
+    s.bind(14, *u.next_peak_f0_hz);
   else
-    s.bind_null(13);
-  s.bind(14, u.loudness_db).bind_blob(15, bytes_of(samples)).bind(16, u.origin.clip_start_s);
+    s.bind_null(14);
+  s.bind(15, u.loudness_db).bind_blob(16, bytes_of(samples));
   s.run();
   const std::int64_t id = db.last_insert_rowid();
   Statement w = db.prepare(
@@ -391,18 +403,20 @@ std::int64_t UnitDatabaseWriter::add_sound_unit(const SoundUnit& u, std::span<co
   return id;
 }
 
-std::int64_t UnitDatabaseWriter::add_motion_unit(const MotionUnit& u, std::span<const float> frames) {
+std::int64_t UnitDatabaseWriter::add_motion_unit(const MotionUnit& u,
+                                                 std::span<const float> frames) {
   Database& db = *db_;
   Statement s = db.prepare(
-      "INSERT INTO motion_units (session, take, phrase, edge_id, content_key, gesture_class, "
-      "skeleton, frame_rate, frame_count, phrase_start_s, phrase_end_s, start_positions, "
-      "end_positions, frames, clip_start_s) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
-  s.bind(1, u.origin.session).bind(2, u.origin.take).bind(3, static_cast<std::int64_t>(u.origin.phrase));
-  s.bind(4, u.origin.edge_id).bind(5, u.content_key).bind(6, u.gesture_class);
-  s.bind(7, u.skeleton_id).bind(8, u.frame_rate).bind(9, u.frame_count);
-  s.bind(10, u.phrase_start_s).bind(11, u.phrase_end_s);
-  s.bind_blob(12, bytes_of(u.start_positions)).bind_blob(13, bytes_of(u.end_positions));
-  s.bind_blob(14, bytes_of(frames)).bind(15, u.origin.clip_start_s);
+      "INSERT INTO motion_units (session, take, phrase, edge_id, clip_start_s, content_key, "
+      "gesture_class, skeleton, frame_rate, frame_count, phrase_start_s, phrase_end_s, "
+      "start_positions, end_positions, frames) "
+      "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+  bind_origin(s, u.origin);
+  s.bind(6, u.content_key).bind(7, u.gesture_class).bind(8, u.skeleton_id);
+  s.bind(9, u.frame_rate).bind(10, u.frame_count);
+  s.bind(11, u.phrase_start_s).bind(12, u.phrase_end_s);
+  s.bind_blob(13, bytes_of(u.start_positions)).bind_blob(14, bytes_of(u.end_positions));
+  s.bind_blob(15, bytes_of(frames));
   s.run();
   const std::int64_t id = db.last_insert_rowid();
   Statement f = db.prepare("INSERT INTO motion_functions (unit, function) VALUES (?, ?)");
@@ -418,7 +432,9 @@ void UnitDatabaseWriter::add_report(const UnitReportEntry& entry) {
   Statement r = db_->prepare(
       "INSERT INTO report (position, kind, session, take, edge_id, detail) "
       "VALUES (?, ?, ?, ?, ?, ?)");
-  r.bind(1, static_cast<std::int64_t>(report_entries_++)).bind(2, entry.kind).bind(3, entry.session);
+  r.bind(1, static_cast<std::int64_t>(report_entries_++))
+      .bind(2, entry.kind)
+      .bind(3, entry.session);
   r.bind(4, entry.take).bind(5, entry.edge_id).bind(6, entry.detail);
   r.run();
 }
@@ -598,13 +614,18 @@ std::vector<MotionUnit> UnitDatabase::query_motion(const std::string& where,
 }
 
 void UnitDatabase::damaged(const char* what, std::int64_t id) const {
-  throw Error(Errc::format_error, std::string("the ") + what + " " + std::to_string(id) +
-                                      " is damaged: its counts or rates are impossible",
+  throw Error(Errc::format_error,
+              std::string("the ") + what + " " + std::to_string(id) +
+                  " is damaged: its counts or rates are impossible",
               ErrorPosition::of(db_.path()), "build the database again with `swh db build`");
 }
 
-std::vector<SoundUnit> UnitDatabase::sound_units() { return query_sound("", ""); }
-std::vector<MotionUnit> UnitDatabase::motion_units() { return query_motion("", ""); }
+std::vector<SoundUnit> UnitDatabase::sound_units() {
+  return query_sound("", "");
+}
+std::vector<MotionUnit> UnitDatabase::motion_units() {
+  return query_motion("", "");
+}
 
 std::vector<SoundUnit> UnitDatabase::sound_units_with_words(const std::string& word_key) {
   return query_sound("WHERE word_key = ?1", word_key);

@@ -101,9 +101,9 @@ struct SoundUnit {
   double phrase_start_s = 0, phrase_end_s = 0;  // the phrase within the clip (its margin outside)
   std::vector<UnitWord> words;
   std::vector<UnitMark> peaks;  // pitch peaks in time order: the first and last bound playback
-  double f0_start_hz = 0, f0_end_hz = 0;       // the voice at the phrase's ends (0: unvoiced)
-  std::optional<double> next_peak_f0_hz;       // the first peak of the phrase that followed
-  double loudness_db = 0;                      // RMS over the phrase, dB full scale
+  double f0_start_hz = 0, f0_end_hz = 0;  // the voice at the phrase's ends (0: unvoiced)
+  std::optional<double> next_peak_f0_hz;  // the first peak of the phrase that followed
+  double loudness_db = 0;                 // RMS over the phrase, dB full scale
   double duration_s() const { return static_cast<double>(sample_count) / sample_rate; }
 };
 

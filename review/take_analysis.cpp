@@ -48,8 +48,8 @@ void measure_motion(ingest::Store& store, const db::StreamRecord& stream, TakeAn
   const std::string path = stored_path(store, stream);
   std::optional<ingest::BvhMotion> skeleton;
   if (stream.kind == "motion") skeleton = ingest::read_bvh(path);
-  const PointTracks tracks = skeleton ? ingest::point_tracks(*skeleton)
-                                      : ingest::point_tracks(ingest::read_c3d(path));
+  const PointTracks tracks =
+      skeleton ? ingest::point_tracks(*skeleton) : ingest::point_tracks(ingest::read_c3d(path));
   try {
     out.effort = prosody::motion_effort(tracks);
     out.skeleton = std::move(skeleton);

@@ -62,15 +62,16 @@ db::UnitNetwork unit_network(const author::Network& network, const std::string& 
   out.start = network.start;
   out.final = network.final;
   for (const author::Edge& e : network.edges) {
-    out.edges.push_back({e.id, e.from, e.to, e.text(), db::unit_word_key(e.text()),
-                         e.content_key, e.functions, network.condition_text(e)});
+    out.edges.push_back({e.id, e.from, e.to, e.text(), db::unit_word_key(e.text()), e.content_key,
+                         e.functions, network.condition_text(e)});
   }
   return out;
 }
 
 // Why a take gives no units at all, or empty when it may.
 std::string reason_to_leave_out(db::Catalog& catalog, const db::TakeRecord& take) {
-  if (std::optional<db::MarkRecord> mark = catalog.latest_mark(take.id); mark && mark->mark == "bad")
+  if (std::optional<db::MarkRecord> mark = catalog.latest_mark(take.id);
+      mark && mark->mark == "bad")
     return "marked bad by " + mark->operator_name + (mark->note.empty() ? "" : ": " + mark->note);
   const std::optional<db::AlignmentRecord> alignment = catalog.latest_alignment(take.id);
   if (!alignment) return "not aligned: run `swh align --session`";
@@ -170,7 +171,8 @@ void Builder::add_take(const db::SessionRecord& session, const db::TakeRecord& t
     }
     const author::Edge& edge = network_.edges[static_cast<std::size_t>(edge_index)];
     const db::UnitOrigin origin{session.name, take.name, phrase.position, edge.id, 0};
-    const std::string where = "phrase " + std::to_string(phrase.position) + " \"" + phrase.text + "\"";
+    const std::string where =
+        "phrase " + std::to_string(phrase.position) + " \"" + phrase.text + "\"";
 
     if (peaks[p].empty()) {
       note("phrase left out", session.name, take.name, edge.id,
@@ -188,8 +190,8 @@ void Builder::add_take(const db::SessionRecord& session, const db::TakeRecord& t
     }
 
     if (!motion_usable) continue;
-    std::vector<db::UnitMark> marks = chosen_marks(states, "stroke", phrase.position,
-                                                   "effort_peak", options_.include_proposed);
+    std::vector<db::UnitMark> marks =
+        chosen_marks(states, "stroke", phrase.position, "effort_peak", options_.include_proposed);
     if (marks.empty()) {
       note("phrase left out", session.name, take.name, edge.id,
            where + ": no confirmed effort peak (stroke), so no motion unit; confirm one in review");
@@ -201,10 +203,9 @@ void Builder::add_take(const db::SessionRecord& session, const db::TakeRecord& t
       // phrase, marked as confirmed only when an analyst confirmed them.
       if (s.item.kind == "phase" && s.state != "rejected")
         marks.push_back({"phase", s.item.side, s.label, s.time_s, s.end_s, 0, decided_for(s)});
-      if (s.item.kind == "transition" && (decided_for(s) || (options_.include_proposed &&
-                                                              s.state == "proposed")))
-        marks.push_back({"transition", s.item.side, s.label, s.time_s, s.end_s, 0,
-                         decided_for(s)});
+      if (s.item.kind == "transition" &&
+          (decided_for(s) || (options_.include_proposed && s.state == "proposed")))
+        marks.push_back({"transition", s.item.side, s.label, s.time_s, s.end_s, 0, decided_for(s)});
     }
     MotionCut motion = cut_motion_unit(a, phrase, std::move(marks), options_.motion_margin_s);
     motion.unit.origin = {origin.session, origin.take, origin.phrase, origin.edge_id,
@@ -242,7 +243,8 @@ void Builder::report_uncovered_edges() {
            "\"" + edge.text() + "\": no sound unit has these words; record or review a take of it");
     }
     bool motion = motion_edges_.count(edge.id) || descriptive_content_.count(edge.content_key);
-    for (const std::string& function : edge.functions) motion |= expressive_functions_.count(function) > 0;
+    for (const std::string& function : edge.functions)
+      motion |= expressive_functions_.count(function) > 0;
     if (!motion) {
       note("edge without motion", "", "", edge.id,
            "\"" + edge.text() +

@@ -92,7 +92,8 @@ SoundCut cut_sound_unit(const review::TakeAnalysis& a, const db::AlignedPhraseRe
   SoundCut cut;
   db::SoundUnit& u = cut.unit;
   const double rate = a.sample_rate;
-  const auto [first, count] = clip_span(phrase.start_s, phrase.end_s, margin_s, rate, a.speech.size());
+  const auto [first, count] =
+      clip_span(phrase.start_s, phrase.end_s, margin_s, rate, a.speech.size());
   const double clip_start_s = static_cast<double>(first) / rate;
   cut.samples.assign(a.speech.begin() + static_cast<std::ptrdiff_t>(first),
                      a.speech.begin() + static_cast<std::ptrdiff_t>(first + count));

@@ -19,9 +19,8 @@ struct SoundCut {
 
 // `peaks` on the take's clock; each gets the f0 found there. The clip spans the phrase and
 // `margin_s` either side, within the recording.
-SoundCut cut_sound_unit(const review::TakeAnalysis& analysis,
-                        const db::AlignedPhraseRecord& phrase, std::vector<db::UnitMark> peaks,
-                        double margin_s);
+SoundCut cut_sound_unit(const review::TakeAnalysis& analysis, const db::AlignedPhraseRecord& phrase,
+                        std::vector<db::UnitMark> peaks, double margin_s);
 
 struct MotionCut {
   db::MotionUnit unit;

@@ -338,7 +338,9 @@ void add_review_auto_confirm(CLI::App* review, GlobalOptions& options) {
       "Example:\n  swh review auto-confirm -s day1 --classes-from /tmp/sim\n"
       "For demos and tests, not for shipping characters: per phrase the best-ranked accent and\n"
       "stroke (with its phases) and every transition are confirmed under the analyst name\n"
-      "\"" + std::string(review::kDemoAnalyst) + "\", so they are never mistaken for a person's.\n"
+      "\"" +
+      std::string(review::kDemoAnalyst) +
+      "\", so they are never mistaken for a person's.\n"
       "What a person already decided is left alone. Exit code 0; 3 no such session or truth.");
   cmd->callback([args, &options] {
     ingest::Store store = open_store(args->store, ingest::Store::Mode::read_write);

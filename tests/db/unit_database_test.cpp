@@ -25,8 +25,14 @@ UnitNetwork two_edge_network() {
   n.state_count = 3;
   n.start = 0;
   n.final = 2;
-  n.edges.push_back({"e1", 0, 1, "Hello, there!", unit_word_key("Hello, there!"), "c1",
-                     {"greet", "open"}, "true"});
+  n.edges.push_back({"e1",
+                     0,
+                     1,
+                     "Hello, there!",
+                     unit_word_key("Hello, there!"),
+                     "c1",
+                     {"greet", "open"},
+                     "true"});
   n.edges.push_back({"e2", 1, 2, "", "", "c0", {}, "true"});
   return n;
 }

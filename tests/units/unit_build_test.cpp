@@ -81,9 +81,11 @@ class UnitBuild : public swh::testing::TempFolderTest {
   void confirm() {
     review::confirm_automatically(*store_, "day1", swh::testing::simulated_session("25", 2));
   }
-  static std::size_t count(const std::vector<db::UnitReportEntry>& report, const std::string& kind) {
-    return static_cast<std::size_t>(std::count_if(
-        report.begin(), report.end(), [&](const db::UnitReportEntry& e) { return e.kind == kind; }));
+  static std::size_t count(const std::vector<db::UnitReportEntry>& report,
+                           const std::string& kind) {
+    return static_cast<std::size_t>(
+        std::count_if(report.begin(), report.end(),
+                      [&](const db::UnitReportEntry& e) { return e.kind == kind; }));
   }
   std::optional<ingest::Store> store_;
 };
@@ -116,9 +118,10 @@ TEST_F(UnitBuild, SoundUnitsAreThePhrasesAsRecordedWithTheirConfirmedPeaks) {
     EXPECT_GE(s.origin.clip_start_s + s.duration_s(), phrase["end_s"].get<double>()) << what;
     EXPECT_NEAR(s.phrase_start_s, 0.1, 1.0 / 48000) << what;
     EXPECT_GE(s.duration_s(), s.phrase_end_s + 0.1 - 1.0 / 48000) << what;
-    ASSERT_EQ(s.words.size(), static_cast<std::size_t>(std::count_if(
-                                  truth["words"].begin(), truth["words"].end(),
-                                  [&](const nlohmann::json& w) { return w["phrase"] == s.origin.phrase; })))
+    ASSERT_EQ(s.words.size(),
+              static_cast<std::size_t>(std::count_if(
+                  truth["words"].begin(), truth["words"].end(),
+                  [&](const nlohmann::json& w) { return w["phrase"] == s.origin.phrase; })))
         << what;
     // One confirmed peak, the accent the analyst confirmed, with the voice's pitch there.
     ASSERT_EQ(s.peaks.size(), 1u) << what;
@@ -140,7 +143,8 @@ TEST_F(UnitBuild, SoundUnitsAreThePhrasesAsRecordedWithTheirConfirmedPeaks) {
     const std::vector<float> samples = units.sound_samples(s.id);
     ASSERT_EQ(samples.size(), static_cast<std::size_t>(s.sample_count));
     ASSERT_LE(first + samples.size(), wav.sound.size());
-    EXPECT_TRUE(std::equal(samples.begin(), samples.end(), wav.sound.begin() + static_cast<std::ptrdiff_t>(first)))
+    EXPECT_TRUE(std::equal(samples.begin(), samples.end(),
+                           wav.sound.begin() + static_cast<std::ptrdiff_t>(first)))
         << what;
   }
   EXPECT_GE(starts_met, 22u) << "phrase starts within 50 ms of the truth";
@@ -204,14 +208,16 @@ TEST_F(UnitBuild, MotionUnitsAreTheSkeletonsFramesWithClassEffortAndPhases) {
     const ingest::BvhMotion bvh =
         ingest::read_bvh(sim + "/S01_" + m.origin.take + "/S01_" + m.origin.take + ".bvh");
     const double motion_offset = truth["streams"]["motion"]["offset_s"];
-    const auto first = static_cast<std::size_t>(std::llround((m.origin.clip_start_s - motion_offset) * 120));
+    const auto first =
+        static_cast<std::size_t>(std::llround((m.origin.clip_start_s - motion_offset) * 120));
     const std::vector<float> frames = units.motion_frames(m.id);
     ASSERT_EQ(frames.size(), static_cast<std::size_t>(m.frame_count) * bvh.channel_count);
     for (std::size_t i = 0; i < frames.size(); ++i) {
       ASSERT_EQ(frames[i], static_cast<float>(bvh.values[first * bvh.channel_count + i]))
           << what << " value " << i;
     }
-    const auto phrase_frame = first + static_cast<std::size_t>(std::llround(m.phrase_start_s * 120));
+    const auto phrase_frame =
+        first + static_cast<std::size_t>(std::llround(m.phrase_start_s * 120));
     const ingest::BvhPose pose = ingest::forward_kinematics(bvh, phrase_frame);
     ASSERT_EQ(m.start_positions.size(), pose.positions.size() * 3);
     for (std::size_t j = 0; j < pose.positions.size(); ++j)
@@ -270,7 +276,8 @@ TEST_F(UnitBuild, OnlyConfirmedAnnotationsUnlessProposalsAreAsked) {
   UnitBuildReport report = build();
   EXPECT_EQ(report.info.sound_units, 0u);
   EXPECT_EQ(report.info.motion_units, 0u);
-  EXPECT_EQ(count(report.missing, "phrase left out"), 48u) << "24 without a peak, 24 without a stroke";
+  EXPECT_EQ(count(report.missing, "phrase left out"), 48u)
+      << "24 without a peak, 24 without a stroke";
   EXPECT_EQ(count(report.missing, "edge without sound"), 7u);
   EXPECT_EQ(count(report.missing, "edge without motion"), 7u);
 
@@ -351,8 +358,8 @@ TEST_F(UnitBuild, AKilledBuildLeavesTheOldDatabase) {
   confirm();
   build();
   const std::string before = db::UnitDatabase::open(path("units.sqlite")).info().built_at;
-  const std::vector<std::string> command = {SWH_BINARY, "db", "build", "--out", path("units.sqlite"),
-                                            "--store", path("store")};
+  const std::vector<std::string> command = {SWH_BINARY,           "db",      "build",      "--out",
+                                            path("units.sqlite"), "--store", path("store")};
   const swh::testing::ProgramResult killed =
       swh::testing::run_program(command, {"SWH_CRASH_AT=units.take_written"});
   EXPECT_EQ(killed.exit_code, -9) << killed.err;
@@ -401,7 +408,8 @@ TEST_F(UnitBuild, CommandsPrintTheBuildAndWhatIsInside) {
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("not an swh unit database"), std::string::npos) << r.err;
   EXPECT_EQ(run_program({SWH_BINARY, "db", "info", path("absent.sqlite")}).exit_code, 3);
-  r = run_program({SWH_BINARY, "db", "build", "--out", out, "--store", path("store"), "-s", "nope"});
+  r = run_program(
+      {SWH_BINARY, "db", "build", "--out", out, "--store", path("store"), "-s", "nope"});
   EXPECT_EQ(r.exit_code, 3) << r.err;
 }
 
