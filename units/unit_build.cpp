@@ -24,31 +24,43 @@ bool decided_for(const db::AnnotationState& s) {
   return !s.conflict && (s.state == "confirmed" || s.state == "moved" || s.state == "added");
 }
 
+struct Chosen {
+  const db::AnnotationState* state = nullptr;
+  bool confirmed = true;  // false: a proposal standing in (include_proposed)
+};
+
 // The items of one kind in one phrase that the unit keeps: those analysts confirmed, moved
 // there or added; with `include_proposed`, when analysts decided none of the phrase's (and
-// rejected not all of them), its best-ranked proposal stands in, unconfirmed.
-std::vector<db::UnitMark> chosen_marks(const std::vector<db::AnnotationState>& states,
-                                       const std::string& kind, int phrase, const char* mark_kind,
-                                       bool include_proposed) {
-  std::vector<db::UnitMark> marks;
+// rejected not all of them), its best-ranked proposal stands in, unconfirmed. In time order.
+std::vector<Chosen> chosen_items(const std::vector<db::AnnotationState>& states,
+                                 const std::string& kind, int phrase, bool include_proposed) {
+  std::vector<Chosen> chosen;
   const db::AnnotationState* best_proposed = nullptr;
   bool any_decided = false;
   for (const db::AnnotationState& s : states) {
     if (s.item.kind != kind || s.item.phrase != phrase) continue;
     any_decided |= s.state != "proposed";
     if (decided_for(s)) {
-      marks.push_back({mark_kind, s.item.side, s.label, s.time_s, s.end_s, 0, true});
+      chosen.push_back({&s, true});
     } else if (s.state == "proposed" && s.rank >= 1 &&
                (!best_proposed || s.rank < best_proposed->rank)) {
       best_proposed = &s;
     }
   }
-  if (marks.empty() && include_proposed && best_proposed && !any_decided) {
-    const db::AnnotationState& s = *best_proposed;
-    marks.push_back({mark_kind, s.item.side, s.label, s.time_s, s.end_s, 0, false});
-  }
-  std::sort(marks.begin(), marks.end(),
-            [](const db::UnitMark& x, const db::UnitMark& y) { return x.time_s < y.time_s; });
+  if (chosen.empty() && include_proposed && best_proposed && !any_decided)
+    chosen.push_back({best_proposed, false});
+  std::sort(chosen.begin(), chosen.end(),
+            [](const Chosen& x, const Chosen& y) { return x.state->time_s < y.state->time_s; });
+  return chosen;
+}
+
+db::UnitMark mark_of(const char* kind, const db::AnnotationState& s, bool confirmed) {
+  return {kind, s.item.side, s.label, s.time_s, s.end_s, 0, confirmed};
+}
+
+std::vector<db::UnitMark> marks_of(const std::vector<Chosen>& chosen, const char* kind) {
+  std::vector<db::UnitMark> marks;
+  for (const Chosen& c : chosen) marks.push_back(mark_of(kind, *c.state, c.confirmed));
   return marks;
 }
 
@@ -130,6 +142,9 @@ void Builder::add_take(const db::SessionRecord& session, const db::TakeRecord& t
   }
   const review::TakeAnalysis& a = *analysed;
   const std::vector<db::AnnotationState> states = catalog.annotations(take.id);
+  std::map<std::int64_t, int> gesture_of;  // proposal id -> the gesture its stroke or phase is of
+  for (const db::ProposalRecord& p : catalog.proposals(catalog.latest_proposal_run(take.id)->id))
+    gesture_of[p.id] = p.gesture;
   std::size_t conflicts = 0;
   for (const db::AnnotationState& s : states) conflicts += s.conflict;
   if (conflicts > 0) {
@@ -156,8 +171,9 @@ void Builder::add_take(const db::SessionRecord& session, const db::TakeRecord& t
 
   std::vector<std::vector<db::UnitMark>> peaks(a.phrases.size());
   for (std::size_t p = 0; p < a.phrases.size(); ++p) {
-    peaks[p] = chosen_marks(states, "pitch_accent", a.phrases[p].position, "pitch_peak",
-                            options_.include_proposed);
+    peaks[p] = marks_of(
+        chosen_items(states, "pitch_accent", a.phrases[p].position, options_.include_proposed),
+        "pitch_peak");
   }
   std::size_t units = 0;
   for (std::size_t p = 0; p < a.phrases.size(); ++p) {
@@ -190,22 +206,29 @@ void Builder::add_take(const db::SessionRecord& session, const db::TakeRecord& t
     }
 
     if (!motion_usable) continue;
-    std::vector<db::UnitMark> marks =
-        chosen_marks(states, "stroke", phrase.position, "effort_peak", options_.include_proposed);
-    if (marks.empty()) {
+    const std::vector<Chosen> strokes =
+        chosen_items(states, "stroke", phrase.position, options_.include_proposed);
+    if (strokes.empty()) {
       note("phrase left out", session.name, take.name, edge.id,
            where + ": no confirmed effort peak (stroke), so no motion unit; confirm one in review");
       continue;
     }
+    std::vector<db::UnitMark> marks = marks_of(strokes, "effort_peak");
+    std::set<int> gestures;
+    for (const Chosen& c : strokes)
+      if (auto g = gesture_of.find(c.state->item.proposal_id); g != gesture_of.end())
+        gestures.insert(g->second);
     for (const db::AnnotationState& s : states) {
-      if (s.item.phrase != phrase.position) continue;
-      // A gesture's phases are edited in ELAN but not yet read back: they come with the
-      // phrase, marked as confirmed only when an analyst confirmed them.
-      if (s.item.kind == "phase" && s.state != "rejected")
-        marks.push_back({"phase", s.item.side, s.label, s.time_s, s.end_s, 0, decided_for(s)});
+      // The phases of the gestures whose strokes are kept. Phase edits in ELAN are not read
+      // back yet: a phase is marked confirmed only when an analyst confirmed it.
+      const auto g = gesture_of.find(s.item.proposal_id);
+      if (s.item.kind == "phase" && s.state != "rejected" && g != gesture_of.end() &&
+          gestures.count(g->second))
+        marks.push_back(mark_of("phase", s, decided_for(s)));
+      // Transitions wherever they fall in the clip (cut_motion_unit drops the others).
       if (s.item.kind == "transition" &&
           (decided_for(s) || (options_.include_proposed && s.state == "proposed")))
-        marks.push_back({"transition", s.item.side, s.label, s.time_s, s.end_s, 0, decided_for(s)});
+        marks.push_back(mark_of("transition", s, decided_for(s)));
     }
     MotionCut motion = cut_motion_unit(a, phrase, std::move(marks), options_.motion_margin_s);
     motion.unit.origin = {origin.session, origin.take, origin.phrase, origin.edge_id,

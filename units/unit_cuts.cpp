@@ -165,6 +165,8 @@ MotionCut cut_motion_unit(const review::TakeAnalysis& a, const db::AlignedPhrase
     mark.time_s = at_s - clip_start_s;
     mark.end_s = a.motion_clock(mark.end_s) - clip_start_s;
   }
+  const double clip_s = static_cast<double>(count) / rate;
+  std::erase_if(marks, [&](const db::UnitMark& m) { return m.end_s < 0 || m.time_s > clip_s; });
   std::sort(marks.begin(), marks.end(),
             [](const db::UnitMark& x, const db::UnitMark& y) { return x.time_s < y.time_s; });
   u.marks = std::move(marks);

@@ -29,7 +29,8 @@ struct MotionCut {
 };
 
 // Needs analysis.skeleton. `marks` on the take's clock; effort peaks get the hand's energy
-// there. The clip spans the phrase and `margin_s` either side, within the recording.
+// there; marks wholly outside the clip are dropped. The clip spans the phrase and `margin_s`
+// either side, within the recording.
 MotionCut cut_motion_unit(const review::TakeAnalysis& analysis,
                           const db::AlignedPhraseRecord& phrase, std::vector<db::UnitMark> marks,
                           double margin_s);

@@ -183,11 +183,18 @@ TEST_F(UnitBuild, MotionUnitsAreTheSkeletonsFramesWithClassEffortAndPhases) {
     EXPECT_LE(m.phrase_start_s, 1.0 + 1.0 / 120) << what;
     EXPECT_GE(m.duration_s(), m.phrase_end_s) << what;
 
-    std::vector<const db::UnitMark*> peaks, phases;
+    std::vector<const db::UnitMark*> peaks, phases, transitions;
     for (const db::UnitMark& mark : m.marks) {
       if (mark.kind == "effort_peak") peaks.push_back(&mark);
       if (mark.kind == "phase") phases.push_back(&mark);
+      if (mark.kind == "transition") transitions.push_back(&mark);
+      EXPECT_GE(mark.end_s, 0) << what << ": a mark outside its clip";
+      EXPECT_LE(mark.time_s, m.duration_s()) << what << ": a mark outside its clip";
     }
+    // Each clip reaches across a pause into the next or the previous phrase: a join of the two,
+    // where the analyst confirmed each hand's calmest point.
+    EXPECT_FALSE(transitions.empty()) << what;
+    for (const db::UnitMark* p : phases) EXPECT_EQ(p->side, peaks.at(0)->side) << what;
     ASSERT_EQ(peaks.size(), 1u) << what;
     EXPECT_EQ(peaks[0]->side, (*gesture)["arm"]) << what;
     EXPECT_GT(peaks[0]->value, 0) << what << ": the hand's energy at its peak";
