@@ -46,6 +46,7 @@ find_package(GTest REQUIRED)
 
 add_subdirectory(core)
 add_subdirectory(author)
+add_subdirectory(motion)
 add_subdirectory(ingest)
 add_subdirectory(align)
 add_subdirectory(prosody)

@@ -11,7 +11,7 @@
 #include <new>
 
 #include "core/file.hpp"
-#include "ingest/bvh.hpp"
+#include "motion/bvh.hpp"
 #include "ingest/c3d.hpp"
 #include "ingest/ltc.hpp"
 
@@ -145,7 +145,7 @@ void BM_BvhParseCmu(benchmark::State& state) {
   }
   std::string text = swh::read_file(path);
   for (auto _ : state) {
-    swh::ingest::BvhMotion motion = swh::ingest::parse_bvh(text, path);
+    swh::motion::BvhMotion motion = swh::motion::parse_bvh(text, path);
     benchmark::DoNotOptimize(motion.values.data());
   }
   state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations()) *

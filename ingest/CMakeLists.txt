@@ -7,7 +7,6 @@ find_package(OpenCV 4 REQUIRED COMPONENTS core videoio)
 swh_add_library(swh_ingest SOURCES
   audio.cpp
   audio_lag.cpp
-  bvh.cpp
   drop_folder.cpp
   byte_reader.cpp
   c3d_reader.cpp
@@ -21,6 +20,6 @@ swh_add_library(swh_ingest SOURCES
   take_ingest.cpp
   take_stream.cpp
   video.cpp
-  PUBLIC_DEPS swh_core swh_db Eigen3::Eigen opencv_core opencv_videoio
+  PUBLIC_DEPS swh_core swh_db swh_motion Eigen3::Eigen opencv_core opencv_videoio
   PRIVATE_DEPS swh_author nlohmann_json::nlohmann_json PkgConfig::SNDFILE PkgConfig::LTC PkgConfig::LIBAV PkgConfig::FFTW
 )

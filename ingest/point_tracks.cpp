@@ -32,13 +32,13 @@ PointTracks point_tracks(const C3dFile& file) {
   return t;
 }
 
-PointTracks point_tracks(const BvhMotion& motion, double metres_per_unit) {
+PointTracks point_tracks(const motion::BvhMotion& motion, double metres_per_unit) {
   PointTracks t;
   t.source = motion.source;
   t.rate_hz = motion.frame_rate();
   t.frames = motion.frame_count;
   for (std::size_t j = 0; j < motion.joints.size(); ++j) {
-    const BvhJoint& joint = motion.joints[j];
+    const motion::BvhJoint& joint = motion.joints[j];
     // End sites are named after the joint they end.
     t.labels.push_back(joint.end_site && joint.parent >= 0
                            ? motion.joints[static_cast<std::size_t>(joint.parent)].name + "_End"
@@ -46,9 +46,9 @@ PointTracks point_tracks(const BvhMotion& motion, double metres_per_unit) {
   }
   t.positions.resize(t.frames * t.labels.size());
   t.seen.assign(t.positions.size(), true);
-  BvhPose pose;
+  motion::BvhPose pose;
   for (std::size_t f = 0; f < t.frames; ++f) {
-    forward_kinematics(motion, f, pose);
+    motion::forward_kinematics(motion, f, pose);
     for (std::size_t j = 0; j < t.labels.size(); ++j) {
       const Eigen::Vector3d& x = pose.positions[j];
       t.positions[t.index(f, j)] = {x.x() * metres_per_unit, x.y() * metres_per_unit,

@@ -3,7 +3,7 @@
 #pragma once
 
 #include "core/point_tracks.hpp"
-#include "ingest/bvh.hpp"
+#include "motion/bvh.hpp"
 #include "ingest/c3d.hpp"
 
 namespace swh::ingest {
@@ -14,6 +14,6 @@ PointTracks point_tracks(const C3dFile& file);
 
 // Every joint and end site, all seen; BVH does not record its length unit, hence
 // `metres_per_unit` (centimetres by default, as the simulator and most exporters write).
-PointTracks point_tracks(const BvhMotion& motion, double metres_per_unit = 0.01);
+PointTracks point_tracks(const motion::BvhMotion& motion, double metres_per_unit = 0.01);
 
 }  // namespace swh::ingest

@@ -13,7 +13,7 @@
 #include "core/file.hpp"
 #include "core/text.hpp"
 #include "ingest/audio.hpp"
-#include "ingest/bvh.hpp"
+#include "motion/bvh.hpp"
 #include "ingest/c3d.hpp"
 #include "ingest/ltc.hpp"
 #include "ingest/video.hpp"
@@ -107,7 +107,7 @@ ProbeReport probe_c3d(const std::string& path) {
 }
 
 ProbeReport probe_bvh(const std::string& path) {
-  BvhMotion motion = read_bvh(path);
+  motion::BvhMotion motion = motion::read_bvh(path);
   ProbeReport report;
   report.path = path;
   report.format = "BVH";
@@ -117,7 +117,7 @@ ProbeReport probe_bvh(const std::string& path) {
   skeleton.frames = static_cast<std::int64_t>(motion.frame_count);
   skeleton.duration_s = static_cast<double>(motion.frame_count) * motion.frame_time_s;
   std::size_t end_sites = 0;
-  for (const BvhJoint& j : motion.joints) {
+  for (const motion::BvhJoint& j : motion.joints) {
     if (j.end_site) {
       ++end_sites;
     } else {

@@ -9,7 +9,7 @@
 #include "core/error.hpp"
 #include "core/media_time.hpp"
 #include "ingest/audio.hpp"
-#include "ingest/bvh.hpp"
+#include "motion/bvh.hpp"
 #include "ingest/c3d.hpp"
 #include "ingest/ltc.hpp"
 #include "ingest/video.hpp"
@@ -178,11 +178,11 @@ void read_marker_stream(TakeStream& s, const TakeStreamContext& context) {
 }
 
 void read_motion_stream(TakeStream& s) {
-  BvhMotion bvh = read_bvh(s.path);
+  motion::BvhMotion bvh = motion::read_bvh(s.path);
   s.format = "BVH";
   s.rate_hz = bvh.frame_rate();
   s.channels = static_cast<int>(std::count_if(bvh.joints.begin(), bvh.joints.end(),
-                                              [](const BvhJoint& j) { return !j.end_site; }));
+                                              [](const motion::BvhJoint& j) { return !j.end_site; }));
   s.frames = static_cast<std::int64_t>(bvh.frame_count);
   s.duration_s = static_cast<double>(bvh.frame_count) * bvh.frame_time_s;
   s.warnings = bvh.warnings;

@@ -2,7 +2,7 @@
 #include "review/take_analysis.hpp"
 
 #include "core/error.hpp"
-#include "ingest/bvh.hpp"
+#include "motion/bvh.hpp"
 #include "ingest/c3d.hpp"
 #include "ingest/point_tracks.hpp"
 #include "ingest/session.hpp"
@@ -46,8 +46,8 @@ void measure_motion(ingest::Store& store, const db::StreamRecord& stream, TakeAn
     return;
   }
   const std::string path = stored_path(store, stream);
-  std::optional<ingest::BvhMotion> skeleton;
-  if (stream.kind == "motion") skeleton = ingest::read_bvh(path);
+  std::optional<motion::BvhMotion> skeleton;
+  if (stream.kind == "motion") skeleton = motion::read_bvh(path);
   const PointTracks tracks =
       skeleton ? ingest::point_tracks(*skeleton) : ingest::point_tracks(ingest::read_c3d(path));
   try {

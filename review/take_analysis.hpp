@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "db/catalog.hpp"
-#include "ingest/bvh.hpp"
+#include "motion/bvh.hpp"
 #include "ingest/store.hpp"
 #include "prosody/effort.hpp"
 #include "prosody/intensity.hpp"
@@ -38,7 +38,7 @@ struct TakeAnalysis {
   std::optional<db::StreamRecord> motion;  // the stream the effort was measured on
   std::string motion_path;                 // its stored object
   std::optional<prosody::Effort> effort;
-  std::optional<ingest::BvhMotion> skeleton;  // the motion stream's frames, when it is a skeleton
+  std::optional<motion::BvhMotion> skeleton;  // the motion stream's frames, when it is a skeleton
   double motion_offset_s = 0, motion_drift = 0;  // its placement on the take's clock
 
   std::vector<std::string> notes;  // what could not be measured, and why

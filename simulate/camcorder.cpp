@@ -50,7 +50,7 @@ void encode(const std::string& path, AVFormatContext* format, AVCodecContext* co
 
 }  // namespace
 
-CamcorderTruth write_camcorder_take(const std::string& path, const ingest::BvhMotion& motion,
+CamcorderTruth write_camcorder_take(const std::string& path, const motion::BvhMotion& motion,
                                     const std::vector<float>& speech, const Timecode& recorder_start,
                                     const CamcorderOptions& o, std::uint64_t seed) {
   CamcorderTruth truth;
@@ -123,10 +123,10 @@ CamcorderTruth write_camcorder_take(const std::string& path, const ingest::BvhMo
 
   std::mt19937_64 rng(seed);
   std::normal_distribution<double> room(0.0, 0.003);
-  ingest::BvhPose pose;
+  motion::BvhPose pose;
   cv::Mat bgr(o.height, o.width, CV_8UC3), yuv;
   // Scale the figure to the frame from its first pose.
-  ingest::forward_kinematics(motion, 0, pose);
+  motion::forward_kinematics(motion, 0, pose);
   double top = -1e300, bottom = 1e300;
   for (const Eigen::Vector3d& p : pose.positions) {
     top = std::max(top, p.y());
@@ -140,7 +140,7 @@ CamcorderTruth write_camcorder_take(const std::string& path, const ingest::BvhMo
     // What the camera sees at its i-th frame happened at this time of the recorder's clock.
     double t = o.offset_s + static_cast<double>(i) / fps * (1 + o.drift);
     std::size_t f = std::min(motion.frame_count - 1, static_cast<std::size_t>(std::max(0LL, std::llround((t - o.motion_start_s) / motion.frame_time_s))));
-    ingest::forward_kinematics(motion, f, pose);
+    motion::forward_kinematics(motion, f, pose);
     bgr.setTo(cv::Scalar(40, 40, 40));
     auto to_pixel = [&](const Eigen::Vector3d& p) {
       return cv::Point(static_cast<int>(o.width / 2 + (p.x() - centre_x) * pixels_per_unit), static_cast<int>(0.9 * o.height - (p.y() - bottom) * pixels_per_unit));

@@ -10,7 +10,7 @@
 
 #include "core/frame_rate.hpp"
 #include "core/timecode.hpp"
-#include "ingest/bvh.hpp"
+#include "motion/bvh.hpp"
 
 namespace swh::simulate {
 
@@ -30,7 +30,7 @@ struct CamcorderTruth {
 
 // Writes a MOV (MPEG-4 video, 16-bit PCM mono audio, tmcd). `recorder_start` is the audio
 // recorder's timecode at sample 0 of `speech` (48 kHz); `motion` shares that origin.
-CamcorderTruth write_camcorder_take(const std::string& path, const ingest::BvhMotion& motion,
+CamcorderTruth write_camcorder_take(const std::string& path, const motion::BvhMotion& motion,
                                     const std::vector<float>& speech, const Timecode& recorder_start,
                                     const CamcorderOptions& options, std::uint64_t seed);
 

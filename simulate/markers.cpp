@@ -43,7 +43,7 @@ constexpr int kGaps = 3;
 
 }  // namespace
 
-SimulatedMarkers place_markers(const ingest::BvhMotion& motion, std::int64_t first_frame, std::uint64_t seed) {
+SimulatedMarkers place_markers(const motion::BvhMotion& motion, std::int64_t first_frame, std::uint64_t seed) {
   std::vector<int> joints;
   for (const Placement& p : kMarkerSet) {
     int j = motion.joint_index(p.joint);
@@ -52,7 +52,7 @@ SimulatedMarkers place_markers(const ingest::BvhMotion& motion, std::int64_t fir
   }
   if (motion.frame_count == 0) throw Error(Errc::invalid_argument, "the motion has no frames");
   // Scale the skeleton to a performer of 1.75 m, from head to toe in the first frame.
-  ingest::BvhPose pose = ingest::forward_kinematics(motion, 0);
+  motion::BvhPose pose = motion::forward_kinematics(motion, 0);
   double top = -1e300, bottom = 1e300;
   for (const Eigen::Vector3d& p : pose.positions) {
     top = std::max(top, p.y());
@@ -76,7 +76,7 @@ SimulatedMarkers place_markers(const ingest::BvhMotion& motion, std::int64_t fir
   c3d.residuals.assign(motion.frame_count * markers, 5);  // 0.5 mm
   c3d.camera_masks.assign(motion.frame_count * markers, 0x3f);
   for (std::size_t f = 0; f < motion.frame_count; ++f) {
-    ingest::forward_kinematics(motion, f, pose);
+    motion::forward_kinematics(motion, f, pose);
     for (std::size_t m = 0; m < markers; ++m) {
       const Placement& p = kMarkerSet[m];
       std::size_t j = static_cast<std::size_t>(joints[m]);

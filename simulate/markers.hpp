@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "ingest/bvh.hpp"
+#include "motion/bvh.hpp"
 #include "ingest/c3d.hpp"
 
 namespace swh::simulate {
@@ -26,6 +26,6 @@ struct SimulatedMarkers {
 
 // `first_frame` is recorded as the C3D's first frame (the take's start timecode at 120 Hz).
 // Throws swh::Error (invalid_argument) for a skeleton without the CMU joints it needs.
-SimulatedMarkers place_markers(const ingest::BvhMotion& motion, std::int64_t first_frame, std::uint64_t seed);
+SimulatedMarkers place_markers(const motion::BvhMotion& motion, std::int64_t first_frame, std::uint64_t seed);
 
 }  // namespace swh::simulate

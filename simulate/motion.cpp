@@ -37,7 +37,7 @@ double unit_hash(const std::string& text, int salt) {
   return static_cast<double>(std::stoull(digest.substr(0, 12), nullptr, 16)) / static_cast<double>(1ULL << 48);
 }
 
-int rotation_channel(const ingest::BvhJoint& joint, ingest::BvhChannel axis) {
+int rotation_channel(const motion::BvhJoint& joint, motion::BvhChannel axis) {
   for (std::size_t c = 0; c < joint.channels.size(); ++c) {
     if (joint.channels[c] == axis) return static_cast<int>(joint.first_channel + c);
   }
@@ -46,7 +46,7 @@ int rotation_channel(const ingest::BvhJoint& joint, ingest::BvhChannel axis) {
 
 }  // namespace
 
-SimulatedMotion perform_gestures(const ingest::BvhMotion& skeleton, double duration_s,
+SimulatedMotion perform_gestures(const motion::BvhMotion& skeleton, double duration_s,
                                  const std::vector<PhraseCue>& phrases, std::uint64_t seed,
                                  double first_frame_s) {
   if (skeleton.frame_count == 0) throw Error(Errc::invalid_argument, "the skeleton has no frame to take its standing pose from");
@@ -106,8 +106,8 @@ SimulatedMotion perform_gestures(const ingest::BvhMotion& skeleton, double durat
 
   std::span<const double> rest = skeleton.frame(0);
   const double sway_phase = uniform(0, 2 * std::numbers::pi);
-  const ingest::BvhJoint& hips = out.bvh.joints[static_cast<std::size_t>(skeleton.joint_index("Hips"))];
-  int hips_yaw = rotation_channel(hips, ingest::BvhChannel::y_rotation);
+  const motion::BvhJoint& hips = out.bvh.joints[static_cast<std::size_t>(skeleton.joint_index("Hips"))];
+  int hips_yaw = rotation_channel(hips, motion::BvhChannel::y_rotation);
   out.bvh.values.resize(out.bvh.frame_count * out.bvh.channel_count);
   for (std::size_t f = 0; f < out.bvh.frame_count; ++f) {
     double t = first_frame_s + static_cast<double>(f) / kMotionRate;
@@ -117,8 +117,8 @@ SimulatedMotion perform_gestures(const ingest::BvhMotion& skeleton, double durat
     if (hips_yaw >= 0) values[hips_yaw] += 2.0 * std::sin(2 * std::numbers::pi * 0.15 * t + sway_phase);
     // CMU captures begin in a T-pose: the arms are lowered to the speaker's sides.
     for (bool right : {true, false}) {
-      const ingest::BvhJoint& arm = out.bvh.joints[static_cast<std::size_t>(skeleton.joint_index(right ? "RightArm" : "LeftArm"))];
-      int lower = rotation_channel(arm, ingest::BvhChannel::z_rotation);
+      const motion::BvhJoint& arm = out.bvh.joints[static_cast<std::size_t>(skeleton.joint_index(right ? "RightArm" : "LeftArm"))];
+      int lower = rotation_channel(arm, motion::BvhChannel::z_rotation);
       if (lower >= 0) values[lower] += (right ? 1 : -1) * kArmsDown_deg;
     }
     for (const GestureTruth& g : out.gestures) {
@@ -127,11 +127,11 @@ SimulatedMotion perform_gestures(const ingest::BvhMotion& skeleton, double durat
       // The gesture's shape: how far the upper arm lifts and the elbow bends, from its key.
       double lift = 35 + 30 * unit_hash(g.key, 2), bend = 30 + 40 * unit_hash(g.key, 3);
       bool right = g.arm == "right";
-      const ingest::BvhJoint& arm = out.bvh.joints[static_cast<std::size_t>(skeleton.joint_index(right ? "RightArm" : "LeftArm"))];
-      const ingest::BvhJoint& fore = out.bvh.joints[static_cast<std::size_t>(skeleton.joint_index(right ? "RightForeArm" : "LeftForeArm"))];
-      int arm_lift = rotation_channel(arm, ingest::BvhChannel::z_rotation);
-      int arm_forward = rotation_channel(arm, ingest::BvhChannel::y_rotation);
-      int elbow = rotation_channel(fore, ingest::BvhChannel::x_rotation);
+      const motion::BvhJoint& arm = out.bvh.joints[static_cast<std::size_t>(skeleton.joint_index(right ? "RightArm" : "LeftArm"))];
+      const motion::BvhJoint& fore = out.bvh.joints[static_cast<std::size_t>(skeleton.joint_index(right ? "RightForeArm" : "LeftForeArm"))];
+      int arm_lift = rotation_channel(arm, motion::BvhChannel::z_rotation);
+      int arm_forward = rotation_channel(arm, motion::BvhChannel::y_rotation);
+      int elbow = rotation_channel(fore, motion::BvhChannel::x_rotation);
       if (arm_lift >= 0) values[arm_lift] -= (right ? 1 : -1) * a * lift;
       if (arm_forward >= 0) values[arm_forward] += (right ? -1 : 1) * a * 0.5 * lift;
       if (elbow >= 0) values[elbow] += a * bend;

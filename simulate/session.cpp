@@ -22,7 +22,7 @@
 #include "core/sha256.hpp"
 #include "ingest/audio.hpp"
 #include "ingest/ltc.hpp"
-#include "ingest/bvh.hpp"
+#include "motion/bvh.hpp"
 #include "ingest/c3d.hpp"
 #include "simulate/camcorder.hpp"
 #include "simulate/markers.hpp"
@@ -84,7 +84,7 @@ SimulatedSession simulate_session(const SimulateOptions& options, const std::fun
     throw Error(Errc::io_error, "cannot create the session folder: " + ec.message(), where, "choose a writable place");
   }
   Timecode clock = Timecode::parse(options.start, options.rate);
-  ingest::BvhMotion skeleton = ingest::read_bvh(options.skeleton);
+  motion::BvhMotion skeleton = motion::read_bvh(options.skeleton);
   SimulatedSession session;
   nlohmann::json takes = nlohmann::json::array();
   const std::filesystem::path out(options.out);
@@ -174,7 +174,7 @@ SimulatedSession simulate_session(const SimulateOptions& options, const std::fun
     const double motion_start_s = static_cast<double>(first_frame * kSampleRate - start_sample * kMotionHz) / static_cast<double>(kMotionHz * kSampleRate);
     SimulatedMotion motion = perform_gestures(skeleton, duration, cues, options.seed * 7919u + variation, motion_start_s);
     std::string motion_file = name + "/" + name + ".bvh";
-    ingest::write_bvh_file(motion.bvh, (root / motion_file).string());
+    motion::write_bvh_file(motion.bvh, (root / motion_file).string());
     nlohmann::json gestures = nlohmann::json::array();
     for (const GestureTruth& g : motion.gestures) {
       gestures.push_back({{"phrase", g.phrase}, {"class", g.kind}, {"key", g.key}, {"arm", g.arm},

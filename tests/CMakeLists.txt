@@ -36,13 +36,13 @@ swh_add_test(author_tests LIBS swh_author SOURCES
 )
 swh_add_test(ingest_tests LIBS swh_ingest SOURCES
   ingest/audio_test.cpp
-  ingest/bvh_test.cpp
   ingest/byte_reader_test.cpp
   ingest/c3d_test.cpp
   ingest/ltc_test.cpp
   ingest/probe_test.cpp
   ingest/video_test.cpp
 )
+swh_add_test(motion_tests LIBS swh_motion SOURCES motion/bvh_test.cpp)
 swh_add_test(align_tests LIBS swh_align swh_ingest swh_simulate swh_author nlohmann_json::nlohmann_json SOURCES
   align/aligner_test.cpp
   align/normalise_test.cpp

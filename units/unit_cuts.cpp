@@ -47,25 +47,25 @@ double rms_db(std::span<const float> samples) {
   return 20 * std::log10(std::max(rms, 1e-10));
 }
 
-db::UnitSkeleton unit_skeleton(const ingest::BvhMotion& motion) {
+db::UnitSkeleton unit_skeleton(const motion::BvhMotion& motion) {
   db::UnitSkeleton skeleton;
   skeleton.channel_count = motion.channel_count;
-  for (const ingest::BvhJoint& j : motion.joints) {
+  for (const motion::BvhJoint& j : motion.joints) {
     db::UnitJoint& joint = skeleton.joints.emplace_back();
     joint.name = j.name;
     joint.parent = j.parent;
     for (int axis = 0; axis < 3; ++axis) joint.offset[axis] = j.offset[axis];
-    for (const ingest::BvhChannel c : j.channels) {
+    for (const motion::BvhChannel c : j.channels) {
       if (!joint.channels.empty()) joint.channels += ' ';
-      joint.channels += ingest::bvh_channel_name(c);
+      joint.channels += motion::bvh_channel_name(c);
     }
     joint.end_site = j.end_site;
   }
   return skeleton;
 }
 
-std::vector<float> joint_positions(const ingest::BvhMotion& motion, std::size_t frame) {
-  const ingest::BvhPose pose = ingest::forward_kinematics(motion, frame);
+std::vector<float> joint_positions(const motion::BvhMotion& motion, std::size_t frame) {
+  const motion::BvhPose pose = motion::forward_kinematics(motion, frame);
   std::vector<float> out;
   out.reserve(pose.positions.size() * 3);
   for (const Eigen::Vector3d& p : pose.positions)
@@ -130,7 +130,7 @@ MotionCut cut_motion_unit(const review::TakeAnalysis& a, const db::AlignedPhrase
     throw Error(Errc::invalid_argument, "take " + a.take.name + " has no skeleton frames to cut",
                 ErrorPosition::of(a.take.name), "cut motion units from skeleton takes only");
   }
-  const ingest::BvhMotion& motion = *a.skeleton;
+  const motion::BvhMotion& motion = *a.skeleton;
   MotionCut cut;
   db::MotionUnit& u = cut.unit;
   const double rate = motion.frame_rate();

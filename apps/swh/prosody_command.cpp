@@ -71,7 +71,7 @@ void add_gestures_command(CLI::App& app, GlobalOptions& options) {
     const PointTracks tracks =
         kind == ingest::StreamKind::markers
             ? ingest::point_tracks(ingest::read_c3d(args->file))
-            : ingest::point_tracks(ingest::read_bvh(args->file), args->bvh_metres_per_unit);
+            : ingest::point_tracks(motion::read_bvh(args->file), args->bvh_metres_per_unit);
     const prosody::Effort effort = prosody::motion_effort(tracks, args->effort);
     const std::vector<prosody::GestureProposal> gestures = prosody::propose_gestures(effort);
     auto side_name = [](prosody::Side s) { return s == prosody::Side::left ? "left" : "right"; };

@@ -165,7 +165,7 @@ const std::vector<SimulatedTake>& simulated_takes() {
       SimulatedTake t;
       t.truth = nlohmann::json::parse(read_file((entry.path() / "truth.json").string()));
       const fs::path bvh = entry.path() / t.truth["streams"]["motion"]["file"].get<std::string>();
-      t.effort = motion_effort(ingest::point_tracks(ingest::read_bvh(bvh.string())));
+      t.effort = motion_effort(ingest::point_tracks(motion::read_bvh(bvh.string())));
       t.offset_s = t.truth["streams"]["motion"]["offset_s"];
       out.push_back(std::move(t));
     }

@@ -21,13 +21,13 @@ std::vector<PhraseCue> cues() {
 
 TEST(Motion, StrokesPeakOnTheAccents) {
   if (!std::filesystem::exists(kCmu)) GTEST_SKIP() << "assimp-testmodels is absent: skipped";
-  ingest::BvhMotion skeleton = ingest::read_bvh(kCmu);
+  motion::BvhMotion skeleton = motion::read_bvh(kCmu);
   SimulatedMotion motion = perform_gestures(skeleton, 5.5, cues(), 3);
   EXPECT_EQ(motion.bvh.frame_count, 660u);
   EXPECT_NEAR(motion.bvh.frame_rate(), 120.0, 1e-9);
   ASSERT_EQ(motion.gestures.size(), 3u);
   EXPECT_EQ(motion.gestures[2].kind, "descriptive") << "no function: only the content can shape it";
-  ingest::BvhPose pose;
+  motion::BvhPose pose;
   for (const GestureTruth& g : motion.gestures) {
     EXPECT_LE(std::fabs(g.jitter_s), 0.04);
     EXPECT_NEAR(g.stroke_peak_s, cues()[static_cast<std::size_t>(g.phrase)].accent_s + g.jitter_s,
@@ -63,7 +63,7 @@ TEST(Motion, StrokesPeakOnTheAccents) {
 }
 
 TEST(Motion, NeedsACmuStyleSkeleton) {
-  ingest::BvhMotion tiny = ingest::parse_bvh(
+  motion::BvhMotion tiny = motion::parse_bvh(
       "HIERARCHY\nROOT Hips\n{\n OFFSET 0 0 0\n CHANNELS 3 Zrotation Xrotation "
       "Yrotation\n}\nMOTION\nFrames: 1\nFrame Time: 0.01\n0 0 0\n",
       "tiny");

@@ -13,7 +13,7 @@
 
 #include "core/file.hpp"
 #include "ingest/audio.hpp"
-#include "ingest/bvh.hpp"
+#include "motion/bvh.hpp"
 #include "ingest/c3d.hpp"
 #include "ingest/ltc.hpp"
 #include "ingest/video.hpp"
@@ -71,8 +71,8 @@ TEST_F(Session, TutorTakesReadBackWithTheirTimecode) {
     }
     // The motion spans the take at 120 fps, with a gesture whose stroke meets each accent.
     if (std::filesystem::exists(options("a").skeleton)) {
-      ingest::BvhMotion motion =
-          ingest::read_bvh((std::filesystem::path(options("a").out) / take.motion).string());
+      motion::BvhMotion motion =
+          motion::read_bvh((std::filesystem::path(options("a").out) / take.motion).string());
       EXPECT_NEAR(motion.frame_rate(), 120.0, 1e-6);
       EXPECT_NEAR(static_cast<double>(motion.frame_count) / 120.0, info.duration_s(), 1.0 / 120.0);
       ASSERT_FALSE(truth["gestures"].empty());

@@ -17,7 +17,7 @@
 #include "align/session_alignment.hpp"
 #include "core/error.hpp"
 #include "core/file.hpp"
-#include "ingest/bvh.hpp"
+#include "motion/bvh.hpp"
 #include "ingest/session.hpp"
 #include "ingest/take_ingest.hpp"
 #include "ingest/take_stream.hpp"
@@ -212,8 +212,8 @@ TEST_F(UnitBuild, MotionUnitsAreTheSkeletonsFramesWithClassEffortAndPhases) {
 
     // The frames are the skeleton's, value for value, from the frame the clip starts at.
     const std::string sim = swh::testing::simulated_session("25", 2);
-    const ingest::BvhMotion bvh =
-        ingest::read_bvh(sim + "/S01_" + m.origin.take + "/S01_" + m.origin.take + ".bvh");
+    const motion::BvhMotion bvh =
+        motion::read_bvh(sim + "/S01_" + m.origin.take + "/S01_" + m.origin.take + ".bvh");
     const double motion_offset = truth["streams"]["motion"]["offset_s"];
     const auto first =
         static_cast<std::size_t>(std::llround((m.origin.clip_start_s - motion_offset) * 120));
@@ -225,7 +225,7 @@ TEST_F(UnitBuild, MotionUnitsAreTheSkeletonsFramesWithClassEffortAndPhases) {
     }
     const auto phrase_frame =
         first + static_cast<std::size_t>(std::llround(m.phrase_start_s * 120));
-    const ingest::BvhPose pose = ingest::forward_kinematics(bvh, phrase_frame);
+    const motion::BvhPose pose = motion::forward_kinematics(bvh, phrase_frame);
     ASSERT_EQ(m.start_positions.size(), pose.positions.size() * 3);
     for (std::size_t j = 0; j < pose.positions.size(); ++j)
       EXPECT_NEAR(m.start_positions[3 * j + 1], pose.positions[j].y(), 1e-4) << what;

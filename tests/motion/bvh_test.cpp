@@ -1,6 +1,6 @@
 // BVH: the CMU and boxing captures of Debian's assimp-testmodels, round trips, forward
 // kinematics against hand-computed poses, and malformed input with line and column.
-#include "ingest/bvh.hpp"
+#include "motion/bvh.hpp"
 
 #include <gtest/gtest.h>
 
@@ -9,7 +9,7 @@
 
 #include "core/error.hpp"
 
-namespace swh::ingest {
+namespace swh::motion {
 namespace {
 
 const std::string kAssimp = "/usr/share/assimp/models/BVH/";
@@ -189,4 +189,4 @@ INSTANTIATE_TEST_SUITE_P(
     });
 
 }  // namespace
-}  // namespace swh::ingest
+}  // namespace swh::motion

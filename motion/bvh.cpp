@@ -1,5 +1,5 @@
 // BVH tokenising parser, writer and forward kinematics.
-#include "ingest/bvh.hpp"
+#include "motion/bvh.hpp"
 
 #include <charconv>
 #include <numbers>
@@ -7,7 +7,7 @@
 #include "core/error.hpp"
 #include "core/file.hpp"
 
-namespace swh::ingest {
+namespace swh::motion {
 namespace {
 
 constexpr const char* kChannelNames[] = {"Xposition", "Yposition", "Zposition",
@@ -366,4 +366,4 @@ BvhPose forward_kinematics(const BvhMotion& motion, std::size_t frame) {
   return pose;
 }
 
-}  // namespace swh::ingest
+}  // namespace swh::motion

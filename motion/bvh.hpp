@@ -18,7 +18,7 @@
 
 #include <Eigen/Geometry>
 
-namespace swh::ingest {
+namespace swh::motion {
 
 enum class BvhChannel { x_position, y_position, z_position, x_rotation, y_rotation, z_rotation };
 
@@ -69,4 +69,4 @@ BvhPose forward_kinematics(const BvhMotion& motion, std::size_t frame);
 Eigen::Quaterniond bvh_rotation(std::span<const BvhChannel> channels,
                                 std::span<const double> values);
 
-}  // namespace swh::ingest
+}  // namespace swh::motion
