@@ -1,6 +1,7 @@
 # The library a game links: it must not pull in capture dependencies (OpenCV, Aravis, V4L2,
 # pocketsphinx). tests/synth/link_closure_test checks that.
 swh_add_library(swh_synth SOURCES
+  selection.cpp
   time_warp.cpp
   PUBLIC_DEPS swh_core swh_db
 )

@@ -75,6 +75,7 @@ swh_add_test(db_tests LIBS swh_db SQLite::SQLite3 SOURCES
 )
 # Linked against swh_synth alone, so that its link-closure test sees what a game would load.
 swh_add_test(synth_tests LIBS swh_synth SOURCES
+  synth/selection_test.cpp
   synth/time_warp_test.cpp
   synth/link_closure_test.cpp
 )
