@@ -3,6 +3,7 @@
 
 #include <charconv>
 #include <numbers>
+#include <optional>
 
 #include "core/error.hpp"
 #include "core/file.hpp"
@@ -146,16 +147,11 @@ class BvhParser {
              std::to_string(count) + " channels; a joint has at most 6 (3 positions, 3 rotations)");
       for (std::size_t i = 0; i < count; ++i) {
         std::string_view name = next();
-        bool known = false;
-        for (int c = 0; c < 6; ++c) {
-          if (name == kChannelNames[c]) {
-            joint.channels.push_back(static_cast<BvhChannel>(c));
-            known = true;
-          }
-        }
-        if (!known)
+        const std::optional<BvhChannel> channel = bvh_channel_of(name);
+        if (!channel)
           fail(token_start_, "'" + std::string(name) + "' is not a channel",
                "channels are Xposition Yposition Zposition Xrotation Yrotation Zrotation");
+        joint.channels.push_back(*channel);
       }
     }
     joint.first_channel = motion_.channel_count;
@@ -268,6 +264,12 @@ void write_joint(const BvhMotion& m, std::size_t index, int depth, std::string& 
 
 const char* bvh_channel_name(BvhChannel channel) {
   return kChannelNames[static_cast<int>(channel)];
+}
+
+std::optional<BvhChannel> bvh_channel_of(std::string_view name) {
+  for (int c = 0; c < 6; ++c)
+    if (name == kChannelNames[c]) return static_cast<BvhChannel>(c);
+  return std::nullopt;
 }
 
 int BvhMotion::joint_index(std::string_view name) const {

@@ -11,6 +11,7 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -22,7 +23,8 @@ namespace swh::motion {
 
 enum class BvhChannel { x_position, y_position, z_position, x_rotation, y_rotation, z_rotation };
 
-const char* bvh_channel_name(BvhChannel channel);  // "Xposition", ...
+const char* bvh_channel_name(BvhChannel channel);                 // "Xposition", ...
+std::optional<BvhChannel> bvh_channel_of(std::string_view name);  // none for another word
 
 struct BvhJoint {
   std::string name;  // "Site" for end sites

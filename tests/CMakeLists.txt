@@ -75,10 +75,14 @@ swh_add_test(db_tests LIBS swh_db SQLite::SQLite3 SOURCES
 )
 # Linked against swh_synth alone, so that its link-closure test sees what a game would load.
 swh_add_test(synth_tests LIBS swh_synth SOURCES
+  synth/plan_test.cpp
   synth/selection_test.cpp
   synth/time_warp_test.cpp
   synth/link_closure_test.cpp
 )
+# The plan tests make their unit database with the swh program, not by linking the builder.
+target_compile_definitions(synth_tests PRIVATE SWH_BINARY="$<TARGET_FILE:swh>")
+add_dependencies(synth_tests swh)
 # Sync is tested on simulated takes, whose truth says the offsets.
 swh_add_test(sync_tests LIBS swh_ingest swh_align swh_simulate SOURCES
   ingest/audio_lag_test.cpp

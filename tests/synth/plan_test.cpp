@@ -1,0 +1,209 @@
+// Planning utterances of the tutor grammar from a unit database that swh built, as a game
+// would: the database is made by the swh program (simulate, ingest, align, propose, the
+// automatic analyst, db build), so this test binary still links swh_synth alone.
+#include "synth/plan.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <set>
+
+#include "core/error.hpp"
+#include "support/run_program.hpp"
+
+namespace swh::synth {
+namespace {
+
+namespace fs = std::filesystem;
+
+void run(const std::vector<std::string>& args) {
+  std::vector<std::string> argv = {SWH_BINARY};
+  argv.insert(argv.end(), args.begin(), args.end());
+  const swh::testing::ProgramResult r = swh::testing::run_program(argv);
+  if (r.exit_code != 0) {
+    std::string command;
+    for (const std::string& a : args) command += " " + a;
+    throw std::runtime_error("swh" + command + " failed: " + r.err);
+  }
+}
+
+// The tutor script performed twice and reviewed automatically, built into a unit database once
+// per test program; empty when the skeleton the simulator needs is absent.
+const std::string& tutor_units() {
+  static const std::string file = [] {
+    if (!fs::exists("/usr/share/assimp/models/BVH/01_01.bvh")) return std::string();
+    const fs::path root = fs::temp_directory_path() / ("swh_plan_" + std::to_string(::getpid()));
+    fs::remove_all(root);
+    const std::string grammar = SWH_PROJECT_FIXTURES "/grammars/tutor.grammar";
+    const std::string sim = (root / "sim").string(), store = (root / "store").string();
+    run({"simulate", "--grammar", grammar, "--out", sim, "--renditions", "2"});
+    run({"session", "create", "day1", "--grammar", grammar, "--renditions", "2", "--mocap-origin",
+         "00:00:00:00", "--store", store});
+    std::vector<std::string> ingest = {"ingest"};
+    for (const fs::directory_entry& e : fs::directory_iterator(sim))
+      if (e.is_directory()) ingest.push_back(e.path().string());
+    ingest.insert(ingest.end(), {"--session", "day1", "--store", store});
+    run(ingest);
+    run({"align", "--session", "day1", "--store", store});
+    run({"propose", "--session", "day1", "--store", store});
+    run({"review", "auto-confirm", "-s", "day1", "--classes-from", sim, "--store", store});
+    run({"db", "build", "--out", (root / "units.sqlite").string(), "--store", store});
+    return (root / "units.sqlite").string();
+  }();
+  static const struct Cleanup {
+    ~Cleanup() {
+      if (!file.empty()) fs::remove_all(fs::path(file).parent_path());
+    }
+  } cleanup;
+  return file;
+}
+
+author::Context context(bool contrastive, bool reminder, const std::string& error,
+                        const std::string& action) {
+  nlohmann::json c = {{"type", "action-error"},
+                      {"error-type", error},
+                      {"error-action", action},
+                      {"info", "board"},
+                      {"prev-info", reminder ? "board" : "speed"}};
+  if (contrastive) c["contrastive"] = true;
+  return author::Context::from_json(c);
+}
+
+class Plan : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (tutor_units().empty()) GTEST_SKIP() << "assimp-testmodels is absent: skipped";
+    file_.emplace(db::UnitDatabase::open(tutor_units()));
+    library_.emplace(UnitLibrary::load(*file_));
+  }
+  std::optional<db::UnitDatabase> file_;
+  std::optional<UnitLibrary> library_;
+};
+
+TEST_F(Plan, EveryContextIsPlannedByEveryStrategyFromTheCandidates) {
+  EXPECT_EQ(library_->sounds().size(), 24u);
+  EXPECT_EQ(library_->motions().size(), 24u);
+  for (std::size_t e = 0; e < library_->network().edges.size(); ++e) {
+    const author::Edge& edge = library_->network().edges[e];
+    if (edge.empty()) continue;
+    const EdgeCandidates& c = library_->candidates(static_cast<int>(e));
+    EXPECT_FALSE(c.sounds.empty()) << edge.text();
+    // Its own recordings at least, and expressive motions of phrases sharing a function.
+    std::size_t own = 0;
+    for (const std::size_t m : c.motions) {
+      const MotionFeatures& f = library_->motions()[m];
+      own += f.origin.edge_id == edge.id;
+      if (f.origin.edge_id != edge.id) {
+        EXPECT_EQ(f.gesture_class, "expressive") << edge.text();
+      }
+    }
+    EXPECT_GE(own, 2u) << edge.text();
+    for (const std::size_t s : c.sounds)
+      EXPECT_EQ(file_->sound_units()[s].word_key, db::unit_word_key(edge.text()));
+  }
+  for (const MotionFeatures& m : library_->motions()) {
+    ASSERT_FALSE(m.after_end.empty());
+    EXPECT_EQ(m.after_end.size(), m.before_start.size());
+    // Root-relative poses in metres: a standing performer's joints lie within 2 m of the root.
+    for (const Eigen::Vector3f& p : m.after_end) EXPECT_LT(p.norm(), 2.0f);
+  }
+
+  // Every strategy plans every context; A* finds DP's optimum.
+  std::size_t contexts = 0;
+  for (const bool contrastive : {false, true})
+    for (const bool reminder : {false, true})
+      for (const std::string error : {"late", "early"})
+        for (const std::string action : {"grab", "jump"}) {
+          const author::Context c = context(contrastive, reminder, error, action);
+          PlanOptions o;
+          const UtterancePlan dp = plan_utterance(*library_, c, o);
+          o.strategy = Strategy::astar;
+          const UtterancePlan astar = plan_utterance(*library_, c, o);
+          EXPECT_NEAR(astar.total, dp.total, 1e-9) << c.features().dump();
+          EXPECT_LE(astar.states_expanded, dp.states);
+          // The seed draws the wording too: compare with the optimum of the same wording.
+          PlanOptions seeded;
+          seeded.seed = 5;
+          const double optimum = plan_utterance(*library_, c, seeded).total;
+          seeded.strategy = Strategy::sample;
+          EXPECT_GE(plan_utterance(*library_, c, seeded).total, optimum - 1e-9);
+          seeded.strategy = Strategy::random;
+          EXPECT_GE(plan_utterance(*library_, c, seeded).total, optimum - 1e-9);
+
+          // The frame "on that run" may always be left out; it may be said only in contrast.
+          ASSERT_TRUE(dp.phrases.size() == 2u || (contrastive && dp.phrases.size() == 3u));
+          double sum = 0;
+          for (const PlannedPhrase& p : dp.phrases) {
+            sum += p.delivery + p.splice.total();
+            EXPECT_EQ(library_->sounds()[p.sound].origin.edge_id.empty(), false);
+            EXPECT_GE(p.delivery, 0);
+          }
+          EXPECT_NEAR(sum, dp.total, 1e-9) << "the plan reports every term of its total";
+          EXPECT_EQ(dp.phrases.back().text,
+                    "to " + std::string(action == "grab" ? "grab the board" : "jump off"));
+          ++contexts;
+        }
+  EXPECT_EQ(contexts, 16u);
+}
+
+TEST_F(Plan, RecordedLinesWordingsAndImpossibleContexts) {
+  // Every take performed its line whole: its own units cost little, so the optimum over that
+  // wording can cost no more.
+  std::map<std::string, std::map<int, std::size_t>> takes;  // take -> phrase -> sound
+  for (std::size_t s = 0; s < library_->sounds().size(); ++s)
+    takes[library_->sounds()[s].origin.take][library_->sounds()[s].origin.phrase] = s;
+  ASSERT_EQ(takes.size(), 8u);
+  for (const auto& [take, phrases] : takes) {
+    author::Path path;
+    for (const auto& [phrase, sound] : phrases)
+      path.push_back(library_->network().find_edge(library_->sounds()[sound].origin.edge_id));
+    const SelectionProblem problem = selection_problem(*library_, path, CostWeights{});
+    std::vector<std::size_t> sounds, motions;
+    std::size_t p = 0;
+    for (const auto& [phrase, sound] : phrases) {
+      const EdgeCandidates& c = library_->candidates(path[p++]);
+      for (std::size_t i = 0; i < c.sounds.size(); ++i)
+        if (c.sounds[i] == sound) sounds.push_back(i);
+      for (std::size_t i = 0; i < c.motions.size(); ++i) {
+        const db::UnitOrigin& o = library_->motions()[c.motions[i]].origin;
+        if (o.take == take && o.phrase == phrase) motions.push_back(i);
+      }
+    }
+    ASSERT_EQ(sounds.size(), phrases.size()) << take;
+    ASSERT_EQ(motions.size(), phrases.size()) << take;
+    const double own = selection_cost(problem, sounds, motions);
+    // No splice (each phrase follows its own), only the warp that lays the recorded strokes,
+    // up to ~50 ms off the accents, on them.
+    EXPECT_LT(own, 1.0) << take;
+    EXPECT_LE(select_dp(problem).cost, own + 1e-9) << take;
+    EXPECT_NEAR(select_astar(problem).cost, select_dp(problem).cost, 1e-9) << take;
+  }
+
+  // Choosing the wording too is never worse than any one wording: in contrast and as a
+  // reminder, "on that run" and "still" may each be said or left out (four wordings).
+  const author::Context c = context(true, true, "early", "jump");
+  PlanOptions o;
+  o.wordings = 16;
+  const UtterancePlan joint = plan_utterance(*library_, c, o);
+  EXPECT_EQ(joint.wordings_planned, 4u);
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    PlanOptions one;
+    one.seed = seed;
+    EXPECT_LE(joint.total, plan_utterance(*library_, c, one).total + 1e-9);
+  }
+
+  // A context no utterance fits is explained.
+  try {
+    plan_utterance(*library_, author::Context::from_json({{"type", "praise"}}), {});
+    FAIL() << "planned an utterance the grammar does not allow";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), Errc::not_found);
+    EXPECT_NE(e.message().find("closest fails"), std::string::npos) << e.message();
+  }
+  EXPECT_THROW(parse_strategy("greedy"), Error);
+}
+
+}  // namespace
+}  // namespace swh::synth
