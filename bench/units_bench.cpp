@@ -6,63 +6,33 @@
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
-#include <fstream>
 
-#include "align/aligner.hpp"
-#include "align/session_alignment.hpp"
 #include "bench/capture_hour.hpp"
+#include "bench/reviewed_store.hpp"
 #include "ingest/session.hpp"
-#include "ingest/take_ingest.hpp"
-#include "review/demo_analyst.hpp"
-#include "review/session_proposals.hpp"
 #include "units/unit_build.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-// The capture hour in a store, reviewed; made once (it takes minutes: alignment dominates).
-std::string reviewed_store(double hours) {
-  const std::string capture = swh::bench::capture_hour(hours);
-  const fs::path root = fs::path(SWH_BENCH_DATA) / ("units-store-" + std::to_string(hours) + "h");
-  if (fs::exists(root / "reviewed")) return root.string();
-  fs::remove_all(root);
-  swh::ingest::Store store =
-      swh::ingest::Store::open(root.string(), swh::ingest::Store::Mode::create);
-  swh::ingest::SessionSpec spec;
-  spec.name = "hour";
-  spec.grammar = SWH_PROJECT_FIXTURES "/grammars/tutor.grammar";
-  spec.mocap_origin = "00:00:00:00";
-  swh::ingest::create_session(store, spec);
-  for (const auto& entry : fs::directory_iterator(capture)) {
-    if (!entry.is_directory()) continue;
-    swh::ingest::IngestRequest r;
-    r.session = "hour";
-    r.paths = {entry.path().string()};
-    swh::ingest::ingest_take(store, r);
-  }
-  swh::align::Aligner aligner;
-  swh::align::align_session(store, aligner, "hour", {});
-  swh::review::propose_session(store, "hour", {});
-  swh::review::confirm_automatically(store, "hour", capture);
-  std::ofstream(root / "reviewed") << "ingested, aligned, proposed and confirmed\n";
-  return root.string();
-}
-
 void BM_BuildUnitDatabaseCaptureHour(benchmark::State& state) {
   if (!fs::exists(swh::simulate::SimulateOptions{}.skeleton)) {
     state.SkipWithError("assimp-testmodels is absent");
     return;
   }
-  swh::ingest::Store store = swh::ingest::Store::open(reviewed_store(swh::bench::bench_hours()),
-                                                      swh::ingest::Store::Mode::read_only);
+  const double hours = swh::bench::bench_hours();
+  swh::ingest::Store store = swh::ingest::Store::open(
+      swh::bench::reviewed_store("capture-" + std::to_string(hours) + "h",
+                                 swh::bench::capture_hour(hours)),
+      swh::ingest::Store::Mode::read_only);
   swh::units::UnitBuildOptions o;
   o.out = (fs::path(SWH_BENCH_DATA) / "units.sqlite").string();
   swh::units::UnitBuildReport report;
   for (auto _ : state) report = swh::units::build_unit_database(store, o);
   double recorded_s = 0;
   std::size_t takes = 0;
-  const swh::db::SessionRecord session = swh::ingest::require_session(store, "hour");
+  const swh::db::SessionRecord session = swh::ingest::require_session(store, "bench");
   for (const swh::db::TakeRecord& take : store.catalog().latest_takes(session.id)) {
     ++takes;
     for (const swh::db::StreamRecord& s : store.catalog().streams(take.id))

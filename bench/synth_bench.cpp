@@ -1,0 +1,95 @@
+// Unit selection (issue 10) on unit databases built from the tutor script performed 5 times
+// (20 takes, about 60 sound and 60 motion units: the paper's scale) and 10 times (about 20
+// renditions of each phrase), every take reviewed by the automatic analyst: the time to plan
+// one utterance of each of the grammar's 16 contexts, and the share of the dynamic program's
+// states that A* expands.
+#include <benchmark/benchmark.h>
+
+#include <filesystem>
+
+#include "bench/reviewed_store.hpp"
+#include "synth/plan.hpp"
+#include "units/unit_build.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string tutor_units(int renditions) {
+  const std::string name = "tutor-r" + std::to_string(renditions);
+  const fs::path file = fs::path(SWH_BENCH_DATA) / ("units-" + name + ".sqlite");
+  if (fs::exists(file)) return file.string();
+  const fs::path simulated = fs::path(SWH_BENCH_DATA) / name;
+  if (!fs::exists(simulated / "session.json")) {
+    swh::simulate::SimulateOptions o;
+    o.grammar = SWH_PROJECT_FIXTURES "/grammars/tutor.grammar";
+    o.out = simulated.string();
+    o.renditions = renditions;
+    swh::simulate::simulate_session(o);
+  }
+  swh::ingest::Store store = swh::ingest::Store::open(
+      swh::bench::reviewed_store(name, simulated.string(), renditions),
+      swh::ingest::Store::Mode::read_only);
+  swh::units::UnitBuildOptions o;
+  o.out = file.string();
+  swh::units::build_unit_database(store, o);
+  return file.string();
+}
+
+std::vector<swh::author::Context> tutor_contexts() {
+  std::vector<swh::author::Context> out;
+  for (const bool contrastive : {false, true})
+    for (const bool reminder : {false, true})
+      for (const char* error : {"late", "early"})
+        for (const char* action : {"grab", "jump"}) {
+          nlohmann::json c = {{"type", "action-error"}, {"error-type", error},
+                              {"error-action", action}, {"info", "board"},
+                              {"prev-info", reminder ? "board" : "speed"}};
+          if (contrastive) c["contrastive"] = true;
+          out.push_back(swh::author::Context::from_json(c));
+        }
+  return out;
+}
+
+// range(0): renditions of the script; range(1): 0 dp, 1 astar, 2 sample.
+void BM_PlanUtterance(benchmark::State& state) {
+  if (!fs::exists(swh::simulate::SimulateOptions{}.skeleton)) {
+    state.SkipWithError("assimp-testmodels is absent");
+    return;
+  }
+  swh::db::UnitDatabase file =
+      swh::db::UnitDatabase::open(tutor_units(static_cast<int>(state.range(0))));
+  const swh::synth::UnitLibrary library = swh::synth::UnitLibrary::load(file);
+  const std::vector<swh::author::Context> contexts = tutor_contexts();
+  swh::synth::PlanOptions o;
+  o.strategy = state.range(1) == 0   ? swh::synth::Strategy::dp
+               : state.range(1) == 1 ? swh::synth::Strategy::astar
+                                     : swh::synth::Strategy::sample;
+  std::size_t i = 0, states = 0, expanded = 0, plans = 0;
+  for (auto _ : state) {
+    o.seed = i + 1;  // a different wording each time
+    const swh::synth::UtterancePlan plan = swh::synth::plan_utterance(library, contexts[i % 16], o);
+    benchmark::DoNotOptimize(plan.total);
+    states += plan.states;
+    expanded += plan.states_expanded;
+    ++plans;
+    ++i;
+  }
+  std::size_t most_sounds = 0, most_motions = 0;
+  for (std::size_t e = 0; e < library.network().edges.size(); ++e) {
+    most_sounds = std::max(most_sounds, library.candidates(static_cast<int>(e)).sounds.size());
+    most_motions = std::max(most_motions, library.candidates(static_cast<int>(e)).motions.size());
+  }
+  state.counters["sound_units"] = static_cast<double>(library.sounds().size());
+  state.counters["motion_units"] = static_cast<double>(library.motions().size());
+  state.counters["most_sounds_per_phrase"] = static_cast<double>(most_sounds);
+  state.counters["most_motions_per_phrase"] = static_cast<double>(most_motions);
+  state.counters["states"] = static_cast<double>(states) / static_cast<double>(plans);
+  state.counters["expanded_share"] = static_cast<double>(expanded) / static_cast<double>(states);
+}
+BENCHMARK(BM_PlanUtterance)
+    ->ArgsProduct({{5, 10}, {0, 1, 2}})
+    ->ArgNames({"renditions", "strategy"})
+    ->Unit(benchmark::kMicrosecond);
+
+}  // namespace
