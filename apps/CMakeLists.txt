@@ -8,10 +8,11 @@ add_executable(swh
   swh/review_command.cpp
   swh/session_command.cpp
   swh/simulate_command.cpp
+  swh/synth_command.cpp
   swh/timecode_command.cpp
 )
 target_compile_definitions(swh PRIVATE SWH_VERSION="${PROJECT_VERSION}")
-target_link_libraries(swh PRIVATE swh_core swh_author swh_align swh_ingest swh_prosody swh_review swh_simulate swh_units CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(swh PRIVATE swh_core swh_author swh_align swh_ingest swh_prosody swh_review swh_simulate swh_synth swh_units CLI11::CLI11 nlohmann_json::nlohmann_json)
 
 # The ingest daemon; its systemd unit is installed beside it.
 find_package(spdlog REQUIRED)

@@ -65,7 +65,8 @@ SelectionProblem perturbed(const SelectionProblem& problem, const SampleOptions&
   SelectionProblem out = problem;
   for (SelectionStage& stage : out.stages) {
     for (CostMatrix* m : {&stage.delivery, &stage.sound_join, &stage.motion_join})
-      for (double& v : m->values) v *= std::exp(options.spread * normal(rng));
+      for (double& v : m->values)
+        v = v * std::exp(options.spread * normal(rng)) + options.spread * std::abs(normal(rng));
   }
   return out;
 }

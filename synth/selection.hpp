@@ -73,7 +73,9 @@ Selection select_astar(const SelectionProblem& problem);
 
 struct SampleOptions {
   std::uint64_t seed = 1;
-  double spread = 0.3;  // each cost term is multiplied by exp(spread × N(0, 1))
+  // Each cost term is multiplied by exp(spread × N(0, 1)) and raised by spread × |N(0, 1)|, so
+  // that terms at zero (a recording replayed as it was) vary too.
+  double spread = 0.3;
 };
 // A low-cost choice, not always the best: the dynamic program's optimum under costs each
 // perturbed by a small random factor (the same seed gives the same choice). Its `cost` is

@@ -41,6 +41,7 @@ void add_align_command(CLI::App& app, GlobalOptions& options);     // swh_align
 void add_prosody_commands(CLI::App& app, GlobalOptions& options);  // swh_prosody: pitch, gestures
 void add_review_commands(CLI::App& app, GlobalOptions& options);   // swh_review: propose, plot
 void add_db_commands(CLI::App& app, GlobalOptions& options);       // swh_units: db build, info
+void add_synth_commands(CLI::App& app, GlobalOptions& options);    // swh_synth: plan, batch
 // session, ingest, sync, take, store: the session store (swh_ingest)
 void add_store_commands(CLI::App& app, GlobalOptions& options);
 

@@ -10,6 +10,8 @@
 #include <map>
 #include <set>
 
+#include <nlohmann/json.hpp>
+
 #include "core/error.hpp"
 #include "support/run_program.hpp"
 
@@ -203,6 +205,49 @@ TEST_F(Plan, RecordedLinesWordingsAndImpossibleContexts) {
     EXPECT_NE(e.message().find("closest fails"), std::string::npos) << e.message();
   }
   EXPECT_THROW(parse_strategy("greedy"), Error);
+}
+
+TEST_F(Plan, TheCommandsPlanAndCompareStrategies) {
+  using swh::testing::run_program;
+  const std::string ctx =
+      R"({"type": "action-error", "error-type": "late", "error-action": "grab"})";
+  swh::testing::ProgramResult r = run_program({SWH_BINARY, "synth", "plan", "--db", tutor_units(),
+                                               "-c", ctx, "--strategy", "astar", "--json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json plan = nlohmann::json::parse(r.out);
+  PlanOptions o;
+  o.strategy = Strategy::astar;
+  EXPECT_NEAR(plan["total"].get<double>(),
+              plan_utterance(*library_, author::Context::parse(ctx), o).total, 1e-9);
+  ASSERT_EQ(plan["phrases"].size(), 2u);
+  EXPECT_EQ(plan["phrases"][1]["text"], "to grab the board");
+  EXPECT_TRUE(plan["phrases"][1]["splice"].contains("pitch"));
+
+  std::map<std::string, nlohmann::json> batch;
+  for (const char* strategy : {"dp", "sample", "random"}) {
+    r = run_program({SWH_BINARY, "synth", "batch", "--db", tutor_units(), "--contexts",
+                     SWH_PROJECT_FIXTURES "/grammars/tutor-contexts.jsonl", "--strategy", strategy,
+                     "--json"});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    batch[strategy] = nlohmann::json::parse(r.out);
+    EXPECT_EQ(batch[strategy]["plans"], 160) << strategy;
+    EXPECT_TRUE(batch[strategy]["failed"].empty()) << strategy;
+  }
+  // The paper's trade-off: random realisation varies most and costs most; sampling varies more
+  // than the optimum at a cost close to it.
+  EXPECT_GT(batch["random"]["median_total"].get<double>(),
+            5 * batch["sample"]["median_total"].get<double>());
+  EXPECT_GE(batch["sample"]["median_total"].get<double>(),
+            batch["dp"]["median_total"].get<double>());
+  EXPECT_GT(batch["random"]["sound_patterns"].get<int>(), batch["dp"]["sound_patterns"].get<int>());
+  EXPECT_GT(batch["sample"]["sound_patterns"].get<int>(), batch["dp"]["sound_patterns"].get<int>());
+
+  r = run_program(
+      {SWH_BINARY, "synth", "plan", "--db", tutor_units(), "-c", ctx, "--strategy", "greedy"});
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  r = run_program({SWH_BINARY, "synth", "plan", "--db", tutor_units(), "-c", R"({"type": "x"})"});
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  EXPECT_NE(r.err.find("closest fails"), std::string::npos) << r.err;
 }
 
 }  // namespace

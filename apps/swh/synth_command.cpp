@@ -1,0 +1,230 @@
+// swh synth plan: the units chosen for one application context, with every cost term;
+// swh synth batch: many plans over many contexts and the paper's variety statistics
+// (synth/plan.hpp).
+#include <algorithm>
+#include <cstdio>
+#include <memory>
+#include <set>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "apps/swh/cli.hpp"
+#include "author/context.hpp"
+#include "core/file.hpp"
+#include "synth/plan.hpp"
+
+namespace swh::cli {
+namespace {
+
+struct PlanArgs {
+  std::string db, strategy = "dp";
+  std::uint64_t seed = 1;
+  std::size_t wordings = 0, beam = 0;
+  double spread = 0.3;
+  synth::PlanOptions options() const {
+    synth::PlanOptions o;
+    o.strategy = synth::parse_strategy(strategy);
+    o.seed = seed;
+    o.wordings = wordings;
+    o.beam = beam;
+    o.spread = spread;
+    return o;
+  }
+};
+
+void add_plan_options(CLI::App* cmd, PlanArgs& args) {
+  cmd->add_option("--db", args.db, "the unit database (swh db build)")->required();
+  cmd->add_option("--strategy", args.strategy, "dp, astar, sample or random")
+      ->capture_default_str();
+  cmd->add_option("--seed", args.seed, "draws the wording, the sample or the random choice")
+      ->capture_default_str();
+  cmd->add_option("--wordings", args.wordings,
+                  "choose the wording too, among up to this many (0: drawn with the seed)");
+  cmd->add_option("--beam", args.beam, "dp: keep this many states per phrase (0: exact)");
+  cmd->add_option("--spread", args.spread, "sample: the perturbation of each cost term")
+      ->capture_default_str();
+}
+
+nlohmann::json plan_json(const synth::UnitLibrary& library, const synth::UtterancePlan& plan) {
+  nlohmann::json phrases = nlohmann::json::array();
+  for (const synth::PlannedPhrase& p : plan.phrases) {
+    const synth::SoundFeatures& s = library.sounds()[p.sound];
+    const synth::MotionFeatures& m = library.motions()[p.motion];
+    phrases.push_back({{"edge", p.edge_id},
+                       {"text", p.text},
+                       {"sound",
+                        {{"id", s.id},
+                         {"session", s.origin.session},
+                         {"take", s.origin.take},
+                         {"phrase", s.origin.phrase},
+                         {"of", p.sound_candidates}}},
+                       {"motion",
+                        {{"id", m.id},
+                         {"session", m.origin.session},
+                         {"take", m.origin.take},
+                         {"phrase", m.origin.phrase},
+                         {"edge", m.origin.edge_id},
+                         {"class", m.gesture_class},
+                         {"of", p.motion_candidates}}},
+                       {"delivery", p.delivery},
+                       {"splice",
+                        {{"joints", p.splice.joints},
+                         {"pitch", p.splice.pitch},
+                         {"outside", p.splice.outside}}}});
+  }
+  return {{"strategy", plan.strategy},
+          {"total", plan.total},
+          {"states", plan.states},
+          {"states_expanded", plan.states_expanded},
+          {"wordings", plan.wordings_planned},
+          {"phrases", phrases}};
+}
+
+void add_synth_plan(CLI::App* synth, GlobalOptions& options) {
+  struct Args {
+    PlanArgs plan;
+    std::string context;
+  };
+  auto args = std::make_shared<Args>();
+  CLI::App* cmd = synth->add_subcommand("plan", "Choose the units for one application context");
+  add_plan_options(cmd, args->plan);
+  cmd->add_option("--context,-c", args->context, "the context: a JSON file, or JSON text")
+      ->required();
+  cmd->add_flag("--json", options.json, "print {strategy, total, ..., phrases[...]}");
+  cmd->footer(
+      "Examples:\n  swh synth plan --db units.sqlite --context ctx.json\n"
+      "  swh synth plan --db units.sqlite -c '{\"type\": \"action-error\", \"error-type\": "
+      "\"late\", \"error-action\": \"grab\"}' --strategy astar --json\n"
+      "Prints each phrase's chosen sound and motion (their take and phrase), the delivery cost\n"
+      "and the splice's joints, pitch and outside terms. Exit code 0; 1 for a context that is\n"
+      "not JSON or a bad strategy; 3 when no utterance fits the context or a phrase has no unit.");
+  cmd->callback([args, &options] {
+    db::UnitDatabase file = db::UnitDatabase::open(args->plan.db);
+    const synth::UnitLibrary library = synth::UnitLibrary::load(file);
+    const std::string text =
+        args->context.find('{') != std::string::npos ? args->context : read_file(args->context);
+    const author::Context context = author::Context::parse(text, args->context);
+    const synth::UtterancePlan plan = synth::plan_utterance(library, context, args->plan.options());
+    if (options.json) {
+      nlohmann::json out = plan_json(library, plan);
+      out["context"] = context.features();
+      print_json(out);
+      return;
+    }
+    std::printf("%s: total %.3f (%zu of %zu states expanded)\n", plan.strategy.c_str(), plan.total,
+                plan.states_expanded, plan.states);
+    for (const synth::PlannedPhrase& p : plan.phrases) {
+      const synth::SoundFeatures& s = library.sounds()[p.sound];
+      const synth::MotionFeatures& m = library.motions()[p.motion];
+      std::printf("  %-28s sound %s/%d  motion %s/%d %-11s  delivery %.3f", p.text.c_str(),
+                  s.origin.take.c_str(), s.origin.phrase, m.origin.take.c_str(), m.origin.phrase,
+                  m.gesture_class.empty() ? "-" : m.gesture_class.c_str(), p.delivery);
+      if (&p != &plan.phrases.front())
+        std::printf("  splice joints %.3f pitch %.3f outside %.3f", p.splice.joints, p.splice.pitch,
+                    p.splice.outside);
+      std::printf("\n");
+    }
+  });
+}
+
+void add_synth_batch(CLI::App* synth, GlobalOptions& options) {
+  struct Args {
+    PlanArgs plan;
+    std::string contexts;
+    std::size_t per_context = 10;
+  };
+  auto args = std::make_shared<Args>();
+  CLI::App* cmd = synth->add_subcommand(
+      "batch", "Plan many utterances over many contexts: units used, variety, scores");
+  add_plan_options(cmd, args->plan);
+  cmd->add_option("--contexts", args->contexts, "contexts: JSON Lines or a JSON array")->required();
+  cmd->add_option("--per-context", args->per_context, "utterances planned per context, seeds 1…N")
+      ->capture_default_str();
+  cmd->add_flag("--json", options.json,
+                "print {plans, failed[], sound_units_used, motion_units_used, sound_patterns, "
+                "motion_patterns, median_total, ...}");
+  cmd->footer(
+      "Example:\n  swh synth batch --db units.sqlite --contexts fixtures/grammars/"
+      "tutor-contexts.jsonl --strategy sample\n"
+      "The paper's comparison (section 4): how many distinct units and patterns of units each\n"
+      "strategy uses and the median score of its utterances. Exit code 0; 1 for a contexts\n"
+      "file that cannot be read.");
+  cmd->callback([args, &options] {
+    db::UnitDatabase file = db::UnitDatabase::open(args->plan.db);
+    const synth::UnitLibrary library = synth::UnitLibrary::load(file);
+    const std::vector<author::Context> contexts = author::load_contexts(args->contexts);
+    synth::PlanOptions o = args->plan.options();
+    std::set<std::size_t> sounds, motions;
+    std::set<std::vector<std::size_t>> sound_patterns, motion_patterns;
+    std::vector<double> totals;
+    nlohmann::json failed = nlohmann::json::array();
+    const auto progress = progress_line(options);
+    for (std::size_t c = 0; c < contexts.size(); ++c) {
+      if (progress)
+        progress("planning context " + std::to_string(c + 1) + " of " +
+                 std::to_string(contexts.size()));
+      for (std::uint64_t seed = 1; seed <= args->per_context; ++seed) {
+        o.seed = seed;
+        synth::UtterancePlan plan;
+        try {
+          plan = synth::plan_utterance(library, contexts[c], o);
+        } catch (const Error& e) {
+          failed.push_back({{"context", contexts[c].features()}, {"error", e.message()}});
+          break;
+        }
+        std::vector<std::size_t> s, m;
+        for (const synth::PlannedPhrase& p : plan.phrases) {
+          s.push_back(p.sound);
+          m.push_back(p.motion);
+        }
+        sounds.insert(s.begin(), s.end());
+        motions.insert(m.begin(), m.end());
+        sound_patterns.insert(s);
+        motion_patterns.insert(m);
+        totals.push_back(plan.total);
+      }
+    }
+    std::sort(totals.begin(), totals.end());
+    const double median = totals.empty() ? 0 : totals[totals.size() / 2];
+    if (options.json) {
+      print_json({{"strategy", synth::strategy_name(o.strategy)},
+                  {"contexts", contexts.size()},
+                  {"plans", totals.size()},
+                  {"failed", failed},
+                  {"sound_units", library.sounds().size()},
+                  {"motion_units", library.motions().size()},
+                  {"sound_units_used", sounds.size()},
+                  {"motion_units_used", motions.size()},
+                  {"sound_patterns", sound_patterns.size()},
+                  {"motion_patterns", motion_patterns.size()},
+                  {"median_total", median},
+                  {"best_total", totals.empty() ? 0 : totals.front()},
+                  {"worst_total", totals.empty() ? 0 : totals.back()}});
+      return;
+    }
+    std::printf(
+        "%s: %zu utterances for %zu contexts (%zu without any)\n"
+        "  sound units used %zu of %zu, motion units used %zu of %zu\n"
+        "  distinct patterns: %zu of sounds, %zu of motions\n"
+        "  total cost: median %.3f, best %.3f, worst %.3f\n",
+        synth::strategy_name(o.strategy), totals.size(), contexts.size(), failed.size(),
+        sounds.size(), library.sounds().size(), motions.size(), library.motions().size(),
+        sound_patterns.size(), motion_patterns.size(), median, totals.empty() ? 0 : totals.front(),
+        totals.empty() ? 0 : totals.back());
+    for (const nlohmann::json& f : failed)
+      std::printf("  no utterance: %s\n", f["error"].get<std::string>().c_str());
+  });
+}
+
+}  // namespace
+
+void add_synth_commands(CLI::App& app, GlobalOptions& options) {
+  CLI::App* synth =
+      app.add_subcommand("synth", "Synthesis from a unit database: plan utterances, batches");
+  synth->require_subcommand(1);
+  add_synth_plan(synth, options);
+  add_synth_batch(synth, options);
+}
+
+}  // namespace swh::cli
