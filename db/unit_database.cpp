@@ -620,6 +620,23 @@ void UnitDatabase::damaged(const char* what, std::int64_t id) const {
               ErrorPosition::of(db_.path()), "build the database again with `swh db build`");
 }
 
+SoundUnit UnitDatabase::sound_unit(std::int64_t id) {
+  // The id as text: compared with an INTEGER PRIMARY KEY, SQLite takes it as the number.
+  std::vector<SoundUnit> found = query_sound("WHERE id = ?1", std::to_string(id));
+  if (found.empty())
+    throw Error(Errc::not_found, "no sound unit " + std::to_string(id), ErrorPosition::of(db_.path()),
+                "take ids from sound_units()");
+  return std::move(found.front());
+}
+
+MotionUnit UnitDatabase::motion_unit(std::int64_t id) {
+  std::vector<MotionUnit> found = query_motion("WHERE id = ?1", std::to_string(id));
+  if (found.empty())
+    throw Error(Errc::not_found, "no motion unit " + std::to_string(id), ErrorPosition::of(db_.path()),
+                "take ids from motion_units()");
+  return std::move(found.front());
+}
+
 std::vector<SoundUnit> UnitDatabase::sound_units() {
   return query_sound("", "");
 }

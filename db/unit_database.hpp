@@ -168,6 +168,8 @@ class UnitDatabase {
   std::vector<MotionUnit> descriptive_motion_for_content(const std::string& content_key);
 
   // Throws swh::Error (not_found) for an id the database lacks.
+  SoundUnit sound_unit(std::int64_t id);
+  MotionUnit motion_unit(std::int64_t id);
   std::vector<float> sound_samples(std::int64_t sound_unit);
   std::vector<float> motion_frames(std::int64_t motion_unit);  // frame_count × channel_count
   UnitSkeleton skeleton(std::int64_t skeleton_id);

@@ -1,10 +1,15 @@
 # The library a game links: it must not pull in capture dependencies (OpenCV, Aravis, V4L2,
 # pocketsphinx). tests/synth/link_closure_test checks that.
+pkg_check_modules(SNDFILE REQUIRED IMPORTED_TARGET sndfile)
 swh_add_library(swh_synth SOURCES
   costs.cpp
+  motion_track.cpp
   plan.cpp
   selection.cpp
+  speech_track.cpp
   time_warp.cpp
   unit_library.cpp
-  PUBLIC_DEPS swh_core swh_db swh_author swh_motion Eigen3::Eigen
+  utterance.cpp
+  PUBLIC_DEPS swh_core swh_db swh_author swh_motion Eigen3::Eigen nlohmann_json::nlohmann_json
+  PRIVATE_DEPS PkgConfig::SNDFILE
 )

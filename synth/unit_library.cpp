@@ -17,38 +17,6 @@ namespace {
 // them apart without making costs infinite.
 constexpr double kUnblendable_m2 = 1000;
 
-motion::BvhMotion skeleton_motion(const db::UnitSkeleton& skeleton, const std::string& source) {
-  motion::BvhMotion m;
-  m.source = source;
-  for (const db::UnitJoint& j : skeleton.joints) {
-    motion::BvhJoint joint;
-    joint.name = j.name;
-    joint.parent = j.parent;
-    joint.offset = Eigen::Vector3d(j.offset[0], j.offset[1], j.offset[2]);
-    joint.end_site = j.end_site;
-    std::size_t start = 0;
-    while (start < j.channels.size()) {
-      const std::size_t end = std::min(j.channels.find(' ', start), j.channels.size());
-      const std::optional<motion::BvhChannel> c =
-          motion::bvh_channel_of(std::string_view(j.channels).substr(start, end - start));
-      if (!c) {
-        throw Error(Errc::format_error, "joint " + j.name + " has a channel BVH does not know",
-                    ErrorPosition::of(source), "build the unit database again");
-      }
-      joint.channels.push_back(*c);
-      start = end + 1;
-    }
-    joint.first_channel = m.channel_count;
-    m.channel_count += joint.channels.size();
-    m.joints.push_back(std::move(joint));
-  }
-  if (m.channel_count != skeleton.channel_count) {
-    throw Error(Errc::format_error, "a skeleton's joints do not add up to its channel count",
-                ErrorPosition::of(source), "build the unit database again");
-  }
-  return m;
-}
-
 // A performer is about 1.75 m tall: the scale that makes the standing pose so.
 double guessed_metres_per_unit(const motion::BvhMotion& m) {
   const motion::BvhPose pose = motion::forward_kinematics(m, 0);
@@ -95,6 +63,38 @@ bool successive(const db::UnitOrigin& a, const db::UnitOrigin& b) {
 }
 
 }  // namespace
+
+motion::BvhMotion skeleton_motion(const db::UnitSkeleton& skeleton, const std::string& source) {
+  motion::BvhMotion m;
+  m.source = source;
+  for (const db::UnitJoint& j : skeleton.joints) {
+    motion::BvhJoint joint;
+    joint.name = j.name;
+    joint.parent = j.parent;
+    joint.offset = Eigen::Vector3d(j.offset[0], j.offset[1], j.offset[2]);
+    joint.end_site = j.end_site;
+    std::size_t start = 0;
+    while (start < j.channels.size()) {
+      const std::size_t end = std::min(j.channels.find(' ', start), j.channels.size());
+      const std::optional<motion::BvhChannel> c =
+          motion::bvh_channel_of(std::string_view(j.channels).substr(start, end - start));
+      if (!c) {
+        throw Error(Errc::format_error, "joint " + j.name + " has a channel BVH does not know",
+                    ErrorPosition::of(source), "build the unit database again");
+      }
+      joint.channels.push_back(*c);
+      start = end + 1;
+    }
+    joint.first_channel = m.channel_count;
+    m.channel_count += joint.channels.size();
+    m.joints.push_back(std::move(joint));
+  }
+  if (m.channel_count != skeleton.channel_count) {
+    throw Error(Errc::format_error, "a skeleton's joints do not add up to its channel count",
+                ErrorPosition::of(source), "build the unit database again");
+  }
+  return m;
+}
 
 UnitLibrary UnitLibrary::load(db::UnitDatabase& database, const LibraryOptions& options) {
   UnitLibrary library;

@@ -22,6 +22,7 @@
 
 #include "author/generator.hpp"
 #include "db/unit_database.hpp"
+#include "motion/bvh.hpp"
 
 namespace swh::synth {
 
@@ -57,6 +58,10 @@ struct MotionFeatures {
 struct EdgeCandidates {
   std::vector<std::size_t> sounds, motions;  // indices into sounds() and motions()
 };
+
+// A stored skeleton as BVH, without frames. Throws swh::Error (format_error) for channels BVH
+// does not know, naming `source`.
+motion::BvhMotion skeleton_motion(const db::UnitSkeleton& skeleton, const std::string& source);
 
 class UnitLibrary {
  public:

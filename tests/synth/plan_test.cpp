@@ -2,6 +2,7 @@
 // would: the database is made by the swh program (simulate, ingest, align, propose, the
 // automatic analyst, db build), so this test binary still links swh_synth alone.
 #include "synth/plan.hpp"
+#include "synth/utterance.hpp"
 
 #include <gtest/gtest.h>
 
@@ -248,6 +249,89 @@ TEST_F(Plan, TheCommandsPlanAndCompareStrategies) {
   r = run_program({SWH_BINARY, "synth", "plan", "--db", tutor_units(), "-c", R"({"type": "x"})"});
   EXPECT_EQ(r.exit_code, 3) << r.err;
   EXPECT_NE(r.err.find("closest fails"), std::string::npos) << r.err;
+}
+
+TEST_F(Plan, RealizedUtterancesMeetEmphasisWithEmphasis) {
+  for (const author::Context& c :
+       {context(true, true, "late", "grab"), context(false, false, "early", "jump")}) {
+    for (const Strategy strategy : {Strategy::dp, Strategy::random}) {
+      PlanOptions o;
+      o.strategy = strategy;
+      o.seed = 3;
+      const UtterancePlan plan = plan_utterance(*library_, c, o);
+      const Utterance u = realize(*file_, *library_, plan, {});
+      const std::string what = c.features().dump() + " " + strategy_name(strategy);
+      ASSERT_EQ(u.speech.phrases.size(), plan.phrases.size());
+      EXPECT_EQ(u.speech.sample_rate, 48000);
+      // The motion's first and last effort peaks land on the speech's first and last pitch
+      // peaks: the warp's landmarks.
+      for (std::size_t p = 0; p < plan.phrases.size(); ++p) {
+        const SpokenPhrase& spoken = u.speech.phrases[p];
+        const MotionFeatures& m = library_->motions()[plan.phrases[p].motion];
+        EXPECT_NEAR(u.motion.warps[p].to_target(m.first_peak_s), spoken.first_peak_s, 1e-6) << what;
+        EXPECT_NEAR(u.motion.warps[p].to_target(m.last_peak_s), spoken.last_peak_s, 1e-6) << what;
+        if (p > 0) {
+          EXPECT_GT(spoken.start_s, u.speech.phrases[p - 1].end_s) << what;
+        }
+        // Inside a phrase the speech is its recording, scaled by the loudness match.
+        const db::SoundUnit unit = file_->sound_unit(library_->sounds()[plan.phrases[p].sound].id);
+        const std::vector<float> recorded = file_->sound_samples(unit.id);
+        const double offset = spoken.start_s - unit.phrase_start_s;
+        const float gain = static_cast<float>(std::pow(10.0, spoken.gain_db / 20));
+        for (double t = spoken.start_s + 0.05; t < spoken.end_s - 0.05; t += 0.0371) {
+          const auto out_index = static_cast<std::size_t>(std::llround(t * 48000));
+          const auto clip_index = static_cast<std::size_t>(std::llround((t - offset) * 48000));
+          ASSERT_NEAR(u.speech.samples[out_index], recorded[clip_index] * gain, 1e-6) << what;
+        }
+      }
+      // A frame per 1/120 s of speech, every value finite; the timeline's gestures in order.
+      EXPECT_EQ(u.motion.bvh.frame_count,
+                static_cast<std::size_t>(std::ceil(u.speech.duration_s() * 120)));
+      for (const double v : u.motion.bvh.values) ASSERT_TRUE(std::isfinite(v));
+      for (const nlohmann::json& phrase : u.timeline["phrases"]) {
+        const nlohmann::json& g = phrase["gesture"];
+        ASSERT_TRUE(g.contains("stroke")) << phrase.dump();
+        EXPECT_NEAR(g["stroke"].get<double>(), phrase["playback_window_s"][0].get<double>(), 1e-6);
+        double before = -1;
+        for (const char* point :
+             {"start", "ready", "strokeStart", "stroke", "strokeEnd", "relax", "end"}) {
+          if (!g.contains(point)) continue;
+          EXPECT_GE(g[point].get<double>(), before - 1e-6) << point << " " << phrase.dump();
+          before = g[point].get<double>();
+        }
+      }
+      // Across each blend the planted foot stays (nearly) where it was: no skating.
+      const motion::BvhMotion& bvh = u.motion.bvh;
+      int left = bvh.joint_index("LeftFoot"), right = bvh.joint_index("RightFoot");
+      ASSERT_GE(left, 0);
+      ASSERT_GE(right, 0);
+      for (const double centre : u.motion.blend_centres_s) {
+        const auto frame = [&](double t) {
+          return static_cast<std::size_t>(
+              std::clamp(std::llround(t * 120), 0LL, static_cast<long long>(bvh.frame_count - 1)));
+        };
+        const motion::BvhPose a = motion::forward_kinematics(bvh, frame(centre - 0.1));
+        const motion::BvhPose b = motion::forward_kinematics(bvh, frame(centre + 0.1));
+        const int planted = a.positions[static_cast<std::size_t>(left)].y() <
+                                    a.positions[static_cast<std::size_t>(right)].y()
+                                ? left
+                                : right;
+        Eigen::Vector3d moved = b.positions[static_cast<std::size_t>(planted)] -
+                                a.positions[static_cast<std::size_t>(planted)];
+        moved.y() = 0;
+        EXPECT_LT(moved.norm(), 5.0) << what << ": the planted foot slid (skeleton units, cm)";
+      }
+      // Written out and read back.
+      const std::string stem =
+          (fs::temp_directory_path() / ("swh_utterance_" + std::to_string(::getpid()))).string();
+      write_utterance(u, stem);
+      EXPECT_EQ(motion::read_bvh(stem + ".bvh").frame_count, bvh.frame_count);
+      EXPECT_GT(fs::file_size(stem + ".wav"), u.speech.samples.size() * 4);
+      EXPECT_EQ(nlohmann::json::parse(swh::testing::slurp_file(stem + ".json"))["phrases"].size(),
+                plan.phrases.size());
+      for (const char* ext : {".wav", ".bvh", ".json"}) fs::remove(stem + ext);
+    }
+  }
 }
 
 }  // namespace

@@ -1,0 +1,269 @@
+// Warping and blending the chosen motion units into the utterance's motion.
+#include "synth/motion_track.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include <Eigen/Geometry>
+
+#include "core/error.hpp"
+
+namespace swh::synth {
+namespace {
+
+constexpr double kSameLandmark_s = 0.02;
+constexpr double kDegrees = 180.0 / std::numbers::pi;
+
+// A skeleton's pose as blending needs it: per joint its local rotation and its position
+// channels' values (zero where it has none).
+struct Pose {
+  std::vector<Eigen::Quaterniond> rotations;
+  std::vector<Eigen::Vector3d> positions;
+};
+
+std::vector<motion::BvhChannel> rotation_channels(const motion::BvhJoint& j) {
+  std::vector<motion::BvhChannel> out;
+  for (const motion::BvhChannel c : j.channels)
+    if (c == motion::BvhChannel::x_rotation || c == motion::BvhChannel::y_rotation ||
+        c == motion::BvhChannel::z_rotation)
+      out.push_back(c);
+  return out;
+}
+
+Pose pose_at_frame(const motion::BvhMotion& m, std::size_t f) {
+  Pose pose;
+  const std::span<const double> values = m.frame(f);
+  for (const motion::BvhJoint& j : m.joints) {
+    const std::span<const double> mine = values.subspan(j.first_channel, j.channels.size());
+    pose.rotations.push_back(motion::bvh_rotation(j.channels, mine));
+    Eigen::Vector3d position = Eigen::Vector3d::Zero();
+    for (std::size_t c = 0; c < j.channels.size(); ++c) {
+      const int axis = static_cast<int>(j.channels[c]);
+      if (axis < 3) position[axis] = mine[c];
+    }
+    pose.positions.push_back(position);
+  }
+  return pose;
+}
+
+Pose mix(const Pose& a, const Pose& b, double w) {
+  Pose out = a;
+  for (std::size_t j = 0; j < a.rotations.size(); ++j) {
+    out.rotations[j] = a.rotations[j].slerp(w, b.rotations[j]);
+    out.positions[j] = (1 - w) * a.positions[j] + w * b.positions[j];
+  }
+  return out;
+}
+
+// The clip's pose at a time on its own clock, between its frames.
+Pose pose_at(const motion::BvhMotion& m, double clip_s) {
+  const double f = std::clamp(clip_s * m.frame_rate(), 0.0, static_cast<double>(m.frame_count - 1));
+  const auto below = static_cast<std::size_t>(std::floor(f));
+  const std::size_t above = std::min(below + 1, m.frame_count - 1);
+  return mix(pose_at_frame(m, below), pose_at_frame(m, above), f - static_cast<double>(below));
+}
+
+// World positions of the pose's joints (the skeleton's forward kinematics on a pose).
+std::vector<Eigen::Vector3d> world(const motion::BvhMotion& m, const Pose& pose) {
+  std::vector<Eigen::Vector3d> position(m.joints.size());
+  std::vector<Eigen::Quaterniond> orientation(m.joints.size());
+  for (std::size_t j = 0; j < m.joints.size(); ++j) {
+    const Eigen::Vector3d local = m.joints[j].offset + pose.positions[j];
+    const int parent = m.joints[j].parent;
+    if (parent < 0) {
+      position[j] = local;
+      orientation[j] = pose.rotations[j];
+    } else {
+      const auto p = static_cast<std::size_t>(parent);
+      position[j] = position[p] + orientation[p] * local;
+      orientation[j] = orientation[p] * pose.rotations[j];
+    }
+  }
+  return position;
+}
+
+// The feet: joints named as feet or toes, else the skeleton's lowest end sites.
+std::vector<std::size_t> feet(const motion::BvhMotion& m) {
+  std::vector<std::size_t> out;
+  for (std::size_t j = 0; j < m.joints.size(); ++j) {
+    std::string name = m.joints[j].name;
+    std::transform(name.begin(), name.end(), name.begin(), ::tolower);
+    if (name.find("foot") != std::string::npos || name.find("toe") != std::string::npos)
+      out.push_back(j);
+  }
+  if (!out.empty()) return out;
+  const std::vector<Eigen::Vector3d> rest = world(m, pose_at_frame(m, 0));
+  for (std::size_t j = 0; j < m.joints.size(); ++j)
+    if (m.joints[j].end_site) out.push_back(j);
+  std::sort(out.begin(), out.end(),
+            [&](std::size_t a, std::size_t b) { return rest[a].y() < rest[b].y(); });
+  out.resize(std::min<std::size_t>(out.size(), 2));
+  return out;
+}
+
+// Euler angles (degrees) in the joint's channel order for a rotation, the equivalent set
+// nearest the previous frame's so that the channels do not jump.
+std::array<double, 3> euler(const Eigen::Quaterniond& q,
+                            const std::vector<motion::BvhChannel>& axes,
+                            const std::array<double, 3>& previous) {
+  const auto axis = [&](std::size_t i) { return static_cast<Eigen::Index>(axes[i]) - 3; };
+  const Eigen::Vector3d e = q.toRotationMatrix().eulerAngles(axis(0), axis(1), axis(2)) * kDegrees;
+  std::array<double, 3> best{};
+  double best_distance = std::numeric_limits<double>::infinity();
+  for (const Eigen::Vector3d& candidate :
+       {e, Eigen::Vector3d(e[0] + 180, 180 - e[1], e[2] + 180)}) {
+    std::array<double, 3> angles{};
+    double distance = 0;
+    for (int i = 0; i < 3; ++i) {
+      angles[i] = candidate[i] + 360 * std::round((previous[i] - candidate[i]) / 360);
+      distance += std::abs(angles[i] - previous[i]);
+    }
+    if (distance < best_distance) {
+      best_distance = distance;
+      best = angles;
+    }
+  }
+  return best;
+}
+
+motion::BvhMotion clip_of(db::UnitDatabase& file, const db::MotionUnit& u,
+                          const motion::BvhMotion& skeleton) {
+  motion::BvhMotion m = skeleton;
+  m.frame_time_s = 1.0 / u.frame_rate;
+  m.frame_count = static_cast<std::size_t>(u.frame_count);
+  const std::vector<float> frames = file.motion_frames(u.id);
+  m.values.assign(frames.begin(), frames.end());
+  return m;
+}
+
+}  // namespace
+
+TimeWarp phrase_warp(double clip_start_s, double clip_first_s, double clip_last_s,
+                     double clip_end_s, double start_s, double first_s, double last_s,
+                     double end_s) {
+  std::vector<double> from = {clip_start_s}, to = {start_s};
+  const double pairs[][2] = {{clip_first_s, first_s}, {clip_last_s, last_s}, {clip_end_s, end_s}};
+  for (const auto& [f, t] : pairs) {
+    if (f - from.back() < kSameLandmark_s || t - to.back() < kSameLandmark_s) {
+      if (&f == &pairs[2][0]) {  // the phrase's end always counts: it replaces the last kept
+        from.back() = std::max(from.back(), f);
+        to.back() = std::max(to.back(), t);
+        if (from.size() == 1) {
+          from.push_back(f + kSameLandmark_s);
+          to.push_back(t + kSameLandmark_s);
+        }
+      }
+      continue;
+    }
+    from.push_back(f);
+    to.push_back(t);
+  }
+  return TimeWarp::through(from, to);
+}
+
+MotionTrack perform_motion(db::UnitDatabase& file, const UnitLibrary& library,
+                           const UtterancePlan& plan, const SpeechTrack& speech,
+                           const MotionOptions& options) {
+  MotionTrack out;
+  std::vector<motion::BvhMotion> clips;
+  for (std::size_t p = 0; p < plan.phrases.size(); ++p) {
+    const db::MotionUnit u = file.motion_unit(library.motions()[plan.phrases[p].motion].id);
+    const db::UnitSkeleton skeleton = file.skeleton(u.skeleton_id);
+    if (p == 0) {
+      out.bvh = skeleton_motion(skeleton, file.path());
+      for (const motion::BvhJoint& j : out.bvh.joints) {
+        const std::size_t axes = rotation_channels(j).size();
+        if (axes != 0 && axes != 3)
+          throw Error(Errc::unsupported,
+                      "joint " + j.name + " rotates about " + std::to_string(axes) +
+                          " axes; blending needs 0 or 3",
+                      ErrorPosition::of(file.path()), "export the skeleton with three rotations");
+      }
+    } else if (skeleton.channel_count != out.bvh.channel_count ||
+               u.frame_rate != out.units.front().frame_rate) {
+      throw Error(Errc::unsupported, "the chosen motions are on different skeletons or rates",
+                  ErrorPosition::of(file.path()), "record a character on one skeleton");
+    }
+    clips.push_back(clip_of(file, u, out.bvh));
+    double first = u.phrase_start_s, last = u.phrase_end_s;
+    bool any = false;
+    for (const db::UnitMark& m : u.marks) {
+      if (m.kind != "effort_peak") continue;
+      if (!any) first = m.time_s;
+      last = m.time_s;
+      any = true;
+    }
+    if (!any) first = last = 0.5 * (u.phrase_start_s + u.phrase_end_s);
+    const SpokenPhrase& s = speech.phrases[p];
+    out.warps.push_back(phrase_warp(u.phrase_start_s, first, last, u.phrase_end_s, s.start_s,
+                                    s.first_peak_s, s.last_peak_s, s.end_s));
+    out.units.push_back(u);
+  }
+  const double rate = out.units.front().frame_rate;
+  for (std::size_t p = 0; p + 1 < plan.phrases.size(); ++p)
+    out.blend_centres_s.push_back(speech.phrases[p + 1].join_before_s);
+
+  // Each clip after the first is moved on the floor so that the planted foot stays put.
+  const std::vector<std::size_t> foot = feet(out.bvh);
+  std::vector<Eigen::Vector3d> shift(clips.size(), Eigen::Vector3d::Zero());
+  for (std::size_t p = 0; p + 1 < clips.size(); ++p) {
+    const double c = out.blend_centres_s[p];
+    Pose a = pose_at(clips[p], out.warps[p].to_source(c));
+    Pose b = pose_at(clips[p + 1], out.warps[p + 1].to_source(c));
+    a.positions[0] += shift[p];
+    const std::vector<Eigen::Vector3d> wa = world(out.bvh, a), wb = world(out.bvh, b);
+    Eigen::Vector3d delta = wa[0] - wb[0];
+    if (!foot.empty()) {
+      const std::size_t planted =
+          *std::min_element(foot.begin(), foot.end(),
+                            [&](std::size_t x, std::size_t y) { return wa[x].y() < wa[y].y(); });
+      delta = wa[planted] - wb[planted];
+    }
+    delta.y() = 0;
+    shift[p + 1] = delta;
+  }
+
+  const auto frames = static_cast<std::size_t>(std::ceil(speech.duration_s() * rate));
+  out.bvh.frame_time_s = 1.0 / rate;
+  out.bvh.frame_count = frames;
+  out.bvh.values.assign(frames * out.bvh.channel_count, 0);
+  std::vector<std::array<double, 3>> previous(out.bvh.joints.size(), {0, 0, 0});
+  for (std::size_t f = 0; f < frames; ++f) {
+    const double t = static_cast<double>(f) / rate;
+    std::size_t p = 0;
+    while (p < out.blend_centres_s.size() && t >= out.blend_centres_s[p] + options.overlay_s / 2)
+      ++p;
+    const auto clip_pose = [&](std::size_t q) {
+      Pose pose = pose_at(clips[q], out.warps[q].to_source(t));
+      pose.positions[0] += shift[q];
+      return pose;
+    };
+    Pose pose = clip_pose(p);
+    if (p < out.blend_centres_s.size() && t > out.blend_centres_s[p] - options.overlay_s / 2) {
+      const double x = (t - (out.blend_centres_s[p] - options.overlay_s / 2)) / options.overlay_s;
+      pose = mix(pose, clip_pose(p + 1), x * x * (3 - 2 * x));  // smoothstep
+    }
+    const std::span<double> values(out.bvh.values.data() + f * out.bvh.channel_count,
+                                   out.bvh.channel_count);
+    for (std::size_t j = 0; j < out.bvh.joints.size(); ++j) {
+      const motion::BvhJoint& joint = out.bvh.joints[j];
+      const std::vector<motion::BvhChannel> axes = rotation_channels(joint);
+      std::array<double, 3> angles{};
+      if (axes.size() == 3) {
+        angles = euler(pose.rotations[j], axes, previous[j]);
+        previous[j] = angles;
+      }
+      std::size_t r = 0;
+      for (std::size_t c = 0; c < joint.channels.size(); ++c) {
+        const int axis = static_cast<int>(joint.channels[c]);
+        values[joint.first_channel + c] = axis < 3 ? pose.positions[j][axis] : angles[r++];
+      }
+    }
+  }
+  return out;
+}
+
+}  // namespace swh::synth

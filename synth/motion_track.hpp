@@ -1,0 +1,44 @@
+// The motion of an utterance (paper, section 3.3.2): each phrase's motion unit time-warped so
+// that its first and last effort peaks meet the first and last pitch peaks of the speech (its
+// phrase's ends meet the phrase's ends), and successive units blended across an overlay window
+// centred on the speech join — joint rotations by quaternion slerp, the second clip translated
+// so that the foot planted at the window's centre stays where the first clip had it.
+//
+//   MotionTrack motion = perform_motion(file, library, plan, speech, {});
+//   motion.bvh.frame_count; motion.warps[p].to_target(stroke_in_clip_s)
+#pragma once
+
+#include <vector>
+
+#include "db/unit_database.hpp"
+#include "motion/bvh.hpp"
+#include "synth/plan.hpp"
+#include "synth/speech_track.hpp"
+#include "synth/time_warp.hpp"
+#include "synth/unit_library.hpp"
+
+namespace swh::synth {
+
+struct MotionOptions {
+  double overlay_s = 0.2;
+};
+
+struct MotionTrack {
+  motion::BvhMotion bvh;        // on the first unit's skeleton, at its frame rate
+  std::vector<TimeWarp> warps;  // per phrase: its clip's clock → the utterance's clock
+  std::vector<db::MotionUnit> units;
+  std::vector<double> blend_centres_s;  // per join of two phrases
+};
+
+// Throws swh::Error (unsupported) when the chosen motions are on different skeletons or rates.
+MotionTrack perform_motion(db::UnitDatabase& file, const UnitLibrary& library,
+                           const UtterancePlan& plan, const SpeechTrack& speech,
+                           const MotionOptions& options);
+
+// The warp that lays a clip's landmarks on the speech's: phrase start, first and last peaks,
+// phrase end, each pair kept only where both are at least 20 ms after the one before.
+TimeWarp phrase_warp(double clip_start_s, double clip_first_s, double clip_last_s,
+                     double clip_end_s, double start_s, double first_s, double last_s,
+                     double end_s);
+
+}  // namespace swh::synth

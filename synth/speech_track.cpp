@@ -1,0 +1,95 @@
+// Splicing the chosen sound units into the utterance's speech.
+#include "synth/speech_track.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "core/error.hpp"
+
+namespace swh::synth {
+namespace {
+
+// The sample at the middle of the quietest `window` within [from, to) of `x`.
+std::size_t quietest(const std::vector<float>& x, std::size_t from, std::size_t to,
+                     std::size_t window) {
+  to = std::min(to, x.size());
+  if (to <= from + window) return std::min((from + to) / 2, x.size());
+  double energy = 0;
+  for (std::size_t i = from; i < from + window; ++i) energy += double(x[i]) * x[i];
+  double least = energy;
+  std::size_t at = from;
+  for (std::size_t i = from + 1; i + window <= to; ++i) {
+    energy += double(x[i + window - 1]) * x[i + window - 1] - double(x[i - 1]) * x[i - 1];
+    if (energy < least) {
+      least = energy;
+      at = i;
+    }
+  }
+  return at + window / 2;
+}
+
+}  // namespace
+
+SpeechTrack splice_speech(db::UnitDatabase& file, const UnitLibrary& library,
+                          const UtterancePlan& plan, const SpliceOptions& options) {
+  std::vector<db::SoundUnit> units;
+  double mean_loudness = 0;
+  for (const PlannedPhrase& p : plan.phrases) {
+    units.push_back(file.sound_unit(library.sounds()[p.sound].id));
+    mean_loudness += units.back().loudness_db / static_cast<double>(plan.phrases.size());
+  }
+  SpeechTrack out;
+  for (const db::SoundUnit& u : units) {
+    if (out.sample_rate == 0) out.sample_rate = u.sample_rate;
+    if (u.sample_rate != out.sample_rate) {
+      throw Error(Errc::unsupported,
+                  "the chosen sounds were recorded at " + std::to_string(out.sample_rate) +
+                      " and " + std::to_string(u.sample_rate) + " Hz",
+                  ErrorPosition::of(file.path()), "record a character's sessions at one rate");
+    }
+  }
+  const double rate = out.sample_rate;
+  const auto samples_of = [&](double s) {
+    return static_cast<std::size_t>(std::max(0.0, s * rate));
+  };
+  const std::size_t fade = samples_of(options.crossfade_s);
+  const std::size_t window = std::max<std::size_t>(1, samples_of(options.quiet_window_s));
+  for (std::size_t p = 0; p < units.size(); ++p) {
+    const db::SoundUnit& u = units[p];
+    SpokenPhrase& spoken = out.phrases.emplace_back();
+    spoken.gain_db =
+        std::clamp(mean_loudness - u.loudness_db, -options.max_gain_db, options.max_gain_db);
+    std::vector<float> x = file.sound_samples(u.id);
+    const float gain = static_cast<float>(std::pow(10.0, spoken.gain_db / 20));
+    for (float& v : x) v *= gain;
+    const std::size_t begin = p == 0 ? 0 : quietest(x, 0, samples_of(u.phrase_start_s), window);
+    const std::size_t end = p + 1 == units.size()
+                                ? x.size()
+                                : quietest(x, samples_of(u.phrase_end_s), x.size(), window);
+    // Overlap the new phrase's first samples with the end of what is there.
+    const std::size_t overlap = std::min({fade, out.samples.size(), end - begin});
+    const std::size_t at = out.samples.size() - overlap;
+    for (std::size_t i = 0; i < overlap; ++i) {
+      const float w = static_cast<float>(i + 1) / static_cast<float>(overlap + 1);
+      out.samples[at + i] = out.samples[at + i] * (1 - w) + x[begin + i] * w;
+    }
+    out.samples.insert(out.samples.end(), x.begin() + static_cast<std::ptrdiff_t>(begin + overlap),
+                       x.begin() + static_cast<std::ptrdiff_t>(end));
+    // Clip time t lands at offset + t on the utterance's clock.
+    const double offset = static_cast<double>(at) / rate - static_cast<double>(begin) / rate;
+    spoken.join_before_s = static_cast<double>(at) / rate;
+    spoken.join_after_s = static_cast<double>(out.samples.size()) / rate;
+    spoken.start_s = offset + u.phrase_start_s;
+    spoken.end_s = offset + u.phrase_end_s;
+    for (const db::UnitMark& m : u.peaks) spoken.peaks_s.push_back(offset + m.time_s);
+    spoken.first_peak_s =
+        spoken.peaks_s.empty() ? 0.5 * (spoken.start_s + spoken.end_s) : spoken.peaks_s.front();
+    spoken.last_peak_s = spoken.peaks_s.empty() ? spoken.first_peak_s : spoken.peaks_s.back();
+    for (const db::UnitWord& w : u.words)
+      spoken.words.push_back({w.text, offset + w.start_s, offset + w.end_s});
+  }
+  return out;
+}
+
+}  // namespace swh::synth

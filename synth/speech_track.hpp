@@ -1,0 +1,45 @@
+// The speech of an utterance (paper, section 3.3.2): the chosen sound units spliced phrase
+// after phrase at their quietest points between the phrases, with short crossfades and their
+// loudness matched. The speech is the utterance's rigid time line: where each phrase, word and
+// pitch peak lands in it is what the motion is warped to.
+//
+//   SpeechTrack speech = splice_speech(file, library, plan, {});
+//   speech.samples, speech.phrases[1].first_peak_s
+#pragma once
+
+#include <vector>
+
+#include "db/unit_database.hpp"
+#include "synth/plan.hpp"
+#include "synth/unit_library.hpp"
+
+namespace swh::synth {
+
+struct SpliceOptions {
+  double crossfade_s = 0.01;
+  double quiet_window_s = 0.01;  // the span whose energy is least where two phrases are joined
+  double max_gain_db = 6;        // loudness matching never changes a phrase by more
+};
+
+struct SpokenPhrase {
+  // On the utterance's clock (seconds from its first sample).
+  double start_s = 0, end_s = 0;               // of the phrase's words
+  double first_peak_s = 0, last_peak_s = 0;    // its playback window
+  double join_before_s = 0, join_after_s = 0;  // where its audio begins and ends in the output
+  std::vector<db::UnitWord> words;
+  std::vector<double> peaks_s;
+  double gain_db = 0;
+};
+
+struct SpeechTrack {
+  int sample_rate = 0;
+  std::vector<float> samples;
+  std::vector<SpokenPhrase> phrases;
+  double duration_s() const { return static_cast<double>(samples.size()) / sample_rate; }
+};
+
+// Throws swh::Error (unsupported) when the chosen sounds were recorded at different rates.
+SpeechTrack splice_speech(db::UnitDatabase& file, const UnitLibrary& library,
+                          const UtterancePlan& plan, const SpliceOptions& options);
+
+}  // namespace swh::synth

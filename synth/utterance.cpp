@@ -1,0 +1,107 @@
+// Realising a planned utterance and writing it out.
+#include "synth/utterance.hpp"
+
+#include <sndfile.h>
+
+#include "core/error.hpp"
+#include "core/file.hpp"
+
+namespace swh::synth {
+namespace {
+
+// The BML sync points of the gesture a motion unit carries, on the utterance's clock: its
+// phases' boundaries and its stroke's peak through the phrase's warp.
+nlohmann::json gesture_sync_points(const db::MotionUnit& unit, const TimeWarp& warp) {
+  nlohmann::json gesture = nlohmann::json::object();
+  const auto at = [&](double clip_s) { return warp.to_target(clip_s); };
+  for (const db::UnitMark& m : unit.marks) {
+    if (m.kind == "effort_peak" && !gesture.contains("stroke")) {
+      gesture["stroke"] = at(m.time_s);
+      gesture["side"] = m.side;
+    }
+    if (m.kind != "phase") continue;
+    if (m.label == "preparation") {
+      gesture["start"] = at(m.time_s);
+      gesture["ready"] = at(m.end_s);
+    } else if (m.label == "stroke") {
+      gesture["strokeStart"] = at(m.time_s);
+      gesture["strokeEnd"] = at(m.end_s);
+    } else if (m.label == "retraction") {
+      gesture["relax"] = at(m.time_s);
+      gesture["end"] = at(m.end_s);
+    }
+  }
+  return gesture;
+}
+
+}  // namespace
+
+Utterance realize(db::UnitDatabase& file, const UnitLibrary& library, const UtterancePlan& plan,
+                  const RealizeOptions& options) {
+  Utterance u;
+  u.speech = splice_speech(file, library, plan, options.speech);
+  u.motion = perform_motion(file, library, plan, u.speech, options.motion);
+  nlohmann::json phrases = nlohmann::json::array();
+  for (std::size_t p = 0; p < plan.phrases.size(); ++p) {
+    const PlannedPhrase& planned = plan.phrases[p];
+    const SpokenPhrase& spoken = u.speech.phrases[p];
+    const SoundFeatures& sound = library.sounds()[planned.sound];
+    const MotionFeatures& motion = library.motions()[planned.motion];
+    nlohmann::json words = nlohmann::json::array();
+    for (const db::UnitWord& w : spoken.words)
+      words.push_back({{"text", w.text}, {"start_s", w.start_s}, {"end_s", w.end_s}});
+    phrases.push_back({{"edge", planned.edge_id},
+                       {"text", planned.text},
+                       {"start_s", spoken.start_s},
+                       {"end_s", spoken.end_s},
+                       {"playback_window_s", {spoken.first_peak_s, spoken.last_peak_s}},
+                       {"pitch_peaks_s", spoken.peaks_s},
+                       {"words", words},
+                       {"sound",
+                        {{"id", sound.id},
+                         {"take", sound.origin.take},
+                         {"phrase", sound.origin.phrase},
+                         {"gain_db", spoken.gain_db}}},
+                       {"motion",
+                        {{"id", motion.id},
+                         {"take", motion.origin.take},
+                         {"phrase", motion.origin.phrase},
+                         {"class", motion.gesture_class}}},
+                       {"costs",
+                        {{"delivery", planned.delivery},
+                         {"splice",
+                          {{"joints", planned.splice.joints},
+                           {"pitch", planned.splice.pitch},
+                           {"outside", planned.splice.outside}}}}},
+                       {"gesture", gesture_sync_points(u.motion.units[p], u.motion.warps[p])}});
+  }
+  u.timeline = {{"duration_s", u.speech.duration_s()},
+                {"sample_rate", u.speech.sample_rate},
+                {"frame_rate", u.motion.bvh.frame_rate()},
+                {"strategy", plan.strategy},
+                {"total_cost", plan.total},
+                {"blend_centres_s", u.motion.blend_centres_s},
+                {"phrases", phrases}};
+  return u;
+}
+
+void write_utterance(const Utterance& u, const std::string& stem) {
+  const std::string wav = stem + ".wav";
+  SF_INFO info{};
+  info.samplerate = u.speech.sample_rate;
+  info.channels = 1;
+  info.format = SF_FORMAT_WAV | SF_FORMAT_FLOAT;
+  SNDFILE* out = sf_open(wav.c_str(), SFM_WRITE, &info);
+  const auto count = static_cast<sf_count_t>(u.speech.samples.size());
+  if (!out || sf_write_float(out, u.speech.samples.data(), count) != count) {
+    const std::string why = sf_strerror(out);
+    if (out) sf_close(out);
+    throw Error(Errc::io_error, "cannot write the utterance's audio: " + why,
+                ErrorPosition::of(wav), "check that the folder exists and is writable");
+  }
+  sf_close(out);
+  motion::write_bvh_file(u.motion.bvh, stem + ".bvh");
+  write_file(stem + ".json", u.timeline.dump(2) + "\n");
+}
+
+}  // namespace swh::synth
