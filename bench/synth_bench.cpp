@@ -9,6 +9,7 @@
 
 #include "bench/reviewed_store.hpp"
 #include "synth/plan.hpp"
+#include "synth/utterance.hpp"
 #include "units/unit_build.hpp"
 
 namespace {
@@ -91,5 +92,34 @@ BENCHMARK(BM_PlanUtterance)
     ->ArgsProduct({{5, 10}, {0, 1, 2}})
     ->ArgNames({"renditions", "strategy"})
     ->Unit(benchmark::kMicrosecond);
+
+// Realising a planned utterance: splicing its speech, warping and blending its motion, its
+// timeline; the figure is seconds of utterance per second of work.
+void BM_RealizeUtterance(benchmark::State& state) {
+  if (!fs::exists(swh::simulate::SimulateOptions{}.skeleton)) {
+    state.SkipWithError("assimp-testmodels is absent");
+    return;
+  }
+  swh::db::UnitDatabase file = swh::db::UnitDatabase::open(tutor_units(5));
+  const swh::synth::UnitLibrary library = swh::synth::UnitLibrary::load(file);
+  const std::vector<swh::author::Context> contexts = tutor_contexts();
+  swh::synth::PlanOptions o;
+  o.strategy = swh::synth::Strategy::random;  // splices and blends everywhere
+  double spoken_s = 0;
+  std::size_t i = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    o.seed = ++i;
+    const swh::synth::UtterancePlan plan =
+        swh::synth::plan_utterance(library, contexts[15 - i % 4], o);  // three phrases
+    state.ResumeTiming();
+    const swh::synth::Utterance u = swh::synth::realize(file, library, plan, {});
+    spoken_s += u.speech.duration_s();
+    benchmark::DoNotOptimize(u.motion.bvh.values.data());
+  }
+  state.counters["utterance_s"] = spoken_s / static_cast<double>(state.iterations());
+  state.counters["x_realtime"] = benchmark::Counter(spoken_s, benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_RealizeUtterance)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace

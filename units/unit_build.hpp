@@ -33,7 +33,9 @@ struct UnitBuildOptions {
   std::string grammar;
   bool include_proposed = false;
   std::string builder = "swh";   // recorded in the file: the program and version that built it
-  double sound_margin_s = 0.1;   // audio kept either side of a phrase, for splicing
+  // Audio kept either side of a phrase: the splice is made at its quietest point there, so
+  // it also bounds the pause between two phrases of an utterance.
+  double sound_margin_s = 0.25;
   double motion_margin_s = 1.0;  // frames kept either side of a phrase, for blending
 };
 

@@ -3,6 +3,7 @@
 // (synth/plan.hpp).
 #include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 #include <set>
 #include <string>
@@ -13,6 +14,7 @@
 #include "author/context.hpp"
 #include "core/file.hpp"
 #include "synth/plan.hpp"
+#include "synth/utterance.hpp"
 
 namespace swh::cli {
 namespace {
@@ -220,11 +222,59 @@ void add_synth_batch(CLI::App* synth, GlobalOptions& options) {
 }  // namespace
 
 void add_synth_commands(CLI::App& app, GlobalOptions& options) {
-  CLI::App* synth =
-      app.add_subcommand("synth", "Synthesis from a unit database: plan utterances, batches");
-  synth->require_subcommand(1);
+  struct Args {
+    PlanArgs plan;
+    std::string context, out = ".";
+  };
+  auto args = std::make_shared<Args>();
+  CLI::App* synth = app.add_subcommand(
+      "synth", "Synthesize an utterance for a context: audio, skeleton motion, timeline");
+  synth->require_subcommand(0, 1);
+  add_plan_options(synth, args->plan);
+  synth->get_option("--db")->required(false);
+  synth->add_option("--context,-c", args->context, "the context: a JSON file, or JSON text");
+  synth->add_option("--out,-o", args->out, "the folder for utterance.wav, .bvh and .json")
+      ->capture_default_str();
+  synth->add_flag("--json", options.json, "print the timeline");
+  synth->footer(
+      "Examples:\n  swh synth --db units.sqlite --context ctx.json --out out/\n"
+      "  swh synth --db units.sqlite -c '{\"type\": \"action-error\", \"error-type\": \"late\", "
+      "\"error-action\": \"grab\"}' --strategy sample --seed 4 --out out/\n"
+      "  swh synth plan ... | swh synth batch ...   (see their --help)\n"
+      "Writes out/utterance.wav (the recordings' rate, float), utterance.bvh (the recorded\n"
+      "skeleton) and utterance.json (phrases, words, chosen units, costs, pitch peaks, each\n"
+      "gesture's BML sync points). Exit code 0; 1 for a context that is not JSON; 2 without\n"
+      "--db and --context; 3 when no utterance fits the context; 4 when out/ is not writable.");
   add_synth_plan(synth, options);
   add_synth_batch(synth, options);
+  synth->callback([synth, args, &options] {
+    if (!synth->get_subcommands().empty()) return;
+    if (args->plan.db.empty() || args->context.empty())
+      throw CLI::RequiredError("--db and --context (or a subcommand: plan, batch)");
+    db::UnitDatabase file = db::UnitDatabase::open(args->plan.db);
+    const synth::UnitLibrary library = synth::UnitLibrary::load(file);
+    const std::string text =
+        args->context.find('{') != std::string::npos ? args->context : read_file(args->context);
+    const author::Context context = author::Context::parse(text, args->context);
+    const synth::UtterancePlan plan = synth::plan_utterance(library, context, args->plan.options());
+    const synth::Utterance u = synth::realize(file, library, plan, {});
+    std::filesystem::create_directories(args->out);
+    const std::string stem = (std::filesystem::path(args->out) / "utterance").string();
+    synth::write_utterance(u, stem);
+    if (options.json) {
+      print_json(u.timeline);
+      return;
+    }
+    std::printf("%s.wav, %s.bvh, %s.json: %.2f s, %zu phrases, total cost %.3f (%s)\n",
+                stem.c_str(), stem.c_str(), stem.c_str(), u.speech.duration_s(),
+                plan.phrases.size(), plan.total, plan.strategy.c_str());
+    for (const nlohmann::json& p : u.timeline["phrases"]) {
+      std::printf("  %6.2f–%5.2f s  %-28s stroke at %.2f s, pitch peak at %.2f s\n",
+                  p["start_s"].get<double>(), p["end_s"].get<double>(),
+                  p["text"].get<std::string>().c_str(), p["gesture"]["stroke"].get<double>(),
+                  p["playback_window_s"][0].get<double>());
+    }
+  });
 }
 
 }  // namespace swh::cli

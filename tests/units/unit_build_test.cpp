@@ -116,8 +116,9 @@ TEST_F(UnitBuild, SoundUnitsAreThePhrasesAsRecordedWithTheirConfirmedPeaks) {
     EXPECT_NEAR(end, phrase["end_s"].get<double>(), 0.1) << what;
     EXPECT_LE(s.origin.clip_start_s, phrase["start_s"].get<double>()) << what;
     EXPECT_GE(s.origin.clip_start_s + s.duration_s(), phrase["end_s"].get<double>()) << what;
-    EXPECT_NEAR(s.phrase_start_s, 0.1, 1.0 / 48000) << what;
-    EXPECT_GE(s.duration_s(), s.phrase_end_s + 0.1 - 1.0 / 48000) << what;
+    const double margin = UnitBuildOptions{}.sound_margin_s;
+    EXPECT_NEAR(s.phrase_start_s, margin, 1.0 / 48000) << what;
+    EXPECT_GE(s.duration_s(), s.phrase_end_s + margin - 1.0 / 48000) << what;
     ASSERT_EQ(s.words.size(),
               static_cast<std::size_t>(std::count_if(
                   truth["words"].begin(), truth["words"].end(),
