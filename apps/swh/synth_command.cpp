@@ -48,6 +48,12 @@ void add_plan_options(CLI::App* cmd, PlanArgs& args) {
       ->capture_default_str();
 }
 
+// --context: JSON text as given, or the file it names.
+author::Context context_argument(const std::string& given) {
+  const bool text = given.find('{') != std::string::npos;
+  return author::Context::parse(text ? given : read_file(given), text ? "--context" : given);
+}
+
 nlohmann::json plan_json(const synth::UnitLibrary& library, const synth::UtterancePlan& plan) {
   nlohmann::json phrases = nlohmann::json::array();
   for (const synth::PlannedPhrase& p : plan.phrases) {
@@ -104,9 +110,7 @@ void add_synth_plan(CLI::App* synth, GlobalOptions& options) {
   cmd->callback([args, &options] {
     db::UnitDatabase file = db::UnitDatabase::open(args->plan.db);
     const synth::UnitLibrary library = synth::UnitLibrary::load(file);
-    const std::string text =
-        args->context.find('{') != std::string::npos ? args->context : read_file(args->context);
-    const author::Context context = author::Context::parse(text, args->context);
+    const author::Context context = context_argument(args->context);
     const synth::UtterancePlan plan = synth::plan_utterance(library, context, args->plan.options());
     if (options.json) {
       nlohmann::json out = plan_json(library, plan);
@@ -253,9 +257,7 @@ void add_synth_commands(CLI::App& app, GlobalOptions& options) {
       throw CLI::RequiredError("--db and --context (or a subcommand: plan, batch)");
     db::UnitDatabase file = db::UnitDatabase::open(args->plan.db);
     const synth::UnitLibrary library = synth::UnitLibrary::load(file);
-    const std::string text =
-        args->context.find('{') != std::string::npos ? args->context : read_file(args->context);
-    const author::Context context = author::Context::parse(text, args->context);
+    const author::Context context = context_argument(args->context);
     const synth::UtterancePlan plan = synth::plan_utterance(library, context, args->plan.options());
     const synth::Utterance u = synth::realize(file, library, plan, {});
     std::filesystem::create_directories(args->out);
