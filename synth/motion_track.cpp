@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cctype>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -58,6 +59,32 @@ Pose mix(const Pose& a, const Pose& b, double w) {
   return out;
 }
 
+// What takes one pose to another: per joint a rotation applied before its own, and a change of
+// its position channels.
+struct Displacement {
+  std::vector<Eigen::Quaterniond> rotations;
+  std::vector<Eigen::Vector3d> positions;
+};
+
+Displacement displacement(const Pose& from, const Pose& to) {
+  Displacement d;
+  for (std::size_t j = 0; j < from.rotations.size(); ++j) {
+    d.rotations.push_back(to.rotations[j] * from.rotations[j].inverse());
+    d.positions.push_back(to.positions[j] - from.positions[j]);
+  }
+  return d;
+}
+
+// Adds `weight` of a displacement to a pose.
+void apply(Pose& pose, const Displacement& d, double weight) {
+  if (d.rotations.empty() || weight <= 0) return;
+  for (std::size_t j = 0; j < pose.rotations.size(); ++j) {
+    pose.rotations[j] =
+        Eigen::Quaterniond::Identity().slerp(weight, d.rotations[j]) * pose.rotations[j];
+    pose.positions[j] += weight * d.positions[j];
+  }
+}
+
 // The clip's pose at a time on its own clock, between its frames.
 Pose pose_at(const motion::BvhMotion& m, double clip_s) {
   const double f = std::clamp(clip_s * m.frame_rate(), 0.0, static_cast<double>(m.frame_count - 1));
@@ -90,7 +117,7 @@ std::vector<std::size_t> feet(const motion::BvhMotion& m) {
   std::vector<std::size_t> out;
   for (std::size_t j = 0; j < m.joints.size(); ++j) {
     std::string name = m.joints[j].name;
-    std::transform(name.begin(), name.end(), name.begin(), ::tolower);
+    for (char& c : name) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
     if (name.find("foot") != std::string::npos || name.find("toe") != std::string::npos)
       out.push_back(j);
   }
@@ -169,6 +196,7 @@ MotionTrack perform_motion(db::UnitDatabase& file, const UnitLibrary& library,
                            const MotionOptions& options) {
   MotionTrack out;
   std::vector<motion::BvhMotion> clips;
+  std::vector<std::pair<double, double>> peaks;  // first and last effort peaks, on each clip
   for (std::size_t p = 0; p < plan.phrases.size(); ++p) {
     const db::MotionUnit u = file.motion_unit(library.motions()[plan.phrases[p].motion].id);
     const db::UnitSkeleton skeleton = file.skeleton(u.skeleton_id);
@@ -197,19 +225,55 @@ MotionTrack perform_motion(db::UnitDatabase& file, const UnitLibrary& library,
       any = true;
     }
     if (!any) first = last = 0.5 * (u.phrase_start_s + u.phrase_end_s);
-    const SpokenPhrase& s = speech.phrases[p];
-    out.warps.push_back(phrase_warp(u.phrase_start_s, first, last, u.phrase_end_s, s.start_s,
-                                    s.first_peak_s, s.last_peak_s, s.end_s));
+    peaks.push_back({first, last});
     out.units.push_back(u);
   }
+  const std::size_t n = clips.size();
   const double rate = out.units.front().frame_rate;
-  for (std::size_t p = 0; p + 1 < plan.phrases.size(); ++p)
+  for (std::size_t p = 0; p + 1 < n; ++p) {
     out.blend_centres_s.push_back(speech.phrases[p + 1].join_before_s);
+    out.bridged.push_back(
+        library.contiguous_motions(plan.phrases[p].motion, plan.phrases[p + 1].motion));
+  }
+  // A time on clip q's clock on clip p's, for clips of one recording.
+  const auto on_clip = [&](std::size_t q, double t, std::size_t p) {
+    return t + out.units[q].origin.clip_start_s - out.units[p].origin.clip_start_s;
+  };
+  for (std::size_t p = 0; p < n; ++p) {
+    const db::MotionUnit& u = out.units[p];
+    const SpokenPhrase& s = speech.phrases[p];
+    const auto [first, last] = peaks[p];
+    double from_start = u.phrase_start_s, to_start = s.start_s;
+    double from_end = u.phrase_end_s, to_end = s.end_s;
+    if (p > 0 && out.bridged[p - 1]) {
+      // The recording bridges the gap: from the previous phrase's last peak, played through.
+      from_start = on_clip(p - 1, peaks[p - 1].second, p);
+      to_start = speech.phrases[p - 1].last_peak_s;
+    } else if (p == 0) {
+      // The utterance's start is a playback window too: never faster than the limit.
+      to_start = std::min(to_start, s.first_peak_s - (first - from_start) / options.max_speedup);
+    }
+    if (p + 1 < n && out.bridged[p]) {
+      from_end = on_clip(p + 1, peaks[p + 1].first, p);
+      to_end = speech.phrases[p + 1].first_peak_s;
+    } else if (p + 1 == n) {
+      to_end = std::max(to_end, s.last_peak_s + (from_end - last) / options.max_speedup);
+    }
+    out.silence_before_s = std::max(out.silence_before_s, -to_start);
+    out.silence_after_s = std::max(out.silence_after_s, to_end - speech.duration_s());
+    out.warps.push_back(phrase_warp(from_start, first, last, from_end, to_start, s.first_peak_s,
+                                    s.last_peak_s, to_end));
+  }
 
-  // Each clip after the first is moved on the floor so that the planted foot stays put.
+  // Each clip after the first is moved on the floor so that the planted foot stays put; a
+  // clip that continues the recording of the one before keeps its place.
   const std::vector<std::size_t> foot = feet(out.bvh);
-  std::vector<Eigen::Vector3d> shift(clips.size(), Eigen::Vector3d::Zero());
-  for (std::size_t p = 0; p + 1 < clips.size(); ++p) {
+  std::vector<Eigen::Vector3d> shift(n, Eigen::Vector3d::Zero());
+  for (std::size_t p = 0; p + 1 < n; ++p) {
+    if (out.bridged[p]) {
+      shift[p + 1] = shift[p];
+      continue;
+    }
     const double c = out.blend_centres_s[p];
     Pose a = pose_at(clips[p], out.warps[p].to_source(c));
     Pose b = pose_at(clips[p + 1], out.warps[p + 1].to_source(c));
@@ -226,6 +290,60 @@ MotionTrack perform_motion(db::UnitDatabase& file, const UnitLibrary& library,
     shift[p + 1] = delta;
   }
 
+  const auto clip_pose = [&](std::size_t q, double t) {
+    Pose pose = pose_at(clips[q], out.warps[q].to_source(t));
+    pose.positions[0] += shift[q];
+    return pose;
+  };
+  // Each blended join, after Witkin & Popović: the blending window runs from the first
+  // phrase's last peak to the next one's first; an overlay window sits on the speech join. The
+  // first clip is warped towards a target — the two clips' poses interpolated — at the overlay's
+  // end, the second from one at its start, each displacement growing smoothly across its part
+  // of the blending window; within the overlay the two warped clips are interpolated. So the
+  // change of pose is spread over the whole window while each clip keeps its own movement.
+  struct Join {
+    double window_start = 0, overlay_start = 0, overlay_end = 0, window_end = 0;
+    Displacement into_target, from_target;
+  };
+  std::vector<Join> joins(n > 0 ? n - 1 : 0);
+  for (std::size_t j = 0; j + 1 < n; ++j) {
+    if (out.bridged[j]) continue;
+    Join& join = joins[j];
+    const double c = out.blend_centres_s[j];
+    join.window_start = std::min(speech.phrases[j].last_peak_s, c - options.overlay_s / 2);
+    join.window_end = std::max(speech.phrases[j + 1].first_peak_s, c + options.overlay_s / 2);
+    join.overlay_start = std::max(join.window_start, c - options.overlay_s / 2);
+    join.overlay_end = std::min(join.window_end, c + options.overlay_s / 2);
+    const Pose end_a = clip_pose(j, join.overlay_end), end_b = clip_pose(j + 1, join.overlay_end);
+    join.into_target = displacement(end_a, mix(end_a, end_b, 0.5));
+    const Pose start_a = clip_pose(j, join.overlay_start),
+               start_b = clip_pose(j + 1, join.overlay_start);
+    join.from_target = displacement(start_b, mix(start_a, start_b, 0.5));
+  }
+  const auto smoothstep = [](double x) {
+    x = std::clamp(x, 0.0, 1.0);
+    return x * x * (3 - 2 * x);
+  };
+  // Clip q's pose at t with the displacements of the joins around it.
+  const auto warped_pose = [&](std::size_t q, double t) {
+    Pose pose = clip_pose(q, t);
+    if (q > 0 && !out.bridged[q - 1]) {
+      const Join& before = joins[q - 1];
+      if (t < before.window_end)
+        apply(pose, before.from_target,
+              1 - smoothstep((t - before.overlay_start) /
+                             std::max(1e-9, before.window_end - before.overlay_start)));
+    }
+    if (q + 1 < n && !out.bridged[q]) {
+      const Join& after = joins[q];
+      if (t > after.window_start)
+        apply(pose, after.into_target,
+              smoothstep((t - after.window_start) /
+                         std::max(1e-9, after.overlay_end - after.window_start)));
+    }
+    return pose;
+  };
+
   const auto frames = static_cast<std::size_t>(std::ceil(speech.duration_s() * rate));
   out.bvh.frame_time_s = 1.0 / rate;
   out.bvh.frame_count = frames;
@@ -233,18 +351,14 @@ MotionTrack perform_motion(db::UnitDatabase& file, const UnitLibrary& library,
   std::vector<std::array<double, 3>> previous(out.bvh.joints.size(), {0, 0, 0});
   for (std::size_t f = 0; f < frames; ++f) {
     const double t = static_cast<double>(f) / rate;
-    std::size_t p = 0;
-    while (p < out.blend_centres_s.size() && t >= out.blend_centres_s[p] + options.overlay_s / 2)
-      ++p;
-    const auto clip_pose = [&](std::size_t q) {
-      Pose pose = pose_at(clips[q], out.warps[q].to_source(t));
-      pose.positions[0] += shift[q];
-      return pose;
-    };
-    Pose pose = clip_pose(p);
-    if (p < out.blend_centres_s.size() && t > out.blend_centres_s[p] - options.overlay_s / 2) {
-      const double x = (t - (out.blend_centres_s[p] - options.overlay_s / 2)) / options.overlay_s;
-      pose = mix(pose, clip_pose(p + 1), x * x * (3 - 2 * x));  // smoothstep
+    std::size_t p = 0;  // the phrase whose clip plays at t
+    while (p + 1 < n && t >= (out.bridged[p] ? out.blend_centres_s[p] : joins[p].overlay_end)) ++p;
+    Pose pose = warped_pose(p, t);
+    if (p + 1 < n && !out.bridged[p] && t > joins[p].overlay_start) {
+      const Join& join = joins[p];
+      pose = mix(pose, warped_pose(p + 1, t),
+                 smoothstep((t - join.overlay_start) /
+                            std::max(1e-9, join.overlay_end - join.overlay_start)));
     }
     const std::span<double> values(out.bvh.values.data() + f * out.bvh.channel_count,
                                    out.bvh.channel_count);

@@ -2,7 +2,8 @@
 // that its first and last effort peaks meet the first and last pitch peaks of the speech (its
 // phrase's ends meet the phrase's ends), and successive units blended across an overlay window
 // centred on the speech join — joint rotations by quaternion slerp, the second clip translated
-// so that the foot planted at the window's centre stays where the first clip had it.
+// so that the foot planted at the window's centre stays where the first clip had it. Successive
+// motions recorded contiguously are not blended: the recording is played through the gap.
 //
 //   MotionTrack motion = perform_motion(file, library, plan, speech, {});
 //   motion.bvh.frame_count; motion.warps[p].to_target(stroke_in_clip_s)
@@ -21,6 +22,9 @@ namespace swh::synth {
 
 struct MotionOptions {
   double overlay_s = 0.2;
+  // At the utterance's start and end the motion is played, not blended: it is never warped
+  // faster than this (the speech is given silence instead).
+  double max_speedup = 1.25;
 };
 
 struct MotionTrack {
@@ -28,6 +32,12 @@ struct MotionTrack {
   std::vector<TimeWarp> warps;  // per phrase: its clip's clock → the utterance's clock
   std::vector<db::MotionUnit> units;
   std::vector<double> blend_centres_s;  // per join of two phrases
+  // Per join: the second motion continues the first's recording, which is played through the
+  // gap instead of blending.
+  std::vector<bool> bridged;
+  // Silence the speech needs before and after so that the motion is never warped faster than
+  // the limit; realize() adds it and performs the motion again.
+  double silence_before_s = 0, silence_after_s = 0;
 };
 
 // Throws swh::Error (unsupported) when the chosen motions are on different skeletons or rates.

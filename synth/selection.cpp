@@ -226,6 +226,8 @@ Selection select_astar(const SelectionProblem& problem) {
       }
     }
   }
+  if (goal == first[n])
+    throw Error(Errc::invalid_argument, "unit selection found no choice of finite cost");
   out.sounds.resize(n);
   out.motions.resize(n);
   for (std::size_t p = n, id = goal; p-- > 0; id = parent[id]) {

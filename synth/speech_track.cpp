@@ -31,6 +31,26 @@ std::size_t quietest(const std::vector<float>& x, std::size_t from, std::size_t 
 
 }  // namespace
 
+void add_silence(SpeechTrack& speech, double before_s, double after_s) {
+  const auto before =
+      static_cast<std::size_t>(std::ceil(std::max(0.0, before_s) * speech.sample_rate));
+  const auto after =
+      static_cast<std::size_t>(std::ceil(std::max(0.0, after_s) * speech.sample_rate));
+  speech.samples.insert(speech.samples.begin(), before, 0.0f);
+  speech.samples.insert(speech.samples.end(), after, 0.0f);
+  const double shift = static_cast<double>(before) / speech.sample_rate;
+  for (SpokenPhrase& p : speech.phrases) {
+    for (double* t :
+         {&p.start_s, &p.end_s, &p.first_peak_s, &p.last_peak_s, &p.join_before_s, &p.join_after_s})
+      *t += shift;
+    for (double& t : p.peaks_s) t += shift;
+    for (db::UnitWord& w : p.words) {
+      w.start_s += shift;
+      w.end_s += shift;
+    }
+  }
+}
+
 SpeechTrack splice_speech(db::UnitDatabase& file, const UnitLibrary& library,
                           const UtterancePlan& plan, const SpliceOptions& options) {
   std::vector<db::SoundUnit> units;

@@ -38,6 +38,9 @@ struct SpeechTrack {
   double duration_s() const { return static_cast<double>(samples.size()) / sample_rate; }
 };
 
+// Silence before and after the speech, every time in it moved along.
+void add_silence(SpeechTrack& speech, double before_s, double after_s);
+
 // Throws swh::Error (unsupported) when the chosen sounds were recorded at different rates.
 SpeechTrack splice_speech(db::UnitDatabase& file, const UnitLibrary& library,
                           const UtterancePlan& plan, const SpliceOptions& options);

@@ -41,6 +41,10 @@ Utterance realize(db::UnitDatabase& file, const UnitLibrary& library, const Utte
   Utterance u;
   u.speech = splice_speech(file, library, plan, options.speech);
   u.motion = perform_motion(file, library, plan, u.speech, options.motion);
+  if (u.motion.silence_before_s > 0 || u.motion.silence_after_s > 0) {
+    add_silence(u.speech, u.motion.silence_before_s, u.motion.silence_after_s);
+    u.motion = perform_motion(file, library, plan, u.speech, options.motion);
+  }
   nlohmann::json phrases = nlohmann::json::array();
   for (std::size_t p = 0; p < plan.phrases.size(); ++p) {
     const PlannedPhrase& planned = plan.phrases[p];
@@ -81,6 +85,7 @@ Utterance realize(db::UnitDatabase& file, const UnitLibrary& library, const Utte
                 {"strategy", plan.strategy},
                 {"total_cost", plan.total},
                 {"blend_centres_s", u.motion.blend_centres_s},
+                {"bridged", u.motion.bridged},
                 {"phrases", phrases}};
   return u;
 }

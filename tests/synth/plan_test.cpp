@@ -252,6 +252,7 @@ TEST_F(Plan, TheCommandsPlanAndCompareStrategies) {
 }
 
 TEST_F(Plan, RealizedUtterancesMeetEmphasisWithEmphasis) {
+  std::size_t bridged = 0, blended = 0;
   for (const author::Context& c :
        {context(true, true, "late", "grab"), context(false, false, "early", "jump")}) {
     for (const Strategy strategy : {Strategy::dp, Strategy::random}) {
@@ -284,6 +285,13 @@ TEST_F(Plan, RealizedUtterancesMeetEmphasisWithEmphasis) {
           ASSERT_NEAR(u.speech.samples[out_index], recorded[clip_index] * gain, 1e-6) << what;
         }
       }
+      // The utterance's first and last motion is never played faster than the limit: the
+      // speech got silence where it would have been.
+      const double limit = std::log(MotionOptions{}.max_speedup);
+      EXPECT_GE(u.motion.warps.front().log_rates().front(), -limit - 1e-9) << what;
+      EXPECT_GE(u.motion.warps.back().log_rates().back(), -limit - 1e-9) << what;
+      EXPECT_LE(u.motion.silence_before_s, 1e-9) << what;
+      EXPECT_LE(u.motion.silence_after_s, 1e-9) << what;
       // A frame per 1/120 s of speech, every value finite; the timeline's gestures in order.
       EXPECT_EQ(u.motion.bvh.frame_count,
                 static_cast<std::size_t>(std::ceil(u.speech.duration_s() * 120)));
@@ -321,17 +329,45 @@ TEST_F(Plan, RealizedUtterancesMeetEmphasisWithEmphasis) {
         moved.y() = 0;
         EXPECT_LT(moved.norm(), 5.0) << what << ": the planted foot slid (skeleton units, cm)";
       }
+      // Where the recording bridges a join, the motion plays on without a jump: no joint moves
+      // further in a frame there than the recording's fastest hand does.
+      for (std::size_t join = 0; join < u.motion.bridged.size(); ++join) {
+        blended += !u.motion.bridged[join];
+        if (!u.motion.bridged[join]) continue;
+        ++bridged;
+        const auto centre = static_cast<std::size_t>(u.motion.blend_centres_s[join] * 120);
+        const motion::BvhPose a = motion::forward_kinematics(bvh, centre - 1);
+        const motion::BvhPose b = motion::forward_kinematics(bvh, centre + 1);
+        for (std::size_t j = 0; j < a.positions.size(); ++j)
+          EXPECT_LT((b.positions[j] - a.positions[j]).norm(), 4.0) << what << " joint " << j;
+      }
       // Written out and read back.
       const std::string stem =
           (fs::temp_directory_path() / ("swh_utterance_" + std::to_string(::getpid()))).string();
       write_utterance(u, stem);
       EXPECT_EQ(motion::read_bvh(stem + ".bvh").frame_count, bvh.frame_count);
+      // Measured again in the motion written out, each gesture's stroke is where the speech's
+      // first pitch peak is: swh's own stroke proposer finds it there.
+      const swh::testing::ProgramResult measured =
+          swh::testing::run_program({SWH_BINARY, "gestures", stem + ".bvh", "--json"});
+      ASSERT_EQ(measured.exit_code, 0) << measured.err;
+      const nlohmann::json strokes = nlohmann::json::parse(measured.out)["gestures"];
+      for (const nlohmann::json& phrase : u.timeline["phrases"]) {
+        const double peak = phrase["playback_window_s"][0].get<double>();
+        double nearest = 1e9;
+        for (const nlohmann::json& g : strokes)
+          if (g["side"] == phrase["gesture"]["side"])
+            nearest = std::min(nearest, std::abs(g["stroke_peak_s"].get<double>() - peak));
+        EXPECT_LT(nearest, 0.05) << what << ": " << phrase["text"];
+      }
       EXPECT_GT(fs::file_size(stem + ".wav"), u.speech.samples.size() * 4);
       EXPECT_EQ(nlohmann::json::parse(swh::testing::slurp_file(stem + ".json"))["phrases"].size(),
                 plan.phrases.size());
       for (const char* ext : {".wav", ".bvh", ".json"}) fs::remove(stem + ext);
     }
   }
+  EXPECT_GT(bridged, 0u) << "the optimum plays recorded lines through";
+  EXPECT_GT(blended, 0u) << "random choices blend";
 }
 
 }  // namespace
