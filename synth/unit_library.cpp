@@ -17,8 +17,9 @@ namespace {
 // them apart without making costs infinite.
 constexpr double kUnblendable_m2 = 1000;
 
-// A performer is about 1.75 m tall: the scale that makes the standing pose so.
-double guessed_metres_per_unit(const motion::BvhMotion& m) {
+}  // namespace
+
+double standing_metres_per_unit(const motion::BvhMotion& m) {
   const motion::BvhPose pose = motion::forward_kinematics(m, 0);
   double low = 0, high = 0;
   for (const Eigen::Vector3d& p : pose.positions) {
@@ -27,6 +28,8 @@ double guessed_metres_per_unit(const motion::BvhMotion& m) {
   }
   return high > low ? 1.75 / (high - low) : 1.0;
 }
+
+namespace {
 
 // Poses at `samples` times evenly over [from, from + span], relative to the root's place on the
 // floor (BVH is y-up), in metres.
@@ -146,7 +149,7 @@ UnitLibrary UnitLibrary::load(db::UnitDatabase& database, const LibraryOptions& 
     m.values.assign(frames.begin(), frames.end());
     if (m.frame_count == 0) continue;  // nothing to play
     const double scale =
-        options.metres_per_unit > 0 ? options.metres_per_unit : guessed_metres_per_unit(m);
+        options.metres_per_unit > 0 ? options.metres_per_unit : standing_metres_per_unit(m);
     MotionFeatures f;
     f.id = u.id;
     f.origin = u.origin;

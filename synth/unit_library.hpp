@@ -63,6 +63,10 @@ struct EdgeCandidates {
 // does not know, naming `source`.
 motion::BvhMotion skeleton_motion(const db::UnitSkeleton& skeleton, const std::string& source);
 
+// The scale (metres per skeleton unit) that makes a skeleton's first pose 1.75 m tall: a
+// performer standing.
+double standing_metres_per_unit(const motion::BvhMotion& motion);
+
 class UnitLibrary {
  public:
   // Throws swh::Error: format_error when the database's network does not compile from its

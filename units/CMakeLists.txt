@@ -1,7 +1,8 @@
 # The nightly build of the unit database from the session store.
 swh_add_library(swh_units SOURCES
+  resynthesis.cpp
   unit_build.cpp
   unit_cuts.cpp
-  PUBLIC_DEPS swh_core swh_db swh_ingest swh_review
-  PRIVATE_DEPS swh_author
+  PUBLIC_DEPS swh_core swh_db swh_ingest swh_review swh_synth
+  PRIVATE_DEPS swh_author swh_prosody
 )

@@ -10,6 +10,8 @@
 
 #include "apps/swh/cli.hpp"
 #include "db/unit_database.hpp"
+#include "synth/unit_library.hpp"
+#include "units/resynthesis.hpp"
 #include "units/unit_build.hpp"
 
 namespace swh::cli {
@@ -169,9 +171,66 @@ void add_db_info(CLI::App* db, GlobalOptions& options) {
   });
 }
 
+void add_validate(CLI::App& app, GlobalOptions& options) {
+  struct Args {
+    std::string db;
+    std::size_t worst = 10;
+  };
+  auto args = std::make_shared<Args>();
+  CLI::App* cmd = app.add_subcommand(
+      "validate", "Resynthesize every recorded utterance from its own units and compare");
+  cmd->add_option("--db", args->db, "the unit database")->required();
+  cmd->add_option("--worst", args->worst, "how many of the worst takes to list")
+      ->capture_default_str();
+  cmd->add_flag("--json", options.json, "print {checked, skipped, takes[...] worst first}");
+  cmd->footer(
+      "Example:\n  swh validate --db units.sqlite --worst 5\n"
+      "Each take's line is planned from its own sound and motion units, realised, and compared\n"
+      "with the recording: the joints' mean distance from the recorded ones (root-relative),\n"
+      "the speech's log-spectral distance, and how far each gesture's stroke, measured again in\n"
+      "the resynthesised motion, lies from its pitch peak. Exit code 0; 1 for a file that is not\n"
+      "a unit database; 3 when there is none.");
+  cmd->callback([args, &options] {
+    db::UnitDatabase file = db::UnitDatabase::open(args->db);
+    const synth::UnitLibrary library = synth::UnitLibrary::load(file);
+    const units::ResynthesisReport r =
+        units::check_by_resynthesis(file, library, progress_line(options));
+    if (options.json) {
+      nlohmann::json takes = nlohmann::json::array();
+      for (const units::TakeResynthesis& t : r.takes) {
+        takes.push_back({{"session", t.session},
+                         {"take", t.take},
+                         {"phrases", t.phrases},
+                         {"joint_error_m", t.joint_error_m},
+                         {"spectral_distance_db", t.spectral_distance_db},
+                         {"worst_stroke_offset_s", t.worst_stroke_offset_s},
+                         {"worst_phrase", t.worst_phrase},
+                         {"note", t.note}});
+      }
+      print_json({{"checked", r.checked}, {"skipped", r.skipped}, {"takes", takes}});
+      return;
+    }
+    std::printf("%zu recorded utterances resynthesised, %zu could not be\n", r.checked, r.skipped);
+    std::printf("%-10s %-10s %9s %9s %10s  %s\n", "session", "take", "joints_m", "spectr_dB",
+                "stroke_ms", "worst phrase");
+    for (std::size_t i = 0; i < r.takes.size() && i < args->worst; ++i) {
+      const units::TakeResynthesis& t = r.takes[i];
+      if (!t.note.empty()) {
+        std::printf("%-10s %-10s  not resynthesised: %s\n", t.session.c_str(), t.take.c_str(),
+                    t.note.c_str());
+        continue;
+      }
+      std::printf("%-10s %-10s %9.3f %9.2f %10.0f  %s\n", t.session.c_str(), t.take.c_str(),
+                  t.joint_error_m, t.spectral_distance_db, 1000 * t.worst_stroke_offset_s,
+                  t.worst_phrase.c_str());
+    }
+  });
+}
+
 }  // namespace
 
 void add_db_commands(CLI::App& app, GlobalOptions& options) {
+  add_validate(app, options);
   CLI::App* db = app.add_subcommand("db", "The unit database: build it, look inside");
   db->require_subcommand(1);
   add_db_build(db, options);

@@ -3,6 +3,7 @@
 // recordings, the indexes against the network, confirmed-only against --include-proposed,
 // takes that cannot give motion reported, and a build killed midway against the old file.
 #include "units/unit_build.hpp"
+#include "units/resynthesis.hpp"
 
 #include <gtest/gtest.h>
 
@@ -17,10 +18,10 @@
 #include "align/session_alignment.hpp"
 #include "core/error.hpp"
 #include "core/file.hpp"
-#include "motion/bvh.hpp"
 #include "ingest/session.hpp"
 #include "ingest/take_ingest.hpp"
 #include "ingest/take_stream.hpp"
+#include "motion/bvh.hpp"
 #include "review/demo_analyst.hpp"
 #include "review/session_proposals.hpp"
 #include "review/truth_score.hpp"
@@ -419,6 +420,34 @@ TEST_F(UnitBuild, CommandsPrintTheBuildAndWhatIsInside) {
   r = run_program(
       {SWH_BINARY, "db", "build", "--out", out, "--store", path("store"), "-s", "nope"});
   EXPECT_EQ(r.exit_code, 3) << r.err;
+}
+
+TEST_F(UnitBuild, RecordedUtterancesResynthesiseCloseToTheRecording) {
+  confirm();
+  build();
+  db::UnitDatabase file = db::UnitDatabase::open(path("units.sqlite"));
+  const synth::UnitLibrary library = synth::UnitLibrary::load(file);
+  const ResynthesisReport report = check_by_resynthesis(file, library);
+  EXPECT_EQ(report.checked, 8u);
+  EXPECT_EQ(report.skipped, 0u);
+  ASSERT_EQ(report.takes.size(), 8u);
+  for (const TakeResynthesis& t : report.takes) {
+    EXPECT_EQ(t.phrases, 3u) << t.take;
+    // Inside its phrases the speech is the recording (its level matched); what differs is a
+    // crossfade reaching into a phrase's edge where the quietest splice point lies near it.
+    EXPECT_LT(t.spectral_distance_db, 1.5) << t.take;
+    // The motion is the recording warped so strokes meet accents (up to ~50 ms apart when
+    // recorded): joints stay within a few centimetres.
+    EXPECT_LT(t.joint_error_m, 0.05) << t.take;
+    EXPECT_LT(t.worst_stroke_offset_s, 0.05) << t.take << " " << t.worst_phrase;
+  }
+  for (std::size_t i = 1; i < report.takes.size(); ++i)
+    EXPECT_GE(report.takes[i - 1].worst_stroke_offset_s, report.takes[i].worst_stroke_offset_s)
+        << "worst first";
+  const swh::testing::ProgramResult r =
+      swh::testing::run_program({SWH_BINARY, "validate", "--db", path("units.sqlite"), "--json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["checked"], 8);
 }
 
 }  // namespace

@@ -1,0 +1,41 @@
+// The nightly check of a unit database by resynthesis (paper, section 3.2: "checking that
+// phrase data is appropriately resynthesized from annotations"): every recorded utterance is
+// planned from its own units — the take's phrases, their own sounds and motions — realised as a
+// game would realise it, and compared with the recording: how far the joints end up from the
+// recorded ones, how far the speech's spectrum is from the recorded one, and how far each
+// gesture's stroke, measured again in the resynthesised motion, lies from its pitch peak.
+// Takes are listed worst first.
+//
+//   ResynthesisReport r = check_by_resynthesis(file, library);
+//   r.takes.front().worst_stroke_offset_s
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "db/unit_database.hpp"
+#include "synth/unit_library.hpp"
+
+namespace swh::units {
+
+struct TakeResynthesis {
+  std::string session, take;
+  std::size_t phrases = 0;
+  double joint_error_m = 0;          // mean over phrases' frames and joints, root-relative
+  double spectral_distance_db = 0;   // mean log-spectral distance over phrases' frames
+  double worst_stroke_offset_s = 0;  // the largest |measured stroke − pitch peak| of a phrase
+  std::string worst_phrase;          // the phrase it is in
+  std::string note;                  // why the take could not be resynthesised, if it could not
+};
+
+struct ResynthesisReport {
+  std::vector<TakeResynthesis> takes;  // worst first: by stroke offset, then joint error
+  std::size_t checked = 0, skipped = 0;
+};
+
+ResynthesisReport check_by_resynthesis(
+    db::UnitDatabase& file, const synth::UnitLibrary& library,
+    const std::function<void(const std::string&)>& progress = {});
+
+}  // namespace swh::units
