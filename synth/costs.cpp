@@ -5,18 +5,10 @@
 #include <cmath>
 #include <vector>
 
+#include "synth/time_warp.hpp"
+
 namespace swh::synth {
 namespace {
-
-// Landmarks closer than this are one: a single peak, or a peak on the phrase's edge.
-constexpr double kSameLandmark_s = 0.02;
-
-std::vector<double> landmarks(double start, double first_peak, double last_peak, double end) {
-  std::vector<double> out = {start};
-  for (const double t : {first_peak, last_peak, end})
-    if (t - out.back() >= kSameLandmark_s) out.push_back(t);
-  return out;
-}
 
 double squared_log(double ratio) {
   const double l = std::log(ratio);
@@ -47,24 +39,13 @@ double delivery_cost(const UnitLibrary& library, std::size_t sound, std::size_t 
                      const CostWeights& weights) {
   const SoundFeatures& s = library.sounds()[sound];
   const MotionFeatures& m = library.motions()[motion];
-  // Both measured from their phrase's start, so that a single peak's segments still compare.
-  const std::vector<double> to =
-      landmarks(0, s.first_peak_s - s.phrase_start_s, s.last_peak_s - s.phrase_start_s,
-                s.phrase_end_s - s.phrase_start_s);
-  const std::vector<double> from =
-      landmarks(0, m.first_peak_s - m.phrase_start_s, m.last_peak_s - m.phrase_start_s,
-                m.phrase_end_s - m.phrase_start_s);
+  // The warp realization will play the motion through, both measured from their phrase's start.
+  const TimeWarp warp =
+      phrase_warp(0, m.first_peak_s - m.phrase_start_s, m.last_peak_s - m.phrase_start_s,
+                  m.phrase_end_s - m.phrase_start_s, 0, s.first_peak_s - s.phrase_start_s,
+                  s.last_peak_s - s.phrase_start_s, s.phrase_end_s - s.phrase_start_s);
   double cost = 0;
-  if (to.size() == from.size()) {
-    for (std::size_t i = 1; i < to.size(); ++i)
-      cost += squared_log((to[i] - to[i - 1]) / (from[i] - from[i - 1]));
-  } else {
-    // One has two peaks where the other has one: the window between them collapses or opens,
-    // so compare what lies before the first peak, after the last, and the phrases' lengths.
-    cost += squared_log(to[1] / from[1]);
-    cost += squared_log((to.back() - to[to.size() - 2]) / (from.back() - from[from.size() - 2]));
-    cost += squared_log(to.back() / from.back());
-  }
+  for (const double rate : warp.log_rates()) cost += rate * rate;
   return weights.delivery * cost;
 }
 

@@ -15,7 +15,6 @@
 namespace swh::synth {
 namespace {
 
-constexpr double kSameLandmark_s = 0.02;
 constexpr double kDegrees = 180.0 / std::numbers::pi;
 
 // A skeleton's pose as blending needs it: per joint its local rotation and its position
@@ -156,40 +155,7 @@ std::array<double, 3> euler(const Eigen::Quaterniond& q,
   return best;
 }
 
-motion::BvhMotion clip_of(db::UnitDatabase& file, const db::MotionUnit& u,
-                          const motion::BvhMotion& skeleton) {
-  motion::BvhMotion m = skeleton;
-  m.frame_time_s = 1.0 / u.frame_rate;
-  m.frame_count = static_cast<std::size_t>(u.frame_count);
-  const std::vector<float> frames = file.motion_frames(u.id);
-  m.values.assign(frames.begin(), frames.end());
-  return m;
-}
-
 }  // namespace
-
-TimeWarp phrase_warp(double clip_start_s, double clip_first_s, double clip_last_s,
-                     double clip_end_s, double start_s, double first_s, double last_s,
-                     double end_s) {
-  std::vector<double> from = {clip_start_s}, to = {start_s};
-  const double pairs[][2] = {{clip_first_s, first_s}, {clip_last_s, last_s}, {clip_end_s, end_s}};
-  for (const auto& [f, t] : pairs) {
-    if (f - from.back() < kSameLandmark_s || t - to.back() < kSameLandmark_s) {
-      if (&f == &pairs[2][0]) {  // the phrase's end always counts: it replaces the last kept
-        from.back() = std::max(from.back(), f);
-        to.back() = std::max(to.back(), t);
-        if (from.size() == 1) {
-          from.push_back(f + kSameLandmark_s);
-          to.push_back(t + kSameLandmark_s);
-        }
-      }
-      continue;
-    }
-    from.push_back(f);
-    to.push_back(t);
-  }
-  return TimeWarp::through(from, to);
-}
 
 MotionTrack perform_motion(db::UnitDatabase& file, const UnitLibrary& library,
                            const UtterancePlan& plan, const SpeechTrack& speech,
@@ -198,10 +164,11 @@ MotionTrack perform_motion(db::UnitDatabase& file, const UnitLibrary& library,
   std::vector<motion::BvhMotion> clips;
   std::vector<std::pair<double, double>> peaks;  // first and last effort peaks, on each clip
   for (std::size_t p = 0; p < plan.phrases.size(); ++p) {
-    const db::MotionUnit u = file.motion_unit(library.motions()[plan.phrases[p].motion].id);
-    const db::UnitSkeleton skeleton = file.skeleton(u.skeleton_id);
+    const MotionFeatures& features = library.motions()[plan.phrases[p].motion];
+    const db::MotionUnit u = file.motion_unit(features.id);
+    clips.push_back(unit_motion(file, u));
     if (p == 0) {
-      out.bvh = skeleton_motion(skeleton, file.path());
+      out.bvh = clips.front();
       for (const motion::BvhJoint& j : out.bvh.joints) {
         const std::size_t axes = rotation_channels(j).size();
         if (axes != 0 && axes != 3)
@@ -210,22 +177,12 @@ MotionTrack perform_motion(db::UnitDatabase& file, const UnitLibrary& library,
                           " axes; blending needs 0 or 3",
                       ErrorPosition::of(file.path()), "export the skeleton with three rotations");
       }
-    } else if (skeleton.channel_count != out.bvh.channel_count ||
+    } else if (clips.back().channel_count != out.bvh.channel_count ||
                u.frame_rate != out.units.front().frame_rate) {
       throw Error(Errc::unsupported, "the chosen motions are on different skeletons or rates",
                   ErrorPosition::of(file.path()), "record a character on one skeleton");
     }
-    clips.push_back(clip_of(file, u, out.bvh));
-    double first = u.phrase_start_s, last = u.phrase_end_s;
-    bool any = false;
-    for (const db::UnitMark& m : u.marks) {
-      if (m.kind != "effort_peak") continue;
-      if (!any) first = m.time_s;
-      last = m.time_s;
-      any = true;
-    }
-    if (!any) first = last = 0.5 * (u.phrase_start_s + u.phrase_end_s);
-    peaks.push_back({first, last});
+    peaks.push_back({features.first_peak_s, features.last_peak_s});
     out.units.push_back(u);
   }
   const std::size_t n = clips.size();
@@ -349,6 +306,8 @@ MotionTrack perform_motion(db::UnitDatabase& file, const UnitLibrary& library,
   out.bvh.frame_count = frames;
   out.bvh.values.assign(frames * out.bvh.channel_count, 0);
   std::vector<std::array<double, 3>> previous(out.bvh.joints.size(), {0, 0, 0});
+  std::vector<std::vector<motion::BvhChannel>> axes_of;
+  for (const motion::BvhJoint& joint : out.bvh.joints) axes_of.push_back(rotation_channels(joint));
   for (std::size_t f = 0; f < frames; ++f) {
     const double t = static_cast<double>(f) / rate;
     std::size_t p = 0;  // the phrase whose clip plays at t
@@ -364,7 +323,7 @@ MotionTrack perform_motion(db::UnitDatabase& file, const UnitLibrary& library,
                                    out.bvh.channel_count);
     for (std::size_t j = 0; j < out.bvh.joints.size(); ++j) {
       const motion::BvhJoint& joint = out.bvh.joints[j];
-      const std::vector<motion::BvhChannel> axes = rotation_channels(joint);
+      const std::vector<motion::BvhChannel>& axes = axes_of[j];
       std::array<double, 3> angles{};
       if (axes.size() == 3) {
         angles = euler(pose.rotations[j], axes, previous[j]);

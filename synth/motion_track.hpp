@@ -45,10 +45,4 @@ MotionTrack perform_motion(db::UnitDatabase& file, const UnitLibrary& library,
                            const UtterancePlan& plan, const SpeechTrack& speech,
                            const MotionOptions& options);
 
-// The warp that lays a clip's landmarks on the speech's: phrase start, first and last peaks,
-// phrase end, each pair kept only where both are at least 20 ms after the one before.
-TimeWarp phrase_warp(double clip_start_s, double clip_first_s, double clip_last_s,
-                     double clip_end_s, double start_s, double first_s, double last_s,
-                     double end_s);
-
 }  // namespace swh::synth

@@ -103,9 +103,10 @@ SpeechTrack splice_speech(db::UnitDatabase& file, const UnitLibrary& library,
     spoken.start_s = offset + u.phrase_start_s;
     spoken.end_s = offset + u.phrase_end_s;
     for (const db::UnitMark& m : u.peaks) spoken.peaks_s.push_back(offset + m.time_s);
-    spoken.first_peak_s =
-        spoken.peaks_s.empty() ? 0.5 * (spoken.start_s + spoken.end_s) : spoken.peaks_s.front();
-    spoken.last_peak_s = spoken.peaks_s.empty() ? spoken.first_peak_s : spoken.peaks_s.back();
+    // The playback window as unit selection costed it.
+    const SoundFeatures& features = library.sounds()[plan.phrases[p].sound];
+    spoken.first_peak_s = offset + features.first_peak_s;
+    spoken.last_peak_s = offset + features.last_peak_s;
     for (const db::UnitWord& w : u.words)
       spoken.words.push_back({w.text, offset + w.start_s, offset + w.end_s});
   }

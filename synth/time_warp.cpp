@@ -10,6 +10,9 @@
 namespace swh::synth {
 namespace {
 
+// Landmarks closer than this are one: a single peak, or a peak on the phrase's edge.
+constexpr double kSameLandmark_s = 0.02;
+
 void check_increasing(const std::vector<double>& times, const char* which) {
   for (std::size_t i = 0; i < times.size(); ++i) {
     if (!std::isfinite(times[i])) {
@@ -62,6 +65,29 @@ std::vector<double> TimeWarp::log_rates() const {
     rates.push_back(std::log((target_[i] - target_[i - 1]) / (source_[i] - source_[i - 1])));
   }
   return rates;
+}
+
+TimeWarp phrase_warp(double clip_start_s, double clip_first_s, double clip_last_s,
+                     double clip_end_s, double start_s, double first_s, double last_s,
+                     double end_s) {
+  std::vector<double> from = {clip_start_s}, to = {start_s};
+  const double pairs[][2] = {{clip_first_s, first_s}, {clip_last_s, last_s}, {clip_end_s, end_s}};
+  for (const auto& [f, t] : pairs) {
+    if (f - from.back() < kSameLandmark_s || t - to.back() < kSameLandmark_s) {
+      if (&f == &pairs[2][0]) {  // the phrase's end always counts: it replaces the last kept
+        from.back() = std::max(from.back(), f);
+        to.back() = std::max(to.back(), t);
+        if (from.size() == 1) {
+          from.push_back(f + kSameLandmark_s);
+          to.push_back(t + kSameLandmark_s);
+        }
+      }
+      continue;
+    }
+    from.push_back(f);
+    to.push_back(t);
+  }
+  return TimeWarp::through(from, to);
 }
 
 }  // namespace swh::synth

@@ -34,4 +34,12 @@ class TimeWarp {
   std::vector<double> target_;
 };
 
+// The warp that lays a motion clip's landmarks on its speech's: phrase start, first and last
+// peaks, phrase end, each pair kept only where both are at least 20 ms after the one kept
+// before (the phrase's end always counts). Unit selection's delivery cost penalises its log
+// rates; realization plays the motion through it.
+TimeWarp phrase_warp(double clip_start_s, double clip_first_s, double clip_last_s,
+                     double clip_end_s, double start_s, double first_s, double last_s,
+                     double end_s);
+
 }  // namespace swh::synth

@@ -31,20 +31,16 @@ double standing_metres_per_unit(const motion::BvhMotion& m) {
 
 namespace {
 
-// Poses at `samples` times evenly over [from, from + span], relative to the root's place on the
-// floor (BVH is y-up), in metres.
+// Poses at `samples` times evenly over [from, from + span], floor-relative, in metres.
 std::vector<Eigen::Vector3f> poses_over(const motion::BvhMotion& m, double from_s, double span_s,
                                         int samples, double metres_per_unit) {
   std::vector<Eigen::Vector3f> out;
-  motion::BvhPose pose;
   for (int k = 0; k < samples; ++k) {
     const double t = from_s + span_s * k / std::max(1, samples - 1);
     const double frame =
         std::clamp(std::round(t * m.frame_rate()), 0.0, static_cast<double>(m.frame_count - 1));
-    motion::forward_kinematics(m, static_cast<std::size_t>(frame), pose);
-    const Eigen::Vector3d floor(pose.positions[0].x(), 0, pose.positions[0].z());
-    for (const Eigen::Vector3d& p : pose.positions)
-      out.push_back(((p - floor) * metres_per_unit).cast<float>());
+    for (const Eigen::Vector3d& p : floor_relative_pose(m, static_cast<std::size_t>(frame)))
+      out.push_back((p * metres_per_unit).cast<float>());
   }
   return out;
 }
@@ -99,6 +95,22 @@ motion::BvhMotion skeleton_motion(const db::UnitSkeleton& skeleton, const std::s
   return m;
 }
 
+motion::BvhMotion unit_motion(db::UnitDatabase& file, const db::MotionUnit& unit) {
+  motion::BvhMotion m = skeleton_motion(file.skeleton(unit.skeleton_id), file.path());
+  m.frame_time_s = 1.0 / unit.frame_rate;
+  m.frame_count = static_cast<std::size_t>(unit.frame_count);
+  const std::vector<float> frames = file.motion_frames(unit.id);
+  m.values.assign(frames.begin(), frames.end());
+  return m;
+}
+
+std::vector<Eigen::Vector3d> floor_relative_pose(const motion::BvhMotion& m, std::size_t frame) {
+  motion::BvhPose pose = motion::forward_kinematics(m, frame);
+  const Eigen::Vector3d floor(pose.positions[0].x(), 0, pose.positions[0].z());
+  for (Eigen::Vector3d& p : pose.positions) p -= floor;
+  return pose.positions;
+}
+
 UnitLibrary UnitLibrary::load(db::UnitDatabase& database, const LibraryOptions& options) {
   UnitLibrary library;
   library.options_ = options;
@@ -132,22 +144,10 @@ UnitLibrary UnitLibrary::load(db::UnitDatabase& database, const LibraryOptions& 
     library.sounds_.push_back(std::move(f));
   }
 
-  std::map<std::int64_t, motion::BvhMotion> skeletons;
   std::map<std::string, std::vector<std::size_t>> motions_by_edge, expressive, descriptive;
   for (const db::MotionUnit& u : database.motion_units()) {
-    auto skeleton = skeletons.find(u.skeleton_id);
-    if (skeleton == skeletons.end()) {
-      skeleton = skeletons
-                     .emplace(u.skeleton_id,
-                              skeleton_motion(database.skeleton(u.skeleton_id), database.path()))
-                     .first;
-    }
-    motion::BvhMotion m = skeleton->second;
-    m.frame_time_s = 1.0 / u.frame_rate;
-    m.frame_count = static_cast<std::size_t>(u.frame_count);
-    const std::vector<float> frames = database.motion_frames(u.id);
-    m.values.assign(frames.begin(), frames.end());
-    if (m.frame_count == 0) continue;  // nothing to play
+    if (u.frame_count == 0) continue;  // nothing to play
+    const motion::BvhMotion m = unit_motion(database, u);
     const double scale =
         options.metres_per_unit > 0 ? options.metres_per_unit : standing_metres_per_unit(m);
     MotionFeatures f;

@@ -67,6 +67,14 @@ motion::BvhMotion skeleton_motion(const db::UnitSkeleton& skeleton, const std::s
 // performer standing.
 double standing_metres_per_unit(const motion::BvhMotion& motion);
 
+// A motion unit as BVH: its skeleton and its frames. Throws as the database's reads do.
+motion::BvhMotion unit_motion(db::UnitDatabase& file, const db::MotionUnit& unit);
+
+// World joint positions of a frame, relative to the root's place on the floor (BVH is y-up):
+// what is compared when poses of different clips are.
+std::vector<Eigen::Vector3d> floor_relative_pose(const motion::BvhMotion& motion,
+                                                 std::size_t frame);
+
 class UnitLibrary {
  public:
   // Throws swh::Error: format_error when the database's network does not compile from its

@@ -61,13 +61,6 @@ double spectral_distance(std::span<const float> a, std::span<const float> b) {
   return frames ? total / static_cast<double>(frames) : 0;
 }
 
-std::vector<Eigen::Vector3d> root_relative(const motion::BvhMotion& m, std::size_t frame) {
-  motion::BvhPose pose = motion::forward_kinematics(m, frame);
-  const Eigen::Vector3d floor(pose.positions[0].x(), 0, pose.positions[0].z());
-  for (Eigen::Vector3d& p : pose.positions) p -= floor;
-  return pose.positions;
-}
-
 TakeResynthesis check_take(db::UnitDatabase& file, const synth::UnitLibrary& library,
                            const std::string& session, const std::string& take,
                            const std::map<int, std::size_t>& sounds,
@@ -117,11 +110,7 @@ TakeResynthesis check_take(db::UnitDatabase& file, const synth::UnitLibrary& lib
 
     // Joints against the recording at the same place in the phrase (the warp's change counts).
     const db::MotionUnit& m = u.motion.units[p];
-    motion::BvhMotion clip = synth::skeleton_motion(file.skeleton(m.skeleton_id), file.path());
-    clip.frame_time_s = 1.0 / m.frame_rate;
-    clip.frame_count = static_cast<std::size_t>(m.frame_count);
-    const std::vector<float> frames = file.motion_frames(m.id);
-    clip.values.assign(frames.begin(), frames.end());
+    const motion::BvhMotion clip = synth::unit_motion(file, m);
     double sum = 0;
     std::size_t count = 0;
     for (double t = spoken.start_s; t < spoken.end_s; t += 0.05) {
@@ -131,8 +120,8 @@ TakeResynthesis check_take(db::UnitDatabase& file, const synth::UnitLibrary& lib
                                               static_cast<double>(u.motion.bvh.frame_count - 1)));
       const auto cf = static_cast<std::size_t>(std::clamp(
           std::round(clip_t * clip.frame_rate()), 0.0, static_cast<double>(clip.frame_count - 1)));
-      const std::vector<Eigen::Vector3d> a = root_relative(u.motion.bvh, of),
-                                         b = root_relative(clip, cf);
+      const std::vector<Eigen::Vector3d> a = synth::floor_relative_pose(u.motion.bvh, of),
+                                         b = synth::floor_relative_pose(clip, cf);
       for (std::size_t j = 0; j < a.size(); ++j) sum += (a[j] - b[j]).norm() * scale;
       count += a.size();
     }

@@ -140,7 +140,9 @@ TEST_F(Plan, EveryContextIsPlannedByEveryStrategyFromTheCandidates) {
           double sum = 0;
           for (const PlannedPhrase& p : dp.phrases) {
             sum += p.delivery + p.splice.total();
-            EXPECT_EQ(library_->sounds()[p.sound].origin.edge_id.empty(), false);
+            // A recording of the phrase's own words, whatever edge it was recorded for.
+            EXPECT_EQ(file_->sound_unit(library_->sounds()[p.sound].id).word_key,
+                      db::unit_word_key(p.text));
             EXPECT_GE(p.delivery, 0);
           }
           EXPECT_NEAR(sum, dp.total, 1e-9) << "the plan reports every term of its total";

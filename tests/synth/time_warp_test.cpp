@@ -45,5 +45,16 @@ TEST(TimeWarp, RefusesNonMonotoneOrMismatchedLandmarks) {
   EXPECT_THROW(TimeWarp::through({0.0, NAN}, {0.0, 1.0}), Error);
 }
 
+TEST(TimeWarp, PhraseWarpKeepsTheLandmarksBothSidesHave) {
+  // The clip has two peaks, the speech one: the second pair is dropped, the ends kept.
+  const TimeWarp two_to_one = phrase_warp(0, 0.3, 0.6, 1.0, 0, 0.4, 0.41, 1.2);
+  EXPECT_EQ(two_to_one.source_landmarks(), (std::vector<double>{0, 0.3, 1.0}));
+  EXPECT_DOUBLE_EQ(two_to_one.to_target(0.3), 0.4);
+  EXPECT_DOUBLE_EQ(two_to_one.to_target(1.0), 1.2);
+  // A peak within 20 ms of the phrase's end gives way to the end.
+  const TimeWarp at_end = phrase_warp(0, 0.3, 0.3, 0.31, 0, 0.3, 0.3, 0.31);
+  EXPECT_EQ(at_end.target_landmarks(), (std::vector<double>{0, 0.31}));
+}
+
 }  // namespace
 }  // namespace swh::synth
