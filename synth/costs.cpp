@@ -40,12 +40,10 @@ double delivery_cost(const UnitLibrary& library, std::size_t sound, std::size_t 
   const SoundFeatures& s = library.sounds()[sound];
   const MotionFeatures& m = library.motions()[motion];
   // The warp realization will play the motion through, both measured from their phrase's start.
-  const TimeWarp warp =
-      phrase_warp(0, m.first_peak_s - m.phrase_start_s, m.last_peak_s - m.phrase_start_s,
-                  m.phrase_end_s - m.phrase_start_s, 0, s.first_peak_s - s.phrase_start_s,
-                  s.last_peak_s - s.phrase_start_s, s.phrase_end_s - s.phrase_start_s);
-  double cost = 0;
-  for (const double rate : warp.log_rates()) cost += rate * rate;
+  const double cost = phrase_warp_squared_log_rates(
+      0, m.first_peak_s - m.phrase_start_s, m.last_peak_s - m.phrase_start_s,
+      m.phrase_end_s - m.phrase_start_s, 0, s.first_peak_s - s.phrase_start_s,
+      s.last_peak_s - s.phrase_start_s, s.phrase_end_s - s.phrase_start_s);
   return weights.delivery * cost;
 }
 

@@ -2,6 +2,7 @@
 #include "synth/time_warp.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <string>
 
@@ -67,27 +68,60 @@ std::vector<double> TimeWarp::log_rates() const {
   return rates;
 }
 
-TimeWarp phrase_warp(double clip_start_s, double clip_first_s, double clip_last_s,
-                     double clip_end_s, double start_s, double first_s, double last_s,
-                     double end_s) {
-  std::vector<double> from = {clip_start_s}, to = {start_s};
+// The landmark pairs of a phrase warp, without allocating: unit selection asks for them for
+// every pair of candidates.
+struct PhraseLandmarks {
+  std::array<double, 4> from{}, to{};
+  std::size_t count = 1;
+};
+
+PhraseLandmarks phrase_landmarks(double clip_start_s, double clip_first_s, double clip_last_s,
+                                 double clip_end_s, double start_s, double first_s, double last_s,
+                                 double end_s) {
+  PhraseLandmarks l;
+  l.from[0] = clip_start_s;
+  l.to[0] = start_s;
   const double pairs[][2] = {{clip_first_s, first_s}, {clip_last_s, last_s}, {clip_end_s, end_s}};
   for (const auto& [f, t] : pairs) {
-    if (f - from.back() < kSameLandmark_s || t - to.back() < kSameLandmark_s) {
-      if (&f == &pairs[2][0]) {  // the phrase's end always counts: it replaces the last kept
-        from.back() = std::max(from.back(), f);
-        to.back() = std::max(to.back(), t);
-        if (from.size() == 1) {
-          from.push_back(f + kSameLandmark_s);
-          to.push_back(t + kSameLandmark_s);
-        }
+    const bool end = &f == &pairs[2][0];
+    if (f - l.from[l.count - 1] < kSameLandmark_s || t - l.to[l.count - 1] < kSameLandmark_s) {
+      if (!end) continue;
+      // The phrase's end always counts: it replaces the last kept (or follows the start).
+      if (l.count == 1) {
+        l.from[l.count] = f + kSameLandmark_s;
+        l.to[l.count++] = t + kSameLandmark_s;
+      } else {
+        l.from[l.count - 1] = std::max(l.from[l.count - 1], f);
+        l.to[l.count - 1] = std::max(l.to[l.count - 1], t);
       }
       continue;
     }
-    from.push_back(f);
-    to.push_back(t);
+    l.from[l.count] = f;
+    l.to[l.count++] = t;
   }
-  return TimeWarp::through(from, to);
+  return l;
+}
+
+TimeWarp phrase_warp(double clip_start_s, double clip_first_s, double clip_last_s,
+                     double clip_end_s, double start_s, double first_s, double last_s,
+                     double end_s) {
+  const PhraseLandmarks l = phrase_landmarks(clip_start_s, clip_first_s, clip_last_s, clip_end_s,
+                                             start_s, first_s, last_s, end_s);
+  return TimeWarp::through(std::vector<double>(l.from.begin(), l.from.begin() + l.count),
+                           std::vector<double>(l.to.begin(), l.to.begin() + l.count));
+}
+
+double phrase_warp_squared_log_rates(double clip_start_s, double clip_first_s, double clip_last_s,
+                                     double clip_end_s, double start_s, double first_s,
+                                     double last_s, double end_s) {
+  const PhraseLandmarks l = phrase_landmarks(clip_start_s, clip_first_s, clip_last_s, clip_end_s,
+                                             start_s, first_s, last_s, end_s);
+  double sum = 0;
+  for (std::size_t i = 1; i < l.count; ++i) {
+    const double rate = std::log((l.to[i] - l.to[i - 1]) / (l.from[i] - l.from[i - 1]));
+    sum += rate * rate;
+  }
+  return sum;
 }
 
 }  // namespace swh::synth

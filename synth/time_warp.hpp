@@ -41,5 +41,9 @@ class TimeWarp {
 TimeWarp phrase_warp(double clip_start_s, double clip_first_s, double clip_last_s,
                      double clip_end_s, double start_s, double first_s, double last_s,
                      double end_s);
+// Σ log(rate)² over that warp's segments, without making it: the delivery cost's term.
+double phrase_warp_squared_log_rates(double clip_start_s, double clip_first_s, double clip_last_s,
+                                     double clip_end_s, double start_s, double first_s,
+                                     double last_s, double end_s);
 
 }  // namespace swh::synth

@@ -54,6 +54,10 @@ TEST(TimeWarp, PhraseWarpKeepsTheLandmarksBothSidesHave) {
   // A peak within 20 ms of the phrase's end gives way to the end.
   const TimeWarp at_end = phrase_warp(0, 0.3, 0.3, 0.31, 0, 0.3, 0.3, 0.31);
   EXPECT_EQ(at_end.target_landmarks(), (std::vector<double>{0, 0.31}));
+  // The delivery cost's term is that warp's.
+  double squares = 0;
+  for (const double r : two_to_one.log_rates()) squares += r * r;
+  EXPECT_DOUBLE_EQ(phrase_warp_squared_log_rates(0, 0.3, 0.6, 1.0, 0, 0.4, 0.41, 1.2), squares);
 }
 
 }  // namespace
