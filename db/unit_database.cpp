@@ -26,7 +26,7 @@ static_assert(std::endian::native == std::endian::little,
 // is not mistaken for one.
 constexpr std::int64_t kApplicationId = 0x53574855;
 
-// Version 1. A change to it is a new schema version, read by a new reader.
+// Version 2 (version 1 had no epochs). A change to it is a new schema version, read by a new reader.
 constexpr const char* kSchema = R"sql(
 CREATE TABLE meta (key TEXT PRIMARY KEY, value TEXT NOT NULL);
 CREATE TABLE network (
@@ -70,6 +70,9 @@ CREATE TABLE sound_units (
   f0_end_hz REAL NOT NULL,
   next_peak_f0_hz REAL,
   loudness_db REAL NOT NULL,
+  max_period_s REAL NOT NULL,
+  epoch_count INTEGER NOT NULL,
+  epochs BLOB NOT NULL,
   samples BLOB NOT NULL
 );
 CREATE INDEX sound_units_by_words ON sound_units (word_key);
@@ -197,7 +200,8 @@ void remove_abandoned_partials(const std::string& path) {
 
 const char* kSoundColumns =
     "id, session, take, phrase, edge_id, clip_start_s, text, word_key, sample_rate, sample_count, "
-    "phrase_start_s, phrase_end_s, f0_start_hz, f0_end_hz, next_peak_f0_hz, loudness_db";
+    "phrase_start_s, phrase_end_s, f0_start_hz, f0_end_hz, next_peak_f0_hz, loudness_db, "
+    "max_period_s, epoch_count";
 const char* kMotionColumns =
     "id, session, take, phrase, edge_id, clip_start_s, content_key, gesture_class, skeleton, "
     "frame_rate, "
@@ -373,13 +377,14 @@ void UnitDatabaseWriter::add_marks(const char* table, std::int64_t unit,
 }
 
 std::int64_t UnitDatabaseWriter::add_sound_unit(const SoundUnit& u,
-                                                std::span<const float> samples) {
+                                                std::span<const float> samples,
+                                                std::span<const std::int32_t> epochs) {
   Database& db = *db_;
   Statement s = db.prepare(
       "INSERT INTO sound_units (session, take, phrase, edge_id, clip_start_s, text, word_key, "
       "sample_rate, sample_count, phrase_start_s, phrase_end_s, f0_start_hz, f0_end_hz, "
-      "next_peak_f0_hz, loudness_db, samples) "
-      "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+      "next_peak_f0_hz, loudness_db, max_period_s, epoch_count, epochs, samples) "
+      "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
   bind_origin(s, u.origin);
   s.bind(6, u.text).bind(7, u.word_key).bind(8, static_cast<std::int64_t>(u.sample_rate));
   s.bind(9, static_cast<std::int64_t>(samples.size()));
@@ -389,7 +394,9 @@ std::int64_t UnitDatabaseWriter::add_sound_unit(const SoundUnit& u,
     s.bind(14, *u.next_peak_f0_hz);
   else
     s.bind_null(14);
-  s.bind(15, u.loudness_db).bind_blob(16, bytes_of(samples));
+  s.bind(15, u.loudness_db).bind(16, u.max_period_s);
+  s.bind(17, static_cast<std::int64_t>(epochs.size())).bind_blob(18, std::as_bytes(epochs));
+  s.bind_blob(19, bytes_of(samples));
   s.run();
   const std::int64_t id = db.last_insert_rowid();
   Statement w = db.prepare(
@@ -566,7 +573,10 @@ std::vector<SoundUnit> UnitDatabase::query_sound(const std::string& where, const
     u.f0_end_hz = s.column_double(13);
     if (!s.is_null(14)) u.next_peak_f0_hz = s.column_double(14);
     u.loudness_db = s.column_double(15);
-    if (u.sample_rate <= 0 || u.sample_count < 0) damaged("sound unit", u.id);
+    u.max_period_s = s.column_double(16);
+    u.epoch_count = s.column_int(17);
+    if (u.sample_rate <= 0 || u.sample_count < 0 || u.epoch_count < 0 || !(u.max_period_s >= 0))
+      damaged("sound unit", u.id);
   }
   Statement w =
       db_.prepare("SELECT text, start_s, end_s FROM sound_words WHERE unit = ? ORDER BY position");
@@ -661,8 +671,9 @@ std::vector<MotionUnit> UnitDatabase::descriptive_motion_for_content(
   return query_motion("WHERE gesture_class = 'descriptive' AND content_key = ?1", content_key);
 }
 
-// The float32 values of a unit's blob, checked against the count its row promises.
-std::vector<float> UnitDatabase::unit_values(const std::string& sql, std::int64_t unit,
+// The values of a unit's blob, checked against the count its row promises.
+template <typename Value>
+std::vector<Value> UnitDatabase::unit_values(const std::string& sql, std::int64_t unit,
                                              const char* what) {
   Statement s = db_.prepare(sql);
   s.bind(1, unit);
@@ -673,22 +684,42 @@ std::vector<float> UnitDatabase::unit_values(const std::string& sql, std::int64_
   }
   const std::span<const std::byte> bytes = s.column_blob(0);
   const auto expected = static_cast<std::uint64_t>(s.column_int(1));
-  if (bytes.size() != expected * sizeof(float)) {
+  if (bytes.size() != expected * sizeof(Value)) {
     throw Error(Errc::format_error,
                 "the " + name + " holds " + std::to_string(bytes.size()) + " bytes, not the " +
-                    std::to_string(expected * sizeof(float)) + " its row promises",
+                    std::to_string(expected * sizeof(Value)) + " its row promises",
                 ErrorPosition::of(db_.path()), "build the database again with `swh db build`");
   }
-  return floats_of(bytes);
+  std::vector<Value> values(bytes.size() / sizeof(Value));
+  if (!values.empty()) std::memcpy(values.data(), bytes.data(), bytes.size());
+  return values;
 }
 
 std::vector<float> UnitDatabase::sound_samples(std::int64_t sound_unit) {
-  return unit_values("SELECT samples, sample_count FROM sound_units WHERE id = ?", sound_unit,
+  return unit_values<float>("SELECT samples, sample_count FROM sound_units WHERE id = ?", sound_unit,
                      "sound unit");
 }
 
+std::vector<std::int32_t> UnitDatabase::sound_epochs(std::int64_t sound_unit) {
+  std::vector<std::int32_t> epochs = unit_values<std::int32_t>(
+      "SELECT epochs, epoch_count FROM sound_units WHERE id = ?", sound_unit, "sound unit epochs");
+  Statement s = db_.prepare("SELECT sample_count FROM sound_units WHERE id = ?");
+  s.bind(1, sound_unit);
+  const std::int64_t samples = s.step() ? s.column_int(0) : 0;
+  for (std::size_t i = 0; i < epochs.size(); ++i) {
+    if (epochs[i] < 0 || epochs[i] >= samples || (i > 0 && epochs[i] <= epochs[i - 1])) {
+      throw Error(Errc::format_error,
+                  "epoch " + std::to_string(i) + " of sound unit " + std::to_string(sound_unit) +
+                      " (sample " + std::to_string(epochs[i]) +
+                      ") is out of order or outside its " + std::to_string(samples) + " samples",
+                  ErrorPosition::of(db_.path()), "build the database again with `swh db build`");
+    }
+  }
+  return epochs;
+}
+
 std::vector<float> UnitDatabase::motion_frames(std::int64_t motion_unit) {
-  return unit_values(
+  return unit_values<float>(
       "SELECT m.frames, m.frame_count * k.channel_count FROM motion_units m "
       "JOIN skeletons k ON k.id = m.skeleton WHERE m.id = ?",
       motion_unit, "motion unit");

@@ -33,7 +33,7 @@
 namespace swh::db {
 
 // The version this build writes and reads; a file of another version is refused, naming both.
-inline constexpr int kUnitDatabaseSchemaVersion = 1;
+inline constexpr int kUnitDatabaseSchemaVersion = 2;
 
 // How sound units are looked up by the words of an edge: lower case, letters, digits and
 // apostrophes only, words separated by one space ("You were too quick!" -> "you were too quick").
@@ -104,6 +104,11 @@ struct SoundUnit {
   double f0_start_hz = 0, f0_end_hz = 0;  // the voice at the phrase's ends (0: unvoiced)
   std::optional<double> next_peak_f0_hz;  // the first peak of the phrase that followed
   double loudness_db = 0;                 // RMS over the phrase, dB full scale
+  // Glottal epochs (pitch marks) of the voiced stretches, for changing the pitch
+  // (UnitDatabase::sound_epochs): consecutive epochs farther apart than max_period_s lie in
+  // different stretches.
+  std::int64_t epoch_count = 0;
+  double max_period_s = 0;
   double duration_s() const { return static_cast<double>(sample_count) / sample_rate; }
 };
 
@@ -171,6 +176,8 @@ class UnitDatabase {
   SoundUnit sound_unit(std::int64_t id);
   MotionUnit motion_unit(std::int64_t id);
   std::vector<float> sound_samples(std::int64_t sound_unit);
+  // Sample positions in the unit's samples, ascending; refused when out of order or outside.
+  std::vector<std::int32_t> sound_epochs(std::int64_t sound_unit);
   std::vector<float> motion_frames(std::int64_t motion_unit);  // frame_count × channel_count
   UnitSkeleton skeleton(std::int64_t skeleton_id);
 
@@ -178,7 +185,8 @@ class UnitDatabase {
   explicit UnitDatabase(Database db) : db_(std::move(db)) {}
   std::vector<SoundUnit> query_sound(const std::string& where, const std::string& key);
   std::vector<MotionUnit> query_motion(const std::string& where, const std::string& key);
-  std::vector<float> unit_values(const std::string& sql, std::int64_t unit, const char* what);
+  template <typename Value>
+  std::vector<Value> unit_values(const std::string& sql, std::int64_t unit, const char* what);
   [[noreturn]] void damaged(const char* what, std::int64_t id) const;
   Database db_;
   UnitDatabaseInfo info_;
@@ -200,7 +208,9 @@ class UnitDatabaseWriter {
   void set_network(const UnitNetwork& network);
   // The same skeleton (joints, offsets, channels) is stored once; returns its id.
   std::int64_t add_skeleton(const UnitSkeleton& skeleton);
-  std::int64_t add_sound_unit(const SoundUnit& unit, std::span<const float> samples);
+  // `unit.epoch_count` is taken from `epochs`.
+  std::int64_t add_sound_unit(const SoundUnit& unit, std::span<const float> samples,
+                              std::span<const std::int32_t> epochs);
   std::int64_t add_motion_unit(const MotionUnit& unit, std::span<const float> frames);
   void add_report(const UnitReportEntry& entry);
 

@@ -2,6 +2,7 @@ pkg_check_modules(FFTWF REQUIRED IMPORTED_TARGET fftw3f)
 
 swh_add_library(swh_prosody SOURCES
   effort.cpp
+  epochs.cpp
   frame_grid.cpp
   gestures.cpp
   intensity.cpp

@@ -5,6 +5,7 @@ swh_add_library(swh_synth SOURCES
   costs.cpp
   motion_track.cpp
   plan.cpp
+  psola.cpp
   selection.cpp
   speech_track.cpp
   time_warp.cpp

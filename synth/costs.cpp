@@ -47,16 +47,18 @@ double delivery_cost(const UnitLibrary& library, std::size_t sound, std::size_t 
   return weights.delivery * cost;
 }
 
-double sound_splice_cost(const UnitLibrary& library, std::size_t from, std::size_t to,
-                         const CostWeights& weights) {
-  if (library.contiguous_sounds(from, to)) return 0;
+double join_pitch_ratio(const UnitLibrary& library, std::size_t from, std::size_t to) {
+  if (library.contiguous_sounds(from, to)) return 1;
   const SoundFeatures& a = library.sounds()[from];
   const SoundFeatures& b = library.sounds()[to];
-  const double ratio = a.next_peak_f0_hz > 0 && b.first_peak_f0_hz > 0
-                           ? b.first_peak_f0_hz / a.next_peak_f0_hz
-                       : a.f0_end_hz > 0 && b.f0_start_hz > 0 ? b.f0_start_hz / a.f0_end_hz
-                                                              : 1.0;
-  return weights.pitch * squared_log(ratio);
+  return a.next_peak_f0_hz > 0 && b.first_peak_f0_hz > 0 ? b.first_peak_f0_hz / a.next_peak_f0_hz
+         : a.f0_end_hz > 0 && b.f0_start_hz > 0          ? b.f0_start_hz / a.f0_end_hz
+                                                         : 1.0;
+}
+
+double sound_splice_cost(const UnitLibrary& library, std::size_t from, std::size_t to,
+                         const CostWeights& weights) {
+  return weights.pitch * squared_log(join_pitch_ratio(library, from, to));
 }
 
 double motion_splice_cost(const UnitLibrary& library, std::size_t from, std::size_t to,

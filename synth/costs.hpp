@@ -38,6 +38,11 @@ struct SpliceTerms {
 
 double delivery_cost(const UnitLibrary& library, std::size_t sound, std::size_t motion,
                      const CostWeights& weights);
+// The f0 of the first peak of sound `to` over that of the peak that followed sound `from` in
+// its recording (the f0 at the ends when `from` ended its take; 1 when `to` followed `from`
+// or the voice is not known there): the pitch error of the join, which the pitch term
+// penalises and realization spreads over the sentence.
+double join_pitch_ratio(const UnitLibrary& library, std::size_t from, std::size_t to);
 // The splice's pitch term depends on the sounds only and its joints and outside terms on the
 // motions only: unit selection uses that.
 double sound_splice_cost(const UnitLibrary& library, std::size_t from, std::size_t to,

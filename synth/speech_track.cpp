@@ -6,6 +6,8 @@
 #include <limits>
 
 #include "core/error.hpp"
+#include "synth/costs.hpp"
+#include "synth/psola.hpp"
 
 namespace swh::synth {
 namespace {
@@ -30,6 +32,26 @@ std::size_t quietest(const std::vector<float>& x, std::size_t from, std::size_t 
 }
 
 }  // namespace
+
+std::vector<double> pitch_factors(const UnitLibrary& library, const UtterancePlan& plan,
+                                  double max_shift_semitones) {
+  std::vector<double> log_factor(plan.phrases.size(), 0.0);
+  for (std::size_t p = 1; p < plan.phrases.size(); ++p) {
+    log_factor[p] = log_factor[p - 1] - std::log(join_pitch_ratio(library, plan.phrases[p - 1].sound,
+                                                                  plan.phrases[p].sound));
+  }
+  double mean = 0, largest = 0;
+  for (const double a : log_factor) mean += a / static_cast<double>(log_factor.size());
+  for (double& a : log_factor) {
+    a -= mean;
+    largest = std::max(largest, std::abs(a));
+  }
+  const double limit = std::max(0.0, max_shift_semitones) * std::log(2.0) / 12;
+  const double scale = largest > limit ? limit / largest : 1.0;
+  std::vector<double> factors;
+  for (const double a : log_factor) factors.push_back(std::exp(a * scale));
+  return factors;
+}
 
 void add_silence(SpeechTrack& speech, double before_s, double after_s) {
   const auto before =
@@ -75,12 +97,20 @@ SpeechTrack splice_speech(db::UnitDatabase& file, const UnitLibrary& library,
   };
   const std::size_t fade = samples_of(options.crossfade_s);
   const std::size_t window = std::max<std::size_t>(1, samples_of(options.quiet_window_s));
+  const std::vector<double> factors =
+      options.adjust_pitch ? pitch_factors(library, plan, options.max_pitch_shift_semitones)
+                           : std::vector<double>(units.size(), 1.0);
   for (std::size_t p = 0; p < units.size(); ++p) {
     const db::SoundUnit& u = units[p];
     SpokenPhrase& spoken = out.phrases.emplace_back();
     spoken.gain_db =
         std::clamp(mean_loudness - u.loudness_db, -options.max_gain_db, options.max_gain_db);
     std::vector<float> x = file.sound_samples(u.id);
+    // A shift the ear cannot hear (under a cent) is not worth PSOLA's grain.
+    if (std::abs(std::log(factors[p])) > std::log(2.0) / 1200) {
+      x = shift_pitch(x, file.sound_epochs(u.id), u.max_period_s * rate, factors[p]);
+      spoken.pitch_factor = factors[p];
+    }
     const float gain = static_cast<float>(std::pow(10.0, spoken.gain_db / 20));
     for (float& v : x) v *= gain;
     const std::size_t begin = p == 0 ? 0 : quietest(x, 0, samples_of(u.phrase_start_s), window);

@@ -65,7 +65,8 @@ Utterance realize(db::UnitDatabase& file, const UnitLibrary& library, const Utte
                         {{"id", sound.id},
                          {"take", sound.origin.take},
                          {"phrase", sound.origin.phrase},
-                         {"gain_db", spoken.gain_db}}},
+                         {"gain_db", spoken.gain_db},
+                         {"pitch_factor", spoken.pitch_factor}}},
                        {"motion",
                         {{"id", motion.id},
                          {"take", motion.origin.take},
@@ -90,21 +91,24 @@ Utterance realize(db::UnitDatabase& file, const UnitLibrary& library, const Utte
   return u;
 }
 
-void write_utterance(const Utterance& u, const std::string& stem) {
-  const std::string wav = stem + ".wav";
+void write_wav(const std::string& path, std::span<const float> samples, int sample_rate) {
   SF_INFO info{};
-  info.samplerate = u.speech.sample_rate;
+  info.samplerate = sample_rate;
   info.channels = 1;
   info.format = SF_FORMAT_WAV | SF_FORMAT_FLOAT;
-  SNDFILE* out = sf_open(wav.c_str(), SFM_WRITE, &info);
-  const auto count = static_cast<sf_count_t>(u.speech.samples.size());
-  if (!out || sf_write_float(out, u.speech.samples.data(), count) != count) {
+  SNDFILE* out = sf_open(path.c_str(), SFM_WRITE, &info);
+  const auto count = static_cast<sf_count_t>(samples.size());
+  if (!out || sf_write_float(out, samples.data(), count) != count) {
     const std::string why = sf_strerror(out);
     if (out) sf_close(out);
-    throw Error(Errc::io_error, "cannot write the utterance's audio: " + why,
-                ErrorPosition::of(wav), "check that the folder exists and is writable");
+    throw Error(Errc::io_error, "cannot write the audio: " + why, ErrorPosition::of(path),
+                "check that the folder exists and is writable");
   }
   sf_close(out);
+}
+
+void write_utterance(const Utterance& u, const std::string& stem) {
+  write_wav(stem + ".wav", u.speech.samples, u.speech.sample_rate);
   motion::write_bvh_file(u.motion.bvh, stem + ".bvh");
   write_file(stem + ".json", u.timeline.dump(2) + "\n");
 }

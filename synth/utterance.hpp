@@ -7,6 +7,7 @@
 //   write_utterance(u, "out/utterance");   // utterance.wav, utterance.bvh, utterance.json
 #pragma once
 
+#include <span>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -29,6 +30,9 @@ struct Utterance {
 
 Utterance realize(db::UnitDatabase& file, const UnitLibrary& library, const UtterancePlan& plan,
                   const RealizeOptions& options);
+
+// Mono float WAV. Throws swh::Error (io_error) naming the file when it cannot be written.
+void write_wav(const std::string& path, std::span<const float> samples, int sample_rate);
 
 // Writes STEM.wav (float, the recordings' rate), STEM.bvh and STEM.json. Throws swh::Error
 // (io_error) naming the file that cannot be written.

@@ -52,6 +52,7 @@ swh_add_test(align_tests LIBS swh_align swh_ingest swh_simulate swh_author nlohm
 )
 swh_add_test(prosody_tests LIBS swh_prosody swh_ingest swh_simulate nlohmann_json::nlohmann_json SOURCES
   prosody/effort_test.cpp
+  prosody/epochs_test.cpp
   prosody/intensity_test.cpp
   prosody/pitch_test.cpp
   prosody/prominence_test.cpp
@@ -83,6 +84,8 @@ swh_add_test(synth_tests LIBS swh_synth SOURCES
 # The plan tests make their unit database with the swh program, not by linking the builder.
 target_compile_definitions(synth_tests PRIVATE SWH_BINARY="$<TARGET_FILE:swh>")
 add_dependencies(synth_tests swh)
+# PSOLA is tested on real speech, whose epochs swh_prosody finds, against Praat.
+swh_add_test(psola_tests LIBS swh_synth swh_prosody swh_ingest SOURCES synth/psola_test.cpp)
 # Sync is tested on simulated takes, whose truth says the offsets.
 swh_add_test(sync_tests LIBS swh_ingest swh_align swh_simulate SOURCES
   ingest/audio_lag_test.cpp

@@ -199,7 +199,7 @@ void Builder::add_take(const db::SessionRecord& session, const db::TakeRecord& t
                            sound.unit.origin.clip_start_s};
       if (p + 1 < a.phrases.size() && !peaks[p + 1].empty())
         sound.unit.next_peak_f0_hz = f0_near(a.pitch, peaks[p + 1].front().time_s);
-      writer_.add_sound_unit(sound.unit, sound.samples);
+      writer_.add_sound_unit(sound.unit, sound.samples, sound.epochs);
       sound_words_.insert(sound.unit.word_key);
       report_.speech_s += phrase.end_s - phrase.start_s;
       ++units;

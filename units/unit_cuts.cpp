@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "core/error.hpp"
+#include "prosody/epochs.hpp"
 
 namespace swh::units {
 namespace {
@@ -121,6 +122,12 @@ SoundCut cut_sound_unit(const review::TakeAnalysis& a, const db::AlignedPhraseRe
   const auto [phrase_first, phrase_count] =
       clip_span(phrase.start_s, phrase.end_s, 0, rate, a.speech.size());
   u.loudness_db = rms_db(std::span<const float>(a.speech).subspan(phrase_first, phrase_count));
+  const prosody::Epochs epochs =
+      prosody::find_epochs(cut.samples, a.sample_rate, a.pitch, clip_start_s);
+  u.max_period_s = epochs.max_period_s;
+  // Clips are cut from takes, whose length a 32-bit sample count bounds (12 h at 48 kHz).
+  for (const std::size_t e : epochs.samples) cut.epochs.push_back(static_cast<std::int32_t>(e));
+  u.epoch_count = static_cast<std::int64_t>(cut.epochs.size());
   return cut;
 }
 

@@ -15,10 +15,11 @@ namespace swh::units {
 struct SoundCut {
   db::SoundUnit unit;
   std::vector<float> samples;
+  std::vector<std::int32_t> epochs;  // in `samples`
 };
 
 // `peaks` on the take's clock; each gets the f0 found there. The clip spans the phrase and
-// `margin_s` either side, within the recording.
+// `margin_s` either side, within the recording; its epochs are found in the take's pitch track.
 SoundCut cut_sound_unit(const review::TakeAnalysis& analysis, const db::AlignedPhraseRecord& phrase,
                         std::vector<db::UnitMark> peaks, double margin_s);
 

@@ -93,10 +93,12 @@ class UnitDatabaseTest : public swh::testing::TempFolderTest {
     w.set_network(two_edge_network());
     const std::int64_t skeleton = w.add_skeleton(two_joint_skeleton());
     EXPECT_EQ(w.add_skeleton(two_joint_skeleton()), skeleton) << "one skeleton, stored once";
-    w.add_sound_unit(sound_unit("L001_T01", 0), samples_);
+    SoundUnit first = sound_unit("L001_T01", 0);
+    first.max_period_s = 0.0167;
+    w.add_sound_unit(first, samples_, epochs_);
     SoundUnit last = sound_unit("L001_T02", 1);
     last.next_peak_f0_hz.reset();
-    w.add_sound_unit(last, std::vector<float>{0.5f});
+    w.add_sound_unit(last, std::vector<float>{0.5f}, {});
     w.add_motion_unit(motion_unit("L001_T01", "expressive", skeleton), frames_);
     w.add_motion_unit(motion_unit("L001_T02", "descriptive", skeleton), frames_);
     w.add_motion_unit(motion_unit("L001_T03", "", skeleton), frames_);
@@ -104,6 +106,7 @@ class UnitDatabaseTest : public swh::testing::TempFolderTest {
     w.finish();
   }
   const std::vector<float> samples_{0.0f, -1.0f, 1.0f, 1e-7f, 0.123456789f};
+  const std::vector<std::int32_t> epochs_{1, 2, 4};
   const std::vector<float> frames_{1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12.5f};
 };
 
@@ -145,6 +148,10 @@ TEST_F(UnitDatabaseTest, WhatIsWrittenIsReadBackExactly) {
   EXPECT_EQ(sounds[0].next_peak_f0_hz, 170.0);
   EXPECT_FALSE(sounds[1].next_peak_f0_hz.has_value());
   EXPECT_EQ(units.sound_samples(sounds[0].id), samples_) << "float32, bit for bit";
+  EXPECT_EQ(sounds[0].epoch_count, 3);
+  EXPECT_DOUBLE_EQ(sounds[0].max_period_s, 0.0167);
+  EXPECT_EQ(units.sound_epochs(sounds[0].id), epochs_);
+  EXPECT_TRUE(units.sound_epochs(sounds[1].id).empty());
 
   const std::vector<MotionUnit> motions = units.motion_units();
   ASSERT_EQ(motions.size(), 3u);
@@ -237,6 +244,19 @@ TEST_F(UnitDatabaseTest, OtherFilesAreRefusedWithWhatToDo) {
     EXPECT_EQ(e.code(), Errc::unsupported);
     EXPECT_NE(e.message().find("99"), std::string::npos);
   }
+  // A file of version 1 (before epochs) is refused with what to do, not misread.
+  {
+    Database db = Database::open(path("units.sqlite"), OpenMode::read_write, Journal::rollback);
+    db.exec("PRAGMA user_version=1");
+  }
+  try {
+    UnitDatabase::open(path("units.sqlite"));
+    FAIL() << "read a version 1 file";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), Errc::unsupported);
+    EXPECT_NE(e.message().find("version 1"), std::string::npos) << e.message();
+    EXPECT_NE(e.hint().find("swh db build"), std::string::npos) << e.hint();
+  }
 }
 
 TEST_F(UnitDatabaseTest, ADamagedUnitIsNamed) {
@@ -253,6 +273,30 @@ TEST_F(UnitDatabaseTest, ADamagedUnitIsNamed) {
     EXPECT_EQ(e.code(), Errc::format_error);
     EXPECT_NE(e.message().find("motion unit 1"), std::string::npos) << e.message();
   }
+}
+
+TEST_F(UnitDatabaseTest, DamagedEpochsAreRefused) {
+  build(path("units.sqlite"));
+  const auto refused = [&](const std::string& update, const std::string& says) {
+    {
+      Database db = Database::open(path("units.sqlite"), OpenMode::read_write, Journal::rollback);
+      db.exec(update);
+    }
+    UnitDatabase units = UnitDatabase::open(path("units.sqlite"));
+    try {
+      units.sound_epochs(1);
+      ADD_FAILURE() << "gave damaged epochs after " << update;
+    } catch (const Error& e) {
+      EXPECT_EQ(e.code(), Errc::format_error);
+      EXPECT_NE(e.message().find(says), std::string::npos) << e.message();
+    }
+  };
+  refused("UPDATE sound_units SET epoch_count = 4 WHERE id = 1", "its row promises");
+  // Three int32 epochs 1, 9, 4: the second lies past the unit's 5 samples.
+  refused("UPDATE sound_units SET epoch_count = 3, epochs = X'010000000900000004000000' WHERE id = 1",
+          "outside its 5 samples");
+  refused("UPDATE sound_units SET epochs = X'010000000400000002000000' WHERE id = 1",
+          "out of order");
 }
 
 TEST_F(UnitDatabaseTest, TheShippedFileNeedsNoJournalBesideIt) {

@@ -26,6 +26,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       try {
         if (units.sound_samples(s.id).size() != static_cast<std::size_t>(s.sample_count))
           std::abort();
+        const std::vector<std::int32_t> epochs = units.sound_epochs(s.id);
+        for (std::size_t i = 0; i < epochs.size(); ++i)
+          if (epochs[i] < 0 || epochs[i] >= s.sample_count || (i > 0 && epochs[i] <= epochs[i - 1]))
+            std::abort();
       } catch (const swh::Error&) {
       }
     }

@@ -14,7 +14,8 @@
 
 #include "core/error.hpp"
 #include "ingest/audio.hpp"
-#include "support/run_program.hpp"
+#include "support/harmonic_sound.hpp"
+#include "support/praat.hpp"
 #include "support/temp_folder.hpp"
 
 namespace swh::prosody {
@@ -25,20 +26,7 @@ namespace fs = std::filesystem;
 const std::string kShared = SWH_SHARED_FIXTURES;
 const std::string kLibrivox = "/usr/share/pocketsphinx/test/data/librivox";
 
-// Ten harmonics of a glottal-like source with falling amplitudes, whose f0 follows `f0(t)`.
-template <typename F0>
-std::vector<float> harmonic_sound(double seconds, int rate, F0 f0) {
-  std::vector<float> out(static_cast<std::size_t>(seconds * rate));
-  double phase = 0;
-  for (std::size_t i = 0; i < out.size(); ++i) {
-    const double t = static_cast<double>(i) / rate;
-    phase += 2 * std::numbers::pi * f0(t) / rate;
-    double x = 0;
-    for (int h = 1; h <= 10; ++h) x += std::sin(h * phase) / h;
-    out[i] = static_cast<float>(0.3 * x);
-  }
-  return out;
-}
+using swh::testing::harmonic_sound;
 
 TEST(Pitch, SteadyHarmonicSound) {
   std::vector<float> sound(8000, 0.0f);  // half a second of silence first
@@ -92,31 +80,7 @@ TEST(Pitch, RefusesWhatPraatRefuses) {
   EXPECT_THROW(track_pitch(sound, 0), Error);
 }
 
-// Praat's To Pitch (ac) with its defaults, frame by frame: time and f0 (0 when unvoiced).
-std::vector<std::pair<double, double>> praat_pitch(const std::string& wav, const fs::path& folder) {
-  const fs::path script = folder / "pitch.praat";
-  const fs::path out = folder / "pitch.txt";
-  std::ofstream(script) << "form Pitch\n  sentence in\n  sentence out\nendform\n"
-                           "Read from file: in$\n"
-                           "To Pitch (ac): 0, 75, 15, \"no\", 0.03, 0.45, 0.01, 0.35, 0.14, 600\n"
-                           "n = Get number of frames\n"
-                           "writeFileLine: out$, n\n"
-                           "for i to n\n"
-                           "  t = Get time from frame number: i\n"
-                           "  f = Get value in frame: i, \"Hertz\"\n"
-                           "  appendFileLine: out$, fixed$(t, 6), \" \", f\n"
-                           "endfor\n";
-  const testing::ProgramResult run =
-      testing::run_program({"/usr/bin/praat", "--run", script.string(), wav, out.string()});
-  EXPECT_EQ(run.exit_code, 0) << "praat (scripts/bootstrap installs it): " << run.err;
-  std::ifstream in(out);
-  std::size_t n = 0;
-  in >> n;
-  std::vector<std::pair<double, double>> frames;
-  for (std::string t, f; frames.size() < n && in >> t >> f;)
-    frames.push_back({std::stod(t), f.find("undefined") != std::string::npos ? 0 : std::stod(f)});
-  return frames;
-}
+using swh::testing::praat_pitch;
 
 class PitchAgainstPraat : public swh::testing::TempFolderTest {};
 

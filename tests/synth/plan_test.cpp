@@ -2,6 +2,7 @@
 // would: the database is made by the swh program (simulate, ingest, align, propose, the
 // automatic analyst, db build), so this test binary still links swh_synth alone.
 #include "synth/plan.hpp"
+#include "synth/psola.hpp"
 #include "synth/utterance.hpp"
 
 #include <gtest/gtest.h>
@@ -276,9 +277,13 @@ TEST_F(Plan, RealizedUtterancesMeetEmphasisWithEmphasis) {
         if (p > 0) {
           EXPECT_GT(spoken.start_s, u.speech.phrases[p - 1].end_s) << what;
         }
-        // Inside a phrase the speech is its recording, scaled by the loudness match.
+        // Inside a phrase the speech is its recording, its pitch moved and its loudness matched.
         const db::SoundUnit unit = file_->sound_unit(library_->sounds()[plan.phrases[p].sound].id);
-        const std::vector<float> recorded = file_->sound_samples(unit.id);
+        std::vector<float> recorded = file_->sound_samples(unit.id);
+        if (spoken.pitch_factor != 1) {
+          recorded = shift_pitch(recorded, file_->sound_epochs(unit.id),
+                                 unit.max_period_s * unit.sample_rate, spoken.pitch_factor);
+        }
         const double offset = spoken.start_s - unit.phrase_start_s;
         const float gain = static_cast<float>(std::pow(10.0, spoken.gain_db / 20));
         for (double t = spoken.start_s + 0.05; t < spoken.end_s - 0.05; t += 0.0371) {
@@ -370,6 +375,116 @@ TEST_F(Plan, RealizedUtterancesMeetEmphasisWithEmphasis) {
   }
   EXPECT_GT(bridged, 0u) << "the optimum plays recorded lines through";
   EXPECT_GT(blended, 0u) << "random choices blend";
+}
+
+// The f0 of the voiced frame nearest `time_s` within 25 ms in swh's own pitch track of `wav`
+// (0 when there is none).
+class MeasuredPitch {
+ public:
+  explicit MeasuredPitch(const std::string& wav) {
+    const swh::testing::ProgramResult r =
+        swh::testing::run_program({SWH_BINARY, "pitch", wav, "--json"});
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    frames_ = nlohmann::json::parse(r.out)["frames"];
+  }
+  double at(double time_s) const {
+    double best = 0, distance = 0.025;
+    for (const nlohmann::json& f : frames_) {
+      const double d = std::abs(f["time_s"].get<double>() - time_s);
+      if (f["f0_hz"].get<double>() > 0 && d <= distance) {
+        distance = d;
+        best = f["f0_hz"].get<double>();
+      }
+    }
+    return best;
+  }
+
+ private:
+  nlohmann::json frames_;
+};
+
+TEST_F(Plan, PitchErrorsAreSpreadOverTheSentenceByPsola) {
+  std::size_t shifted = 0, peaks = 0, peaks_on_target = 0, peaks_moved = 0, joins = 0,
+              joins_met = 0;
+  const std::string stem =
+      (fs::temp_directory_path() / ("swh_pitch_" + std::to_string(::getpid()))).string();
+  for (const author::Context& c :
+       {context(true, true, "late", "grab"), context(false, false, "early", "jump"),
+        context(false, true, "late", "jump")}) {
+    for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+      PlanOptions o;
+      o.strategy = Strategy::random;
+      o.seed = seed;
+      const UtterancePlan plan = plan_utterance(*library_, c, o);
+      const double limit = SpliceOptions{}.max_pitch_shift_semitones;
+      const std::vector<double> factors = pitch_factors(*library_, plan, limit);
+      ASSERT_EQ(factors.size(), plan.phrases.size());
+      // Centred on the sentence's register, never beyond the limit, and where the limit did
+      // not scale them, every join's error met exactly.
+      double mean = 0, largest = 0;
+      for (const double f : factors) {
+        mean += std::log(f) / static_cast<double>(factors.size());
+        largest = std::max(largest, std::abs(12 * std::log2(f)));
+      }
+      EXPECT_NEAR(mean, 0, 1e-12);
+      EXPECT_LE(largest, limit + 1e-9);
+      for (std::size_t p = 1; p < plan.phrases.size() && largest < limit - 1e-9; ++p) {
+        const double ratio =
+            join_pitch_ratio(*library_, plan.phrases[p - 1].sound, plan.phrases[p].sound);
+        EXPECT_NEAR(std::log(factors[p] / factors[p - 1]), -std::log(ratio), 1e-12);
+      }
+      // Realised and measured again: each pitch peak's voice is the recording's times the
+      // phrase's factor, and across each join the next peak meets the one that followed the
+      // previous sound in its recording.
+      const Utterance u = realize(*file_, *library_, plan, {});
+      write_utterance(u, stem);
+      const MeasuredPitch measured(stem + ".wav");
+      for (std::size_t p = 0; p < plan.phrases.size(); ++p) {
+        const SpokenPhrase& spoken = u.speech.phrases[p];
+        EXPECT_NEAR(spoken.pitch_factor, factors[p], std::abs(factors[p] - 1) < 6e-4 ? 6e-4 : 1e-12);
+        shifted += spoken.pitch_factor != 1;
+        const db::SoundUnit unit = file_->sound_unit(library_->sounds()[plan.phrases[p].sound].id);
+        for (std::size_t k = 0; k < unit.peaks.size(); ++k) {
+          const double heard = measured.at(spoken.peaks_s[k]);
+          if (heard <= 0 || unit.peaks[k].value <= 0) continue;
+          ++peaks;
+          peaks_moved += std::abs(spoken.pitch_factor - 1) > 0.03;  // beyond the tolerance
+          const double wanted = unit.peaks[k].value * spoken.pitch_factor;
+          peaks_on_target += std::abs(heard - wanted) <= 0.03 * wanted;
+        }
+        const SoundFeatures& before = library_->sounds()[plan.phrases[p > 0 ? p - 1 : 0].sound];
+        if (p == 0 || largest >= limit - 1e-9 || before.next_peak_f0_hz <= 0 ||
+            library_->contiguous_sounds(plan.phrases[p - 1].sound, plan.phrases[p].sound))
+          continue;
+        const double heard = measured.at(spoken.first_peak_s);
+        if (heard <= 0) continue;
+        ++joins;
+        const double wanted = before.next_peak_f0_hz * u.speech.phrases[p - 1].pitch_factor;
+        joins_met += std::abs(heard - wanted) <= 0.05 * wanted;
+      }
+    }
+  }
+  for (const char* ext : {".wav", ".bvh", ".json"}) fs::remove(stem + ext);
+  std::printf("%zu phrases shifted; %zu of %zu peaks (%zu moved by over 3%%) within 3%% of "
+              "recording x factor; %zu of %zu joins within 5%% of the pitch that followed in the "
+              "recording\n",
+              shifted, peaks_on_target, peaks, peaks_moved, joins_met, joins);
+  EXPECT_GT(shifted, 5u) << "random plans join renditions whose pitch differs";
+  EXPECT_GT(peaks_moved, 5u) << "too few shifts to tell PSOLA from doing nothing";
+  EXPECT_GE(static_cast<double>(peaks_on_target), 0.9 * static_cast<double>(peaks));
+  EXPECT_GT(joins, 5u);
+  EXPECT_GE(static_cast<double>(joins_met), 0.8 * static_cast<double>(joins));
+  // Turned off, the speech is the recordings' own pitch.
+  PlanOptions o;
+  o.strategy = Strategy::random;
+  o.seed = 2;
+  RealizeOptions off;
+  off.speech.adjust_pitch = false;
+  for (const SpokenPhrase& p :
+       realize(*file_, *library_, plan_utterance(*library_, context(true, true, "late", "grab"), o),
+               off)
+           .speech.phrases)
+    EXPECT_EQ(p.pitch_factor, 1.0);
 }
 
 }  // namespace
