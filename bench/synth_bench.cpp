@@ -2,13 +2,17 @@
 // (20 takes, about 60 sound and 60 motion units: the paper's scale) and 10 times (about 20
 // renditions of each phrase), every take reviewed by the automatic analyst: the time to plan
 // one utterance of each of the grammar's 16 contexts, and the share of the dynamic program's
-// states that A* expands.
+// states that A* expands. Realization of random plans (every join spliced, blended and its
+// pitch moved), and TD-PSOLA alone on 8 s of real speech at 48 kHz.
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
 
 #include "bench/reviewed_store.hpp"
+#include "ingest/audio.hpp"
+#include "prosody/epochs.hpp"
 #include "synth/plan.hpp"
+#include "synth/psola.hpp"
 #include "synth/utterance.hpp"
 #include "units/unit_build.hpp"
 
@@ -18,7 +22,10 @@ namespace fs = std::filesystem;
 
 std::string tutor_units(int renditions) {
   const std::string name = "tutor-r" + std::to_string(renditions);
-  const fs::path file = fs::path(SWH_BENCH_DATA) / ("units-" + name + ".sqlite");
+  // Named by schema version: a database cached by an older swh is not read.
+  const fs::path file =
+      fs::path(SWH_BENCH_DATA) /
+      ("units-" + name + "-v" + std::to_string(swh::db::kUnitDatabaseSchemaVersion) + ".sqlite");
   if (fs::exists(file)) return file.string();
   const fs::path simulated = fs::path(SWH_BENCH_DATA) / name;
   if (!fs::exists(simulated / "session.json")) {
@@ -28,9 +35,9 @@ std::string tutor_units(int renditions) {
     o.renditions = renditions;
     swh::simulate::simulate_session(o);
   }
-  swh::ingest::Store store = swh::ingest::Store::open(
-      swh::bench::reviewed_store(name, simulated.string(), renditions),
-      swh::ingest::Store::Mode::read_only);
+  swh::ingest::Store store =
+      swh::ingest::Store::open(swh::bench::reviewed_store(name, simulated.string(), renditions),
+                               swh::ingest::Store::Mode::read_only);
   swh::units::UnitBuildOptions o;
   o.out = file.string();
   swh::units::build_unit_database(store, o);
@@ -43,8 +50,10 @@ std::vector<swh::author::Context> tutor_contexts() {
     for (const bool reminder : {false, true})
       for (const char* error : {"late", "early"})
         for (const char* action : {"grab", "jump"}) {
-          nlohmann::json c = {{"type", "action-error"}, {"error-type", error},
-                              {"error-action", action}, {"info", "board"},
+          nlohmann::json c = {{"type", "action-error"},
+                              {"error-type", error},
+                              {"error-action", action},
+                              {"info", "board"},
                               {"prev-info", reminder ? "board" : "speed"}};
           if (contrastive) c["contrastive"] = true;
           out.push_back(swh::author::Context::from_json(c));
@@ -121,5 +130,43 @@ void BM_RealizeUtterance(benchmark::State& state) {
   state.counters["x_realtime"] = benchmark::Counter(spoken_s, benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_RealizeUtterance)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_ShiftPitch(benchmark::State& state) {
+  const std::string wav = SWH_SOURCE_ROOT "/../shared/fixtures/pitch/mic_F01_sa1.wav";
+  if (!fs::exists(wav)) {
+    state.SkipWithError("../shared is absent");
+    return;
+  }
+  const std::vector<float> speech = swh::ingest::read_audio_channel(wav, 0);
+  const int rate = swh::ingest::read_audio_info(wav).sample_rate;
+  const swh::prosody::Epochs found =
+      swh::prosody::find_epochs(speech, rate, swh::prosody::track_pitch(speech, rate));
+  const std::vector<std::int32_t> epochs(found.samples.begin(), found.samples.end());
+  for (auto _ : state) {
+    const std::vector<float> higher =
+        swh::synth::shift_pitch(speech, epochs, found.max_period_s * rate, 1.12);
+    benchmark::DoNotOptimize(higher.data());
+  }
+  state.counters["x_realtime"] = benchmark::Counter(
+      static_cast<double>(speech.size()) / rate * static_cast<double>(state.iterations()),
+      benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_ShiftPitch)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_FindEpochs(benchmark::State& state) {
+  const std::string wav = SWH_SOURCE_ROOT "/../shared/fixtures/pitch/mic_F01_sa1.wav";
+  if (!fs::exists(wav)) {
+    state.SkipWithError("../shared is absent");
+    return;
+  }
+  const std::vector<float> speech = swh::ingest::read_audio_channel(wav, 0);
+  const int rate = swh::ingest::read_audio_info(wav).sample_rate;
+  const swh::prosody::PitchTrack pitch = swh::prosody::track_pitch(speech, rate);
+  for (auto _ : state) benchmark::DoNotOptimize(swh::prosody::find_epochs(speech, rate, pitch));
+  state.counters["x_realtime"] = benchmark::Counter(
+      static_cast<double>(speech.size()) / rate * static_cast<double>(state.iterations()),
+      benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_FindEpochs)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace

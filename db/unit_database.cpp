@@ -26,7 +26,8 @@ static_assert(std::endian::native == std::endian::little,
 // is not mistaken for one.
 constexpr std::int64_t kApplicationId = 0x53574855;
 
-// Version 2 (version 1 had no epochs). A change to it is a new schema version, read by a new reader.
+// Version 2 (version 1 had no epochs). A change to it is a new schema version, read by a new
+// reader.
 constexpr const char* kSchema = R"sql(
 CREATE TABLE meta (key TEXT PRIMARY KEY, value TEXT NOT NULL);
 CREATE TABLE network (
@@ -376,8 +377,7 @@ void UnitDatabaseWriter::add_marks(const char* table, std::int64_t unit,
   }
 }
 
-std::int64_t UnitDatabaseWriter::add_sound_unit(const SoundUnit& u,
-                                                std::span<const float> samples,
+std::int64_t UnitDatabaseWriter::add_sound_unit(const SoundUnit& u, std::span<const float> samples,
                                                 std::span<const std::int32_t> epochs) {
   Database& db = *db_;
   Statement s = db.prepare(
@@ -634,16 +634,16 @@ SoundUnit UnitDatabase::sound_unit(std::int64_t id) {
   // The id as text: compared with an INTEGER PRIMARY KEY, SQLite takes it as the number.
   std::vector<SoundUnit> found = query_sound("WHERE id = ?1", std::to_string(id));
   if (found.empty())
-    throw Error(Errc::not_found, "no sound unit " + std::to_string(id), ErrorPosition::of(db_.path()),
-                "take ids from sound_units()");
+    throw Error(Errc::not_found, "no sound unit " + std::to_string(id),
+                ErrorPosition::of(db_.path()), "take ids from sound_units()");
   return std::move(found.front());
 }
 
 MotionUnit UnitDatabase::motion_unit(std::int64_t id) {
   std::vector<MotionUnit> found = query_motion("WHERE id = ?1", std::to_string(id));
   if (found.empty())
-    throw Error(Errc::not_found, "no motion unit " + std::to_string(id), ErrorPosition::of(db_.path()),
-                "take ids from motion_units()");
+    throw Error(Errc::not_found, "no motion unit " + std::to_string(id),
+                ErrorPosition::of(db_.path()), "take ids from motion_units()");
   return std::move(found.front());
 }
 
@@ -696,8 +696,8 @@ std::vector<Value> UnitDatabase::unit_values(const std::string& sql, std::int64_
 }
 
 std::vector<float> UnitDatabase::sound_samples(std::int64_t sound_unit) {
-  return unit_values<float>("SELECT samples, sample_count FROM sound_units WHERE id = ?", sound_unit,
-                     "sound unit");
+  return unit_values<float>("SELECT samples, sample_count FROM sound_units WHERE id = ?",
+                            sound_unit, "sound unit");
 }
 
 std::vector<std::int32_t> UnitDatabase::sound_epochs(std::int64_t sound_unit) {

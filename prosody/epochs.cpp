@@ -83,10 +83,9 @@ class EpochFinder {
     // is like the cycle before.
     if (coarse.lag == 0 || coarse.correlation <= options_.min_correlation) return false;
     const auto near = static_cast<double>(coarse.lag * coarse_step);
-    const auto fine = best_lag(x_, static_cast<std::ptrdiff_t>(from), direction,
-                               near - static_cast<double>(coarse_step),
-                               near + static_cast<double>(coarse_step), period_samples / 2,
-                               {0, x_.size()});
+    const auto fine = best_lag(
+        x_, static_cast<std::ptrdiff_t>(from), direction, near - static_cast<double>(coarse_step),
+        near + static_cast<double>(coarse_step), period_samples / 2, {0, x_.size()});
     if (fine.lag == 0) return false;
     const std::ptrdiff_t at = static_cast<std::ptrdiff_t>(from) + direction * fine.lag;
     if (at < static_cast<std::ptrdiff_t>(s.first) || at >= static_cast<std::ptrdiff_t>(s.end))
@@ -141,8 +140,9 @@ class EpochFinder {
 Epochs find_epochs(std::span<const float> samples, int sample_rate, const PitchTrack& pitch,
                    double first_sample_s, const EpochOptions& options) {
   if (sample_rate <= 0 || options.floor_hz <= 0 || options.search <= 0 || options.search >= 0.5) {
-    throw Error(Errc::invalid_argument, "epochs need a positive rate and floor and a search below 50%",
-                ErrorPosition{}, "use the default EpochOptions");
+    throw Error(Errc::invalid_argument,
+                "epochs need a positive rate and floor and a search below 50%", ErrorPosition{},
+                "use the default EpochOptions");
   }
   Epochs out;
   // The longest step a mark takes, and a little for rounding.
@@ -170,8 +170,7 @@ Epochs find_epochs(std::span<const float> samples, int sample_rate, const PitchT
       // Where two stretches meet, a mark nearer the last than a short period is the same cycle.
       if (!out.samples.empty() &&
           static_cast<double>(m) <
-              static_cast<double>(out.samples.back()) +
-                  (1 - options.search) * finder.period(s, m))
+              static_cast<double>(out.samples.back()) + (1 - options.search) * finder.period(s, m))
         continue;
       out.samples.push_back(m);
     }

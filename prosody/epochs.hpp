@@ -21,9 +21,9 @@
 namespace swh::prosody {
 
 struct EpochOptions {
-  double floor_hz = 75;       // the pitch track's floor: no period is longer
+  double floor_hz = 75;        // the pitch track's floor: no period is longer
   double search = 0.2;         // the next mark is sought within ±20% of the period
-  double coarse_rate = 12000; // the correlation is computed at about this rate
+  double coarse_rate = 12000;  // the correlation is computed at about this rate
   // A stretch ends where the next period correlates no better (silence, or noise): low voices
   // change shape from cycle to cycle, so a higher bar would cut them off where Praat goes on.
   double min_correlation = 0;

@@ -112,9 +112,8 @@ void add_half(std::span<const float> x, std::vector<float>& y, std::int64_t at, 
 
 }  // namespace
 
-std::vector<float> shift_pitch(std::span<const float> samples,
-                               std::span<const std::int32_t> epochs, double max_period_samples,
-                               double factor) {
+std::vector<float> shift_pitch(std::span<const float> samples, std::span<const std::int32_t> epochs,
+                               double max_period_samples, double factor) {
   if (!(factor > 0) || !std::isfinite(factor)) {
     throw Error(Errc::invalid_argument,
                 "a pitch factor must be positive, not " + std::to_string(factor), {},

@@ -27,8 +27,7 @@ namespace swh::synth {
 // and a stretch of one epoch is unvoiced. `factor`: the new f0 over the old. Throws
 // swh::Error (invalid_argument) for a factor that is not positive or epochs out of order or
 // outside the samples.
-std::vector<float> shift_pitch(std::span<const float> samples,
-                               std::span<const std::int32_t> epochs, double max_period_samples,
-                               double factor);
+std::vector<float> shift_pitch(std::span<const float> samples, std::span<const std::int32_t> epochs,
+                               double max_period_samples, double factor);
 
 }  // namespace swh::synth

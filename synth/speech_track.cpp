@@ -37,8 +37,9 @@ std::vector<double> pitch_factors(const UnitLibrary& library, const UtterancePla
                                   double max_shift_semitones) {
   std::vector<double> log_factor(plan.phrases.size(), 0.0);
   for (std::size_t p = 1; p < plan.phrases.size(); ++p) {
-    log_factor[p] = log_factor[p - 1] - std::log(join_pitch_ratio(library, plan.phrases[p - 1].sound,
-                                                                  plan.phrases[p].sound));
+    log_factor[p] =
+        log_factor[p - 1] -
+        std::log(join_pitch_ratio(library, plan.phrases[p - 1].sound, plan.phrases[p].sound));
   }
   double mean = 0, largest = 0;
   for (const double a : log_factor) mean += a / static_cast<double>(log_factor.size());

@@ -1,8 +1,8 @@
 // The speech of an utterance (paper, section 3.3.2): the chosen sound units spliced phrase
 // after phrase at their quietest points between the phrases, with short crossfades, their
 // loudness matched and their pitch moved by TD-PSOLA (synth/psola.hpp) so that each join's
-// pitch error is corrected, spread over the sentence. The speech is the utterance's rigid time line: where each phrase, word and
-// pitch peak lands in it is what the motion is warped to.
+// pitch error is corrected, spread over the sentence. The speech is the utterance's rigid time
+// line: where each phrase, word and pitch peak lands in it is what the motion is warped to.
 //
 //   SpeechTrack speech = splice_speech(file, library, plan, {});
 //   speech.samples, speech.phrases[1].first_peak_s

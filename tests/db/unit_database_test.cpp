@@ -293,8 +293,9 @@ TEST_F(UnitDatabaseTest, DamagedEpochsAreRefused) {
   };
   refused("UPDATE sound_units SET epoch_count = 4 WHERE id = 1", "its row promises");
   // Three int32 epochs 1, 9, 4: the second lies past the unit's 5 samples.
-  refused("UPDATE sound_units SET epoch_count = 3, epochs = X'010000000900000004000000' WHERE id = 1",
-          "outside its 5 samples");
+  refused(
+      "UPDATE sound_units SET epoch_count = 3, epochs = X'010000000900000004000000' WHERE id = 1",
+      "outside its 5 samples");
   refused("UPDATE sound_units SET epochs = X'010000000400000002000000' WHERE id = 1",
           "out of order");
 }

@@ -134,10 +134,12 @@ TEST_F(EpochsAgainstPraat, RealSpeechHasPraatsPeriods) {
       close += std::abs((b - a) - period) <= 0.1 * period;
     }
   }
-  const double agree = static_cast<double>(close) / static_cast<double>(std::max<std::size_t>(1, compared));
-  std::printf("against Praat's PointProcess: %zu periods of %zu files, %.1f%% within 10%%; "
-              "voiced %.2f s (Praat %.2f s)\n",
-              compared, files.size(), 100 * agree, ours_voiced, praat_voiced);
+  const double agree =
+      static_cast<double>(close) / static_cast<double>(std::max<std::size_t>(1, compared));
+  std::printf(
+      "against Praat's PointProcess: %zu periods of %zu files, %.1f%% within 10%%; "
+      "voiced %.2f s (Praat %.2f s)\n",
+      compared, files.size(), 100 * agree, ours_voiced, praat_voiced);
   EXPECT_GE(agree, 0.9);
   EXPECT_NEAR(ours_voiced, praat_voiced, 0.15 * praat_voiced);
 }
@@ -150,8 +152,8 @@ TEST_F(EpochsAgainstPraat, AClipHasTheRecordingsEpochs) {
   const Epochs whole = find_epochs(sound, 48000, pitch);
   // A clip from 2.5 s to 5.5 s, found with the whole recording's track.
   const std::size_t first = 120000, count = 144000;
-  const Epochs clip = find_epochs(std::span<const float>(sound).subspan(first, count), 48000,
-                                  pitch, static_cast<double>(first) / 48000);
+  const Epochs clip = find_epochs(std::span<const float>(sound).subspan(first, count), 48000, pitch,
+                                  static_cast<double>(first) / 48000);
   ASSERT_GT(clip.samples.size(), 100u);
   std::size_t same = 0;
   for (const std::size_t e : clip.samples) {

@@ -22,8 +22,8 @@ inline void run_praat(const std::filesystem::path& folder, const std::string& na
   std::vector<std::string> argv = {"/usr/bin/praat", "--run", script.string()};
   argv.insert(argv.end(), args.begin(), args.end());
   const ProgramResult run = run_program(argv);
-  EXPECT_EQ(run.exit_code, 0) << "praat " << name << " (scripts/bootstrap installs it): "
-                              << run.err;
+  EXPECT_EQ(run.exit_code, 0) << "praat " << name
+                              << " (scripts/bootstrap installs it): " << run.err;
 }
 
 // Praat's To Pitch (ac) with its defaults, frame by frame: time and f0 (0 when unvoiced).

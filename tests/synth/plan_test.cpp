@@ -441,7 +441,8 @@ TEST_F(Plan, PitchErrorsAreSpreadOverTheSentenceByPsola) {
       const MeasuredPitch measured(stem + ".wav");
       for (std::size_t p = 0; p < plan.phrases.size(); ++p) {
         const SpokenPhrase& spoken = u.speech.phrases[p];
-        EXPECT_NEAR(spoken.pitch_factor, factors[p], std::abs(factors[p] - 1) < 6e-4 ? 6e-4 : 1e-12);
+        EXPECT_NEAR(spoken.pitch_factor, factors[p],
+                    std::abs(factors[p] - 1) < 6e-4 ? 6e-4 : 1e-12);
         shifted += spoken.pitch_factor != 1;
         const db::SoundUnit unit = file_->sound_unit(library_->sounds()[plan.phrases[p].sound].id);
         for (std::size_t k = 0; k < unit.peaks.size(); ++k) {
@@ -465,10 +466,11 @@ TEST_F(Plan, PitchErrorsAreSpreadOverTheSentenceByPsola) {
     }
   }
   for (const char* ext : {".wav", ".bvh", ".json"}) fs::remove(stem + ext);
-  std::printf("%zu phrases shifted; %zu of %zu peaks (%zu moved by over 3%%) within 3%% of "
-              "recording x factor; %zu of %zu joins within 5%% of the pitch that followed in the "
-              "recording\n",
-              shifted, peaks_on_target, peaks, peaks_moved, joins_met, joins);
+  std::printf(
+      "%zu phrases shifted; %zu of %zu peaks (%zu moved by over 3%%) within 3%% of "
+      "recording x factor; %zu of %zu joins within 5%% of the pitch that followed in the "
+      "recording\n",
+      shifted, peaks_on_target, peaks, peaks_moved, joins_met, joins);
   EXPECT_GT(shifted, 5u) << "random plans join renditions whose pitch differs";
   EXPECT_GT(peaks_moved, 5u) << "too few shifts to tell PSOLA from doing nothing";
   EXPECT_GE(static_cast<double>(peaks_on_target), 0.9 * static_cast<double>(peaks));

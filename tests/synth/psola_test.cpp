@@ -62,9 +62,8 @@ std::vector<std::string> real_speech() {
 }
 
 TEST(Psola, AFactorOfOneGivesTheSoundBack) {
-  std::vector<Voice> voices = {
-      voice_of(swh::testing::harmonic_sound(1.0, 48000, [](double t) { return 110 + 90 * t; }),
-               48000)};
+  std::vector<Voice> voices = {voice_of(
+      swh::testing::harmonic_sound(1.0, 48000, [](double t) { return 110 + 90 * t; }), 48000)};
   for (const std::string& file : real_speech()) voices.push_back(voice_of(file));
   for (const Voice& v : voices) {
     ASSERT_GT(v.epochs.size(), 50u);
@@ -147,9 +146,9 @@ class PsolaAgainstPraat : public swh::testing::TempFolderTest {
 };
 
 struct Measured {
-  double on_target = 0;   // share of frames voiced in both whose f0 is within 3% of the goal
-  double voiced = 0;      // voiced frames kept, of the original's
-  double spectrum_db = 0; // RMS dB difference of the long-term spectrum from the original's
+  double on_target = 0;    // share of frames voiced in both whose f0 is within 3% of the goal
+  double voiced = 0;       // voiced frames kept, of the original's
+  double spectrum_db = 0;  // RMS dB difference of the long-term spectrum from the original's
 };
 
 TEST_F(PsolaAgainstPraat, ShiftsRealSpeechAsPraatDoes) {
@@ -182,12 +181,14 @@ TEST_F(PsolaAgainstPraat, ShiftsRealSpeechAsPraatDoes) {
           ++both;
           close += std::abs(at->second / original_pitch[i].second - factor) <= 0.03 * factor;
         }
-        m.on_target = static_cast<double>(close) / static_cast<double>(std::max<std::size_t>(both, 1));
+        m.on_target =
+            static_cast<double>(close) / static_cast<double>(std::max<std::size_t>(both, 1));
         m.voiced = static_cast<double>(kept) / static_cast<double>(original_voiced);
         const std::vector<double> ltas = praat_ltas(wav);
         double sum = 0;
         std::size_t bins = 0;
-        for (std::size_t b = 1; b < std::min<std::size_t>({50, ltas.size(), original_ltas.size()}); ++b) {
+        for (std::size_t b = 1; b < std::min<std::size_t>({50, ltas.size(), original_ltas.size()});
+             ++b) {
           sum += (ltas[b] - original_ltas[b]) * (ltas[b] - original_ltas[b]);
           ++bins;
         }
@@ -196,11 +197,11 @@ TEST_F(PsolaAgainstPraat, ShiftsRealSpeechAsPraatDoes) {
       };
       const Measured swh = measure(ours);
       const Measured praat = measure(praat_shifted(file, factor));
-      std::printf("%s x%.2f: f0 on target swh %.1f%% Praat %.1f%%; voiced kept swh %.1f%% Praat "
-                  "%.1f%%; spectrum 0-5 kHz off by swh %.2f dB Praat %.2f dB\n",
-                  fs::path(file).filename().c_str(), factor, 100 * swh.on_target,
-                  100 * praat.on_target, 100 * swh.voiced, 100 * praat.voiced, swh.spectrum_db,
-                  praat.spectrum_db);
+      std::printf(
+          "%s x%.2f: f0 on target swh %.1f%% Praat %.1f%%; voiced kept swh %.1f%% Praat "
+          "%.1f%%; spectrum 0-5 kHz off by swh %.2f dB Praat %.2f dB\n",
+          fs::path(file).filename().c_str(), factor, 100 * swh.on_target, 100 * praat.on_target,
+          100 * swh.voiced, 100 * praat.voiced, swh.spectrum_db, praat.spectrum_db);
       EXPECT_GE(swh.on_target, 0.88) << file << " x" << factor;
       swh_on_target += swh.on_target;
       praat_on_target += praat.on_target;

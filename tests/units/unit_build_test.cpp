@@ -100,7 +100,7 @@ TEST_F(UnitBuild, SoundUnitsAreThePhrasesAsRecordedWithTheirConfirmedPeaks) {
   EXPECT_FALSE(units.info().include_proposed);
   const std::vector<db::SoundUnit> sounds = units.sound_units();
   ASSERT_EQ(sounds.size(), 24u) << "every phrase of the 8 takes";
-  std::size_t starts_met = 0, accents_met = 0;
+  std::size_t starts_met = 0, accents_met = 0, peaks = 0, peaks_with_their_period = 0;
   for (const db::SoundUnit& s : sounds) {
     const std::string what = s.origin.take + " phrase " + std::to_string(s.origin.phrase);
     const nlohmann::json truth = truth_of(s.origin.take);
@@ -148,7 +148,22 @@ TEST_F(UnitBuild, SoundUnitsAreThePhrasesAsRecordedWithTheirConfirmedPeaks) {
     EXPECT_TRUE(std::equal(samples.begin(), samples.end(),
                            wav.sound.begin() + static_cast<std::ptrdiff_t>(first)))
         << what;
+    // Its epochs, for PSOLA: one per period of the voice, so the interval at each pitch peak
+    // is the period of the peak's f0.
+    const std::vector<std::int32_t> epochs = units.sound_epochs(s.id);
+    ASSERT_EQ(epochs.size(), static_cast<std::size_t>(s.epoch_count));
+    EXPECT_GT(epochs.size(), 20u) << what;
+    EXPECT_NEAR(s.max_period_s, 1.25 / 75, 1e-9);
+    for (const db::UnitMark& peak : s.peaks) {
+      const double at = peak.time_s * 48000;
+      const auto later = std::upper_bound(epochs.begin(), epochs.end(), at);
+      ASSERT_TRUE(later != epochs.begin() && later != epochs.end()) << what;
+      ++peaks;
+      const double period = static_cast<double>(*later - *(later - 1)) / 48000;
+      peaks_with_their_period += std::abs(period * peak.value - 1) <= 0.1;
+    }
   }
+  EXPECT_GE(static_cast<double>(peaks_with_their_period), 0.9 * static_cast<double>(peaks));
   EXPECT_GE(starts_met, 22u) << "phrase starts within 50 ms of the truth";
   EXPECT_GE(accents_met, 22u) << "confirmed accents within 50 ms of the truth";
   // The pitch of the peak that followed, for the splice cost: the next phrase's own peak.
