@@ -2,6 +2,7 @@
 // swh synth batch: many plans over many contexts and the paper's variety statistics
 // (synth/plan.hpp).
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -229,6 +230,7 @@ void add_synth_commands(CLI::App& app, GlobalOptions& options) {
   struct Args {
     PlanArgs plan;
     std::string context, out = ".";
+    bool keep_pitch = false;
   };
   auto args = std::make_shared<Args>();
   CLI::App* synth = app.add_subcommand(
@@ -239,6 +241,8 @@ void add_synth_commands(CLI::App& app, GlobalOptions& options) {
   synth->add_option("--context,-c", args->context, "the context: a JSON file, or JSON text");
   synth->add_option("--out,-o", args->out, "the folder for utterance.wav, .bvh and .json")
       ->capture_default_str();
+  synth->add_flag("--keep-pitch", args->keep_pitch,
+                  "leave every phrase at its recorded pitch (no TD-PSOLA)");
   synth->add_flag("--json", options.json, "print the timeline");
   synth->footer(
       "Examples:\n  swh synth --db units.sqlite --context ctx.json --out out/\n"
@@ -259,7 +263,9 @@ void add_synth_commands(CLI::App& app, GlobalOptions& options) {
     const synth::UnitLibrary library = synth::UnitLibrary::load(file);
     const author::Context context = context_argument(args->context);
     const synth::UtterancePlan plan = synth::plan_utterance(library, context, args->plan.options());
-    const synth::Utterance u = synth::realize(file, library, plan, {});
+    synth::RealizeOptions realize;
+    realize.speech.adjust_pitch = !args->keep_pitch;
+    const synth::Utterance u = synth::realize(file, library, plan, realize);
     std::filesystem::create_directories(args->out);
     const std::string stem = (std::filesystem::path(args->out) / "utterance").string();
     synth::write_utterance(u, stem);
@@ -271,10 +277,11 @@ void add_synth_commands(CLI::App& app, GlobalOptions& options) {
                 stem.c_str(), stem.c_str(), stem.c_str(), u.speech.duration_s(),
                 plan.phrases.size(), plan.total, plan.strategy.c_str());
     for (const nlohmann::json& p : u.timeline["phrases"]) {
-      std::printf("  %6.2f–%5.2f s  %-28s stroke at %.2f s, pitch peak at %.2f s\n",
+      std::printf("  %6.2f–%5.2f s  %-28s stroke at %.2f s, pitch peak at %.2f s, pitch %+.2f st\n",
                   p["start_s"].get<double>(), p["end_s"].get<double>(),
                   p["text"].get<std::string>().c_str(), p["gesture"]["stroke"].get<double>(),
-                  p["playback_window_s"][0].get<double>());
+                  p["playback_window_s"][0].get<double>(),
+                  12 * std::log2(p["sound"]["pitch_factor"].get<double>()));
     }
   });
 }
