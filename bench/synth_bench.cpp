@@ -131,41 +131,53 @@ void BM_RealizeUtterance(benchmark::State& state) {
 }
 BENCHMARK(BM_RealizeUtterance)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-void BM_ShiftPitch(benchmark::State& state) {
+// The PTDB-TUG sentence of the shared fixtures (8 s, 48 kHz) and its epochs; empty without it.
+struct RecordedVoice {
+  std::vector<float> speech;
+  int rate = 0;
+  swh::prosody::PitchTrack pitch;
+};
+RecordedVoice recorded_voice() {
   const std::string wav = SWH_SOURCE_ROOT "/../shared/fixtures/pitch/mic_F01_sa1.wav";
-  if (!fs::exists(wav)) {
+  if (!fs::exists(wav)) return {};
+  RecordedVoice v{
+      swh::ingest::read_audio_channel(wav, 0), swh::ingest::read_audio_info(wav).sample_rate, {}};
+  v.pitch = swh::prosody::track_pitch(v.speech, v.rate);
+  return v;
+}
+
+void count_real_time(benchmark::State& state, const RecordedVoice& v) {
+  state.counters["x_realtime"] = benchmark::Counter(
+      static_cast<double>(v.speech.size()) / v.rate * static_cast<double>(state.iterations()),
+      benchmark::Counter::kIsRate);
+}
+
+void BM_ShiftPitch(benchmark::State& state) {
+  const RecordedVoice v = recorded_voice();
+  if (v.speech.empty()) {
     state.SkipWithError("../shared is absent");
     return;
   }
-  const std::vector<float> speech = swh::ingest::read_audio_channel(wav, 0);
-  const int rate = swh::ingest::read_audio_info(wav).sample_rate;
-  const swh::prosody::Epochs found =
-      swh::prosody::find_epochs(speech, rate, swh::prosody::track_pitch(speech, rate));
+  const swh::prosody::Epochs found = swh::prosody::find_epochs(v.speech, v.rate, v.pitch);
   const std::vector<std::int32_t> epochs(found.samples.begin(), found.samples.end());
   for (auto _ : state) {
     const std::vector<float> higher =
-        swh::synth::shift_pitch(speech, epochs, found.max_period_s * rate, 1.12);
+        swh::synth::shift_pitch(v.speech, epochs, found.max_period_s * v.rate, 1.12);
     benchmark::DoNotOptimize(higher.data());
   }
-  state.counters["x_realtime"] = benchmark::Counter(
-      static_cast<double>(speech.size()) / rate * static_cast<double>(state.iterations()),
-      benchmark::Counter::kIsRate);
+  count_real_time(state, v);
 }
 BENCHMARK(BM_ShiftPitch)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_FindEpochs(benchmark::State& state) {
-  const std::string wav = SWH_SOURCE_ROOT "/../shared/fixtures/pitch/mic_F01_sa1.wav";
-  if (!fs::exists(wav)) {
+  const RecordedVoice v = recorded_voice();
+  if (v.speech.empty()) {
     state.SkipWithError("../shared is absent");
     return;
   }
-  const std::vector<float> speech = swh::ingest::read_audio_channel(wav, 0);
-  const int rate = swh::ingest::read_audio_info(wav).sample_rate;
-  const swh::prosody::PitchTrack pitch = swh::prosody::track_pitch(speech, rate);
-  for (auto _ : state) benchmark::DoNotOptimize(swh::prosody::find_epochs(speech, rate, pitch));
-  state.counters["x_realtime"] = benchmark::Counter(
-      static_cast<double>(speech.size()) / rate * static_cast<double>(state.iterations()),
-      benchmark::Counter::kIsRate);
+  for (auto _ : state)
+    benchmark::DoNotOptimize(swh::prosody::find_epochs(v.speech, v.rate, v.pitch));
+  count_real_time(state, v);
 }
 BENCHMARK(BM_FindEpochs)->Unit(benchmark::kMillisecond)->UseRealTime();
 

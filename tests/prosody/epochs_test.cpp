@@ -7,12 +7,12 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 
 #include "core/error.hpp"
 #include "ingest/audio.hpp"
 #include "support/harmonic_sound.hpp"
 #include "support/praat.hpp"
+#include "support/real_speech.hpp"
 #include "support/temp_folder.hpp"
 
 namespace swh::prosody {
@@ -22,7 +22,6 @@ namespace fs = std::filesystem;
 using swh::testing::harmonic_sound;
 
 const std::string kShared = SWH_SHARED_FIXTURES;
-const std::string kLibrivox = "/usr/share/pocketsphinx/test/data/librivox";
 
 Epochs epochs_of(const std::vector<float>& sound, int rate) {
   return find_epochs(sound, rate, track_pitch(sound, rate));
@@ -77,39 +76,25 @@ class EpochsAgainstPraat : public swh::testing::TempFolderTest {
  protected:
   // Praat's To PointProcess (cc) from its To Pitch (ac), in seconds.
   std::vector<double> praat_points(const std::string& wav) {
-    const std::string out = path("points.txt");
-    swh::testing::run_praat(path(""), "points.praat",
-                            "form Points\n  sentence in\n  sentence out\nendform\n"
-                            "sound = Read from file: in$\n"
-                            "pitch = To Pitch (ac): 0, 75, 15, \"no\", 0.03, 0.45, 0.01, 0.35, "
-                            "0.14, 600\n"
-                            "selectObject: sound, pitch\n"
-                            "To PointProcess (cc)\n"
-                            "n = Get number of points\n"
-                            "writeFileLine: out$, n\n"
-                            "for i to n\n"
-                            "  t = Get time from index: i\n"
-                            "  appendFileLine: out$, fixed$(t, 6)\n"
-                            "endfor\n",
-                            {wav, out});
-    std::ifstream in(out);
-    std::size_t n = 0;
-    in >> n;
-    std::vector<double> points(n);
-    for (double& t : points) in >> t;
-    return points;
+    return swh::testing::praat_values(path(""), "points",
+                                      "form Points\n  sentence in\n  sentence out\nendform\n"
+                                      "sound = Read from file: in$\n"
+                                      "pitch = To Pitch (ac): 0, 75, 15, \"no\", 0.03, 0.45, 0.01, "
+                                      "0.35, 0.14, 600\n"
+                                      "selectObject: sound, pitch\n"
+                                      "To PointProcess (cc)\n"
+                                      "n = Get number of points\n"
+                                      "writeFileLine: out$, n\n"
+                                      "for i to n\n"
+                                      "  t = Get time from index: i\n"
+                                      "  appendFileLine: out$, fixed$(t, 6)\n"
+                                      "endfor\n",
+                                      wav);
   }
 };
 
 TEST_F(EpochsAgainstPraat, RealSpeechHasPraatsPeriods) {
-  std::vector<std::string> files;
-  if (fs::exists(kShared)) {
-    files.push_back(kShared + "/pitch/mic_F01_sa1.wav");       // 48 kHz
-    files.push_back(kShared + "/speech/timit-fvmh0/sa1.wav");  // 16 kHz
-  }
-  if (fs::exists(kLibrivox))
-    for (const auto& entry : fs::directory_iterator(kLibrivox))
-      if (entry.path().extension() == ".wav") files.push_back(entry.path().string());
+  const std::vector<std::string> files = swh::testing::real_speech_recordings();
   if (files.empty()) GTEST_SKIP() << "../shared and pocketsphinx-testdata are absent: skipped";
   std::size_t compared = 0, close = 0;
   double ours_voiced = 0, praat_voiced = 0;

@@ -16,6 +16,7 @@
 #include "ingest/audio.hpp"
 #include "support/harmonic_sound.hpp"
 #include "support/praat.hpp"
+#include "support/real_speech.hpp"
 #include "support/temp_folder.hpp"
 
 namespace swh::prosody {
@@ -24,7 +25,6 @@ namespace {
 namespace fs = std::filesystem;
 
 const std::string kShared = SWH_SHARED_FIXTURES;
-const std::string kLibrivox = "/usr/share/pocketsphinx/test/data/librivox";
 
 using swh::testing::harmonic_sound;
 
@@ -89,14 +89,7 @@ double share(std::size_t part, std::size_t whole) {
 }
 
 TEST_F(PitchAgainstPraat, RealSpeech) {
-  std::vector<std::string> files;
-  if (fs::exists(kShared)) {
-    files.push_back(kShared + "/speech/timit-fvmh0/sa1.wav");  // 16 kHz
-    files.push_back(kShared + "/pitch/mic_F01_sa1.wav");       // 48 kHz
-  }
-  if (fs::exists(kLibrivox))
-    for (const auto& entry : fs::directory_iterator(kLibrivox))
-      if (entry.path().extension() == ".wav") files.push_back(entry.path().string());
+  const std::vector<std::string> files = swh::testing::real_speech_recordings();
   if (files.empty()) GTEST_SKIP() << "../shared and pocketsphinx-testdata are absent: skipped";
   std::size_t frames = 0, agree = 0, both = 0, close = 0;
   for (const std::string& file : files) {

@@ -26,6 +26,21 @@ inline void run_praat(const std::filesystem::path& folder, const std::string& na
                               << " (scripts/bootstrap installs it): " << run.err;
 }
 
+// Runs Praat script `text` (its form: `sentence in`, `sentence out`) on `wav` and reads what it
+// wrote to out: a count, then as many numbers.
+inline std::vector<double> praat_values(const std::filesystem::path& folder,
+                                        const std::string& name, const std::string& text,
+                                        const std::string& wav) {
+  const std::filesystem::path out = folder / (name + ".txt");
+  run_praat(folder, name + ".praat", text, {wav, out.string()});
+  std::ifstream in(out);
+  std::size_t n = 0;
+  in >> n;
+  std::vector<double> values(n);
+  for (double& v : values) in >> v;
+  return values;
+}
+
 // Praat's To Pitch (ac) with its defaults, frame by frame: time and f0 (0 when unvoiced).
 inline std::vector<std::pair<double, double>> praat_pitch(const std::string& wav,
                                                           const std::filesystem::path& folder) {

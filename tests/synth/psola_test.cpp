@@ -8,13 +8,13 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 
 #include "core/error.hpp"
 #include "ingest/audio.hpp"
 #include "prosody/epochs.hpp"
 #include "support/harmonic_sound.hpp"
 #include "support/praat.hpp"
+#include "support/real_speech.hpp"
 #include "support/temp_folder.hpp"
 #include "synth/utterance.hpp"
 
@@ -22,9 +22,6 @@ namespace swh::synth {
 namespace {
 
 namespace fs = std::filesystem;
-
-const std::string kShared = SWH_SHARED_FIXTURES;
-const std::string kLibrivox = "/usr/share/pocketsphinx/test/data/librivox";
 
 struct Voice {
   std::vector<float> samples;
@@ -49,22 +46,11 @@ Voice voice_of(const std::string& wav) {
   return voice_of(ingest::read_audio_channel(wav, 0), ingest::read_audio_info(wav).sample_rate);
 }
 
-std::vector<std::string> real_speech() {
-  std::vector<std::string> files;
-  if (fs::exists(kShared)) {
-    files.push_back(kShared + "/pitch/mic_F01_sa1.wav");       // 48 kHz, female
-    files.push_back(kShared + "/speech/timit-fvmh0/sa1.wav");  // 16 kHz, female
-  }
-  if (fs::exists(kLibrivox))  // 16 kHz, male
-    for (const auto& entry : fs::directory_iterator(kLibrivox))
-      if (entry.path().extension() == ".wav") files.push_back(entry.path().string());
-  return files;
-}
-
 TEST(Psola, AFactorOfOneGivesTheSoundBack) {
   std::vector<Voice> voices = {voice_of(
       swh::testing::harmonic_sound(1.0, 48000, [](double t) { return 110 + 90 * t; }), 48000)};
-  for (const std::string& file : real_speech()) voices.push_back(voice_of(file));
+  for (const std::string& file : swh::testing::real_speech_recordings())
+    voices.push_back(voice_of(file));
   for (const Voice& v : voices) {
     ASSERT_GT(v.epochs.size(), 50u);
     const std::vector<float> same = v.shifted(1.0);
@@ -124,24 +110,17 @@ class PsolaAgainstPraat : public swh::testing::TempFolderTest {
   }
   // Praat's long-term average spectrum in 100 Hz bins, dB.
   std::vector<double> praat_ltas(const std::string& wav) {
-    const std::string out = path("ltas.txt");
-    swh::testing::run_praat(path(""), "ltas.praat",
-                            "form LTAS\n  sentence in\n  sentence out\nendform\n"
-                            "Read from file: in$\n"
-                            "To Ltas: 100\n"
-                            "n = Get number of bins\n"
-                            "writeFileLine: out$, n\n"
-                            "for i to n\n"
-                            "  v = Get value in bin: i\n"
-                            "  appendFileLine: out$, v\n"
-                            "endfor\n",
-                            {wav, out});
-    std::ifstream in(out);
-    std::size_t n = 0;
-    in >> n;
-    std::vector<double> bins(n);
-    for (double& v : bins) in >> v;
-    return bins;
+    return swh::testing::praat_values(path(""), "ltas",
+                                      "form LTAS\n  sentence in\n  sentence out\nendform\n"
+                                      "Read from file: in$\n"
+                                      "To Ltas: 100\n"
+                                      "n = Get number of bins\n"
+                                      "writeFileLine: out$, n\n"
+                                      "for i to n\n"
+                                      "  v = Get value in bin: i\n"
+                                      "  appendFileLine: out$, v\n"
+                                      "endfor\n",
+                                      wav);
   }
 };
 
@@ -152,7 +131,7 @@ struct Measured {
 };
 
 TEST_F(PsolaAgainstPraat, ShiftsRealSpeechAsPraatDoes) {
-  const std::vector<std::string> files = real_speech();
+  const std::vector<std::string> files = swh::testing::real_speech_recordings();
   if (files.empty()) GTEST_SKIP() << "../shared and pocketsphinx-testdata are absent: skipped";
   double swh_on_target = 0, praat_on_target = 0;
   int shifts = 0;
