@@ -56,6 +56,7 @@ add_subdirectory(units)
 add_subdirectory(synth)
 add_subdirectory(simulate)
 add_subdirectory(apps)
+add_subdirectory(web)
 
 enable_testing()
 add_subdirectory(tests)

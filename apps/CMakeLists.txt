@@ -6,13 +6,15 @@ add_executable(swh
   swh/probe_command.cpp
   swh/prosody_command.cpp
   swh/review_command.cpp
+  swh/serve_command.cpp
   swh/session_command.cpp
   swh/simulate_command.cpp
   swh/synth_command.cpp
   swh/timecode_command.cpp
 )
 target_compile_definitions(swh PRIVATE SWH_VERSION="${PROJECT_VERSION}")
-target_link_libraries(swh PRIVATE swh_core swh_author swh_align swh_ingest swh_prosody swh_review swh_simulate swh_synth swh_units CLI11::CLI11 nlohmann_json::nlohmann_json)
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+target_link_libraries(swh PRIVATE swh_core swh_author swh_align swh_ingest swh_prosody swh_review swh_simulate swh_synth swh_units CLI11::CLI11 nlohmann_json::nlohmann_json PkgConfig::HTTPLIB)
 
 # The ingest daemon; its systemd unit is installed beside it.
 find_package(spdlog REQUIRED)

@@ -1,6 +1,5 @@
 pkg_check_modules(SOXR REQUIRED IMPORTED_TARGET soxr)
 find_library(ESPEAK_NG espeak-ng REQUIRED)
-pkg_check_modules(LIBAV_ENCODE REQUIRED IMPORTED_TARGET libavformat libavcodec libavutil)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc)
 
 # The capture simulator: synthetic sessions with ground truth for tests, demos and load.
@@ -11,5 +10,5 @@ swh_add_library(swh_simulate SOURCES
   session.cpp
   speech.cpp
   PUBLIC_DEPS swh_core swh_author swh_ingest
-  PRIVATE_DEPS swh_prosody PkgConfig::SOXR ${ESPEAK_NG} PkgConfig::LIBAV_ENCODE opencv_imgproc
+  PRIVATE_DEPS swh_prosody PkgConfig::SOXR ${ESPEAK_NG} opencv_imgproc
 )

@@ -111,3 +111,8 @@ target_compile_definitions(store_cli_tests PRIVATE SWH_BINARY="$<TARGET_FILE:swh
 add_dependencies(store_cli_tests swh swh-ingestd)
 
 add_subdirectory(fuzz)
+
+# The utterance viewer in headless Chromium (web/test/viewer.test.mjs), from file:// and from
+# `swh serve`; skipped (77) without the simulator's skeleton.
+add_test(NAME web.viewer COMMAND ${SWH_SOURCE_ROOT}/tests/web/viewer_test.sh ${CMAKE_BINARY_DIR})
+set_tests_properties(web.viewer PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)

@@ -42,6 +42,7 @@ void add_prosody_commands(CLI::App& app, GlobalOptions& options);  // swh_prosod
 void add_review_commands(CLI::App& app, GlobalOptions& options);   // swh_review: propose, plot
 void add_db_commands(CLI::App& app, GlobalOptions& options);       // swh_units: db build, info
 void add_synth_commands(CLI::App& app, GlobalOptions& options);    // swh_synth: plan, batch
+void add_serve_command(CLI::App& app, GlobalOptions& options);     // cpp-httplib
 // session, ingest, sync, take, store: the session store (swh_ingest)
 void add_store_commands(CLI::App& app, GlobalOptions& options);
 

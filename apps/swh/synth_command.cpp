@@ -265,7 +265,8 @@ void add_synth_commands(CLI::App& app, GlobalOptions& options) {
     const synth::UtterancePlan plan = synth::plan_utterance(library, context, args->plan.options());
     synth::RealizeOptions realize;
     realize.speech.adjust_pitch = !args->keep_pitch;
-    const synth::Utterance u = synth::realize(file, library, plan, realize);
+    synth::Utterance u = synth::realize(file, library, plan, realize);
+    u.timeline["context"] = context.features();  // for whoever lists utterances (the viewer)
     std::filesystem::create_directories(args->out);
     const std::string stem = (std::filesystem::path(args->out) / "utterance").string();
     synth::write_utterance(u, stem);

@@ -1,0 +1,58 @@
+#!/usr/bin/env bash
+# The viewer end to end: utterances synthesized by swh from a simulated session (the tutor
+# script performed once, reviewed by the automatic analyst), their page made, opened in headless
+# Chromium from file:// and from `swh serve`, played; the pixels must show the skeleton moving and
+# the cursor advancing (web/test/viewer.test.mjs). Saves the screenshot the README shows as
+# BUILD/web/viewer.png.
+#
+#   tests/web/viewer_test.sh BUILD_DIR
+set -euo pipefail
+build=$(cd "$1" && pwd)
+root=$(cd "$(dirname "$0")/../.." && pwd)
+swh="$build/apps/swh"
+if [ ! -f /usr/share/assimp/models/BVH/01_01.bvh ]; then
+  echo "assimp-testmodels is absent (the simulator's skeleton): skipped"
+  exit 77
+fi
+for tool in /usr/bin/chromium "$root/web/node_modules/playwright-core"; do
+  [ -e "$tool" ] || { echo "$tool is missing: run scripts/bootstrap" >&2; exit 1; }
+done
+work=$(mktemp -d)
+serving=
+cleanup() {
+  [ -n "$serving" ] && kill "$serving" 2>/dev/null || true
+  rm -rf "$work"
+}
+trap cleanup EXIT
+grammar="$root/fixtures/grammars/tutor.grammar"
+export SWH_STORE="$work/store"
+"$swh" simulate --grammar "$grammar" --out "$work/sim" --renditions 1 >/dev/null
+"$swh" session create day1 --grammar "$grammar" --renditions 1 --mocap-origin 00:00:00:00 >/dev/null
+"$swh" ingest "$work"/sim/S01_* --session day1 >/dev/null
+"$swh" align --session day1 >/dev/null
+"$swh" propose --session day1 >/dev/null
+"$swh" review auto-confirm --session day1 --classes-from "$work/sim" >/dev/null
+"$swh" db build --out "$work/units.sqlite" >/dev/null
+n=0
+while read -r context; do
+  n=$((n + 1))
+  "$swh" synth --db "$work/units.sqlite" -c "$context" --strategy dp --out "$work/out/u$n" >/dev/null
+done < <(head -2 "$root/fixtures/grammars/tutor-contexts.jsonl")
+node "$root/web/make-index.mjs" "$work/out" --viewer "$build/web/viewer.js"
+mkdir -p "$build/web"
+echo "== from file://"
+node "$root/web/test/viewer.test.mjs" "$work/out" --screenshot "$build/web/viewer.png"
+echo "== from swh serve"
+"$swh" serve "$work/out" --port 0 > "$work/serve.txt" &
+serving=$!
+for _ in $(seq 1 50); do
+  grep -q "^serving" "$work/serve.txt" 2>/dev/null && break
+  sleep 0.1
+done
+url=$(sed -n 's/^serving .* at \(http:[^ ]*\) .*/\1/p' "$work/serve.txt")
+[ -n "$url" ] || { echo "swh serve printed no address: $(cat "$work/serve.txt")" >&2; exit 1; }
+node "$root/web/test/viewer.test.mjs" "$work/out" --url "$url"
+kill -TERM "$serving"
+wait "$serving"
+serving=
+echo "swh serve stopped cleanly on SIGTERM"

@@ -1,0 +1,12 @@
+# The utterance viewer's script: src/viewer.js with three.js (npm, web/node_modules, installed by
+# scripts/bootstrap) bundled by esbuild into one classic script, so that a page opened from
+# file:// can run it (browsers load no ES modules there).
+set(SWH_VIEWER_JS ${CMAKE_BINARY_DIR}/web/viewer.js CACHE INTERNAL "the bundled viewer")
+set(esbuild ${CMAKE_CURRENT_SOURCE_DIR}/node_modules/.bin/esbuild)
+add_custom_command(
+  OUTPUT ${SWH_VIEWER_JS}
+  COMMAND ${esbuild} ${CMAKE_CURRENT_SOURCE_DIR}/src/viewer.js --bundle --format=iife --minify
+          --target=es2020 --log-level=warning --outfile=${SWH_VIEWER_JS}
+  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/viewer.js ${CMAKE_CURRENT_SOURCE_DIR}/package-lock.json
+  COMMENT "Bundling the utterance viewer (three.js) with esbuild")
+add_custom_target(swh_viewer ALL DEPENDS ${SWH_VIEWER_JS})

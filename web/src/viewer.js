@@ -1,0 +1,270 @@
+// The utterance viewer: each synthesized utterance's skeleton in 3D (three.js and its
+// BVHLoader), its audio in sync, and beneath them its timeline — phrases, words, the chosen
+// units, pitch peaks and gesture strokes — with a cursor that follows the audio.
+//
+// The page (made by make-index.mjs) carries every utterance as data, so that it works opened
+// from file:// as well as served by `swh serve`: window.SWH_UTTERANCES = [{name, audio, bvh,
+// timeline}], where `audio` is the WAV's path relative to the page and `bvh` the motion's text.
+import * as THREE from "three";
+import { BVHLoader } from "three/examples/jsm/loaders/BVHLoader.js";
+
+const TRACKS = ["phrases", "words", "units", "peaks"];
+const TRACK_HEIGHT = 26;
+const COLOURS = {
+  phrase: "#3b6ea5",
+  word: "#8aa9c9",
+  sound: "#5b8c5a",
+  motion: "#a0522d",
+  peak: "#d62728",
+  stroke: "#1f1f1f",
+  cursor: "#e6194b",
+};
+
+function contextSummary(timeline) {
+  const context = timeline.context || {};
+  return Object.entries(context)
+    .map(([k, v]) => (v === true ? k : `${k}=${v}`))
+    .join(", ");
+}
+
+class SkeletonView {
+  constructor(canvas) {
+    this.canvas = canvas;
+    this.renderer = new THREE.WebGLRenderer({ canvas, antialias: true, preserveDrawingBuffer: true });
+    this.renderer.setPixelRatio(1);
+    this.scene = new THREE.Scene();
+    this.scene.background = new THREE.Color("#f4f4f0");
+    this.camera = new THREE.PerspectiveCamera(35, 1, 0.1, 10000);
+    this.scene.add(new THREE.HemisphereLight("#ffffff", "#888888", 2.5));
+    const sun = new THREE.DirectionalLight("#ffffff", 1.5);
+    sun.position.set(1, 2, 3);
+    this.scene.add(sun);
+    this.grid = null;
+    this.root = null;
+    this.mixer = null;
+    this.limbs = [];
+  }
+
+  show(bvhText) {
+    if (this.root) {
+      this.scene.remove(this.root);
+      for (const limb of this.limbs) this.scene.remove(limb.mesh);
+    }
+    const result = new BVHLoader().parse(bvhText);
+    this.bones = result.skeleton.bones;
+    this.root = this.bones[0];
+    this.scene.add(this.root);
+    this.mixer = new THREE.AnimationMixer(this.root);
+    this.mixer.clipAction(result.clip).play();
+    this.fit();
+    // A limb per bone that has a parent: a cylinder laid between the two joints each frame
+    // (three.js draws lines one pixel wide whatever their width).
+    const material = new THREE.MeshStandardMaterial({ color: "#3b6ea5", roughness: 0.6 });
+    const hand = new THREE.MeshStandardMaterial({ color: "#d2691e", roughness: 0.6 });
+    const radius = this.height / 90;
+    this.limbs = [];
+    for (const bone of this.bones) {
+      if (!bone.parent || !bone.parent.isBone) continue;
+      const onHand = /hand|finger|thumb|wrist/i.test(bone.name + bone.parent.name);
+      const mesh = new THREE.Mesh(new THREE.CylinderGeometry(radius, radius, 1, 8),
+                                  onHand ? hand : material);
+      this.scene.add(mesh);
+      this.limbs.push({ bone, mesh });
+    }
+  }
+
+  placeLimbs() {
+    this.root.updateMatrixWorld(true);
+    const a = new THREE.Vector3(), b = new THREE.Vector3(), up = new THREE.Vector3(0, 1, 0);
+    for (const { bone, mesh } of this.limbs) {
+      bone.parent.getWorldPosition(a);
+      bone.getWorldPosition(b);
+      const length = a.distanceTo(b);
+      mesh.visible = length > 1e-6;
+      if (!mesh.visible) continue;
+      mesh.position.copy(a).add(b).multiplyScalar(0.5);
+      mesh.scale.set(1, length, 1);
+      mesh.quaternion.setFromUnitVectors(up, b.sub(a).normalize());
+    }
+  }
+
+  // The camera in front of the skeleton's standing pose, the whole body in view.
+  fit() {
+    this.mixer.setTime(0);
+    this.root.updateMatrixWorld(true);
+    const box = new THREE.Box3();
+    const p = new THREE.Vector3();
+    for (const b of this.bones) box.expandByPoint(b.getWorldPosition(p));
+    const size = box.getSize(new THREE.Vector3());
+    const centre = box.getCenter(new THREE.Vector3());
+    const height = Math.max(size.y, size.x, 1e-3);
+    this.height = height;
+    const distance = (height * 1.5) / (2 * Math.tan((this.camera.fov * Math.PI) / 360));
+    this.camera.position.set(centre.x, centre.y + height * 0.05, centre.z + distance);
+    this.camera.lookAt(centre);
+    this.camera.near = distance / 100;
+    this.camera.far = distance * 100;
+    this.camera.updateProjectionMatrix();
+    if (this.grid) this.scene.remove(this.grid);
+    this.grid = new THREE.GridHelper(height, 8, "#bbbbbb", "#dddddd");
+    this.grid.position.set(centre.x, box.min.y, centre.z);
+    this.scene.add(this.grid);
+  }
+
+  resize() {
+    const w = this.canvas.clientWidth, h = this.canvas.clientHeight;
+    if (this.canvas.width !== w || this.canvas.height !== h) {
+      this.renderer.setSize(w, h, false);
+      this.camera.aspect = w / Math.max(h, 1);
+      this.camera.updateProjectionMatrix();
+    }
+  }
+
+  render(time) {
+    this.resize();
+    if (this.mixer) {
+      this.mixer.setTime(time);
+      this.placeLimbs();
+    }
+    this.renderer.render(this.scene, this.camera);
+  }
+}
+
+class TimelineView {
+  constructor(canvas) {
+    this.canvas = canvas;
+    this.timeline = null;
+  }
+
+  show(timeline) {
+    this.timeline = timeline;
+  }
+
+  x(t) {
+    return 90 + (t / this.timeline.duration_s) * (this.canvas.width - 100);
+  }
+
+  time(x) {
+    return Math.min(Math.max(0, ((x - 90) / (this.canvas.width - 100)) * this.timeline.duration_s),
+                    this.timeline.duration_s);
+  }
+
+  render(time) {
+    const c = this.canvas;
+    const w = c.clientWidth;
+    const h = TRACK_HEIGHT * TRACKS.length + 30;
+    if (c.width !== w || c.height !== h) {
+      c.width = w;
+      c.height = h;
+    }
+    const g = c.getContext("2d");
+    g.fillStyle = "#ffffff";
+    g.fillRect(0, 0, c.width, c.height);
+    if (!this.timeline) return;
+    g.font = "12px sans-serif";
+    g.textBaseline = "middle";
+    TRACKS.forEach((name, i) => {
+      g.fillStyle = "#555555";
+      g.fillText(name, 8, 14 + i * TRACK_HEIGHT);
+    });
+    const bar = (track, from, to, colour, label) => {
+      const y = 3 + track * TRACK_HEIGHT;
+      g.fillStyle = colour;
+      g.fillRect(this.x(from), y, Math.max(1, this.x(to) - this.x(from)), TRACK_HEIGHT - 6);
+      g.save();
+      g.beginPath();
+      g.rect(this.x(from), y, this.x(to) - this.x(from), TRACK_HEIGHT - 6);
+      g.clip();
+      g.fillStyle = "#ffffff";
+      g.fillText(label, this.x(from) + 3, y + (TRACK_HEIGHT - 6) / 2);
+      g.restore();
+    };
+    const tick = (track, t, colour, tall) => {
+      g.fillStyle = colour;
+      g.fillRect(this.x(t) - 1, 2 + track * TRACK_HEIGHT, 3, tall ? TRACK_HEIGHT - 4 : 10);
+    };
+    for (const p of this.timeline.phrases) {
+      bar(0, p.start_s, p.end_s, COLOURS.phrase, p.text);
+      for (const word of p.words) bar(1, word.start_s, word.end_s, COLOURS.word, word.text);
+      const mid = (p.start_s + p.end_s) / 2;
+      bar(2, p.start_s, mid, COLOURS.sound, `sound ${p.sound.take}/${p.sound.phrase}`);
+      bar(2, mid, p.end_s, COLOURS.motion, `motion ${p.motion.take}/${p.motion.phrase}`);
+      for (const peak of p.pitch_peaks_s) tick(3, peak, COLOURS.peak, true);
+      if (p.gesture && p.gesture.stroke !== undefined) tick(3, p.gesture.stroke, COLOURS.stroke, false);
+    }
+    // Seconds along the bottom.
+    g.fillStyle = "#777777";
+    for (let s = 0; s <= this.timeline.duration_s; s += 0.5) {
+      g.fillRect(this.x(s), TRACK_HEIGHT * TRACKS.length + 2, 1, 5);
+      if (Number.isInteger(s)) g.fillText(`${s} s`, this.x(s) + 2, TRACK_HEIGHT * TRACKS.length + 18);
+    }
+    g.fillStyle = COLOURS.cursor;
+    g.fillRect(this.x(time) - 1, 0, 3, c.height);
+  }
+}
+
+function start() {
+  const utterances = window.SWH_UTTERANCES || [];
+  const list = document.getElementById("utterances");
+  const audio = document.getElementById("audio");
+  const play = document.getElementById("play");
+  const title = document.getElementById("title");
+  const clock = document.getElementById("clock");
+  let skeleton;
+  try {
+    skeleton = new SkeletonView(document.getElementById("skeleton"));
+  } catch (e) {
+    document.getElementById("skeleton-error").textContent =
+      `this browser cannot draw the skeleton (WebGL): ${e.message}`;
+  }
+  const timeline = new TimelineView(document.getElementById("timeline"));
+  let current = null;
+
+  const select = (index) => {
+    current = utterances[index];
+    [...list.children].forEach((li, i) => li.classList.toggle("chosen", i === index));
+    audio.src = current.audio;
+    if (skeleton) skeleton.show(current.bvh);
+    timeline.show(current.timeline);
+    const t = current.timeline;
+    title.textContent = `${current.name}: ${t.phrases.map((p) => p.text).join(" / ")}`;
+  };
+
+  utterances.forEach((u, i) => {
+    const li = document.createElement("li");
+    const t = u.timeline;
+    li.innerHTML = `<b></b><br><span class="context"></span><br>
+      <span class="cost"></span>`;
+    li.querySelector("b").textContent = u.name;
+    li.querySelector(".context").textContent = contextSummary(t);
+    li.querySelector(".cost").textContent =
+      `${t.strategy}, total cost ${t.total_cost.toFixed(3)}, ${t.duration_s.toFixed(2)} s`;
+    li.addEventListener("click", () => select(i));
+    list.appendChild(li);
+  });
+
+  play.addEventListener("click", () => {
+    if (audio.paused) audio.play();
+    else audio.pause();
+  });
+  audio.addEventListener("play", () => (play.textContent = "pause"));
+  audio.addEventListener("pause", () => (play.textContent = "play"));
+  document.getElementById("timeline").addEventListener("click", (e) => {
+    if (!current) return;
+    const rect = e.target.getBoundingClientRect();
+    audio.currentTime = timeline.time(e.clientX - rect.left);
+  });
+
+  const frame = () => {
+    const t = audio.currentTime || 0;
+    if (skeleton && current) skeleton.render(t);
+    timeline.render(t);
+    clock.textContent = `${t.toFixed(2)} s`;
+    requestAnimationFrame(frame);
+  };
+  if (utterances.length > 0) select(0);
+  else title.textContent = "no utterances in this folder: run `make demo` or `swh synth --out`";
+  requestAnimationFrame(frame);
+}
+
+window.addEventListener("DOMContentLoaded", start);
