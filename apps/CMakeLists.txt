@@ -3,6 +3,7 @@ add_executable(swh
   swh/align_command.cpp
   swh/db_command.cpp
   swh/grammar_command.cpp
+  swh/preview_command.cpp
   swh/probe_command.cpp
   swh/prosody_command.cpp
   swh/review_command.cpp
@@ -14,7 +15,7 @@ add_executable(swh
 )
 target_compile_definitions(swh PRIVATE SWH_VERSION="${PROJECT_VERSION}")
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
-target_link_libraries(swh PRIVATE swh_core swh_author swh_align swh_ingest swh_prosody swh_review swh_simulate swh_synth swh_units CLI11::CLI11 nlohmann_json::nlohmann_json PkgConfig::HTTPLIB)
+target_link_libraries(swh PRIVATE swh_core swh_author swh_align swh_ingest swh_prosody swh_review swh_simulate swh_synth swh_units swh_preview CLI11::CLI11 nlohmann_json::nlohmann_json PkgConfig::HTTPLIB)
 
 # The ingest daemon; its systemd unit is installed beside it.
 find_package(spdlog REQUIRED)

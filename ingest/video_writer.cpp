@@ -5,6 +5,7 @@ extern "C" {
 #include <libavcodec/avcodec.h>
 #include <libavformat/avformat.h>
 #include <libavutil/channel_layout.h>
+#include <libavutil/log.h>
 #include <libavutil/opt.h>
 }
 
@@ -122,6 +123,8 @@ VideoWriter VideoWriter::open(const std::string& path, const VideoWriterOptions&
                     std::to_string(o.width) + "x" + std::to_string(o.height),
                 ErrorPosition::of(path), "give even sizes");
   }
+  // libav's encoders report their settings and statistics on stderr: only errors are news.
+  if (av_log_get_level() > AV_LOG_ERROR) av_log_set_level(AV_LOG_ERROR);
   auto s = std::make_unique<State>();
   s->path = path;
   s->options = o;

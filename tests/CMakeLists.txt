@@ -84,6 +84,8 @@ swh_add_test(synth_tests LIBS swh_synth SOURCES
 # The plan tests make their unit database with the swh program, not by linking the builder.
 target_compile_definitions(synth_tests PRIVATE SWH_BINARY="$<TARGET_FILE:swh>")
 add_dependencies(synth_tests swh)
+swh_add_test(preview_tests LIBS swh_preview swh_ingest opencv_imgproc SOURCES
+  preview/utterance_preview_test.cpp)
 # PSOLA is tested on real speech, whose epochs swh_prosody finds, against Praat.
 swh_add_test(psola_tests LIBS swh_synth swh_prosody swh_ingest SOURCES synth/psola_test.cpp)
 # Sync is tested on simulated takes, whose truth says the offsets.

@@ -55,6 +55,7 @@ for (const dir of utteranceFolders(folder)) {
   utterances.push({
     name,
     audio: relative(folder, join(dir, "utterance.wav")),
+    video: existsSync(join(dir, "utterance.mp4")) ? relative(folder, join(dir, "utterance.mp4")) : null,
     bvh: readFileSync(join(dir, "utterance.bvh"), "utf8"),
     timeline,
   });

@@ -74,6 +74,7 @@ int main(int argc, char** argv) {
   swh::cli::add_review_commands(app, options);
   swh::cli::add_db_commands(app, options);
   swh::cli::add_synth_commands(app, options);
+  swh::cli::add_preview_command(app, options);
   swh::cli::add_serve_command(app, options);
 
   try {

@@ -37,6 +37,7 @@ n=0
 while read -r context; do
   n=$((n + 1))
   "$swh" synth --db "$work/units.sqlite" -c "$context" --strategy dp --out "$work/out/u$n" >/dev/null
+  "$swh" preview "$work/out/u$n" --width 640 --height 360 >/dev/null
 done < <(head -2 "$root/fixtures/grammars/tutor-contexts.jsonl")
 node "$root/web/make-index.mjs" "$work/out" --viewer "$build/web/viewer.js"
 mkdir -p "$build/web"

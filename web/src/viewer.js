@@ -3,8 +3,9 @@
 // units, pitch peaks and gesture strokes — with a cursor that follows the audio.
 //
 // The page (made by make-index.mjs) carries every utterance as data, so that it works opened
-// from file:// as well as served by `swh serve`: window.SWH_UTTERANCES = [{name, audio, bvh,
-// timeline}], where `audio` is the WAV's path relative to the page and `bvh` the motion's text.
+// from file:// as well as served by `swh serve`: window.SWH_UTTERANCES = [{name, audio, video,
+// bvh, timeline}], where `audio` is the WAV's path relative to the page, `video` its preview MP4's
+// (or null) and `bvh` the motion's text.
 import * as THREE from "three";
 import { BVHLoader } from "three/examples/jsm/loaders/BVHLoader.js";
 
@@ -235,6 +236,14 @@ function start() {
     const t = u.timeline;
     li.innerHTML = `<b></b><br><span class="context"></span><br>
       <span class="cost"></span>`;
+    if (u.video) {
+      const a = document.createElement("a");
+      a.className = "video";
+      a.href = u.video;
+      a.textContent = "preview video";
+      a.addEventListener("click", (e) => e.stopPropagation());
+      li.append(document.createElement("br"), a);
+    }
     li.querySelector("b").textContent = u.name;
     li.querySelector(".context").textContent = contextSummary(t);
     li.querySelector(".cost").textContent =

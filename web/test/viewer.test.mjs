@@ -49,6 +49,8 @@ try {
   await page.waitForFunction(() => document.querySelectorAll("#utterances li").length > 0);
   const count = await page.locator("#utterances li").count();
   check(count > 0, `${count} utterances listed`);
+  const videos = await page.locator("#utterances a.video").count();
+  check(videos === count, `each links its preview video (${videos})`);
   const webgl = await page.locator("#skeleton-error").textContent();
   check(webgl === "", `the skeleton is drawn with WebGL${webgl ? ": " + webgl : ""}`);
   await page.waitForFunction(() => document.getElementById("audio").readyState >= 2);
