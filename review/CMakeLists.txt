@@ -11,6 +11,7 @@ swh_add_library(swh_review SOURCES
   review_status.cpp
   review_textgrid.cpp
   session_proposals.cpp
+  session_score.cpp
   take_analysis.cpp
   take_plot.cpp
   truth_score.cpp

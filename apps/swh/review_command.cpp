@@ -16,6 +16,7 @@
 #include "review/review_status.hpp"
 #include "review/review_textgrid.hpp"
 #include "review/session_proposals.hpp"
+#include "review/session_score.hpp"
 #include "review/take_plot.hpp"
 
 namespace swh::cli {
@@ -363,9 +364,85 @@ void add_review_auto_confirm(CLI::App* review, GlobalOptions& options) {
   });
 }
 
+void add_score_command(CLI::App& app, GlobalOptions& options) {
+  struct Args {
+    std::string session, store, simulated;
+  };
+  auto args = std::make_shared<Args>();
+  CLI::App* cmd = app.add_subcommand(
+      "score", "Score a simulated session's sync, alignment and proposals against its truth");
+  cmd->add_option("--session,-s", args->session, "the session")->required();
+  cmd->add_option("--truth", args->simulated, "the folder `swh simulate` wrote for it")->required();
+  add_store_option(cmd, args->store);
+  cmd->add_flag("--json", options.json,
+                "print {takes, sync{KIND{median_s, p95_s, worst_s, n}}, words, ...}");
+  cmd->footer(
+      "Example:\n  swh score -s demo --truth /tmp/sim\n"
+      "Per stage the errors' median, 95th percentile and worst: each stream's sync offset against\n"
+      "where the simulator put it, each aligned word's start and end against the words spoken,\n"
+      "the best pitch-accent proposal of each phrase against its accent, the nearest stroke\n"
+      "proposal against each gesture's stroke peak. Exit code 0; 3 no such session.");
+  cmd->callback([args, &options] {
+    ingest::Store store = open_store(args->store, ingest::Store::Mode::read_only);
+    const review::SessionScore s = review::score_session(store, args->session, args->simulated);
+    const auto spread = [](const review::ErrorSpread& e) {
+      return nlohmann::json{{"n", e.errors_s.size()},
+                            {"median_s", e.median_s()},
+                            {"p95_s", e.percentile_s(0.95)},
+                            {"worst_s", e.worst_s()}};
+    };
+    review::ErrorSpread accents, strokes;
+    accents.errors_s = s.proposals.accent_errors_s;
+    strokes.errors_s = s.proposals.stroke_errors_s;
+    if (options.json) {
+      nlohmann::json sync = nlohmann::json::object();
+      for (const auto& [kind, e] : s.sync) sync[kind] = spread(e);
+      print_json({{"takes", s.takes},
+                  {"takes_without_truth", s.takes_without_truth},
+                  {"sync", sync},
+                  {"words", s.words},
+                  {"words_aligned", s.words_aligned},
+                  {"word_boundaries", spread(s.word_boundaries)},
+                  {"accents", spread(accents)},
+                  {"accents_within_50ms", s.proposals.accents_met},
+                  {"phrases", s.proposals.phrases},
+                  {"strokes", spread(strokes)},
+                  {"strokes_within_50ms", s.proposals.strokes_met},
+                  {"gestures", s.proposals.gestures},
+                  {"phase_boundaries", s.proposals.phase_boundaries},
+                  {"phase_boundaries_within_100ms", s.proposals.phase_boundaries_met}});
+      return;
+    }
+    std::printf("%zu takes scored against the simulator's truth%s\n", s.takes,
+                s.takes_without_truth ? " (some had no truth)" : "");
+    std::printf("%-22s %-34s %9s %9s %9s\n", "stage", "measured", "median", "p95", "worst");
+    const auto row = [](const std::string& stage, const std::string& what,
+                        const review::ErrorSpread& e) {
+      std::printf("%-22s %-34s %6.1f ms %6.1f ms %6.1f ms\n", stage.c_str(), what.c_str(),
+                  1000 * e.median_s(), 1000 * e.percentile_s(0.95), 1000 * e.worst_s());
+    };
+    for (const auto& [kind, e] : s.sync)
+      row("sync: " + kind, std::to_string(e.errors_s.size()) + " streams' offsets", e);
+    row("word boundaries",
+        std::to_string(s.words_aligned) + " of " + std::to_string(s.words) + " words",
+        s.word_boundaries);
+    row("pitch-accent proposals",
+        std::to_string(s.proposals.accents_met) + " of " + std::to_string(s.proposals.phrases) +
+            " phrases within 50 ms",
+        accents);
+    row("stroke proposals",
+        std::to_string(s.proposals.strokes_met) + " of " + std::to_string(s.proposals.gestures) +
+            " gestures within 50 ms",
+        strokes);
+    std::printf("%-22s %zu of %zu within 100 ms\n", "gesture phases",
+                s.proposals.phase_boundaries_met, s.proposals.phase_boundaries);
+  });
+}
+
 }  // namespace
 
 void add_review_commands(CLI::App& app, GlobalOptions& options) {
+  add_score_command(app, options);
   add_propose_command(app, options);
   add_plot_command(app, options);
   CLI::App* review =
