@@ -47,7 +47,7 @@ fuzz: bootstrap build-fuzz/build.ninja
 	cmake --build build-fuzz -j $(JOBS) --target timecode_fuzz grammar_fuzz c3d_fuzz bvh_fuzz audio_fuzz textgrid_fuzz eaf_fuzz
 
 format:
-	find core author ingest align prosody review db synth apps tests bench -name '*.[ch]pp' | xargs clang-format -i
+	find core author motion ingest align prosody review db units synth preview simulate apps tests bench -name '*.[ch]pp' | xargs clang-format -i
 
 clean:
 	rm -rf build build-asan build-fuzz out

@@ -2,6 +2,7 @@
 // accents and gesture strokes against the simulator's truth, phases within 100 ms, runs kept
 // as history, and nothing an analyst decided touched when the session is proposed again.
 #include "review/session_proposals.hpp"
+#include "review/session_score.hpp"
 #include "review/take_plot.hpp"
 #include "review/truth_score.hpp"
 
@@ -115,6 +116,44 @@ TEST_F(SessionProposals, RunsAreHistoryAndAnalystsDecisionsStay) {
   EXPECT_EQ(after.front().id, before.front().id);
   EXPECT_EQ(after.front().state, "moved");
   EXPECT_EQ(after.front().time_s, before.front().time_s) << "the proposal itself is not rewritten";
+}
+
+// The demo's score of a session: every stage against the simulator's truth, from the store.
+TEST_F(SessionProposals, TheSessionIsScoredAgainstItsTruth) {
+  propose_session(*store_, "day1", {});
+  const SessionScore s = score_session(*store_, "day1", session_);
+  EXPECT_EQ(s.takes, 8u);
+  EXPECT_EQ(s.takes_without_truth, 0u);
+  for (const char* kind : {"video", "markers", "motion"}) {
+    ASSERT_TRUE(s.sync.count(kind)) << kind;
+    EXPECT_EQ(s.sync.at(kind).errors_s.size(), 8u) << kind;
+    // Sync by timecode and GCC-PHAT places each stream within a millisecond of the truth.
+    EXPECT_LT(s.sync.at(kind).worst_s(), 0.001) << kind;
+  }
+  EXPECT_EQ(s.words_aligned, s.words);
+  EXPECT_EQ(s.word_boundaries.errors_s.size(), 2 * s.words);
+  EXPECT_LT(s.word_boundaries.median_s(), 0.03);
+  EXPECT_LE(s.word_boundaries.median_s(), s.word_boundaries.percentile_s(0.95));
+  EXPECT_LE(s.word_boundaries.percentile_s(0.95), s.word_boundaries.worst_s());
+  EXPECT_EQ(s.proposals.phrases, 24u);
+  EXPECT_GE(s.proposals.accents_met, 21u);
+  EXPECT_EQ(s.proposals.strokes_met, s.proposals.gestures);
+
+  // A take whose truth is not there is counted, not scored; an unknown session is refused.
+  const std::string partial = path("partial");
+  fs::create_directories(partial);
+  std::size_t copied = 0;
+  for (const auto& entry : fs::directory_iterator(session_)) {
+    if (entry.is_directory() && copied < 3) {
+      fs::copy(entry.path(), fs::path(partial) / entry.path().filename(),
+               fs::copy_options::recursive);
+      ++copied;
+    }
+  }
+  const SessionScore some = score_session(*store_, "day1", partial);
+  EXPECT_EQ(some.takes, 3u);
+  EXPECT_EQ(some.takes_without_truth, 5u);
+  EXPECT_THROW(score_session(*store_, "nosuch", session_), Error);
 }
 
 TEST_F(SessionProposals, UnknownTakeIsNamed) {
