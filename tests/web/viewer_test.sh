@@ -14,7 +14,7 @@ if [ ! -f /usr/share/assimp/models/BVH/01_01.bvh ]; then
   echo "assimp-testmodels is absent (the simulator's skeleton): skipped"
   exit 77
 fi
-for tool in /usr/bin/chromium "$root/web/node_modules/playwright-core"; do
+for tool in /usr/bin/chromium /usr/bin/curl "$root/web/node_modules/playwright-core"; do
   [ -e "$tool" ] || { echo "$tool is missing: run scripts/bootstrap" >&2; exit 1; }
 done
 work=$(mktemp -d)
@@ -53,6 +53,15 @@ done
 url=$(sed -n 's/^serving .* at \(http:[^ ]*\) .*/\1/p' "$work/serve.txt")
 [ -n "$url" ] || { echo "swh serve printed no address: $(cat "$work/serve.txt")" >&2; exit 1; }
 node "$root/web/test/viewer.test.mjs" "$work/out" --url "$url"
+# Only the folder is served: a path that climbs out of it is refused, and so is a missing file.
+touch "$work/secret.txt"
+for escape in "../secret.txt" "%2e%2e/secret.txt" "u1/../../secret.txt"; do
+  code=$(curl -s -o /dev/null -w '%{http_code}' --path-as-is "${url}${escape}")
+  [ "$code" = 400 ] || [ "$code" = 404 ] || { echo "swh serve answered $code for $escape" >&2; exit 1; }
+done
+[ "$(curl -s -o /dev/null -w '%{http_code}' "${url}nothing.html")" = 404 ]
+[ "$(curl -s -o /dev/null -w '%{http_code}' "${url}u1/utterance.mp4")" = 200 ]
+echo "swh serve keeps to its folder"
 kill -TERM "$serving"
 wait "$serving"
 serving=
