@@ -105,7 +105,11 @@ class TimelineStrip {
            const std::string& text) const {
     const cv::Rect box(x(from), row(track), std::max(1, x(to) - x(from)), 20);
     cv::rectangle(frame, box, colour, cv::FILLED);
-    cv::Mat inside = frame(box & cv::Rect(0, 0, frame.cols, frame.rows));
+    // The label is clipped to its bar; a bar outside the picture (a timeline whose phrases run
+    // past its duration) has none.
+    const cv::Rect visible = box & cv::Rect(0, 0, frame.cols, frame.rows);
+    if (visible.empty()) return;
+    cv::Mat inside = frame(visible);
     cv::putText(inside, text, {3, 14}, cv::FONT_HERSHEY_SIMPLEX, 0.42, cv::Scalar(255, 255, 255), 1,
                 cv::LINE_AA);
   }
@@ -117,9 +121,11 @@ class TimelineStrip {
 
 }  // namespace
 
-void write_utterance_preview(const motion::BvhMotion& motion, std::span<const float> speech,
-                             int sample_rate, const nlohmann::json& timeline,
-                             const std::string& path, const PreviewOptions& options) {
+namespace {
+
+void render(const motion::BvhMotion& motion, std::span<const float> speech, int sample_rate,
+            const nlohmann::json& timeline, const std::string& path,
+            const PreviewOptions& options) {
   if (motion.frame_count == 0 || motion.joints.empty()) {
     throw Error(Errc::invalid_argument, "the utterance's motion has no frames",
                 ErrorPosition::of(path), "give the BVH swh synth wrote");
@@ -184,6 +190,20 @@ void write_utterance_preview(const motion::BvhMotion& motion, std::span<const fl
     }
   }
   out.finish();
+}
+
+}  // namespace
+
+void write_utterance_preview(const motion::BvhMotion& motion, std::span<const float> speech,
+                             int sample_rate, const nlohmann::json& timeline,
+                             const std::string& path, const PreviewOptions& options) {
+  try {
+    render(motion, speech, sample_rate, timeline, path, options);
+  } catch (const nlohmann::json::exception& e) {
+    throw Error(Errc::invalid_argument,
+                std::string("the timeline is not as swh synth writes it: ") + e.what(),
+                ErrorPosition::of(path), "give the utterance.json swh synth wrote");
+  }
 }
 
 }  // namespace swh::preview

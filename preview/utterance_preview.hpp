@@ -21,8 +21,8 @@ struct PreviewOptions {
 };
 
 // `timeline` as synth::realize makes it (utterance.json). Throws swh::Error: invalid_argument
-// for a motion without frames or a timeline without phrases, io_error and unsupported from
-// the video writer.
+// for a motion without frames or a timeline without phrases or of other types, io_error and
+// unsupported from the video writer; a file not finished is removed.
 void write_utterance_preview(const motion::BvhMotion& motion, std::span<const float> speech,
                              int sample_rate, const nlohmann::json& timeline,
                              const std::string& path, const PreviewOptions& options);

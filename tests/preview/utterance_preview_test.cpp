@@ -108,6 +108,10 @@ TEST_F(UtterancePreview, RefusesWhatIsNotAnUtterance) {
   const motion::BvhMotion walk = motion::read_bvh(kCmuWalk);
   EXPECT_THROW(
       write_utterance_preview(walk, {}, 48000, nlohmann::json::object(), path("b.mp4"), {}), Error);
+  nlohmann::json strange = two_phrase_timeline(1);
+  strange["phrases"][0]["start_s"] = "soon";
+  EXPECT_THROW(write_utterance_preview(walk, {}, 48000, strange, path("d.mp4"), {}), Error);
+  EXPECT_FALSE(fs::exists(path("d.mp4"))) << "nothing half-written is left";
   PreviewOptions odd;
   odd.width = 641;
   EXPECT_THROW(write_utterance_preview(walk, {}, 48000, two_phrase_timeline(1), path("c.mp4"), odd),

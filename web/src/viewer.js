@@ -56,7 +56,11 @@ class SkeletonView {
     this.root = this.bones[0];
     this.scene.add(this.root);
     this.mixer = new THREE.AnimationMixer(this.root);
-    this.mixer.clipAction(result.clip).play();
+    // Played once and held at its end: the mixer follows the audio's clock, which stops there.
+    const action = this.mixer.clipAction(result.clip);
+    action.setLoop(THREE.LoopOnce, 1);
+    action.clampWhenFinished = true;
+    action.play();
     this.fit();
     // A limb per bone that has a parent: a cylinder laid between the two joints each frame
     // (three.js draws lines one pixel wide whatever their width).
@@ -247,7 +251,7 @@ function start() {
     li.querySelector("b").textContent = u.name;
     li.querySelector(".context").textContent = contextSummary(t);
     li.querySelector(".cost").textContent =
-      `${t.strategy}, total cost ${t.total_cost.toFixed(3)}, ${t.duration_s.toFixed(2)} s`;
+      `${t.strategy ?? "?"}, total cost ${(t.total_cost ?? 0).toFixed(3)}, ${(t.duration_s ?? 0).toFixed(2)} s`;
     li.addEventListener("click", () => select(i));
     list.appendChild(li);
   });
