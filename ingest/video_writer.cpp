@@ -89,10 +89,12 @@ struct VideoWriter::State {
       }
     }
     av_packet_free(&packet);
+    // EAGAIN: it wants more frames; EOF: flushed. Anything else lost packets.
+    if (rc != AVERROR(EAGAIN) && rc != AVERROR_EOF) fail(path, "encoding failed", rc);
   }
 
   void encode_audio_block(const float* values) {
-    av_frame_make_writable(sound.get());
+    if (const int rc = av_frame_make_writable(sound.get()); rc < 0) fail(path, "out of memory", rc);
     switch (audio->sample_fmt) {
       case AV_SAMPLE_FMT_S16: {
         auto* out = reinterpret_cast<std::int16_t*>(sound->data[0]);
@@ -217,7 +219,8 @@ void VideoWriter::write_frame(const cv::Mat& bgr) {
                 ErrorPosition::of(s.path), "draw frames of the video's size, 8-bit BGR");
   }
   cv::cvtColor(bgr, s.yuv, cv::COLOR_BGR2YUV_I420);
-  av_frame_make_writable(s.picture.get());
+  if (const int rc = av_frame_make_writable(s.picture.get()); rc < 0)
+    fail(s.path, "out of memory", rc);
   const std::uint8_t* planes[3] = {s.yuv.data, s.yuv.data + w * h, s.yuv.data + w * h * 5 / 4};
   for (int plane = 0; plane < 3; ++plane) {
     const int pw = plane == 0 ? w : w / 2, ph = plane == 0 ? h : h / 2;
@@ -242,6 +245,7 @@ void VideoWriter::write_audio(std::span<const float> samples) {
 
 void VideoWriter::finish() {
   State& s = *state_;
+  if (s.finished) return;
   if (s.audio && !s.pending.empty()) {
     s.pending.resize(static_cast<std::size_t>(s.audio_block), 0.0f);
     s.encode_audio_block(s.pending.data());

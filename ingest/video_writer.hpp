@@ -40,7 +40,8 @@ class VideoWriter {
   void write_frame(const cv::Mat& bgr);
   // Samples in [-1, 1]; encoded as the encoder's frames fill.
   void write_audio(std::span<const float> samples);
-  // Encodes what is buffered (the last audio frame padded with silence) and closes the file.
+  // Encodes what is buffered (the last audio frame padded with silence) and closes the file;
+  // once.
   void finish();
 
  private:

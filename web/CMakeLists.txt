@@ -3,6 +3,11 @@
 # file:// can run it (browsers load no ES modules there).
 set(SWH_VIEWER_JS ${CMAKE_BINARY_DIR}/web/viewer.js CACHE INTERNAL "the bundled viewer")
 set(esbuild ${CMAKE_CURRENT_SOURCE_DIR}/node_modules/.bin/esbuild)
+if(NOT EXISTS ${esbuild})
+  message(WARNING "web/node_modules is missing (scripts/bootstrap installs it): the viewer is not "
+                  "bundled, and its browser test will fail")
+  return()
+endif()
 add_custom_command(
   OUTPUT ${SWH_VIEWER_JS}
   COMMAND ${esbuild} ${CMAKE_CURRENT_SOURCE_DIR}/src/viewer.js --bundle --format=iife --minify

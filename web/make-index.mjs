@@ -60,10 +60,12 @@ for (const dir of utteranceFolders(folder)) {
     timeline,
   });
 }
-// "</" never closes the script element the data is in.
-const data = `window.SWH_UTTERANCES = ${JSON.stringify(utterances).replace(/<\//g, "<\\/")};`;
-const page = readFileSync(join(here, "src", "index.html"), "utf8")
-  .replace("/*SWH_DATA*/", () => data)
-  .replace("/*SWH_VIEWER*/", () => readFileSync(viewer, "utf8").replace(/<\/script/gi, "<\\/script"));
+// The data's JSON strings carry "<" as \u003c, and the bundle's "</script" (in its strings) too,
+// so that nothing in a script element can end it early or open a comment in it.
+const data = `window.SWH_UTTERANCES = ${JSON.stringify(utterances).replace(/</g, "\\u003c")};`;
+const bundle = readFileSync(viewer, "utf8").replace(/<\/script/gi, "\\u003c/script");
+const [head, middle, tail] = readFileSync(join(here, "src", "index.html"), "utf8")
+  .split(/\/\*SWH_DATA\*\/|\/\*SWH_VIEWER\*\//);
+const page = head + data + middle + bundle + tail;
 writeFileSync(join(folder, "index.html"), page);
 console.log(`${join(folder, "index.html")}: ${utterances.length} utterances`);

@@ -42,7 +42,7 @@ done < <(head -2 "$root/fixtures/grammars/tutor-contexts.jsonl")
 node "$root/web/make-index.mjs" "$work/out" --viewer "$build/web/viewer.js"
 mkdir -p "$build/web"
 echo "== from file://"
-node "$root/web/test/viewer.test.mjs" "$work/out" --screenshot "$build/web/viewer.png"
+node "$root/web/test/viewer.test.mjs" "$work/out" --utterances 2 --screenshot "$build/web/viewer.png"
 echo "== from swh serve"
 "$swh" serve "$work/out" --port 0 > "$work/serve.txt" &
 serving=$!
@@ -52,7 +52,7 @@ for _ in $(seq 1 50); do
 done
 url=$(sed -n 's/^serving .* at \(http:[^ ]*\) .*/\1/p' "$work/serve.txt")
 [ -n "$url" ] || { echo "swh serve printed no address: $(cat "$work/serve.txt")" >&2; exit 1; }
-node "$root/web/test/viewer.test.mjs" "$work/out" --url "$url"
+node "$root/web/test/viewer.test.mjs" "$work/out" --utterances 2 --url "$url"
 # Only the folder is served: a path that climbs out of it is refused, and so is a missing file.
 touch "$work/secret.txt"
 for escape in "../secret.txt" "%2e%2e/secret.txt" "u1/../../secret.txt"; do

@@ -44,6 +44,10 @@ class SkeletonView {
     this.root = null;
     this.mixer = null;
     this.limbs = [];
+    // One unit cylinder and two materials for every limb of every utterance shown.
+    this.cylinder = new THREE.CylinderGeometry(1, 1, 1, 8);
+    this.body = new THREE.MeshStandardMaterial({ color: "#3b6ea5", roughness: 0.6 });
+    this.hand = new THREE.MeshStandardMaterial({ color: "#d2691e", roughness: 0.6 });
   }
 
   show(bvhText) {
@@ -56,23 +60,18 @@ class SkeletonView {
     this.root = this.bones[0];
     this.scene.add(this.root);
     this.mixer = new THREE.AnimationMixer(this.root);
-    // Played once and held at its end: the mixer follows the audio's clock, which stops there.
-    const action = this.mixer.clipAction(result.clip);
-    action.setLoop(THREE.LoopOnce, 1);
-    action.clampWhenFinished = true;
-    action.play();
+    this.mixer.clipAction(result.clip).play();
+    this.duration = result.clip.duration;
     this.fit();
     // A limb per bone that has a parent: a cylinder laid between the two joints each frame
     // (three.js draws lines one pixel wide whatever their width).
-    const material = new THREE.MeshStandardMaterial({ color: "#3b6ea5", roughness: 0.6 });
-    const hand = new THREE.MeshStandardMaterial({ color: "#d2691e", roughness: 0.6 });
     const radius = this.height / 90;
     this.limbs = [];
     for (const bone of this.bones) {
       if (!bone.parent || !bone.parent.isBone) continue;
       const onHand = /hand|finger|thumb|wrist/i.test(bone.name + bone.parent.name);
-      const mesh = new THREE.Mesh(new THREE.CylinderGeometry(radius, radius, 1, 8),
-                                  onHand ? hand : material);
+      const mesh = new THREE.Mesh(this.cylinder, onHand ? this.hand : this.body);
+      mesh.scale.set(radius, 1, radius);
       this.scene.add(mesh);
       this.limbs.push({ bone, mesh });
     }
@@ -88,7 +87,7 @@ class SkeletonView {
       mesh.visible = length > 1e-6;
       if (!mesh.visible) continue;
       mesh.position.copy(a).add(b).multiplyScalar(0.5);
-      mesh.scale.set(1, length, 1);
+      mesh.scale.y = length;
       mesh.quaternion.setFromUnitVectors(up, b.sub(a).normalize());
     }
   }
@@ -128,7 +127,8 @@ class SkeletonView {
   render(time) {
     this.resize();
     if (this.mixer) {
-      this.mixer.setTime(time);
+      // Within the clip: past its end the mixer would start it again.
+      this.mixer.setTime(Math.min(Math.max(0, time), Math.max(0, this.duration - 1e-4)));
       this.placeLimbs();
     }
     this.renderer.render(this.scene, this.camera);
@@ -269,11 +269,11 @@ function start() {
   });
 
   const frame = () => {
+    requestAnimationFrame(frame);  // first, so that one bad frame does not stop the page
     const t = audio.currentTime || 0;
+    clock.textContent = `${t.toFixed(2)} s`;
     if (skeleton && current) skeleton.render(t);
     timeline.render(t);
-    clock.textContent = `${t.toFixed(2)} s`;
-    requestAnimationFrame(frame);
   };
   if (utterances.length > 0) select(0);
   else title.textContent = "no utterances in this folder: run `make demo` or `swh synth --out`";

@@ -4,7 +4,8 @@
 // moves and the timeline's cursor advances. With --screenshot PATH it saves the page as it
 // plays (the README's picture).
 //
-//   node web/test/viewer.test.mjs FOLDER [--url http://127.0.0.1:PORT/] [--screenshot PATH]
+//   node web/test/viewer.test.mjs FOLDER [--utterances N] [--url http://127.0.0.1:PORT/]
+//                                       [--screenshot PATH]
 import { mkdtempSync, rmSync } from "node:fs";
 import { tmpdir } from "node:os";
 import { join, resolve } from "node:path";
@@ -48,7 +49,8 @@ try {
   await page.goto(url);
   await page.waitForFunction(() => document.querySelectorAll("#utterances li").length > 0);
   const count = await page.locator("#utterances li").count();
-  check(count > 0, `${count} utterances listed`);
+  const expected = option("--utterances");
+  check(!expected || count === Number(expected), `${count} utterances listed`);
   const videos = await page.locator("#utterances a.video").count();
   check(videos === count, `each links its preview video (${videos})`);
   const webgl = await page.locator("#skeleton-error").textContent();
@@ -108,6 +110,19 @@ try {
   const played = await page.evaluate(() => document.getElementById("audio").currentTime);
   const clock = await page.locator("#clock").textContent();
   check(Math.abs(parseFloat(clock) - played) < 0.1, `the clock shows the audio's time (${clock})`);
+  // Sought to its end and back to the middle, the skeleton takes the middle's pose again (not
+  // its first, as a clip that had run out would).
+  await page.evaluate(async (d) => {
+    const audio = document.getElementById("audio");
+    for (const t of [d, d / 2]) {
+      audio.currentTime = t;
+      await new Promise((done) => audio.addEventListener("seeked", done, { once: true }));
+      await new Promise((done) => requestAnimationFrame(() => requestAnimationFrame(done)));
+    }
+  }, duration);
+  const middle = await grab("#skeleton");
+  const away = changed(skeletonBefore, middle);
+  check(away > 100, `after the end, the middle's pose comes back (${away} pixels from the first)`);
   check(errors.length === 0, `no errors in the page${errors.length ? ": " + errors.join("; ") : ""}`);
 } finally {
   await browser.close();
