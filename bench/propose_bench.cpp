@@ -46,12 +46,8 @@ void BM_ProposeSimulatedSession(benchmark::State& state) {
   spec.mocap_origin = "00:00:00:00";
   swh::ingest::create_session(store, spec);
   double audio_s = 0;
-  for (const auto& entry : fs::directory_iterator(o.out)) {
-    if (!entry.is_directory()) continue;
-    swh::ingest::IngestRequest r;
-    r.session = "simulated";
-    r.paths = {entry.path().string()};
-    const swh::ingest::IngestOutcome took = swh::ingest::ingest_take(store, r);
+  for (const swh::ingest::IngestOutcome& took :
+       swh::ingest::ingest_take_folders(store, "simulated", o.out)) {
     for (const swh::db::StreamRecord& s : store.catalog().streams(took.take_id)) {
       if (s.kind == "audio") audio_s += s.duration_s;
     }

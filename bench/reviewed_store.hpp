@@ -35,13 +35,7 @@ inline std::string reviewed_store(const std::string& name, const std::string& si
   spec.renditions = renditions;
   spec.mocap_origin = "00:00:00:00";
   ingest::create_session(store, spec);
-  for (const auto& entry : fs::directory_iterator(simulated)) {
-    if (!entry.is_directory()) continue;
-    ingest::IngestRequest r;
-    r.session = "bench";
-    r.paths = {entry.path().string()};
-    ingest::ingest_take(store, r);
-  }
+  ingest::ingest_take_folders(store, "bench", simulated);
   align::Aligner aligner;
   align::align_session(store, aligner, "bench", {});
   review::propose_session(store, "bench", {});

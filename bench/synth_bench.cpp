@@ -44,21 +44,9 @@ std::string tutor_units(int renditions) {
   return file.string();
 }
 
+// The grammar's 16 contexts, as the tests and the demo take them.
 std::vector<swh::author::Context> tutor_contexts() {
-  std::vector<swh::author::Context> out;
-  for (const bool contrastive : {false, true})
-    for (const bool reminder : {false, true})
-      for (const char* error : {"late", "early"})
-        for (const char* action : {"grab", "jump"}) {
-          nlohmann::json c = {{"type", "action-error"},
-                              {"error-type", error},
-                              {"error-action", action},
-                              {"info", "board"},
-                              {"prev-info", reminder ? "board" : "speed"}};
-          if (contrastive) c["contrastive"] = true;
-          out.push_back(swh::author::Context::from_json(c));
-        }
-  return out;
+  return swh::author::load_contexts(SWH_PROJECT_FIXTURES "/grammars/tutor-contexts.jsonl");
 }
 
 // range(0): renditions of the script; range(1): 0 dp, 1 astar, 2 sample.

@@ -529,4 +529,20 @@ void mark_take(Store& store, const std::string& session_name, const std::string&
   change.commit();
 }
 
+std::vector<IngestOutcome> ingest_take_folders(Store& store, const std::string& session,
+                                               const std::string& folder) {
+  std::vector<std::string> takes;
+  for (const auto& entry : std::filesystem::directory_iterator(folder))
+    if (entry.is_directory()) takes.push_back(entry.path().string());
+  std::sort(takes.begin(), takes.end());
+  std::vector<IngestOutcome> done;
+  for (const std::string& take : takes) {
+    IngestRequest r;
+    r.session = session;
+    r.paths = {take};
+    done.push_back(ingest_take(store, r));
+  }
+  return done;
+}
+
 }  // namespace swh::ingest

@@ -69,6 +69,11 @@ db::TakeRecord require_take(db::Catalog& catalog, const db::SessionRecord& sessi
 IngestOutcome ingest_take(Store& store, const IngestRequest& request,
                           const std::function<void(const std::string&)>& progress = {});
 
+// Every take folder directly inside `folder` (a recorder's card, a simulated session), one
+// take each, in name order; other files are left alone.
+std::vector<IngestOutcome> ingest_take_folders(Store& store, const std::string& session,
+                                               const std::string& folder);
+
 // Finishes every ingest whose process died before it was registered (journal entries of
 // processes no longer running), returning what each did; a request that now fails (its
 // source files gone) is reported in `failures` and its journal entry kept.

@@ -10,8 +10,8 @@ namespace swh::prosody {
 namespace {
 
 struct Stretch {
-  std::size_t first = 0, end = 0;  // samples of the clip
-  std::vector<const PitchFrame*> frames;
+  std::size_t first = 0, end = 0;      // samples of the clip
+  std::span<const PitchFrame> frames;  // its voiced frames, consecutive in the track
 };
 
 class EpochFinder {
@@ -52,16 +52,17 @@ class EpochFinder {
   // The period (samples) at clip sample `at`, from the stretch's f0 interpolated in time.
   double period(const Stretch& s, std::size_t at) const {
     const double t = first_sample_s_ + static_cast<double>(at) / rate_;
-    const auto later = std::find_if(s.frames.begin(), s.frames.end(),
-                                    [&](const PitchFrame* f) { return f->time_s >= t; });
+    const auto later =
+        std::lower_bound(s.frames.begin(), s.frames.end(), t,
+                         [](const PitchFrame& f, double time) { return f.time_s < time; });
     double f0;
     if (later == s.frames.begin()) {
-      f0 = s.frames.front()->f0_hz;
+      f0 = s.frames.front().f0_hz;
     } else if (later == s.frames.end()) {
-      f0 = s.frames.back()->f0_hz;
+      f0 = s.frames.back().f0_hz;
     } else {
-      const PitchFrame& b = **later;
-      const PitchFrame& a = **(later - 1);
+      const PitchFrame& b = *later;
+      const PitchFrame& a = *(later - 1);
       const double w = (t - a.time_s) / (b.time_s - a.time_s);
       f0 = a.f0_hz + w * (b.f0_hz - a.f0_hz);
     }
@@ -158,11 +159,12 @@ Epochs find_epochs(std::span<const float> samples, int sample_rate, const PitchT
       ++i;
       continue;
     }
+    const std::size_t first_frame = i;
+    while (i < pitch.frames.size() && pitch.frames[i].f0_hz > 0) ++i;
     Stretch s;
-    for (; i < pitch.frames.size() && pitch.frames[i].f0_hz > 0; ++i)
-      s.frames.push_back(&pitch.frames[i]);
-    s.first = sample_at(s.frames.front()->time_s - half_step);
-    s.end = sample_at(s.frames.back()->time_s + half_step);
+    s.frames = std::span<const PitchFrame>(pitch.frames).subspan(first_frame, i - first_frame);
+    s.first = sample_at(s.frames.front().time_s - half_step);
+    s.end = sample_at(s.frames.back().time_s + half_step);
     if (s.end <= s.first) continue;
     const std::vector<std::size_t> marks = finder.marks(s);
     if (marks.size() < 2) continue;

@@ -125,6 +125,7 @@ UtterancePlan plan_utterance(const UnitLibrary& library, const author::Context& 
   }
   const author::Network& network = library.network();
   UtterancePlan plan;
+  plan.context = context.features();
   plan.strategy = strategy_name(options.strategy);
   plan.wordings_planned = wordings.size();
   plan.total = std::numeric_limits<double>::infinity();

@@ -45,6 +45,7 @@ struct PlannedPhrase {
 };
 
 struct UtterancePlan {
+  nlohmann::json context;  // the features it was planned for (null for a recorded line's own)
   std::vector<PlannedPhrase> phrases;
   double total = 0;
   std::string strategy;

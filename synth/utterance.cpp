@@ -80,7 +80,8 @@ Utterance realize(db::UnitDatabase& file, const UnitLibrary& library, const Utte
                            {"outside", planned.splice.outside}}}}},
                        {"gesture", gesture_sync_points(u.motion.units[p], u.motion.warps[p])}});
   }
-  u.timeline = {{"duration_s", u.speech.duration_s()},
+  u.timeline = {{"context", plan.context},
+                {"duration_s", u.speech.duration_s()},
                 {"sample_rate", u.speech.sample_rate},
                 {"frame_rate", u.motion.bvh.frame_rate()},
                 {"strategy", plan.strategy},

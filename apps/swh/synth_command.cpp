@@ -82,7 +82,8 @@ nlohmann::json plan_json(const synth::UnitLibrary& library, const synth::Utteran
                          {"pitch", p.splice.pitch},
                          {"outside", p.splice.outside}}}});
   }
-  return {{"strategy", plan.strategy},
+  return {{"context", plan.context},
+          {"strategy", plan.strategy},
           {"total", plan.total},
           {"states", plan.states},
           {"states_expanded", plan.states_expanded},
@@ -114,9 +115,7 @@ void add_synth_plan(CLI::App* synth, GlobalOptions& options) {
     const author::Context context = context_argument(args->context);
     const synth::UtterancePlan plan = synth::plan_utterance(library, context, args->plan.options());
     if (options.json) {
-      nlohmann::json out = plan_json(library, plan);
-      out["context"] = context.features();
-      print_json(out);
+      print_json(plan_json(library, plan));
       return;
     }
     std::printf("%s: total %.3f (%zu of %zu states expanded)\n", plan.strategy.c_str(), plan.total,
@@ -265,8 +264,7 @@ void add_synth_commands(CLI::App& app, GlobalOptions& options) {
     const synth::UtterancePlan plan = synth::plan_utterance(library, context, args->plan.options());
     synth::RealizeOptions realize;
     realize.speech.adjust_pitch = !args->keep_pitch;
-    synth::Utterance u = synth::realize(file, library, plan, realize);
-    u.timeline["context"] = context.features();  // for whoever lists utterances (the viewer)
+    const synth::Utterance u = synth::realize(file, library, plan, realize);
     std::filesystem::create_directories(args->out);
     const std::string stem = (std::filesystem::path(args->out) / "utterance").string();
     synth::write_utterance(u, stem);

@@ -36,13 +36,7 @@ class SessionProposals : public swh::testing::TempFolderTest {
     if (!swh::testing::skeleton_available()) GTEST_SKIP() << "assimp-testmodels is absent: skipped";
     store_.emplace(swh::testing::tutor_store(path("store"), 2));
     session_ = swh::testing::simulated_session("25", 2);
-    for (const auto& entry : fs::directory_iterator(session_)) {
-      if (!entry.is_directory()) continue;
-      ingest::IngestRequest r;
-      r.session = "day1";
-      r.paths = {entry.path().string()};
-      ingest::ingest_take(*store_, r);
-    }
+    ingest::ingest_take_folders(*store_, "day1", session_);
     align::Aligner aligner;
     align::align_session(*store_, aligner, "day1", {});
   }

@@ -267,6 +267,7 @@ TEST_F(Plan, RealizedUtterancesMeetEmphasisWithEmphasis) {
       const std::string what = c.features().dump() + " " + strategy_name(strategy);
       ASSERT_EQ(u.speech.phrases.size(), plan.phrases.size());
       EXPECT_EQ(u.speech.sample_rate, 48000);
+      EXPECT_EQ(u.timeline["context"], c.features()) << "the timeline says what it was for";
       // The motion's first and last effort peaks land on the speech's first and last pitch
       // peaks: the warp's landmarks.
       for (std::size_t p = 0; p < plan.phrases.size(); ++p) {

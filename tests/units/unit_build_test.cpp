@@ -42,13 +42,7 @@ const std::string& proposed_store() {
         (fs::temp_directory_path() / ("swh_units_store_" + std::to_string(::getpid()))).string();
     fs::remove_all(folder);
     ingest::Store store = swh::testing::tutor_store(folder, 2);
-    for (const auto& entry : fs::directory_iterator(swh::testing::simulated_session("25", 2))) {
-      if (!entry.is_directory()) continue;
-      ingest::IngestRequest r;
-      r.session = "day1";
-      r.paths = {entry.path().string()};
-      ingest::ingest_take(store, r);
-    }
+    ingest::ingest_take_folders(store, "day1", swh::testing::simulated_session("25", 2));
     align::Aligner aligner;
     align::align_session(store, aligner, "day1", {});
     review::propose_session(store, "day1", {});
