@@ -43,11 +43,12 @@ demo: build
 
 # Builds the libFuzzer targets with clang; run one with e.g.
 #   build-fuzz/tests/fuzz/c3d_fuzz -max_total_time=60 /tmp/c3d-corpus fixtures/fuzz/c3d_fuzz
+FUZZ_TARGETS = $(patsubst tests/fuzz/%.cpp,%,$(filter-out tests/fuzz/replay_main.cpp,$(wildcard tests/fuzz/*.cpp)))
 fuzz: bootstrap build-fuzz/build.ninja
-	cmake --build build-fuzz -j $(JOBS) --target timecode_fuzz grammar_fuzz c3d_fuzz bvh_fuzz audio_fuzz textgrid_fuzz eaf_fuzz
+	cmake --build build-fuzz -j $(JOBS) --target $(FUZZ_TARGETS)
 
 format:
-	find core author motion ingest align prosody review db units synth preview simulate apps tests bench -name '*.[ch]pp' | xargs clang-format -i
+	find core author formats sqlite store unitdb motion ingest align prosody review units synth preview simulate apps tests bench examples -name '*.[ch]pp' | xargs clang-format -i
 
 clean:
 	rm -rf build build-asan build-fuzz out

@@ -13,12 +13,12 @@ find_library(ESPEAK_NG espeak-ng REQUIRED)
 
 swh_add_library(swh_align SOURCES
   aligner.cpp
+  alignment_textgrid.cpp
   evaluate.cpp
   normalise.cpp
   pronouncer.cpp
   script_words.cpp
   session_alignment.cpp
-  textgrid.cpp
-  PUBLIC_DEPS swh_core swh_ingest
-  PRIVATE_DEPS swh_author nlohmann_json::nlohmann_json swh_pocketsphinx PkgConfig::SOXR ${ESPEAK_NG}
+  PUBLIC_DEPS swh_core swh_formats swh_store
+  PRIVATE_DEPS swh_author swh_formats_media nlohmann_json::nlohmann_json swh_pocketsphinx PkgConfig::SOXR ${ESPEAK_NG}
 )

@@ -37,7 +37,10 @@ const char* const kPhones[] = {"AA", "AE", "AH", "AO", "AW", "AY", "B",  "CH", "
                                "T",  "TH", "UH", "UW", "V",  "W",  "Y",  "Z",  "ZH"};
 
 const std::pair<const char*, const char*> kReducedForms[] = {
-    {"your(3)", "Y ER"}, {"you(2)", "Y AH"}, {"and(3)", "AH N"}, {"them(3)", "AH M"},
+    {"your(3)", "Y ER"},
+    {"you(2)", "Y AH"},
+    {"and(3)", "AH N"},
+    {"them(3)", "AH M"},
     // The dictionary's "hmm" has no vowel; speakers often give it one.
     {"hmm(2)", "HH AH M"}};
 

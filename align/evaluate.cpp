@@ -8,10 +8,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "align/textgrid.hpp"
 #include "core/error.hpp"
 #include "core/file.hpp"
 #include "core/text.hpp"
+#include "formats/textgrid.hpp"
 
 namespace swh::align {
 namespace {
@@ -67,16 +67,16 @@ std::vector<TimedLabel> read_timit_labels(const std::string& path, int sample_ra
   return labels;
 }
 
-std::vector<TimedLabel> tier_labels(const TextGrid& grid, const std::string& tier) {
-  const TextGridTier* found = grid.tier(tier);
+std::vector<TimedLabel> tier_labels(const formats::TextGrid& grid, const std::string& tier) {
+  const formats::TextGridTier* found = grid.tier(tier);
   if (!found) {
     std::string names;
-    for (const TextGridTier& t : grid.tiers) names += (names.empty() ? "" : ", ") + t.name;
+    for (const formats::TextGridTier& t : grid.tiers) names += (names.empty() ? "" : ", ") + t.name;
     throw Error(Errc::not_found, "the TextGrid has no tier \"" + tier + "\"", {},
                 "its tiers are: " + names);
   }
   std::vector<TimedLabel> labels;
-  for (const TextGridInterval& i : found->intervals)
+  for (const formats::TextGridInterval& i : found->intervals)
     if (!is_silence(i.text)) labels.push_back({i.text, i.start_s, i.end_s});
   return labels;
 }
@@ -101,7 +101,7 @@ std::vector<TimedLabel> read_labels(const std::string& path, const std::string& 
   const std::string extension = ascii_lowercase(std::filesystem::path(path).extension().string());
   if (extension == ".wrd" || extension == ".phn") return read_timit_labels(path);
   if (extension == ".json") return alignment_json_labels(path);
-  return tier_labels(read_textgrid(path), tier);
+  return tier_labels(formats::read_textgrid(path), tier);
 }
 
 BoundaryErrors compare_boundaries(const std::vector<TimedLabel>& gold,

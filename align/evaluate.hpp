@@ -1,7 +1,7 @@
 // Alignment accuracy against gold boundaries: TIMIT's hand-labelled .wrd/.phn files (sample
 // positions), TextGrid tiers, or swh's own alignment JSON. Every start and end of a word is a
-// boundary; words are paired in order after matching their texts, so that a word missing on
-// one side does not shift the rest.
+// boundary; words are paired in order after matching their texts, so that a word missing on one
+// side does not shift the rest.
 //
 //   BoundaryErrors e = compare_boundaries(read_timit_labels("sa1.wrd", 16000), test);
 //   e.within_25ms   // share of boundaries within 25 ms
@@ -11,9 +11,9 @@
 #include <string>
 #include <vector>
 
-namespace swh::align {
+#include "formats/textgrid.hpp"
 
-struct TextGrid;
+namespace swh::align {
 
 struct TimedLabel {
   std::string label;
@@ -23,7 +23,7 @@ struct TimedLabel {
 // TIMIT "start end label" lines in samples at `sample_rate`; throws swh::Error (parse_error).
 std::vector<TimedLabel> read_timit_labels(const std::string& path, int sample_rate = 16000);
 // The non-empty intervals of a tier (silence labels "", "sil", "sp", "<sil>" dropped).
-std::vector<TimedLabel> tier_labels(const TextGrid& grid, const std::string& tier);
+std::vector<TimedLabel> tier_labels(const formats::TextGrid& grid, const std::string& tier);
 // The words of an alignment JSON written by `swh align --json`.
 std::vector<TimedLabel> alignment_json_labels(const std::string& path);
 // Whatever the file is, by its name: .wrd/.phn, .TextGrid (tier `tier`), .json.

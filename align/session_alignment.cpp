@@ -14,9 +14,9 @@
 #include "core/error.hpp"
 #include "core/file.hpp"
 #include "core/sha256.hpp"
-#include "ingest/probe.hpp"
-#include "ingest/session.hpp"
-#include "ingest/take_stream.hpp"
+#include "formats/probe.hpp"
+#include "formats/take_stream.hpp"
+#include "store/session.hpp"
 
 namespace swh::align {
 namespace {
@@ -28,7 +28,7 @@ struct LinePhrases {
 };
 
 // The session's phrasal network, from its grammar, refused if the file changed since.
-author::Network session_network(const db::SessionRecord& session) {
+author::Network session_network(const store::SessionRecord& session) {
   const std::string text = read_file(session.grammar_path);
   if (sha256_hex(text) != session.grammar_sha256) {
     ErrorPosition where;
@@ -44,8 +44,8 @@ author::Network session_network(const db::SessionRecord& session) {
 // The line's edges: stored with the line, or (sessions from before they were stored) from the
 // script written again with the session's options, checked by the line's id.
 std::vector<std::string> line_edges(const author::Network& network,
-                                    const db::SessionRecord& session,
-                                    const db::ScriptLineRecord& line) {
+                                    const store::SessionRecord& session,
+                                    const store::ScriptLineRecord& line) {
   std::vector<std::string> edges;
   if (!line.edges.empty()) {
     for (const nlohmann::json& e : nlohmann::json::parse(line.edges))
@@ -90,32 +90,32 @@ std::string json_array(const std::vector<std::string>& items) {
 
 }  // namespace
 
-std::vector<TakeAlignment> align_session(ingest::Store& store, Aligner& aligner,
+std::vector<TakeAlignment> align_session(store::Store& store, Aligner& aligner,
                                          const std::string& session_name,
                                          const SessionAlignOptions& options,
                                          const std::function<void(const std::string&)>& progress) {
-  db::Catalog& catalog = store.catalog();
-  const db::SessionRecord session = ingest::require_session(store, session_name);
+  store::Catalog& catalog = store.catalog();
+  const store::SessionRecord session = store::require_session(store, session_name);
   const author::Network network = session_network(session);
-  ingest::TakeStreamContext context;
+  formats::TakeStreamContext context;
   context.session_rate = FrameRate::parse(session.timecode_rate);
 
   std::vector<TakeAlignment> results;
   bool found_take = !options.take;
-  for (const db::TakeRecord& take : catalog.latest_takes(session.id)) {
+  for (const store::TakeRecord& take : catalog.latest_takes(session.id)) {
     if (options.take && take.name != *options.take) continue;
     found_take = true;
     TakeAlignment result;
     result.take = take.name;
     result.line = take.line;
-    std::vector<db::StreamRecord> streams = catalog.streams(take.id);
-    const db::StreamRecord* audio = ingest::reference_audio(catalog, streams);
+    std::vector<store::StreamRecord> streams = catalog.streams(take.id);
+    const store::StreamRecord* audio = store::reference_audio(catalog, streams);
     if (!audio) {
       result.note = "no audio stream to align";
       results.push_back(std::move(result));
       continue;
     }
-    std::optional<db::ScriptLineRecord> line = catalog.script_line(session.id, take.line);
+    std::optional<store::ScriptLineRecord> line = catalog.script_line(session.id, take.line);
     if (!line) {
       result.note = "line " + std::to_string(take.line) + " is not in the session's script";
       results.push_back(std::move(result));
@@ -124,38 +124,38 @@ std::vector<TakeAlignment> align_session(ingest::Store& store, Aligner& aligner,
     LinePhrases line_phrases = phrases_of(network, line_edges(network, session, *line));
     std::string text;
     for (const AlignedToken& t : line_phrases.tokens) text += (text.empty() ? "" : " ") + t.token;
-    if (std::optional<db::AlignmentRecord> before = catalog.latest_alignment(take.id);
+    if (std::optional<store::AlignmentRecord> before = catalog.latest_alignment(take.id);
         before && !options.force && before->aligner == kAlignerVersion &&
         before->stream_id == audio->id && before->text == text) {
       result.skipped = true;
       result.fitted = !before->note.starts_with("not fitted");
       result.suspect = before->suspect;
       result.mismatch = before->mismatch;
-      for (const db::AlignedPhraseRecord& p : catalog.aligned_phrases(before->id))
+      for (const store::AlignedPhraseRecord& p : catalog.aligned_phrases(before->id))
         result.phrases.push_back({p.edge_id, p.text, p.start_s, p.end_s});
       result.words = catalog.aligned_words(before->id).size();
       results.push_back(std::move(result));
       continue;
     }
     if (progress) progress("aligning " + take.name);
-    std::optional<db::ObjectRecord> object = catalog.find_object(audio->sha256);
+    std::optional<store::ObjectRecord> object = catalog.find_object(audio->sha256);
     if (!object) {
       throw Error(Errc::not_found, "the catalog lists no stored object for " + audio->file_name,
                   ErrorPosition::of(store.root()), "run `swh store check`");
     }
-    ingest::TakeStream sound =
-        ingest::read_take_stream(store.absolute(object->path), audio->file_name, context);
+    formats::TakeStream sound =
+        formats::read_take_stream(store.absolute(object->path), audio->file_name, context);
     std::vector<std::string> words;
     for (const AlignedToken& t : line_phrases.tokens) words.push_back(t.token);
 
-    db::AlignmentRecord record;
+    store::AlignmentRecord record;
     record.take_id = take.id;
     record.stream_id = audio->id;
     record.aligner = kAlignerVersion;
     record.text = text;
-    std::vector<db::AlignedWordRecord> word_rows;
-    std::vector<db::AlignedPhoneRecord> phone_rows;
-    std::vector<db::AlignedPhraseRecord> phrase_rows;
+    std::vector<store::AlignedWordRecord> word_rows;
+    std::vector<store::AlignedPhoneRecord> phone_rows;
+    std::vector<store::AlignedPhraseRecord> phrase_rows;
     try {
       Alignment a = aligner.align(sound.sound, sound.sound_rate, words, options.align);
       result.fitted = true;
@@ -209,7 +209,7 @@ std::vector<TakeAlignment> align_session(ingest::Store& store, Aligner& aligner,
     record.suspect_words = json_array(result.suspect_words);
     record.generated = json_array(result.generated);
     record.note = result.note;
-    db::Transaction change(catalog.database());
+    sqlite::Transaction change(catalog.database());
     catalog.add_alignment(record, word_rows, phone_rows, phrase_rows);
     change.commit();
     results.push_back(std::move(result));
@@ -223,15 +223,15 @@ std::vector<TakeAlignment> align_session(ingest::Store& store, Aligner& aligner,
   return results;
 }
 
-std::vector<std::pair<int, double>> identify_line(ingest::Store& store, Aligner& aligner,
+std::vector<std::pair<int, double>> identify_line(store::Store& store, Aligner& aligner,
                                                   const std::string& session_name,
                                                   std::span<const float> samples, int sample_rate) {
-  db::Catalog& catalog = store.catalog();
-  const db::SessionRecord session = ingest::require_session(store, session_name);
+  store::Catalog& catalog = store.catalog();
+  const store::SessionRecord session = store::require_session(store, session_name);
   const author::Network network = session_network(session);
   std::vector<int> lines;
   std::vector<std::vector<std::string>> texts;
-  for (const db::ScriptLineRecord& line : catalog.script_lines(session.id)) {
+  for (const store::ScriptLineRecord& line : catalog.script_lines(session.id)) {
     LinePhrases phrases = phrases_of(network, line_edges(network, session, line));
     std::vector<std::string> words;
     for (const AlignedToken& t : phrases.tokens) words.push_back(t.token);
@@ -249,7 +249,7 @@ std::vector<std::pair<int, double>> identify_line(ingest::Store& store, Aligner&
   return fits;
 }
 
-LineGuess guess_line(ingest::Store& store, Aligner& aligner, const std::string& session,
+LineGuess guess_line(store::Store& store, Aligner& aligner, const std::string& session,
                      const std::vector<std::string>& paths) {
   std::vector<std::string> files;
   for (const std::string& p : paths) {
@@ -263,12 +263,12 @@ LineGuess guess_line(ingest::Store& store, Aligner& aligner, const std::string& 
     std::sort(inside.begin(), inside.end());
     files.insert(files.end(), inside.begin(), inside.end());
   }
-  ingest::TakeStreamContext context;
-  context.session_rate = FrameRate::parse(ingest::require_session(store, session).timecode_rate);
+  formats::TakeStreamContext context;
+  context.session_rate = FrameRate::parse(store::require_session(store, session).timecode_rate);
   for (const std::string& file : files) {
-    if (ingest::recognise_stream(file) != ingest::StreamKind::audio) continue;
-    ingest::TakeStream audio =
-        ingest::read_take_stream(file, std::filesystem::path(file).filename().string(), context);
+    if (formats::recognise_stream(file) != formats::StreamKind::audio) continue;
+    formats::TakeStream audio =
+        formats::read_take_stream(file, std::filesystem::path(file).filename().string(), context);
     if (audio.sound.empty()) continue;
     std::vector<std::pair<int, double>> fits =
         identify_line(store, aligner, session, audio.sound, audio.sound_rate);

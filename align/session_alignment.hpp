@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "align/aligner.hpp"
-#include "ingest/store.hpp"
+#include "store/store.hpp"
 
 namespace swh::align {
 
@@ -46,13 +46,13 @@ struct TakeAlignment {
 // Throws swh::Error: not_found (session, take), conflict (the grammar file changed since the
 // session was created: its phrases could no longer be trusted).
 std::vector<TakeAlignment> align_session(
-    ingest::Store& store, Aligner& aligner, const std::string& session,
+    store::Store& store, Aligner& aligner, const std::string& session,
     const SessionAlignOptions& options,
     const std::function<void(const std::string&)>& progress = {});
 
 // The script line a recording most likely holds, of the session's lines: each is fitted and
 // the best score per frame wins. Returns the lines that fit at all with their fit, best first.
-std::vector<std::pair<int, double>> identify_line(ingest::Store& store, Aligner& aligner,
+std::vector<std::pair<int, double>> identify_line(store::Store& store, Aligner& aligner,
                                                   const std::string& session,
                                                   std::span<const float> samples, int sample_rate);
 
@@ -66,7 +66,7 @@ struct LineGuess {
 
 // The line a take's files (a take folder, or its files) most likely hold, from their first
 // audio file with speech. Throws swh::Error (not_found: no audio among them).
-LineGuess guess_line(ingest::Store& store, Aligner& aligner, const std::string& session,
+LineGuess guess_line(store::Store& store, Aligner& aligner, const std::string& session,
                      const std::vector<std::string>& paths);
 
 }  // namespace swh::align

@@ -16,7 +16,7 @@
 #include "align/evaluate.hpp"
 #include "align/normalise.hpp"
 #include "core/file.hpp"
-#include "ingest/audio.hpp"
+#include "formats/audio.hpp"
 #include "simulate/session.hpp"
 
 namespace {
@@ -38,8 +38,8 @@ swh::align::Aligner& aligner() {
 Utterance load(const std::string& path, const std::string& text,
                std::vector<swh::align::TimedLabel> gold = {}) {
   Utterance u;
-  u.rate = swh::ingest::read_audio_info(path).sample_rate;
-  u.samples = swh::ingest::read_audio_channel(path, 0);
+  u.rate = swh::formats::read_audio_info(path).sample_rate;
+  u.samples = swh::formats::read_audio_channel(path, 0);
   for (const swh::align::AlignedToken& t : swh::align::alignment_tokens(text))
     u.words.push_back(t.token);
   u.gold = std::move(gold);

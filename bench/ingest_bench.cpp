@@ -11,9 +11,9 @@
 #include <new>
 
 #include "core/file.hpp"
-#include "motion/bvh.hpp"
-#include "ingest/c3d.hpp"
-#include "ingest/ltc.hpp"
+#include "formats/bvh.hpp"
+#include "formats/c3d.hpp"
+#include "formats/ltc.hpp"
 
 // Heap accounting for the peak-memory counter: every allocation of this program passes here.
 namespace {
@@ -45,9 +45,9 @@ void operator delete(void* p, std::size_t) noexcept {
 
 namespace {
 
-using swh::ingest::C3dFile;
-using swh::ingest::C3dProcessor;
-using swh::ingest::C3dStorage;
+using swh::formats::C3dFile;
+using swh::formats::C3dProcessor;
+using swh::formats::C3dStorage;
 
 const std::string kShared = SWH_SOURCE_ROOT "/../shared/fixtures/c3d/";
 
@@ -71,7 +71,7 @@ std::string ten_minute_take(C3dStorage storage) {
     take.positions[i] = static_cast<float>(1000.0 * std::sin(0.0001 * static_cast<double>(i)));
   take.residuals.assign(values, 4);
   take.camera_masks.assign(values, 7);
-  swh::ingest::write_c3d_file(take, path, {C3dProcessor::intel, storage, 0});
+  swh::formats::write_c3d_file(take, path, {C3dProcessor::intel, storage, 0});
   return path;
 }
 
@@ -84,7 +84,7 @@ void read_c3d_benchmark(benchmark::State& state, const std::string& path) {
   std::size_t before = g_heap_now.load();
   g_heap_peak = before;
   for (auto _ : state) {
-    C3dFile file = swh::ingest::read_c3d(path);
+    C3dFile file = swh::formats::read_c3d(path);
     benchmark::DoNotOptimize(file.positions.data());
   }
   state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations()) *
@@ -99,9 +99,9 @@ void read_c3d_benchmark(benchmark::State& state, const std::string& path) {
 void read_c3d_reusing_benchmark(benchmark::State& state, const std::string& path) {
   double file_size = static_cast<double>(std::filesystem::file_size(path));
   C3dFile file;
-  swh::ingest::read_c3d_into(path, file);
+  swh::formats::read_c3d_into(path, file);
   for (auto _ : state) {
-    swh::ingest::read_c3d_into(path, file);
+    swh::formats::read_c3d_into(path, file);
     benchmark::DoNotOptimize(file.positions.data());
   }
   state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations()) *
@@ -145,7 +145,7 @@ void BM_BvhParseCmu(benchmark::State& state) {
   }
   std::string text = swh::read_file(path);
   for (auto _ : state) {
-    swh::motion::BvhMotion motion = swh::motion::parse_bvh(text, path);
+    swh::formats::BvhMotion motion = swh::formats::parse_bvh(text, path);
     benchmark::DoNotOptimize(motion.values.data());
   }
   state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations()) *
@@ -155,10 +155,10 @@ BENCHMARK(BM_BvhParseCmu)->Unit(benchmark::kMillisecond);
 
 // One minute of 29.97 DF LTC at 48 kHz, decoded with rate detection.
 void BM_LtcDecodeOneMinute(benchmark::State& state) {
-  std::vector<float> audio = swh::ingest::encode_ltc(
+  std::vector<float> audio = swh::formats::encode_ltc(
       swh::Timecode::parse("10:00:00;00", swh::rates::fps29_97_df), 1798, 48000);
   for (auto _ : state) {
-    swh::ingest::LtcTrack track = swh::ingest::decode_ltc(audio, 48000);
+    swh::formats::LtcTrack track = swh::formats::decode_ltc(audio, 48000);
     benchmark::DoNotOptimize(track.frames.data());
   }
   double audio_seconds = static_cast<double>(audio.size()) / 48000.0;

@@ -6,7 +6,7 @@
 
 #include <filesystem>
 
-#include "ingest/audio.hpp"
+#include "formats/audio.hpp"
 #include "prosody/pitch.hpp"
 
 namespace {
@@ -49,11 +49,11 @@ void BM_Pitch16k(benchmark::State& state) {
     if (fs::exists(librivox)) {
       for (const auto& entry : fs::directory_iterator(librivox)) {
         if (entry.path().extension() != ".wav") continue;
-        std::vector<float> s = swh::ingest::read_audio_channel(entry.path().string(), 0);
+        std::vector<float> s = swh::formats::read_audio_channel(entry.path().string(), 0);
         one.insert(one.end(), s.begin(), s.end());
       }
     } else if (fs::exists(timit)) {
-      one = swh::ingest::read_audio_channel(timit, 0);
+      one = swh::formats::read_audio_channel(timit, 0);
     }
     return ten_minutes_of(one, 16000);
   }();
@@ -65,7 +65,7 @@ void BM_Pitch48k(benchmark::State& state) {
   static const std::vector<float> speech = [] {
     const std::string mic = SWH_SOURCE_ROOT "/../shared/fixtures/pitch/mic_F01_sa1.wav";
     return ten_minutes_of(
-        fs::exists(mic) ? swh::ingest::read_audio_channel(mic, 0) : std::vector<float>{}, 48000);
+        fs::exists(mic) ? swh::formats::read_audio_channel(mic, 0) : std::vector<float>{}, 48000);
   }();
   run(state, speech, 48000);
 }

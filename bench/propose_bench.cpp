@@ -9,11 +9,11 @@
 
 #include "align/aligner.hpp"
 #include "align/session_alignment.hpp"
-#include "ingest/session.hpp"
 #include "ingest/take_ingest.hpp"
 #include "review/session_proposals.hpp"
-#include "review/truth_score.hpp"
 #include "simulate/session.hpp"
+#include "simulate/truth_score.hpp"
+#include "store/session.hpp"
 
 namespace {
 
@@ -36,19 +36,19 @@ void BM_ProposeSimulatedSession(benchmark::State& state) {
   o.renditions = kitchen ? 2 : 4;
   o.seed = static_cast<std::uint64_t>(state.range(1));
   swh::simulate::simulate_session(o);
-  swh::ingest::Store store =
-      swh::ingest::Store::open((root / "store").string(), swh::ingest::Store::Mode::create);
-  swh::ingest::SessionSpec spec;
+  swh::store::Store store =
+      swh::store::Store::open((root / "store").string(), swh::store::Store::Mode::create);
+  swh::store::SessionSpec spec;
   spec.name = "simulated";
   spec.grammar = o.grammar;
   spec.renditions = o.renditions;
   spec.seed = o.seed;
   spec.mocap_origin = "00:00:00:00";
-  swh::ingest::create_session(store, spec);
+  swh::store::create_session(store, spec);
   double audio_s = 0;
   for (const swh::ingest::IngestOutcome& took :
        swh::ingest::ingest_take_folders(store, "simulated", o.out)) {
-    for (const swh::db::StreamRecord& s : store.catalog().streams(took.take_id)) {
+    for (const swh::store::StreamRecord& s : store.catalog().streams(took.take_id)) {
       if (s.kind == "audio") audio_s += s.duration_s;
     }
   }
@@ -60,12 +60,12 @@ void BM_ProposeSimulatedSession(benchmark::State& state) {
   std::vector<swh::review::TakeProposals> done;
   for (auto _ : state) done = swh::review::propose_session(store, "simulated", again);
 
-  swh::review::ProposalScore score;
-  swh::db::Catalog& catalog = store.catalog();
-  const swh::db::SessionRecord session = swh::ingest::require_session(store, "simulated");
+  swh::simulate::ProposalScore score;
+  swh::store::Catalog& catalog = store.catalog();
+  const swh::store::SessionRecord session = swh::store::require_session(store, "simulated");
   for (const swh::review::TakeProposals& t : done) {
-    const swh::db::TakeRecord take = swh::ingest::require_take(catalog, session, t.take);
-    score += swh::review::score_against_truth(
+    const swh::store::TakeRecord take = swh::store::require_take(catalog, session, t.take);
+    score += swh::simulate::score_against_truth(
         catalog.proposals(catalog.latest_proposal_run(take.id)->id),
         o.out + "/S01_" + t.take + "/truth.json", t.take);
   }

@@ -10,11 +10,11 @@
 
 #include "align/aligner.hpp"
 #include "align/session_alignment.hpp"
-#include "ingest/session.hpp"
 #include "ingest/take_ingest.hpp"
-#include "review/demo_analyst.hpp"
 #include "review/session_proposals.hpp"
+#include "simulate/demo_analyst.hpp"
 #include "simulate/session.hpp"
+#include "store/session.hpp"
 
 namespace swh::bench {
 
@@ -28,18 +28,18 @@ inline std::string reviewed_store(const std::string& name, const std::string& si
   const fs::path root = fs::path(SWH_BENCH_DATA) / ("reviewed-" + name);
   if (fs::exists(root / "reviewed")) return root.string();
   fs::remove_all(root);
-  ingest::Store store = ingest::Store::open(root.string(), ingest::Store::Mode::create);
-  ingest::SessionSpec spec;
+  store::Store store = store::Store::open(root.string(), store::Store::Mode::create);
+  store::SessionSpec spec;
   spec.name = "bench";
   spec.grammar = grammar;
   spec.renditions = renditions;
   spec.mocap_origin = "00:00:00:00";
-  ingest::create_session(store, spec);
+  store::create_session(store, spec);
   ingest::ingest_take_folders(store, "bench", simulated);
   align::Aligner aligner;
   align::align_session(store, aligner, "bench", {});
   review::propose_session(store, "bench", {});
-  review::confirm_automatically(store, "bench", simulated);
+  simulate::confirm_automatically(store, "bench", simulated);
   std::ofstream(root / "reviewed") << "ingested, aligned, proposed and confirmed\n";
   return root.string();
 }

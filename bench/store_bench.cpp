@@ -10,9 +10,9 @@
 #include <filesystem>
 
 #include "bench/capture_hour.hpp"
-#include "ingest/session.hpp"
 #include "ingest/take_ingest.hpp"
 #include "simulate/session.hpp"
+#include "store/session.hpp"
 
 namespace {
 
@@ -39,13 +39,13 @@ void BM_IngestCaptureHour(benchmark::State& state) {
   for (auto _ : state) {
     state.PauseTiming();
     fs::remove_all(root);
-    swh::ingest::Store store =
-        swh::ingest::Store::open(root.string(), swh::ingest::Store::Mode::create);
-    swh::ingest::SessionSpec spec;
+    swh::store::Store store =
+        swh::store::Store::open(root.string(), swh::store::Store::Mode::create);
+    swh::store::SessionSpec spec;
     spec.name = "bench";
     spec.grammar = SWH_PROJECT_FIXTURES "/grammars/tutor.grammar";
     spec.mocap_origin = "00:00:00:00";
-    swh::ingest::create_session(store, spec);
+    swh::store::create_session(store, spec);
     recorded_s = 0;
     state.ResumeTiming();
     for (const std::string& take : takes) {
@@ -56,7 +56,7 @@ void BM_IngestCaptureHour(benchmark::State& state) {
       benchmark::DoNotOptimize(done.take_id);
     }
     state.PauseTiming();
-    swh::ingest::SessionStatus status = swh::ingest::session_status(store, "bench");
+    swh::store::SessionStatus status = swh::store::session_status(store, "bench");
     for (const auto& line : status.lines)
       for (const auto& t : line.takes)
         for (const auto& s : t.streams)

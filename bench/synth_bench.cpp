@@ -9,7 +9,7 @@
 #include <filesystem>
 
 #include "bench/reviewed_store.hpp"
-#include "ingest/audio.hpp"
+#include "formats/audio.hpp"
 #include "prosody/epochs.hpp"
 #include "synth/plan.hpp"
 #include "synth/psola.hpp"
@@ -23,9 +23,9 @@ namespace fs = std::filesystem;
 std::string tutor_units(int renditions) {
   const std::string name = "tutor-r" + std::to_string(renditions);
   // Named by schema version: a database cached by an older swh is not read.
-  const fs::path file =
-      fs::path(SWH_BENCH_DATA) /
-      ("units-" + name + "-v" + std::to_string(swh::db::kUnitDatabaseSchemaVersion) + ".sqlite");
+  const fs::path file = fs::path(SWH_BENCH_DATA) /
+                        ("units-" + name + "-v" +
+                         std::to_string(swh::unitdb::kUnitDatabaseSchemaVersion) + ".sqlite");
   if (fs::exists(file)) return file.string();
   const fs::path simulated = fs::path(SWH_BENCH_DATA) / name;
   if (!fs::exists(simulated / "session.json")) {
@@ -35,9 +35,9 @@ std::string tutor_units(int renditions) {
     o.renditions = renditions;
     swh::simulate::simulate_session(o);
   }
-  swh::ingest::Store store =
-      swh::ingest::Store::open(swh::bench::reviewed_store(name, simulated.string(), renditions),
-                               swh::ingest::Store::Mode::read_only);
+  swh::store::Store store =
+      swh::store::Store::open(swh::bench::reviewed_store(name, simulated.string(), renditions),
+                              swh::store::Store::Mode::read_only);
   swh::units::UnitBuildOptions o;
   o.out = file.string();
   swh::units::build_unit_database(store, o);
@@ -55,8 +55,8 @@ void BM_PlanUtterance(benchmark::State& state) {
     state.SkipWithError("assimp-testmodels is absent");
     return;
   }
-  swh::db::UnitDatabase file =
-      swh::db::UnitDatabase::open(tutor_units(static_cast<int>(state.range(0))));
+  swh::unitdb::UnitDatabase file =
+      swh::unitdb::UnitDatabase::open(tutor_units(static_cast<int>(state.range(0))));
   const swh::synth::UnitLibrary library = swh::synth::UnitLibrary::load(file);
   const std::vector<swh::author::Context> contexts = tutor_contexts();
   swh::synth::PlanOptions o;
@@ -97,7 +97,7 @@ void BM_RealizeUtterance(benchmark::State& state) {
     state.SkipWithError("assimp-testmodels is absent");
     return;
   }
-  swh::db::UnitDatabase file = swh::db::UnitDatabase::open(tutor_units(5));
+  swh::unitdb::UnitDatabase file = swh::unitdb::UnitDatabase::open(tutor_units(5));
   const swh::synth::UnitLibrary library = swh::synth::UnitLibrary::load(file);
   const std::vector<swh::author::Context> contexts = tutor_contexts();
   swh::synth::PlanOptions o;
@@ -129,7 +129,7 @@ RecordedVoice recorded_voice() {
   const std::string wav = SWH_SOURCE_ROOT "/../shared/fixtures/pitch/mic_F01_sa1.wav";
   if (!fs::exists(wav)) return {};
   RecordedVoice v{
-      swh::ingest::read_audio_channel(wav, 0), swh::ingest::read_audio_info(wav).sample_rate, {}};
+      swh::formats::read_audio_channel(wav, 0), swh::formats::read_audio_info(wav).sample_rate, {}};
   v.pitch = swh::prosody::track_pitch(v.speech, v.rate);
   return v;
 }

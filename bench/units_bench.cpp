@@ -9,7 +9,7 @@
 
 #include "bench/capture_hour.hpp"
 #include "bench/reviewed_store.hpp"
-#include "ingest/session.hpp"
+#include "store/session.hpp"
 #include "units/unit_build.hpp"
 
 namespace {
@@ -22,20 +22,20 @@ void BM_BuildUnitDatabaseCaptureHour(benchmark::State& state) {
     return;
   }
   const double hours = swh::bench::bench_hours();
-  swh::ingest::Store store = swh::ingest::Store::open(
-      swh::bench::reviewed_store("capture-" + std::to_string(hours) + "h",
-                                 swh::bench::capture_hour(hours)),
-      swh::ingest::Store::Mode::read_only);
+  swh::store::Store store =
+      swh::store::Store::open(swh::bench::reviewed_store("capture-" + std::to_string(hours) + "h",
+                                                         swh::bench::capture_hour(hours)),
+                              swh::store::Store::Mode::read_only);
   swh::units::UnitBuildOptions o;
   o.out = (fs::path(SWH_BENCH_DATA) / "units.sqlite").string();
   swh::units::UnitBuildReport report;
   for (auto _ : state) report = swh::units::build_unit_database(store, o);
   double recorded_s = 0;
   std::size_t takes = 0;
-  const swh::db::SessionRecord session = swh::ingest::require_session(store, "bench");
-  for (const swh::db::TakeRecord& take : store.catalog().latest_takes(session.id)) {
+  const swh::store::SessionRecord session = swh::store::require_session(store, "bench");
+  for (const swh::store::TakeRecord& take : store.catalog().latest_takes(session.id)) {
     ++takes;
-    for (const swh::db::StreamRecord& s : store.catalog().streams(take.id))
+    for (const swh::store::StreamRecord& s : store.catalog().streams(take.id))
       if (s.kind == "audio") recorded_s += s.duration_s;
   }
   state.counters["takes"] = static_cast<double>(takes);

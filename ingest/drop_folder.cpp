@@ -13,7 +13,7 @@
 #include <filesystem>
 
 #include "core/error.hpp"
-#include "ingest/session.hpp"
+#include "store/session.hpp"
 
 namespace swh::ingest {
 namespace fs = std::filesystem;
@@ -50,9 +50,9 @@ std::string summary(const IngestOutcome& o) {
 
 }  // namespace
 
-DropFolderWatcher::DropFolderWatcher(Store& store, DropFolderOptions options, LogSink log)
+DropFolderWatcher::DropFolderWatcher(store::Store& store, DropFolderOptions options, LogSink log)
     : store_(store), options_(std::move(options)), log_(std::move(log)) {
-  const db::SessionRecord session = require_session(store_, options_.session);
+  const store::SessionRecord session = store::require_session(store_, options_.session);
   folder_ = options_.folder.empty() ? session.drop_folder : options_.folder;
   if (folder_.empty()) {
     throw Error(Errc::not_found, "session " + options_.session + " has no drop folder", {},
@@ -139,9 +139,10 @@ void DropFolderWatcher::scan() {
       std::string signature;
       for (const fs::path& f : files) signature += file_signature(f);
       found[entry.string()] = {{entry.string()}, signature};
-    } else if (fs::is_regular_file(entry, ec) && has_media_extension(entry.string())) {
+    } else if (fs::is_regular_file(entry, ec) && formats::has_media_extension(entry.string())) {
       // Recorders that deliver flat: the files of a take share its line and take in their names.
-      std::optional<std::pair<int, int>> take = line_and_take_from_name(entry.stem().string());
+      std::optional<std::pair<int, int>> take =
+          store::line_and_take_from_name(entry.stem().string());
       if (!take) {
         if (unnamed_.insert(entry.string()).second)
           log_(LogLevel::warning, entry.string() +
@@ -173,9 +174,9 @@ void DropFolderWatcher::scan() {
 }
 
 int DropFolderWatcher::next_take_number(int line) {
-  const db::SessionRecord session = require_session(store_, options_.session);
+  const store::SessionRecord session = store::require_session(store_, options_.session);
   int highest = 0;
-  for (const db::TakeRecord& t : store_.catalog().takes(session.id))
+  for (const store::TakeRecord& t : store_.catalog().takes(session.id))
     if (t.line == line) highest = std::max(highest, t.take);
   return highest + 1;
 }
@@ -187,7 +188,7 @@ bool DropFolderWatcher::take_already_ingested(const std::vector<std::string>& pa
     if (fs::is_directory(p, ec)) {
       for (const auto& inside : fs::directory_iterator(p, ec))
         if (!hidden(inside.path()) && inside.is_regular_file(ec) &&
-            has_media_extension(inside.path().string()))
+            formats::has_media_extension(inside.path().string()))
           files.push_back(inside.path());
     } else {
       files.push_back(p);
@@ -228,7 +229,7 @@ std::vector<IngestOutcome> DropFolderWatcher::poll(std::chrono::milliseconds wai
     try {
       bool named = false;
       for (const std::string& p : c.paths)
-        named = named || line_and_take_from_name(fs::path(p).stem().string()).has_value();
+        named = named || store::line_and_take_from_name(fs::path(p).stem().string()).has_value();
       if (!named && options_.guess_line) {
         request.line = options_.guess_line(c.paths);
         request.take = next_take_number(*request.line);

@@ -20,8 +20,8 @@
 #include <string>
 #include <vector>
 
-#include "ingest/store.hpp"
 #include "ingest/take_ingest.hpp"
+#include "store/store.hpp"
 
 namespace swh::ingest {
 
@@ -45,7 +45,7 @@ struct DropFolderOptions {
 class DropFolderWatcher {
  public:
   // Throws swh::Error: not_found (session, or a drop folder it lacks), io_error (inotify).
-  DropFolderWatcher(Store& store, DropFolderOptions options, LogSink log);
+  DropFolderWatcher(store::Store& store, DropFolderOptions options, LogSink log);
   ~DropFolderWatcher();
   DropFolderWatcher(const DropFolderWatcher&) = delete;
   DropFolderWatcher& operator=(const DropFolderWatcher&) = delete;
@@ -74,7 +74,7 @@ class DropFolderWatcher {
   bool take_already_ingested(const std::vector<std::string>& files);
   int next_take_number(int line);
 
-  Store& store_;
+  store::Store& store_;
   DropFolderOptions options_;
   LogSink log_;
   std::string folder_;

@@ -61,8 +61,8 @@ std::optional<AudioLag> locate(std::span<const float> reference, std::span<const
   return lag;
 }
 
-SoundMatch match_sound(const TakeStream& reference, const TakeStream& other, double expected_s,
-                       const SyncSettings& settings) {
+SoundMatch match_sound(const formats::TakeStream& reference, const formats::TakeStream& other,
+                       double expected_s, const SyncSettings& settings) {
   SoundMatch match;
   const int rate = reference.sound_rate;
   // A drifting clock smears a match over a long take, so a long take is first matched by its
@@ -124,22 +124,25 @@ SoundMatch match_sound(const TakeStream& reference, const TakeStream& other, dou
   return match;
 }
 
-std::size_t choose_reference(const std::vector<TakeStream>& streams) {
+std::size_t choose_reference(const std::vector<formats::TakeStream>& streams) {
   auto first = [&](auto wanted) -> std::optional<std::size_t> {
     for (std::size_t i = 0; i < streams.size(); ++i)
       if (wanted(streams[i])) return i;
     return std::nullopt;
   };
-  if (auto i = first(
-          [](const TakeStream& s) { return s.kind == StreamKind::audio && !s.starts.empty(); }))
+  if (auto i = first([](const formats::TakeStream& s) {
+        return s.kind == formats::StreamKind::audio && !s.starts.empty();
+      }))
     return *i;
-  if (auto i = first([](const TakeStream& s) { return s.kind == StreamKind::audio; })) return *i;
-  if (auto i = first([](const TakeStream& s) { return !s.starts.empty(); })) return *i;
+  if (auto i =
+          first([](const formats::TakeStream& s) { return s.kind == formats::StreamKind::audio; }))
+    return *i;
+  if (auto i = first([](const formats::TakeStream& s) { return !s.starts.empty(); })) return *i;
   return 0;
 }
 
 // Two recorded starts of one file, compared.
-void compare_starts(const TakeStream& s, StreamPlacement& p, double tolerance_s) {
+void compare_starts(const formats::TakeStream& s, StreamPlacement& p, double tolerance_s) {
   if (s.starts.size() < 2) return;
   double difference = day_difference(s.starts[1].time_of_day_s, s.starts[0].time_of_day_s);
   if (std::fabs(difference) > tolerance_s) {
@@ -161,19 +164,19 @@ bool TakeSync::flagged() const {
                      [](const StreamPlacement& p) { return p.flagged; });
 }
 
-TakeSync sync_take(const std::vector<TakeStream>& streams, const SyncSettings& settings) {
+TakeSync sync_take(const std::vector<formats::TakeStream>& streams, const SyncSettings& settings) {
   if (streams.empty())
     throw Error(Errc::invalid_argument, "a take needs at least one stream to sync");
   const double tolerance_s = settings.tolerance_frames / settings.session_rate.fps.to_double();
   TakeSync sync;
   sync.reference = choose_reference(streams);
-  const TakeStream& reference = streams[sync.reference];
+  const formats::TakeStream& reference = streams[sync.reference];
   std::optional<double> reference_time;
   if (!reference.starts.empty()) reference_time = reference.starts.front().time_of_day_s;
   sync.streams.resize(streams.size());
 
   for (std::size_t i = 0; i < streams.size(); ++i) {
-    const TakeStream& s = streams[i];
+    const formats::TakeStream& s = streams[i];
     StreamPlacement& p = sync.streams[i];
     if (i == sync.reference) {
       p.method = "reference" + (s.starts.empty() ? std::string(" (no recorded timecode)")
@@ -187,7 +190,7 @@ TakeSync sync_take(const std::vector<TakeStream>& streams, const SyncSettings& s
     std::optional<double> by_timecode;
     if (reference_time && !s.starts.empty())
       by_timecode = day_difference(s.starts.front().time_of_day_s, *reference_time);
-    if (s.kind == StreamKind::motion) continue;  // placed below, after the markers
+    if (s.kind == formats::StreamKind::motion) continue;  // placed below, after the markers
 
     const bool can_match =
         !s.sound.empty() && !reference.sound.empty() && s.sound_rate == reference.sound_rate;
@@ -214,7 +217,7 @@ TakeSync sync_take(const std::vector<TakeStream>& streams, const SyncSettings& s
       p.offset_s = *by_timecode;
       p.method = s.starts.front().source;
       p.confidence = 0.8;
-      if (s.kind == StreamKind::audio || s.kind == StreamKind::video) {
+      if (s.kind == formats::StreamKind::audio || s.kind == formats::StreamKind::video) {
         p.confidence = 0.6;
         p.note = can_match ? "its sound does not clearly match the reference's: placed by timecode "
                              "alone, to the frame"
@@ -245,11 +248,12 @@ TakeSync sync_take(const std::vector<TakeStream>& streams, const SyncSettings& s
   // A skeleton solved from the take's markers shares their frames; otherwise nothing says
   // where it lies.
   for (std::size_t i = 0; i < streams.size(); ++i) {
-    if (i == sync.reference || streams[i].kind != StreamKind::motion) continue;
+    if (i == sync.reference || streams[i].kind != formats::StreamKind::motion) continue;
     StreamPlacement& p = sync.streams[i];
     for (std::size_t m = 0; m < streams.size(); ++m) {
-      const TakeStream& markers = streams[m];
-      if (markers.kind != StreamKind::markers || sync.streams[m].method == "unplaced") continue;
+      const formats::TakeStream& markers = streams[m];
+      if (markers.kind != formats::StreamKind::markers || sync.streams[m].method == "unplaced")
+        continue;
       if (std::fabs(markers.rate_hz - streams[i].rate_hz) > 1e-6 * markers.rate_hz ||
           std::llabs(markers.frames - streams[i].frames) > 1)
         continue;

@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "core/frame_rate.hpp"
-#include "ingest/take_stream.hpp"
+#include "formats/take_stream.hpp"
 
 namespace swh::ingest {
 
@@ -50,6 +50,6 @@ struct TakeSync {
 
 // Throws swh::Error (invalid_argument) when there are no streams, or when a placed stream does
 // not overlap the reference in time (the files are not of one take).
-TakeSync sync_take(const std::vector<TakeStream>& streams, const SyncSettings& settings);
+TakeSync sync_take(const std::vector<formats::TakeStream>& streams, const SyncSettings& settings);
 
 }  // namespace swh::ingest

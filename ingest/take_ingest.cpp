@@ -18,7 +18,7 @@
 #include "core/error.hpp"
 #include "core/file.hpp"
 #include "core/timecode.hpp"
-#include "ingest/session.hpp"
+#include "store/session.hpp"
 
 namespace swh::ingest {
 namespace fs = std::filesystem;
@@ -58,7 +58,8 @@ Expanded expand(const std::vector<std::string>& paths) {
         if (name.starts_with(".")) continue;  // hidden: a recorder's or the OS's own
         if (!fs::is_regular_file(entry, ec)) {
           out.ignored.push_back(name + ": not a regular file");
-        } else if (has_media_extension(name) || recognise_stream(entry.string())) {
+        } else if (formats::has_media_extension(name) ||
+                   formats::recognise_stream(entry.string())) {
           out.files.push_back(entry.string());
         } else {
           out.ignored.push_back(name + ": not capture media");
@@ -91,22 +92,22 @@ std::int64_t mtime_ns(const struct stat& st) {
   return static_cast<std::int64_t>(st.st_mtim.tv_sec) * 1000000000 + st.st_mtim.tv_nsec;
 }
 
-SyncSettings settings_of(const db::SessionRecord& session, double tolerance_frames) {
+SyncSettings settings_of(const store::SessionRecord& session, double tolerance_frames) {
   SyncSettings settings;
   settings.session_rate = FrameRate::parse(session.timecode_rate);
   settings.tolerance_frames = tolerance_frames;
   return settings;
 }
 
-TakeStreamContext context_of(const db::SessionRecord& session) {
-  TakeStreamContext context;
+formats::TakeStreamContext context_of(const store::SessionRecord& session) {
+  formats::TakeStreamContext context;
   context.session_rate = FrameRate::parse(session.timecode_rate);
   if (!session.mocap_origin.empty())
     context.mocap_origin = Timecode::parse(session.mocap_origin, context.session_rate);
   return context;
 }
 
-db::SyncRecord sync_record(std::int64_t stream_id, const StreamPlacement& p) {
+store::SyncRecord sync_record(std::int64_t stream_id, const StreamPlacement& p) {
   return {stream_id,       p.offset_s, p.drift,   p.confidence,
           p.time_of_day_s, p.method,   p.flagged, p.note};
 }
@@ -115,12 +116,12 @@ db::SyncRecord sync_record(std::int64_t stream_id, const StreamPlacement& p) {
 // unless another ingest has registered the same content meanwhile.
 class NewObjects {
  public:
-  explicit NewObjects(Store& store) : store_(store) {}
+  explicit NewObjects(store::Store& store) : store_(store) {}
   NewObjects(const NewObjects&) = delete;
   NewObjects& operator=(const NewObjects&) = delete;
   ~NewObjects() {
     if (kept_) return;
-    for (const StoredObject& object : objects_) {
+    for (const store::StoredObject& object : objects_) {
       try {
         if (store_.catalog().find_object(object.sha256)) continue;
       } catch (const Error&) {
@@ -130,30 +131,30 @@ class NewObjects {
       fs::remove(store_.absolute(object.path), ec);
     }
   }
-  void add(const StoredObject& object) {
+  void add(const store::StoredObject& object) {
     if (!object.already_stored) objects_.push_back(object);
   }
   void keep() { kept_ = true; }
 
  private:
-  Store& store_;
-  std::vector<StoredObject> objects_;
+  store::Store& store_;
+  std::vector<store::StoredObject> objects_;
   bool kept_ = false;
 };
 
 // What a take becomes with the incoming files: the latest version's streams, with the files
 // added or put in place of the ones stored under the same names.
 struct TakePlan {
-  std::optional<db::TakeRecord> latest;
-  std::vector<db::StreamRecord> kept;  // the latest version's streams that stay
-  std::vector<std::size_t> fresh;      // indexes of the incoming files new to the take
+  std::optional<store::TakeRecord> latest;
+  std::vector<store::StreamRecord> kept;  // the latest version's streams that stay
+  std::vector<std::size_t> fresh;         // indexes of the incoming files new to the take
   TakeChange change = TakeChange::added;
   std::vector<std::string> warnings;
 };
 
-TakePlan plan_take(db::Catalog& catalog, std::int64_t session_id, int line, int take,
-                   const std::vector<TakeStream>& incoming,
-                   const std::vector<StoredObject>& objects) {
+TakePlan plan_take(store::Catalog& catalog, std::int64_t session_id, int line, int take,
+                   const std::vector<formats::TakeStream>& incoming,
+                   const std::vector<store::StoredObject>& objects) {
   TakePlan plan;
   plan.latest = catalog.latest_take(session_id, line, take);
   if (plan.latest) plan.kept = catalog.streams(plan.latest->id);
@@ -161,11 +162,11 @@ TakePlan plan_take(db::Catalog& catalog, std::int64_t session_id, int line, int 
   for (std::size_t i = 0; i < incoming.size(); ++i) {
     auto same_content =
         std::find_if(plan.kept.begin(), plan.kept.end(),
-                     [&](const db::StreamRecord& s) { return s.sha256 == objects[i].sha256; });
+                     [&](const store::StreamRecord& s) { return s.sha256 == objects[i].sha256; });
     if (same_content != plan.kept.end()) continue;
     auto same_name = std::find_if(
         plan.kept.begin(), plan.kept.end(),
-        [&](const db::StreamRecord& s) { return s.file_name == incoming[i].file_name; });
+        [&](const store::StreamRecord& s) { return s.file_name == incoming[i].file_name; });
     if (same_name != plan.kept.end()) {
       replaces = true;
       plan.warnings.push_back(
@@ -184,30 +185,17 @@ TakePlan plan_take(db::Catalog& catalog, std::int64_t session_id, int line, int 
     std::set<std::string> replaced;
     for (std::size_t i : plan.fresh) replaced.insert(incoming[i].file_name);
     std::erase_if(plan.kept,
-                  [&](const db::StreamRecord& s) { return replaced.count(s.file_name) > 0; });
+                  [&](const store::StreamRecord& s) { return replaced.count(s.file_name) > 0; });
   }
   return plan;
 }
 
-bool same_version(const std::optional<db::TakeRecord>& a, const std::optional<db::TakeRecord>& b) {
+bool same_version(const std::optional<store::TakeRecord>& a,
+                  const std::optional<store::TakeRecord>& b) {
   return a.has_value() == b.has_value() && (!a || (a->id == b->id && a->version == b->version));
 }
 
 }  // namespace
-
-db::TakeRecord require_take(db::Catalog& catalog, const db::SessionRecord& session,
-                            const std::string& take_name) {
-  std::optional<std::pair<int, int>> numbers = line_and_take_from_name(take_name);
-  std::optional<db::TakeRecord> take;
-  if (numbers) take = catalog.latest_take(session.id, numbers->first, numbers->second);
-  if (!take) {
-    ErrorPosition where;
-    where.source = take_name;
-    throw Error(Errc::not_found, "session " + session.name + " has no take " + take_name, where,
-                "name a take as `swh session status " + session.name + "` lists it, e.g. L003_T02");
-  }
-  return *take;
-}
 
 const char* take_change_name(TakeChange change) {
   switch (change) {
@@ -223,38 +211,28 @@ const char* take_change_name(TakeChange change) {
   return "?";
 }
 
-bool already_ingested(Store& store, const std::string& path) {
-  std::optional<db::SourceRecord> known = store.catalog().find_source(path);
+bool already_ingested(store::Store& store, const std::string& path) {
+  std::optional<store::SourceRecord> known = store.catalog().find_source(path);
   struct stat st {};
   if (!known || ::stat(path.c_str(), &st) != 0) return false;
   return known->size == static_cast<std::int64_t>(st.st_size) && known->mtime_ns == mtime_ns(st);
 }
 
-std::optional<std::pair<int, int>> line_and_take_from_name(const std::string& name) {
-  static const std::regex pattern(
-      R"((?:^|[^A-Za-z0-9])[Ll](\d{1,6})[^A-Za-z0-9]{0,2}[Tt](\d{1,4})(?:[^0-9]|$))");
-  std::smatch match;
-  if (!std::regex_search(name, match, pattern)) return std::nullopt;
-  int line = std::stoi(match[1]), take = std::stoi(match[2]);
-  if (take <= 0) return std::nullopt;
-  return std::pair{line, take};
-}
-
-IngestOutcome ingest_take(Store& store, const IngestRequest& request,
+IngestOutcome ingest_take(store::Store& store, const IngestRequest& request,
                           const std::function<void(const std::string&)>& progress) {
   auto say = [&](const std::string& text) {
     if (progress) progress(text);
   };
-  db::Catalog& catalog = store.catalog();
-  db::SessionRecord session = require_session(store, request.session);
+  store::Catalog& catalog = store.catalog();
+  store::SessionRecord session = store::require_session(store, request.session);
   Expanded input = expand(request.paths);
 
   // Which line and take: as asked, else from the folder's name, else from the files' names.
   std::optional<int> line = request.line, take = request.take;
   if (!line || !take) {
-    std::optional<std::pair<int, int>> named = line_and_take_from_name(input.name_hint);
+    std::optional<std::pair<int, int>> named = store::line_and_take_from_name(input.name_hint);
     for (std::size_t i = 0; !named && i < input.files.size(); ++i)
-      named = line_and_take_from_name(fs::path(input.files[i]).stem().string());
+      named = store::line_and_take_from_name(fs::path(input.files[i]).stem().string());
     if (named) {
       if (!line) line = named->first;
       if (!take) take = named->second;
@@ -269,7 +247,7 @@ IngestOutcome ingest_take(Store& store, const IngestRequest& request,
   if (*take <= 0)
     throw Error(Errc::invalid_argument, "take numbers start at 1", {}, "pass --take 1 or more");
   if (!catalog.script_line(session.id, *line)) {
-    std::vector<db::ScriptLineRecord> lines = catalog.script_lines(session.id);
+    std::vector<store::ScriptLineRecord> lines = catalog.script_lines(session.id);
     ErrorPosition where;
     where.source = input.source;
     throw Error(
@@ -289,18 +267,19 @@ IngestOutcome ingest_take(Store& store, const IngestRequest& request,
   outcome.ignored = input.ignored;
 
   // Every file read whole before anything is stored: damaged media stops here.
-  const TakeStreamContext context = context_of(session);
-  std::vector<TakeStream> incoming;
+  const formats::TakeStreamContext context = context_of(session);
+  std::vector<formats::TakeStream> incoming;
   for (const std::string& file : input.files) {
     say("reading " + fs::path(file).filename().string());
-    incoming.push_back(read_take_stream(file, fs::path(file).filename().string(), context));
+    incoming.push_back(
+        formats::read_take_stream(file, fs::path(file).filename().string(), context));
   }
 
   // The journal entry first: whatever a crash leaves from here on is accounted for by it.
   store.clear_partial_copies();
   const std::string request_text = request_json(request, input.files);
   std::vector<std::int64_t> finished_journal;
-  for (const db::PendingIngest& p : catalog.pending()) {
+  for (const store::PendingIngest& p : catalog.pending()) {
     if (p.session == session.name && p.request == request_text && !process_running(p.pid))
       finished_journal.push_back(p.id);
   }
@@ -309,7 +288,7 @@ IngestOutcome ingest_take(Store& store, const IngestRequest& request,
   finished_journal.push_back(journal);
   NewObjects copied(store);
   try {
-    std::vector<StoredObject> objects;
+    std::vector<store::StoredObject> objects;
     std::vector<struct stat> source_stats;
     for (const std::string& file : input.files) {
       say("copying " + fs::path(file).filename().string());
@@ -326,16 +305,17 @@ IngestOutcome ingest_take(Store& store, const IngestRequest& request,
     // decided again against that one.
     for (int attempt = 1;; ++attempt) {
       TakePlan plan = plan_take(catalog, session.id, *line, *take, incoming, objects);
-      const std::optional<db::TakeRecord>& latest = plan.latest;
-      std::vector<db::StreamRecord>& kept = plan.kept;
+      const std::optional<store::TakeRecord>& latest = plan.latest;
+      std::vector<store::StreamRecord>& kept = plan.kept;
       const std::vector<std::size_t>& fresh = plan.fresh;
       outcome.change = plan.change;
       outcome.warnings = plan.warnings;
-      std::vector<TakeStream> streams;
+      std::vector<formats::TakeStream> streams;
       if (outcome.change != TakeChange::unchanged) {
-        for (const db::StreamRecord& s : kept) {
-          std::optional<db::ObjectRecord> object = catalog.find_object(s.sha256);
-          streams.push_back(read_take_stream(store.absolute(object->path), s.file_name, context));
+        for (const store::StreamRecord& s : kept) {
+          std::optional<store::ObjectRecord> object = catalog.find_object(s.sha256);
+          streams.push_back(
+              formats::read_take_stream(store.absolute(object->path), s.file_name, context));
         }
         for (std::size_t i : fresh) streams.push_back(incoming[i]);
       }
@@ -345,7 +325,7 @@ IngestOutcome ingest_take(Store& store, const IngestRequest& request,
         sync = sync_take(streams, settings_of(session, request.tolerance_frames));
       }
 
-      db::Transaction change(catalog.database());
+      sqlite::Transaction change(catalog.database());
       if (!same_version(catalog.latest_take(session.id, *line, *take), latest)) {
         if (attempt == 3) {
           throw Error(Errc::conflict,
@@ -366,19 +346,19 @@ IngestOutcome ingest_take(Store& store, const IngestRequest& request,
         version = latest && outcome.change == TakeChange::new_version ? latest->version + 1 : 1;
         take_id = catalog.add_take(
             {0, session.id, *line, *take, version, outcome.take_name, input.source, ""});
-        for (db::StreamRecord s : kept) {
+        for (store::StreamRecord s : kept) {
           s.take_id = take_id;
           stream_ids.push_back(catalog.add_stream(s));
         }
       } else {
-        for (const db::StreamRecord& s : kept) stream_ids.push_back(s.id);
+        for (const store::StreamRecord& s : kept) stream_ids.push_back(s.id);
       }
       if (outcome.change != TakeChange::unchanged) {
         for (std::size_t k = 0; k < fresh.size(); ++k) {
-          const TakeStream& s = incoming[fresh[k]];
-          db::StreamRecord record;
+          const formats::TakeStream& s = incoming[fresh[k]];
+          store::StreamRecord record;
           record.take_id = take_id;
-          record.kind = stream_kind_name(s.kind);
+          record.kind = formats::stream_kind_name(s.kind);
           record.file_name = s.file_name;
           record.sha256 = objects[fresh[k]].sha256;
           record.rate_hz = s.rate_hz;
@@ -393,7 +373,8 @@ IngestOutcome ingest_take(Store& store, const IngestRequest& request,
         catalog.clear_warnings(take_id);
         for (std::size_t i = 0; i < streams.size(); ++i) {
           StreamPlacement placement = sync.streams[i];
-          if (std::optional<db::OverrideRecord> by_hand = catalog.latest_override(stream_ids[i])) {
+          if (std::optional<store::OverrideRecord> by_hand =
+                  catalog.latest_override(stream_ids[i])) {
             placement.offset_s = by_hand->offset_s;
             placement.drift = by_hand->drift;
             placement.confidence = 1;
@@ -420,16 +401,16 @@ IngestOutcome ingest_take(Store& store, const IngestRequest& request,
       break;
     }
 
-    std::optional<db::TakeRecord> now = catalog.latest_take(session.id, *line, *take);
+    std::optional<store::TakeRecord> now = catalog.latest_take(session.id, *line, *take);
     outcome.take_id = now->id;
     outcome.version = now->version;
-    for (const db::StreamRecord& s : catalog.streams(now->id)) {
+    for (const store::StreamRecord& s : catalog.streams(now->id)) {
       IngestedStream out{s.kind, s.file_name, s.sha256, 0, false, {}};
-      if (std::optional<db::ObjectRecord> object = catalog.find_object(s.sha256))
+      if (std::optional<store::ObjectRecord> object = catalog.find_object(s.sha256))
         out.size = object->size;
       for (std::size_t i = 0; i < objects.size(); ++i)
         if (objects[i].sha256 == s.sha256 && !objects[i].already_stored) out.new_file = true;
-      if (std::optional<db::SyncRecord> placed = catalog.sync(s.id)) {
+      if (std::optional<store::SyncRecord> placed = catalog.sync(s.id)) {
         out.placement = {placed->offset_s,      placed->drift,  placed->confidence,
                          placed->time_of_day_s, placed->method, placed->flagged,
                          placed->note};
@@ -437,7 +418,7 @@ IngestOutcome ingest_take(Store& store, const IngestRequest& request,
       }
       outcome.streams.push_back(std::move(out));
     }
-    for (const TakeStream& s : incoming)
+    for (const formats::TakeStream& s : incoming)
       for (const std::string& w : s.warnings) outcome.warnings.push_back(s.file_name + ": " + w);
     return outcome;
   } catch (...) {
@@ -451,10 +432,10 @@ IngestOutcome ingest_take(Store& store, const IngestRequest& request,
   }
 }
 
-ResumeReport resume_interrupted_ingests(Store& store,
+ResumeReport resume_interrupted_ingests(store::Store& store,
                                         const std::function<void(const std::string&)>& progress) {
   ResumeReport report;
-  for (const db::PendingIngest& p : store.catalog().pending()) {
+  for (const store::PendingIngest& p : store.catalog().pending()) {
     if (process_running(p.pid)) continue;
     nlohmann::json j = nlohmann::json::parse(p.request, nullptr, false);
     if (j.is_discarded() || !j.contains("paths")) {
@@ -479,31 +460,31 @@ ResumeReport resume_interrupted_ingests(Store& store,
   return report;
 }
 
-void override_sync(Store& store, const std::string& session_name, const std::string& take_name,
-                   const std::string& stream, double offset_s, double drift,
-                   const std::string& operator_name, const std::string& reason) {
-  db::Catalog& catalog = store.catalog();
-  db::SessionRecord session = require_session(store, session_name);
-  db::TakeRecord take = require_take(catalog, session, take_name);
-  std::vector<db::StreamRecord> streams = catalog.streams(take.id);
+void override_sync(store::Store& store, const std::string& session_name,
+                   const std::string& take_name, const std::string& stream, double offset_s,
+                   double drift, const std::string& operator_name, const std::string& reason) {
+  store::Catalog& catalog = store.catalog();
+  store::SessionRecord session = store::require_session(store, session_name);
+  store::TakeRecord take = store::require_take(catalog, session, take_name);
+  std::vector<store::StreamRecord> streams = catalog.streams(take.id);
   auto found = std::find_if(streams.begin(), streams.end(),
-                            [&](const db::StreamRecord& s) { return s.file_name == stream; });
+                            [&](const store::StreamRecord& s) { return s.file_name == stream; });
   if (found == streams.end()) {
     found = std::find_if(streams.begin(), streams.end(),
-                         [&](const db::StreamRecord& s) { return s.kind == stream; });
+                         [&](const store::StreamRecord& s) { return s.kind == stream; });
   }
   if (found == streams.end()) {
     std::string names;
-    for (const db::StreamRecord& s : streams) names += (names.empty() ? "" : ", ") + s.file_name;
+    for (const store::StreamRecord& s : streams) names += (names.empty() ? "" : ", ") + s.file_name;
     ErrorPosition where;
     where.source = stream;
     throw Error(Errc::not_found, "take " + take.name + " has no stream " + stream, where,
                 "its streams are: " + names);
   }
-  db::Transaction change(catalog.database());
-  db::OverrideRecord record{found->id, offset_s, drift, operator_name, reason, db::utc_now()};
+  sqlite::Transaction change(catalog.database());
+  store::OverrideRecord record{found->id, offset_s, drift, operator_name, reason, store::utc_now()};
   catalog.add_override(record);
-  db::SyncRecord placed = catalog.sync(found->id).value_or(db::SyncRecord{});
+  store::SyncRecord placed = catalog.sync(found->id).value_or(store::SyncRecord{});
   placed.stream_id = found->id;
   placed.offset_s = offset_s;
   placed.drift = drift;
@@ -515,21 +496,21 @@ void override_sync(Store& store, const std::string& session_name, const std::str
   change.commit();
 }
 
-void mark_take(Store& store, const std::string& session_name, const std::string& take_name,
+void mark_take(store::Store& store, const std::string& session_name, const std::string& take_name,
                const std::string& mark, const std::string& note, const std::string& operator_name) {
   if (mark != "good" && mark != "bad" && mark != "unmarked") {
     throw Error(Errc::invalid_argument,
                 "a take is marked good, bad or unmarked, not \"" + mark + "\"");
   }
-  db::Catalog& catalog = store.catalog();
-  db::SessionRecord session = require_session(store, session_name);
-  db::TakeRecord take = require_take(catalog, session, take_name);
-  db::Transaction change(catalog.database());
+  store::Catalog& catalog = store.catalog();
+  store::SessionRecord session = store::require_session(store, session_name);
+  store::TakeRecord take = store::require_take(catalog, session, take_name);
+  sqlite::Transaction change(catalog.database());
   catalog.add_mark(take.id, {mark, note, operator_name, ""});
   change.commit();
 }
 
-std::vector<IngestOutcome> ingest_take_folders(Store& store, const std::string& session,
+std::vector<IngestOutcome> ingest_take_folders(store::Store& store, const std::string& session,
                                                const std::string& folder) {
   std::vector<std::string> takes;
   for (const auto& entry : std::filesystem::directory_iterator(folder))

@@ -16,8 +16,8 @@
 #include <string>
 #include <vector>
 
-#include "ingest/store.hpp"
 #include "ingest/sync.hpp"
+#include "store/store.hpp"
 
 namespace swh::ingest {
 
@@ -53,25 +53,17 @@ struct IngestOutcome {
 
 // Whether a delivered file was ingested as it is now (same path, size and modification time),
 // so that a watcher can skip it without reading it.
-bool already_ingested(Store& store, const std::string& path);
-
-// The line and take a name such as "S01_L003_T02" or "l3-t2.wav" carries.
-std::optional<std::pair<int, int>> line_and_take_from_name(const std::string& name);
-
-// The latest version of a session's take by its name ("L003_T02"); throws swh::Error
-// (not_found) saying how takes are named.
-db::TakeRecord require_take(db::Catalog& catalog, const db::SessionRecord& session,
-                            const std::string& take_name);
+bool already_ingested(store::Store& store, const std::string& path);
 
 // Throws swh::Error: not_found (session, files), invalid_argument (unknown line, no line or
 // take, streams not overlapping), format_error (damaged media), conflict (a file still being
 // written), io_error. `progress` receives one line per step.
-IngestOutcome ingest_take(Store& store, const IngestRequest& request,
+IngestOutcome ingest_take(store::Store& store, const IngestRequest& request,
                           const std::function<void(const std::string&)>& progress = {});
 
 // Every take folder directly inside `folder` (a recorder's card, a simulated session), one
 // take each, in name order; other files are left alone.
-std::vector<IngestOutcome> ingest_take_folders(Store& store, const std::string& session,
+std::vector<IngestOutcome> ingest_take_folders(store::Store& store, const std::string& session,
                                                const std::string& folder);
 
 // Finishes every ingest whose process died before it was registered (journal entries of
@@ -82,17 +74,17 @@ struct ResumeReport {
   std::vector<std::string> failures;
 };
 ResumeReport resume_interrupted_ingests(
-    Store& store, const std::function<void(const std::string&)>& progress = {});
+    store::Store& store, const std::function<void(const std::string&)>& progress = {});
 
 // Places a stream by hand: recorded as the operator's override (kept in history) and used
 // instead of the computed placement from then on. `stream` is a file name or kind of the
 // take's latest version. Throws swh::Error (not_found).
-void override_sync(Store& store, const std::string& session, const std::string& take_name,
+void override_sync(store::Store& store, const std::string& session, const std::string& take_name,
                    const std::string& stream, double offset_s, double drift,
                    const std::string& operator_name, const std::string& reason);
 
 // Records an operator's mark (good, bad or unmarked, with a note) on a take's latest version.
-void mark_take(Store& store, const std::string& session, const std::string& take_name,
+void mark_take(store::Store& store, const std::string& session, const std::string& take_name,
                const std::string& mark, const std::string& note, const std::string& operator_name);
 
 }  // namespace swh::ingest

@@ -1,6 +1,6 @@
-# Skeleton motion: the BVH format and forward kinematics, shared by capture (ingest, the
+# Skeleton motion: forward kinematics over BVH skeletons, shared by capture (ingest, the
 # simulator) and by the synthesis a game links, so it depends on nothing that captures.
 swh_add_library(swh_motion SOURCES
-  bvh.cpp
-  PUBLIC_DEPS swh_core Eigen3::Eigen
+  forward_kinematics.cpp
+  PUBLIC_DEPS swh_core swh_formats Eigen3::Eigen
 )

@@ -5,5 +5,5 @@ find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc)
 swh_add_library(swh_preview SOURCES
   utterance_preview.cpp
   PUBLIC_DEPS swh_core swh_motion nlohmann_json::nlohmann_json
-  PRIVATE_DEPS swh_ingest opencv_core opencv_imgproc
+  PRIVATE_DEPS swh_formats_video opencv_core opencv_imgproc
 )

@@ -8,7 +8,8 @@
 #include <regex>
 
 #include "core/error.hpp"
-#include "ingest/video_writer.hpp"
+#include "formats/video_writer.hpp"
+#include "motion/forward_kinematics.hpp"
 
 namespace swh::preview {
 namespace {
@@ -29,7 +30,7 @@ struct Projection {
   }
 };
 
-Projection fit(const motion::BvhMotion& motion, int width, int height) {
+Projection fit(const formats::BvhMotion& motion, int width, int height) {
   double lo_x = 1e300, hi_x = -1e300, lo_y = 1e300, hi_y = -1e300;
   motion::BvhPose pose;
   const std::size_t step = std::max<std::size_t>(1, motion.frame_count / 50);
@@ -123,7 +124,7 @@ class TimelineStrip {
 
 namespace {
 
-void render(const motion::BvhMotion& motion, std::span<const float> speech, int sample_rate,
+void render(const formats::BvhMotion& motion, std::span<const float> speech, int sample_rate,
             const nlohmann::json& timeline, const std::string& path,
             const PreviewOptions& options) {
   if (motion.frame_count == 0 || motion.joints.empty()) {
@@ -135,7 +136,7 @@ void render(const motion::BvhMotion& motion, std::span<const float> speech, int 
                 "give the utterance.json swh synth wrote");
   }
   const int w = options.width, h = options.height;
-  ingest::VideoWriterOptions video;
+  formats::VideoWriterOptions video;
   video.container = "mp4";
   video.video_codec = "libx264";
   video.audio_codec = "aac";
@@ -143,7 +144,7 @@ void render(const motion::BvhMotion& motion, std::span<const float> speech, int 
   video.height = h;
   video.fps_num = options.fps;
   video.audio_rate = sample_rate;
-  ingest::VideoWriter out = ingest::VideoWriter::open(path, video);
+  formats::VideoWriter out = formats::VideoWriter::open(path, video);
 
   const Projection project = fit(motion, w, h);
   const TimelineStrip strip(timeline, w, h - kTimelineHeight);
@@ -194,7 +195,7 @@ void render(const motion::BvhMotion& motion, std::span<const float> speech, int 
 
 }  // namespace
 
-void write_utterance_preview(const motion::BvhMotion& motion, std::span<const float> speech,
+void write_utterance_preview(const formats::BvhMotion& motion, std::span<const float> speech,
                              int sample_rate, const nlohmann::json& timeline,
                              const std::string& path, const PreviewOptions& options) {
   try {

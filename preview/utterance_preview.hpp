@@ -11,7 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "motion/bvh.hpp"
+#include "formats/bvh.hpp"
 
 namespace swh::preview {
 
@@ -23,7 +23,7 @@ struct PreviewOptions {
 // `timeline` as synth::realize makes it (utterance.json). Throws swh::Error: invalid_argument
 // for a motion without frames or a timeline without phrases or of other types, io_error and
 // unsupported from the video writer; a file not finished is removed.
-void write_utterance_preview(const motion::BvhMotion& motion, std::span<const float> speech,
+void write_utterance_preview(const formats::BvhMotion& motion, std::span<const float> speech,
                              int sample_rate, const nlohmann::json& timeline,
                              const std::string& path, const PreviewOptions& options);
 

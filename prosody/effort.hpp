@@ -4,7 +4,7 @@
 // positions are low-pass filtered forwards and backwards (no delay: peaks keep their times).
 // Frames where a marker was not seen are interpolated from its neighbours and reported.
 //
-//   Effort e = motion_effort(ingest::point_tracks(ingest::read_c3d("take.c3d")));
+//   Effort e = motion_effort(formats::point_tracks(formats::read_c3d("take.c3d")));
 //   e.hands[0].energy[f]   // J/kg at frame f; e.hands[0].side is left or right
 #pragma once
 

@@ -21,16 +21,16 @@ std::string score_text(double score) {
 }
 
 // The score of a proposal item, from the latest run's proposals.
-std::map<std::int64_t, const db::AnnotationState*> by_proposal(
-    const std::vector<db::AnnotationState>& items) {
-  std::map<std::int64_t, const db::AnnotationState*> out;
-  for (const db::AnnotationState& s : items)
+std::map<std::int64_t, const store::AnnotationState*> by_proposal(
+    const std::vector<store::AnnotationState>& items) {
+  std::map<std::int64_t, const store::AnnotationState*> out;
+  for (const store::AnnotationState& s : items)
     if (s.item.proposal_id) out[s.item.proposal_id] = &s;
   return out;
 }
 
 int phrase_at(const TakeAnalysis& a, double t) {
-  for (const db::AlignedPhraseRecord& p : a.phrases)
+  for (const store::AlignedPhraseRecord& p : a.phrases)
     if (t >= p.start_s && t <= p.end_s) return p.position;
   return -1;
 }
@@ -42,12 +42,12 @@ struct Header {
 
 }  // namespace
 
-std::string review_header(const TakeAnalysis& a, const std::vector<db::AnnotationState>& items,
+std::string review_header(const TakeAnalysis& a, const std::vector<store::AnnotationState>& items,
                           const std::string& session) {
   std::string text = "swh review | session " + session + " | take " + a.take.name + " v" +
                      std::to_string(a.take.version) + " | alignment " +
                      std::to_string(a.alignment->id) + " | items";
-  for (const db::AnnotationState& s : items) text += " " + item_key(s);
+  for (const store::AnnotationState& s : items) text += " " + item_key(s);
   return text;
 }
 
@@ -142,7 +142,7 @@ std::string describe(const PlannedChange& c) {
   return out;
 }
 
-AppliedChanges apply_changes(db::Catalog& catalog, const db::TakeRecord& take,
+AppliedChanges apply_changes(store::Catalog& catalog, const store::TakeRecord& take,
                              const std::vector<PlannedChange>& changes, const std::string& analyst,
                              const std::string& source) {
   if (analyst.empty()) {
@@ -150,20 +150,20 @@ AppliedChanges apply_changes(db::Catalog& catalog, const db::TakeRecord& take,
                 "give --analyst NAME");
   }
   AppliedChanges done;
-  db::Transaction change(catalog.database());
+  sqlite::Transaction change(catalog.database());
   for (const PlannedChange& c : changes) {
     std::int64_t item = c.item_id;
     if (c.proposal_id != 0) {
       item = catalog.item_of_proposal(c.proposal_id);
     } else if (item == 0) {
       item = catalog.add_item({0, take.id, 0, c.kind, c.phrase, c.side, ""});
-    } else if (std::optional<db::AnnotationItemRecord> found = catalog.item(item);
+    } else if (std::optional<store::AnnotationItemRecord> found = catalog.item(item);
                !found || found->take_id != take.id) {
       throw Error(Errc::not_found,
                   "take " + take.name + " has no annotation item " + std::to_string(item), {},
                   "export the take again and edit that file");
     }
-    db::AnnotationChangeRecord record;
+    store::AnnotationChangeRecord record;
     record.item_id = item;
     record.base_version = c.base_version;
     record.analyst = analyst;
@@ -179,7 +179,7 @@ AppliedChanges apply_changes(db::Catalog& catalog, const db::TakeRecord& take,
   return done;
 }
 
-std::string point_label(const db::AnnotationState& s) {
+std::string point_label(const store::AnnotationState& s) {
   std::string label = s.state;
   if (s.item.proposal_id != 0) label += " " + score_text(s.score) + " r" + std::to_string(s.rank);
   label += " " + (s.item.kind == "stroke" ? s.item.side : s.label);
@@ -187,7 +187,7 @@ std::string point_label(const db::AnnotationState& s) {
   return label + " #" + item_key(s);
 }
 
-std::string item_key(const db::AnnotationState& s) {
+std::string item_key(const store::AnnotationState& s) {
   return s.item.proposal_id != 0
              ? "p" + std::to_string(s.item.proposal_id) + "." + std::to_string(s.version)
              : "i" + std::to_string(s.item.id) + "." + std::to_string(s.version);
@@ -211,10 +211,10 @@ bool parse_item_key(const std::string& label, ItemKey& key) {
   return true;
 }
 
-std::vector<PlannedChange> marks_changes(db::Catalog& catalog, const TakeAnalysis& a,
+std::vector<PlannedChange> marks_changes(store::Catalog& catalog, const TakeAnalysis& a,
                                          const std::string& session, const ReviewMarks& marks,
                                          const std::string& source) {
-  const std::vector<db::AnnotationState> items = catalog.annotations(a.take.id);
+  const std::vector<store::AnnotationState> items = catalog.annotations(a.take.id);
   const std::string& format = marks.format;
   if (marks.header.find("swh review") == std::string::npos) {
     throw Error(Errc::conflict, "the " + format + " names no swh take: it was not exported by swh",
@@ -253,18 +253,18 @@ std::vector<PlannedChange> marks_changes(db::Catalog& catalog, const TakeAnalysi
   }
 
   std::vector<PlannedChange> out;
-  const std::map<std::int64_t, const db::AnnotationState*> proposals = by_proposal(items);
-  std::map<std::int64_t, const db::AnnotationState*> added;
-  for (const db::AnnotationState& s : items)
+  const std::map<std::int64_t, const store::AnnotationState*> proposals = by_proposal(items);
+  std::map<std::int64_t, const store::AnnotationState*> added;
+  for (const store::AnnotationState& s : items)
     if (!s.item.proposal_id) added[s.item.id] = &s;
-  auto exported_version = [&](const db::AnnotationState& s) {
+  auto exported_version = [&](const store::AnnotationState& s) {
     auto v = header.versions.find(s.item.proposal_id ? "p" + std::to_string(s.item.proposal_id)
                                                      : "i" + std::to_string(s.item.id));
     return v == header.versions.end() ? -1 : v->second;
   };
   // An item as the file was exported with it.
-  auto as_exported = [&](const db::AnnotationState& now, int version) {
-    std::optional<db::AnnotationState> then;
+  auto as_exported = [&](const store::AnnotationState& now, int version) {
+    std::optional<store::AnnotationState> then;
     if (version == now.version) {
       then = now;
     } else if (now.item.id != 0) {
@@ -307,7 +307,7 @@ std::vector<PlannedChange> marks_changes(db::Catalog& catalog, const TakeAnalysi
         out.push_back(c);
         continue;
       }
-      const db::AnnotationState* now = nullptr;
+      const store::AnnotationState* now = nullptr;
       if (key.proposal) {
         auto f = proposals.find(key.id);
         if (f != proposals.end()) now = f->second;
@@ -321,8 +321,8 @@ std::vector<PlannedChange> marks_changes(db::Catalog& catalog, const TakeAnalysi
                                      tier_name + "\" names no " + kind + " of this take");
       }
       present[item_key(*now).substr(0, item_key(*now).find('.'))] = true;
-      const db::AnnotationState exported = as_exported(*now, key.version);
-      const db::AnnotationState* was = &exported;
+      const store::AnnotationState exported = as_exported(*now, key.version);
+      const store::AnnotationState* was = &exported;
       std::string state = state_of_word(first_word(text));
       if (state.empty()) {
         throw Error(Errc::invalid_argument,
@@ -354,13 +354,13 @@ std::vector<PlannedChange> marks_changes(db::Catalog& catalog, const TakeAnalysi
       out.push_back(c);
     }
     // A point deleted: rejected.
-    for (const db::AnnotationState& s : items) {
+    for (const store::AnnotationState& s : items) {
       if (s.item.kind != kind) continue;
       const std::string k = item_key(s);
       if (present.count(k.substr(0, k.find('.')))) continue;
       const int version = exported_version(s);
       if (version < 0) continue;  // made after the export: not in this file
-      const db::AnnotationState was = as_exported(s, version);
+      const store::AnnotationState was = as_exported(s, version);
       if (was.state == "rejected") continue;
       PlannedChange c;
       c.proposal_id = s.item.proposal_id;
@@ -389,8 +389,8 @@ std::vector<PlannedChange> marks_changes(db::Catalog& catalog, const TakeAnalysi
                   "the gesture class of phrase " + std::to_string(phrase) + " is \"" + typed + "\"",
                   ErrorPosition::of(source), "write descriptive (d) or expressive (e)");
     }
-    const db::AnnotationState* now = nullptr;
-    for (const db::AnnotationState& s : items)
+    const store::AnnotationState* now = nullptr;
+    for (const store::AnnotationState& s : items)
       if (s.item.kind == "gesture_class" && s.item.phrase == phrase) now = &s;
     ItemKey key;
     const bool keyed =

@@ -14,8 +14,8 @@
 #include <string>
 #include <vector>
 
-#include "db/catalog.hpp"
 #include "review/take_analysis.hpp"
+#include "store/catalog.hpp"
 
 namespace swh::review {
 
@@ -41,7 +41,7 @@ struct AppliedChanges {
 
 // Throws swh::Error (not_found) for a proposal or item the catalog lacks; nothing is stored
 // then.
-AppliedChanges apply_changes(db::Catalog& catalog, const db::TakeRecord& take,
+AppliedChanges apply_changes(store::Catalog& catalog, const store::TakeRecord& take,
                              const std::vector<PlannedChange>& changes, const std::string& analyst,
                              const std::string& source);
 
@@ -78,7 +78,7 @@ struct ReviewMarks {
 // The header every exported file carries: session, take, alignment and the version of every
 // item exported ("swh review | session day1 | take L001_T01 v1 | alignment 5 | items p12.0").
 std::string review_header(const TakeAnalysis& analysis,
-                          const std::vector<db::AnnotationState>& items,
+                          const std::vector<store::AnnotationState>& items,
                           const std::string& session);
 
 // The changes a file read back makes: each item is compared with the file as it was exported
@@ -87,7 +87,7 @@ std::string review_header(const TakeAnalysis& analysis,
 // classes typed. Throws swh::Error: conflict for a file of another take or an older alignment,
 // or one edited beyond recognition (its words or its length changed, a tier gone), saying
 // what differs; invalid_argument for a label swh cannot read.
-std::vector<PlannedChange> marks_changes(db::Catalog& catalog, const TakeAnalysis& analysis,
+std::vector<PlannedChange> marks_changes(store::Catalog& catalog, const TakeAnalysis& analysis,
                                          const std::string& session, const ReviewMarks& marks,
                                          const std::string& source);
 
@@ -99,11 +99,11 @@ std::string gesture_class_of(std::string text);
 
 // A point's label in an exported file: state, score and rank of a proposal, its word (an
 // accent) or side (a stroke), its key: "proposed 0.74 r1 long #p12.0".
-std::string point_label(const db::AnnotationState& state);
+std::string point_label(const store::AnnotationState& state);
 
 // How items are named in exported files: "p12.0" (proposal 12 at version 0), "i7.2" (item 7
 // at version 2).
-std::string item_key(const db::AnnotationState& state);
+std::string item_key(const store::AnnotationState& state);
 struct ItemKey {
   bool proposal = false;
   std::int64_t id = 0;

@@ -16,8 +16,8 @@ std::int64_t ms(double s) {
   return std::llround(s * 1000);
 }
 
-EafAnnotation span(double from_s, double to_s, const std::string& value) {
-  EafAnnotation a;
+formats::EafAnnotation span(double from_s, double to_s, const std::string& value) {
+  formats::EafAnnotation a;
   a.start_ms = ms(from_s);
   a.end_ms = std::max(ms(to_s), *a.start_ms + 1);
   a.value = value;
@@ -26,16 +26,16 @@ EafAnnotation span(double from_s, double to_s, const std::string& value) {
 
 // Points as annotations centred on them, 20 ms wide or less where neighbours are closer: ELAN
 // keeps a tier's annotations apart.
-std::vector<EafAnnotation> points(std::vector<std::pair<double, std::string>> marks) {
+std::vector<formats::EafAnnotation> points(std::vector<std::pair<double, std::string>> marks) {
   std::sort(marks.begin(), marks.end());
-  std::vector<EafAnnotation> out;
+  std::vector<formats::EafAnnotation> out;
   for (std::size_t i = 0; i < marks.size(); ++i) {
     const std::int64_t at = ms(marks[i].first);
     std::int64_t half = 10;
     if (i > 0) half = std::min(half, (at - ms(marks[i - 1].first)) / 2);
     if (i + 1 < marks.size()) half = std::min(half, (ms(marks[i + 1].first) - at) / 2);
     half = std::max<std::int64_t>(half, 1);
-    EafAnnotation a;
+    formats::EafAnnotation a;
     a.start_ms = at - half;
     a.end_ms = at + half;
     a.value = marks[i].second;
@@ -52,8 +52,8 @@ std::string csv_number(double v) {
 
 }  // namespace
 
-EafExport review_eaf(const TakeAnalysis& a, const std::vector<db::AnnotationState>& items,
-                     const std::string& session, const std::vector<EafMedia>& media,
+EafExport review_eaf(const TakeAnalysis& a, const std::vector<store::AnnotationState>& items,
+                     const std::string& session, const std::vector<formats::EafMedia>& media,
                      const std::string& effort_file) {
   if (!a.alignment || a.phrases.empty()) {
     ErrorPosition where;
@@ -61,38 +61,39 @@ EafExport review_eaf(const TakeAnalysis& a, const std::vector<db::AnnotationStat
     throw Error(Errc::invalid_argument, "take " + a.take.name + " is not aligned to its line",
                 where, "`swh align --session " + session + "` first");
   }
-  EafDocument d;
+  formats::EafDocument d;
   d.author = "swh";
-  d.date = db::utc_now();
+  d.date = store::utc_now();
   d.media = media;
   d.properties.push_back({"swh", review_header(a, items, session)});
-  auto tier = [&](const char* id, const char* type, std::vector<EafAnnotation> annotations) {
+  auto tier = [&](const char* id, const char* type,
+                  std::vector<formats::EafAnnotation> annotations) {
     d.tiers.push_back({id, type, "", "", std::move(annotations)});
   };
   tier(kTierSwh, "default", {span(0, a.duration_s(), review_header(a, items, session))});
-  std::vector<EafAnnotation> phrases, words, phones, classes, left, right;
-  for (const db::AlignedPhraseRecord& p : a.phrases)
+  std::vector<formats::EafAnnotation> phrases, words, phones, classes, left, right;
+  for (const store::AlignedPhraseRecord& p : a.phrases)
     phrases.push_back(span(p.start_s, p.end_s, p.text + " [" + p.edge_id + "]"));
-  for (const db::AlignedWordRecord& w : a.words)
+  for (const store::AlignedWordRecord& w : a.words)
     words.push_back(span(w.start_s, w.end_s, w.display));
-  for (const db::AlignedPhoneRecord& p : a.phones)
+  for (const store::AlignedPhoneRecord& p : a.phones)
     phones.push_back(span(p.start_s, p.end_s, p.phone));
   std::vector<std::pair<double, std::string>> accents, strokes;
-  for (const db::AnnotationState& s : items) {
+  for (const store::AnnotationState& s : items) {
     if (s.item.kind == "pitch_accent") accents.push_back({s.time_s, point_label(s)});
     if (s.item.kind == "stroke") strokes.push_back({s.time_s, point_label(s)});
     if (s.item.kind == "phase" && s.end_s > s.time_s) {
-      EafAnnotation phase = span(s.time_s, s.end_s, s.label);
+      formats::EafAnnotation phase = span(s.time_s, s.end_s, s.label);
       phase.cve_ref = "phase_" + s.label;
       (s.item.side == "left" ? left : right).push_back(phase);
     }
   }
-  for (const db::AlignedPhraseRecord& p : a.phrases) {
+  for (const store::AlignedPhraseRecord& p : a.phrases) {
     std::string value;
-    for (const db::AnnotationState& s : items)
+    for (const store::AnnotationState& s : items)
       if (s.item.kind == "gesture_class" && s.item.phrase == p.position)
         value = s.label + " #" + item_key(s);
-    EafAnnotation c = span(p.start_s, p.end_s, value);
+    formats::EafAnnotation c = span(p.start_s, p.end_s, value);
     const std::string chosen = gesture_class_of(value);
     if (!chosen.empty()) c.cve_ref = "class_" + chosen;
     classes.push_back(c);
@@ -103,7 +104,7 @@ EafExport review_eaf(const TakeAnalysis& a, const std::vector<db::AnnotationStat
   tier(kTierAccents, "default", points(accents));
   tier(kTierStrokes, "default", points(strokes));
   tier(kTierGestureClass, "gesture class", classes);
-  for (std::vector<EafAnnotation>* phases : {&left, &right}) {
+  for (std::vector<formats::EafAnnotation>* phases : {&left, &right}) {
     std::sort(phases->begin(), phases->end(),
               [](const auto& x, const auto& y) { return *x.start_ms < *y.start_ms; });
   }
@@ -140,24 +141,24 @@ EafExport review_eaf(const TakeAnalysis& a, const std::vector<db::AnnotationStat
       out.effort_csv += "\n";
     }
   }
-  out.eaf = eaf_text(d);
+  out.eaf = formats::eaf_text(d);
   return out;
 }
 
-std::vector<EafMedia> take_media(ingest::Store& store, const TakeAnalysis& a,
-                                 const std::string& audio_copy) {
-  std::vector<EafMedia> media = {{"file://" + audio_copy, "audio/x-wav",
-                                  "./" + std::filesystem::path(audio_copy).filename().string(),
-                                  std::nullopt}};
-  db::Catalog& catalog = store.catalog();
-  for (const db::StreamRecord& s : catalog.streams(a.take.id)) {
+std::vector<formats::EafMedia> take_media(store::Store& store, const TakeAnalysis& a,
+                                          const std::string& audio_copy) {
+  std::vector<formats::EafMedia> media = {
+      {"file://" + audio_copy, "audio/x-wav",
+       "./" + std::filesystem::path(audio_copy).filename().string(), std::nullopt}};
+  store::Catalog& catalog = store.catalog();
+  for (const store::StreamRecord& s : catalog.streams(a.take.id)) {
     if (s.kind != "video") continue;
-    std::optional<db::ObjectRecord> object = catalog.find_object(s.sha256);
+    std::optional<store::ObjectRecord> object = catalog.find_object(s.sha256);
     if (!object) continue;
     double offset = 0;
-    if (std::optional<db::OverrideRecord> set = catalog.latest_override(s.id)) {
+    if (std::optional<store::OverrideRecord> set = catalog.latest_override(s.id)) {
       offset = set->offset_s;
-    } else if (std::optional<db::SyncRecord> placed = catalog.sync(s.id)) {
+    } else if (std::optional<store::SyncRecord> placed = catalog.sync(s.id)) {
       offset = placed->offset_s;
     }
     const std::string ext =
@@ -171,43 +172,43 @@ std::vector<EafMedia> take_media(ingest::Store& store, const TakeAnalysis& a,
   return media;
 }
 
-std::vector<PlannedChange> eaf_changes(db::Catalog& catalog, const TakeAnalysis& analysis,
+std::vector<PlannedChange> eaf_changes(store::Catalog& catalog, const TakeAnalysis& analysis,
                                        const std::string& session, std::string_view bytes,
                                        const std::string& source) {
-  const EafDocument d = parse_eaf(bytes, source);
+  const formats::EafDocument d = formats::parse_eaf(bytes, source);
   ReviewMarks marks;
   marks.format = "EAF";
   marks.unmoved_s = 0.0015;
   marks.header = d.property("swh");
-  auto in_time_order = [](std::vector<EafAnnotation> all) {
-    std::erase_if(all, [](const EafAnnotation& a) { return !a.start_ms || !a.end_ms; });
+  auto in_time_order = [](std::vector<formats::EafAnnotation> all) {
+    std::erase_if(all, [](const formats::EafAnnotation& a) { return !a.start_ms || !a.end_ms; });
     std::stable_sort(all.begin(), all.end(),
                      [](const auto& x, const auto& y) { return *x.start_ms < *y.start_ms; });
     return all;
   };
-  if (const EafTier* swh = d.tier(kTierSwh)) {
-    for (const EafAnnotation& a : in_time_order(swh->annotations)) {
+  if (const formats::EafTier* swh = d.tier(kTierSwh)) {
+    for (const formats::EafAnnotation& a : in_time_order(swh->annotations)) {
       marks.end_s = static_cast<double>(*a.end_ms) / 1000;
       if (marks.header.empty()) marks.header = a.value;
     }
   }
-  if (const EafTier* words = d.tier(kTierWords)) {
-    for (const EafAnnotation& a : in_time_order(words->annotations))
+  if (const formats::EafTier* words = d.tier(kTierWords)) {
+    for (const formats::EafAnnotation& a : in_time_order(words->annotations))
       if (!a.value.empty()) marks.words.push_back(a.value);
   }
   auto centres = [&](const char* id) -> std::optional<std::vector<ReviewMarks::Point>> {
-    const EafTier* t = d.tier(id);
+    const formats::EafTier* t = d.tier(id);
     if (!t) return std::nullopt;
     std::vector<ReviewMarks::Point> out;
-    for (const EafAnnotation& a : in_time_order(t->annotations))
+    for (const formats::EafAnnotation& a : in_time_order(t->annotations))
       out.push_back({static_cast<double>(*a.start_ms + *a.end_ms) / 2000, a.value});
     return out;
   };
   marks.accents = centres(kTierAccents);
   marks.strokes = centres(kTierStrokes);
-  if (const EafTier* classes = d.tier(kTierGestureClass)) {
+  if (const formats::EafTier* classes = d.tier(kTierGestureClass)) {
     marks.classes.emplace();
-    for (const EafAnnotation& a : in_time_order(classes->annotations))
+    for (const formats::EafAnnotation& a : in_time_order(classes->annotations))
       marks.classes->push_back({static_cast<double>(*a.start_ms) / 1000,
                                 static_cast<double>(*a.end_ms) / 1000, a.value});
   }

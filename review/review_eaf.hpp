@@ -15,9 +15,9 @@
 #include <string_view>
 #include <vector>
 
-#include "ingest/store.hpp"
-#include "review/eaf.hpp"
+#include "formats/eaf.hpp"
 #include "review/review_changes.hpp"
+#include "store/store.hpp"
 
 namespace swh::review {
 
@@ -33,19 +33,19 @@ struct EafExport {
 // `media`: the take's audio first (its time origin none: it is the clock), then any other
 // media with their time origins. `effort_file`: the absolute path the CSV is written to,
 // beside the document. Throws swh::Error (invalid_argument) for a take that is not aligned.
-EafExport review_eaf(const TakeAnalysis& analysis, const std::vector<db::AnnotationState>& items,
-                     const std::string& session, const std::vector<EafMedia>& media,
+EafExport review_eaf(const TakeAnalysis& analysis, const std::vector<store::AnnotationState>& items,
+                     const std::string& session, const std::vector<formats::EafMedia>& media,
                      const std::string& effort_file);
 
 // The take's media for ELAN: the audio at `audio_copy` (the copy exported beside the document),
 // then its camcorder video (the stored file) with its time origin from the sync (an operator's
 // override first): ELAN plays media time = document time + TIME_ORIGIN.
-std::vector<EafMedia> take_media(ingest::Store& store, const TakeAnalysis& analysis,
-                                 const std::string& audio_copy);
+std::vector<formats::EafMedia> take_media(store::Store& store, const TakeAnalysis& analysis,
+                                          const std::string& audio_copy);
 
 // The changes an edited EAF makes (marks_changes). Throws swh::Error: parse_error for a file
 // that is not an EAF, and as marks_changes does.
-std::vector<PlannedChange> eaf_changes(db::Catalog& catalog, const TakeAnalysis& analysis,
+std::vector<PlannedChange> eaf_changes(store::Catalog& catalog, const TakeAnalysis& analysis,
                                        const std::string& session, std::string_view bytes,
                                        const std::string& source);
 

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "ingest/store.hpp"
+#include "store/store.hpp"
 
 namespace swh::review {
 
@@ -35,6 +35,6 @@ struct SessionReview {
 };
 
 // Throws swh::Error (not_found) for an unknown session.
-SessionReview review_status(ingest::Store& store, const std::string& session);
+SessionReview review_status(store::Store& store, const std::string& session);
 
 }  // namespace swh::review

@@ -5,12 +5,12 @@
 #include <cstdio>
 #include <map>
 
-#include "align/textgrid.hpp"
 #include "core/error.hpp"
+#include "formats/textgrid.hpp"
 
 namespace swh::review {
 
-std::string review_textgrid(const TakeAnalysis& a, const std::vector<db::AnnotationState>& items,
+std::string review_textgrid(const TakeAnalysis& a, const std::vector<store::AnnotationState>& items,
                             const std::string& session) {
   if (!a.alignment || a.phrases.empty()) {
     ErrorPosition where;
@@ -18,25 +18,25 @@ std::string review_textgrid(const TakeAnalysis& a, const std::vector<db::Annotat
     throw Error(Errc::invalid_argument, "take " + a.take.name + " is not aligned to its line",
                 where, "`swh align --session " + session + "` first");
   }
-  align::TextGrid grid;
+  formats::TextGrid grid;
   grid.end_s = a.duration_s();
   grid.tiers.push_back({kTierSwh, false, {{0, grid.end_s, review_header(a, items, session)}}, {}});
-  align::TextGridTier phrases{kTierPhrases, false, {}, {}}, words{kTierWords, false, {}, {}},
+  formats::TextGridTier phrases{kTierPhrases, false, {}, {}}, words{kTierWords, false, {}, {}},
       phones{kTierPhones, false, {}, {}};
-  for (const db::AlignedPhraseRecord& p : a.phrases)
+  for (const store::AlignedPhraseRecord& p : a.phrases)
     phrases.intervals.push_back({p.start_s, p.end_s, p.text + " [" + p.edge_id + "]"});
-  for (const db::AlignedWordRecord& w : a.words)
+  for (const store::AlignedWordRecord& w : a.words)
     words.intervals.push_back({w.start_s, w.end_s, w.display});
-  for (const db::AlignedPhoneRecord& p : a.phones)
+  for (const store::AlignedPhoneRecord& p : a.phones)
     phones.intervals.push_back({p.start_s, p.end_s, p.phone});
   grid.tiers.push_back(phrases);
   grid.tiers.push_back(words);
   grid.tiers.push_back(phones);
 
-  align::TextGridTier accents{kTierAccents, true, {}, {}}, strokes{kTierStrokes, true, {}, {}};
-  align::TextGridTier classes{kTierGestureClass, false, {}, {}};
-  std::map<int, const db::AnnotationState*> class_of_phrase;
-  for (const db::AnnotationState& s : items) {
+  formats::TextGridTier accents{kTierAccents, true, {}, {}}, strokes{kTierStrokes, true, {}, {}};
+  formats::TextGridTier classes{kTierGestureClass, false, {}, {}};
+  std::map<int, const store::AnnotationState*> class_of_phrase;
+  for (const store::AnnotationState& s : items) {
     if (s.item.kind == "gesture_class") {
       class_of_phrase[s.item.phrase] = &s;
       continue;
@@ -45,7 +45,7 @@ std::string review_textgrid(const TakeAnalysis& a, const std::vector<db::Annotat
     (s.item.kind == "pitch_accent" ? accents : strokes)
         .points.push_back({s.time_s, point_label(s)});
   }
-  for (align::TextGridTier* t : {&accents, &strokes}) {
+  for (formats::TextGridTier* t : {&accents, &strokes}) {
     // Praat keeps a point tier's points in time order, one per time.
     std::stable_sort(t->points.begin(), t->points.end(),
                      [](const auto& x, const auto& y) { return x.time_s < y.time_s; });
@@ -53,7 +53,7 @@ std::string review_textgrid(const TakeAnalysis& a, const std::vector<db::Annotat
       if (t->points[i].time_s <= t->points[i - 1].time_s)
         t->points[i].time_s = t->points[i - 1].time_s + 1e-4;
   }
-  for (const db::AlignedPhraseRecord& p : a.phrases) {
+  for (const store::AlignedPhraseRecord& p : a.phrases) {
     auto found = class_of_phrase.find(p.position);
     classes.intervals.push_back({p.start_s, p.end_s,
                                  found == class_of_phrase.end()
@@ -63,35 +63,35 @@ std::string review_textgrid(const TakeAnalysis& a, const std::vector<db::Annotat
   grid.tiers.push_back(accents);
   grid.tiers.push_back(strokes);
   grid.tiers.push_back(classes);
-  return align::textgrid_text(grid);
+  return formats::textgrid_text(grid);
 }
 
-std::vector<PlannedChange> textgrid_changes(db::Catalog& catalog, const TakeAnalysis& analysis,
+std::vector<PlannedChange> textgrid_changes(store::Catalog& catalog, const TakeAnalysis& analysis,
                                             const std::string& session, std::string_view bytes,
                                             const std::string& source) {
-  const align::TextGrid grid = align::parse_textgrid(bytes, source);
+  const formats::TextGrid grid = formats::parse_textgrid(bytes, source);
   ReviewMarks marks;
   marks.format = "TextGrid";
   marks.end_s = grid.end_s;
-  if (const align::TextGridTier* swh = grid.tier(kTierSwh)) {
-    for (const align::TextGridInterval& i : swh->intervals) marks.header += i.text;
+  if (const formats::TextGridTier* swh = grid.tier(kTierSwh)) {
+    for (const formats::TextGridInterval& i : swh->intervals) marks.header += i.text;
   }
-  if (const align::TextGridTier* words = grid.tier(kTierWords)) {
-    for (const align::TextGridInterval& i : words->intervals)
+  if (const formats::TextGridTier* words = grid.tier(kTierWords)) {
+    for (const formats::TextGridInterval& i : words->intervals)
       if (!i.text.empty()) marks.words.push_back(i.text);
   }
   auto points = [&](const char* name) -> std::optional<std::vector<ReviewMarks::Point>> {
-    const align::TextGridTier* tier = grid.tier(name);
+    const formats::TextGridTier* tier = grid.tier(name);
     if (!tier) return std::nullopt;
     std::vector<ReviewMarks::Point> out;
-    for (const align::TextGridPoint& p : tier->points) out.push_back({p.time_s, p.mark});
+    for (const formats::TextGridPoint& p : tier->points) out.push_back({p.time_s, p.mark});
     return out;
   };
   marks.accents = points(kTierAccents);
   marks.strokes = points(kTierStrokes);
-  if (const align::TextGridTier* classes = grid.tier(kTierGestureClass)) {
+  if (const formats::TextGridTier* classes = grid.tier(kTierGestureClass)) {
     marks.classes.emplace();
-    for (const align::TextGridInterval& i : classes->intervals)
+    for (const formats::TextGridInterval& i : classes->intervals)
       marks.classes->push_back({i.start_s, i.end_s, i.text});
   }
   return marks_changes(catalog, analysis, session, marks, source);

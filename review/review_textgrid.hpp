@@ -19,21 +19,21 @@
 #include <string_view>
 #include <vector>
 
-#include "db/catalog.hpp"
 #include "review/review_changes.hpp"
 #include "review/take_analysis.hpp"
+#include "store/catalog.hpp"
 
 namespace swh::review {
 
 // Praat's long text format, UTF-8. Throws swh::Error (invalid_argument) for a take that is not
 // aligned.
 std::string review_textgrid(const TakeAnalysis& analysis,
-                            const std::vector<db::AnnotationState>& items,
+                            const std::vector<store::AnnotationState>& items,
                             const std::string& session);
 
 // The changes an edited TextGrid (long or short format, UTF-8 or UTF-16) makes (marks_changes).
 // Throws swh::Error: parse_error for a file that is not a TextGrid, and as marks_changes does.
-std::vector<PlannedChange> textgrid_changes(db::Catalog& catalog, const TakeAnalysis& analysis,
+std::vector<PlannedChange> textgrid_changes(store::Catalog& catalog, const TakeAnalysis& analysis,
                                             const std::string& session, std::string_view bytes,
                                             const std::string& source);
 

@@ -8,10 +8,9 @@
 
 #include "align/pronouncer.hpp"
 #include "core/error.hpp"
-#include "ingest/session.hpp"
-#include "ingest/take_ingest.hpp"
 #include "prosody/gestures.hpp"
 #include "prosody/prominence.hpp"
+#include "store/session.hpp"
 
 namespace swh::review {
 namespace {
@@ -23,16 +22,16 @@ const char* side_name(prosody::Side side) {
 // Each phrase's vowels, the stressed vowel of each word marked.
 std::vector<prosody::PhraseNuclei> phrase_nuclei(const TakeAnalysis& a) {
   std::vector<prosody::PhraseNuclei> out;
-  for (const db::AlignedPhraseRecord& phrase : a.phrases) {
+  for (const store::AlignedPhraseRecord& phrase : a.phrases) {
     prosody::PhraseNuclei& nuclei = out.emplace_back();
     nuclei.start_s = phrase.start_s;
     nuclei.end_s = phrase.end_s;
     for (int w = phrase.first_word; w <= phrase.last_word; ++w) {
-      std::vector<const db::AlignedPhoneRecord*> vowels;
-      for (const db::AlignedPhoneRecord& p : a.phones) {
+      std::vector<const store::AlignedPhoneRecord*> vowels;
+      for (const store::AlignedPhoneRecord& p : a.phones) {
         if (p.word == w && align::is_cmu_vowel(p.phone)) vowels.push_back(&p);
       }
-      const db::AlignedWordRecord& word = a.words[static_cast<std::size_t>(w)];
+      const store::AlignedWordRecord& word = a.words[static_cast<std::size_t>(w)];
       if (vowels.empty()) {
         // A word without a vowel ("hmm") is its own syllable, its consonant the nucleus.
         nuclei.nuclei.push_back(
@@ -54,10 +53,10 @@ std::vector<prosody::PhraseNuclei> phrase_nuclei(const TakeAnalysis& a) {
 }
 
 // The phrase a time falls in, else the nearest within half a second; -1 when none is.
-int phrase_at(const std::vector<db::AlignedPhraseRecord>& phrases, double t) {
+int phrase_at(const std::vector<store::AlignedPhraseRecord>& phrases, double t) {
   int best = -1;
   double nearest = 0.5;
-  for (const db::AlignedPhraseRecord& p : phrases) {
+  for (const store::AlignedPhraseRecord& p : phrases) {
     const double away = t < p.start_s ? p.start_s - t : (t > p.end_s ? t - p.end_s : 0);
     if (away <= nearest) {
       nearest = away;
@@ -68,13 +67,13 @@ int phrase_at(const std::vector<db::AlignedPhraseRecord>& phrases, double t) {
   return best;
 }
 
-void add_accents(const TakeAnalysis& a, std::vector<db::ProposalRecord>& out) {
+void add_accents(const TakeAnalysis& a, std::vector<store::ProposalRecord>& out) {
   const std::vector<prosody::PhraseProminence> found =
       prosody::propose_prominence(a.pitch, a.intensity, phrase_nuclei(a));
   for (std::size_t p = 0; p < found.size(); ++p) {
     int rank = 0;
     for (const prosody::AccentCandidate& c : found[p].accents) {
-      db::ProposalRecord r;
+      store::ProposalRecord r;
       r.kind = "pitch_accent";
       r.phrase = a.phrases[p].position;
       r.label = a.words[c.word].display;
@@ -99,7 +98,7 @@ void add_accents(const TakeAnalysis& a, std::vector<db::ProposalRecord>& out) {
   }
 }
 
-void add_gestures(const TakeAnalysis& a, std::vector<db::ProposalRecord>& out) {
+void add_gestures(const TakeAnalysis& a, std::vector<store::ProposalRecord>& out) {
   const std::vector<prosody::GestureProposal> gestures = prosody::propose_gestures(*a.effort);
   std::map<int, int> strokes_in_phrase;
   std::vector<std::pair<double, std::size_t>> by_score;  // rank strokes within their phrase
@@ -113,7 +112,7 @@ void add_gestures(const TakeAnalysis& a, std::vector<db::ProposalRecord>& out) {
   }
   for (std::size_t g = 0; g < gestures.size(); ++g) {
     const prosody::GestureProposal& gesture = gestures[g];
-    db::ProposalRecord stroke;
+    store::ProposalRecord stroke;
     stroke.kind = "stroke";
     stroke.phrase = phrase[g];
     stroke.side = side_name(gesture.side);
@@ -131,7 +130,7 @@ void add_gestures(const TakeAnalysis& a, std::vector<db::ProposalRecord>& out) {
         {"retraction", {gesture.hold_end_s, gesture.retraction_end_s}}};
     for (const auto& [name, span] : phases) {
       if (span.second <= span.first) continue;  // absent
-      db::ProposalRecord phase = stroke;
+      store::ProposalRecord phase = stroke;
       phase.kind = "phase";
       phase.label = name;
       phase.time_s = a.motion_time(span.first);
@@ -141,11 +140,11 @@ void add_gestures(const TakeAnalysis& a, std::vector<db::ProposalRecord>& out) {
   }
   // Where each hand is calmest near every join of two phrases, on the motion's clock.
   std::vector<std::pair<double, double>> spans;
-  for (const db::AlignedPhraseRecord& p : a.phrases) {
+  for (const store::AlignedPhraseRecord& p : a.phrases) {
     spans.push_back({a.motion_clock(p.start_s), a.motion_clock(p.end_s)});
   }
   for (const prosody::TransitionPoint& t : prosody::propose_transitions(*a.effort, spans)) {
-    db::ProposalRecord r;
+    store::ProposalRecord r;
     r.kind = "transition";
     r.phrase = a.phrases[t.join].position;  // the phrase it follows
     r.side = side_name(t.side);
@@ -160,8 +159,8 @@ void add_gestures(const TakeAnalysis& a, std::vector<db::ProposalRecord>& out) {
 
 }  // namespace
 
-std::vector<db::ProposalRecord> propose_take(const TakeAnalysis& analysis) {
-  std::vector<db::ProposalRecord> out;
+std::vector<store::ProposalRecord> propose_take(const TakeAnalysis& analysis) {
+  std::vector<store::ProposalRecord> out;
   if (analysis.phrases.empty()) return out;
   add_accents(analysis, out);
   if (analysis.effort) add_gestures(analysis, out);
@@ -169,18 +168,18 @@ std::vector<db::ProposalRecord> propose_take(const TakeAnalysis& analysis) {
 }
 
 std::vector<TakeProposals> propose_session(
-    ingest::Store& store, const std::string& session_name, const SessionProposeOptions& options,
+    store::Store& store, const std::string& session_name, const SessionProposeOptions& options,
     const std::function<void(const std::string&)>& progress) {
-  db::Catalog& catalog = store.catalog();
-  const db::SessionRecord session = ingest::require_session(store, session_name);
-  std::vector<db::TakeRecord> takes;
+  store::Catalog& catalog = store.catalog();
+  const store::SessionRecord session = store::require_session(store, session_name);
+  std::vector<store::TakeRecord> takes;
   if (options.take) {
-    takes.push_back(ingest::require_take(catalog, session, *options.take));
+    takes.push_back(store::require_take(catalog, session, *options.take));
   } else {
     takes = catalog.latest_takes(session.id);
   }
   std::vector<TakeProposals> results;
-  for (const db::TakeRecord& take : takes) {
+  for (const store::TakeRecord& take : takes) {
     TakeProposals& result = results.emplace_back();
     result.take = take.name;
     if (catalog.changed_items(take.id) > 0) {
@@ -188,19 +187,19 @@ std::vector<TakeProposals> propose_session(
       result.notes.push_back("analysts have decided about its proposals: left as they are");
       continue;
     }
-    std::optional<db::AlignmentRecord> alignment = catalog.latest_alignment(take.id);
+    std::optional<store::AlignmentRecord> alignment = catalog.latest_alignment(take.id);
     if (!alignment || catalog.aligned_phrases(alignment->id).empty()) {
       result.notes.push_back("not aligned to its line: `swh align --session " + session.name +
                              "` first");
       continue;
     }
     // What a run reads; the same version over the same inputs would propose the same again.
-    std::vector<db::StreamRecord> streams = catalog.streams(take.id);
+    std::vector<store::StreamRecord> streams = catalog.streams(take.id);
     nlohmann::json inputs = {{"alignment", alignment->id}};
-    for (const db::StreamRecord& s : streams) {
+    for (const store::StreamRecord& s : streams) {
       if (s.kind != "video") inputs[s.kind + ":" + s.file_name] = s.sha256;
     }
-    if (std::optional<db::ProposalRunRecord> before = catalog.latest_proposal_run(take.id);
+    if (std::optional<store::ProposalRunRecord> before = catalog.latest_proposal_run(take.id);
         before && !options.force && before->algorithm == kProposerVersion &&
         before->inputs == inputs.dump()) {
       result.skipped = true;
@@ -209,16 +208,16 @@ std::vector<TakeProposals> propose_session(
     if (progress) progress("proposing " + take.name);
     const TakeAnalysis analysis = analyse_take(store, take);
     result.notes = analysis.notes;
-    const std::vector<db::ProposalRecord> proposals = propose_take(analysis);
+    const std::vector<store::ProposalRecord> proposals = propose_take(analysis);
     result.phrases = analysis.phrases.size();
-    for (const db::ProposalRecord& p : proposals) {
+    for (const store::ProposalRecord& p : proposals) {
       result.accents += p.kind == "pitch_accent" && p.rank == 1;
       result.strokes += p.kind == "stroke";
       result.transitions += p.kind == "transition";
     }
     std::string note;
     for (const std::string& n : analysis.notes) note += (note.empty() ? "" : "; ") + n;
-    db::Transaction change(catalog.database());
+    sqlite::Transaction change(catalog.database());
     catalog.add_proposal_run(
         {0, take.id, analysis.alignment->id, kProposerVersion, inputs.dump(), note, ""}, proposals);
     change.commit();

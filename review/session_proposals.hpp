@@ -16,9 +16,9 @@
 #include <string>
 #include <vector>
 
-#include "db/catalog.hpp"
-#include "ingest/store.hpp"
 #include "review/take_analysis.hpp"
+#include "store/catalog.hpp"
+#include "store/store.hpp"
 
 namespace swh::review {
 
@@ -41,11 +41,11 @@ struct TakeProposals {
 };
 
 // The proposals for one analysed take, as catalog rows (not yet stored).
-std::vector<db::ProposalRecord> propose_take(const TakeAnalysis& analysis);
+std::vector<store::ProposalRecord> propose_take(const TakeAnalysis& analysis);
 
 // Throws swh::Error: not_found (session, take, a stored object), and as analyse_take does.
 std::vector<TakeProposals> propose_session(
-    ingest::Store& store, const std::string& session, const SessionProposeOptions& options,
+    store::Store& store, const std::string& session, const SessionProposeOptions& options,
     const std::function<void(const std::string&)>& progress = {});
 
 }  // namespace swh::review

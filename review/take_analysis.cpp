@@ -2,17 +2,18 @@
 #include "review/take_analysis.hpp"
 
 #include "core/error.hpp"
-#include "motion/bvh.hpp"
-#include "ingest/c3d.hpp"
-#include "ingest/point_tracks.hpp"
-#include "ingest/session.hpp"
-#include "ingest/take_stream.hpp"
+#include "formats/bvh.hpp"
+#include "formats/c3d.hpp"
+#include "formats/point_tracks.hpp"
+#include "formats/take_stream.hpp"
+#include "motion/forward_kinematics.hpp"
+#include "store/session.hpp"
 
 namespace swh::review {
 namespace {
 
-std::string stored_path(ingest::Store& store, const db::StreamRecord& stream) {
-  std::optional<db::ObjectRecord> object = store.catalog().find_object(stream.sha256);
+std::string stored_path(store::Store& store, const store::StreamRecord& stream) {
+  std::optional<store::ObjectRecord> object = store.catalog().find_object(stream.sha256);
   if (!object) {
     throw Error(Errc::not_found, "the catalog lists no stored object for " + stream.file_name,
                 ErrorPosition::of(store.root()), "run `swh store check`");
@@ -21,19 +22,19 @@ std::string stored_path(ingest::Store& store, const db::StreamRecord& stream) {
 }
 
 // The skeleton when there is one (what the synthesis will play), else the markers.
-const db::StreamRecord* motion_stream(const std::vector<db::StreamRecord>& streams) {
-  const db::StreamRecord* markers = nullptr;
-  for (const db::StreamRecord& s : streams) {
+const store::StreamRecord* motion_stream(const std::vector<store::StreamRecord>& streams) {
+  const store::StreamRecord* markers = nullptr;
+  for (const store::StreamRecord& s : streams) {
     if (s.kind == "motion") return &s;
     if (s.kind == "markers" && !markers) markers = &s;
   }
   return markers;
 }
 
-void measure_motion(ingest::Store& store, const db::StreamRecord& stream, TakeAnalysis& out) {
-  db::Catalog& catalog = store.catalog();
-  std::optional<db::SyncRecord> placed = catalog.sync(stream.id);
-  if (std::optional<db::OverrideRecord> set = catalog.latest_override(stream.id)) {
+void measure_motion(store::Store& store, const store::StreamRecord& stream, TakeAnalysis& out) {
+  store::Catalog& catalog = store.catalog();
+  std::optional<store::SyncRecord> placed = catalog.sync(stream.id);
+  if (std::optional<store::OverrideRecord> set = catalog.latest_override(stream.id)) {
     out.motion_offset_s = set->offset_s;
     out.motion_drift = set->drift;
   } else if (placed && !placed->flagged) {
@@ -46,10 +47,10 @@ void measure_motion(ingest::Store& store, const db::StreamRecord& stream, TakeAn
     return;
   }
   const std::string path = stored_path(store, stream);
-  std::optional<motion::BvhMotion> skeleton;
-  if (stream.kind == "motion") skeleton = motion::read_bvh(path);
+  std::optional<formats::BvhMotion> skeleton;
+  if (stream.kind == "motion") skeleton = formats::read_bvh(path);
   const PointTracks tracks =
-      skeleton ? ingest::point_tracks(*skeleton) : ingest::point_tracks(ingest::read_c3d(path));
+      skeleton ? motion::joint_tracks(*skeleton) : formats::point_tracks(formats::read_c3d(path));
   try {
     out.effort = prosody::motion_effort(tracks);
     out.skeleton = std::move(skeleton);
@@ -65,12 +66,12 @@ void measure_motion(ingest::Store& store, const db::StreamRecord& stream, TakeAn
 
 }  // namespace
 
-TakeAnalysis analyse_take(ingest::Store& store, const db::TakeRecord& take) {
-  db::Catalog& catalog = store.catalog();
+TakeAnalysis analyse_take(store::Store& store, const store::TakeRecord& take) {
+  store::Catalog& catalog = store.catalog();
   TakeAnalysis out;
   out.take = take;
-  const std::vector<db::StreamRecord> streams = catalog.streams(take.id);
-  const db::StreamRecord* audio = ingest::reference_audio(catalog, streams);
+  const std::vector<store::StreamRecord> streams = catalog.streams(take.id);
+  const store::StreamRecord* audio = store::reference_audio(catalog, streams);
   if (!audio) {
     ErrorPosition where;
     where.source = take.name;
@@ -79,7 +80,7 @@ TakeAnalysis analyse_take(ingest::Store& store, const db::TakeRecord& take) {
   }
   out.audio = *audio;
   out.audio_path = stored_path(store, *audio);
-  ingest::TakeStream sound = ingest::read_take_stream(out.audio_path, audio->file_name, {});
+  formats::TakeStream sound = formats::read_take_stream(out.audio_path, audio->file_name, {});
   out.speech = std::move(sound.sound);
   out.sample_rate = sound.sound_rate;
   out.pitch = prosody::track_pitch(out.speech, out.sample_rate);
@@ -95,7 +96,7 @@ TakeAnalysis analyse_take(ingest::Store& store, const db::TakeRecord& take) {
     out.notes.push_back("not aligned: `swh align --session` first");
   }
 
-  if (const db::StreamRecord* motion = motion_stream(streams)) {
+  if (const store::StreamRecord* motion = motion_stream(streams)) {
     measure_motion(store, *motion, out);
   } else {
     out.notes.push_back("no motion stream");

@@ -12,33 +12,33 @@
 #include <string>
 #include <vector>
 
-#include "db/catalog.hpp"
-#include "motion/bvh.hpp"
-#include "ingest/store.hpp"
+#include "formats/bvh.hpp"
 #include "prosody/effort.hpp"
 #include "prosody/intensity.hpp"
 #include "prosody/pitch.hpp"
+#include "store/catalog.hpp"
+#include "store/store.hpp"
 
 namespace swh::review {
 
 struct TakeAnalysis {
-  db::TakeRecord take;
-  db::StreamRecord audio;
+  store::TakeRecord take;
+  store::StreamRecord audio;
   std::string audio_path;     // the stored object, read-only
   std::vector<float> speech;  // mono, the recorder's first channel that is not LTC
   int sample_rate = 0;
   prosody::PitchTrack pitch;
   prosody::IntensityTrack intensity;
 
-  std::optional<db::AlignmentRecord> alignment;  // none when the take is not aligned
-  std::vector<db::AlignedWordRecord> words;
-  std::vector<db::AlignedPhoneRecord> phones;
-  std::vector<db::AlignedPhraseRecord> phrases;
+  std::optional<store::AlignmentRecord> alignment;  // none when the take is not aligned
+  std::vector<store::AlignedWordRecord> words;
+  std::vector<store::AlignedPhoneRecord> phones;
+  std::vector<store::AlignedPhraseRecord> phrases;
 
-  std::optional<db::StreamRecord> motion;  // the stream the effort was measured on
-  std::string motion_path;                 // its stored object
+  std::optional<store::StreamRecord> motion;  // the stream the effort was measured on
+  std::string motion_path;                    // its stored object
   std::optional<prosody::Effort> effort;
-  std::optional<motion::BvhMotion> skeleton;  // the motion stream's frames, when it is a skeleton
+  std::optional<formats::BvhMotion> skeleton;  // the motion stream's frames, when it is a skeleton
   double motion_offset_s = 0, motion_drift = 0;  // its placement on the take's clock
 
   std::vector<std::string> notes;  // what could not be measured, and why
@@ -62,6 +62,6 @@ struct TakeAnalysis {
 
 // Throws swh::Error: not_found when the catalog lists a stream whose object is missing,
 // format_error for damaged media, and as prosody's analyses do.
-TakeAnalysis analyse_take(ingest::Store& store, const db::TakeRecord& take);
+TakeAnalysis analyse_take(store::Store& store, const store::TakeRecord& take);
 
 }  // namespace swh::review

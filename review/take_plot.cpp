@@ -92,7 +92,7 @@ void draw_time_axis(Canvas& c, int y) {
 }
 
 void draw_waveform(Canvas& c, const Panel& p, const TakeAnalysis& a) {
-  for (const db::AlignedPhraseRecord& ph : a.phrases)
+  for (const store::AlignedPhraseRecord& ph : a.phrases)
     c.shade(p, ph.start_s, ph.end_s, kPhraseShade);
   c.frame(p, "sound");
   const int mid = p.top + p.height / 2;
@@ -116,8 +116,8 @@ void draw_waveform(Canvas& c, const Panel& p, const TakeAnalysis& a) {
 }
 
 void draw_pitch(Canvas& c, const Panel& p, const TakeAnalysis& a,
-                const std::vector<db::ProposalRecord>& proposals) {
-  for (const db::AlignedPhraseRecord& ph : a.phrases)
+                const std::vector<store::ProposalRecord>& proposals) {
+  for (const store::AlignedPhraseRecord& ph : a.phrases)
     c.shade(p, ph.start_s, ph.end_s, kPhraseShade);
   c.frame(p, "f0, dB");
   // f0 on a log scale over the voiced range of the take; intensity over its own range.
@@ -170,7 +170,7 @@ void draw_pitch(Canvas& c, const Panel& p, const TakeAnalysis& a,
   c.text(scale, {6, p.top + 32}, kPitch);
   std::snprintf(scale, sizeof scale, "%.0f Hz", low);
   c.text(scale, {6, p.bottom() - 4}, kPitch);
-  for (const db::ProposalRecord& r : proposals) {
+  for (const store::ProposalRecord& r : proposals) {
     if (r.kind != "pitch_accent" || !c.shown(r.time_s)) continue;
     const nlohmann::json details = nlohmann::json::parse(r.details);
     const double hz = details.value("f0_hz", low);
@@ -205,7 +205,7 @@ void draw_tier(Canvas& c, const Panel& p, const std::string& name, const std::ve
 }
 
 void draw_effort(Canvas& c, const Panel& p, const TakeAnalysis& a,
-                 const std::vector<db::ProposalRecord>& proposals) {
+                 const std::vector<store::ProposalRecord>& proposals) {
   c.frame(p, "effort");
   if (!a.effort) {
     c.text(a.notes.empty() ? "no motion" : a.notes.back(), {kMargin + 10, p.top + p.height / 2});
@@ -218,7 +218,7 @@ void draw_effort(Canvas& c, const Panel& p, const TakeAnalysis& a,
     const bool left = hand.side == prosody::Side::left;
     const std::string side = left ? "left" : "right";
     const Panel half{p.top + (left ? 0 : p.height / 2), p.height / 2};
-    for (const db::ProposalRecord& r : proposals) {
+    for (const store::ProposalRecord& r : proposals) {
       if (r.kind != "phase" || r.side != side) continue;
       for (std::size_t k = 0; k < 4; ++k) {
         if (r.label == kPhaseNames[k])
@@ -241,7 +241,7 @@ void draw_effort(Canvas& c, const Panel& p, const TakeAnalysis& a,
     const cv::Scalar colour = left ? kLeft : kRight;
     if (curve.size() > 1) cv::polylines(c.image(), curve, false, colour, 2, cv::LINE_AA);
     c.text(side, {6, half.top + 30}, colour);
-    for (const db::ProposalRecord& r : proposals) {
+    for (const store::ProposalRecord& r : proposals) {
       if (r.side != side || !c.shown(r.time_s)) continue;
       if (r.kind == "stroke") {
         cv::line(c.image(), {c.x(r.time_s), half.top + 2}, {c.x(r.time_s), half.bottom() - 2},
@@ -279,7 +279,7 @@ void draw_legend(Canvas& c, int y) {
 }  // namespace
 
 std::vector<std::uint8_t> take_plot_png(const TakeAnalysis& a,
-                                        const std::vector<db::ProposalRecord>& proposals,
+                                        const std::vector<store::ProposalRecord>& proposals,
                                         const PlotOptions& options) {
   const double duration = static_cast<double>(a.speech.size()) / std::max(1, a.sample_rate);
   const double to = options.to_s > 0 ? options.to_s : duration;
@@ -306,9 +306,10 @@ std::vector<std::uint8_t> take_plot_png(const TakeAnalysis& a,
   c.text(heading, {kMargin, 26}, kInk, 0.6);
   draw_waveform(c, wave, a);
   draw_pitch(c, pitch, a, proposals);
-  draw_tier(c, words, "words", a.words, [](const db::AlignedWordRecord& w) { return w.display; });
+  draw_tier(c, words, "words", a.words,
+            [](const store::AlignedWordRecord& w) { return w.display; });
   draw_tier(c, phrases, "phrases", a.phrases,
-            [](const db::AlignedPhraseRecord& p) { return p.text; });
+            [](const store::AlignedPhraseRecord& p) { return p.text; });
   draw_effort(c, effort, a, proposals);
   draw_time_axis(c, axis);
   draw_legend(c, axis + 48);
@@ -320,8 +321,9 @@ std::vector<std::uint8_t> take_plot_png(const TakeAnalysis& a,
   return png;
 }
 
-void write_take_plot(const TakeAnalysis& analysis, const std::vector<db::ProposalRecord>& proposals,
-                     const std::string& path, const PlotOptions& options) {
+void write_take_plot(const TakeAnalysis& analysis,
+                     const std::vector<store::ProposalRecord>& proposals, const std::string& path,
+                     const PlotOptions& options) {
   const std::vector<std::uint8_t> png = take_plot_png(analysis, proposals, options);
   write_file(path, std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
 }

@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
-#include "db/catalog.hpp"
 #include "review/take_analysis.hpp"
+#include "store/catalog.hpp"
 
 namespace swh::review {
 
@@ -27,11 +27,12 @@ struct PlotOptions {
 // PNG bytes. Throws swh::Error (invalid_argument) for a span outside the take or a width
 // under 400 pixels.
 std::vector<std::uint8_t> take_plot_png(const TakeAnalysis& analysis,
-                                        const std::vector<db::ProposalRecord>& proposals,
+                                        const std::vector<store::ProposalRecord>& proposals,
                                         const PlotOptions& options = {});
 
 // Writes the PNG. Throws as take_plot_png does, and swh::Error (io_error) naming the file.
-void write_take_plot(const TakeAnalysis& analysis, const std::vector<db::ProposalRecord>& proposals,
-                     const std::string& path, const PlotOptions& options = {});
+void write_take_plot(const TakeAnalysis& analysis,
+                     const std::vector<store::ProposalRecord>& proposals, const std::string& path,
+                     const PlotOptions& options = {});
 
 }  // namespace swh::review

@@ -9,6 +9,16 @@ swh_add_library(swh_simulate SOURCES
   motion.cpp
   session.cpp
   speech.cpp
-  PUBLIC_DEPS swh_core swh_author swh_ingest
-  PRIVATE_DEPS swh_prosody PkgConfig::SOXR ${ESPEAK_NG} opencv_imgproc
+  PUBLIC_DEPS swh_core swh_author swh_formats swh_motion
+  PRIVATE_DEPS swh_formats_video swh_prosody PkgConfig::SOXR ${ESPEAK_NG} opencv_imgproc
+)
+
+# Scoring against the simulator's truth: what the pipeline made of a simulated session, and the
+# automatic stand-in analyst that confirms proposals by the truth (demo and tests).
+swh_add_library(swh_simulate_score SOURCES
+  demo_analyst.cpp
+  session_score.cpp
+  truth_score.cpp
+  PUBLIC_DEPS swh_core swh_store
+  PRIVATE_DEPS swh_review nlohmann_json::nlohmann_json
 )

@@ -10,14 +10,14 @@
 
 #include "core/frame_rate.hpp"
 #include "core/timecode.hpp"
-#include "motion/bvh.hpp"
+#include "formats/bvh.hpp"
 
 namespace swh::simulate {
 
 struct CamcorderOptions {
   FrameRate rate = rates::fps25;
-  double offset_s = 0.2;     // the camera's first frame, after the recorder's first sample
-  double drift = 50e-6;      // the camera clock runs this fraction fast
+  double offset_s = 0.2;      // the camera's first frame, after the recorder's first sample
+  double drift = 50e-6;       // the camera clock runs this fraction fast
   double motion_start_s = 0;  // the motion's first frame, after the recorder's first sample
   int width = 320, height = 240;
 };
@@ -30,8 +30,9 @@ struct CamcorderTruth {
 
 // Writes a MOV (MPEG-4 video, 16-bit PCM mono audio, tmcd). `recorder_start` is the audio
 // recorder's timecode at sample 0 of `speech` (48 kHz); `motion` shares that origin.
-CamcorderTruth write_camcorder_take(const std::string& path, const motion::BvhMotion& motion,
-                                    const std::vector<float>& speech, const Timecode& recorder_start,
-                                    const CamcorderOptions& options, std::uint64_t seed);
+CamcorderTruth write_camcorder_take(const std::string& path, const formats::BvhMotion& motion,
+                                    const std::vector<float>& speech,
+                                    const Timecode& recorder_start, const CamcorderOptions& options,
+                                    std::uint64_t seed);
 
 }  // namespace swh::simulate

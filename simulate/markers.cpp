@@ -5,6 +5,7 @@
 #include <random>
 
 #include "core/error.hpp"
+#include "motion/forward_kinematics.hpp"
 
 namespace swh::simulate {
 namespace {
@@ -17,23 +18,40 @@ struct Placement {
 
 // Plug-in Gait's full-body set, each marker on the segment it is taped to.
 constexpr Placement kMarkerSet[] = {
-    {"LFHD", "Head", 1.5, 2.5, 2.5},      {"RFHD", "Head", -1.5, 2.5, 2.5},
-    {"LBHD", "Head", 1.5, 2.0, -2.5},     {"RBHD", "Head", -1.5, 2.0, -2.5},
-    {"C7", "Neck", 0.0, 0.0, -1.5},       {"T10", "Spine", 0.0, 0.0, -2.0},
-    {"CLAV", "Neck", 0.0, -0.5, 1.5},     {"STRN", "Spine1", 0.0, 0.0, 2.5},
-    {"RBAK", "Spine1", -2.0, 1.0, -2.0},  {"LSHO", "LeftArm", 0.0, 0.8, 0.0},
-    {"LELB", "LeftForeArm", 0.0, 0.0, -0.8}, {"LWRA", "LeftHand", 0.0, 0.0, 0.6},
-    {"LWRB", "LeftHand", 0.0, 0.0, -0.6}, {"LFIN", "LeftFingerBase", 0.0, 0.5, 0.0},
-    {"RSHO", "RightArm", 0.0, 0.8, 0.0},  {"RELB", "RightForeArm", 0.0, 0.0, -0.8},
-    {"RWRA", "RightHand", 0.0, 0.0, 0.6}, {"RWRB", "RightHand", 0.0, 0.0, -0.6},
-    {"RFIN", "RightFingerBase", 0.0, 0.5, 0.0}, {"LASI", "LHipJoint", 0.5, 0.5, 1.5},
-    {"RASI", "RHipJoint", -0.5, 0.5, 1.5}, {"LPSI", "LHipJoint", 0.3, 0.5, -1.5},
-    {"RPSI", "RHipJoint", -0.3, 0.5, -1.5}, {"LTHI", "LeftUpLeg", 1.0, -3.0, 0.0},
-    {"LKNE", "LeftLeg", 1.0, 0.0, 0.0},   {"LTIB", "LeftLeg", 1.0, -3.0, 0.0},
-    {"LANK", "LeftFoot", 1.0, 0.0, 0.0},  {"LHEE", "LeftFoot", 0.0, -0.5, -1.5},
-    {"LTOE", "LeftToeBase", 0.0, 0.0, 0.5}, {"RTHI", "RightUpLeg", -1.0, -3.0, 0.0},
-    {"RKNE", "RightLeg", -1.0, 0.0, 0.0}, {"RTIB", "RightLeg", -1.0, -3.0, 0.0},
-    {"RANK", "RightFoot", -1.0, 0.0, 0.0}, {"RHEE", "RightFoot", 0.0, -0.5, -1.5},
+    {"LFHD", "Head", 1.5, 2.5, 2.5},
+    {"RFHD", "Head", -1.5, 2.5, 2.5},
+    {"LBHD", "Head", 1.5, 2.0, -2.5},
+    {"RBHD", "Head", -1.5, 2.0, -2.5},
+    {"C7", "Neck", 0.0, 0.0, -1.5},
+    {"T10", "Spine", 0.0, 0.0, -2.0},
+    {"CLAV", "Neck", 0.0, -0.5, 1.5},
+    {"STRN", "Spine1", 0.0, 0.0, 2.5},
+    {"RBAK", "Spine1", -2.0, 1.0, -2.0},
+    {"LSHO", "LeftArm", 0.0, 0.8, 0.0},
+    {"LELB", "LeftForeArm", 0.0, 0.0, -0.8},
+    {"LWRA", "LeftHand", 0.0, 0.0, 0.6},
+    {"LWRB", "LeftHand", 0.0, 0.0, -0.6},
+    {"LFIN", "LeftFingerBase", 0.0, 0.5, 0.0},
+    {"RSHO", "RightArm", 0.0, 0.8, 0.0},
+    {"RELB", "RightForeArm", 0.0, 0.0, -0.8},
+    {"RWRA", "RightHand", 0.0, 0.0, 0.6},
+    {"RWRB", "RightHand", 0.0, 0.0, -0.6},
+    {"RFIN", "RightFingerBase", 0.0, 0.5, 0.0},
+    {"LASI", "LHipJoint", 0.5, 0.5, 1.5},
+    {"RASI", "RHipJoint", -0.5, 0.5, 1.5},
+    {"LPSI", "LHipJoint", 0.3, 0.5, -1.5},
+    {"RPSI", "RHipJoint", -0.3, 0.5, -1.5},
+    {"LTHI", "LeftUpLeg", 1.0, -3.0, 0.0},
+    {"LKNE", "LeftLeg", 1.0, 0.0, 0.0},
+    {"LTIB", "LeftLeg", 1.0, -3.0, 0.0},
+    {"LANK", "LeftFoot", 1.0, 0.0, 0.0},
+    {"LHEE", "LeftFoot", 0.0, -0.5, -1.5},
+    {"LTOE", "LeftToeBase", 0.0, 0.0, 0.5},
+    {"RTHI", "RightUpLeg", -1.0, -3.0, 0.0},
+    {"RKNE", "RightLeg", -1.0, 0.0, 0.0},
+    {"RTIB", "RightLeg", -1.0, -3.0, 0.0},
+    {"RANK", "RightFoot", -1.0, 0.0, 0.0},
+    {"RHEE", "RightFoot", 0.0, -0.5, -1.5},
     {"RTOE", "RightToeBase", 0.0, 0.0, 0.5},
 };
 
@@ -43,11 +61,15 @@ constexpr int kGaps = 3;
 
 }  // namespace
 
-SimulatedMarkers place_markers(const motion::BvhMotion& motion, std::int64_t first_frame, std::uint64_t seed) {
+SimulatedMarkers place_markers(const formats::BvhMotion& motion, std::int64_t first_frame,
+                               std::uint64_t seed) {
   std::vector<int> joints;
   for (const Placement& p : kMarkerSet) {
     int j = motion.joint_index(p.joint);
-    if (j < 0) throw Error(Errc::invalid_argument, std::string("the skeleton has no joint '") + p.joint + "' for marker " + p.label, {}, "use a CMU-style BVH");
+    if (j < 0)
+      throw Error(Errc::invalid_argument,
+                  std::string("the skeleton has no joint '") + p.joint + "' for marker " + p.label,
+                  {}, "use a CMU-style BVH");
     joints.push_back(j);
   }
   if (motion.frame_count == 0) throw Error(Errc::invalid_argument, "the motion has no frames");
@@ -62,8 +84,9 @@ SimulatedMarkers place_markers(const motion::BvhMotion& motion, std::int64_t fir
   out.millimetres_per_unit = top > bottom ? kPerformerHeight_mm / (top - bottom) : 1.0;
 
   std::mt19937_64 rng(seed);
-  std::normal_distribution<double> noise(0.0, kNoise_mm);  // libstdc++'s: the same everywhere swh builds
-  ingest::C3dFile& c3d = out.c3d;
+  std::normal_distribution<double> noise(0.0,
+                                         kNoise_mm);  // libstdc++'s: the same everywhere swh builds
+  formats::C3dFile& c3d = out.c3d;
   const std::size_t markers = std::size(kMarkerSet);
   c3d.point_rate = 1.0 / motion.frame_time_s;
   c3d.point_scale = -0.1;
@@ -80,11 +103,13 @@ SimulatedMarkers place_markers(const motion::BvhMotion& motion, std::int64_t fir
     for (std::size_t m = 0; m < markers; ++m) {
       const Placement& p = kMarkerSet[m];
       std::size_t j = static_cast<std::size_t>(joints[m]);
-      Eigen::Vector3d world = pose.positions[j] + pose.orientations[j] * Eigen::Vector3d(p.x, p.y, p.z);
+      Eigen::Vector3d world =
+          pose.positions[j] + pose.orientations[j] * Eigen::Vector3d(p.x, p.y, p.z);
       // C3D's lab frame is z-up; the BVH is y-up.
       Eigen::Vector3d lab(world.x(), -world.z(), world.y());
       for (int axis = 0; axis < 3; ++axis) {
-        c3d.positions[3 * (f * markers + m) + static_cast<std::size_t>(axis)] = static_cast<float>(lab[axis] * out.millimetres_per_unit + noise(rng));
+        c3d.positions[3 * (f * markers + m) + static_cast<std::size_t>(axis)] =
+            static_cast<float>(lab[axis] * out.millimetres_per_unit + noise(rng));
       }
     }
   }
@@ -94,13 +119,15 @@ SimulatedMarkers place_markers(const motion::BvhMotion& motion, std::int64_t fir
     OcclusionGap gap;
     gap.marker = often_hidden[rng() % std::size(often_hidden)];
     gap.frame_count = 5 + static_cast<std::int64_t>(rng() % 26);
-    gap.first_frame = static_cast<std::int64_t>(rng() % (motion.frame_count - static_cast<std::size_t>(gap.frame_count)));
+    gap.first_frame = static_cast<std::int64_t>(
+        rng() % (motion.frame_count - static_cast<std::size_t>(gap.frame_count)));
     std::size_t m = static_cast<std::size_t>(c3d.point_index(gap.marker));
     for (std::int64_t f = gap.first_frame; f < gap.first_frame + gap.frame_count; ++f) {
       std::size_t i = static_cast<std::size_t>(f) * markers + m;
       c3d.residuals[i] = -1;
       c3d.camera_masks[i] = 0;
-      for (int axis = 0; axis < 3; ++axis) c3d.positions[3 * i + static_cast<std::size_t>(axis)] = 0;
+      for (int axis = 0; axis < 3; ++axis)
+        c3d.positions[3 * i + static_cast<std::size_t>(axis)] = 0;
     }
     out.gaps.push_back(gap);
   }

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "motion/bvh.hpp"
-#include "ingest/c3d.hpp"
+#include "formats/bvh.hpp"
+#include "formats/c3d.hpp"
 
 namespace swh::simulate {
 
@@ -19,13 +19,14 @@ struct OcclusionGap {
 };
 
 struct SimulatedMarkers {
-  ingest::C3dFile c3d;
+  formats::C3dFile c3d;
   std::vector<OcclusionGap> gaps;
   double millimetres_per_unit = 1;  // the skeleton's units scaled to a 1.75 m performer
 };
 
 // `first_frame` is recorded as the C3D's first frame (the take's start timecode at 120 Hz).
 // Throws swh::Error (invalid_argument) for a skeleton without the CMU joints it needs.
-SimulatedMarkers place_markers(const motion::BvhMotion& motion, std::int64_t first_frame, std::uint64_t seed);
+SimulatedMarkers place_markers(const formats::BvhMotion& motion, std::int64_t first_frame,
+                               std::uint64_t seed);
 
 }  // namespace swh::simulate

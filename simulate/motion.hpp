@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "motion/bvh.hpp"
+#include "formats/bvh.hpp"
 
 namespace swh::simulate {
 
@@ -31,7 +31,7 @@ struct GestureTruth {
 };
 
 struct SimulatedMotion {
-  motion::BvhMotion bvh;
+  formats::BvhMotion bvh;
   std::vector<GestureTruth> gestures;  // one per phrase, unless both arms were still busy
 };
 
@@ -42,7 +42,7 @@ inline constexpr double kMotionRate = 120.0;
 // seconds from the take's first audio sample; the motion's first frame falls at `first_frame_s`
 // (the capture system's frame clock is not the recorder's). Throws swh::Error
 // (invalid_argument) when those joints are missing.
-SimulatedMotion perform_gestures(const motion::BvhMotion& skeleton, double duration_s,
+SimulatedMotion perform_gestures(const formats::BvhMotion& skeleton, double duration_s,
                                  const std::vector<PhraseCue>& phrases, std::uint64_t seed,
                                  double first_frame_s = 0);
 

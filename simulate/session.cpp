@@ -1,15 +1,15 @@
 // Performing a script take by take onto one timecode clock, with truth for every take.
 #include "simulate/session.hpp"
 
-#include <cmath>
-#include <cstdio>
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
-#include <map>
 #include <fstream>
-#include <thread>
+#include <map>
 #include <random>
+#include <thread>
 
 #include <nlohmann/json.hpp>
 
@@ -20,10 +20,10 @@
 #include "core/file.hpp"
 #include "core/media_time.hpp"
 #include "core/sha256.hpp"
-#include "ingest/audio.hpp"
-#include "ingest/ltc.hpp"
-#include "motion/bvh.hpp"
-#include "ingest/c3d.hpp"
+#include "formats/audio.hpp"
+#include "formats/bvh.hpp"
+#include "formats/c3d.hpp"
+#include "formats/ltc.hpp"
 #include "simulate/camcorder.hpp"
 #include "simulate/markers.hpp"
 #include "simulate/motion.hpp"
@@ -33,8 +33,8 @@ namespace swh::simulate {
 namespace {
 
 constexpr int kSampleRate = 48000;
-constexpr double kLeadIn_s = 1.0;   // recording starts before the performer speaks
-constexpr double kTail_s = 1.0;     // and runs on after
+constexpr double kLeadIn_s = 1.0;  // recording starts before the performer speaks
+constexpr double kTail_s = 1.0;    // and runs on after
 constexpr double kBetweenTakes_s = 5.0;
 
 std::string take_name(int line, int take) {
@@ -66,25 +66,29 @@ void deliver(const std::filesystem::path& from, const std::filesystem::path& to,
     }
     std::this_thread::sleep_for(std::chrono::duration<double>(seconds / kSteps));
   }
-  for (std::size_t i = 0; i < files.size(); ++i) finish_writing(outputs[i], (to / files[i].filename()).string());
+  for (std::size_t i = 0; i < files.size(); ++i)
+    finish_writing(outputs[i], (to / files[i].filename()).string());
   std::filesystem::remove_all(from);
 }
 
 }  // namespace
 
-SimulatedSession simulate_session(const SimulateOptions& options, const std::function<void(int, int)>& progress) {
+SimulatedSession simulate_session(const SimulateOptions& options,
+                                  const std::function<void(int, int)>& progress) {
   std::string grammar_text = read_file(options.grammar);
-  author::Network network = author::compile_network(author::parse_grammar(grammar_text, options.grammar));
+  author::Network network =
+      author::compile_network(author::parse_grammar(grammar_text, options.grammar));
   author::Script script = author::write_script(network, {options.renditions, options.seed});
   std::error_code ec;
   std::filesystem::create_directories(options.out, ec);
   if (ec) {
     ErrorPosition where;
     where.source = options.out;
-    throw Error(Errc::io_error, "cannot create the session folder: " + ec.message(), where, "choose a writable place");
+    throw Error(Errc::io_error, "cannot create the session folder: " + ec.message(), where,
+                "choose a writable place");
   }
   Timecode clock = Timecode::parse(options.start, options.rate);
-  motion::BvhMotion skeleton = motion::read_bvh(options.skeleton);
+  formats::BvhMotion skeleton = formats::read_bvh(options.skeleton);
   SimulatedSession session;
   nlohmann::json takes = nlohmann::json::array();
   const std::filesystem::path out(options.out);
@@ -95,134 +99,233 @@ SimulatedSession simulate_session(const SimulateOptions& options, const std::fun
   double recorded_s = 0;
   std::map<std::string, int> takes_of_text;
   for (int pass = 0; pass == 0 || recorded_s < options.hours * 3600; ++pass) {
-  for (const author::ScriptLine& line : script.lines) {
-    if (pass > 0 && recorded_s >= options.hours * 3600) break;
-    // What varies from take to take: the line, and which pass through the script this is.
-    const std::uint64_t variation = static_cast<std::uint64_t>(line.number) + 100000u * static_cast<std::uint64_t>(pass);
-    // Renditions of a line, and later passes through the script, are takes of the same words.
-    int take = ++takes_of_text[author::path_text(network, line.edges)];
-    std::vector<std::vector<std::string>> phrases;
-    std::vector<int> phrase_edges;
-    for (int e : line.edges) {
-      const author::Edge& edge = network.edges[static_cast<std::size_t>(e)];
-      if (edge.empty()) continue;
-      phrases.push_back(edge.words);
-      phrase_edges.push_back(e);
+    for (const author::ScriptLine& line : script.lines) {
+      if (pass > 0 && recorded_s >= options.hours * 3600) break;
+      // What varies from take to take: the line, and which pass through the script this is.
+      const std::uint64_t variation =
+          static_cast<std::uint64_t>(line.number) + 100000u * static_cast<std::uint64_t>(pass);
+      // Renditions of a line, and later passes through the script, are takes of the same words.
+      int take = ++takes_of_text[author::path_text(network, line.edges)];
+      std::vector<std::vector<std::string>> phrases;
+      std::vector<int> phrase_edges;
+      for (int e : line.edges) {
+        const author::Edge& edge = network.edges[static_cast<std::size_t>(e)];
+        if (edge.empty()) continue;
+        phrases.push_back(edge.words);
+        phrase_edges.push_back(e);
+      }
+      SpeechRendition speech =
+          speak_line(phrases, vary_style(options.seed, static_cast<int>(variation)));
+
+      // The recorder's file: lead-in, the line, a tail; LTC from the take's start on channel 2.
+      std::size_t lead = static_cast<std::size_t>(kLeadIn_s * kSampleRate);
+      std::size_t frames =
+          lead + speech.samples.size() + static_cast<std::size_t>(kTail_s * kSampleRate);
+      double duration = static_cast<double>(frames) / kSampleRate;
+      std::int64_t video_frames =
+          static_cast<std::int64_t>(std::ceil(duration * options.rate.fps.to_double())) + 2;
+      std::vector<float> ltc = formats::encode_ltc(clock, video_frames, kSampleRate, 0.25f);
+      std::vector<float> stereo(2 * frames, 0.0f);
+      for (std::size_t i = 0; i < speech.samples.size(); ++i)
+        stereo[2 * (lead + i)] = speech.samples[i];
+      for (std::size_t i = 0; i < frames && i < ltc.size(); ++i) stereo[2 * i + 1] = ltc[i];
+
+      std::string name = take_name(line.number, take);
+      std::filesystem::create_directories(root / name);
+      std::string audio = name + "/" + name + ".wav";
+      std::int64_t start_sample =
+          first_sample_of_frame(clock.frame_count(), options.rate, kSampleRate);
+      formats::BroadcastWavOptions wav;
+      wav.sample_rate = kSampleRate;
+      wav.channels = 2;
+      wav.bits = 24;
+      wav.bext = formats::BroadcastExtension{
+          "line " + std::to_string(line.number) + " take " + std::to_string(take),
+          "swh simulate",
+          name,
+          options.date,
+          "10:00:00",
+          static_cast<std::uint64_t>(start_sample),
+          1,
+          "",
+          "A=PCM,F=48000,W=24,M=stereo,T=swh simulate"};
+      formats::IxmlMetadata ixml;
+      ixml.project = "swh simulated session";
+      ixml.scene = "S01";
+      ixml.take = std::to_string(take);
+      ixml.tape = "day1";
+      ixml.note = "line " + std::to_string(line.number) + " (" + line.id + ")";
+      ixml.timecode_rate = options.rate.fps.to_string() + (options.rate.fps.den == 1 ? "/1" : "");
+      ixml.timecode_flag = options.rate.drop_frame ? "DF" : "NDF";
+      wav.ixml = ixml;
+      formats::write_broadcast_wav((root / audio).string(), stereo, wav);
+
+      // Ground truth, in seconds from the first sample of the take's audio.
+      nlohmann::json words = nlohmann::json::array(), phones = nlohmann::json::array(),
+                     truth_phrases = nlohmann::json::array();
+      for (const SpokenWord& w : speech.words)
+        words.push_back({{"text", w.text},
+                         {"start_s", w.start_s + kLeadIn_s},
+                         {"end_s", w.end_s + kLeadIn_s},
+                         {"phrase", w.phrase},
+                         {"accented", w.accented}});
+      for (const SpokenPhone& p : speech.phones)
+        phones.push_back({{"phone", p.phone},
+                          {"start_s", p.start_s + kLeadIn_s},
+                          {"end_s", p.end_s + kLeadIn_s},
+                          {"word", p.word}});
+      for (std::size_t p = 0; p < speech.phrases.size(); ++p) {
+        const SpokenPhrase& phrase = speech.phrases[p];
+        const author::Edge& edge = network.edges[static_cast<std::size_t>(phrase_edges[p])];
+        truth_phrases.push_back({{"edge", edge.id},
+                                 {"text", edge.text()},
+                                 {"start_s", phrase.start_s + kLeadIn_s},
+                                 {"end_s", phrase.end_s + kLeadIn_s},
+                                 {"accent_word", phrase.accent_word},
+                                 {"accent_time_s", phrase.accent_s + kLeadIn_s}});
+      }
+      nlohmann::json truth = {{"take", name},
+                              {"line", line.number},
+                              {"line_id", line.id},
+                              {"take_number", take},
+                              {"text", author::path_text(network, line.edges)},
+                              {"synthetic",
+                               "everything: speech by espeak-ng, LTC by libltc, gestures composed "
+                               "on a CMU capture's standing pose; timing from the synthesis"},
+                              {"speech_style",
+                               {{"words_per_minute", speech.style.words_per_minute},
+                                {"pitch", speech.style.pitch},
+                                {"range", speech.style.range},
+                                {"break_ms", speech.style.break_ms}}},
+                              {"timecode",
+                               {{"start", clock.to_string()},
+                                {"rate", options.rate.name()},
+                                {"samples_since_midnight", start_sample}}},
+                              {"streams",
+                               {{"audio",
+                                 {{"file", name + ".wav"},
+                                  {"sample_rate", kSampleRate},
+                                  {"channels", {"speech", "ltc"}},
+                                  {"offset_s", 0.0},
+                                  {"drift", 0.0}}}}},
+                              {"words", words},
+                              {"phones", phones},
+                              {"phrases", truth_phrases}};
+
+      // The performer's motion over the same span, a gesture for each phrase on its accent.
+      std::vector<PhraseCue> cues;
+      for (std::size_t p = 0; p < speech.phrases.size(); ++p) {
+        const author::Edge& edge = network.edges[static_cast<std::size_t>(phrase_edges[p])];
+        cues.push_back({speech.phrases[p].start_s + kLeadIn_s, speech.phrases[p].end_s + kLeadIn_s,
+                        speech.phrases[p].accent_s + kLeadIn_s, edge.content_key, edge.functions});
+      }
+      // The optical system runs its own 120 Hz frame clock, numbered from midnight: the take's
+      // first frame is the first of that clock at or after the recorder's first sample, and the
+      // skeleton solved from its markers shares its frames.
+      constexpr std::int64_t kMotionHz = static_cast<std::int64_t>(kMotionRate);
+      const std::int64_t first_frame = (start_sample * kMotionHz + kSampleRate - 1) / kSampleRate;
+      const double motion_start_s =
+          static_cast<double>(first_frame * kSampleRate - start_sample * kMotionHz) /
+          static_cast<double>(kMotionHz * kSampleRate);
+      SimulatedMotion motion = perform_gestures(skeleton, duration, cues,
+                                                options.seed * 7919u + variation, motion_start_s);
+      std::string motion_file = name + "/" + name + ".bvh";
+      formats::write_bvh_file(motion.bvh, (root / motion_file).string());
+      nlohmann::json gestures = nlohmann::json::array();
+      for (const GestureTruth& g : motion.gestures) {
+        gestures.push_back({{"phrase", g.phrase},
+                            {"class", g.kind},
+                            {"key", g.key},
+                            {"arm", g.arm},
+                            {"phases",
+                             {{"preparation", {g.preparation_start_s, g.stroke_start_s}},
+                              {"stroke", {g.stroke_start_s, g.stroke_end_s}},
+                              {"hold", {g.stroke_end_s, g.hold_end_s}},
+                              {"retraction", {g.hold_end_s, g.retraction_end_s}}}},
+                            {"stroke_peak_s", g.stroke_peak_s},
+                            {"jitter_s", g.jitter_s}});
+      }
+      truth["gestures"] = gestures;
+      SimulatedMarkers markers =
+          place_markers(motion.bvh, first_frame, options.seed * 104729u + variation);
+      std::string marker_file = name + "/" + name + ".c3d";
+      formats::write_c3d_file(markers.c3d, (root / marker_file).string(),
+                              {formats::C3dProcessor::intel, formats::C3dStorage::real, 0});
+      nlohmann::json gaps = nlohmann::json::array();
+      for (const OcclusionGap& g : markers.gaps)
+        gaps.push_back(
+            {{"marker", g.marker}, {"first_frame", g.first_frame}, {"frames", g.frame_count}});
+      truth["streams"]["markers"] = {
+          {"file", name + ".c3d"},
+          {"rate", kMotionRate},
+          {"first_frame", first_frame},
+          {"markers", markers.c3d.point_labels.size()},
+          {"millimetres_per_skeleton_unit", markers.millimetres_per_unit},
+          {"noise_mm", 0.4},
+          {"gaps", gaps},
+          {"offset_s", motion_start_s},
+          {"drift", 0.0}};
+      truth["streams"]["motion"] = {{"file", name + ".bvh"},
+                                    {"rate", kMotionRate},
+                                    {"skeleton", options.skeleton},
+                                    {"offset_s", motion_start_s},
+                                    {"drift", 0.0}};
+
+      // The camcorder: its own clock starts a little after the recorder and runs a little fast.
+      std::mt19937_64 camera_rng(options.seed * 15485863u + variation);
+      CamcorderOptions camera;
+      camera.rate = options.rate == rates::fps29_97_df || options.rate == rates::fps29_97_ndf
+                        ? options.rate
+                        : rates::fps25;
+      camera.offset_s = 0.1 + 0.3 * static_cast<double>(camera_rng() % 1000) / 1000.0;
+      camera.drift = (static_cast<double>(camera_rng() % 161) - 80.0) * 1e-6;
+      camera.motion_start_s = motion_start_s;
+      std::vector<float> mono(stereo.size() / 2);
+      for (std::size_t i = 0; i < mono.size(); ++i) mono[i] = stereo[2 * i];
+      std::string video_file = name + "/" + name + "_cam.mov";
+      CamcorderTruth cam = write_camcorder_take((root / video_file).string(), motion.bvh, mono,
+                                                clock, camera, camera_rng());
+      truth["streams"]["video"] = {{"file", name + "_cam.mov"},      {"rate", camera.rate.name()},
+                                   {"start", cam.start.to_string()}, {"frames", cam.frames},
+                                   {"offset_s", cam.offset_s},       {"drift", cam.drift}};
+      write_file((root / name / "truth.json").string(), truth.dump(2) + "\n");
+
+      session.takes.push_back(
+          {line.number, take, name, audio, motion_file, marker_file, video_file, clock, duration});
+      takes.push_back({{"take", name},
+                       {"line", line.number},
+                       {"take_number", take},
+                       {"audio", audio},
+                       {"motion", motion_file},
+                       {"markers", marker_file},
+                       {"video", video_file},
+                       {"start", clock.to_string()},
+                       {"duration_s", duration}});
+      clock = Timecode::from_frame_count(
+          clock.frame_count() + static_cast<std::int64_t>(std::ceil((duration + kBetweenTakes_s) *
+                                                                    options.rate.fps.to_double())),
+          options.rate);
+      if (options.realtime)
+        deliver(root / name, out / name, duration / std::max(options.speed, 1e-3));
+      recorded_s += duration;
+      if (progress) progress(++done, total);
     }
-    SpeechRendition speech = speak_line(phrases, vary_style(options.seed, static_cast<int>(variation)));
-
-    // The recorder's file: lead-in, the line, a tail; LTC from the take's start on channel 2.
-    std::size_t lead = static_cast<std::size_t>(kLeadIn_s * kSampleRate);
-    std::size_t frames = lead + speech.samples.size() + static_cast<std::size_t>(kTail_s * kSampleRate);
-    double duration = static_cast<double>(frames) / kSampleRate;
-    std::int64_t video_frames = static_cast<std::int64_t>(std::ceil(duration * options.rate.fps.to_double())) + 2;
-    std::vector<float> ltc = ingest::encode_ltc(clock, video_frames, kSampleRate, 0.25f);
-    std::vector<float> stereo(2 * frames, 0.0f);
-    for (std::size_t i = 0; i < speech.samples.size(); ++i) stereo[2 * (lead + i)] = speech.samples[i];
-    for (std::size_t i = 0; i < frames && i < ltc.size(); ++i) stereo[2 * i + 1] = ltc[i];
-
-    std::string name = take_name(line.number, take);
-    std::filesystem::create_directories(root / name);
-    std::string audio = name + "/" + name + ".wav";
-    std::int64_t start_sample = first_sample_of_frame(clock.frame_count(), options.rate, kSampleRate);
-    ingest::BroadcastWavOptions wav;
-    wav.sample_rate = kSampleRate;
-    wav.channels = 2;
-    wav.bits = 24;
-    wav.bext = ingest::BroadcastExtension{"line " + std::to_string(line.number) + " take " + std::to_string(take), "swh simulate", name, options.date, "10:00:00", static_cast<std::uint64_t>(start_sample), 1, "", "A=PCM,F=48000,W=24,M=stereo,T=swh simulate"};
-    ingest::IxmlMetadata ixml;
-    ixml.project = "swh simulated session";
-    ixml.scene = "S01";
-    ixml.take = std::to_string(take);
-    ixml.tape = "day1";
-    ixml.note = "line " + std::to_string(line.number) + " (" + line.id + ")";
-    ixml.timecode_rate = options.rate.fps.to_string() + (options.rate.fps.den == 1 ? "/1" : "");
-    ixml.timecode_flag = options.rate.drop_frame ? "DF" : "NDF";
-    wav.ixml = ixml;
-    ingest::write_broadcast_wav((root / audio).string(), stereo, wav);
-
-    // Ground truth, in seconds from the first sample of the take's audio.
-    nlohmann::json words = nlohmann::json::array(), phones = nlohmann::json::array(), truth_phrases = nlohmann::json::array();
-    for (const SpokenWord& w : speech.words) words.push_back({{"text", w.text}, {"start_s", w.start_s + kLeadIn_s}, {"end_s", w.end_s + kLeadIn_s}, {"phrase", w.phrase}, {"accented", w.accented}});
-    for (const SpokenPhone& p : speech.phones) phones.push_back({{"phone", p.phone}, {"start_s", p.start_s + kLeadIn_s}, {"end_s", p.end_s + kLeadIn_s}, {"word", p.word}});
-    for (std::size_t p = 0; p < speech.phrases.size(); ++p) {
-      const SpokenPhrase& phrase = speech.phrases[p];
-      const author::Edge& edge = network.edges[static_cast<std::size_t>(phrase_edges[p])];
-      truth_phrases.push_back({{"edge", edge.id}, {"text", edge.text()}, {"start_s", phrase.start_s + kLeadIn_s}, {"end_s", phrase.end_s + kLeadIn_s},
-                               {"accent_word", phrase.accent_word}, {"accent_time_s", phrase.accent_s + kLeadIn_s}});
-    }
-    nlohmann::json truth = {
-        {"take", name}, {"line", line.number}, {"line_id", line.id}, {"take_number", take},
-        {"text", author::path_text(network, line.edges)},
-        {"synthetic", "everything: speech by espeak-ng, LTC by libltc, gestures composed on a CMU capture's standing pose; timing from the synthesis"},
-        {"speech_style", {{"words_per_minute", speech.style.words_per_minute}, {"pitch", speech.style.pitch}, {"range", speech.style.range}, {"break_ms", speech.style.break_ms}}},
-        {"timecode", {{"start", clock.to_string()}, {"rate", options.rate.name()}, {"samples_since_midnight", start_sample}}},
-        {"streams", {{"audio", {{"file", name + ".wav"}, {"sample_rate", kSampleRate}, {"channels", {"speech", "ltc"}}, {"offset_s", 0.0}, {"drift", 0.0}}}}},
-        {"words", words}, {"phones", phones}, {"phrases", truth_phrases}};
-
-    // The performer's motion over the same span, a gesture for each phrase on its accent.
-    std::vector<PhraseCue> cues;
-    for (std::size_t p = 0; p < speech.phrases.size(); ++p) {
-      const author::Edge& edge = network.edges[static_cast<std::size_t>(phrase_edges[p])];
-      cues.push_back({speech.phrases[p].start_s + kLeadIn_s, speech.phrases[p].end_s + kLeadIn_s, speech.phrases[p].accent_s + kLeadIn_s, edge.content_key, edge.functions});
-    }
-    // The optical system runs its own 120 Hz frame clock, numbered from midnight: the take's
-    // first frame is the first of that clock at or after the recorder's first sample, and the
-    // skeleton solved from its markers shares its frames.
-    constexpr std::int64_t kMotionHz = static_cast<std::int64_t>(kMotionRate);
-    const std::int64_t first_frame = (start_sample * kMotionHz + kSampleRate - 1) / kSampleRate;
-    const double motion_start_s = static_cast<double>(first_frame * kSampleRate - start_sample * kMotionHz) / static_cast<double>(kMotionHz * kSampleRate);
-    SimulatedMotion motion = perform_gestures(skeleton, duration, cues, options.seed * 7919u + variation, motion_start_s);
-    std::string motion_file = name + "/" + name + ".bvh";
-    motion::write_bvh_file(motion.bvh, (root / motion_file).string());
-    nlohmann::json gestures = nlohmann::json::array();
-    for (const GestureTruth& g : motion.gestures) {
-      gestures.push_back({{"phrase", g.phrase}, {"class", g.kind}, {"key", g.key}, {"arm", g.arm},
-                          {"phases", {{"preparation", {g.preparation_start_s, g.stroke_start_s}}, {"stroke", {g.stroke_start_s, g.stroke_end_s}},
-                                      {"hold", {g.stroke_end_s, g.hold_end_s}}, {"retraction", {g.hold_end_s, g.retraction_end_s}}}},
-                          {"stroke_peak_s", g.stroke_peak_s}, {"jitter_s", g.jitter_s}});
-    }
-    truth["gestures"] = gestures;
-    SimulatedMarkers markers = place_markers(motion.bvh, first_frame, options.seed * 104729u + variation);
-    std::string marker_file = name + "/" + name + ".c3d";
-    ingest::write_c3d_file(markers.c3d, (root / marker_file).string(), {ingest::C3dProcessor::intel, ingest::C3dStorage::real, 0});
-    nlohmann::json gaps = nlohmann::json::array();
-    for (const OcclusionGap& g : markers.gaps) gaps.push_back({{"marker", g.marker}, {"first_frame", g.first_frame}, {"frames", g.frame_count}});
-    truth["streams"]["markers"] = {{"file", name + ".c3d"}, {"rate", kMotionRate}, {"first_frame", first_frame}, {"markers", markers.c3d.point_labels.size()},
-                                   {"millimetres_per_skeleton_unit", markers.millimetres_per_unit}, {"noise_mm", 0.4}, {"gaps", gaps}, {"offset_s", motion_start_s}, {"drift", 0.0}};
-    truth["streams"]["motion"] = {{"file", name + ".bvh"}, {"rate", kMotionRate}, {"skeleton", options.skeleton}, {"offset_s", motion_start_s}, {"drift", 0.0}};
-
-    // The camcorder: its own clock starts a little after the recorder and runs a little fast.
-    std::mt19937_64 camera_rng(options.seed * 15485863u + variation);
-    CamcorderOptions camera;
-    camera.rate = options.rate == rates::fps29_97_df || options.rate == rates::fps29_97_ndf ? options.rate : rates::fps25;
-    camera.offset_s = 0.1 + 0.3 * static_cast<double>(camera_rng() % 1000) / 1000.0;
-    camera.drift = (static_cast<double>(camera_rng() % 161) - 80.0) * 1e-6;
-    camera.motion_start_s = motion_start_s;
-    std::vector<float> mono(stereo.size() / 2);
-    for (std::size_t i = 0; i < mono.size(); ++i) mono[i] = stereo[2 * i];
-    std::string video_file = name + "/" + name + "_cam.mov";
-    CamcorderTruth cam = write_camcorder_take((root / video_file).string(), motion.bvh, mono, clock, camera, camera_rng());
-    truth["streams"]["video"] = {{"file", name + "_cam.mov"}, {"rate", camera.rate.name()}, {"start", cam.start.to_string()}, {"frames", cam.frames},
-                                 {"offset_s", cam.offset_s}, {"drift", cam.drift}};
-    write_file((root / name / "truth.json").string(), truth.dump(2) + "\n");
-
-    session.takes.push_back({line.number, take, name, audio, motion_file, marker_file, video_file, clock, duration});
-    takes.push_back({{"take", name}, {"line", line.number}, {"take_number", take}, {"audio", audio}, {"motion", motion_file}, {"markers", marker_file}, {"video", video_file}, {"start", clock.to_string()}, {"duration_s", duration}});
-    clock = Timecode::from_frame_count(clock.frame_count() + static_cast<std::int64_t>(std::ceil((duration + kBetweenTakes_s) * options.rate.fps.to_double())), options.rate);
-    if (options.realtime) deliver(root / name, out / name, duration / std::max(options.speed, 1e-3));
-    recorded_s += duration;
-    if (progress) progress(++done, total);
-  }
   }
   if (options.realtime) std::filesystem::remove_all(root);
-  nlohmann::json manifest = {{"performer", options.performer}, {"date", options.date},
-                             {"grammar", options.grammar}, {"grammar_sha256", sha256_hex(grammar_text)},
-                             {"script", {{"renditions", options.renditions}, {"seed", options.seed}, {"lines", script.lines.size()}}},
-                             {"timecode_rate", options.rate.name()}, {"hours", options.hours},
-                             {"mocap_origin", "00:00:00:00"},
-                             {"synthetic", "the whole session is simulated; see each take's truth.json"},
-                             {"takes", takes}};
+  nlohmann::json manifest = {
+      {"performer", options.performer},
+      {"date", options.date},
+      {"grammar", options.grammar},
+      {"grammar_sha256", sha256_hex(grammar_text)},
+      {"script",
+       {{"renditions", options.renditions},
+        {"seed", options.seed},
+        {"lines", script.lines.size()}}},
+      {"timecode_rate", options.rate.name()},
+      {"hours", options.hours},
+      {"mocap_origin", "00:00:00:00"},
+      {"synthetic", "the whole session is simulated; see each take's truth.json"},
+      {"takes", takes}};
   session.manifest = (out / "session.json").string();
   write_file(session.manifest, manifest.dump(2) + "\n");
   return session;

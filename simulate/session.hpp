@@ -20,12 +20,12 @@
 namespace swh::simulate {
 
 struct SimulateOptions {
-  std::string grammar;      // .grammar file
-  std::string out;          // session folder (created)
-  int renditions = 1;       // takes of each script line
+  std::string grammar;  // .grammar file
+  std::string out;      // session folder (created)
+  int renditions = 1;   // takes of each script line
   std::uint64_t seed = 1;
-  FrameRate rate = rates::fps25;                 // the session's timecode rate
-  std::string start = "10:00:00:00";             // timecode of the first take
+  FrameRate rate = rates::fps25;      // the session's timecode rate
+  std::string start = "10:00:00:00";  // timecode of the first take
   std::string performer = "simulated performer";
   // The body and standing pose of the performer: a CMU capture from Debian's assimp-testmodels.
   std::string skeleton = "/usr/share/assimp/models/BVH/01_01.bvh";
@@ -40,9 +40,9 @@ struct SimulateOptions {
 
 struct SimulatedTake {
   int line = 0, take = 0;
-  std::string folder;  // relative to the session folder
-  std::string audio;   // relative to the session folder
-  std::string motion;  // relative to the session folder
+  std::string folder;   // relative to the session folder
+  std::string audio;    // relative to the session folder
+  std::string motion;   // relative to the session folder
   std::string markers;  // relative to the session folder
   std::string video;    // relative to the session folder
   Timecode start;

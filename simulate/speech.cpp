@@ -32,7 +32,7 @@ struct Capture {
     bool word;
     int text_position;  // 1-based character offset in the SSML of the word (of the phone's word)
     std::string phone;
-    int sample;         // at the engine's rate
+    int sample;  // at the engine's rate
   };
   std::vector<Event> events;
   // espeak-ng's phonemes of each accented word alone, '_' between phonemes, stress marks on
@@ -42,7 +42,8 @@ struct Capture {
 
 int on_synth(short* wav, int count, espeak_EVENT* events) {
   Capture* capture = static_cast<Capture*>(events->user_data);
-  if (wav != nullptr && count > 0) capture->samples.insert(capture->samples.end(), wav, wav + count);
+  if (wav != nullptr && count > 0)
+    capture->samples.insert(capture->samples.end(), wav, wav + count);
   for (espeak_EVENT* e = events; e->type != espeakEVENT_LIST_TERMINATED; ++e) {
     // Words and phones are both placed by audio_position (ms), one time base for both.
     int sample = static_cast<int>(static_cast<double>(e->audio_position) * g_engine_rate / 1000.0);
@@ -59,8 +60,11 @@ int on_synth(short* wav, int count, espeak_EVENT* events) {
 
 // Runs in the child that speaks one line: every child starts its own engine.
 void start_engine() {
-  int rate = espeak_Initialize(AUDIO_OUTPUT_SYNCHRONOUS, 0, nullptr, espeakINITIALIZE_PHONEME_EVENTS | espeakINITIALIZE_DONT_EXIT);
-  if (rate <= 0) throw Error(Errc::unsupported, "espeak-ng cannot start", {}, "install espeak-ng and espeak-ng-data (scripts/bootstrap does)");
+  int rate = espeak_Initialize(AUDIO_OUTPUT_SYNCHRONOUS, 0, nullptr,
+                               espeakINITIALIZE_PHONEME_EVENTS | espeakINITIALIZE_DONT_EXIT);
+  if (rate <= 0)
+    throw Error(Errc::unsupported, "espeak-ng cannot start", {},
+                "install espeak-ng and espeak-ng-data (scripts/bootstrap does)");
   if (espeak_SetVoiceByName("en-us") != EE_OK && espeak_SetVoiceByName("en") != EE_OK) {
     throw Error(Errc::unsupported, "espeak-ng has no English voice", {}, "install espeak-ng-data");
   }
@@ -68,7 +72,9 @@ void start_engine() {
   g_engine_rate = rate;
 }
 
-std::string ssml_escape(const std::string& word) { return escape_markup(word); }
+std::string ssml_escape(const std::string& word) {
+  return escape_markup(word);
+}
 
 void write_all(int fd, const void* data, std::size_t size) {
   const char* p = static_cast<const char*>(data);
@@ -112,7 +118,8 @@ Capture synthesize_in_child(const std::string& ssml, const SpeechStyle& style,
     espeak_SetParameter(espeakRATE, style.words_per_minute, 0);
     espeak_SetParameter(espeakPITCH, style.pitch, 0);
     espeak_SetParameter(espeakRANGE, style.range, 0);
-    espeak_Synth(ssml.c_str(), ssml.size() + 1, 0, POS_CHARACTER, 0, espeakCHARS_UTF8 | espeakSSML, nullptr, &capture);
+    espeak_Synth(ssml.c_str(), ssml.size() + 1, 0, POS_CHARACTER, 0, espeakCHARS_UTF8 | espeakSSML,
+                 nullptr, &capture);
     espeak_Synchronize();
     for (const std::string& word : accented_words) {
       std::string phonemes;
@@ -124,7 +131,8 @@ Capture synthesize_in_child(const std::string& ssml, const SpeechStyle& style,
       }
       capture.accented_phonemes.push_back(phonemes);
     }
-    std::uint64_t counts[3] = {static_cast<std::uint64_t>(g_engine_rate), capture.samples.size(), capture.events.size()};
+    std::uint64_t counts[3] = {static_cast<std::uint64_t>(g_engine_rate), capture.samples.size(),
+                               capture.events.size()};
     write_all(fds[1], counts, sizeof counts);
     write_all(fds[1], capture.samples.data(), capture.samples.size() * sizeof(short));
     for (const Capture::Event& e : capture.events) {
@@ -169,13 +177,18 @@ Capture synthesize_in_child(const std::string& ssml, const SpeechStyle& style,
   int status = 0;
   ::waitpid(child, &status, 0);
   if (!ok || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-    throw Error(Errc::unsupported, "espeak-ng could not speak the line (exit status " + std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) + ")", {},
-                "install espeak-ng and espeak-ng-data with an English voice (scripts/bootstrap does)");
+    throw Error(
+        Errc::unsupported,
+        "espeak-ng could not speak the line (exit status " +
+            std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) + ")",
+        {}, "install espeak-ng and espeak-ng-data with an English voice (scripts/bootstrap does)");
   }
   return capture;
 }
 
-bool is_pause(const std::string& phone) { return !phone.empty() && phone[0] == '_'; }
+bool is_pause(const std::string& phone) {
+  return !phone.empty() && phone[0] == '_';
+}
 
 // The phone of a word's phones that carries its primary stress, from espeak-ng's phonemes of
 // the word alone (secondary stress when it marks no primary); the longest phone when the two
@@ -199,9 +212,12 @@ int stressed_phone(const std::vector<int>& word_phones, const std::vector<Spoken
     names.push_back(name);
   }
   int chosen = primary >= 0 ? primary : secondary;
-  if (chosen >= 0 && names.size() == word_phones.size()) return word_phones[static_cast<std::size_t>(chosen)];
+  if (chosen >= 0 && names.size() == word_phones.size())
+    return word_phones[static_cast<std::size_t>(chosen)];
   for (int p : word_phones) {
-    if (chosen >= 0 && phones[static_cast<std::size_t>(p)].phone == names[static_cast<std::size_t>(chosen)]) return p;
+    if (chosen >= 0 &&
+        phones[static_cast<std::size_t>(p)].phone == names[static_cast<std::size_t>(chosen)])
+      return p;
   }
   return *std::max_element(word_phones.begin(), word_phones.end(), [&](int a, int b) {
     const SpokenPhone& x = phones[static_cast<std::size_t>(a)];
@@ -222,7 +238,8 @@ void place_accents(SpeechRendition& out, const std::vector<std::string>& accente
     for (std::size_t i = 0; i < out.phones.size(); ++i) {
       if (out.phones[i].word == phrase.accent_word) word_phones.push_back(static_cast<int>(i));
     }
-    phrase.accent_phone = stressed_phone(word_phones, out.phones, p < accented_phonemes.size() ? accented_phonemes[p] : "");
+    phrase.accent_phone = stressed_phone(word_phones, out.phones,
+                                         p < accented_phonemes.size() ? accented_phonemes[p] : "");
     if (phrase.accent_phone < 0) {
       phrase.accent_s = word.start_s;
       continue;
@@ -243,7 +260,9 @@ void place_accents(SpeechRendition& out, const std::vector<std::string>& accente
 
 SpeechStyle vary_style(std::uint64_t seed, int rendition) {
   std::mt19937_64 rng(seed * 1000003u + static_cast<std::uint64_t>(rendition));
-  auto around = [&](int centre, int spread) { return centre - spread + static_cast<int>(rng() % static_cast<std::uint64_t>(2 * spread + 1)); };
+  auto around = [&](int centre, int spread) {
+    return centre - spread + static_cast<int>(rng() % static_cast<std::uint64_t>(2 * spread + 1));
+  };
   SpeechStyle style;
   style.words_per_minute = around(160, 20);
   style.pitch = around(50, 10);
@@ -254,16 +273,18 @@ SpeechStyle vary_style(std::uint64_t seed, int rendition) {
 
 int accent_position(const std::vector<std::string>& phrase) {
   static const std::set<std::string> function_words = {
-      "a", "an", "the", "to", "of", "on", "in", "at", "by", "for", "with", "and", "or", "but",
-      "you", "i", "me", "we", "it", "he", "she", "they", "that", "this", "is", "are", "was",
-      "were", "be", "been", "do", "did", "so", "too", "still", "off", "up", "now", "then"};
+      "a",    "an",   "the",  "to",   "of",    "on",  "in",  "at",   "by",  "for",
+      "with", "and",  "or",   "but",  "you",   "i",   "me",  "we",   "it",  "he",
+      "she",  "they", "that", "this", "is",    "are", "was", "were", "be",  "been",
+      "do",   "did",  "so",   "too",  "still", "off", "up",  "now",  "then"};
   for (int i = static_cast<int>(phrase.size()) - 1; i >= 0; --i) {
     if (!function_words.contains(spoken_form(phrase[static_cast<std::size_t>(i)]))) return i;
   }
   return phrase.empty() ? 0 : static_cast<int>(phrase.size()) - 1;
 }
 
-SpeechRendition speak_line(const std::vector<std::vector<std::string>>& phrases, const SpeechStyle& style) {
+SpeechRendition speak_line(const std::vector<std::vector<std::string>>& phrases,
+                           const SpeechStyle& style) {
   SpeechRendition out;
   out.style = style;
   // SSML: each word's character offset is noted so that espeak-ng's word events can be matched
@@ -285,9 +306,11 @@ SpeechRendition speak_line(const std::vector<std::vector<std::string>>& phrases,
       ssml += ssml_escape(phrases[p][w]);
       if (accented) ssml += "</emphasis>";
       ssml += " ";
-      out.words.push_back({phrases[p][w], 0, 0, static_cast<int>(out.phrases.size()) - 1, accented});
+      out.words.push_back(
+          {phrases[p][w], 0, 0, static_cast<int>(out.phrases.size()) - 1, accented});
     }
-    if (p + 1 < phrases.size()) ssml += "<break time=\"" + std::to_string(style.break_ms) + "ms\"/> ";
+    if (p + 1 < phrases.size())
+      ssml += "<break time=\"" + std::to_string(style.break_ms) + "ms\"/> ";
   }
   ssml += "</speak>";
   if (out.words.empty()) throw Error(Errc::invalid_argument, "a line with no words to speak");
@@ -297,18 +320,23 @@ SpeechRendition speak_line(const std::vector<std::vector<std::string>>& phrases,
     accented_words.push_back(out.words[static_cast<std::size_t>(phrase.accent_word)].text);
   }
   Capture capture = synthesize_in_child(ssml, style, accented_words);
-  if (capture.samples.empty()) throw Error(Errc::unsupported, "espeak-ng produced no audio", {}, "check its installation");
+  if (capture.samples.empty())
+    throw Error(Errc::unsupported, "espeak-ng produced no audio", {}, "check its installation");
 
   // 16-bit samples at the engine's rate → floats at 48 kHz.
   const double ratio = 48000.0 / capture.rate;
   std::vector<float> source(capture.samples.size());
-  for (std::size_t i = 0; i < source.size(); ++i) source[i] = static_cast<float>(capture.samples[i]) / 32768.0f;
-  out.samples.resize(static_cast<std::size_t>(std::ceil(static_cast<double>(source.size()) * ratio)) + 16);
+  for (std::size_t i = 0; i < source.size(); ++i)
+    source[i] = static_cast<float>(capture.samples[i]) / 32768.0f;
+  out.samples.resize(
+      static_cast<std::size_t>(std::ceil(static_cast<double>(source.size()) * ratio)) + 16);
   std::size_t produced = 0;
   soxr_quality_spec_t quality = soxr_quality_spec(SOXR_HQ, 0);
   // One thread: the same input must give the same samples, run after run.
   soxr_runtime_spec_t runtime = soxr_runtime_spec(1);
-  soxr_error_t error = soxr_oneshot(capture.rate, 48000, 1, source.data(), source.size(), nullptr, out.samples.data(), out.samples.size(), &produced, nullptr, &quality, &runtime);
+  soxr_error_t error =
+      soxr_oneshot(capture.rate, 48000, 1, source.data(), source.size(), nullptr,
+                   out.samples.data(), out.samples.size(), &produced, nullptr, &quality, &runtime);
   if (error) throw Error(Errc::unsupported, std::string("resampling failed: ") + error);
   out.samples.resize(produced);
   const double engine_rate = capture.rate;
@@ -322,7 +350,8 @@ SpeechRendition speak_line(const std::vector<std::vector<std::string>>& phrases,
   };
   for (const Capture::Event& e : capture.events) {
     double t = e.sample / engine_rate;
-    if (!out.phones.empty() && out.phones.back().end_s == 0) out.phones.back().end_s = t;  // any event ends the open phone
+    if (!out.phones.empty() && out.phones.back().end_s == 0)
+      out.phones.back().end_s = t;  // any event ends the open phone
     if (e.word || is_pause(e.phone)) continue;
     int word = word_at(e.text_position);
     if (word < 0) continue;

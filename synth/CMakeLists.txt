@@ -11,6 +11,6 @@ swh_add_library(swh_synth SOURCES
   time_warp.cpp
   unit_library.cpp
   utterance.cpp
-  PUBLIC_DEPS swh_core swh_db swh_author swh_motion Eigen3::Eigen nlohmann_json::nlohmann_json
+  PUBLIC_DEPS swh_core swh_unitdb swh_author swh_formats swh_motion Eigen3::Eigen nlohmann_json::nlohmann_json
   PRIVATE_DEPS PkgConfig::SNDFILE
 )

@@ -11,6 +11,7 @@
 #include <Eigen/Geometry>
 
 #include "core/error.hpp"
+#include "motion/forward_kinematics.hpp"
 
 namespace swh::synth {
 namespace {
@@ -24,19 +25,19 @@ struct Pose {
   std::vector<Eigen::Vector3d> positions;
 };
 
-std::vector<motion::BvhChannel> rotation_channels(const motion::BvhJoint& j) {
-  std::vector<motion::BvhChannel> out;
-  for (const motion::BvhChannel c : j.channels)
-    if (c == motion::BvhChannel::x_rotation || c == motion::BvhChannel::y_rotation ||
-        c == motion::BvhChannel::z_rotation)
+std::vector<formats::BvhChannel> rotation_channels(const formats::BvhJoint& j) {
+  std::vector<formats::BvhChannel> out;
+  for (const formats::BvhChannel c : j.channels)
+    if (c == formats::BvhChannel::x_rotation || c == formats::BvhChannel::y_rotation ||
+        c == formats::BvhChannel::z_rotation)
       out.push_back(c);
   return out;
 }
 
-Pose pose_at_frame(const motion::BvhMotion& m, std::size_t f) {
+Pose pose_at_frame(const formats::BvhMotion& m, std::size_t f) {
   Pose pose;
   const std::span<const double> values = m.frame(f);
-  for (const motion::BvhJoint& j : m.joints) {
+  for (const formats::BvhJoint& j : m.joints) {
     const std::span<const double> mine = values.subspan(j.first_channel, j.channels.size());
     pose.rotations.push_back(motion::bvh_rotation(j.channels, mine));
     Eigen::Vector3d position = Eigen::Vector3d::Zero();
@@ -85,7 +86,7 @@ void apply(Pose& pose, const Displacement& d, double weight) {
 }
 
 // The clip's pose at a time on its own clock, between its frames.
-Pose pose_at(const motion::BvhMotion& m, double clip_s) {
+Pose pose_at(const formats::BvhMotion& m, double clip_s) {
   const double f = std::clamp(clip_s * m.frame_rate(), 0.0, static_cast<double>(m.frame_count - 1));
   const auto below = static_cast<std::size_t>(std::floor(f));
   const std::size_t above = std::min(below + 1, m.frame_count - 1);
@@ -93,7 +94,7 @@ Pose pose_at(const motion::BvhMotion& m, double clip_s) {
 }
 
 // World positions of the pose's joints (the skeleton's forward kinematics on a pose).
-std::vector<Eigen::Vector3d> world(const motion::BvhMotion& m, const Pose& pose) {
+std::vector<Eigen::Vector3d> world(const formats::BvhMotion& m, const Pose& pose) {
   std::vector<Eigen::Vector3d> position(m.joints.size());
   std::vector<Eigen::Quaterniond> orientation(m.joints.size());
   for (std::size_t j = 0; j < m.joints.size(); ++j) {
@@ -112,7 +113,7 @@ std::vector<Eigen::Vector3d> world(const motion::BvhMotion& m, const Pose& pose)
 }
 
 // The feet: joints named as feet or toes, else the skeleton's lowest end sites.
-std::vector<std::size_t> feet(const motion::BvhMotion& m) {
+std::vector<std::size_t> feet(const formats::BvhMotion& m) {
   std::vector<std::size_t> out;
   for (std::size_t j = 0; j < m.joints.size(); ++j) {
     std::string name = m.joints[j].name;
@@ -133,7 +134,7 @@ std::vector<std::size_t> feet(const motion::BvhMotion& m) {
 // Euler angles (degrees) in the joint's channel order for a rotation, the equivalent set
 // nearest the previous frame's so that the channels do not jump.
 std::array<double, 3> euler(const Eigen::Quaterniond& q,
-                            const std::vector<motion::BvhChannel>& axes,
+                            const std::vector<formats::BvhChannel>& axes,
                             const std::array<double, 3>& previous) {
   const auto axis = [&](std::size_t i) { return static_cast<Eigen::Index>(axes[i]) - 3; };
   const Eigen::Vector3d e = q.toRotationMatrix().eulerAngles(axis(0), axis(1), axis(2)) * kDegrees;
@@ -157,19 +158,19 @@ std::array<double, 3> euler(const Eigen::Quaterniond& q,
 
 }  // namespace
 
-MotionTrack perform_motion(db::UnitDatabase& file, const UnitLibrary& library,
+MotionTrack perform_motion(unitdb::UnitDatabase& file, const UnitLibrary& library,
                            const UtterancePlan& plan, const SpeechTrack& speech,
                            const MotionOptions& options) {
   MotionTrack out;
-  std::vector<motion::BvhMotion> clips;
+  std::vector<formats::BvhMotion> clips;
   std::vector<std::pair<double, double>> peaks;  // first and last effort peaks, on each clip
   for (std::size_t p = 0; p < plan.phrases.size(); ++p) {
     const MotionFeatures& features = library.motions()[plan.phrases[p].motion];
-    const db::MotionUnit u = file.motion_unit(features.id);
+    const unitdb::MotionUnit u = file.motion_unit(features.id);
     clips.push_back(unit_motion(file, u));
     if (p == 0) {
       out.bvh = clips.front();
-      for (const motion::BvhJoint& j : out.bvh.joints) {
+      for (const formats::BvhJoint& j : out.bvh.joints) {
         const std::size_t axes = rotation_channels(j).size();
         if (axes != 0 && axes != 3)
           throw Error(Errc::unsupported,
@@ -197,7 +198,7 @@ MotionTrack perform_motion(db::UnitDatabase& file, const UnitLibrary& library,
     return t + out.units[q].origin.clip_start_s - out.units[p].origin.clip_start_s;
   };
   for (std::size_t p = 0; p < n; ++p) {
-    const db::MotionUnit& u = out.units[p];
+    const unitdb::MotionUnit& u = out.units[p];
     const SpokenPhrase& s = speech.phrases[p];
     const auto [first, last] = peaks[p];
     double from_start = u.phrase_start_s, to_start = s.start_s;
@@ -306,8 +307,8 @@ MotionTrack perform_motion(db::UnitDatabase& file, const UnitLibrary& library,
   out.bvh.frame_count = frames;
   out.bvh.values.assign(frames * out.bvh.channel_count, 0);
   std::vector<std::array<double, 3>> previous(out.bvh.joints.size(), {0, 0, 0});
-  std::vector<std::vector<motion::BvhChannel>> axes_of;
-  for (const motion::BvhJoint& joint : out.bvh.joints) axes_of.push_back(rotation_channels(joint));
+  std::vector<std::vector<formats::BvhChannel>> axes_of;
+  for (const formats::BvhJoint& joint : out.bvh.joints) axes_of.push_back(rotation_channels(joint));
   for (std::size_t f = 0; f < frames; ++f) {
     const double t = static_cast<double>(f) / rate;
     std::size_t p = 0;  // the phrase whose clip plays at t
@@ -322,8 +323,8 @@ MotionTrack perform_motion(db::UnitDatabase& file, const UnitLibrary& library,
     const std::span<double> values(out.bvh.values.data() + f * out.bvh.channel_count,
                                    out.bvh.channel_count);
     for (std::size_t j = 0; j < out.bvh.joints.size(); ++j) {
-      const motion::BvhJoint& joint = out.bvh.joints[j];
-      const std::vector<motion::BvhChannel>& axes = axes_of[j];
+      const formats::BvhJoint& joint = out.bvh.joints[j];
+      const std::vector<formats::BvhChannel>& axes = axes_of[j];
       std::array<double, 3> angles{};
       if (axes.size() == 3) {
         angles = euler(pose.rotations[j], axes, previous[j]);

@@ -11,12 +11,12 @@
 
 #include <vector>
 
-#include "db/unit_database.hpp"
-#include "motion/bvh.hpp"
+#include "formats/bvh.hpp"
 #include "synth/plan.hpp"
 #include "synth/speech_track.hpp"
 #include "synth/time_warp.hpp"
 #include "synth/unit_library.hpp"
+#include "unitdb/unit_database.hpp"
 
 namespace swh::synth {
 
@@ -28,9 +28,9 @@ struct MotionOptions {
 };
 
 struct MotionTrack {
-  motion::BvhMotion bvh;        // on the first unit's skeleton, at its frame rate
+  formats::BvhMotion bvh;       // on the first unit's skeleton, at its frame rate
   std::vector<TimeWarp> warps;  // per phrase: its clip's clock → the utterance's clock
-  std::vector<db::MotionUnit> units;
+  std::vector<unitdb::MotionUnit> units;
   std::vector<double> blend_centres_s;  // per join of two phrases
   // Per join: the second motion continues the first's recording, which is played through the
   // gap instead of blending.
@@ -41,7 +41,7 @@ struct MotionTrack {
 };
 
 // Throws swh::Error (unsupported) when the chosen motions are on different skeletons or rates.
-MotionTrack perform_motion(db::UnitDatabase& file, const UnitLibrary& library,
+MotionTrack perform_motion(unitdb::UnitDatabase& file, const UnitLibrary& library,
                            const UtterancePlan& plan, const SpeechTrack& speech,
                            const MotionOptions& options);
 

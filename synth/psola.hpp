@@ -22,7 +22,7 @@
 
 namespace swh::synth {
 
-// `epochs`: ascending sample positions in `samples` (db::UnitDatabase::sound_epochs);
+// `epochs`: ascending sample positions in `samples` (unitdb::UnitDatabase::sound_epochs);
 // consecutive ones farther apart than `max_period_samples` lie in different voiced stretches,
 // and a stretch of one epoch is unvoiced. `factor`: the new f0 over the old. Throws
 // swh::Error (invalid_argument) for a factor that is not positive or epochs out of order or

@@ -67,23 +67,23 @@ void add_silence(SpeechTrack& speech, double before_s, double after_s) {
          {&p.start_s, &p.end_s, &p.first_peak_s, &p.last_peak_s, &p.join_before_s, &p.join_after_s})
       *t += shift;
     for (double& t : p.peaks_s) t += shift;
-    for (db::UnitWord& w : p.words) {
+    for (unitdb::UnitWord& w : p.words) {
       w.start_s += shift;
       w.end_s += shift;
     }
   }
 }
 
-SpeechTrack splice_speech(db::UnitDatabase& file, const UnitLibrary& library,
+SpeechTrack splice_speech(unitdb::UnitDatabase& file, const UnitLibrary& library,
                           const UtterancePlan& plan, const SpliceOptions& options) {
-  std::vector<db::SoundUnit> units;
+  std::vector<unitdb::SoundUnit> units;
   double mean_loudness = 0;
   for (const PlannedPhrase& p : plan.phrases) {
     units.push_back(file.sound_unit(library.sounds()[p.sound].id));
     mean_loudness += units.back().loudness_db / static_cast<double>(plan.phrases.size());
   }
   SpeechTrack out;
-  for (const db::SoundUnit& u : units) {
+  for (const unitdb::SoundUnit& u : units) {
     if (out.sample_rate == 0) out.sample_rate = u.sample_rate;
     if (u.sample_rate != out.sample_rate) {
       throw Error(Errc::unsupported,
@@ -102,7 +102,7 @@ SpeechTrack splice_speech(db::UnitDatabase& file, const UnitLibrary& library,
       options.adjust_pitch ? pitch_factors(library, plan, options.max_pitch_shift_semitones)
                            : std::vector<double>(units.size(), 1.0);
   for (std::size_t p = 0; p < units.size(); ++p) {
-    const db::SoundUnit& u = units[p];
+    const unitdb::SoundUnit& u = units[p];
     SpokenPhrase& spoken = out.phrases.emplace_back();
     spoken.gain_db =
         std::clamp(mean_loudness - u.loudness_db, -options.max_gain_db, options.max_gain_db);
@@ -133,12 +133,12 @@ SpeechTrack splice_speech(db::UnitDatabase& file, const UnitLibrary& library,
     spoken.join_after_s = static_cast<double>(out.samples.size()) / rate;
     spoken.start_s = offset + u.phrase_start_s;
     spoken.end_s = offset + u.phrase_end_s;
-    for (const db::UnitMark& m : u.peaks) spoken.peaks_s.push_back(offset + m.time_s);
+    for (const unitdb::UnitMark& m : u.peaks) spoken.peaks_s.push_back(offset + m.time_s);
     // The playback window as unit selection costed it.
     const SoundFeatures& features = library.sounds()[plan.phrases[p].sound];
     spoken.first_peak_s = offset + features.first_peak_s;
     spoken.last_peak_s = offset + features.last_peak_s;
-    for (const db::UnitWord& w : u.words)
+    for (const unitdb::UnitWord& w : u.words)
       spoken.words.push_back({w.text, offset + w.start_s, offset + w.end_s});
   }
   return out;

@@ -10,9 +10,9 @@
 
 #include <vector>
 
-#include "db/unit_database.hpp"
 #include "synth/plan.hpp"
 #include "synth/unit_library.hpp"
+#include "unitdb/unit_database.hpp"
 
 namespace swh::synth {
 
@@ -29,7 +29,7 @@ struct SpokenPhrase {
   double start_s = 0, end_s = 0;               // of the phrase's words
   double first_peak_s = 0, last_peak_s = 0;    // its playback window
   double join_before_s = 0, join_after_s = 0;  // where its audio begins and ends in the output
-  std::vector<db::UnitWord> words;
+  std::vector<unitdb::UnitWord> words;
   std::vector<double> peaks_s;
   double gain_db = 0;
   double pitch_factor = 1;  // its voice's new f0 over the recording's
@@ -54,7 +54,7 @@ std::vector<double> pitch_factors(const UnitLibrary& library, const UtterancePla
 void add_silence(SpeechTrack& speech, double before_s, double after_s);
 
 // Throws swh::Error (unsupported) when the chosen sounds were recorded at different rates.
-SpeechTrack splice_speech(db::UnitDatabase& file, const UnitLibrary& library,
+SpeechTrack splice_speech(unitdb::UnitDatabase& file, const UnitLibrary& library,
                           const UtterancePlan& plan, const SpliceOptions& options);
 
 }  // namespace swh::synth

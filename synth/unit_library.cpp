@@ -8,7 +8,8 @@
 
 #include "author/grammar.hpp"
 #include "core/error.hpp"
-#include "motion/bvh.hpp"
+#include "formats/bvh.hpp"
+#include "motion/forward_kinematics.hpp"
 
 namespace swh::synth {
 namespace {
@@ -19,7 +20,7 @@ constexpr double kUnblendable_m2 = 1000;
 
 }  // namespace
 
-double standing_metres_per_unit(const motion::BvhMotion& m) {
+double standing_metres_per_unit(const formats::BvhMotion& m) {
   const motion::BvhPose pose = motion::forward_kinematics(m, 0);
   double low = 0, high = 0;
   for (const Eigen::Vector3d& p : pose.positions) {
@@ -32,7 +33,7 @@ double standing_metres_per_unit(const motion::BvhMotion& m) {
 namespace {
 
 // Poses at `samples` times evenly over [from, from + span], floor-relative, in metres.
-std::vector<Eigen::Vector3f> poses_over(const motion::BvhMotion& m, double from_s, double span_s,
+std::vector<Eigen::Vector3f> poses_over(const formats::BvhMotion& m, double from_s, double span_s,
                                         int samples, double metres_per_unit) {
   std::vector<Eigen::Vector3f> out;
   for (int k = 0; k < samples; ++k) {
@@ -45,10 +46,10 @@ std::vector<Eigen::Vector3f> poses_over(const motion::BvhMotion& m, double from_
   return out;
 }
 
-std::pair<double, double> peak_span(const std::vector<db::UnitMark>& marks, const char* kind,
+std::pair<double, double> peak_span(const std::vector<unitdb::UnitMark>& marks, const char* kind,
                                     double phrase_start_s, double phrase_end_s) {
   double first = -1, last = -1;
-  for (const db::UnitMark& m : marks) {
+  for (const unitdb::UnitMark& m : marks) {
     if (m.kind != kind) continue;
     if (first < 0) first = m.time_s;
     last = m.time_s;
@@ -57,17 +58,18 @@ std::pair<double, double> peak_span(const std::vector<db::UnitMark>& marks, cons
   return {first, last};
 }
 
-bool successive(const db::UnitOrigin& a, const db::UnitOrigin& b) {
+bool successive(const unitdb::UnitOrigin& a, const unitdb::UnitOrigin& b) {
   return a.session == b.session && a.take == b.take && b.phrase == a.phrase + 1;
 }
 
 }  // namespace
 
-motion::BvhMotion skeleton_motion(const db::UnitSkeleton& skeleton, const std::string& source) {
-  motion::BvhMotion m;
+formats::BvhMotion skeleton_motion(const unitdb::UnitSkeleton& skeleton,
+                                   const std::string& source) {
+  formats::BvhMotion m;
   m.source = source;
-  for (const db::UnitJoint& j : skeleton.joints) {
-    motion::BvhJoint joint;
+  for (const unitdb::UnitJoint& j : skeleton.joints) {
+    formats::BvhJoint joint;
     joint.name = j.name;
     joint.parent = j.parent;
     joint.offset = Eigen::Vector3d(j.offset[0], j.offset[1], j.offset[2]);
@@ -75,8 +77,8 @@ motion::BvhMotion skeleton_motion(const db::UnitSkeleton& skeleton, const std::s
     std::size_t start = 0;
     while (start < j.channels.size()) {
       const std::size_t end = std::min(j.channels.find(' ', start), j.channels.size());
-      const std::optional<motion::BvhChannel> c =
-          motion::bvh_channel_of(std::string_view(j.channels).substr(start, end - start));
+      const std::optional<formats::BvhChannel> c =
+          formats::bvh_channel_of(std::string_view(j.channels).substr(start, end - start));
       if (!c) {
         throw Error(Errc::format_error, "joint " + j.name + " has a channel BVH does not know",
                     ErrorPosition::of(source), "build the unit database again");
@@ -95,8 +97,8 @@ motion::BvhMotion skeleton_motion(const db::UnitSkeleton& skeleton, const std::s
   return m;
 }
 
-motion::BvhMotion unit_motion(db::UnitDatabase& file, const db::MotionUnit& unit) {
-  motion::BvhMotion m = skeleton_motion(file.skeleton(unit.skeleton_id), file.path());
+formats::BvhMotion unit_motion(unitdb::UnitDatabase& file, const unitdb::MotionUnit& unit) {
+  formats::BvhMotion m = skeleton_motion(file.skeleton(unit.skeleton_id), file.path());
   m.frame_time_s = 1.0 / unit.frame_rate;
   m.frame_count = static_cast<std::size_t>(unit.frame_count);
   const std::vector<float> frames = file.motion_frames(unit.id);
@@ -104,20 +106,20 @@ motion::BvhMotion unit_motion(db::UnitDatabase& file, const db::MotionUnit& unit
   return m;
 }
 
-std::vector<Eigen::Vector3d> floor_relative_pose(const motion::BvhMotion& m, std::size_t frame) {
+std::vector<Eigen::Vector3d> floor_relative_pose(const formats::BvhMotion& m, std::size_t frame) {
   motion::BvhPose pose = motion::forward_kinematics(m, frame);
   const Eigen::Vector3d floor(pose.positions[0].x(), 0, pose.positions[0].z());
   for (Eigen::Vector3d& p : pose.positions) p -= floor;
   return pose.positions;
 }
 
-UnitLibrary UnitLibrary::load(db::UnitDatabase& database, const LibraryOptions& options) {
+UnitLibrary UnitLibrary::load(unitdb::UnitDatabase& database, const LibraryOptions& options) {
   UnitLibrary library;
   library.options_ = options;
-  const db::UnitNetwork stored = database.network();
+  const unitdb::UnitNetwork stored = database.network();
   author::Network network =
       author::compile_network(author::parse_grammar(stored.grammar_text, stored.grammar_name));
-  for (const db::UnitEdge& e : stored.edges) {
+  for (const unitdb::UnitEdge& e : stored.edges) {
     if (network.find_edge(e.id) < 0) {
       throw Error(Errc::format_error,
                   "the unit database's grammar no longer compiles to its edge " + e.id,
@@ -128,7 +130,7 @@ UnitLibrary UnitLibrary::load(db::UnitDatabase& database, const LibraryOptions& 
   library.generator_ = std::make_unique<author::Generator>(std::move(network));
 
   std::map<std::string, std::vector<std::size_t>> sounds_by_words;
-  for (const db::SoundUnit& u : database.sound_units()) {
+  for (const unitdb::SoundUnit& u : database.sound_units()) {
     SoundFeatures f;
     f.id = u.id;
     f.origin = u.origin;
@@ -145,9 +147,9 @@ UnitLibrary UnitLibrary::load(db::UnitDatabase& database, const LibraryOptions& 
   }
 
   std::map<std::string, std::vector<std::size_t>> motions_by_edge, expressive, descriptive;
-  for (const db::MotionUnit& u : database.motion_units()) {
+  for (const unitdb::MotionUnit& u : database.motion_units()) {
     if (u.frame_count == 0) continue;  // nothing to play
-    const motion::BvhMotion m = unit_motion(database, u);
+    const formats::BvhMotion m = unit_motion(database, u);
     const double scale =
         options.metres_per_unit > 0 ? options.metres_per_unit : standing_metres_per_unit(m);
     MotionFeatures f;
@@ -173,7 +175,7 @@ UnitLibrary UnitLibrary::load(db::UnitDatabase& database, const LibraryOptions& 
   for (const author::Edge& edge : library.network().edges) {
     EdgeCandidates& c = library.candidates_.emplace_back();
     if (edge.empty()) continue;
-    c.sounds = sounds_by_words[db::unit_word_key(edge.text())];
+    c.sounds = sounds_by_words[unitdb::unit_word_key(edge.text())];
     std::set<std::size_t> motions(motions_by_edge[edge.id].begin(), motions_by_edge[edge.id].end());
     for (const std::string& function : edge.functions)
       motions.insert(expressive[function].begin(), expressive[function].end());

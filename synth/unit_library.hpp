@@ -5,7 +5,7 @@
 // motions of edges sharing a function, descriptive motions only of the same content). Pair
 // costs that depend only on the database are computed on first use and kept.
 //
-//   db::UnitDatabase file = db::UnitDatabase::open("units.sqlite");
+//   unitdb::UnitDatabase file = unitdb::UnitDatabase::open("units.sqlite");
 //   UnitLibrary library = UnitLibrary::load(file);
 //   const EdgeCandidates& c = library.candidates(edge_index);
 #pragma once
@@ -21,8 +21,8 @@
 #include <Eigen/Core>
 
 #include "author/generator.hpp"
-#include "db/unit_database.hpp"
-#include "motion/bvh.hpp"
+#include "formats/bvh.hpp"
+#include "unitdb/unit_database.hpp"
 
 namespace swh::synth {
 
@@ -36,7 +36,7 @@ struct LibraryOptions {
 // the first and last effort peaks of a motion, the ends of its playback window.
 struct SoundFeatures {
   std::int64_t id = 0;
-  db::UnitOrigin origin;
+  unitdb::UnitOrigin origin;
   double phrase_start_s = 0, phrase_end_s = 0, first_peak_s = 0, last_peak_s = 0;
   double first_peak_f0_hz = 0;
   double next_peak_f0_hz = 0;  // 0: the phrase ended its take
@@ -45,7 +45,7 @@ struct SoundFeatures {
 
 struct MotionFeatures {
   std::int64_t id = 0;
-  db::UnitOrigin origin;
+  unitdb::UnitOrigin origin;
   std::string gesture_class;
   double phrase_start_s = 0, phrase_end_s = 0, first_peak_s = 0, last_peak_s = 0;
   double clip_s = 0;
@@ -61,25 +61,25 @@ struct EdgeCandidates {
 
 // A stored skeleton as BVH, without frames. Throws swh::Error (format_error) for channels BVH
 // does not know, naming `source`.
-motion::BvhMotion skeleton_motion(const db::UnitSkeleton& skeleton, const std::string& source);
+formats::BvhMotion skeleton_motion(const unitdb::UnitSkeleton& skeleton, const std::string& source);
 
 // The scale (metres per skeleton unit) that makes a skeleton's first pose 1.75 m tall: a
 // performer standing.
-double standing_metres_per_unit(const motion::BvhMotion& motion);
+double standing_metres_per_unit(const formats::BvhMotion& motion);
 
 // A motion unit as BVH: its skeleton and its frames. Throws as the database's reads do.
-motion::BvhMotion unit_motion(db::UnitDatabase& file, const db::MotionUnit& unit);
+formats::BvhMotion unit_motion(unitdb::UnitDatabase& file, const unitdb::MotionUnit& unit);
 
 // World joint positions of a frame, relative to the root's place on the floor (BVH is y-up):
 // what is compared when poses of different clips are.
-std::vector<Eigen::Vector3d> floor_relative_pose(const motion::BvhMotion& motion,
+std::vector<Eigen::Vector3d> floor_relative_pose(const formats::BvhMotion& motion,
                                                  std::size_t frame);
 
 class UnitLibrary {
  public:
   // Throws swh::Error: format_error when the database's network does not compile from its
   // grammar to the same edges, and as the database's reads do.
-  static UnitLibrary load(db::UnitDatabase& database, const LibraryOptions& options = {});
+  static UnitLibrary load(unitdb::UnitDatabase& database, const LibraryOptions& options = {});
 
   const LibraryOptions& options() const { return options_; }
   const author::Generator& generator() const { return *generator_; }

@@ -11,10 +11,10 @@ namespace {
 
 // The BML sync points of the gesture a motion unit carries, on the utterance's clock: its
 // phases' boundaries and its stroke's peak through the phrase's warp.
-nlohmann::json gesture_sync_points(const db::MotionUnit& unit, const TimeWarp& warp) {
+nlohmann::json gesture_sync_points(const unitdb::MotionUnit& unit, const TimeWarp& warp) {
   nlohmann::json gesture = nlohmann::json::object();
   const auto at = [&](double clip_s) { return warp.to_target(clip_s); };
-  for (const db::UnitMark& m : unit.marks) {
+  for (const unitdb::UnitMark& m : unit.marks) {
     if (m.kind == "effort_peak" && !gesture.contains("stroke")) {
       gesture["stroke"] = at(m.time_s);
       gesture["side"] = m.side;
@@ -36,7 +36,7 @@ nlohmann::json gesture_sync_points(const db::MotionUnit& unit, const TimeWarp& w
 
 }  // namespace
 
-Utterance realize(db::UnitDatabase& file, const UnitLibrary& library, const UtterancePlan& plan,
+Utterance realize(unitdb::UnitDatabase& file, const UnitLibrary& library, const UtterancePlan& plan,
                   const RealizeOptions& options) {
   Utterance u;
   u.speech = splice_speech(file, library, plan, options.speech);
@@ -52,7 +52,7 @@ Utterance realize(db::UnitDatabase& file, const UnitLibrary& library, const Utte
     const SoundFeatures& sound = library.sounds()[planned.sound];
     const MotionFeatures& motion = library.motions()[planned.motion];
     nlohmann::json words = nlohmann::json::array();
-    for (const db::UnitWord& w : spoken.words)
+    for (const unitdb::UnitWord& w : spoken.words)
       words.push_back({{"text", w.text}, {"start_s", w.start_s}, {"end_s", w.end_s}});
     phrases.push_back({{"edge", planned.edge_id},
                        {"text", planned.text},
@@ -110,7 +110,7 @@ void write_wav(const std::string& path, std::span<const float> samples, int samp
 
 void write_utterance(const Utterance& u, const std::string& stem) {
   write_wav(stem + ".wav", u.speech.samples, u.speech.sample_rate);
-  motion::write_bvh_file(u.motion.bvh, stem + ".bvh");
+  formats::write_bvh_file(u.motion.bvh, stem + ".bvh");
   write_file(stem + ".json", u.timeline.dump(2) + "\n");
 }
 

@@ -28,7 +28,7 @@ struct Utterance {
   nlohmann::json timeline;
 };
 
-Utterance realize(db::UnitDatabase& file, const UnitLibrary& library, const UtterancePlan& plan,
+Utterance realize(unitdb::UnitDatabase& file, const UnitLibrary& library, const UtterancePlan& plan,
                   const RealizeOptions& options);
 
 // Mono float WAV. Throws swh::Error (io_error) naming the file when it cannot be written.

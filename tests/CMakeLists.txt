@@ -34,23 +34,24 @@ swh_add_test(author_tests LIBS swh_author SOURCES
   author/network_test.cpp
   author/script_test.cpp
 )
-swh_add_test(ingest_tests LIBS swh_ingest SOURCES
-  ingest/audio_test.cpp
-  ingest/byte_reader_test.cpp
-  ingest/c3d_test.cpp
-  ingest/ltc_test.cpp
-  ingest/probe_test.cpp
-  ingest/video_test.cpp
+swh_add_test(formats_tests LIBS swh_formats swh_formats_media swh_formats_video swh_motion SOURCES
+  formats/audio_test.cpp
+  formats/bvh_test.cpp
+  formats/byte_order_test.cpp
+  formats/c3d_test.cpp
+  formats/ltc_test.cpp
+  formats/probe_test.cpp
+  formats/textgrid_test.cpp
+  formats/video_test.cpp
 )
-swh_add_test(motion_tests LIBS swh_motion SOURCES motion/bvh_test.cpp)
-swh_add_test(align_tests LIBS swh_align swh_ingest swh_simulate swh_author nlohmann_json::nlohmann_json SOURCES
+swh_add_test(motion_tests LIBS swh_motion SOURCES motion/forward_kinematics_test.cpp)
+swh_add_test(align_tests LIBS swh_align swh_ingest swh_store swh_simulate swh_author nlohmann_json::nlohmann_json SOURCES
   align/aligner_test.cpp
   align/normalise_test.cpp
   align/session_alignment_test.cpp
   align/script_words_test.cpp
-  align/textgrid_test.cpp
 )
-swh_add_test(prosody_tests LIBS swh_prosody swh_ingest swh_simulate nlohmann_json::nlohmann_json SOURCES
+swh_add_test(prosody_tests LIBS swh_prosody swh_formats swh_motion swh_simulate nlohmann_json::nlohmann_json SOURCES
   prosody/effort_test.cpp
   prosody/epochs_test.cpp
   prosody/intensity_test.cpp
@@ -58,21 +59,23 @@ swh_add_test(prosody_tests LIBS swh_prosody swh_ingest swh_simulate nlohmann_jso
   prosody/prominence_test.cpp
   prosody/zero_phase_filter_test.cpp
 )
-swh_add_test(review_tests LIBS swh_review swh_align swh_ingest swh_simulate nlohmann_json::nlohmann_json SOURCES
+swh_add_test(review_tests LIBS swh_review swh_align swh_ingest swh_store swh_simulate swh_simulate_score nlohmann_json::nlohmann_json SOURCES
   review/review_eaf_test.cpp
   review/review_textgrid_test.cpp
   review/session_proposals_test.cpp
 )
-swh_add_test(units_tests LIBS swh_units swh_review swh_align swh_ingest swh_simulate nlohmann_json::nlohmann_json SOURCES
+swh_add_test(units_tests LIBS swh_units swh_review swh_align swh_ingest swh_store swh_unitdb swh_motion swh_simulate swh_simulate_score nlohmann_json::nlohmann_json SOURCES
   units/unit_build_test.cpp
 )
 # The crash test runs `swh db build` and kills it midway.
 target_compile_definitions(units_tests PRIVATE SWH_BINARY="$<TARGET_FILE:swh>")
 add_dependencies(units_tests swh)
-swh_add_test(db_tests LIBS swh_db SQLite::SQLite3 SOURCES
-  db/catalog_test.cpp
-  db/sqlite_test.cpp
-  db/unit_database_test.cpp
+swh_add_test(store_tests LIBS swh_store swh_sqlite SQLite::SQLite3 SOURCES
+  sqlite/sqlite_test.cpp
+  store/catalog_test.cpp
+)
+swh_add_test(unitdb_tests LIBS swh_unitdb swh_store swh_sqlite SQLite::SQLite3 SOURCES
+  unitdb/unit_database_test.cpp
 )
 # Linked against swh_synth alone, so that its link-closure test sees what a game would load.
 swh_add_test(synth_tests LIBS swh_synth SOURCES
@@ -84,12 +87,12 @@ swh_add_test(synth_tests LIBS swh_synth SOURCES
 # The plan tests make their unit database with the swh program, not by linking the builder.
 target_compile_definitions(synth_tests PRIVATE SWH_BINARY="$<TARGET_FILE:swh>")
 add_dependencies(synth_tests swh)
-swh_add_test(preview_tests LIBS swh_preview swh_ingest opencv_imgproc SOURCES
+swh_add_test(preview_tests LIBS swh_preview swh_formats swh_formats_video swh_motion opencv_imgproc SOURCES
   preview/utterance_preview_test.cpp)
 # PSOLA is tested on real speech, whose epochs swh_prosody finds, against Praat.
-swh_add_test(psola_tests LIBS swh_synth swh_prosody swh_ingest SOURCES synth/psola_test.cpp)
+swh_add_test(psola_tests LIBS swh_synth swh_prosody swh_formats SOURCES synth/psola_test.cpp)
 # Sync is tested on simulated takes, whose truth says the offsets.
-swh_add_test(sync_tests LIBS swh_ingest swh_align swh_simulate SOURCES
+swh_add_test(sync_tests LIBS swh_ingest swh_store swh_formats swh_formats_video swh_formats_media swh_align swh_simulate SOURCES
   ingest/audio_lag_test.cpp
   ingest/drop_folder_test.cpp
   ingest/sync_test.cpp
@@ -98,7 +101,7 @@ swh_add_test(sync_tests LIBS swh_ingest swh_align swh_simulate SOURCES
 # The drop-folder test runs `swh simulate --realtime` as the recorders.
 target_compile_definitions(sync_tests PRIVATE SWH_BINARY="$<TARGET_FILE:swh>")
 add_dependencies(sync_tests swh)
-swh_add_test(simulate_tests LIBS swh_simulate SOURCES
+swh_add_test(simulate_tests LIBS swh_simulate swh_formats swh_formats_video swh_formats_media swh_motion SOURCES
   simulate/motion_test.cpp
   simulate/session_test.cpp
   simulate/speech_test.cpp

@@ -8,7 +8,8 @@
 #include <numbers>
 
 #include "core/error.hpp"
-#include "ingest/point_tracks.hpp"
+#include "formats/point_tracks.hpp"
+#include "motion/forward_kinematics.hpp"
 #include "prosody/effort.hpp"
 #include "prosody/gestures.hpp"
 #include "synth/utterance.hpp"
@@ -61,7 +62,7 @@ double spectral_distance(std::span<const float> a, std::span<const float> b) {
   return frames ? total / static_cast<double>(frames) : 0;
 }
 
-TakeResynthesis check_take(db::UnitDatabase& file, const synth::UnitLibrary& library,
+TakeResynthesis check_take(unitdb::UnitDatabase& file, const synth::UnitLibrary& library,
                            const std::string& session, const std::string& take,
                            const std::map<int, std::size_t>& sounds,
                            const std::map<int, std::size_t>& motions) {
@@ -88,12 +89,12 @@ TakeResynthesis check_take(db::UnitDatabase& file, const synth::UnitLibrary& lib
 
   // The strokes as swh's own proposer finds them in the resynthesised motion.
   const double scale = synth::standing_metres_per_unit(u.motion.bvh);
-  const prosody::Effort effort = prosody::motion_effort(ingest::point_tracks(u.motion.bvh, scale));
+  const prosody::Effort effort = prosody::motion_effort(motion::joint_tracks(u.motion.bvh, scale));
   const std::vector<prosody::GestureProposal> strokes = prosody::propose_gestures(effort);
   double joint_error = 0, spectral = 0;
   for (std::size_t p = 0; p < plan.phrases.size(); ++p) {
     const synth::SpokenPhrase& spoken = u.speech.phrases[p];
-    const db::SoundUnit sound = file.sound_unit(library.sounds()[plan.phrases[p].sound].id);
+    const unitdb::SoundUnit sound = file.sound_unit(library.sounds()[plan.phrases[p].sound].id);
     const std::vector<float> recorded = file.sound_samples(sound.id);
     const auto rate = static_cast<double>(u.speech.sample_rate);
     const auto from = static_cast<std::size_t>(std::max(0.0, spoken.start_s * rate));
@@ -109,8 +110,8 @@ TakeResynthesis check_take(db::UnitDatabase& file, const synth::UnitLibrary& lib
                               recorded_from, std::min(length, recorded.size() - recorded_from)));
 
     // Joints against the recording at the same place in the phrase (the warp's change counts).
-    const db::MotionUnit& m = u.motion.units[p];
-    const motion::BvhMotion clip = synth::unit_motion(file, m);
+    const unitdb::MotionUnit& m = u.motion.units[p];
+    const formats::BvhMotion clip = synth::unit_motion(file, m);
     double sum = 0;
     std::size_t count = 0;
     for (double t = spoken.start_s; t < spoken.end_s; t += 0.05) {
@@ -145,16 +146,17 @@ TakeResynthesis check_take(db::UnitDatabase& file, const synth::UnitLibrary& lib
 
 }  // namespace
 
-ResynthesisReport check_by_resynthesis(db::UnitDatabase& file, const synth::UnitLibrary& library,
+ResynthesisReport check_by_resynthesis(unitdb::UnitDatabase& file,
+                                       const synth::UnitLibrary& library,
                                        const std::function<void(const std::string&)>& progress) {
   // Each recorded take's phrases: its sound and its motion units by phrase position.
   std::map<std::pair<std::string, std::string>, std::map<int, std::size_t>> sounds, motions;
   for (std::size_t s = 0; s < library.sounds().size(); ++s) {
-    const db::UnitOrigin& o = library.sounds()[s].origin;
+    const unitdb::UnitOrigin& o = library.sounds()[s].origin;
     sounds[{o.session, o.take}][o.phrase] = s;
   }
   for (std::size_t m = 0; m < library.motions().size(); ++m) {
-    const db::UnitOrigin& o = library.motions()[m].origin;
+    const unitdb::UnitOrigin& o = library.motions()[m].origin;
     motions[{o.session, o.take}][o.phrase] = m;
   }
   ResynthesisReport report;

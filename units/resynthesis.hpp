@@ -14,8 +14,8 @@
 #include <string>
 #include <vector>
 
-#include "db/unit_database.hpp"
 #include "synth/unit_library.hpp"
+#include "unitdb/unit_database.hpp"
 
 namespace swh::units {
 
@@ -35,7 +35,7 @@ struct ResynthesisReport {
 };
 
 ResynthesisReport check_by_resynthesis(
-    db::UnitDatabase& file, const synth::UnitLibrary& library,
+    unitdb::UnitDatabase& file, const synth::UnitLibrary& library,
     const std::function<void(const std::string&)>& progress = {});
 
 }  // namespace swh::units

@@ -13,31 +13,31 @@
 #include "core/error.hpp"
 #include "core/file.hpp"
 #include "core/sha256.hpp"
-#include "ingest/session.hpp"
 #include "review/take_analysis.hpp"
+#include "store/session.hpp"
 #include "units/unit_cuts.hpp"
 
 namespace swh::units {
 namespace {
 
-bool decided_for(const db::AnnotationState& s) {
+bool decided_for(const store::AnnotationState& s) {
   return !s.conflict && (s.state == "confirmed" || s.state == "moved" || s.state == "added");
 }
 
 struct Chosen {
-  const db::AnnotationState* state = nullptr;
+  const store::AnnotationState* state = nullptr;
   bool confirmed = true;  // false: a proposal standing in (include_proposed)
 };
 
 // The items of one kind in one phrase that the unit keeps: those analysts confirmed, moved
 // there or added; with `include_proposed`, when analysts decided none of the phrase's (and
 // rejected not all of them), its best-ranked proposal stands in, unconfirmed. In time order.
-std::vector<Chosen> chosen_items(const std::vector<db::AnnotationState>& states,
+std::vector<Chosen> chosen_items(const std::vector<store::AnnotationState>& states,
                                  const std::string& kind, int phrase, bool include_proposed) {
   std::vector<Chosen> chosen;
-  const db::AnnotationState* best_proposed = nullptr;
+  const store::AnnotationState* best_proposed = nullptr;
   bool any_decided = false;
-  for (const db::AnnotationState& s : states) {
+  for (const store::AnnotationState& s : states) {
     if (s.item.kind != kind || s.item.phrase != phrase) continue;
     any_decided |= s.state != "proposed";
     if (decided_for(s)) {
@@ -54,19 +54,19 @@ std::vector<Chosen> chosen_items(const std::vector<db::AnnotationState>& states,
   return chosen;
 }
 
-db::UnitMark mark_of(const char* kind, const db::AnnotationState& s, bool confirmed) {
+unitdb::UnitMark mark_of(const char* kind, const store::AnnotationState& s, bool confirmed) {
   return {kind, s.item.side, s.label, s.time_s, s.end_s, 0, confirmed};
 }
 
-std::vector<db::UnitMark> marks_of(const std::vector<Chosen>& chosen, const char* kind) {
-  std::vector<db::UnitMark> marks;
+std::vector<unitdb::UnitMark> marks_of(const std::vector<Chosen>& chosen, const char* kind) {
+  std::vector<unitdb::UnitMark> marks;
   for (const Chosen& c : chosen) marks.push_back(mark_of(kind, *c.state, c.confirmed));
   return marks;
 }
 
-db::UnitNetwork unit_network(const author::Network& network, const std::string& name,
-                             const std::string& text) {
-  db::UnitNetwork out;
+unitdb::UnitNetwork unit_network(const author::Network& network, const std::string& name,
+                                 const std::string& text) {
+  unitdb::UnitNetwork out;
   out.grammar_name = name;
   out.grammar_sha256 = sha256_hex(text);
   out.grammar_text = text;
@@ -74,23 +74,23 @@ db::UnitNetwork unit_network(const author::Network& network, const std::string& 
   out.start = network.start;
   out.final = network.final;
   for (const author::Edge& e : network.edges) {
-    out.edges.push_back({e.id, e.from, e.to, e.text(), db::unit_word_key(e.text()), e.content_key,
-                         e.functions, network.condition_text(e)});
+    out.edges.push_back({e.id, e.from, e.to, e.text(), unitdb::unit_word_key(e.text()),
+                         e.content_key, e.functions, network.condition_text(e)});
   }
   return out;
 }
 
 // Why a take gives no units at all, or empty when it may.
-std::string reason_to_leave_out(db::Catalog& catalog, const db::TakeRecord& take) {
-  if (std::optional<db::MarkRecord> mark = catalog.latest_mark(take.id);
+std::string reason_to_leave_out(store::Catalog& catalog, const store::TakeRecord& take) {
+  if (std::optional<store::MarkRecord> mark = catalog.latest_mark(take.id);
       mark && mark->mark == "bad")
     return "marked bad by " + mark->operator_name + (mark->note.empty() ? "" : ": " + mark->note);
-  const std::optional<db::AlignmentRecord> alignment = catalog.latest_alignment(take.id);
+  const std::optional<store::AlignmentRecord> alignment = catalog.latest_alignment(take.id);
   if (!alignment) return "not aligned: run `swh align --session`";
   if (alignment->suspect)
     return "its alignment is suspect (" + alignment->note +
            "): check the take, then align it again or mark it bad";
-  const std::optional<db::ProposalRunRecord> run = catalog.latest_proposal_run(take.id);
+  const std::optional<store::ProposalRunRecord> run = catalog.latest_proposal_run(take.id);
   if (!run) return "nothing proposed for its analysts: run `swh propose --session`";
   if (run->alignment_id != alignment->id)
     return "aligned again since its proposals were made, so its annotations may not fit the "
@@ -100,32 +100,32 @@ std::string reason_to_leave_out(db::Catalog& catalog, const db::TakeRecord& take
 
 class Builder {
  public:
-  Builder(ingest::Store& store, const UnitBuildOptions& options, const author::Network& network,
-          db::UnitDatabaseWriter& writer, UnitBuildReport& report)
+  Builder(store::Store& store, const UnitBuildOptions& options, const author::Network& network,
+          unitdb::UnitDatabaseWriter& writer, UnitBuildReport& report)
       : store_(store), options_(options), network_(network), writer_(writer), report_(report) {}
 
-  void add_take(const db::SessionRecord& session, const db::TakeRecord& take);
+  void add_take(const store::SessionRecord& session, const store::TakeRecord& take);
   void report_uncovered_edges();
 
  private:
   void note(const std::string& kind, const std::string& session, const std::string& take,
             const std::string& edge, const std::string& detail) {
-    db::UnitReportEntry entry{kind, session, take, edge, detail};
+    unitdb::UnitReportEntry entry{kind, session, take, edge, detail};
     writer_.add_report(entry);
     report_.missing.push_back(std::move(entry));
   }
 
-  ingest::Store& store_;
+  store::Store& store_;
   const UnitBuildOptions& options_;
   const author::Network& network_;
-  db::UnitDatabaseWriter& writer_;
+  unitdb::UnitDatabaseWriter& writer_;
   UnitBuildReport& report_;
   std::set<std::string> sound_words_, motion_edges_, expressive_functions_, descriptive_content_;
   std::map<std::string, std::int64_t> skeleton_ids_;  // by the take's motion object
 };
 
-void Builder::add_take(const db::SessionRecord& session, const db::TakeRecord& take) {
-  db::Catalog& catalog = store_.catalog();
+void Builder::add_take(const store::SessionRecord& session, const store::TakeRecord& take) {
+  store::Catalog& catalog = store_.catalog();
   if (const std::string why = reason_to_leave_out(catalog, take); !why.empty()) {
     note("take left out", session.name, take.name, "", why);
     ++report_.takes_left_out;
@@ -141,12 +141,12 @@ void Builder::add_take(const db::SessionRecord& session, const db::TakeRecord& t
     return;
   }
   const review::TakeAnalysis& a = *analysed;
-  const std::vector<db::AnnotationState> states = catalog.annotations(take.id);
+  const std::vector<store::AnnotationState> states = catalog.annotations(take.id);
   std::map<std::int64_t, int> gesture_of;  // proposal id -> the gesture its stroke or phase is of
-  for (const db::ProposalRecord& p : catalog.proposals(catalog.latest_proposal_run(take.id)->id))
+  for (const store::ProposalRecord& p : catalog.proposals(catalog.latest_proposal_run(take.id)->id))
     gesture_of[p.id] = p.gesture;
   std::size_t conflicts = 0;
-  for (const db::AnnotationState& s : states) conflicts += s.conflict;
+  for (const store::AnnotationState& s : states) conflicts += s.conflict;
   if (conflicts > 0) {
     note("conflicts", session.name, take.name, "",
          std::to_string(conflicts) +
@@ -169,7 +169,7 @@ void Builder::add_take(const db::SessionRecord& session, const db::TakeRecord& t
     }
   }
 
-  std::vector<std::vector<db::UnitMark>> peaks(a.phrases.size());
+  std::vector<std::vector<unitdb::UnitMark>> peaks(a.phrases.size());
   for (std::size_t p = 0; p < a.phrases.size(); ++p) {
     peaks[p] = marks_of(
         chosen_items(states, "pitch_accent", a.phrases[p].position, options_.include_proposed),
@@ -177,7 +177,7 @@ void Builder::add_take(const db::SessionRecord& session, const db::TakeRecord& t
   }
   std::size_t units = 0;
   for (std::size_t p = 0; p < a.phrases.size(); ++p) {
-    const db::AlignedPhraseRecord& phrase = a.phrases[p];
+    const store::AlignedPhraseRecord& phrase = a.phrases[p];
     const int edge_index = network_.find_edge(phrase.edge_id);
     if (edge_index < 0) {
       note("phrase left out", session.name, take.name, phrase.edge_id,
@@ -186,7 +186,7 @@ void Builder::add_take(const db::SessionRecord& session, const db::TakeRecord& t
       continue;
     }
     const author::Edge& edge = network_.edges[static_cast<std::size_t>(edge_index)];
-    const db::UnitOrigin origin{session.name, take.name, phrase.position, edge.id, 0};
+    const unitdb::UnitOrigin origin{session.name, take.name, phrase.position, edge.id, 0};
     const std::string where =
         "phrase " + std::to_string(phrase.position) + " \"" + phrase.text + "\"";
 
@@ -213,12 +213,12 @@ void Builder::add_take(const db::SessionRecord& session, const db::TakeRecord& t
            where + ": no confirmed effort peak (stroke), so no motion unit; confirm one in review");
       continue;
     }
-    std::vector<db::UnitMark> marks = marks_of(strokes, "effort_peak");
+    std::vector<unitdb::UnitMark> marks = marks_of(strokes, "effort_peak");
     std::set<int> gestures;
     for (const Chosen& c : strokes)
       if (auto g = gesture_of.find(c.state->item.proposal_id); g != gesture_of.end())
         gestures.insert(g->second);
-    for (const db::AnnotationState& s : states) {
+    for (const store::AnnotationState& s : states) {
       // The phases of the gestures whose strokes are kept. Phase edits in ELAN are not read
       // back yet: a phase is marked confirmed only when an analyst confirmed it.
       const auto g = gesture_of.find(s.item.proposal_id);
@@ -235,7 +235,7 @@ void Builder::add_take(const db::SessionRecord& session, const db::TakeRecord& t
                           motion.unit.origin.clip_start_s};
     motion.unit.content_key = edge.content_key;
     motion.unit.functions = edge.functions;
-    for (const db::AnnotationState& s : states) {
+    for (const store::AnnotationState& s : states) {
       if (s.item.kind == "gesture_class" && s.item.phrase == phrase.position && !s.conflict)
         motion.unit.gesture_class = s.label;
     }
@@ -261,7 +261,7 @@ void Builder::add_take(const db::SessionRecord& session, const db::TakeRecord& t
 void Builder::report_uncovered_edges() {
   for (const author::Edge& edge : network_.edges) {
     if (edge.empty()) continue;
-    if (!sound_words_.count(db::unit_word_key(edge.text()))) {
+    if (!sound_words_.count(unitdb::unit_word_key(edge.text()))) {
       note("edge without sound", "", "", edge.id,
            "\"" + edge.text() + "\": no sound unit has these words; record or review a take of it");
     }
@@ -279,15 +279,15 @@ void Builder::report_uncovered_edges() {
 
 }  // namespace
 
-UnitBuildReport build_unit_database(ingest::Store& store, const UnitBuildOptions& options,
+UnitBuildReport build_unit_database(store::Store& store, const UnitBuildOptions& options,
                                     const std::function<void(const std::string&)>& progress) {
-  db::Catalog& catalog = store.catalog();
-  std::vector<db::SessionRecord> sessions;
+  store::Catalog& catalog = store.catalog();
+  std::vector<store::SessionRecord> sessions;
   if (options.sessions.empty()) {
     sessions = catalog.sessions();
   } else {
     for (const std::string& name : options.sessions)
-      sessions.push_back(ingest::require_session(store, name));
+      sessions.push_back(store::require_session(store, name));
   }
   if (sessions.empty()) {
     throw Error(Errc::not_found, "the store has no sessions to build units from",
@@ -298,34 +298,34 @@ UnitBuildReport build_unit_database(ingest::Store& store, const UnitBuildOptions
     grammar_name = std::filesystem::path(options.grammar).filename().string();
     grammar_text = read_file(options.grammar);
   } else {
-    const db::SessionRecord& newest = *std::max_element(
+    const store::SessionRecord& newest = *std::max_element(
         sessions.begin(), sessions.end(),
-        [](const db::SessionRecord& x, const db::SessionRecord& y) { return x.id < y.id; });
+        [](const store::SessionRecord& x, const store::SessionRecord& y) { return x.id < y.id; });
     grammar_name = std::filesystem::path(newest.grammar_path).filename().string();
-    grammar_text = ingest::session_grammar(store, newest);
+    grammar_text = store::session_grammar(store, newest);
   }
   const author::Network network =
       author::compile_network(author::parse_grammar(grammar_text, grammar_name));
 
   UnitBuildReport report;
   report.out = options.out;
-  db::UnitDatabaseInfo info;
-  info.built_at = db::utc_now();
+  unitdb::UnitDatabaseInfo info;
+  info.built_at = store::utc_now();
   info.builder = options.builder;
   info.include_proposed = options.include_proposed;
-  for (const db::SessionRecord& s : sessions) info.sessions.push_back(s.name);
-  db::UnitDatabaseWriter writer = db::UnitDatabaseWriter::begin(options.out, info);
+  for (const store::SessionRecord& s : sessions) info.sessions.push_back(s.name);
+  unitdb::UnitDatabaseWriter writer = unitdb::UnitDatabaseWriter::begin(options.out, info);
   writer.set_network(unit_network(network, grammar_name, grammar_text));
 
   Builder builder(store, options, network, writer, report);
   std::size_t done = 0, total = 0;
-  std::vector<std::vector<db::TakeRecord>> takes;
-  for (const db::SessionRecord& s : sessions) {
+  std::vector<std::vector<store::TakeRecord>> takes;
+  for (const store::SessionRecord& s : sessions) {
     takes.push_back(catalog.latest_takes(s.id));
     total += takes.back().size();
   }
   for (std::size_t i = 0; i < sessions.size(); ++i) {
-    for (const db::TakeRecord& take : takes[i]) {
+    for (const store::TakeRecord& take : takes[i]) {
       if (progress) {
         progress("units: " + sessions[i].name + " " + take.name + " (" + std::to_string(++done) +
                  " of " + std::to_string(total) + ")");
@@ -336,7 +336,7 @@ UnitBuildReport build_unit_database(ingest::Store& store, const UnitBuildOptions
   }
   builder.report_uncovered_edges();
   writer.finish();
-  report.info = db::UnitDatabase::open(options.out).info();
+  report.info = unitdb::UnitDatabase::open(options.out).info();
   return report;
 }
 

@@ -20,8 +20,8 @@
 #include <string>
 #include <vector>
 
-#include "db/unit_database.hpp"
-#include "ingest/store.hpp"
+#include "store/store.hpp"
+#include "unitdb/unit_database.hpp"
 
 namespace swh::units {
 
@@ -32,7 +32,7 @@ struct UnitBuildOptions {
   // from. Phrases recorded for edges it lacks are reported and left out.
   std::string grammar;
   bool include_proposed = false;
-  std::string builder = "swh";   // recorded in the file: the program and version that built it
+  std::string builder = "swh";  // recorded in the file: the program and version that built it
   // Audio kept either side of a phrase: the splice is made at its quietest point there, so
   // it also bounds the pause between two phrases of an utterance.
   double sound_margin_s = 0.25;
@@ -41,16 +41,16 @@ struct UnitBuildOptions {
 
 struct UnitBuildReport {
   std::string out;
-  db::UnitDatabaseInfo info;
+  unitdb::UnitDatabaseInfo info;
   std::size_t takes_used = 0, takes_left_out = 0;
   double speech_s = 0;  // of phrases in sound units
-  std::vector<db::UnitReportEntry> missing;
+  std::vector<unitdb::UnitReportEntry> missing;
 };
 
 // Throws swh::Error: not_found (a session, the grammar), io_error (the output cannot be
 // written), and as reading the store's media does; the previous database stays as it was.
 // `progress` receives one line per take.
-UnitBuildReport build_unit_database(ingest::Store& store, const UnitBuildOptions& options,
+UnitBuildReport build_unit_database(store::Store& store, const UnitBuildOptions& options,
                                     const std::function<void(const std::string&)>& progress = {});
 
 }  // namespace swh::units

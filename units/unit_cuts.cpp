@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "core/error.hpp"
+#include "motion/forward_kinematics.hpp"
 #include "prosody/epochs.hpp"
 
 namespace swh::units {
@@ -48,24 +49,24 @@ double rms_db(std::span<const float> samples) {
   return 20 * std::log10(std::max(rms, 1e-10));
 }
 
-db::UnitSkeleton unit_skeleton(const motion::BvhMotion& motion) {
-  db::UnitSkeleton skeleton;
+unitdb::UnitSkeleton unit_skeleton(const formats::BvhMotion& motion) {
+  unitdb::UnitSkeleton skeleton;
   skeleton.channel_count = motion.channel_count;
-  for (const motion::BvhJoint& j : motion.joints) {
-    db::UnitJoint& joint = skeleton.joints.emplace_back();
+  for (const formats::BvhJoint& j : motion.joints) {
+    unitdb::UnitJoint& joint = skeleton.joints.emplace_back();
     joint.name = j.name;
     joint.parent = j.parent;
     for (int axis = 0; axis < 3; ++axis) joint.offset[axis] = j.offset[axis];
-    for (const motion::BvhChannel c : j.channels) {
+    for (const formats::BvhChannel c : j.channels) {
       if (!joint.channels.empty()) joint.channels += ' ';
-      joint.channels += motion::bvh_channel_name(c);
+      joint.channels += formats::bvh_channel_name(c);
     }
     joint.end_site = j.end_site;
   }
   return skeleton;
 }
 
-std::vector<float> joint_positions(const motion::BvhMotion& motion, std::size_t frame) {
+std::vector<float> joint_positions(const formats::BvhMotion& motion, std::size_t frame) {
   const motion::BvhPose pose = motion::forward_kinematics(motion, frame);
   std::vector<float> out;
   out.reserve(pose.positions.size() * 3);
@@ -88,10 +89,10 @@ double f0_near(const prosody::PitchTrack& pitch, double time_s) {
   return best;
 }
 
-SoundCut cut_sound_unit(const review::TakeAnalysis& a, const db::AlignedPhraseRecord& phrase,
-                        std::vector<db::UnitMark> peaks, double margin_s) {
+SoundCut cut_sound_unit(const review::TakeAnalysis& a, const store::AlignedPhraseRecord& phrase,
+                        std::vector<unitdb::UnitMark> peaks, double margin_s) {
   SoundCut cut;
-  db::SoundUnit& u = cut.unit;
+  unitdb::SoundUnit& u = cut.unit;
   const double rate = a.sample_rate;
   const auto [first, count] =
       clip_span(phrase.start_s, phrase.end_s, margin_s, rate, a.speech.size());
@@ -100,18 +101,19 @@ SoundCut cut_sound_unit(const review::TakeAnalysis& a, const db::AlignedPhraseRe
                      a.speech.begin() + static_cast<std::ptrdiff_t>(first + count));
   u.origin.clip_start_s = clip_start_s;
   u.text = phrase.text;
-  u.word_key = db::unit_word_key(phrase.text);
+  u.word_key = unitdb::unit_word_key(phrase.text);
   u.sample_rate = a.sample_rate;
   u.sample_count = static_cast<std::int64_t>(count);
   u.phrase_start_s = phrase.start_s - clip_start_s;
   u.phrase_end_s = phrase.end_s - clip_start_s;
-  for (const db::AlignedWordRecord& w : a.words) {
+  for (const store::AlignedWordRecord& w : a.words) {
     if (w.phrase == phrase.position)
       u.words.push_back({w.display, w.start_s - clip_start_s, w.end_s - clip_start_s});
   }
-  std::sort(peaks.begin(), peaks.end(),
-            [](const db::UnitMark& x, const db::UnitMark& y) { return x.time_s < y.time_s; });
-  for (db::UnitMark& peak : peaks) {
+  std::sort(peaks.begin(), peaks.end(), [](const unitdb::UnitMark& x, const unitdb::UnitMark& y) {
+    return x.time_s < y.time_s;
+  });
+  for (unitdb::UnitMark& peak : peaks) {
     peak.value = f0_near(a.pitch, peak.time_s);
     peak.time_s -= clip_start_s;
     peak.end_s -= clip_start_s;
@@ -131,15 +133,15 @@ SoundCut cut_sound_unit(const review::TakeAnalysis& a, const db::AlignedPhraseRe
   return cut;
 }
 
-MotionCut cut_motion_unit(const review::TakeAnalysis& a, const db::AlignedPhraseRecord& phrase,
-                          std::vector<db::UnitMark> marks, double margin_s) {
+MotionCut cut_motion_unit(const review::TakeAnalysis& a, const store::AlignedPhraseRecord& phrase,
+                          std::vector<unitdb::UnitMark> marks, double margin_s) {
   if (!a.skeleton || a.skeleton->frame_count == 0) {
     throw Error(Errc::invalid_argument, "take " + a.take.name + " has no skeleton frames to cut",
                 ErrorPosition::of(a.take.name), "cut motion units from skeleton takes only");
   }
-  const motion::BvhMotion& motion = *a.skeleton;
+  const formats::BvhMotion& motion = *a.skeleton;
   MotionCut cut;
-  db::MotionUnit& u = cut.unit;
+  unitdb::MotionUnit& u = cut.unit;
   const double rate = motion.frame_rate();
   const double start_s = a.motion_clock(phrase.start_s), end_s = a.motion_clock(phrase.end_s);
   const auto [first, count] = clip_span(start_s, end_s, margin_s, rate, motion.frame_count);
@@ -160,7 +162,7 @@ MotionCut cut_motion_unit(const review::TakeAnalysis& a, const db::AlignedPhrase
   };
   u.start_positions = joint_positions(motion, frame_at(start_s));
   u.end_positions = joint_positions(motion, frame_at(end_s));
-  for (db::UnitMark& mark : marks) {
+  for (unitdb::UnitMark& mark : marks) {
     const double at_s = a.motion_clock(mark.time_s);
     if (mark.kind == "effort_peak" && a.effort) {
       for (const prosody::HandEffort& hand : a.effort->hands) {
@@ -173,9 +175,10 @@ MotionCut cut_motion_unit(const review::TakeAnalysis& a, const db::AlignedPhrase
     mark.end_s = a.motion_clock(mark.end_s) - clip_start_s;
   }
   const double clip_s = static_cast<double>(count) / rate;
-  std::erase_if(marks, [&](const db::UnitMark& m) { return m.end_s < 0 || m.time_s > clip_s; });
-  std::sort(marks.begin(), marks.end(),
-            [](const db::UnitMark& x, const db::UnitMark& y) { return x.time_s < y.time_s; });
+  std::erase_if(marks, [&](const unitdb::UnitMark& m) { return m.end_s < 0 || m.time_s > clip_s; });
+  std::sort(marks.begin(), marks.end(), [](const unitdb::UnitMark& x, const unitdb::UnitMark& y) {
+    return x.time_s < y.time_s;
+  });
   u.marks = std::move(marks);
   return cut;
 }

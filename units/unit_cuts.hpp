@@ -7,25 +7,26 @@
 
 #include <vector>
 
-#include "db/unit_database.hpp"
 #include "review/take_analysis.hpp"
+#include "unitdb/unit_database.hpp"
 
 namespace swh::units {
 
 struct SoundCut {
-  db::SoundUnit unit;
+  unitdb::SoundUnit unit;
   std::vector<float> samples;
   std::vector<std::int32_t> epochs;  // in `samples`
 };
 
 // `peaks` on the take's clock; each gets the f0 found there. The clip spans the phrase and
 // `margin_s` either side, within the recording; its epochs are found in the take's pitch track.
-SoundCut cut_sound_unit(const review::TakeAnalysis& analysis, const db::AlignedPhraseRecord& phrase,
-                        std::vector<db::UnitMark> peaks, double margin_s);
+SoundCut cut_sound_unit(const review::TakeAnalysis& analysis,
+                        const store::AlignedPhraseRecord& phrase,
+                        std::vector<unitdb::UnitMark> peaks, double margin_s);
 
 struct MotionCut {
-  db::MotionUnit unit;
-  db::UnitSkeleton skeleton;
+  unitdb::MotionUnit unit;
+  unitdb::UnitSkeleton skeleton;
   std::vector<float> frames;
 };
 
@@ -33,8 +34,8 @@ struct MotionCut {
 // there; marks wholly outside the clip are dropped. The clip spans the phrase and `margin_s`
 // either side, within the recording.
 MotionCut cut_motion_unit(const review::TakeAnalysis& analysis,
-                          const db::AlignedPhraseRecord& phrase, std::vector<db::UnitMark> marks,
-                          double margin_s);
+                          const store::AlignedPhraseRecord& phrase,
+                          std::vector<unitdb::UnitMark> marks, double margin_s);
 
 // The voice's f0 at a time: the voiced frame nearest to it within 25 ms, else 0.
 double f0_near(const prosody::PitchTrack& pitch, double time_s);

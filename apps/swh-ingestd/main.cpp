@@ -21,7 +21,7 @@
 #include "align/session_alignment.hpp"
 #include "core/error.hpp"
 #include "ingest/drop_folder.hpp"
-#include "ingest/store.hpp"
+#include "store/store.hpp"
 
 namespace {
 
@@ -81,10 +81,10 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
 
   try {
-    swh::ingest::StoreLocation location = swh::ingest::resolve_store_location(
+    swh::store::StoreLocation location = swh::store::resolve_store_location(
         store_flag.empty() ? std::nullopt : std::optional(store_flag));
-    swh::ingest::Store store =
-        swh::ingest::Store::open(location.root, swh::ingest::Store::Mode::read_write);
+    swh::store::Store store =
+        swh::store::Store::open(location.root, swh::store::Store::Mode::read_write);
     std::filesystem::create_directories(store.root() + "/logs");
     const std::string lock_path = store.root() + "/logs/ingestd-" + session + ".lock";
     int lock = ::open(lock_path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);

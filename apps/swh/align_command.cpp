@@ -5,15 +5,16 @@
 #include <iostream>
 
 #include "align/aligner.hpp"
+#include "align/alignment_textgrid.hpp"
 #include "align/evaluate.hpp"
 #include "align/normalise.hpp"
 #include "align/script_words.hpp"
 #include "align/session_alignment.hpp"
-#include "align/textgrid.hpp"
 #include "apps/swh/cli.hpp"
 #include "core/file.hpp"
-#include "ingest/audio.hpp"
-#include "ingest/store.hpp"
+#include "formats/audio.hpp"
+#include "formats/textgrid.hpp"
+#include "store/store.hpp"
 
 namespace swh::cli {
 namespace {
@@ -142,13 +143,13 @@ void add_align_command(CLI::App& app, GlobalOptions& options) {
   cmd->callback([args, cmd, &options] {
     if (!cmd->get_subcommands().empty()) return;
     if (!args->session.empty()) {
-      ingest::Store store = open_store(args->store, ingest::Store::Mode::read_write);
+      store::Store store = open_store(args->store, store::Store::Mode::read_write);
       align::Aligner aligner;
       if (!args->file.empty() && args->text.empty() && args->text_file.empty()) {
-        ingest::AudioInfo info = ingest::read_audio_info(args->file);
+        formats::AudioInfo info = formats::read_audio_info(args->file);
         std::vector<std::pair<int, double>> fits = align::identify_line(
             store, aligner, args->session,
-            ingest::read_audio_channel(args->file, args->channel - 1), info.sample_rate);
+            formats::read_audio_channel(args->file, args->channel - 1), info.sample_rate);
         if (options.json) {
           nlohmann::json all = nlohmann::json::array();
           for (const auto& [line, fit] : fits) all.push_back({{"line", line}, {"fit", fit}});
@@ -207,12 +208,12 @@ void add_align_command(CLI::App& app, GlobalOptions& options) {
     std::vector<align::AlignedToken> tokens = align::alignment_tokens(text);
     std::vector<std::string> words;
     for (const align::AlignedToken& t : tokens) words.push_back(t.token);
-    std::vector<float> samples = ingest::read_audio_channel(args->file, args->channel - 1);
-    ingest::AudioInfo info = ingest::read_audio_info(args->file);
+    std::vector<float> samples = formats::read_audio_channel(args->file, args->channel - 1);
+    formats::AudioInfo info = formats::read_audio_info(args->file);
     align::Aligner aligner;
     align::Alignment a = aligner.align(samples, info.sample_rate, words);
     if (!args->textgrid.empty()) {
-      write_file(args->textgrid, align::textgrid_text(align::alignment_textgrid(a, tokens)));
+      write_file(args->textgrid, formats::textgrid_text(align::alignment_textgrid(a, tokens)));
     }
     if (options.json) {
       print_json(alignment_json(a, tokens));

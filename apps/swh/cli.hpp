@@ -9,7 +9,7 @@
 #include <string>
 
 #include "core/error.hpp"
-#include "ingest/store.hpp"
+#include "store/store.hpp"
 
 namespace swh::cli {
 
@@ -27,7 +27,7 @@ void print_json(const nlohmann::json& value);
 
 // --store on a command, and the store it names (else SWH_STORE, the config file, the default).
 void add_store_option(CLI::App* cmd, std::string& store);
-ingest::Store open_store(const std::string& flag, ingest::Store::Mode mode);
+store::Store open_store(const std::string& flag, store::Store::Mode mode);
 // Progress of long work as one self-erasing line on a terminal's standard error; silent with
 // --json or when standard error is not a terminal.
 std::function<void(const std::string&)> progress_line(const GlobalOptions& options);

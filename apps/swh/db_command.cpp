@@ -9,17 +9,17 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/swh/cli.hpp"
-#include "db/unit_database.hpp"
 #include "synth/unit_library.hpp"
+#include "unitdb/unit_database.hpp"
 #include "units/resynthesis.hpp"
 #include "units/unit_build.hpp"
 
 namespace swh::cli {
 namespace {
 
-nlohmann::json report_json(const std::vector<db::UnitReportEntry>& entries) {
+nlohmann::json report_json(const std::vector<unitdb::UnitReportEntry>& entries) {
   nlohmann::json out = nlohmann::json::array();
-  for (const db::UnitReportEntry& e : entries) {
+  for (const unitdb::UnitReportEntry& e : entries) {
     out.push_back({{"kind", e.kind},
                    {"session", e.session},
                    {"take", e.take},
@@ -29,11 +29,11 @@ nlohmann::json report_json(const std::vector<db::UnitReportEntry>& entries) {
   return out;
 }
 
-void print_report(const std::vector<db::UnitReportEntry>& entries) {
+void print_report(const std::vector<unitdb::UnitReportEntry>& entries) {
   std::map<std::string, std::size_t> kinds;
-  for (const db::UnitReportEntry& e : entries) ++kinds[e.kind];
+  for (const unitdb::UnitReportEntry& e : entries) ++kinds[e.kind];
   for (const auto& [kind, count] : kinds) std::printf("  %zu × %s\n", count, kind.c_str());
-  for (const db::UnitReportEntry& e : entries) {
+  for (const unitdb::UnitReportEntry& e : entries) {
     std::string where = e.session.empty() ? e.edge_id : e.session + " " + e.take;
     if (!e.session.empty() && !e.edge_id.empty()) where += " " + e.edge_id;
     std::printf("  %-20s %s: %s\n", e.kind.c_str(), where.c_str(), e.detail.c_str());
@@ -76,7 +76,7 @@ void add_db_build(CLI::App* db, GlobalOptions& options) {
       "What could not be used (takes, phrases, edges no unit covers) is printed and kept in\n"
       "the file. Exit code 0 when built; 3 no such session; 4 when the file cannot be written.");
   cmd->callback([args, &options] {
-    ingest::Store store = open_store(args->store, ingest::Store::Mode::read_only);
+    store::Store store = open_store(args->store, store::Store::Mode::read_only);
     args->build.builder = "swh " SWH_VERSION;
     const units::UnitBuildReport r =
         units::build_unit_database(store, args->build, progress_line(options));
@@ -119,16 +119,16 @@ void add_db_info(CLI::App* db, GlobalOptions& options) {
       "Exit code 0; 1 for a file that is not a unit database; 3 when there is none; 6 for a\n"
       "schema version this swh does not read.");
   cmd->callback([file, &options] {
-    db::UnitDatabase units = db::UnitDatabase::open(*file);
-    const db::UnitDatabaseInfo& info = units.info();
-    const db::UnitNetwork network = units.network();
+    unitdb::UnitDatabase units = unitdb::UnitDatabase::open(*file);
+    const unitdb::UnitDatabaseInfo& info = units.info();
+    const unitdb::UnitNetwork network = units.network();
     std::map<std::string, std::size_t> sounds, motions;
-    for (const db::SoundUnit& s : units.sound_units()) ++sounds[s.word_key];
-    for (const db::MotionUnit& m : units.motion_units()) ++motions[m.origin.edge_id];
-    const std::vector<db::UnitReportEntry> report = units.report();
+    for (const unitdb::SoundUnit& s : units.sound_units()) ++sounds[s.word_key];
+    for (const unitdb::MotionUnit& m : units.motion_units()) ++motions[m.origin.edge_id];
+    const std::vector<unitdb::UnitReportEntry> report = units.report();
     if (options.json) {
       nlohmann::json edges = nlohmann::json::array();
-      for (const db::UnitEdge& e : network.edges) {
+      for (const unitdb::UnitEdge& e : network.edges) {
         if (e.text.empty()) continue;
         edges.push_back({{"id", e.id},
                          {"text", e.text},
@@ -159,7 +159,7 @@ void add_db_info(CLI::App* db, GlobalOptions& options) {
                 network.grammar_sha256.c_str(), sessions.c_str());
     std::printf("%zu sound units, %zu motion units\n", info.sound_units, info.motion_units);
     std::printf("%-14s %5s %6s  %s\n", "edge", "sound", "motion", "words");
-    for (const db::UnitEdge& e : network.edges) {
+    for (const unitdb::UnitEdge& e : network.edges) {
       if (e.text.empty()) continue;
       std::printf("%-14s %5zu %6zu  %s\n", e.id.c_str(), sounds[e.word_key], motions[e.id],
                   e.text.c_str());
@@ -191,7 +191,7 @@ void add_validate(CLI::App& app, GlobalOptions& options) {
       "the resynthesised motion, lies from its pitch peak. Exit code 0; 1 for a file that is not\n"
       "a unit database; 3 when there is none.");
   cmd->callback([args, &options] {
-    db::UnitDatabase file = db::UnitDatabase::open(args->db);
+    unitdb::UnitDatabase file = unitdb::UnitDatabase::open(args->db);
     const synth::UnitLibrary library = synth::UnitLibrary::load(file);
     const units::ResynthesisReport r =
         units::check_by_resynthesis(file, library, progress_line(options));

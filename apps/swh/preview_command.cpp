@@ -9,8 +9,8 @@
 #include "apps/swh/cli.hpp"
 #include "core/error.hpp"
 #include "core/file.hpp"
-#include "ingest/audio.hpp"
-#include "motion/bvh.hpp"
+#include "formats/audio.hpp"
+#include "formats/bvh.hpp"
 #include "preview/utterance_preview.hpp"
 
 namespace swh::cli {
@@ -54,8 +54,8 @@ void add_preview_command(CLI::App& app, GlobalOptions&) {
     }
     const std::string out = args->out.empty() ? stem + ".mp4" : args->out;
     preview::write_utterance_preview(
-        motion::read_bvh(stem + ".bvh"), ingest::read_audio_channel(stem + ".wav", 0),
-        ingest::read_audio_info(stem + ".wav").sample_rate, timeline, out, args->options);
+        formats::read_bvh(stem + ".bvh"), formats::read_audio_channel(stem + ".wav", 0),
+        formats::read_audio_info(stem + ".wav").sample_rate, timeline, out, args->options);
     std::printf("%s\n", out.c_str());
   });
 }

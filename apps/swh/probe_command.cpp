@@ -4,14 +4,14 @@
 
 #include "apps/swh/cli.hpp"
 #include "core/error.hpp"
-#include "ingest/probe.hpp"
+#include "formats/probe.hpp"
 
 namespace swh::cli {
 namespace {
 
-nlohmann::json report_json(const ingest::ProbeReport& r) {
+nlohmann::json report_json(const formats::ProbeReport& r) {
   nlohmann::json streams = nlohmann::json::array();
-  for (const ingest::ProbeStream& s : r.streams) {
+  for (const formats::ProbeStream& s : r.streams) {
     streams.push_back({{"kind", s.kind},
                        {"rate_hz", s.rate_hz},
                        {"frames", s.frames},
@@ -35,9 +35,9 @@ std::string names_preview(const std::vector<std::string>& names) {
   return text;
 }
 
-void print_report(const ingest::ProbeReport& r) {
+void print_report(const formats::ProbeReport& r) {
   std::cout << r.path << ": " << r.format << "\n";
-  for (const ingest::ProbeStream& s : r.streams) {
+  for (const formats::ProbeStream& s : r.streams) {
     char line[256];
     std::snprintf(line, sizeof line, "  %-9s %zu × %g Hz, %lld frames, %.3f s", s.kind.c_str(),
                   s.channels, s.rate_hz, static_cast<long long>(s.frames), s.duration_s);
@@ -69,7 +69,7 @@ void add_probe_command(CLI::App& app, GlobalOptions& options) {
     nlohmann::json all = nlohmann::json::array();
     for (const std::string& path : *files) {
       try {
-        ingest::ProbeReport report = ingest::probe_file(path);
+        formats::ProbeReport report = formats::probe_file(path);
         if (options.json) {
           all.push_back(report_json(report));
         } else {

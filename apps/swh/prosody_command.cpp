@@ -10,9 +10,10 @@
 
 #include "apps/swh/cli.hpp"
 #include "core/error.hpp"
-#include "ingest/audio.hpp"
-#include "ingest/point_tracks.hpp"
-#include "ingest/probe.hpp"
+#include "formats/audio.hpp"
+#include "formats/point_tracks.hpp"
+#include "formats/probe.hpp"
+#include "motion/forward_kinematics.hpp"
 #include "prosody/effort.hpp"
 #include "prosody/gestures.hpp"
 #include "prosody/pitch.hpp"
@@ -64,14 +65,14 @@ void add_gestures_command(CLI::App& app, GlobalOptions& options) {
       "  swh gestures take.c3d --left-hand Sub:LWRA,Sub:LWRB --json\n"
       "  swh gestures take.bvh --bvh-unit 0.0254   # a skeleton in inches");
   cmd->callback([args, &options] {
-    const std::optional<ingest::StreamKind> kind = ingest::recognise_stream(args->file);
-    if (kind != ingest::StreamKind::markers && kind != ingest::StreamKind::motion)
+    const std::optional<formats::StreamKind> kind = formats::recognise_stream(args->file);
+    if (kind != formats::StreamKind::markers && kind != formats::StreamKind::motion)
       throw Error(Errc::unsupported, "not a motion file", ErrorPosition::of(args->file),
                   "give a C3D or BVH file");
     const PointTracks tracks =
-        kind == ingest::StreamKind::markers
-            ? ingest::point_tracks(ingest::read_c3d(args->file))
-            : ingest::point_tracks(motion::read_bvh(args->file), args->bvh_metres_per_unit);
+        kind == formats::StreamKind::markers
+            ? formats::point_tracks(formats::read_c3d(args->file))
+            : motion::joint_tracks(formats::read_bvh(args->file), args->bvh_metres_per_unit);
     const prosody::Effort effort = prosody::motion_effort(tracks, args->effort);
     const std::vector<prosody::GestureProposal> gestures = prosody::propose_gestures(effort);
     auto side_name = [](prosody::Side s) { return s == prosody::Side::left ? "left" : "right"; };
@@ -145,12 +146,12 @@ void add_pitch_command(CLI::App& app, GlobalOptions& options) {
       "  swh pitch take.wav --floor 100 --ceiling 500 --json\n"
       "The defaults are Praat's To Pitch (ac): 0, 75, 15, no, 0.03, 0.45, 0.01, 0.35, 0.14, 600.");
   cmd->callback([args, &options] {
-    const ingest::AudioInfo info = ingest::read_audio_info(args->file);
+    const formats::AudioInfo info = formats::read_audio_info(args->file);
     if (args->channel < 1 || args->channel > info.channels)
       throw CLI::ValidationError(
           "--channel", args->file + " has " + std::to_string(info.channels) + " channel(s)");
     const prosody::PitchTrack track = prosody::track_pitch(
-        ingest::read_audio_channel(args->file, args->channel - 1), info.sample_rate, args->pitch);
+        formats::read_audio_channel(args->file, args->channel - 1), info.sample_rate, args->pitch);
     if (options.json) {
       nlohmann::json frames = nlohmann::json::array();
       for (const prosody::PitchFrame& f : track.frames)

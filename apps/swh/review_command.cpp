@@ -9,15 +9,15 @@
 
 #include "apps/swh/cli.hpp"
 #include "core/file.hpp"
-#include "ingest/session.hpp"
 #include "ingest/take_ingest.hpp"
-#include "review/demo_analyst.hpp"
 #include "review/review_eaf.hpp"
 #include "review/review_status.hpp"
 #include "review/review_textgrid.hpp"
 #include "review/session_proposals.hpp"
-#include "review/session_score.hpp"
 #include "review/take_plot.hpp"
+#include "simulate/demo_analyst.hpp"
+#include "simulate/session_score.hpp"
+#include "store/session.hpp"
 
 namespace swh::cli {
 namespace {
@@ -43,7 +43,7 @@ void add_propose_command(CLI::App& app, GlobalOptions& options) {
       "with the proposer's version and score; a take in which analysts changed anything is\n"
       "left as it is, even with --force. Exit code 0; 3 when the session or take is unknown.");
   cmd->callback([args, &options] {
-    ingest::Store store = open_store(args->store, ingest::Store::Mode::read_write);
+    store::Store store = open_store(args->store, store::Store::Mode::read_write);
     review::SessionProposeOptions o;
     if (!args->take.empty()) o.take = args->take;
     o.force = args->force;
@@ -101,23 +101,24 @@ void add_plot_command(CLI::App& app, GlobalOptions& options) {
       "  swh plot -s day1 --take L003_T02 --from 1.5 --to 4 -o detail.png\n"
       "Shows the latest proposals of the take (`swh propose`) with their states.");
   cmd->callback([args, &options] {
-    ingest::Store store = open_store(args->store, ingest::Store::Mode::read_only);
-    db::Catalog& catalog = store.catalog();
+    store::Store store = open_store(args->store, store::Store::Mode::read_only);
+    store::Catalog& catalog = store.catalog();
     if (args->session.empty()) {
-      const std::vector<db::SessionRecord> sessions = catalog.sessions();
+      const std::vector<store::SessionRecord> sessions = catalog.sessions();
       if (sessions.size() != 1) {
         std::string names;
-        for (const db::SessionRecord& s : sessions) names += (names.empty() ? "" : ", ") + s.name;
+        for (const store::SessionRecord& s : sessions)
+          names += (names.empty() ? "" : ", ") + s.name;
         throw CLI::ValidationError("--session", "the store has " + std::to_string(sessions.size()) +
                                                     " sessions; name one (" + names + ")");
       }
       args->session = sessions.front().name;
     }
-    const db::TakeRecord take =
-        ingest::require_take(catalog, ingest::require_session(store, args->session), args->take);
+    const store::TakeRecord take =
+        store::require_take(catalog, store::require_session(store, args->session), args->take);
     const review::TakeAnalysis analysis = review::analyse_take(store, take);
-    std::vector<db::ProposalRecord> proposals;
-    if (std::optional<db::ProposalRunRecord> run = catalog.latest_proposal_run(take.id)) {
+    std::vector<store::ProposalRecord> proposals;
+    if (std::optional<store::ProposalRunRecord> run = catalog.latest_proposal_run(take.id)) {
       proposals = catalog.proposals(run->id);
     }
     const std::string out = args->out.empty() ? take.name + ".png" : args->out;
@@ -140,14 +141,14 @@ struct ReviewTakeArgs {
 
 // The store and the take the arguments name.
 struct StoredTake {
-  ingest::Store store;
-  db::TakeRecord take;
+  store::Store store;
+  store::TakeRecord take;
 };
 
-StoredTake open_take(const ReviewTakeArgs& args, ingest::Store::Mode mode) {
-  ingest::Store store = open_store(args.store, mode);
-  db::TakeRecord take = ingest::require_take(
-      store.catalog(), ingest::require_session(store, args.session), args.take);
+StoredTake open_take(const ReviewTakeArgs& args, store::Store::Mode mode) {
+  store::Store store = open_store(args.store, mode);
+  store::TakeRecord take =
+      store::require_take(store.catalog(), store::require_session(store, args.session), args.take);
   return {std::move(store), std::move(take)};
 }
 
@@ -178,9 +179,9 @@ void add_review_export(CLI::App* review, GlobalOptions& options) {
       "points, begin a label with ok or x, delete or add points, give a phrase's gesture class\n"
       "(d or e; in ELAN from its vocabulary); then `swh review import`. Leave the \"swh\" tier.");
   cmd->callback([args, &options] {
-    auto [store, take] = open_take(*args, ingest::Store::Mode::read_only);
+    auto [store, take] = open_take(*args, store::Store::Mode::read_only);
     const review::TakeAnalysis analysis = review::analyse_take(store, take);
-    const std::vector<db::AnnotationState> items = store.catalog().annotations(take.id);
+    const std::vector<store::AnnotationState> items = store.catalog().annotations(take.id);
     std::filesystem::create_directories(args->out);
     const std::filesystem::path folder = std::filesystem::absolute(args->out);
     const std::string audio = (folder / (take.name + ".wav")).string();
@@ -238,8 +239,8 @@ void add_review_import(CLI::App* review, GlobalOptions& options) {
       "A file of another take, an older alignment, or edited beyond recognition is refused (5).");
   cmd->callback([args, &options] {
     auto [store, take] = open_take(
-        *args, args->dry_run ? ingest::Store::Mode::read_only : ingest::Store::Mode::read_write);
-    db::Catalog& catalog = store.catalog();
+        *args, args->dry_run ? store::Store::Mode::read_only : store::Store::Mode::read_write);
+    store::Catalog& catalog = store.catalog();
     const review::TakeAnalysis analysis = review::analyse_take(store, take);
     // An ELAN document is XML; anything else is read as a TextGrid.
     const std::string bytes = read_file(args->file);
@@ -287,7 +288,7 @@ void add_review_status(CLI::App* review, GlobalOptions& options) {
   cmd->add_flag("--json", options.json, "print {takes[...], analysts{}}");
   cmd->footer("Example:\n  swh review status -s day1");
   cmd->callback([args, &options] {
-    ingest::Store store = open_store(args->store, ingest::Store::Mode::read_only);
+    store::Store store = open_store(args->store, store::Store::Mode::read_only);
     const review::SessionReview r = review::review_status(store, args->session);
     if (options.json) {
       nlohmann::json takes = nlohmann::json::array();
@@ -340,15 +341,15 @@ void add_review_auto_confirm(CLI::App* review, GlobalOptions& options) {
       "For demos and tests, not for shipping characters: per phrase the best-ranked accent and\n"
       "stroke (with its phases) and every transition are confirmed under the analyst name\n"
       "\"" +
-      std::string(review::kDemoAnalyst) +
+      std::string(simulate::kDemoAnalyst) +
       "\", so they are never mistaken for a person's.\n"
       "What a person already decided is left alone. Exit code 0; 3 no such session or truth.");
   cmd->callback([args, &options] {
-    ingest::Store store = open_store(args->store, ingest::Store::Mode::read_write);
-    const review::AutomaticReview r =
-        review::confirm_automatically(store, args->session, args->simulated);
+    store::Store store = open_store(args->store, store::Store::Mode::read_write);
+    const simulate::AutomaticReview r =
+        simulate::confirm_automatically(store, args->session, args->simulated);
     if (options.json) {
-      print_json({{"analyst", review::kDemoAnalyst},
+      print_json({{"analyst", simulate::kDemoAnalyst},
                   {"takes", r.takes},
                   {"accents", r.accents},
                   {"strokes", r.strokes},
@@ -360,7 +361,7 @@ void add_review_auto_confirm(CLI::App* review, GlobalOptions& options) {
     std::printf(
         "%s confirmed in %zu takes: %zu accents, %zu strokes, %zu phases, %zu transitions; "
         "classified %zu gestures\n",
-        review::kDemoAnalyst, r.takes, r.accents, r.strokes, r.phases, r.transitions, r.classes);
+        simulate::kDemoAnalyst, r.takes, r.accents, r.strokes, r.phases, r.transitions, r.classes);
   });
 }
 
@@ -383,15 +384,15 @@ void add_score_command(CLI::App& app, GlobalOptions& options) {
       "the best pitch-accent proposal of each phrase against its accent, the nearest stroke\n"
       "proposal against each gesture's stroke peak. Exit code 0; 3 no such session.");
   cmd->callback([args, &options] {
-    ingest::Store store = open_store(args->store, ingest::Store::Mode::read_only);
-    const review::SessionScore s = review::score_session(store, args->session, args->simulated);
-    const auto spread = [](const review::ErrorSpread& e) {
+    store::Store store = open_store(args->store, store::Store::Mode::read_only);
+    const simulate::SessionScore s = simulate::score_session(store, args->session, args->simulated);
+    const auto spread = [](const simulate::ErrorSpread& e) {
       return nlohmann::json{{"n", e.errors_s.size()},
                             {"median_s", e.median_s()},
                             {"p95_s", e.percentile_s(0.95)},
                             {"worst_s", e.worst_s()}};
     };
-    review::ErrorSpread accents, strokes;
+    simulate::ErrorSpread accents, strokes;
     accents.errors_s = s.proposals.accent_errors_s;
     strokes.errors_s = s.proposals.stroke_errors_s;
     if (options.json) {
@@ -417,7 +418,7 @@ void add_score_command(CLI::App& app, GlobalOptions& options) {
                 s.takes_without_truth ? " (some had no truth)" : "");
     std::printf("%-22s %-34s %9s %9s %9s\n", "stage", "measured", "median", "p95", "worst");
     const auto row = [](const std::string& stage, const std::string& what,
-                        const review::ErrorSpread& e) {
+                        const simulate::ErrorSpread& e) {
       std::printf("%-22s %-34s %6.1f ms %6.1f ms %6.1f ms\n", stage.c_str(), what.c_str(),
                   1000 * e.median_s(), 1000 * e.percentile_s(0.95), 1000 * e.worst_s());
     };

@@ -11,9 +11,9 @@
 
 #include "align/session_alignment.hpp"
 #include "apps/swh/cli.hpp"
-#include "ingest/session.hpp"
-#include "ingest/store.hpp"
 #include "ingest/take_ingest.hpp"
+#include "store/session.hpp"
+#include "store/store.hpp"
 
 namespace swh::cli {
 namespace {
@@ -31,7 +31,7 @@ std::string fixed(double value, int digits) {
   return text;
 }
 
-nlohmann::json session_json(const db::SessionRecord& s) {
+nlohmann::json session_json(const store::SessionRecord& s) {
   return {{"name", s.name},
           {"date", s.date},
           {"performer", s.performer},
@@ -86,13 +86,13 @@ void print_outcome(const ingest::IngestOutcome& o) {
   for (const std::string& i : o.ignored) std::cout << "  ignored " << i << "\n";
 }
 
-nlohmann::json status_json(const ingest::SessionStatus& status) {
+nlohmann::json status_json(const store::SessionStatus& status) {
   nlohmann::json lines = nlohmann::json::array();
-  for (const ingest::LineStatus& l : status.lines) {
+  for (const store::LineStatus& l : status.lines) {
     nlohmann::json takes = nlohmann::json::array();
-    for (const ingest::TakeStatus& t : l.takes) {
+    for (const store::TakeStatus& t : l.takes) {
       nlohmann::json streams = nlohmann::json::array();
-      for (const ingest::StreamStatus& s : t.streams) {
+      for (const store::StreamStatus& s : t.streams) {
         streams.push_back({{"kind", s.kind},
                            {"file", s.file_name},
                            {"duration_s", s.duration_s},
@@ -132,19 +132,19 @@ nlohmann::json status_json(const ingest::SessionStatus& status) {
           {"unfinished_ingests", status.unfinished_ingests}};
 }
 
-std::string streams_present(const ingest::TakeStatus& t) {
+std::string streams_present(const store::TakeStatus& t) {
   std::string text;
   for (const char* kind : {"audio", "video", "markers", "motion"}) {
     int n = 0;
-    for (const ingest::StreamStatus& s : t.streams) n += s.kind == kind;
+    for (const store::StreamStatus& s : t.streams) n += s.kind == kind;
     text += n > 0 ? std::string(kind) + (n > 1 ? "×" + std::to_string(n) : "") + " "
                   : std::string("-") + " ";
   }
   return text;
 }
 
-void print_status(const ingest::SessionStatus& status) {
-  const db::SessionRecord& s = status.session;
+void print_status(const store::SessionStatus& status) {
+  const store::SessionRecord& s = status.session;
   std::cout << "session " << s.name << "  " << s.date << "  "
             << (s.performer.empty() ? "(no performer named)" : s.performer) << "\n  grammar "
             << s.grammar_path << "  timecode " << s.timecode_rate
@@ -157,7 +157,7 @@ void print_status(const ingest::SessionStatus& status) {
               << " (see `swh store check`)";
   std::cout << "\n\n";
   std::vector<std::string> warnings;
-  for (const ingest::LineStatus& l : status.lines) {
+  for (const store::LineStatus& l : status.lines) {
     std::string text = l.text.size() > 60 ? l.text.substr(0, 57) + "..." : l.text;
     std::printf("line %3d  %-60s  %s\n", l.line, text.c_str(),
                 l.takes.empty()
@@ -165,7 +165,7 @@ void print_status(const ingest::SessionStatus& status) {
                     : (std::to_string(l.takes.size()) + (l.takes.size() == 1 ? " take" : " takes"))
                           .c_str());
     std::fflush(stdout);
-    for (const ingest::TakeStatus& t : l.takes) {
+    for (const store::TakeStatus& t : l.takes) {
       std::string sync = t.flagged()
                              ? "SYNC FLAGGED"
                              : "sync ok, worst confidence " + fixed(t.worst_confidence(), 2);
@@ -188,7 +188,7 @@ void add_session_commands(CLI::App& app, GlobalOptions& options) {
 
   struct CreateArgs {
     std::string store;
-    ingest::SessionSpec spec;
+    store::SessionSpec spec;
   };
   auto create = std::make_shared<CreateArgs>();
   CLI::App* make = session->add_subcommand(
@@ -219,8 +219,8 @@ void add_session_commands(CLI::App& app, GlobalOptions& options) {
       "      --mocap-origin 00:00:00:00 --store /srv/swh\n"
       "Exit code 5 when the store already has a session of that name.");
   make->callback([create, &options] {
-    ingest::Store store = open_store(create->store, ingest::Store::Mode::create);
-    db::SessionRecord made = ingest::create_session(store, create->spec);
+    store::Store store = open_store(create->store, store::Store::Mode::create);
+    store::SessionRecord made = store::create_session(store, create->spec);
     std::size_t lines = store.catalog().script_lines(made.id).size();
     if (options.json) {
       nlohmann::json j = session_json(made);
@@ -239,9 +239,9 @@ void add_session_commands(CLI::App& app, GlobalOptions& options) {
   list->add_flag("--json", options.json, "print a JSON array");
   list->footer("Example:\n  swh session list --store /srv/swh");
   list->callback([list_store, &options] {
-    ingest::Store store = open_store(*list_store, ingest::Store::Mode::read_write);
+    store::Store store = open_store(*list_store, store::Store::Mode::read_write);
     nlohmann::json all = nlohmann::json::array();
-    for (const db::SessionRecord& s : store.catalog().sessions()) {
+    for (const store::SessionRecord& s : store.catalog().sessions()) {
       if (options.json) {
         all.push_back(session_json(s));
       } else {
@@ -270,13 +270,13 @@ void add_session_commands(CLI::App& app, GlobalOptions& options) {
       "status day1 --json\n"
       "Exit code 0; 5 when a take's sync is flagged.");
   show->callback([status, show, &options] {
-    ingest::Store store = open_store(status->store, ingest::Store::Mode::read_only);
+    store::Store store = open_store(status->store, store::Store::Mode::read_only);
     const bool watch = show->count("--watch") > 0;
     const double every = status->watch > 0 ? status->watch : 2;
     std::signal(SIGINT, [](int) { interrupted = 1; });
     std::signal(SIGTERM, [](int) { interrupted = 1; });
     for (;;) {
-      ingest::SessionStatus now = ingest::session_status(store, status->name);
+      store::SessionStatus now = store::session_status(store, status->name);
       if (options.json) {
         if (watch) {
           std::cout << status_json(now).dump() << std::endl;
@@ -333,7 +333,7 @@ void add_ingest_command(CLI::App& app, GlobalOptions& options) {
       "left as it was. Exit code 0, or that of the first take that failed (the others\n"
       "are still ingested); 5 when a take's sync is flagged.");
   cmd->callback([args, &options] {
-    ingest::Store store = open_store(args->store, ingest::Store::Mode::read_write);
+    store::Store store = open_store(args->store, store::Store::Mode::read_write);
     auto say = progress_line(options);
     nlohmann::json all = nlohmann::json::array();
     auto report = [&](const ingest::IngestOutcome& outcome) {
@@ -454,7 +454,7 @@ void add_sync_command(CLI::App& app, GlobalOptions&) {
       "Example:\n  swh sync override -s day1 -t L003_T02 --stream video --offset-ms 212.4 --reason "
       "\"clap at 00:00:01\"");
   set->callback([args] {
-    ingest::Store store = open_store(args->store, ingest::Store::Mode::read_write);
+    store::Store store = open_store(args->store, store::Store::Mode::read_write);
     ingest::override_sync(store, args->session, args->take, args->stream, args->offset_ms / 1000,
                           args->drift_ppm * 1e-6, operator_name(), args->reason);
     std::cout << args->session << " " << args->take << " " << args->stream << ": placed at "
@@ -481,7 +481,7 @@ void add_take_command(CLI::App& app, GlobalOptions&) {
   mark->footer(
       "Example:\n  swh take mark L003_T02 bad --session day1 --note \"laughed on the last word\"");
   mark->callback([args] {
-    ingest::Store store = open_store(args->store, ingest::Store::Mode::read_write);
+    store::Store store = open_store(args->store, store::Store::Mode::read_write);
     ingest::mark_take(store, args->session, args->take, args->mark, args->note, operator_name());
     std::cout << args->session << " " << args->take << ": " << args->mark << "\n";
   });
@@ -504,11 +504,11 @@ void add_store_command(CLI::App& app, GlobalOptions& options) {
       "Example:\n  swh store check --rehash\nExit code 0 when the store is sound, 4 when it has "
       "problems.");
   check->callback([args, &options] {
-    ingest::Store store = open_store(args->store, ingest::Store::Mode::read_only);
-    ingest::StoreCheck report = store.check(args->rehash);
-    auto problems_json = [](const std::vector<ingest::StoreProblem>& list) {
+    store::Store store = open_store(args->store, store::Store::Mode::read_only);
+    store::StoreCheck report = store.check(args->rehash);
+    auto problems_json = [](const std::vector<store::StoreProblem>& list) {
       nlohmann::json out = nlohmann::json::array();
-      for (const ingest::StoreProblem& p : list)
+      for (const store::StoreProblem& p : list)
         out.push_back({{"what", p.what}, {"path", p.path}, {"explanation", p.explanation}});
       return out;
     };
@@ -524,9 +524,9 @@ void add_store_command(CLI::App& app, GlobalOptions& options) {
       std::cout << store.root() << ": " << report.objects << " objects, " << report.streams
                 << " streams, " << report.takes
                 << " takes: " << (report.sound() ? "sound" : "PROBLEMS") << "\n";
-      for (const ingest::StoreProblem& p : report.problems)
+      for (const store::StoreProblem& p : report.problems)
         std::cout << "  PROBLEM " << p.what << " " << p.path << ": " << p.explanation << "\n";
-      for (const ingest::StoreProblem& p : report.explained)
+      for (const store::StoreProblem& p : report.explained)
         std::cout << "  explained " << p.what << " " << p.path << ": " << p.explanation << "\n";
     }
     if (!report.sound()) options.exit_code = exit_code_for(Errc::io_error);
@@ -541,10 +541,10 @@ void add_store_option(CLI::App* cmd, std::string& store) {
                   "~/.local/share/swh/store)");
 }
 
-ingest::Store open_store(const std::string& flag, ingest::Store::Mode mode) {
-  ingest::StoreLocation where =
-      ingest::resolve_store_location(flag.empty() ? std::nullopt : std::optional(flag));
-  return ingest::Store::open(where.root, mode);
+store::Store open_store(const std::string& flag, store::Store::Mode mode) {
+  store::StoreLocation where =
+      store::resolve_store_location(flag.empty() ? std::nullopt : std::optional(flag));
+  return store::Store::open(where.root, mode);
 }
 
 std::function<void(const std::string&)> progress_line(const GlobalOptions& options) {

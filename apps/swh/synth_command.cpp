@@ -110,7 +110,7 @@ void add_synth_plan(CLI::App* synth, GlobalOptions& options) {
       "and the splice's joints, pitch and outside terms. Exit code 0; 1 for a context that is\n"
       "not JSON or a bad strategy; 3 when no utterance fits the context or a phrase has no unit.");
   cmd->callback([args, &options] {
-    db::UnitDatabase file = db::UnitDatabase::open(args->plan.db);
+    unitdb::UnitDatabase file = unitdb::UnitDatabase::open(args->plan.db);
     const synth::UnitLibrary library = synth::UnitLibrary::load(file);
     const author::Context context = context_argument(args->context);
     const synth::UtterancePlan plan = synth::plan_utterance(library, context, args->plan.options());
@@ -157,7 +157,7 @@ void add_synth_batch(CLI::App* synth, GlobalOptions& options) {
       "strategy uses and the median score of its utterances. Exit code 0; 1 for a contexts\n"
       "file that cannot be read.");
   cmd->callback([args, &options] {
-    db::UnitDatabase file = db::UnitDatabase::open(args->plan.db);
+    unitdb::UnitDatabase file = unitdb::UnitDatabase::open(args->plan.db);
     const synth::UnitLibrary library = synth::UnitLibrary::load(file);
     const std::vector<author::Context> contexts = author::load_contexts(args->contexts);
     synth::PlanOptions o = args->plan.options();
@@ -258,7 +258,7 @@ void add_synth_commands(CLI::App& app, GlobalOptions& options) {
     if (!synth->get_subcommands().empty()) return;
     if (args->plan.db.empty() || args->context.empty())
       throw CLI::RequiredError("--db and --context (or a subcommand: plan, batch)");
-    db::UnitDatabase file = db::UnitDatabase::open(args->plan.db);
+    unitdb::UnitDatabase file = unitdb::UnitDatabase::open(args->plan.db);
     const synth::UnitLibrary library = synth::UnitLibrary::load(file);
     const author::Context context = context_argument(args->context);
     const synth::UtterancePlan plan = synth::plan_utterance(library, context, args->plan.options());

@@ -21,7 +21,7 @@
 #include "align/pronouncer.hpp"
 #include "core/error.hpp"
 #include "core/file.hpp"
-#include "ingest/audio.hpp"
+#include "formats/audio.hpp"
 #include "support/simulated_session.hpp"
 
 namespace swh::align {
@@ -43,8 +43,8 @@ std::vector<std::string> tokens_of(const std::string& text) {
 }
 
 Alignment align_file(const std::string& path, const std::string& text, int channel = 0) {
-  ingest::AudioInfo info = ingest::read_audio_info(path);
-  return aligner().align(ingest::read_audio_channel(path, channel), info.sample_rate,
+  formats::AudioInfo info = formats::read_audio_info(path);
+  return aligner().align(formats::read_audio_channel(path, channel), info.sample_rate,
                          tokens_of(text));
 }
 
@@ -142,9 +142,9 @@ TEST(Aligner, SimulatedTakesAgainstTheirPhoneTimes) {
     for (const AlignedWord& w : a.words)
       EXPECT_FALSE(w.phones.empty()) << entry.path() << " " << w.token;
     refined_parts.push_back(compare_boundaries(gold, labels(a)));
-    const int rate = ingest::read_audio_info(wav).sample_rate;
+    const int rate = formats::read_audio_info(wav).sample_rate;
     frame_parts.push_back(
-        compare_boundaries(gold, labels(aligner().align(ingest::read_audio_channel(wav, 0), rate,
+        compare_boundaries(gold, labels(aligner().align(formats::read_audio_channel(wav, 0), rate,
                                                         tokens_of(text), unrefined))));
   }
   BoundaryErrors refined = pool(refined_parts), frames = pool(frame_parts);
@@ -179,9 +179,9 @@ Recording session_takes_in_a_row(int copies, float gain_per_copy = 1) {
       nlohmann::json truth = nlohmann::json::parse(read_file((folder / "truth.json").string()));
       const std::string wav =
           (folder / truth["streams"]["audio"]["file"].get<std::string>()).string();
-      r.rate = ingest::read_audio_info(wav).sample_rate;
+      r.rate = formats::read_audio_info(wav).sample_rate;
       const double offset = static_cast<double>(r.samples.size()) / r.rate;
-      for (float x : ingest::read_audio_channel(wav, 0)) r.samples.push_back(gain * x);
+      for (float x : formats::read_audio_channel(wav, 0)) r.samples.push_back(gain * x);
       for (const nlohmann::json& w : truth["words"]) {
         r.text += w["text"].get<std::string>() + " ";
         r.gold.push_back(
@@ -289,8 +289,8 @@ TEST(Aligner, SenoneScoresAreTemporary) {
   {
     Aligner own;
     const std::string wav = kLibrivox + "/sense_and_sensibility_01_austen_64kb-0870.wav";
-    ingest::AudioInfo info = ingest::read_audio_info(wav);
-    const std::vector<float> samples = ingest::read_audio_channel(wav, 0);
+    formats::AudioInfo info = formats::read_audio_info(wav);
+    const std::vector<float> samples = formats::read_audio_channel(wav, 0);
     const std::vector<std::string> words =
         tokens_of(librivox_transcripts()["sense_and_sensibility_01_austen_64kb-0870"]);
     for (int take = 0; take < 3; ++take)

@@ -11,9 +11,9 @@
 #include "author/grammar.hpp"
 #include "author/network.hpp"
 #include "core/file.hpp"
-#include "ingest/audio.hpp"
-#include "ingest/session.hpp"
+#include "formats/audio.hpp"
 #include "ingest/take_ingest.hpp"
+#include "store/session.hpp"
 #include "support/simulated_session.hpp"
 #include "support/temp_folder.hpp"
 
@@ -44,7 +44,7 @@ class SessionAlignment : public swh::testing::TempFolderTest {
     static Aligner shared;
     return shared;
   }
-  std::optional<ingest::Store> store_;
+  std::optional<store::Store> store_;
   std::string session_;
 };
 
@@ -84,15 +84,15 @@ TEST_F(SessionAlignment, EveryTakeIsCutIntoItsEdgesPhrases) {
     }
   }
   // Stored with the aligner's version, and not aligned again unless asked.
-  db::Catalog& catalog = store_->catalog();
-  db::SessionRecord session = *catalog.find_session("day1");
-  db::TakeRecord first = catalog.takes(session.id).front();
-  std::optional<db::AlignmentRecord> stored = catalog.latest_alignment(first.id);
+  store::Catalog& catalog = store_->catalog();
+  store::SessionRecord session = *catalog.find_session("day1");
+  store::TakeRecord first = catalog.takes(session.id).front();
+  std::optional<store::AlignmentRecord> stored = catalog.latest_alignment(first.id);
   ASSERT_TRUE(stored);
   EXPECT_EQ(stored->aligner, kAlignerVersion);
   EXPECT_EQ(catalog.aligned_words(stored->id).size(), done[0].words);
   EXPECT_FALSE(catalog.aligned_phones(stored->id).empty());
-  EXPECT_EQ(ingest::session_status(*store_, "day1").lines[0].takes[0].alignment,
+  EXPECT_EQ(store::session_status(*store_, "day1").lines[0].takes[0].alignment,
             "aligned: " + std::to_string(done[0].phrases.size()) + " phrases");
   std::vector<TakeAlignment> again = align_session(*store_, aligner(), "day1", {});
   EXPECT_TRUE(again[0].skipped);
@@ -103,7 +103,7 @@ TEST_F(SessionAlignment, EveryTakeIsCutIntoItsEdgesPhrases) {
   std::vector<TakeAlignment> forced = align_session(*store_, aligner(), "day1", force);
   ASSERT_EQ(forced.size(), 1u);
   EXPECT_FALSE(forced[0].skipped);
-  db::Statement history =
+  sqlite::Statement history =
       catalog.database().prepare("SELECT count(*) FROM alignments WHERE take_id = ?");
   history.bind(1, first.id);
   ASSERT_TRUE(history.step());
@@ -112,13 +112,13 @@ TEST_F(SessionAlignment, EveryTakeIsCutIntoItsEdgesPhrases) {
 
 TEST_F(SessionAlignment, TakeUnderTheWrongLineIsFlagged) {
   ingest(take(1), 4);  // line 1 performed, registered as line 4
-  EXPECT_EQ(ingest::session_status(*store_, "day1").lines[3].takes[0].alignment, "not aligned");
+  EXPECT_EQ(store::session_status(*store_, "day1").lines[3].takes[0].alignment, "not aligned");
   std::vector<TakeAlignment> done = align_session(*store_, aligner(), "day1", {});
   ASSERT_EQ(done.size(), 1u);
   EXPECT_TRUE(done[0].suspect) << done[0].note;
   EXPECT_FALSE(done[0].note.empty());
   // The operator sees it at a glance.
-  const ingest::TakeStatus status = ingest::session_status(*store_, "day1").lines[3].takes[0];
+  const store::TakeStatus status = store::session_status(*store_, "day1").lines[3].takes[0];
   EXPECT_TRUE(status.alignment_suspect);
   EXPECT_EQ(status.alignment.substr(0, 8), "SUSPECT:");
 }
@@ -126,9 +126,9 @@ TEST_F(SessionAlignment, TakeUnderTheWrongLineIsFlagged) {
 TEST_F(SessionAlignment, TheLineARecordingHoldsIsFound) {
   for (int line = 1; line <= 4; ++line) {
     std::string wav = take(line) + "/S01_L00" + std::to_string(line) + "_T01.wav";
-    ingest::AudioInfo info = ingest::read_audio_info(wav);
+    formats::AudioInfo info = formats::read_audio_info(wav);
     std::vector<std::pair<int, double>> fits = identify_line(
-        *store_, aligner(), "day1", ingest::read_audio_channel(wav, 0), info.sample_rate);
+        *store_, aligner(), "day1", formats::read_audio_channel(wav, 0), info.sample_rate);
     ASSERT_FALSE(fits.empty());
     EXPECT_EQ(fits.front().first, line);
   }

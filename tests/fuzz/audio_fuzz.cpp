@@ -8,7 +8,7 @@
 #include <string>
 
 #include "core/error.hpp"
-#include "ingest/audio.hpp"
+#include "formats/audio.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   // The reader takes a path, as files come to it; each run writes its own file.
@@ -18,7 +18,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     out.write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
   }
   try {
-    swh::ingest::AudioInfo info = swh::ingest::read_audio_info(path);
+    swh::formats::AudioInfo info = swh::formats::read_audio_info(path);
     (void)info.start_timecode();
     (void)info.timecode_problem();
     if (info.frames < 0 || info.channels < 0) std::abort();

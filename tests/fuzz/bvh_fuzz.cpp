@@ -5,20 +5,21 @@
 #include <string_view>
 
 #include "core/error.hpp"
-#include "motion/bvh.hpp"
+#include "formats/bvh.hpp"
+#include "motion/forward_kinematics.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   std::string_view text(reinterpret_cast<const char*>(data), size);
-  swh::motion::BvhMotion motion;
+  swh::formats::BvhMotion motion;
   try {
-    motion = swh::motion::parse_bvh(text, "fuzz.bvh");
+    motion = swh::formats::parse_bvh(text, "fuzz.bvh");
   } catch (const swh::Error&) {
     return 0;
   }
   if (motion.values.size() != motion.frame_count * motion.channel_count) std::abort();
   if (motion.frame_count > 0) swh::motion::forward_kinematics(motion, 0);
-  swh::motion::BvhMotion again =
-      swh::motion::parse_bvh(swh::motion::write_bvh(motion), "again.bvh");
+  swh::formats::BvhMotion again =
+      swh::formats::parse_bvh(swh::formats::write_bvh(motion), "again.bvh");
   if (again.values.size() != motion.values.size() || again.joints.size() != motion.joints.size())
     std::abort();
   for (std::size_t i = 0; i < motion.values.size(); ++i) {

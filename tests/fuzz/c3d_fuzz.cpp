@@ -5,12 +5,12 @@
 #include <span>
 
 #include "core/error.hpp"
-#include "ingest/c3d.hpp"
+#include "formats/c3d.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  swh::ingest::C3dFile file;
+  swh::formats::C3dFile file;
   try {
-    file = swh::ingest::parse_c3d(std::span<const std::uint8_t>(data, size), "fuzz.c3d");
+    file = swh::formats::parse_c3d(std::span<const std::uint8_t>(data, size), "fuzz.c3d");
   } catch (const swh::Error&) {
     return 0;
   }
@@ -21,8 +21,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     std::abort();
   try {
     std::vector<std::uint8_t> again =
-        swh::ingest::write_c3d(file, {file.processor, swh::ingest::C3dStorage::real, 0});
-    swh::ingest::C3dFile reread = swh::ingest::parse_c3d(again, "rewritten.c3d");
+        swh::formats::write_c3d(file, {file.processor, swh::formats::C3dStorage::real, 0});
+    swh::formats::C3dFile reread = swh::formats::parse_c3d(again, "rewritten.c3d");
     if (reread.frame_count != file.frame_count || reread.point_count() != file.point_count())
       std::abort();
   } catch (const swh::Error&) {

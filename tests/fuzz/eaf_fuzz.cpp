@@ -5,22 +5,22 @@
 #include <string_view>
 
 #include "core/error.hpp"
-#include "review/eaf.hpp"
+#include "formats/eaf.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   std::string_view bytes(reinterpret_cast<const char*>(data), size);
-  swh::review::EafDocument doc;
+  swh::formats::EafDocument doc;
   try {
-    doc = swh::review::parse_eaf(bytes, "fuzz.eaf");
+    doc = swh::formats::parse_eaf(bytes, "fuzz.eaf");
   } catch (const swh::Error&) {
     return 0;
   }
   // Written back, only time-aligned annotations keep their times; all must read again.
-  for (swh::review::EafTier& t : doc.tiers)
+  for (swh::formats::EafTier& t : doc.tiers)
     std::erase_if(t.annotations, [](const auto& a) { return !a.start_ms || !a.end_ms; });
-  swh::review::EafDocument again;
+  swh::formats::EafDocument again;
   try {
-    again = swh::review::parse_eaf(swh::review::eaf_text(doc), "again.eaf");
+    again = swh::formats::parse_eaf(swh::formats::eaf_text(doc), "again.eaf");
   } catch (const swh::Error&) {
     std::abort();  // what swh writes, swh must read
   }

@@ -7,18 +7,18 @@
 #include <string>
 
 #include "core/error.hpp"
-#include "ingest/store.hpp"
-#include "ingest/take_ingest.hpp"
+#include "store/session.hpp"
+#include "store/store.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   std::string text(reinterpret_cast<const char*>(data), size);
   try {
-    std::optional<std::string> store = swh::ingest::parse_store_config(text, "fuzz.conf");
+    std::optional<std::string> store = swh::store::parse_store_config(text, "fuzz.conf");
     if (store && (store->empty() || text.find(*store) == std::string::npos)) std::abort();
   } catch (const swh::Error& e) {
     if (e.code() != swh::Errc::parse_error || !e.where().line) std::abort();
   }
-  if (std::optional<std::pair<int, int>> take = swh::ingest::line_and_take_from_name(text)) {
+  if (std::optional<std::pair<int, int>> take = swh::store::line_and_take_from_name(text)) {
     if (take->second <= 0 || take->first < 0) std::abort();
     if (text.find(std::to_string(take->second)) == std::string::npos) std::abort();
   }

@@ -4,20 +4,20 @@
 #include <cstdlib>
 #include <string_view>
 
-#include "align/textgrid.hpp"
 #include "core/error.hpp"
+#include "formats/textgrid.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   std::string_view bytes(reinterpret_cast<const char*>(data), size);
-  swh::align::TextGrid grid;
+  swh::formats::TextGrid grid;
   try {
-    grid = swh::align::parse_textgrid(bytes, "fuzz.TextGrid");
+    grid = swh::formats::parse_textgrid(bytes, "fuzz.TextGrid");
   } catch (const swh::Error&) {
     return 0;
   }
-  swh::align::TextGrid again;
+  swh::formats::TextGrid again;
   try {
-    again = swh::align::parse_textgrid(swh::align::textgrid_text(grid), "again.TextGrid");
+    again = swh::formats::parse_textgrid(swh::formats::textgrid_text(grid), "again.TextGrid");
   } catch (const swh::Error&) {
     std::abort();  // what swh writes, swh must read
   }

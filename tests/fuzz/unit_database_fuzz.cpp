@@ -10,7 +10,7 @@
 #include <string>
 
 #include "core/error.hpp"
-#include "db/unit_database.hpp"
+#include "unitdb/unit_database.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   static const std::string file =
@@ -19,10 +19,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   std::ofstream(file, std::ios::binary | std::ios::trunc)
       .write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
   try {
-    swh::db::UnitDatabase units = swh::db::UnitDatabase::open(file);
+    swh::unitdb::UnitDatabase units = swh::unitdb::UnitDatabase::open(file);
     units.network();
     units.report();
-    for (const swh::db::SoundUnit& s : units.sound_units()) {
+    for (const swh::unitdb::SoundUnit& s : units.sound_units()) {
       try {
         if (units.sound_samples(s.id).size() != static_cast<std::size_t>(s.sample_count))
           std::abort();
@@ -33,9 +33,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       } catch (const swh::Error&) {
       }
     }
-    for (const swh::db::MotionUnit& m : units.motion_units()) {
+    for (const swh::unitdb::MotionUnit& m : units.motion_units()) {
       try {
-        const swh::db::UnitSkeleton skeleton = units.skeleton(m.skeleton_id);
+        const swh::unitdb::UnitSkeleton skeleton = units.skeleton(m.skeleton_id);
         if (units.motion_frames(m.id).size() !=
             static_cast<std::size_t>(m.frame_count) * skeleton.channel_count)
           std::abort();

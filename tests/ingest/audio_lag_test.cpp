@@ -11,8 +11,8 @@
 
 #include "core/error.hpp"
 #include "core/file.hpp"
-#include "ingest/audio.hpp"
-#include "ingest/video.hpp"
+#include "formats/audio.hpp"
+#include "formats/video.hpp"
 #include "simulate/session.hpp"
 #include "support/temp_folder.hpp"
 
@@ -76,8 +76,8 @@ TEST_F(AudioLagOnASimulatedTake, CameraAgainstRecorderWithinAMillisecond) {
   for (const simulate::SimulatedTake& take : session.takes) {
     nlohmann::json truth =
         nlohmann::json::parse(read_file(o.out + "/" + take.folder + "/truth.json"));
-    std::vector<float> recorder = read_audio_channel(o.out + "/" + take.audio, 0);
-    VideoAudio camera = read_video_audio(o.out + "/" + take.video);
+    std::vector<float> recorder = formats::read_audio_channel(o.out + "/" + take.audio, 0);
+    formats::VideoAudio camera = formats::read_video_audio(o.out + "/" + take.video);
     AudioLag lag = estimate_audio_lag(recorder, camera.mono, camera.sample_rate, 1.0);
     EXPECT_NEAR(lag.lag_s, truth["streams"]["video"]["offset_s"].get<double>(), 0.001)
         << take.folder;

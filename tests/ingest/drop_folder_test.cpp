@@ -13,9 +13,9 @@
 #include "align/session_alignment.hpp"
 #include "core/error.hpp"
 #include "core/file.hpp"
-#include "ingest/session.hpp"
-#include "support/simulated_session.hpp"
+#include "store/session.hpp"
 #include "support/run_program.hpp"
+#include "support/simulated_session.hpp"
 #include "support/temp_folder.hpp"
 
 namespace swh::ingest {
@@ -29,13 +29,13 @@ class DropFolderTest : public swh::testing::TempFolderTest {
   void SetUp() override {
     swh::testing::TempFolderTest::SetUp();
     if (!swh::testing::skeleton_available()) GTEST_SKIP() << "assimp-testmodels is absent: skipped";
-    store_.emplace(Store::open(path("store"), Store::Mode::create));
-    SessionSpec spec;
+    store_.emplace(store::Store::open(path("store"), store::Store::Mode::create));
+    store::SessionSpec spec;
     spec.name = "day1";
     spec.grammar = SWH_PROJECT_FIXTURES "/grammars/tutor.grammar";
     spec.mocap_origin = "00:00:00:00";
     spec.drop_folder = path("drop");
-    create_session(*store_, spec);
+    store::create_session(*store_, spec);
   }
   DropFolderOptions options() const {
     DropFolderOptions o;
@@ -72,7 +72,7 @@ class DropFolderTest : public swh::testing::TempFolderTest {
           << o.take_name << " " << s.kind;
     }
   }
-  std::optional<Store> store_;
+  std::optional<store::Store> store_;
   std::vector<std::string> errors;
 };
 
@@ -98,7 +98,7 @@ TEST_F(DropFolderTest, RealtimeSessionIsIngestedOnceAsEachTakeCompletes) {
     EXPECT_FALSE(o.flagged);
     expect_synced_to_truth(o);
   }
-  SessionStatus status = session_status(*store_, "day1");
+  store::SessionStatus status = store::session_status(*store_, "day1");
   EXPECT_EQ(status.lines_with_takes(), 4);
   EXPECT_EQ(status.take_count(), 4);
 }
@@ -122,7 +122,7 @@ TEST_F(DropFolderTest, PicksUpWhatArrivedWhileDownAndNeverIngestsTwice) {
   EXPECT_EQ(done[0].take_name, "L003_T01");
   EXPECT_EQ(done[1].take_name, "L004_T01");
   EXPECT_EQ(second.takes_ingested(), 2u);
-  db::SessionRecord session = *store_->catalog().find_session("day1");
+  store::SessionRecord session = *store_->catalog().find_session("day1");
   EXPECT_EQ(store_->catalog().takes(session.id).size(), 4u);  // one version each
   EXPECT_TRUE(errors.empty());
 }
@@ -170,10 +170,10 @@ TEST_F(DropFolderTest, ATakeFolderWithoutALineInItsNameIsHeard) {
 }
 
 TEST_F(DropFolderTest, SessionWithoutDropFolderIsRefused) {
-  SessionSpec spec;
+  store::SessionSpec spec;
   spec.name = "nodrop";
   spec.grammar = SWH_PROJECT_FIXTURES "/grammars/tutor.grammar";
-  create_session(*store_, spec);
+  store::create_session(*store_, spec);
   DropFolderOptions o = options();
   o.session = "nodrop";
   EXPECT_THROW(DropFolderWatcher watcher(*store_, o, log()), Error);

@@ -28,16 +28,16 @@ SyncSettings at(const FrameRate& rate) {
 }
 
 struct TakeFiles {
-  std::vector<TakeStream> streams;
+  std::vector<formats::TakeStream> streams;
   nlohmann::json truth;
 };
 
-TakeFiles read_take(const fs::path& folder, const TakeStreamContext& context) {
+TakeFiles read_take(const fs::path& folder, const formats::TakeStreamContext& context) {
   TakeFiles take;
   take.truth = nlohmann::json::parse(read_file((folder / "truth.json").string()));
   for (const char* kind : {"audio", "video", "markers", "motion"}) {
     std::string name = take.truth["streams"][kind]["file"];
-    take.streams.push_back(read_take_stream((folder / name).string(), name, context));
+    take.streams.push_back(formats::read_take_stream((folder / name).string(), name, context));
   }
   return take;
 }
@@ -53,7 +53,7 @@ std::vector<fs::path> take_folders(const std::string& session) {
 void expect_truth(const std::string& rate_name) {
   const std::string& session = swh::testing::simulated_session(rate_name);
   FrameRate rate = FrameRate::parse(rate_name);
-  TakeStreamContext context{rate, Timecode::parse("00:00:00:00", rate)};
+  formats::TakeStreamContext context{rate, Timecode::parse("00:00:00:00", rate)};
   const char* kinds[] = {"audio", "video", "markers", "motion"};
   std::vector<fs::path> folders = take_folders(session);
   ASSERT_FALSE(folders.empty());
@@ -122,9 +122,10 @@ struct Babble {
   }
 };
 
-TakeStream sound_stream(StreamKind kind, const std::string& name, const Babble& babble,
-                        double seconds, double offset_s, double drift, double time_of_day_s) {
-  TakeStream s;
+formats::TakeStream sound_stream(formats::StreamKind kind, const std::string& name,
+                                 const Babble& babble, double seconds, double offset_s,
+                                 double drift, double time_of_day_s) {
+  formats::TakeStream s;
   s.kind = kind;
   s.file_name = s.path = name;
   s.rate_hz = babble.rate;
@@ -134,18 +135,19 @@ TakeStream sound_stream(StreamKind kind, const std::string& name, const Babble& 
   s.duration_s = seconds;
   for (std::int64_t i = 0; i < s.frames; ++i)
     s.sound.push_back(babble(offset_s + static_cast<double>(i) / babble.rate * (1 + drift)));
-  s.starts.push_back(
-      {time_of_day_s, "tc", kind == StreamKind::audio ? "bext TimeReference" : "tmcd track"});
+  s.starts.push_back({time_of_day_s, "tc",
+                      kind == formats::StreamKind::audio ? "bext TimeReference" : "tmcd track"});
   return s;
 }
 
 TEST(Sync, DriftOfALongTakeIsFitted) {
   const Babble babble(62, 16000, 3);
   const double offset = 0.2375, drift = 60e-6;
-  std::vector<TakeStream> streams;
-  streams.push_back(sound_stream(StreamKind::audio, "recorder.wav", babble, 62, 0, 0, 36000));
+  std::vector<formats::TakeStream> streams;
   streams.push_back(
-      sound_stream(StreamKind::video, "cam.mov", babble, 60, offset, drift, 36000.24));
+      sound_stream(formats::StreamKind::audio, "recorder.wav", babble, 62, 0, 0, 36000));
+  streams.push_back(
+      sound_stream(formats::StreamKind::video, "cam.mov", babble, 60, offset, drift, 36000.24));
   TakeSync sync = sync_take(streams, at(rates::fps25));
   const StreamPlacement& cam = sync.streams[1];
   EXPECT_FALSE(cam.flagged) << cam.note;
@@ -167,7 +169,7 @@ class SyncOfATake : public ::testing::Test {
     folders = take_folders(swh::testing::simulated_session());
     take = read_take(folders.front(), context);
   }
-  TakeStreamContext context{rates::fps25, Timecode::parse("00:00:00:00", rates::fps25)};
+  formats::TakeStreamContext context{rates::fps25, Timecode::parse("00:00:00:00", rates::fps25)};
   std::vector<fs::path> folders;
   TakeFiles take;
 };
@@ -195,8 +197,8 @@ TEST_F(SyncOfATake, BextAgainstLtcIsFlagged) {
 TEST_F(SyncOfATake, StreamsOfDifferentTakesDoNotOverlap) {
   ASSERT_GE(folders.size(), 3u);
   TakeFiles other = read_take(folders[2], context);
-  std::vector<TakeStream> mixed = {take.streams[0],
-                                   other.streams[2]};  // this take's audio, another's markers
+  std::vector<formats::TakeStream> mixed = {
+      take.streams[0], other.streams[2]};  // this take's audio, another's markers
   try {
     sync_take(mixed, at(rates::fps25));
     FAIL() << "synced files of two takes";
@@ -207,7 +209,7 @@ TEST_F(SyncOfATake, StreamsOfDifferentTakesDoNotOverlap) {
 }
 
 TEST_F(SyncOfATake, SkeletonWithoutItsMarkersIsPlacedWithLowConfidence) {
-  std::vector<TakeStream> streams = {take.streams[0], take.streams[3]};
+  std::vector<formats::TakeStream> streams = {take.streams[0], take.streams[3]};
   TakeSync sync = sync_take(streams, at(rates::fps25));
   EXPECT_DOUBLE_EQ(sync.streams[1].offset_s, 0.0);
   EXPECT_LT(sync.streams[1].confidence, 0.5);
@@ -215,8 +217,9 @@ TEST_F(SyncOfATake, SkeletonWithoutItsMarkersIsPlacedWithLowConfidence) {
 }
 
 TEST_F(SyncOfATake, MarkersNeedTheMocapOrigin) {
-  TakeStreamContext no_origin{rates::fps25, std::nullopt};
-  TakeStream markers = read_take_stream(take.streams[2].path, take.streams[2].file_name, no_origin);
+  formats::TakeStreamContext no_origin{rates::fps25, std::nullopt};
+  formats::TakeStream markers =
+      formats::read_take_stream(take.streams[2].path, take.streams[2].file_name, no_origin);
   EXPECT_TRUE(markers.starts.empty());
   EXPECT_NE(markers.timecode_problem.find("--mocap-origin"), std::string::npos);
   TakeSync sync = sync_take({take.streams[0], markers}, at(rates::fps25));

@@ -15,7 +15,7 @@
 #include "core/error.hpp"
 #include "core/file.hpp"
 #include "core/sha256.hpp"
-#include "ingest/session.hpp"
+#include "store/session.hpp"
 #include "support/simulated_session.hpp"
 #include "support/temp_folder.hpp"
 
@@ -31,7 +31,7 @@ struct Snapshot {
   bool operator==(const Snapshot&) const = default;
 };
 
-Snapshot snapshot(Store& store) {
+Snapshot snapshot(store::Store& store) {
   Snapshot s;
   for (const auto& entry : fs::recursive_directory_iterator(store.root())) {
     std::string name = entry.path().filename().string();
@@ -42,7 +42,7 @@ Snapshot snapshot(Store& store) {
   for (const char* table :
        {"sessions", "script_lines", "objects", "takes", "streams", "sync_results", "take_warnings",
         "pending_ingests", "source_files", "take_marks", "sync_overrides"}) {
-    db::Statement count =
+    sqlite::Statement count =
         store.catalog().database().prepare(std::string("SELECT count(*) FROM ") + table);
     count.step();
     s.rows.push_back(std::string(table) + "=" + std::to_string(count.column_int(0)));
@@ -61,15 +61,15 @@ class StoreTest : public swh::testing::TempFolderTest {
  protected:
   void SetUp() override {
     swh::testing::TempFolderTest::SetUp();
-    store_.emplace(Store::open(path("store"), Store::Mode::create));
+    store_.emplace(store::Store::open(path("store"), store::Store::Mode::create));
   }
-  Store& store() { return *store_; }
-  std::optional<Store> store_;
+  store::Store& store() { return *store_; }
+  std::optional<store::Store> store_;
 };
 
 TEST_F(StoreTest, ObjectsAreNamedByTheirHashAndReadOnly) {
   std::string file = write("a.wav", "not really audio, but bytes");
-  StoredObject a = store().put(file);
+  store::StoredObject a = store().put(file);
   EXPECT_EQ(a.sha256, sha256_hex("not really audio, but bytes"));
   EXPECT_EQ(a.path, "objects/" + a.sha256.substr(0, 2) + "/" + a.sha256);
   EXPECT_FALSE(a.already_stored);
@@ -77,8 +77,8 @@ TEST_F(StoreTest, ObjectsAreNamedByTheirHashAndReadOnly) {
   ASSERT_EQ(::stat(store().absolute(a.path).c_str(), &st), 0);
   EXPECT_EQ(st.st_mode & 0777, 0444u);
   EXPECT_EQ(read_file(store().absolute(a.path)), "not really audio, but bytes");
-  EXPECT_EQ(Store::hash_file(file), a.sha256);
-  StoredObject again = store().put(write("b.wav", "not really audio, but bytes"));
+  EXPECT_EQ(store::Store::hash_file(file), a.sha256);
+  store::StoredObject again = store().put(write("b.wav", "not really audio, but bytes"));
   EXPECT_TRUE(again.already_stored);
   EXPECT_EQ(again.path, a.path);
   EXPECT_TRUE(fs::is_empty(path("store/partial")));
@@ -88,18 +88,18 @@ TEST_F(StoreTest, LocationFromFlagEnvironmentConfigOrDefault) {
   ::setenv("SWH_CONFIG", path("swh.conf").c_str(), 1);
   ::unsetenv("SWH_STORE");
   ::setenv("XDG_DATA_HOME", path("data").c_str(), 1);
-  EXPECT_EQ(resolve_store_location(std::nullopt).root, path("data") + "/swh/store");
+  EXPECT_EQ(store::resolve_store_location(std::nullopt).root, path("data") + "/swh/store");
   write("swh.conf", "# the studio's store\nstore = /srv/swh/store  # on the RAID\n");
-  StoreLocation from_config = resolve_store_location(std::nullopt);
+  store::StoreLocation from_config = store::resolve_store_location(std::nullopt);
   EXPECT_EQ(from_config.root, "/srv/swh/store");
   EXPECT_EQ(from_config.source, "config file " + path("swh.conf"));
   ::setenv("SWH_STORE", "/mnt/store", 1);
-  EXPECT_EQ(resolve_store_location(std::nullopt).root, "/mnt/store");
-  EXPECT_EQ(resolve_store_location(std::string("/x")).source, "--store");
+  EXPECT_EQ(store::resolve_store_location(std::nullopt).root, "/mnt/store");
+  EXPECT_EQ(store::resolve_store_location(std::string("/x")).source, "--store");
   ::unsetenv("SWH_STORE");
   write("swh.conf", "\nstor = /srv\n");
   try {
-    resolve_store_location(std::nullopt);
+    store::resolve_store_location(std::nullopt);
     FAIL();
   } catch (const Error& e) {
     EXPECT_EQ(e.code(), Errc::parse_error);
@@ -107,29 +107,29 @@ TEST_F(StoreTest, LocationFromFlagEnvironmentConfigOrDefault) {
   }
   ::unsetenv("SWH_CONFIG");
   ::unsetenv("XDG_DATA_HOME");
-  EXPECT_THROW(parse_store_config("store =\n", "c"), Error);
-  EXPECT_THROW(parse_store_config("just words\n", "c"), Error);
-  EXPECT_EQ(parse_store_config("store = /a\nstore = /b", "c"), "/b");
-  EXPECT_FALSE(parse_store_config("# nothing set\n", "c"));
+  EXPECT_THROW(store::parse_store_config("store =\n", "c"), Error);
+  EXPECT_THROW(store::parse_store_config("just words\n", "c"), Error);
+  EXPECT_EQ(store::parse_store_config("store = /a\nstore = /b", "c"), "/b");
+  EXPECT_FALSE(store::parse_store_config("# nothing set\n", "c"));
 }
 
 TEST_F(StoreTest, TheSessionsGrammarIsKeptWhenItsFileChanges) {
   const std::string original = read_file(SWH_PROJECT_FIXTURES "/grammars/tutor.grammar");
   const std::string grammar = write("tutor.grammar", original);
-  SessionSpec spec;
+  store::SessionSpec spec;
   spec.name = "day1";
   spec.grammar = grammar;
-  const db::SessionRecord session = create_session(store(), spec);
+  const store::SessionRecord session = store::create_session(store(), spec);
   write("tutor.grammar", original + "\n# edited after the session was recorded\n");
-  EXPECT_EQ(session_grammar(store(), session), original);
+  EXPECT_EQ(store::session_grammar(store(), session), original);
   EXPECT_TRUE(store().check(true).sound());
   // A session of an older store, whose catalog has no copy: the file only while unchanged.
-  db::SessionRecord older = session;
+  store::SessionRecord older = session;
   older.grammar_sha256 = sha256_hex(read_file(grammar));
-  EXPECT_EQ(session_grammar(store(), older), read_file(grammar));
+  EXPECT_EQ(store::session_grammar(store(), older), read_file(grammar));
   older.grammar_sha256 = std::string(64, '0');
   try {
-    session_grammar(store(), older);
+    store::session_grammar(store(), older);
     FAIL() << "a changed grammar was taken for the session's";
   } catch (const Error& e) {
     EXPECT_EQ(e.code(), Errc::not_found);
@@ -138,11 +138,11 @@ TEST_F(StoreTest, TheSessionsGrammarIsKeptWhenItsFileChanges) {
 }
 
 TEST_F(StoreTest, NameCarriesLineAndTake) {
-  EXPECT_EQ(line_and_take_from_name("S01_L003_T02"), (std::pair{3, 2}));
-  EXPECT_EQ(line_and_take_from_name("l12-t4.wav"), (std::pair{12, 4}));
-  EXPECT_EQ(line_and_take_from_name("L5T1"), (std::pair{5, 1}));
-  EXPECT_FALSE(line_and_take_from_name("A101_1.WAV"));
-  EXPECT_FALSE(line_and_take_from_name("HELLO_TAKE"));
+  EXPECT_EQ(store::line_and_take_from_name("S01_L003_T02"), (std::pair{3, 2}));
+  EXPECT_EQ(store::line_and_take_from_name("l12-t4.wav"), (std::pair{12, 4}));
+  EXPECT_EQ(store::line_and_take_from_name("L5T1"), (std::pair{5, 1}));
+  EXPECT_FALSE(store::line_and_take_from_name("A101_1.WAV"));
+  EXPECT_FALSE(store::line_and_take_from_name("HELLO_TAKE"));
 }
 
 class IngestTest : public StoreTest {
@@ -151,11 +151,11 @@ class IngestTest : public StoreTest {
     StoreTest::SetUp();
     if (!swh::testing::skeleton_available()) GTEST_SKIP() << "assimp-testmodels is absent: skipped";
     session_ = swh::testing::simulated_session();
-    SessionSpec spec;
+    store::SessionSpec spec;
     spec.name = "day1";
     spec.grammar = SWH_PROJECT_FIXTURES "/grammars/tutor.grammar";
     spec.mocap_origin = "00:00:00:00";
-    create_session(store(), spec);
+    store::create_session(store(), spec);
   }
   std::string take_folder(int line) const {
     char name[32];
@@ -185,9 +185,9 @@ TEST_F(IngestTest, TakeFolderIsIngestedAndSynced) {
   EXPECT_EQ(done.ignored[0], "truth.json: not capture media");
   for (const IngestedStream& s : done.streams) {
     EXPECT_TRUE(s.new_file);
-    EXPECT_EQ(s.sha256, Store::hash_file(take_folder(2) + "/" + s.file_name));
+    EXPECT_EQ(s.sha256, store::Store::hash_file(take_folder(2) + "/" + s.file_name));
   }
-  SessionStatus status = session_status(store(), "day1");
+  store::SessionStatus status = store::session_status(store(), "day1");
   EXPECT_EQ(status.lines_with_takes(), 1);
   EXPECT_EQ(status.lines[1].takes.size(), 1u);
   EXPECT_TRUE(status.lines[0].takes.empty());
@@ -219,9 +219,9 @@ TEST_F(IngestTest, DifferentFileUnderTheSameNameIsANewVersion) {
   EXPECT_NE(second.warnings[0].find("new version"), std::string::npos) << second.warnings[0];
   EXPECT_EQ(second.streams.size(), 4u);
   // Both versions are kept; the status shows the latest.
-  db::SessionRecord session = *store().catalog().find_session("day1");
+  store::SessionRecord session = *store().catalog().find_session("day1");
   EXPECT_EQ(store().catalog().takes(session.id).size(), 2u);
-  EXPECT_EQ(session_status(store(), "day1").lines[0].takes[0].version, 2);
+  EXPECT_EQ(store::session_status(store(), "day1").lines[0].takes[0].version, 2);
   EXPECT_EQ(store().catalog().objects().size(), 6u) << "five media files and the session's grammar";
   EXPECT_TRUE(store().check(true).sound());
 }
@@ -233,7 +233,7 @@ TEST_F(IngestTest, TwoIngestsOfOneTakeAtOnceRegisterItOnce) {
   std::mutex lock;
   auto ingest = [&](std::size_t i) {
     try {
-      Store own = Store::open(store().root(), Store::Mode::read_write);
+      store::Store own = store::Store::open(store().root(), store::Store::Mode::read_write);
       outcomes[i] = ingest_take(own, request("day1", {take_folder(4)}));
     } catch (const Error& e) {
       std::lock_guard<std::mutex> hold(lock);
@@ -246,7 +246,7 @@ TEST_F(IngestTest, TwoIngestsOfOneTakeAtOnceRegisterItOnce) {
   ASSERT_TRUE(failures.empty()) << failures.front();
   std::multiset<TakeChange> changes = {outcomes[0].change, outcomes[1].change};
   EXPECT_EQ(changes, (std::multiset<TakeChange>{TakeChange::added, TakeChange::unchanged}));
-  db::SessionRecord session = *store().catalog().find_session("day1");
+  store::SessionRecord session = *store().catalog().find_session("day1");
   EXPECT_EQ(store().catalog().takes(session.id).size(), 1u);
   EXPECT_TRUE(store().check(true).sound());
 }
@@ -306,11 +306,11 @@ TEST_F(IngestTest, OperatorOverrideAndMarksAreKept) {
   ingest_take(store(), request("day1", {take_folder(1)}));
   override_sync(store(), "day1", "L001_T01", "video", 0.25, 0, "ana", "clapperboard at 1 s");
   mark_take(store(), "day1", "L001_T01", "bad", "coughed", "ana");
-  SessionStatus status = session_status(store(), "day1");
-  const TakeStatus& take = status.lines[0].takes[0];
+  store::SessionStatus status = store::session_status(store(), "day1");
+  const store::TakeStatus& take = status.lines[0].takes[0];
   EXPECT_EQ(take.mark, "bad");
   auto video = std::find_if(take.streams.begin(), take.streams.end(),
-                            [](const StreamStatus& s) { return s.kind == "video"; });
+                            [](const store::StreamStatus& s) { return s.kind == "video"; });
   ASSERT_NE(video, take.streams.end());
   EXPECT_DOUBLE_EQ(video->offset_s, 0.25);
   EXPECT_NE(video->method.find("operator override by ana"), std::string::npos);
@@ -323,11 +323,11 @@ TEST_F(IngestTest, OperatorOverrideAndMarksAreKept) {
 TEST_F(StoreTest, RealBroadcastWavs) {
   const std::string bwf = SWH_SHARED_FIXTURES "/bwf";
   if (!fs::exists(bwf)) GTEST_SKIP() << "../shared/fixtures is absent: skipped";
-  SessionSpec spec;
+  store::SessionSpec spec;
   spec.name = "field";
   spec.grammar = SWH_PROJECT_FIXTURES "/grammars/tutor.grammar";
   spec.timecode_rate = "23.976";
-  create_session(store(), spec);
+  store::create_session(store(), spec);
   IngestRequest a101 = request("field", {bwf + "/sounddevices_A101_1.WAV"});
   a101.line = 1;
   a101.take = 1;
@@ -335,7 +335,7 @@ TEST_F(StoreTest, RealBroadcastWavs) {
   ASSERT_EQ(done.streams.size(), 1u);
   ASSERT_TRUE(done.streams[0].placement.time_of_day_s);
   EXPECT_DOUBLE_EQ(*done.streams[0].placement.time_of_day_s, 2190940753.0 / 48000);
-  std::vector<db::StreamRecord> streams = store().catalog().streams(done.take_id);
+  std::vector<store::StreamRecord> streams = store().catalog().streams(done.take_id);
   EXPECT_EQ(streams[0].start_timecode, "12:39:59:00 at 23.976");
   EXPECT_NE(streams[0].timecode_source.find("bext TimeReference"), std::string::npos);
 

@@ -11,7 +11,7 @@
 #include <numbers>
 
 #include "core/error.hpp"
-#include "ingest/video.hpp"
+#include "formats/video.hpp"
 #include "support/temp_folder.hpp"
 
 namespace swh::preview {
@@ -41,7 +41,7 @@ class UtterancePreview : public swh::testing::TempFolderTest {};
 
 TEST_F(UtterancePreview, AnMp4OfTheUtteranceWhoseSkeletonMovesAndCursorAdvances) {
   if (!fs::exists(kCmuWalk)) GTEST_SKIP() << "assimp-testmodels is absent: skipped";
-  motion::BvhMotion walk = motion::read_bvh(kCmuWalk);
+  formats::BvhMotion walk = formats::read_bvh(kCmuWalk);
   walk.frame_count = std::min<std::size_t>(walk.frame_count, 240);  // 2 s at 120 fps
   walk.values.resize(walk.frame_count * walk.channel_count);
   std::vector<float> speech(2 * 48000);
@@ -54,7 +54,7 @@ TEST_F(UtterancePreview, AnMp4OfTheUtteranceWhoseSkeletonMovesAndCursorAdvances)
   o.height = 360;
   write_utterance_preview(walk, speech, 48000, two_phrase_timeline(2.0), mp4, o);
 
-  const ingest::VideoInfo info = ingest::read_video_info(mp4);
+  const formats::VideoInfo info = formats::read_video_info(mp4);
   ASSERT_TRUE(info.video && info.audio);
   EXPECT_EQ(info.video->codec, "h264");
   EXPECT_EQ(info.video->width, 640);
@@ -63,13 +63,13 @@ TEST_F(UtterancePreview, AnMp4OfTheUtteranceWhoseSkeletonMovesAndCursorAdvances)
   EXPECT_NEAR(info.video->duration_s, 2.0, 0.05);
   EXPECT_NEAR(info.audio->duration_s, 2.0, 0.05);
   // The audio is the utterance's: a 220 Hz tone, as loud (AAC keeps it within a dB).
-  const ingest::VideoAudio heard = ingest::read_video_audio(mp4);
+  const formats::VideoAudio heard = formats::read_video_audio(mp4);
   double energy = 0;
   for (std::size_t i = 4800; i < 86400 && i < heard.mono.size(); ++i)
     energy += heard.mono[i] * heard.mono[i];
   EXPECT_NEAR(10 * std::log10(energy / 81600), 10 * std::log10(0.045), 1.0);
 
-  ingest::VideoFrameReader frames(mp4);
+  formats::VideoFrameReader frames(mp4);
   cv::Mat frame, early, late;
   double t = 0;
   while (frames.next(frame, t)) {
@@ -101,11 +101,11 @@ TEST_F(UtterancePreview, AnMp4OfTheUtteranceWhoseSkeletonMovesAndCursorAdvances)
 }
 
 TEST_F(UtterancePreview, RefusesWhatIsNotAnUtterance) {
-  motion::BvhMotion empty;
+  formats::BvhMotion empty;
   EXPECT_THROW(write_utterance_preview(empty, {}, 48000, two_phrase_timeline(1), path("a.mp4"), {}),
                Error);
   if (!fs::exists(kCmuWalk)) return;
-  const motion::BvhMotion walk = motion::read_bvh(kCmuWalk);
+  const formats::BvhMotion walk = formats::read_bvh(kCmuWalk);
   EXPECT_THROW(
       write_utterance_preview(walk, {}, 48000, nlohmann::json::object(), path("b.mp4"), {}), Error);
   nlohmann::json strange = two_phrase_timeline(1);

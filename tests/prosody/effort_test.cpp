@@ -15,7 +15,8 @@
 
 #include "core/error.hpp"
 #include "core/file.hpp"
-#include "ingest/point_tracks.hpp"
+#include "formats/point_tracks.hpp"
+#include "motion/forward_kinematics.hpp"
 #include "support/simulated_session.hpp"
 
 namespace swh::prosody {
@@ -141,12 +142,12 @@ TEST(Effort, RealMotionCapture) {
   if (!fs::exists(freeform) && !fs::exists(hands))
     GTEST_SKIP() << "dart-doc and ../shared are absent: skipped";
   if (fs::exists(freeform)) {
-    const Effort e = motion_effort(ingest::point_tracks(ingest::read_c3d(freeform)));
+    const Effort e = motion_effort(formats::point_tracks(formats::read_c3d(freeform)));
     expect_plausible(e, freeform);
     EXPECT_EQ(e.hands[0].labels.size(), 5u) << "LOWR, LIWR, LWRE, LIHAND, LOHAND";
   }
   if (fs::exists(hands))
-    expect_plausible(motion_effort(ingest::point_tracks(ingest::read_c3d(hands))), hands);
+    expect_plausible(motion_effort(formats::point_tracks(formats::read_c3d(hands))), hands);
 }
 
 // The shared simulated session's takes: their truth, and the effort of their BVH motion with
@@ -165,7 +166,7 @@ const std::vector<SimulatedTake>& simulated_takes() {
       SimulatedTake t;
       t.truth = nlohmann::json::parse(read_file((entry.path() / "truth.json").string()));
       const fs::path bvh = entry.path() / t.truth["streams"]["motion"]["file"].get<std::string>();
-      t.effort = motion_effort(ingest::point_tracks(motion::read_bvh(bvh.string())));
+      t.effort = motion_effort(motion::joint_tracks(formats::read_bvh(bvh.string())));
       t.offset_s = t.truth["streams"]["motion"]["offset_s"];
       out.push_back(std::move(t));
     }

@@ -9,7 +9,7 @@
 #include <filesystem>
 
 #include "core/error.hpp"
-#include "ingest/audio.hpp"
+#include "formats/audio.hpp"
 #include "support/harmonic_sound.hpp"
 #include "support/praat.hpp"
 #include "support/real_speech.hpp"
@@ -99,8 +99,8 @@ TEST_F(EpochsAgainstPraat, RealSpeechHasPraatsPeriods) {
   std::size_t compared = 0, close = 0;
   double ours_voiced = 0, praat_voiced = 0;
   for (const std::string& file : files) {
-    const int rate = ingest::read_audio_info(file).sample_rate;
-    const Epochs ours = epochs_of(ingest::read_audio_channel(file, 0), rate);
+    const int rate = formats::read_audio_info(file).sample_rate;
+    const Epochs ours = epochs_of(formats::read_audio_channel(file, 0), rate);
     const std::vector<double> praat = praat_points(file);
     ASSERT_GT(praat.size(), 50u) << file;
     constexpr double kPraatMaxPeriod = 0.02;  // Praat's default for periods
@@ -132,7 +132,7 @@ TEST_F(EpochsAgainstPraat, RealSpeechHasPraatsPeriods) {
 TEST_F(EpochsAgainstPraat, AClipHasTheRecordingsEpochs) {
   if (!fs::exists(kShared)) GTEST_SKIP() << "../shared is absent: skipped";
   const std::string file = kShared + "/pitch/mic_F01_sa1.wav";
-  const std::vector<float> sound = ingest::read_audio_channel(file, 0);
+  const std::vector<float> sound = formats::read_audio_channel(file, 0);
   const PitchTrack pitch = track_pitch(sound, 48000);
   const Epochs whole = find_epochs(sound, 48000, pitch);
   // A clip from 2.5 s to 5.5 s, found with the whole recording's track.

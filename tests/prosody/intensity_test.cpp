@@ -9,7 +9,7 @@
 #include <numbers>
 
 #include "core/error.hpp"
-#include "ingest/audio.hpp"
+#include "formats/audio.hpp"
 #include "support/run_program.hpp"
 #include "support/temp_folder.hpp"
 
@@ -61,8 +61,8 @@ TEST_F(IntensityAgainstPraat, RealSpeech) {
     std::ifstream in(out);
     std::size_t n = 0;
     in >> n;
-    const IntensityTrack ours = track_intensity(ingest::read_audio_channel(wav, 0),
-                                                ingest::read_audio_info(wav).sample_rate);
+    const IntensityTrack ours = track_intensity(formats::read_audio_channel(wav, 0),
+                                                formats::read_audio_info(wav).sample_rate);
     ASSERT_EQ(ours.frames.size(), n) << wav;
     double worst = 0;
     for (std::size_t i = 0; i < n; ++i) {

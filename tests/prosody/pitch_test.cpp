@@ -13,7 +13,7 @@
 #include <sstream>
 
 #include "core/error.hpp"
-#include "ingest/audio.hpp"
+#include "formats/audio.hpp"
 #include "support/harmonic_sound.hpp"
 #include "support/praat.hpp"
 #include "support/real_speech.hpp"
@@ -94,8 +94,8 @@ TEST_F(PitchAgainstPraat, RealSpeech) {
   std::size_t frames = 0, agree = 0, both = 0, close = 0;
   for (const std::string& file : files) {
     const auto praat = praat_pitch(file, path(""));
-    const PitchTrack ours =
-        track_pitch(ingest::read_audio_channel(file, 0), ingest::read_audio_info(file).sample_rate);
+    const PitchTrack ours = track_pitch(formats::read_audio_channel(file, 0),
+                                        formats::read_audio_info(file).sample_rate);
     ASSERT_EQ(ours.frames.size(), praat.size()) << file;
     for (std::size_t i = 0; i < praat.size(); ++i) {
       ASSERT_NEAR(ours.frames[i].time_s, praat[i].first, 1e-5) << file;
@@ -143,7 +143,7 @@ TEST_F(PitchAgainstPraat, GrossErrorsAgainstTheLaryngographNoWorseThanPraats) {
   }
   ASSERT_GT(reference.size(), 700u);
   const PitchTrack ours =
-      track_pitch(ingest::read_audio_channel(wav, 0), ingest::read_audio_info(wav).sample_rate);
+      track_pitch(formats::read_audio_channel(wav, 0), formats::read_audio_info(wav).sample_rate);
   std::vector<std::pair<double, double>> track;
   for (const PitchFrame& f : ours.frames) track.push_back({f.time_s, f.f0_hz});
   const double ours_gpe = gross_pitch_error(track, reference);

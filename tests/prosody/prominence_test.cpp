@@ -11,7 +11,7 @@
 #include <set>
 #include <string>
 
-#include "ingest/audio.hpp"
+#include "formats/audio.hpp"
 
 namespace swh::prosody {
 namespace {
@@ -88,7 +88,7 @@ TEST(Prominence, APhraseWithoutVoiceHasNoCandidates) {
 TEST(Prominence, RealReadSpeech) {
   const std::string dir = SWH_SHARED_FIXTURES "/speech/timit-fvmh0";
   if (!std::filesystem::exists(dir)) GTEST_SKIP() << dir << " is absent: skipped";
-  const std::vector<float> samples = ingest::read_audio_channel(dir + "/sa1.wav", 0);
+  const std::vector<float> samples = formats::read_audio_channel(dir + "/sa1.wav", 0);
   const PitchTrack pitch = track_pitch(samples, 16000);
   const IntensityTrack intensity = track_intensity(samples, 16000);
   // Words and phones as TIMIT's labellers placed them (samples at 16 kHz).

@@ -14,9 +14,9 @@
 #include "align/session_alignment.hpp"
 #include "core/error.hpp"
 #include "core/file.hpp"
-#include "ingest/session.hpp"
 #include "ingest/take_ingest.hpp"
 #include "review/session_proposals.hpp"
+#include "store/session.hpp"
 #include "support/run_program.hpp"
 #include "support/simulated_session.hpp"
 #include "support/temp_folder.hpp"
@@ -29,7 +29,8 @@ namespace fs = std::filesystem;
 TEST(Eaf, ReadsTheSharedDocuments) {
   const std::string dir = SWH_SHARED_FIXTURES "/eaf";
   if (!fs::exists(dir)) GTEST_SKIP() << dir << " is absent: skipped";
-  const EafDocument sample = parse_eaf(read_file(dir + "/sample_3.0.eaf"), "sample_3.0.eaf");
+  const formats::EafDocument sample =
+      formats::parse_eaf(read_file(dir + "/sample_3.0.eaf"), "sample_3.0.eaf");
   EXPECT_EQ(sample.tiers.size(), 6u);
   EXPECT_EQ(sample.media.size(), 1u);
   EXPECT_EQ(sample.media[0].mime_type, "audio/x-wav");
@@ -37,8 +38,8 @@ TEST(Eaf, ReadsTheSharedDocuments) {
   EXPECT_EQ(sample.vocabularies.size(), 5u);
   EXPECT_EQ(sample.linguistic_types.size(), 6u);
   std::size_t alignable = 0, referring = 0;
-  for (const EafTier& t : sample.tiers) {
-    for (const EafAnnotation& a : t.annotations) {
+  for (const formats::EafTier& t : sample.tiers) {
+    for (const formats::EafAnnotation& a : t.annotations) {
       alignable += !a.ref.empty() ? 0 : 1;
       referring += a.ref.empty() ? 0 : 1;
       if (a.start_ms && a.end_ms) {
@@ -50,7 +51,8 @@ TEST(Eaf, ReadsTheSharedDocuments) {
   EXPECT_EQ(referring, 3990u);
   EXPECT_EQ(sample.property("lastUsedAnnotationId"), "8778");
 
-  const EafDocument video = parse_eaf(read_file(dir + "/videoplayback_2.mp4.eaf"), "v.eaf");
+  const formats::EafDocument video =
+      formats::parse_eaf(read_file(dir + "/videoplayback_2.mp4.eaf"), "v.eaf");
   ASSERT_EQ(video.tiers.size(), 1u);
   EXPECT_EQ(video.tiers[0].id, "PREDICTED");
   ASSERT_EQ(video.tiers[0].annotations.size(), 5u);
@@ -61,20 +63,21 @@ TEST(Eaf, ReadsTheSharedDocuments) {
 
 TEST(Eaf, DamagedDocumentsAreRefusedWithTheLine) {
   try {
-    parse_eaf("<?xml version=\"1.0\"?>\n<ANNOTATION_DOCUMENT>\n<HEADER>\n</ANNOTATION_DOCUMENT>",
-              "bad.eaf");
+    formats::parse_eaf(
+        "<?xml version=\"1.0\"?>\n<ANNOTATION_DOCUMENT>\n<HEADER>\n</ANNOTATION_DOCUMENT>",
+        "bad.eaf");
     FAIL();
   } catch (const Error& e) {
     EXPECT_EQ(e.code(), Errc::parse_error);
     EXPECT_NE(std::string(e.what()).find("bad.eaf"), std::string::npos) << e.what();
   }
-  EXPECT_THROW(parse_eaf("<TextGrid/>", "x.eaf"), Error) << "not an ANNOTATION_DOCUMENT";
+  EXPECT_THROW(formats::parse_eaf("<TextGrid/>", "x.eaf"), Error) << "not an ANNOTATION_DOCUMENT";
   const std::string missing_slot =
       "<ANNOTATION_DOCUMENT><TIME_ORDER/><TIER TIER_ID=\"t\"><ANNOTATION><ALIGNABLE_ANNOTATION "
       "ANNOTATION_ID=\"a1\" TIME_SLOT_REF1=\"ts1\" TIME_SLOT_REF2=\"ts2\"><ANNOTATION_VALUE>x"
       "</ANNOTATION_VALUE></ALIGNABLE_ANNOTATION></ANNOTATION></TIER></ANNOTATION_DOCUMENT>";
   try {
-    parse_eaf(missing_slot, "slots.eaf");
+    formats::parse_eaf(missing_slot, "slots.eaf");
     FAIL();
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("time slot \"ts1\""), std::string::npos) << e.what();
@@ -84,7 +87,7 @@ TEST(Eaf, DamagedDocumentsAreRefusedWithTheLine) {
       "<?xml version=\"1.0\"?><!DOCTYPE d [<!ENTITY x SYSTEM \"file:///etc/passwd\">]>"
       "<ANNOTATION_DOCUMENT AUTHOR=\"&x;\"/>";
   try {
-    EXPECT_EQ(parse_eaf(entity, "xxe.eaf").author.find("root:"), std::string::npos);
+    EXPECT_EQ(formats::parse_eaf(entity, "xxe.eaf").author.find("root:"), std::string::npos);
   } catch (const Error&) {
   }
 }
@@ -102,15 +105,15 @@ class ReviewEaf : public swh::testing::TempFolderTest {
     align::Aligner aligner;
     align::align_session(*store_, aligner, "day1", {});
     propose_session(*store_, "day1", {});
-    take_ = ingest::require_take(store_->catalog(), ingest::require_session(*store_, "day1"),
-                                 "L001_T01");
+    take_ =
+        store::require_take(store_->catalog(), store::require_session(*store_, "day1"), "L001_T01");
   }
-  std::optional<ingest::Store> store_;
-  db::TakeRecord take_;
+  std::optional<store::Store> store_;
+  store::TakeRecord take_;
 };
 
 TEST_F(ReviewEaf, OutToElanAndBack) {
-  db::Catalog& catalog = store_->catalog();
+  store::Catalog& catalog = store_->catalog();
   const TakeAnalysis analysis = analyse_take(*store_, take_);
   const EafExport out =
       review_eaf(analysis, catalog.annotations(take_.id), "day1",
@@ -132,7 +135,7 @@ TEST_F(ReviewEaf, OutToElanAndBack) {
   EXPECT_EQ(order, (std::vector<std::string>{"HEADER", "TIME_ORDER", "TIER", "LINGUISTIC_TYPE",
                                              "LANGUAGE", "CONSTRAINT", "CONTROLLED_VOCABULARY"}));
 
-  const EafDocument d = parse_eaf(out.eaf, "L001_T01.eaf");
+  const formats::EafDocument d = formats::parse_eaf(out.eaf, "L001_T01.eaf");
   ASSERT_EQ(d.media.size(), 2u);
   EXPECT_EQ(d.media[1].time_origin_ms, -212);
   ASSERT_EQ(d.linked_files.size(), 1u);
@@ -153,12 +156,12 @@ TEST_F(ReviewEaf, OutToElanAndBack) {
 
   // In ELAN: an accent dragged 40 ms later, another marked ok, a phrase classified from the
   // vocabulary, a stroke annotation deleted.
-  EafDocument edited = d;
-  auto tier = [&](const char* id) -> EafTier& {
+  formats::EafDocument edited = d;
+  auto tier = [&](const char* id) -> formats::EafTier& {
     return *std::find_if(edited.tiers.begin(), edited.tiers.end(),
-                         [&](const EafTier& t) { return t.id == id; });
+                         [&](const formats::EafTier& t) { return t.id == id; });
   };
-  std::vector<EafAnnotation>& accents = tier(kTierAccents).annotations;
+  std::vector<formats::EafAnnotation>& accents = tier(kTierAccents).annotations;
   ASSERT_GE(accents.size(), 2u);
   *accents[0].start_ms += 40;
   *accents[0].end_ms += 40;
@@ -167,14 +170,14 @@ TEST_F(ReviewEaf, OutToElanAndBack) {
   tier(kTierGestureClass).annotations[0].cve_ref = "class_expressive";
   tier(kTierStrokes).annotations.erase(tier(kTierStrokes).annotations.begin());
   const std::vector<PlannedChange> plan =
-      eaf_changes(catalog, analysis, "day1", eaf_text(edited), "edited.eaf");
+      eaf_changes(catalog, analysis, "day1", formats::eaf_text(edited), "edited.eaf");
   std::map<std::string, int> actions;
   for (const PlannedChange& c : plan) ++actions[c.action];
   EXPECT_EQ(actions, (std::map<std::string, int>{
                          {"classified", 1}, {"confirmed", 1}, {"moved", 1}, {"rejected", 1}}));
   EXPECT_EQ(apply_changes(catalog, take_, plan, "ana", "eaf edited.eaf").changes, 4u);
   std::size_t decided = 0;
-  for (const db::AnnotationState& s : catalog.annotations(take_.id))
+  for (const store::AnnotationState& s : catalog.annotations(take_.id))
     decided += s.state != "proposed";
   EXPECT_EQ(decided, 4u);
 

@@ -10,11 +10,11 @@
 
 #include "align/aligner.hpp"
 #include "align/session_alignment.hpp"
-#include "align/textgrid.hpp"
 #include "core/error.hpp"
-#include "ingest/session.hpp"
+#include "formats/textgrid.hpp"
 #include "ingest/take_ingest.hpp"
 #include "review/session_proposals.hpp"
+#include "store/session.hpp"
 #include "support/simulated_session.hpp"
 #include "support/temp_folder.hpp"
 
@@ -38,17 +38,17 @@ class ReviewTextGrid : public swh::testing::TempFolderTest {
     align::align_session(*store_, aligner, "day1", {});
     propose_session(*store_, "day1", {});
   }
-  db::TakeRecord take(const std::string& name) {
-    return ingest::require_take(store_->catalog(), ingest::require_session(*store_, "day1"), name);
+  store::TakeRecord take(const std::string& name) {
+    return store::require_take(store_->catalog(), store::require_session(*store_, "day1"), name);
   }
-  std::vector<db::AnnotationState> items(const db::TakeRecord& t) {
+  std::vector<store::AnnotationState> items(const store::TakeRecord& t) {
     return store_->catalog().annotations(t.id);
   }
-  std::optional<ingest::Store> store_;
+  std::optional<store::Store> store_;
 };
 
-align::TextGridTier& tier(align::TextGrid& grid, const char* name) {
-  for (align::TextGridTier& t : grid.tiers)
+formats::TextGridTier& tier(formats::TextGrid& grid, const char* name) {
+  for (formats::TextGridTier& t : grid.tiers)
     if (t.name == name) return t;
   throw std::runtime_error(std::string("no tier ") + name);
 }
@@ -73,17 +73,17 @@ std::string utf16le(const std::string& ascii) {
 }
 
 TEST_F(ReviewTextGrid, EditsInPraatBecomeChanges) {
-  const db::TakeRecord t = take("L001_T01");
+  const store::TakeRecord t = take("L001_T01");
   const TakeAnalysis analysis = analyse_take(*store_, t);
   const std::string exported = review_textgrid(analysis, items(t), "day1");
   // Untouched, the file changes nothing.
   EXPECT_TRUE(
       textgrid_changes(store_->catalog(), analysis, "day1", exported, "a.TextGrid").empty());
 
-  align::TextGrid grid = align::parse_textgrid(exported, "a.TextGrid");
+  formats::TextGrid grid = formats::parse_textgrid(exported, "a.TextGrid");
   ASSERT_EQ(grid.tiers.size(), 7u);
   EXPECT_EQ(tier(grid, kTierWords).intervals.size() >= analysis.words.size(), true);
-  std::vector<align::TextGridPoint>& accents = tier(grid, kTierAccents).points;
+  std::vector<formats::TextGridPoint>& accents = tier(grid, kTierAccents).points;
   ASSERT_GE(accents.size(), 4u);
   // The analyst confirms one accent, moves a second by 30 ms, deletes a third, adds one.
   accents[0].mark = replace_first_word(accents[0].mark, "ok");
@@ -94,12 +94,12 @@ TEST_F(ReviewTextGrid, EditsInPraatBecomeChanges) {
   std::sort(accents.begin(), accents.end(),
             [](const auto& a, const auto& b) { return a.time_s < b.time_s; });
   // Rejects the first stroke, classifies two phrases.
-  std::vector<align::TextGridPoint>& strokes = tier(grid, kTierStrokes).points;
+  std::vector<formats::TextGridPoint>& strokes = tier(grid, kTierStrokes).points;
   ASSERT_FALSE(strokes.empty());
   strokes[0].mark = replace_first_word(strokes[0].mark, "x");
-  std::vector<align::TextGridInterval>& classes = tier(grid, kTierGestureClass).intervals;
+  std::vector<formats::TextGridInterval>& classes = tier(grid, kTierGestureClass).intervals;
   int classified = 0;
-  for (align::TextGridInterval& i : classes) {
+  for (formats::TextGridInterval& i : classes) {
     // Each phrase's own interval; the gaps between them are empty intervals.
     const bool a_phrase =
         std::any_of(analysis.phrases.begin(), analysis.phrases.end(),
@@ -108,7 +108,7 @@ TEST_F(ReviewTextGrid, EditsInPraatBecomeChanges) {
     i.text = classified++ == 0 ? "d" : "expressive";
     if (classified == 2) break;
   }
-  const std::string edited = align::textgrid_text(grid);
+  const std::string edited = formats::textgrid_text(grid);
 
   const std::vector<PlannedChange> plan =
       textgrid_changes(store_->catalog(), analysis, "day1", edited, "a.TextGrid");
@@ -128,7 +128,7 @@ TEST_F(ReviewTextGrid, EditsInPraatBecomeChanges) {
   EXPECT_EQ(done.conflicts, 0u);
   std::map<std::string, int> states;
   bool deleted_rejected = false;
-  for (const db::AnnotationState& s : items(t)) {
+  for (const store::AnnotationState& s : items(t)) {
     ++states[s.item.kind + " " + s.state];
     if (s.item.kind == "pitch_accent" && s.state == "rejected" &&
         std::abs(s.time_s - deleted_at) < 1e-6)
@@ -149,20 +149,20 @@ TEST_F(ReviewTextGrid, EditsInPraatBecomeChanges) {
   EXPECT_TRUE(textgrid_changes(store_->catalog(), analysis, "day1", again, "b.TextGrid").empty());
 
   // A second analyst edits the first export, unaware: the change is kept as a conflict.
-  align::TextGrid stale = align::parse_textgrid(exported, "old.TextGrid");
+  formats::TextGrid stale = formats::parse_textgrid(exported, "old.TextGrid");
   tier(stale, kTierAccents).points[0].time_s += 0.05;  // the point ana confirmed
   const std::vector<PlannedChange> late = textgrid_changes(
-      store_->catalog(), analysis, "day1", align::textgrid_text(stale), "old.TextGrid");
+      store_->catalog(), analysis, "day1", formats::textgrid_text(stale), "old.TextGrid");
   ASSERT_EQ(late.size(), 1u);
   EXPECT_EQ(apply_changes(store_->catalog(), t, late, "ben", "textgrid old.TextGrid").conflicts,
             1u);
   std::size_t conflicts = 0;
-  for (const db::AnnotationState& s : items(t)) conflicts += s.conflict;
+  for (const store::AnnotationState& s : items(t)) conflicts += s.conflict;
   EXPECT_EQ(conflicts, 1u);
 }
 
 TEST_F(ReviewTextGrid, FilesOfAnotherTakeOrBeyondRecognitionAreRefused) {
-  const db::TakeRecord one = take("L001_T01"), two = take("L002_T01");
+  const store::TakeRecord one = take("L001_T01"), two = take("L002_T01");
   const TakeAnalysis first = analyse_take(*store_, one), second = analyse_take(*store_, two);
   const std::string of_two = review_textgrid(second, items(two), "day1");
   try {
@@ -172,15 +172,15 @@ TEST_F(ReviewTextGrid, FilesOfAnotherTakeOrBeyondRecognitionAreRefused) {
     EXPECT_EQ(e.code(), Errc::conflict);
     EXPECT_NE(std::string(e.what()).find("of take L002_T01"), std::string::npos) << e.what();
   }
-  align::TextGrid grid =
-      align::parse_textgrid(review_textgrid(first, items(one), "day1"), "a.TextGrid");
-  for (align::TextGridInterval& i : tier(grid, kTierWords).intervals)
+  formats::TextGrid grid =
+      formats::parse_textgrid(review_textgrid(first, items(one), "day1"), "a.TextGrid");
+  for (formats::TextGridInterval& i : tier(grid, kTierWords).intervals)
     if (!i.text.empty()) {
       i.text = "banana";
       break;
     }
   try {
-    textgrid_changes(store_->catalog(), first, "day1", align::textgrid_text(grid), "a.TextGrid");
+    textgrid_changes(store_->catalog(), first, "day1", formats::textgrid_text(grid), "a.TextGrid");
     FAIL() << "a file whose words were rewritten";
   } catch (const Error& e) {
     EXPECT_EQ(e.code(), Errc::conflict);

@@ -2,9 +2,9 @@
 // accents and gesture strokes against the simulator's truth, phases within 100 ms, runs kept
 // as history, and nothing an analyst decided touched when the session is proposed again.
 #include "review/session_proposals.hpp"
-#include "review/session_score.hpp"
 #include "review/take_plot.hpp"
-#include "review/truth_score.hpp"
+#include "simulate/session_score.hpp"
+#include "simulate/truth_score.hpp"
 
 #include <gtest/gtest.h>
 
@@ -19,8 +19,8 @@
 #include "align/session_alignment.hpp"
 #include "core/error.hpp"
 #include "core/file.hpp"
-#include "ingest/session.hpp"
 #include "ingest/take_ingest.hpp"
+#include "store/session.hpp"
 #include "support/simulated_session.hpp"
 #include "support/temp_folder.hpp"
 
@@ -40,28 +40,29 @@ class SessionProposals : public swh::testing::TempFolderTest {
     align::Aligner aligner;
     align::align_session(*store_, aligner, "day1", {});
   }
-  std::vector<db::ProposalRecord> current(const std::string& take) {
-    db::Catalog& catalog = store_->catalog();
-    const db::TakeRecord record =
-        ingest::require_take(catalog, ingest::require_session(*store_, "day1"), take);
+  std::vector<store::ProposalRecord> current(const std::string& take) {
+    store::Catalog& catalog = store_->catalog();
+    const store::TakeRecord record =
+        store::require_take(catalog, store::require_session(*store_, "day1"), take);
     return catalog.proposals(catalog.latest_proposal_run(record.id)->id);
   }
-  std::optional<ingest::Store> store_;
+  std::optional<store::Store> store_;
   std::string session_;
 };
 
 TEST_F(SessionProposals, AccentsStrokesAndPhasesMeetTheTruth) {
   const std::vector<TakeProposals> done = propose_session(*store_, "day1", {});
   ASSERT_EQ(done.size(), 8u);
-  ProposalScore score;
+  simulate::ProposalScore score;
   for (const TakeProposals& t : done) {
     ASSERT_TRUE(t.proposed) << t.take;
     EXPECT_GE(t.accents, 2u) << t.take;
-    const std::vector<db::ProposalRecord> proposals = current(t.take);
-    score += score_against_truth(proposals, session_ + "/S01_" + t.take + "/truth.json", t.take);
+    const std::vector<store::ProposalRecord> proposals = current(t.take);
+    score += simulate::score_against_truth(proposals, session_ + "/S01_" + t.take + "/truth.json",
+                                           t.take);
     // Every phrase's candidates are proposed, the first and the last marked as landmarks.
     std::map<int, std::pair<bool, bool>> landmarks;
-    for (const db::ProposalRecord& r : proposals) {
+    for (const store::ProposalRecord& r : proposals) {
       EXPECT_EQ(r.state, "proposed");
       if (r.kind != "pitch_accent") continue;
       const nlohmann::json details = nlohmann::json::parse(r.details);
@@ -91,8 +92,8 @@ TEST_F(SessionProposals, RunsAreHistoryAndAnalystsDecisionsStay) {
   for (const TakeProposals& t : propose_session(*store_, "day1", {}))
     EXPECT_TRUE(t.skipped) << t.take;
 
-  db::Catalog& catalog = store_->catalog();
-  const std::vector<db::ProposalRecord> before = current("L001_T01");
+  store::Catalog& catalog = store_->catalog();
+  const std::vector<store::ProposalRecord> before = current("L001_T01");
   ASSERT_FALSE(before.empty());
   catalog.add_change({0, catalog.item_of_proposal(before.front().id), 0, 0, false, "ana", "moved",
                       before.front().time_s + 0.02, before.front().end_s + 0.02, "", "", "test",
@@ -105,7 +106,7 @@ TEST_F(SessionProposals, RunsAreHistoryAndAnalystsDecisionsStay) {
     EXPECT_EQ(t.proposed, t.take != "L001_T01") << t.take;
   }
   // The decided take's run and its decision are as they were.
-  const std::vector<db::ProposalRecord> after = current("L001_T01");
+  const std::vector<store::ProposalRecord> after = current("L001_T01");
   ASSERT_EQ(after.size(), before.size());
   EXPECT_EQ(after.front().id, before.front().id);
   EXPECT_EQ(after.front().state, "moved");
@@ -115,7 +116,7 @@ TEST_F(SessionProposals, RunsAreHistoryAndAnalystsDecisionsStay) {
 // The demo's score of a session: every stage against the simulator's truth, from the store.
 TEST_F(SessionProposals, TheSessionIsScoredAgainstItsTruth) {
   propose_session(*store_, "day1", {});
-  const SessionScore s = score_session(*store_, "day1", session_);
+  const simulate::SessionScore s = simulate::score_session(*store_, "day1", session_);
   EXPECT_EQ(s.takes, 8u);
   EXPECT_EQ(s.takes_without_truth, 0u);
   for (const char* kind : {"video", "markers", "motion"}) {
@@ -144,10 +145,10 @@ TEST_F(SessionProposals, TheSessionIsScoredAgainstItsTruth) {
       ++copied;
     }
   }
-  const SessionScore some = score_session(*store_, "day1", partial);
+  const simulate::SessionScore some = simulate::score_session(*store_, "day1", partial);
   EXPECT_EQ(some.takes, 3u);
   EXPECT_EQ(some.takes_without_truth, 5u);
-  EXPECT_THROW(score_session(*store_, "nosuch", session_), Error);
+  EXPECT_THROW(simulate::score_session(*store_, "nosuch", session_), Error);
 }
 
 TEST_F(SessionProposals, UnknownTakeIsNamed) {
@@ -174,11 +175,11 @@ TEST_F(RealTakes, AreProposedAndPlotted) {
   if (fs::exists("/usr/share/doc/dart/data/c3d/nick_freeform_001.c3d")) {
     motions.push_back("/usr/share/doc/dart/data/c3d/nick_freeform_001.c3d");
   }
-  ingest::Store store = ingest::Store::open(path("store"), ingest::Store::Mode::create);
-  ingest::SessionSpec spec;
+  store::Store store = store::Store::open(path("store"), store::Store::Mode::create);
+  store::SessionSpec spec;
   spec.name = "real";
   spec.grammar = SWH_PROJECT_FIXTURES "/grammars/timit-sa1.grammar";
-  ingest::create_session(store, spec);
+  store::create_session(store, spec);
   for (std::size_t m = 0; m < motions.size(); ++m) {
     const fs::path take = path("take" + std::to_string(m));
     fs::create_directories(take);
@@ -198,24 +199,24 @@ TEST_F(RealTakes, AreProposedAndPlotted) {
   align::align_session(store, aligner, "real", {});
   const std::vector<TakeProposals> done = propose_session(store, "real", {});
   ASSERT_EQ(done.size(), motions.size());
-  db::Catalog& catalog = store.catalog();
+  store::Catalog& catalog = store.catalog();
   for (const TakeProposals& t : done) {
     ASSERT_TRUE(t.proposed) << t.take;
     EXPECT_EQ(t.phrases, 2u);
     EXPECT_EQ(t.accents, 2u) << "a best candidate in each phrase";
     EXPECT_GE(t.strokes, 2u) << t.take;
-    const db::TakeRecord take =
-        ingest::require_take(catalog, *catalog.find_session("real"), t.take);
-    const std::vector<db::ProposalRecord> proposals =
+    const store::TakeRecord take =
+        store::require_take(catalog, *catalog.find_session("real"), t.take);
+    const std::vector<store::ProposalRecord> proposals =
         catalog.proposals(catalog.latest_proposal_run(take.id)->id);
     const TakeAnalysis analysis = analyse_take(store, take);
     ASSERT_TRUE(analysis.effort) << t.take;
-    for (const db::ProposalRecord& p : proposals) {
+    for (const store::ProposalRecord& p : proposals) {
       EXPECT_LE(p.time_s, p.end_s);
       EXPECT_GE(p.score, 0);
       EXPECT_LE(p.score, 1);
       if (p.kind == "pitch_accent") {
-        const db::AlignedPhraseRecord& phrase =
+        const store::AlignedPhraseRecord& phrase =
             analysis.phrases[static_cast<std::size_t>(p.phrase)];
         EXPECT_GE(p.time_s, phrase.start_s) << p.label;
         EXPECT_LE(p.time_s, phrase.end_s + 0.15) << p.label;

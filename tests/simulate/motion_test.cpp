@@ -7,6 +7,7 @@
 #include <filesystem>
 
 #include "core/error.hpp"
+#include "motion/forward_kinematics.hpp"
 
 namespace swh::simulate {
 namespace {
@@ -21,7 +22,7 @@ std::vector<PhraseCue> cues() {
 
 TEST(Motion, StrokesPeakOnTheAccents) {
   if (!std::filesystem::exists(kCmu)) GTEST_SKIP() << "assimp-testmodels is absent: skipped";
-  motion::BvhMotion skeleton = motion::read_bvh(kCmu);
+  formats::BvhMotion skeleton = formats::read_bvh(kCmu);
   SimulatedMotion motion = perform_gestures(skeleton, 5.5, cues(), 3);
   EXPECT_EQ(motion.bvh.frame_count, 660u);
   EXPECT_NEAR(motion.bvh.frame_rate(), 120.0, 1e-9);
@@ -63,7 +64,7 @@ TEST(Motion, StrokesPeakOnTheAccents) {
 }
 
 TEST(Motion, NeedsACmuStyleSkeleton) {
-  motion::BvhMotion tiny = motion::parse_bvh(
+  formats::BvhMotion tiny = formats::parse_bvh(
       "HIERARCHY\nROOT Hips\n{\n OFFSET 0 0 0\n CHANNELS 3 Zrotation Xrotation "
       "Yrotation\n}\nMOTION\nFrames: 1\nFrame Time: 0.01\n0 0 0\n",
       "tiny");

@@ -12,15 +12,15 @@
 #include <nlohmann/json.hpp>
 
 #include "core/file.hpp"
-#include "ingest/audio.hpp"
-#include "motion/bvh.hpp"
-#include "ingest/c3d.hpp"
-#include "ingest/ltc.hpp"
-#include "ingest/video.hpp"
+#include "formats/audio.hpp"
+#include "formats/bvh.hpp"
+#include "formats/c3d.hpp"
+#include "formats/ltc.hpp"
+#include "formats/video.hpp"
 #include "support/temp_folder.hpp"
 
 #include <cmath>
-#include "ingest/probe.hpp"
+#include "formats/probe.hpp"
 
 namespace swh::simulate {
 namespace {
@@ -51,18 +51,19 @@ TEST_F(Session, TutorTakesReadBackWithTheirTimecode) {
     nlohmann::json truth = nlohmann::json::parse(read_file((folder / "truth.json").string()));
     std::string wav = (std::filesystem::path(options("a").out) / take.audio).string();
     // The recorder's metadata and its LTC channel both say the truth's start timecode.
-    ingest::AudioInfo info = ingest::read_audio_info(wav);
+    formats::AudioInfo info = formats::read_audio_info(wav);
     ASSERT_TRUE(info.start_timecode().has_value()) << info.timecode_problem();
     EXPECT_EQ(info.start_timecode()->timecode.to_string(), truth["timecode"]["start"])
         << take.folder;
     EXPECT_EQ(info.channels, 2);
-    ingest::LtcTrack ltc = ingest::decode_ltc(ingest::read_audio_channel(wav, 1), info.sample_rate);
+    formats::LtcTrack ltc =
+        formats::decode_ltc(formats::read_audio_channel(wav, 1), info.sample_rate);
     EXPECT_TRUE(ltc.events.empty());
     EXPECT_EQ(ltc.timecode_at_sample(0)->to_string(), truth["timecode"]["start"]) << take.folder;
     // swh probe reads every file of the take without a complaint.
     for (const auto& entry : std::filesystem::directory_iterator(folder)) {
       if (entry.path().extension() == ".json") continue;
-      ingest::ProbeReport probe = ingest::probe_file(entry.path().string());
+      formats::ProbeReport probe = formats::probe_file(entry.path().string());
       EXPECT_FALSE(probe.streams.empty()) << entry.path();
       for (const std::string& w : probe.warnings) {
         // A few occluded marker samples are a note, not a warning; anything else is a fault.
@@ -71,8 +72,8 @@ TEST_F(Session, TutorTakesReadBackWithTheirTimecode) {
     }
     // The motion spans the take at 120 fps, with a gesture whose stroke meets each accent.
     if (std::filesystem::exists(options("a").skeleton)) {
-      motion::BvhMotion motion =
-          motion::read_bvh((std::filesystem::path(options("a").out) / take.motion).string());
+      formats::BvhMotion motion =
+          formats::read_bvh((std::filesystem::path(options("a").out) / take.motion).string());
       EXPECT_NEAR(motion.frame_rate(), 120.0, 1e-6);
       EXPECT_NEAR(static_cast<double>(motion.frame_count) / 120.0, info.duration_s(), 1.0 / 120.0);
       ASSERT_FALSE(truth["gestures"].empty());
@@ -86,8 +87,8 @@ TEST_F(Session, TutorTakesReadBackWithTheirTimecode) {
     // The markers: a full-body set at 120 Hz whose first frame is the take's start, with the
     // occlusion gaps the truth lists.
     if (std::filesystem::exists(options("a").skeleton)) {
-      ingest::C3dFile c3d =
-          ingest::read_c3d((std::filesystem::path(options("a").out) / take.markers).string());
+      formats::C3dFile c3d =
+          formats::read_c3d((std::filesystem::path(options("a").out) / take.markers).string());
       EXPECT_TRUE(c3d.warnings.empty()) << c3d.warnings.front();
       EXPECT_EQ(c3d.point_count(), truth["streams"]["markers"]["markers"].get<std::size_t>());
       EXPECT_EQ(c3d.first_frame, truth["streams"]["markers"]["first_frame"].get<std::int64_t>());
@@ -104,14 +105,14 @@ TEST_F(Session, TutorTakesReadBackWithTheirTimecode) {
     // there, and its offset and drift are those the truth records.
     if (std::filesystem::exists(options("a").skeleton)) {
       std::string mov = (std::filesystem::path(options("a").out) / take.video).string();
-      ingest::VideoInfo video = ingest::read_video_info(mov);
+      formats::VideoInfo video = formats::read_video_info(mov);
       ASSERT_TRUE(video.start_timecode().has_value()) << video.timecode_problem();
       EXPECT_EQ(video.start_timecode()->to_string(), truth["streams"]["video"]["start"]);
       EXPECT_EQ(video.timecode_origin, "tmcd track");
       EXPECT_EQ(video.video->frames, truth["streams"]["video"]["frames"].get<std::int64_t>());
       EXPECT_GT(truth["streams"]["video"]["offset_s"].get<double>(), 0.09);
       EXPECT_LE(std::fabs(truth["streams"]["video"]["drift"].get<double>()), 80e-6);
-      ingest::VideoAudio sound = ingest::read_video_audio(mov);
+      formats::VideoAudio sound = formats::read_video_audio(mov);
       EXPECT_EQ(sound.sample_rate, 48000);
       EXPECT_NEAR(static_cast<double>(sound.mono.size()) / 48000.0,
                   static_cast<double>(video.video->frames) / 25.0, 0.05);
@@ -147,7 +148,7 @@ TEST_F(Session, TheSameSeedGivesTheSameSession) {
   drop.rate = rates::fps29_97_df;
   drop.start = "00:59:50;00";
   SimulatedSession c = simulate_session(drop);
-  ingest::AudioInfo info = ingest::read_audio_info(drop.out + "/" + c.takes.back().audio);
+  formats::AudioInfo info = formats::read_audio_info(drop.out + "/" + c.takes.back().audio);
   EXPECT_EQ(info.start_timecode()->timecode, c.takes.back().start);
   EXPECT_TRUE(c.takes.back().start.rate.drop_frame);
 }
@@ -178,7 +179,7 @@ TEST_F(Session, RealtimeFilesGrowWhileTheTakeIsRecorded) {
   EXPECT_TRUE(saw_growing) << "the recorder's file grew while it was delivered";
   EXPECT_FALSE(std::filesystem::exists(std::filesystem::path(o.out) / ".staging"));
   for (const SimulatedTake& take : session.takes) {
-    EXPECT_TRUE(ingest::read_audio_info(o.out + "/" + take.audio).start_timecode().has_value());
+    EXPECT_TRUE(formats::read_audio_info(o.out + "/" + take.audio).start_timecode().has_value());
     EXPECT_TRUE(std::filesystem::exists(o.out + "/" + take.folder + "/truth.json"));
   }
 }

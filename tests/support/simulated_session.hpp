@@ -9,9 +9,9 @@
 #include <map>
 #include <string>
 
-#include "ingest/session.hpp"
-#include "ingest/store.hpp"
 #include "simulate/session.hpp"
+#include "store/session.hpp"
+#include "store/store.hpp"
 
 namespace swh::testing {
 
@@ -42,14 +42,14 @@ inline const std::string& simulated_session(const std::string& rate = "25", int 
 
 // A new store at `folder` with session "day1" of the tutor grammar, whose script is
 // `renditions` renditions of each line, as the simulated sessions above perform it.
-inline ingest::Store tutor_store(const std::string& folder, int renditions = 1) {
-  ingest::Store store = ingest::Store::open(folder, ingest::Store::Mode::create);
-  ingest::SessionSpec spec;
+inline store::Store tutor_store(const std::string& folder, int renditions = 1) {
+  store::Store store = store::Store::open(folder, store::Store::Mode::create);
+  store::SessionSpec spec;
   spec.name = "day1";
   spec.grammar = SWH_PROJECT_FIXTURES "/grammars/tutor.grammar";
   spec.renditions = renditions;
   spec.mocap_origin = "00:00:00:00";
-  ingest::create_session(store, spec);
+  store::create_session(store, spec);
   return store;
 }
 

@@ -7,15 +7,15 @@
 #include <string>
 
 #include "core/error.hpp"
-#include "db/unit_database.hpp"
 #include "synth/time_warp.hpp"
+#include "unitdb/unit_database.hpp"
 
 namespace {
 
 TEST(SynthLinkClosure, LoadsNoCaptureDependency) {
   // Use the library and the unit database's read API so that the linker cannot drop them.
   EXPECT_DOUBLE_EQ(swh::synth::TimeWarp::through({0, 1}, {0, 2}).to_target(1), 2.0);
-  EXPECT_THROW(swh::db::UnitDatabase::open("/nonexistent/units.sqlite"), swh::Error);
+  EXPECT_THROW(swh::unitdb::UnitDatabase::open("/nonexistent/units.sqlite"), swh::Error);
   std::ifstream maps("/proc/self/maps");
   ASSERT_TRUE(maps) << "needs /proc (Linux)";
   std::string line;

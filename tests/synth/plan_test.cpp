@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/error.hpp"
+#include "motion/forward_kinematics.hpp"
 #include "support/run_program.hpp"
 
 namespace swh::synth {
@@ -79,10 +80,10 @@ class Plan : public ::testing::Test {
  protected:
   void SetUp() override {
     if (tutor_units().empty()) GTEST_SKIP() << "assimp-testmodels is absent: skipped";
-    file_.emplace(db::UnitDatabase::open(tutor_units()));
+    file_.emplace(unitdb::UnitDatabase::open(tutor_units()));
     library_.emplace(UnitLibrary::load(*file_));
   }
-  std::optional<db::UnitDatabase> file_;
+  std::optional<unitdb::UnitDatabase> file_;
   std::optional<UnitLibrary> library_;
 };
 
@@ -105,7 +106,7 @@ TEST_F(Plan, EveryContextIsPlannedByEveryStrategyFromTheCandidates) {
     }
     EXPECT_GE(own, 2u) << edge.text();
     for (const std::size_t s : c.sounds)
-      EXPECT_EQ(file_->sound_units()[s].word_key, db::unit_word_key(edge.text()));
+      EXPECT_EQ(file_->sound_units()[s].word_key, unitdb::unit_word_key(edge.text()));
   }
   for (const MotionFeatures& m : library_->motions()) {
     ASSERT_FALSE(m.after_end.empty());
@@ -143,7 +144,7 @@ TEST_F(Plan, EveryContextIsPlannedByEveryStrategyFromTheCandidates) {
             sum += p.delivery + p.splice.total();
             // A recording of the phrase's own words, whatever edge it was recorded for.
             EXPECT_EQ(file_->sound_unit(library_->sounds()[p.sound].id).word_key,
-                      db::unit_word_key(p.text));
+                      unitdb::unit_word_key(p.text));
             EXPECT_GE(p.delivery, 0);
           }
           EXPECT_NEAR(sum, dp.total, 1e-9) << "the plan reports every term of its total";
@@ -173,7 +174,7 @@ TEST_F(Plan, RecordedLinesWordingsAndImpossibleContexts) {
       for (std::size_t i = 0; i < c.sounds.size(); ++i)
         if (c.sounds[i] == sound) sounds.push_back(i);
       for (std::size_t i = 0; i < c.motions.size(); ++i) {
-        const db::UnitOrigin& o = library_->motions()[c.motions[i]].origin;
+        const unitdb::UnitOrigin& o = library_->motions()[c.motions[i]].origin;
         if (o.take == take && o.phrase == phrase) motions.push_back(i);
       }
     }
@@ -279,7 +280,8 @@ TEST_F(Plan, RealizedUtterancesMeetEmphasisWithEmphasis) {
           EXPECT_GT(spoken.start_s, u.speech.phrases[p - 1].end_s) << what;
         }
         // Inside a phrase the speech is its recording, its pitch moved and its loudness matched.
-        const db::SoundUnit unit = file_->sound_unit(library_->sounds()[plan.phrases[p].sound].id);
+        const unitdb::SoundUnit unit =
+            file_->sound_unit(library_->sounds()[plan.phrases[p].sound].id);
         std::vector<float> recorded = file_->sound_samples(unit.id);
         if (spoken.pitch_factor != 1) {
           recorded = shift_pitch(recorded, file_->sound_epochs(unit.id),
@@ -317,7 +319,7 @@ TEST_F(Plan, RealizedUtterancesMeetEmphasisWithEmphasis) {
         }
       }
       // Across each blend the planted foot stays (nearly) where it was: no skating.
-      const motion::BvhMotion& bvh = u.motion.bvh;
+      const formats::BvhMotion& bvh = u.motion.bvh;
       int left = bvh.joint_index("LeftFoot"), right = bvh.joint_index("RightFoot");
       ASSERT_GE(left, 0);
       ASSERT_GE(right, 0);
@@ -353,7 +355,7 @@ TEST_F(Plan, RealizedUtterancesMeetEmphasisWithEmphasis) {
       const std::string stem =
           (fs::temp_directory_path() / ("swh_utterance_" + std::to_string(::getpid()))).string();
       write_utterance(u, stem);
-      EXPECT_EQ(motion::read_bvh(stem + ".bvh").frame_count, bvh.frame_count);
+      EXPECT_EQ(formats::read_bvh(stem + ".bvh").frame_count, bvh.frame_count);
       // Measured again in the motion written out, each gesture's stroke is where the speech's
       // first pitch peak is: swh's own stroke proposer finds it there.
       const swh::testing::ProgramResult measured =
@@ -445,7 +447,8 @@ TEST_F(Plan, PitchErrorsAreSpreadOverTheSentenceByPsola) {
         EXPECT_NEAR(spoken.pitch_factor, factors[p],
                     std::abs(factors[p] - 1) < 6e-4 ? 6e-4 : 1e-12);
         shifted += spoken.pitch_factor != 1;
-        const db::SoundUnit unit = file_->sound_unit(library_->sounds()[plan.phrases[p].sound].id);
+        const unitdb::SoundUnit unit =
+            file_->sound_unit(library_->sounds()[plan.phrases[p].sound].id);
         for (std::size_t k = 0; k < unit.peaks.size(); ++k) {
           const double heard = measured.at(spoken.peaks_s[k]);
           if (heard <= 0 || unit.peaks[k].value <= 0) continue;

@@ -10,7 +10,7 @@
 #include <filesystem>
 
 #include "core/error.hpp"
-#include "ingest/audio.hpp"
+#include "formats/audio.hpp"
 #include "prosody/epochs.hpp"
 #include "support/harmonic_sound.hpp"
 #include "support/praat.hpp"
@@ -43,7 +43,7 @@ Voice voice_of(std::vector<float> samples, int rate) {
 }
 
 Voice voice_of(const std::string& wav) {
-  return voice_of(ingest::read_audio_channel(wav, 0), ingest::read_audio_info(wav).sample_rate);
+  return voice_of(formats::read_audio_channel(wav, 0), formats::read_audio_info(wav).sample_rate);
 }
 
 TEST(Psola, AFactorOfOneGivesTheSoundBack) {

@@ -18,13 +18,14 @@
 #include "align/session_alignment.hpp"
 #include "core/error.hpp"
 #include "core/file.hpp"
-#include "ingest/session.hpp"
+#include "formats/bvh.hpp"
+#include "formats/take_stream.hpp"
 #include "ingest/take_ingest.hpp"
-#include "ingest/take_stream.hpp"
-#include "motion/bvh.hpp"
-#include "review/demo_analyst.hpp"
+#include "motion/forward_kinematics.hpp"
 #include "review/session_proposals.hpp"
-#include "review/truth_score.hpp"
+#include "simulate/demo_analyst.hpp"
+#include "simulate/truth_score.hpp"
+#include "store/session.hpp"
 #include "support/run_program.hpp"
 #include "support/simulated_session.hpp"
 #include "support/temp_folder.hpp"
@@ -41,7 +42,7 @@ const std::string& proposed_store() {
     const std::string folder =
         (fs::temp_directory_path() / ("swh_units_store_" + std::to_string(::getpid()))).string();
     fs::remove_all(folder);
-    ingest::Store store = swh::testing::tutor_store(folder, 2);
+    store::Store store = swh::testing::tutor_store(folder, 2);
     ingest::ingest_take_folders(store, "day1", swh::testing::simulated_session("25", 2));
     align::Aligner aligner;
     align::align_session(store, aligner, "day1", {});
@@ -56,7 +57,7 @@ const std::string& proposed_store() {
 
 nlohmann::json truth_of(const std::string& take) {
   return nlohmann::json::parse(
-      read_file(review::truth_file_for(swh::testing::simulated_session("25", 2), take)));
+      read_file(simulate::truth_file_for(swh::testing::simulated_session("25", 2), take)));
 }
 
 class UnitBuild : public swh::testing::TempFolderTest {
@@ -65,7 +66,7 @@ class UnitBuild : public swh::testing::TempFolderTest {
     swh::testing::TempFolderTest::SetUp();
     if (!swh::testing::skeleton_available()) GTEST_SKIP() << "assimp-testmodels is absent: skipped";
     fs::copy(proposed_store(), path("store"), fs::copy_options::recursive);
-    store_.emplace(ingest::Store::open(path("store"), ingest::Store::Mode::read_write));
+    store_.emplace(store::Store::open(path("store"), store::Store::Mode::read_write));
   }
   UnitBuildReport build(bool include_proposed = false) {
     UnitBuildOptions o;
@@ -74,15 +75,15 @@ class UnitBuild : public swh::testing::TempFolderTest {
     return build_unit_database(*store_, o);
   }
   void confirm() {
-    review::confirm_automatically(*store_, "day1", swh::testing::simulated_session("25", 2));
+    simulate::confirm_automatically(*store_, "day1", swh::testing::simulated_session("25", 2));
   }
-  static std::size_t count(const std::vector<db::UnitReportEntry>& report,
+  static std::size_t count(const std::vector<unitdb::UnitReportEntry>& report,
                            const std::string& kind) {
     return static_cast<std::size_t>(
         std::count_if(report.begin(), report.end(),
-                      [&](const db::UnitReportEntry& e) { return e.kind == kind; }));
+                      [&](const unitdb::UnitReportEntry& e) { return e.kind == kind; }));
   }
-  std::optional<ingest::Store> store_;
+  std::optional<store::Store> store_;
 };
 
 TEST_F(UnitBuild, SoundUnitsAreThePhrasesAsRecordedWithTheirConfirmedPeaks) {
@@ -90,17 +91,17 @@ TEST_F(UnitBuild, SoundUnitsAreThePhrasesAsRecordedWithTheirConfirmedPeaks) {
   const UnitBuildReport report = build();
   EXPECT_EQ(report.takes_used, 8u);
   EXPECT_EQ(report.takes_left_out, 0u);
-  db::UnitDatabase units = db::UnitDatabase::open(path("units.sqlite"));
+  unitdb::UnitDatabase units = unitdb::UnitDatabase::open(path("units.sqlite"));
   EXPECT_FALSE(units.info().include_proposed);
-  const std::vector<db::SoundUnit> sounds = units.sound_units();
+  const std::vector<unitdb::SoundUnit> sounds = units.sound_units();
   ASSERT_EQ(sounds.size(), 24u) << "every phrase of the 8 takes";
   std::size_t starts_met = 0, accents_met = 0, peaks = 0, peaks_with_their_period = 0;
-  for (const db::SoundUnit& s : sounds) {
+  for (const unitdb::SoundUnit& s : sounds) {
     const std::string what = s.origin.take + " phrase " + std::to_string(s.origin.phrase);
     const nlohmann::json truth = truth_of(s.origin.take);
     const nlohmann::json& phrase = truth["phrases"][static_cast<std::size_t>(s.origin.phrase)];
     EXPECT_EQ(s.origin.edge_id, phrase["edge"]) << what;
-    EXPECT_EQ(s.word_key, db::unit_word_key(phrase["text"].get<std::string>())) << what;
+    EXPECT_EQ(s.word_key, unitdb::unit_word_key(phrase["text"].get<std::string>())) << what;
     EXPECT_EQ(s.sample_rate, 48000);
     // The phrase where the truth has it (alignment error allowed), with its margin around it.
     const double start = s.origin.clip_start_s + s.phrase_start_s;
@@ -132,7 +133,7 @@ TEST_F(UnitBuild, SoundUnitsAreThePhrasesAsRecordedWithTheirConfirmedPeaks) {
     EXPECT_GT(s.loudness_db, -40);
     // The audio is the recorder's speech channel, sample for sample.
     const std::string recorded = "S01_" + s.origin.take + ".wav";
-    const ingest::TakeStream wav = ingest::read_take_stream(
+    const formats::TakeStream wav = formats::read_take_stream(
         swh::testing::simulated_session("25", 2) + "/S01_" + s.origin.take + "/" + recorded,
         recorded, {});
     const auto first = static_cast<std::size_t>(std::llround(s.origin.clip_start_s * 48000));
@@ -148,7 +149,7 @@ TEST_F(UnitBuild, SoundUnitsAreThePhrasesAsRecordedWithTheirConfirmedPeaks) {
     ASSERT_EQ(epochs.size(), static_cast<std::size_t>(s.epoch_count));
     EXPECT_GT(epochs.size(), 20u) << what;
     EXPECT_NEAR(s.max_period_s, 1.25 / 75, 1e-9);
-    for (const db::UnitMark& peak : s.peaks) {
+    for (const unitdb::UnitMark& peak : s.peaks) {
       const double at = peak.time_s * 48000;
       const auto later = std::upper_bound(epochs.begin(), epochs.end(), at);
       ASSERT_TRUE(later != epochs.begin() && later != epochs.end()) << what;
@@ -161,8 +162,8 @@ TEST_F(UnitBuild, SoundUnitsAreThePhrasesAsRecordedWithTheirConfirmedPeaks) {
   EXPECT_GE(starts_met, 22u) << "phrase starts within 50 ms of the truth";
   EXPECT_GE(accents_met, 22u) << "confirmed accents within 50 ms of the truth";
   // The pitch of the peak that followed, for the splice cost: the next phrase's own peak.
-  for (const db::SoundUnit& s : sounds) {
-    const auto next = std::find_if(sounds.begin(), sounds.end(), [&](const db::SoundUnit& n) {
+  for (const unitdb::SoundUnit& s : sounds) {
+    const auto next = std::find_if(sounds.begin(), sounds.end(), [&](const unitdb::SoundUnit& n) {
       return n.origin.take == s.origin.take && n.origin.phrase == s.origin.phrase + 1;
     });
     if (next == sounds.end()) {
@@ -177,11 +178,11 @@ TEST_F(UnitBuild, SoundUnitsAreThePhrasesAsRecordedWithTheirConfirmedPeaks) {
 TEST_F(UnitBuild, MotionUnitsAreTheSkeletonsFramesWithClassEffortAndPhases) {
   confirm();
   build();
-  db::UnitDatabase units = db::UnitDatabase::open(path("units.sqlite"));
-  const std::vector<db::MotionUnit> motions = units.motion_units();
+  unitdb::UnitDatabase units = unitdb::UnitDatabase::open(path("units.sqlite"));
+  const std::vector<unitdb::MotionUnit> motions = units.motion_units();
   ASSERT_EQ(motions.size(), 24u);
   std::size_t strokes_met = 0, phase_bounds = 0, phase_bounds_met = 0;
-  for (const db::MotionUnit& m : motions) {
+  for (const unitdb::MotionUnit& m : motions) {
     const std::string what = m.origin.take + " phrase " + std::to_string(m.origin.phrase);
     const nlohmann::json truth = truth_of(m.origin.take);
     const nlohmann::json* gesture = nullptr;
@@ -194,8 +195,8 @@ TEST_F(UnitBuild, MotionUnitsAreTheSkeletonsFramesWithClassEffortAndPhases) {
     EXPECT_LE(m.phrase_start_s, 1.0 + 1.0 / 120) << what;
     EXPECT_GE(m.duration_s(), m.phrase_end_s) << what;
 
-    std::vector<const db::UnitMark*> peaks, phases, transitions;
-    for (const db::UnitMark& mark : m.marks) {
+    std::vector<const unitdb::UnitMark*> peaks, phases, transitions;
+    for (const unitdb::UnitMark& mark : m.marks) {
       if (mark.kind == "effort_peak") peaks.push_back(&mark);
       if (mark.kind == "phase") phases.push_back(&mark);
       if (mark.kind == "transition") transitions.push_back(&mark);
@@ -205,13 +206,13 @@ TEST_F(UnitBuild, MotionUnitsAreTheSkeletonsFramesWithClassEffortAndPhases) {
     // Each clip reaches across a pause into the next or the previous phrase: a join of the two,
     // where the analyst confirmed each hand's calmest point.
     EXPECT_FALSE(transitions.empty()) << what;
-    for (const db::UnitMark* p : phases) EXPECT_EQ(p->side, peaks.at(0)->side) << what;
+    for (const unitdb::UnitMark* p : phases) EXPECT_EQ(p->side, peaks.at(0)->side) << what;
     ASSERT_EQ(peaks.size(), 1u) << what;
     EXPECT_EQ(peaks[0]->side, (*gesture)["arm"]) << what;
     EXPECT_GT(peaks[0]->value, 0) << what << ": the hand's energy at its peak";
     strokes_met += std::abs(m.origin.clip_start_s + peaks[0]->time_s -
                             (*gesture)["stroke_peak_s"].get<double>()) <= 0.05;
-    for (const db::UnitMark* p : phases) {
+    for (const unitdb::UnitMark* p : phases) {
       EXPECT_TRUE(p->confirmed) << what;
       const nlohmann::json& span = (*gesture)["phases"][p->label];
       phase_bounds += 2;
@@ -223,8 +224,8 @@ TEST_F(UnitBuild, MotionUnitsAreTheSkeletonsFramesWithClassEffortAndPhases) {
 
     // The frames are the skeleton's, value for value, from the frame the clip starts at.
     const std::string sim = swh::testing::simulated_session("25", 2);
-    const motion::BvhMotion bvh =
-        motion::read_bvh(sim + "/S01_" + m.origin.take + "/S01_" + m.origin.take + ".bvh");
+    const formats::BvhMotion bvh =
+        formats::read_bvh(sim + "/S01_" + m.origin.take + "/S01_" + m.origin.take + ".bvh");
     const double motion_offset = truth["streams"]["motion"]["offset_s"];
     const auto first =
         static_cast<std::size_t>(std::llround((m.origin.clip_start_s - motion_offset) * 120));
@@ -240,7 +241,7 @@ TEST_F(UnitBuild, MotionUnitsAreTheSkeletonsFramesWithClassEffortAndPhases) {
     ASSERT_EQ(m.start_positions.size(), pose.positions.size() * 3);
     for (std::size_t j = 0; j < pose.positions.size(); ++j)
       EXPECT_NEAR(m.start_positions[3 * j + 1], pose.positions[j].y(), 1e-4) << what;
-    const db::UnitSkeleton skeleton = units.skeleton(m.skeleton_id);
+    const unitdb::UnitSkeleton skeleton = units.skeleton(m.skeleton_id);
     EXPECT_EQ(skeleton.channel_count, bvh.channel_count);
     EXPECT_EQ(skeleton.joints.size(), bvh.joints.size());
   }
@@ -253,11 +254,11 @@ TEST_F(UnitBuild, TheIndexesCoverTheNetworkAndTheFileStandsAlone) {
   const UnitBuildReport report = build();
   EXPECT_EQ(count(report.missing, "edge without sound"), 0u);
   EXPECT_EQ(count(report.missing, "edge without motion"), 0u);
-  db::UnitDatabase units = db::UnitDatabase::open(path("units.sqlite"));
-  const db::UnitNetwork network = units.network();
+  unitdb::UnitDatabase units = unitdb::UnitDatabase::open(path("units.sqlite"));
+  const unitdb::UnitNetwork network = units.network();
   EXPECT_EQ(network.grammar_text, read_file(SWH_PROJECT_FIXTURES "/grammars/tutor.grammar"));
   std::size_t phrases = 0;
-  for (const db::UnitEdge& e : network.edges) {
+  for (const unitdb::UnitEdge& e : network.edges) {
     if (e.text.empty()) continue;
     ++phrases;
     EXPECT_FALSE(units.sound_units_with_words(e.word_key).empty()) << e.text;
@@ -265,10 +266,10 @@ TEST_F(UnitBuild, TheIndexesCoverTheNetworkAndTheFileStandsAlone) {
   }
   EXPECT_EQ(phrases, 7u);
   std::size_t expressive = 0, descriptive = 0;
-  for (const db::MotionUnit& m : units.motion_units()) {
-    const auto has = [&](const std::vector<db::MotionUnit>& found) {
+  for (const unitdb::MotionUnit& m : units.motion_units()) {
+    const auto has = [&](const std::vector<unitdb::MotionUnit>& found) {
       return std::any_of(found.begin(), found.end(),
-                         [&](const db::MotionUnit& f) { return f.id == m.id; });
+                         [&](const unitdb::MotionUnit& f) { return f.id == m.id; });
     };
     if (m.gesture_class == "expressive") {
       ++expressive;
@@ -301,10 +302,10 @@ TEST_F(UnitBuild, OnlyConfirmedAnnotationsUnlessProposalsAreAsked) {
 
   // An analyst rejects every accent proposed for one phrase: that phrase stays without a
   // sound unit even when proposals stand in elsewhere.
-  db::Catalog& catalog = store_->catalog();
-  const db::TakeRecord take =
-      ingest::require_take(catalog, ingest::require_session(*store_, "day1"), "L001_T01");
-  for (const db::AnnotationState& s : catalog.annotations(take.id)) {
+  store::Catalog& catalog = store_->catalog();
+  const store::TakeRecord take =
+      store::require_take(catalog, store::require_session(*store_, "day1"), "L001_T01");
+  for (const store::AnnotationState& s : catalog.annotations(take.id)) {
     if (s.item.kind != "pitch_accent" || s.item.phrase != 0) continue;
     catalog.add_change({0, catalog.item_of_proposal(s.item.proposal_id), 0, 0, false, "ana",
                         "rejected", s.time_s, s.end_s, "", "", "test", ""});
@@ -313,9 +314,9 @@ TEST_F(UnitBuild, OnlyConfirmedAnnotationsUnlessProposalsAreAsked) {
   EXPECT_TRUE(report.info.include_proposed);
   EXPECT_EQ(report.info.sound_units, 23u);
   EXPECT_EQ(report.info.motion_units, 24u);
-  db::UnitDatabase units = db::UnitDatabase::open(path("units.sqlite"));
+  unitdb::UnitDatabase units = unitdb::UnitDatabase::open(path("units.sqlite"));
   EXPECT_TRUE(units.info().include_proposed) << "the file says it holds proposals";
-  for (const db::SoundUnit& s : units.sound_units()) {
+  for (const unitdb::SoundUnit& s : units.sound_units()) {
     ASSERT_EQ(s.peaks.size(), 1u);
     EXPECT_FALSE(s.peaks[0].confirmed) << "a proposal standing in is marked as such";
     EXPECT_FALSE(s.origin.take == "L001_T01" && s.origin.phrase == 0);
@@ -324,15 +325,15 @@ TEST_F(UnitBuild, OnlyConfirmedAnnotationsUnlessProposalsAreAsked) {
 
 TEST_F(UnitBuild, TakesThatCannotGiveUnitsAreReported) {
   confirm();
-  db::Catalog& catalog = store_->catalog();
+  store::Catalog& catalog = store_->catalog();
   ingest::mark_take(*store_, "day1", "L002_T01", "bad", "laughed in the middle", "op");
   // A second session whose only take has markers but no skeleton.
-  ingest::SessionSpec spec;
+  store::SessionSpec spec;
   spec.name = "day2";
   spec.grammar = SWH_PROJECT_FIXTURES "/grammars/tutor.grammar";
   spec.renditions = 2;
   spec.mocap_origin = "00:00:00:00";
-  ingest::create_session(*store_, spec);
+  store::create_session(*store_, spec);
   const std::string sim = swh::testing::simulated_session("25", 2);
   fs::create_directories(path("markers_only/S01_L001_T01"));
   for (const char* ext : {".wav", ".c3d"})
@@ -345,14 +346,14 @@ TEST_F(UnitBuild, TakesThatCannotGiveUnitsAreReported) {
   align::Aligner aligner;
   align::align_session(*store_, aligner, "day2", {});
   review::propose_session(*store_, "day2", {});
-  review::confirm_automatically(*store_, "day2", sim);
+  simulate::confirm_automatically(*store_, "day2", sim);
   ASSERT_FALSE(catalog.find_session("day2") == std::nullopt);
 
   const UnitBuildReport report = build();
   EXPECT_EQ(report.info.sessions, (std::vector<std::string>{"day1", "day2"}));
   EXPECT_EQ(count(report.missing, "take left out"), 1u);
   EXPECT_EQ(count(report.missing, "needs skeleton solve"), 1u);
-  for (const db::UnitReportEntry& e : report.missing) {
+  for (const unitdb::UnitReportEntry& e : report.missing) {
     if (e.kind == "take left out") {
       EXPECT_EQ(e.take, "L002_T01");
       EXPECT_NE(e.detail.find("laughed"), std::string::npos) << e.detail;
@@ -361,27 +362,27 @@ TEST_F(UnitBuild, TakesThatCannotGiveUnitsAreReported) {
       EXPECT_EQ(e.session, "day2");
     }
   }
-  db::UnitDatabase units = db::UnitDatabase::open(path("units.sqlite"));
+  unitdb::UnitDatabase units = unitdb::UnitDatabase::open(path("units.sqlite"));
   std::size_t day2_sounds = 0;
-  for (const db::SoundUnit& s : units.sound_units()) {
+  for (const unitdb::SoundUnit& s : units.sound_units()) {
     EXPECT_NE(s.origin.take + s.origin.session, "L002_T01day1") << "a bad take gives nothing";
     day2_sounds += s.origin.session == "day2";
   }
   EXPECT_EQ(day2_sounds, 3u) << "a markers-only take still gives its sound";
-  for (const db::MotionUnit& m : units.motion_units()) EXPECT_EQ(m.origin.session, "day1");
+  for (const unitdb::MotionUnit& m : units.motion_units()) EXPECT_EQ(m.origin.session, "day1");
   EXPECT_EQ(units.report().size(), report.missing.size());
 }
 
 TEST_F(UnitBuild, AKilledBuildLeavesTheOldDatabase) {
   confirm();
   build();
-  const std::string before = db::UnitDatabase::open(path("units.sqlite")).info().built_at;
+  const std::string before = unitdb::UnitDatabase::open(path("units.sqlite")).info().built_at;
   const std::vector<std::string> command = {SWH_BINARY,           "db",      "build",      "--out",
                                             path("units.sqlite"), "--store", path("store")};
   const swh::testing::ProgramResult killed =
       swh::testing::run_program(command, {"SWH_CRASH_AT=units.take_written"});
   EXPECT_EQ(killed.exit_code, -9) << killed.err;
-  EXPECT_EQ(db::UnitDatabase::open(path("units.sqlite")).info().built_at, before);
+  EXPECT_EQ(unitdb::UnitDatabase::open(path("units.sqlite")).info().built_at, before);
   std::size_t partials = 0;
   for (const fs::directory_entry& e : fs::directory_iterator(path("")))
     partials += e.path().filename().string().find(".partial-") != std::string::npos;
@@ -389,7 +390,7 @@ TEST_F(UnitBuild, AKilledBuildLeavesTheOldDatabase) {
 
   const swh::testing::ProgramResult again = swh::testing::run_program(command);
   EXPECT_EQ(again.exit_code, 0) << again.err;
-  EXPECT_NE(db::UnitDatabase::open(path("units.sqlite")).info().built_at, before);
+  EXPECT_NE(unitdb::UnitDatabase::open(path("units.sqlite")).info().built_at, before);
   for (const fs::directory_entry& e : fs::directory_iterator(path("")))
     EXPECT_EQ(e.path().filename().string().find(".partial-"), std::string::npos)
         << "the next build removed what the killed one left";
@@ -434,7 +435,7 @@ TEST_F(UnitBuild, CommandsPrintTheBuildAndWhatIsInside) {
 TEST_F(UnitBuild, RecordedUtterancesResynthesiseCloseToTheRecording) {
   confirm();
   build();
-  db::UnitDatabase file = db::UnitDatabase::open(path("units.sqlite"));
+  unitdb::UnitDatabase file = unitdb::UnitDatabase::open(path("units.sqlite"));
   const synth::UnitLibrary library = synth::UnitLibrary::load(file);
   const ResynthesisReport report = check_by_resynthesis(file, library);
   EXPECT_EQ(report.checked, 8u);

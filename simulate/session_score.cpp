@@ -1,0 +1,78 @@
+// A simulated session's stages against its truth.
+#include "simulate/session_score.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <nlohmann/json.hpp>
+
+#include "core/error.hpp"
+#include "core/file.hpp"
+#include "store/session.hpp"
+
+namespace swh::simulate {
+
+double ErrorSpread::percentile_s(double p) const {
+  if (errors_s.empty()) return 0;
+  std::vector<double> sorted = errors_s;
+  std::sort(sorted.begin(), sorted.end());
+  const auto at = static_cast<std::size_t>(std::lround(p * static_cast<double>(sorted.size() - 1)));
+  return sorted[std::min(at, sorted.size() - 1)];
+}
+
+double ErrorSpread::worst_s() const {
+  return errors_s.empty() ? 0 : *std::max_element(errors_s.begin(), errors_s.end());
+}
+
+SessionScore score_session(store::Store& store, const std::string& session_name,
+                           const std::string& simulated_folder) {
+  store::Catalog& catalog = store.catalog();
+  const store::SessionRecord session = store::require_session(store, session_name);
+  SessionScore score;
+  for (const store::TakeRecord& take : catalog.latest_takes(session.id)) {
+    std::string truth_file;
+    try {
+      truth_file = truth_file_for(simulated_folder, take.name);
+    } catch (const Error&) {
+      ++score.takes_without_truth;
+      continue;
+    }
+    ++score.takes;
+    nlohmann::json truth;
+    try {
+      truth = nlohmann::json::parse(read_file(truth_file));
+    } catch (const nlohmann::json::exception& e) {
+      throw Error(Errc::parse_error, std::string("not a simulator's truth file: ") + e.what(),
+                  ErrorPosition::of(truth_file), "give the folder `swh simulate` wrote");
+    }
+    const nlohmann::json streams = truth.value("streams", nlohmann::json::object());
+    for (const store::StreamRecord& stream : catalog.streams(take.id)) {
+      if (stream.kind == "audio" || !streams.contains(stream.kind)) continue;
+      const std::optional<store::SyncRecord> sync = catalog.sync(stream.id);
+      if (!sync) continue;
+      score.sync[stream.kind].errors_s.push_back(
+          std::abs(sync->offset_s - streams[stream.kind].value("offset_s", 0.0)));
+    }
+    const nlohmann::json words = truth.value("words", nlohmann::json::array());
+    score.words += words.size();
+    if (const std::optional<store::AlignmentRecord> alignment = catalog.latest_alignment(take.id)) {
+      const std::vector<store::AlignedWordRecord> aligned = catalog.aligned_words(alignment->id);
+      // The script's words in order: the aligner's and the simulator's are the same words
+      // where the take was read as written.
+      if (aligned.size() == words.size()) {
+        for (std::size_t w = 0; w < aligned.size(); ++w) {
+          ++score.words_aligned;
+          score.word_boundaries.errors_s.push_back(
+              std::abs(aligned[w].start_s - words[w].value("start_s", 0.0)));
+          score.word_boundaries.errors_s.push_back(
+              std::abs(aligned[w].end_s - words[w].value("end_s", 0.0)));
+        }
+      }
+    }
+    if (const std::optional<store::ProposalRunRecord> run = catalog.latest_proposal_run(take.id))
+      score.proposals += score_against_truth(catalog.proposals(run->id), truth_file, take.name);
+  }
+  return score;
+}
+
+}  // namespace swh::simulate

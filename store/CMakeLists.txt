@@ -1,0 +1,12 @@
+# The session store: content-addressed media, the catalog (SQLite) and the lookups every stage
+# uses (a session, a take, its reference audio).
+swh_add_library(swh_store SOURCES
+  catalog.cpp
+  catalog_alignment.cpp
+  catalog_annotations.cpp
+  catalog_proposals.cpp
+  session.cpp
+  store.cpp
+  PUBLIC_DEPS swh_core swh_sqlite
+  PRIVATE_DEPS swh_author nlohmann_json::nlohmann_json
+)
