@@ -14,6 +14,9 @@ option(SWH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer"
 option(SWH_FUZZ "Build the fuzz targets with libFuzzer (needs clang)" OFF)
 option(SWH_BENCH "Build the benchmarks" ON)
 
+# A program records only the shared libraries it uses, whatever its static libraries could need
+# (tests/link checks what each brings along).
+add_link_options(LINKER:--as-needed)
 add_compile_options(-Wall -Wextra -Werror -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 if(SWH_FUZZ)
   # Coverage instrumentation for every library the fuzz targets reach.

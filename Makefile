@@ -1,6 +1,6 @@
 # swh: the README's commands. Every target installs what it needs (scripts/bootstrap), then
 # configures once and builds with ccache into build/ (build-asan/ for the sanitizer run).
-.PHONY: all bootstrap build test test-asan bench demo fuzz format clean
+.PHONY: all bootstrap build test test-asan bench demo fuzz format format-check clean
 
 JOBS ?= 2
 CMAKE_FLAGS = -G Ninja -DCMAKE_C_COMPILER_LAUNCHER=ccache -DCMAKE_CXX_COMPILER_LAUNCHER=ccache
@@ -47,8 +47,15 @@ FUZZ_TARGETS = $(patsubst tests/fuzz/%.cpp,%,$(filter-out tests/fuzz/replay_main
 fuzz: bootstrap build-fuzz/build.ninja
 	cmake --build build-fuzz -j $(JOBS) --target $(FUZZ_TARGETS)
 
+SOURCE_DIRS = core author formats sqlite store unitdb motion ingest align prosody review units synth \
+  preview simulate apps tests bench examples
+SOURCES = $(shell find $(SOURCE_DIRS) -name '*.[ch]pp' 2>/dev/null)
 format:
-	find core author formats sqlite store unitdb motion ingest align prosody review units synth preview simulate apps tests bench examples -name '*.[ch]pp' | xargs clang-format -i
+	clang-format -i $(SOURCES)
+
+# CI: every source file as clang-format (.clang-format) writes it.
+format-check: bootstrap
+	@clang-format --dry-run --Werror $(SOURCES) && echo "format-check: $(words $(SOURCES)) files as clang-format writes them"
 
 clean:
 	rm -rf build build-asan build-fuzz out

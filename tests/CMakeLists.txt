@@ -117,6 +117,21 @@ add_dependencies(store_cli_tests swh swh-ingestd)
 
 add_subdirectory(fuzz)
 
+# What each library brings along, by the loader's closure of programs that use it: the codecs
+# bring no OpenCV, libav, SQLite or pocketsphinx, and the game's synthesis no capture library.
+add_executable(every_codec link/every_codec.cpp)
+target_link_libraries(every_codec PRIVATE swh_formats)
+set(SWH_CAPTURE_LIBRARIES opencv aravis v4l pocketsphinx sphinxbase avformat avcodec avutil
+    swscale swresample espeak ltc)
+foreach(program every_codec c3d_fuzz bvh_fuzz audio_fuzz textgrid_fuzz eaf_fuzz)
+  add_test(NAME link.${program}
+           COMMAND ${SWH_SOURCE_ROOT}/tests/link/loads_none_of.sh $<TARGET_FILE:${program}>
+                   opencv avformat avcodec avutil sqlite3 pocketsphinx sphinxbase)
+endforeach()
+add_test(NAME link.synth_tests
+         COMMAND ${SWH_SOURCE_ROOT}/tests/link/loads_none_of.sh $<TARGET_FILE:synth_tests>
+                 ${SWH_CAPTURE_LIBRARIES})
+
 # The utterance viewer in headless Chromium (web/test/viewer.test.mjs), from file:// and from
 # `swh serve`; skipped (77) without the simulator's skeleton.
 add_test(NAME web.viewer COMMAND ${SWH_SOURCE_ROOT}/tests/web/viewer_test.sh ${CMAKE_BINARY_DIR})
