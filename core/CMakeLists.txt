@@ -4,6 +4,7 @@ swh_add_library(swh_core SOURCES
   file.cpp
   frame_rate.cpp
   media_time.cpp
+  random.cpp
   rational.cpp
   sha256.cpp
   text.cpp

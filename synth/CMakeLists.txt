@@ -2,6 +2,7 @@
 # pocketsphinx). tests/synth/link_closure_test checks that.
 pkg_check_modules(SNDFILE REQUIRED IMPORTED_TARGET sndfile)
 swh_add_library(swh_synth SOURCES
+  batch.cpp
   costs.cpp
   motion_track.cpp
   plan.cpp

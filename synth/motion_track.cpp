@@ -161,6 +161,7 @@ std::array<double, 3> euler(const Eigen::Quaterniond& q,
 MotionTrack perform_motion(unitdb::UnitDatabase& file, const UnitLibrary& library,
                            const UtterancePlan& plan, const SpeechTrack& speech,
                            const MotionOptions& options) {
+  const double overlay_s = library.options().overlay_s;
   MotionTrack out;
   std::vector<formats::BvhMotion> clips;
   std::vector<std::pair<double, double>> peaks;  // first and last effort peaks, on each clip
@@ -268,10 +269,10 @@ MotionTrack perform_motion(unitdb::UnitDatabase& file, const UnitLibrary& librar
     if (out.bridged[j]) continue;
     Join& join = joins[j];
     const double c = out.blend_centres_s[j];
-    join.window_start = std::min(speech.phrases[j].last_peak_s, c - options.overlay_s / 2);
-    join.window_end = std::max(speech.phrases[j + 1].first_peak_s, c + options.overlay_s / 2);
-    join.overlay_start = std::max(join.window_start, c - options.overlay_s / 2);
-    join.overlay_end = std::min(join.window_end, c + options.overlay_s / 2);
+    join.window_start = std::min(speech.phrases[j].last_peak_s, c - overlay_s / 2);
+    join.window_end = std::max(speech.phrases[j + 1].first_peak_s, c + overlay_s / 2);
+    join.overlay_start = std::max(join.window_start, c - overlay_s / 2);
+    join.overlay_end = std::min(join.window_end, c + overlay_s / 2);
     const Pose end_a = clip_pose(j, join.overlay_end), end_b = clip_pose(j + 1, join.overlay_end);
     join.into_target = displacement(end_a, mix(end_a, end_b, 0.5));
     const Pose start_a = clip_pose(j, join.overlay_start),

@@ -20,8 +20,9 @@
 
 namespace swh::synth {
 
+// The overlay window of each blend is the unit library's (LibraryOptions::overlay_s): the joint
+// cost compared the poses across that very window.
 struct MotionOptions {
-  double overlay_s = 0.2;
   // At the utterance's start and end the motion is played, not blended: it is never warped
   // faster than this (the speech is given silence instead).
   double max_speedup = 1.25;

@@ -5,20 +5,24 @@
 #include <random>
 
 #include "core/error.hpp"
+#include "core/random.hpp"
 
 namespace swh::synth {
 namespace {
 
 Selection solve(const SelectionProblem& problem, const PlanOptions& o) {
+  // The choice draws from a stream of its own, so that plans of other contexts with the same
+  // seed do not pick the same candidate positions.
+  const auto draws = [&] { return Random::stream(o.seed, o.stream).next(); };
   switch (o.strategy) {
     case Strategy::dp:
       return select_dp(problem, {o.beam});
     case Strategy::astar:
       return select_astar(problem);
     case Strategy::sample:
-      return select_sampled(problem, {o.seed, o.spread});
+      return select_sampled(problem, {draws(), o.spread});
     case Strategy::random:
-      return select_random(problem, o.seed);
+      return select_random(problem, draws());
   }
   return select_dp(problem);
 }
@@ -120,8 +124,8 @@ UtterancePlan plan_utterance(const UnitLibrary& library, const author::Context& 
       return true;
     });
   } else {
-    std::mt19937_64 rng(options.seed);
-    wordings.push_back(lattice.sample(rng));
+    Random random(options.seed);
+    wordings.push_back(lattice.sample(random.engine()));
   }
   const author::Network& network = library.network();
   UtterancePlan plan;

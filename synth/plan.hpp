@@ -27,8 +27,11 @@ Strategy parse_strategy(const std::string& name);
 struct PlanOptions {
   Strategy strategy = Strategy::dp;
   std::uint64_t seed = 1;  // the wording (and the sample, or the random choice)
-  double spread = 0.3;     // of sample's perturbation
-  std::size_t beam = 0;    // dp: 0 exact, else the states kept per phrase
+  // The sample's or random choice's draws come from this stream of the seed (core/random.hpp):
+  // a batch gives each context its own, so that equal seeds do not choose alike across them.
+  std::uint64_t stream = 0;
+  double spread = 0.3;   // of sample's perturbation
+  std::size_t beam = 0;  // dp: 0 exact, else the states kept per phrase
   // Choose the wording too: plan up to this many of the context's wordings and keep the
   // cheapest (0: the wording is drawn with the seed).
   std::size_t wordings = 0;

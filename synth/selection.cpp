@@ -5,10 +5,10 @@
 #include <cmath>
 #include <limits>
 #include <queue>
-#include <random>
 #include <string>
 
 #include "core/error.hpp"
+#include "core/random.hpp"
 
 namespace swh::synth {
 namespace {
@@ -60,13 +60,14 @@ std::vector<std::vector<double>> costs_to_go(const SelectionProblem& problem, bo
 }
 
 SelectionProblem perturbed(const SelectionProblem& problem, const SampleOptions& options) {
-  std::mt19937_64 rng(options.seed);
-  std::normal_distribution<double> normal(0, 1);
+  Random random(options.seed);
   SelectionProblem out = problem;
   for (SelectionStage& stage : out.stages) {
     for (CostMatrix* m : {&stage.delivery, &stage.sound_join, &stage.motion_join})
-      for (double& v : m->values)
-        v = v * std::exp(options.spread * normal(rng)) + options.spread * std::abs(normal(rng));
+      for (double& v : m->values) {
+        const double scale = std::exp(options.spread * random.normal());
+        v = v * scale + options.spread * std::abs(random.normal());
+      }
   }
   return out;
 }
@@ -248,11 +249,11 @@ Selection select_sampled(const SelectionProblem& problem, const SampleOptions& o
 
 Selection select_random(const SelectionProblem& problem, std::uint64_t seed) {
   check(problem);
-  std::mt19937_64 rng(seed);
+  Random random(seed);
   Selection out;
   for (const SelectionStage& stage : problem.stages) {
-    out.sounds.push_back(std::uniform_int_distribution<std::size_t>(0, stage.sounds() - 1)(rng));
-    out.motions.push_back(std::uniform_int_distribution<std::size_t>(0, stage.motions() - 1)(rng));
+    out.sounds.push_back(random.below(stage.sounds()));
+    out.motions.push_back(random.below(stage.motions()));
   }
   out.cost = selection_cost(problem, out.sounds, out.motions);
   return out;

@@ -24,6 +24,7 @@ swh_add_test(core_tests LIBS swh_core SOURCES
   core/time_conversion_test.cpp
   core/error_test.cpp
   core/sha256_test.cpp
+  core/random_test.cpp
   core/text_test.cpp
 )
 swh_add_test(author_tests LIBS swh_author SOURCES

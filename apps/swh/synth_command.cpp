@@ -14,6 +14,7 @@
 #include "apps/swh/cli.hpp"
 #include "author/context.hpp"
 #include "core/file.hpp"
+#include "synth/batch.hpp"
 #include "synth/plan.hpp"
 #include "synth/utterance.hpp"
 
@@ -145,7 +146,9 @@ void add_synth_batch(CLI::App* synth, GlobalOptions& options) {
       "batch", "Plan many utterances over many contexts: units used, variety, scores");
   add_plan_options(cmd, args->plan);
   cmd->add_option("--contexts", args->contexts, "contexts: JSON Lines or a JSON array")->required();
-  cmd->add_option("--per-context", args->per_context, "utterances planned per context, seeds 1…N")
+  cmd->add_option(
+         "--per-context", args->per_context,
+         "utterances planned per context (seeds 1…N, each context on its own random stream)")
       ->capture_default_str();
   cmd->add_flag("--json", options.json,
                 "print {plans, failed[], sound_units_used, motion_units_used, sound_patterns, "
@@ -160,53 +163,16 @@ void add_synth_batch(CLI::App* synth, GlobalOptions& options) {
     unitdb::UnitDatabase file = unitdb::UnitDatabase::open(args->plan.db);
     const synth::UnitLibrary library = synth::UnitLibrary::load(file);
     const std::vector<author::Context> contexts = author::load_contexts(args->contexts);
-    synth::PlanOptions o = args->plan.options();
-    std::set<std::size_t> sounds, motions;
-    std::set<std::vector<std::size_t>> sound_patterns, motion_patterns;
-    std::vector<double> totals;
-    nlohmann::json failed = nlohmann::json::array();
     const auto progress = progress_line(options);
-    for (std::size_t c = 0; c < contexts.size(); ++c) {
-      if (progress)
-        progress("planning context " + std::to_string(c + 1) + " of " +
-                 std::to_string(contexts.size()));
-      for (std::uint64_t seed = 1; seed <= args->per_context; ++seed) {
-        o.seed = seed;
-        synth::UtterancePlan plan;
-        try {
-          plan = synth::plan_utterance(library, contexts[c], o);
-        } catch (const Error& e) {
-          failed.push_back({{"context", contexts[c].features()}, {"error", e.message()}});
-          break;
-        }
-        std::vector<std::size_t> s, m;
-        for (const synth::PlannedPhrase& p : plan.phrases) {
-          s.push_back(p.sound);
-          m.push_back(p.motion);
-        }
-        sounds.insert(s.begin(), s.end());
-        motions.insert(m.begin(), m.end());
-        sound_patterns.insert(s);
-        motion_patterns.insert(m);
-        totals.push_back(plan.total);
-      }
-    }
-    std::sort(totals.begin(), totals.end());
-    const double median = totals.empty() ? 0 : totals[totals.size() / 2];
+    const synth::BatchStatistics s =
+        synth::plan_batch(library, contexts, args->plan.options(), args->per_context,
+                          [&](std::size_t done, std::size_t total) {
+                            if (progress)
+                              progress("planned " + std::to_string(done) + " of " +
+                                       std::to_string(total) + " contexts");
+                          });
     if (options.json) {
-      print_json({{"strategy", synth::strategy_name(o.strategy)},
-                  {"contexts", contexts.size()},
-                  {"plans", totals.size()},
-                  {"failed", failed},
-                  {"sound_units", library.sounds().size()},
-                  {"motion_units", library.motions().size()},
-                  {"sound_units_used", sounds.size()},
-                  {"motion_units_used", motions.size()},
-                  {"sound_patterns", sound_patterns.size()},
-                  {"motion_patterns", motion_patterns.size()},
-                  {"median_total", median},
-                  {"best_total", totals.empty() ? 0 : totals.front()},
-                  {"worst_total", totals.empty() ? 0 : totals.back()}});
+      print_json(s.to_json());
       return;
     }
     std::printf(
@@ -214,12 +180,11 @@ void add_synth_batch(CLI::App* synth, GlobalOptions& options) {
         "  sound units used %zu of %zu, motion units used %zu of %zu\n"
         "  distinct patterns: %zu of sounds, %zu of motions\n"
         "  total cost: median %.3f, best %.3f, worst %.3f\n",
-        synth::strategy_name(o.strategy), totals.size(), contexts.size(), failed.size(),
-        sounds.size(), library.sounds().size(), motions.size(), library.motions().size(),
-        sound_patterns.size(), motion_patterns.size(), median, totals.empty() ? 0 : totals.front(),
-        totals.empty() ? 0 : totals.back());
-    for (const nlohmann::json& f : failed)
-      std::printf("  no utterance: %s\n", f["error"].get<std::string>().c_str());
+        s.strategy.c_str(), s.plans, s.contexts, s.failed.size(), s.sound_units_used, s.sound_units,
+        s.motion_units_used, s.motion_units, s.sound_patterns, s.motion_patterns, s.median_total,
+        s.best_total, s.worst_total);
+    for (const synth::BatchFailure& f : s.failed)
+      std::printf("  no utterance: %s\n", f.error.c_str());
   });
 }
 
