@@ -4,6 +4,7 @@ swh_add_library(swh_author SOURCES
   generator.cpp
   grammar.cpp
   network.cpp
+  network_compiler.cpp
   network_dot.cpp
   path_count.cpp
   script.cpp

@@ -56,6 +56,9 @@ struct Network {
   int find_edge(const std::string& id) const;  // -1 if absent
 };
 
-Network compile_network(const Grammar& grammar);
+Network compile_network(const Grammar& grammar);  // author/network_compiler.cpp
+
+// Fills out_edges and in_edges from the edges: for a network rebuilt from storage.
+void index_states(Network& network);
 
 }  // namespace swh::author

@@ -4,6 +4,7 @@
 #include <sndfile.h>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -460,11 +461,13 @@ void chunk(LittleEndianWriter& out, const char* id, const std::string& data) {
 
 void write_broadcast_wav(const std::string& path, std::span<const float> interleaved,
                          const BroadcastWavOptions& o) {
-  if (o.channels < 1 || o.sample_rate < 1 || (o.bits != 16 && o.bits != 24 && o.bits != 32)) {
+  if (o.channels < 1 || o.sample_rate < 1 || (o.bits != 16 && o.bits != 24 && o.bits != 32) ||
+      (o.floating_point && o.bits != 32)) {
     throw Error(Errc::invalid_argument,
                 "cannot write " + std::to_string(o.channels) + " channel(s) of " +
-                    std::to_string(o.bits) + "-bit PCM at " + std::to_string(o.sample_rate) + " Hz",
-                {}, "use 16, 24 or 32 bits and at least one channel");
+                    std::to_string(o.bits) + "-bit " + (o.floating_point ? "float" : "PCM") +
+                    " at " + std::to_string(o.sample_rate) + " Hz",
+                {}, "use 16, 24 or 32 bits of PCM, or 32 of float, and at least one channel");
   }
   if (interleaved.size() % static_cast<std::size_t>(o.channels) != 0) {
     throw Error(Errc::invalid_argument, std::to_string(interleaved.size()) +
@@ -476,14 +479,21 @@ void write_broadcast_wav(const std::string& path, std::span<const float> interle
   LittleEndianWriter meta;
   {
     LittleEndianWriter fmt;
-    fmt.u16(1);  // PCM
+    fmt.u16(o.floating_point ? 3 : 1);  // WAVE_FORMAT_IEEE_FLOAT or PCM
     fmt.u16(static_cast<std::uint16_t>(o.channels));
     fmt.u32(static_cast<std::uint32_t>(o.sample_rate));
     fmt.u32(static_cast<std::uint32_t>(o.sample_rate * o.channels *
                                        static_cast<int>(bytes_per_sample)));
     fmt.u16(static_cast<std::uint16_t>(o.channels * static_cast<int>(bytes_per_sample)));
     fmt.u16(static_cast<std::uint16_t>(o.bits));
+    if (o.floating_point) fmt.u16(0);  // cbSize: formats other than PCM carry it
     chunk(meta, "fmt ", fmt.bytes);
+  }
+  if (o.floating_point) {  // and a fact chunk with their length in sample frames
+    LittleEndianWriter fact;
+    fact.u32(static_cast<std::uint32_t>(std::min<std::uint64_t>(
+        interleaved.size() / static_cast<std::size_t>(o.channels), 0xffffffffu)));
+    chunk(meta, "fact", fact.bytes);
   }
   if (o.bext) {
     const BroadcastExtension& b = *o.bext;
@@ -531,10 +541,14 @@ void write_broadcast_wav(const std::string& path, std::span<const float> interle
   std::string block;
   block.reserve(1 << 20);
   for (std::size_t i = 0; i < interleaved.size(); ++i) {
-    double v = std::clamp(static_cast<double>(interleaved[i]), -1.0, 1.0);
-    auto q = static_cast<std::int32_t>(std::lrint(v * full_scale));
-    for (int b = 0; b < o.bits / 8; ++b)
-      block.push_back(static_cast<char>(static_cast<std::uint32_t>(q) >> (8 * b)));
+    std::uint32_t word = 0;
+    if (o.floating_point) {
+      word = std::bit_cast<std::uint32_t>(interleaved[i]);
+    } else {
+      double v = std::clamp(static_cast<double>(interleaved[i]), -1.0, 1.0);
+      word = static_cast<std::uint32_t>(static_cast<std::int32_t>(std::lrint(v * full_scale)));
+    }
+    for (int b = 0; b < o.bits / 8; ++b) block.push_back(static_cast<char>(word >> (8 * b)));
     if (block.size() >= (1 << 20)) {
       out.write(block.data(), static_cast<std::streamsize>(block.size()));
       block.clear();

@@ -91,10 +91,23 @@ std::vector<float> read_audio_channel(const std::string& path, int channel);
 struct BroadcastWavOptions {
   int sample_rate = 48000;
   int channels = 1;
-  int bits = 24;  // 16, 24 or 32 (PCM)
+  int bits = 24;  // 16, 24 or 32 (PCM), 32 (floating point)
   std::optional<BroadcastExtension> bext;
   std::optional<IxmlMetadata> ixml;  // written from its fields (not `xml`)
   bool rf64 = false;                 // RF64 even below 4 GiB (it is chosen above regardless)
+  // IEEE float samples (WAVE_FORMAT_IEEE_FLOAT, 32 bits), as synthesized audio is written:
+  // neither clipped nor quantized.
+  bool floating_point = false;
+
+  // 32-bit float, no metadata: how swh writes what it synthesizes.
+  static BroadcastWavOptions float32(int sample_rate, int channels = 1) {
+    BroadcastWavOptions o;
+    o.sample_rate = sample_rate;
+    o.channels = channels;
+    o.bits = 32;
+    o.floating_point = true;
+    return o;
+  }
 };
 
 // Writes interleaved samples in [-1, 1] (clipped) as Broadcast WAV with bext and iXML; as

@@ -1,6 +1,5 @@
 # The library a game links: it must not pull in capture dependencies (OpenCV, Aravis, V4L2,
 # pocketsphinx). tests/synth/link_closure_test checks that.
-pkg_check_modules(SNDFILE REQUIRED IMPORTED_TARGET sndfile)
 swh_add_library(swh_synth SOURCES
   batch.cpp
   costs.cpp
@@ -13,5 +12,4 @@ swh_add_library(swh_synth SOURCES
   unit_library.cpp
   utterance.cpp
   PUBLIC_DEPS swh_core swh_unitdb swh_author swh_formats swh_motion Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE_DEPS PkgConfig::SNDFILE
 )

@@ -6,7 +6,8 @@
 #include <map>
 #include <set>
 
-#include "author/grammar.hpp"
+#include "author/condition.hpp"
+#include "author/network.hpp"
 #include "core/error.hpp"
 #include "formats/bvh.hpp"
 #include "motion/forward_kinematics.hpp"
@@ -56,6 +57,48 @@ std::pair<double, double> peak_span(const std::vector<unitdb::UnitMark>& marks, 
   }
   if (first < 0) first = last = 0.5 * (phrase_start_s + phrase_end_s);
   return {first, last};
+}
+
+// The phrasal network as the unit database stores it, compiled when the database was built: the
+// game parses its conditions (small expressions) but never the grammar.
+author::Network stored_network(const unitdb::UnitNetwork& stored, const std::string& path) {
+  author::Network network;
+  network.source = stored.grammar_name;
+  network.state_count = stored.state_count;
+  network.start = stored.start;
+  network.final = stored.final;
+  for (std::size_t c = 0; c < stored.conditions.size(); ++c) {
+    const unitdb::UnitCondition& condition = stored.conditions[c];
+    ErrorPosition where = ErrorPosition::of(path);
+    where.line = condition.line;
+    try {
+      network.conditions.push_back(
+          {author::Condition::parse(condition.text, where), condition.text, condition.line});
+    } catch (const Error& e) {
+      throw Error(Errc::format_error,
+                  "the unit database's condition " + std::to_string(c) + " (\"" + condition.text +
+                      "\") does not parse: " + e.message(),
+                  ErrorPosition::of(path),
+                  "build the database again with this swh (`swh db build`)");
+    }
+  }
+  for (const unitdb::UnitEdge& e : stored.edges) {
+    author::Edge edge;
+    edge.id = e.id;
+    edge.from = e.from;
+    edge.to = e.to;
+    for (std::size_t at = 0; at < e.text.size();) {
+      const std::size_t end = std::min(e.text.find(' ', at), e.text.size());
+      if (end > at) edge.words.push_back(e.text.substr(at, end - at));
+      at = end + 1;
+    }
+    edge.conditions = e.conditions;
+    edge.functions = e.functions;
+    edge.content_key = e.content_key;
+    network.edges.push_back(std::move(edge));
+  }
+  author::index_states(network);
+  return network;
 }
 
 bool successive(const unitdb::UnitOrigin& a, const unitdb::UnitOrigin& b) {
@@ -116,18 +159,8 @@ std::vector<Eigen::Vector3d> floor_relative_pose(const formats::BvhMotion& m, st
 UnitLibrary UnitLibrary::load(unitdb::UnitDatabase& database, const LibraryOptions& options) {
   UnitLibrary library;
   library.options_ = options;
-  const unitdb::UnitNetwork stored = database.network();
-  author::Network network =
-      author::compile_network(author::parse_grammar(stored.grammar_text, stored.grammar_name));
-  for (const unitdb::UnitEdge& e : stored.edges) {
-    if (network.find_edge(e.id) < 0) {
-      throw Error(Errc::format_error,
-                  "the unit database's grammar no longer compiles to its edge " + e.id,
-                  ErrorPosition::of(database.path()),
-                  "build the database again with this swh (`swh db build`)");
-    }
-  }
-  library.generator_ = std::make_unique<author::Generator>(std::move(network));
+  library.generator_ =
+      std::make_unique<author::Generator>(stored_network(database.network(), database.path()));
 
   std::map<std::string, std::vector<std::size_t>> sounds_by_words;
   for (const unitdb::SoundUnit& u : database.sound_units()) {

@@ -1,10 +1,10 @@
 // Realising a planned utterance and writing it out.
 #include "synth/utterance.hpp"
 
-#include <sndfile.h>
-
 #include "core/error.hpp"
 #include "core/file.hpp"
+#include "formats/audio.hpp"
+#include "formats/bvh.hpp"
 
 namespace swh::synth {
 namespace {
@@ -92,24 +92,9 @@ Utterance realize(unitdb::UnitDatabase& file, const UnitLibrary& library, const 
   return u;
 }
 
-void write_wav(const std::string& path, std::span<const float> samples, int sample_rate) {
-  SF_INFO info{};
-  info.samplerate = sample_rate;
-  info.channels = 1;
-  info.format = SF_FORMAT_WAV | SF_FORMAT_FLOAT;
-  SNDFILE* out = sf_open(path.c_str(), SFM_WRITE, &info);
-  const auto count = static_cast<sf_count_t>(samples.size());
-  if (!out || sf_write_float(out, samples.data(), count) != count) {
-    const std::string why = sf_strerror(out);
-    if (out) sf_close(out);
-    throw Error(Errc::io_error, "cannot write the audio: " + why, ErrorPosition::of(path),
-                "check that the folder exists and is writable");
-  }
-  sf_close(out);
-}
-
 void write_utterance(const Utterance& u, const std::string& stem) {
-  write_wav(stem + ".wav", u.speech.samples, u.speech.sample_rate);
+  formats::write_broadcast_wav(stem + ".wav", u.speech.samples,
+                               formats::BroadcastWavOptions::float32(u.speech.sample_rate));
   formats::write_bvh_file(u.motion.bvh, stem + ".bvh");
   write_file(stem + ".json", u.timeline.dump(2) + "\n");
 }

@@ -31,9 +31,6 @@ struct Utterance {
 Utterance realize(unitdb::UnitDatabase& file, const UnitLibrary& library, const UtterancePlan& plan,
                   const RealizeOptions& options);
 
-// Mono float WAV. Throws swh::Error (io_error) naming the file when it cannot be written.
-void write_wav(const std::string& path, std::span<const float> samples, int sample_rate);
-
 // Writes STEM.wav (float, the recordings' rate), STEM.bvh and STEM.json. Throws swh::Error
 // (io_error) naming the file that cannot be written.
 void write_utterance(const Utterance& utterance, const std::string& stem);

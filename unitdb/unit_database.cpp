@@ -26,8 +26,9 @@ static_assert(std::endian::native == std::endian::little,
 // is not mistaken for one.
 constexpr std::int64_t kApplicationId = 0x53574855;
 
-// Version 2 (version 1 had no epochs). A change to it is a new schema version, read by a new
-// reader.
+// Version 3 (version 2 kept the network's conditions only as each edge's text, so the game
+// compiled the grammar again; version 1 had no epochs). A change to it is a new schema version,
+// read by a new reader.
 constexpr const char* kSchema = R"sql(
 CREATE TABLE meta (key TEXT PRIMARY KEY, value TEXT NOT NULL);
 CREATE TABLE network (
@@ -53,6 +54,16 @@ CREATE TABLE edge_functions (
   edge_id TEXT NOT NULL REFERENCES edges(id),
   function TEXT NOT NULL,
   PRIMARY KEY (edge_id, function)
+);
+CREATE TABLE network_conditions (
+  position INTEGER PRIMARY KEY,
+  text TEXT NOT NULL,
+  line INTEGER NOT NULL
+);
+CREATE TABLE edge_conditions (
+  edge_id TEXT NOT NULL REFERENCES edges(id),
+  condition INTEGER NOT NULL REFERENCES network_conditions(position),
+  PRIMARY KEY (edge_id, condition)
 );
 CREATE TABLE sound_units (
   id INTEGER PRIMARY KEY,
@@ -322,12 +333,25 @@ void UnitDatabaseWriter::set_network(const UnitNetwork& network) {
       "INSERT INTO edges (id, position, from_state, to_state, text, word_key, content_key, "
       "condition) VALUES (?, ?, ?, ?, ?, ?, ?, ?)");
   sqlite::Statement f = db.prepare("INSERT INTO edge_functions (edge_id, function) VALUES (?, ?)");
+  sqlite::Statement nc =
+      db.prepare("INSERT INTO network_conditions (position, text, line) VALUES (?, ?, ?)");
+  for (std::size_t c = 0; c < network.conditions.size(); ++c) {
+    nc.bind(1, static_cast<std::int64_t>(c)).bind(2, network.conditions[c].text);
+    nc.bind(3, static_cast<std::int64_t>(network.conditions[c].line));
+    nc.run();
+  }
+  sqlite::Statement ec =
+      db.prepare("INSERT INTO edge_conditions (edge_id, condition) VALUES (?, ?)");
   std::int64_t position = 0;
   for (const UnitEdge& edge : network.edges) {
     e.bind(1, edge.id).bind(2, position++).bind(3, static_cast<std::int64_t>(edge.from));
     e.bind(4, static_cast<std::int64_t>(edge.to)).bind(5, edge.text).bind(6, edge.word_key);
     e.bind(7, edge.content_key).bind(8, edge.condition);
     e.run();
+    for (int c : edge.conditions) {
+      ec.bind(1, edge.id).bind(2, static_cast<std::int64_t>(c));
+      ec.run();
+    }
     for (const std::string& function : edge.functions) {
       f.bind(1, edge.id).bind(2, function);
       f.run();
@@ -538,10 +562,42 @@ UnitNetwork UnitDatabase::network() {
       "(SELECT group_concat(function, char(10)) FROM "
       "   (SELECT function FROM edge_functions WHERE edge_id = edges.id ORDER BY function)) "
       "FROM edges ORDER BY position");
+  sqlite::Statement ec =
+      db_.prepare("SELECT condition FROM edge_conditions WHERE edge_id = ? ORDER BY condition");
   while (e.step()) {
-    network.edges.push_back({e.column_text(0), static_cast<int>(e.column_int(1)),
-                             static_cast<int>(e.column_int(2)), e.column_text(3), e.column_text(4),
-                             e.column_text(5), split(e.column_text(7), '\n'), e.column_text(6)});
+    UnitEdge edge{e.column_text(0),
+                  static_cast<int>(e.column_int(1)),
+                  static_cast<int>(e.column_int(2)),
+                  e.column_text(3),
+                  e.column_text(4),
+                  e.column_text(5),
+                  split(e.column_text(7), '\n'),
+                  e.column_text(6),
+                  {}};
+    ec.bind(1, edge.id);
+    while (ec.step()) edge.conditions.push_back(static_cast<int>(ec.column_int(0)));
+    ec.reset();
+    network.edges.push_back(std::move(edge));
+  }
+  sqlite::Statement c = db_.prepare("SELECT text, line FROM network_conditions ORDER BY position");
+  while (c.step())
+    network.conditions.push_back({c.column_text(0), static_cast<int>(c.column_int(1))});
+  for (const UnitEdge& edge : network.edges) {
+    for (int condition : edge.conditions) {
+      if (condition < 0 || static_cast<std::size_t>(condition) >= network.conditions.size()) {
+        throw Error(Errc::format_error,
+                    "edge " + edge.id + " names condition " + std::to_string(condition) + " of " +
+                        std::to_string(network.conditions.size()),
+                    ErrorPosition::of(db_.path()), "build it again with `swh db build`");
+      }
+    }
+    if (edge.from < 0 || edge.to < 0 || edge.from >= network.state_count ||
+        edge.to >= network.state_count) {
+      throw Error(Errc::format_error,
+                  "edge " + edge.id + " joins states outside the network's " +
+                      std::to_string(network.state_count),
+                  ErrorPosition::of(db_.path()), "build it again with `swh db build`");
+    }
   }
   return network;
 }

@@ -1,6 +1,7 @@
 // The unit database: the one file a game ships and swh_synth reads (paper, section 3.3). It
-// holds the character's compiled phrasal network (and its grammar, for the run-time
-// generator), every usable recorded phrase as a *sound unit* (its audio at the recorder's rate,
+// holds the character's compiled phrasal network (states, edges and the conditions on them, so
+// that the run-time generator needs no grammar compiler; the grammar's text is kept for
+// reference), every usable recorded phrase as a *sound unit* (its audio at the recorder's rate,
 // its pitch peaks, the pitch at its ends and at the peak that followed it) and as a *motion
 // unit* (its skeleton frames with a margin for blending, its effort peaks and gesture phases,
 // its gesture class, the joints' positions at its ends), the indexes unit selection looks
@@ -33,7 +34,7 @@
 namespace swh::unitdb {
 
 // The version this build writes and reads; a file of another version is refused, naming both.
-inline constexpr int kUnitDatabaseSchemaVersion = 2;
+inline constexpr int kUnitDatabaseSchemaVersion = 3;
 
 // How sound units are looked up by the words of an edge: lower case, letters, digits and
 // apostrophes only, words separated by one space ("You were too quick!" -> "you were too quick").
@@ -57,14 +58,21 @@ struct UnitEdge {
   std::string content_key;
   std::vector<std::string> functions;  // sorted
   std::string condition;               // the conjunction of its conditions, "true" when none
+  std::vector<int> conditions;         // indices into UnitNetwork::conditions; all must hold
+};
+
+struct UnitCondition {
+  std::string text;  // canonical (author::Condition::to_string), parsed again at run time
+  int line = 0;      // of the grammar production that first states it
 };
 
 struct UnitNetwork {
   std::string grammar_name;  // the file name it was compiled from
   std::string grammar_sha256;
-  std::string grammar_text;  // for the run-time generator (author::Generator)
+  std::string grammar_text;  // for reference: the run-time generator reads the network below
   int state_count = 0, start = 0, final = 0;
   std::vector<UnitEdge> edges;  // in the network's order
+  std::vector<UnitCondition> conditions;
 };
 
 // Where a unit was recorded: units of one take with successive phrase numbers were performed

@@ -75,8 +75,10 @@ unitdb::UnitNetwork unit_network(const author::Network& network, const std::stri
   out.final = network.final;
   for (const author::Edge& e : network.edges) {
     out.edges.push_back({e.id, e.from, e.to, e.text(), unitdb::unit_word_key(e.text()),
-                         e.content_key, e.functions, network.condition_text(e)});
+                         e.content_key, e.functions, network.condition_text(e), e.conditions});
   }
+  for (const author::NetworkCondition& c : network.conditions)
+    out.conditions.push_back({c.text, c.line});
   return out;
 }
 

@@ -189,6 +189,23 @@ TEST_F(AudioFiles, BroadcastWavWriterRoundTrip) {
   EXPECT_TRUE(info.warnings.empty());
 }
 
+TEST_F(AudioFiles, FloatSamplesReadBackExactlyAndUnclipped) {
+  std::vector<float> samples = tone(3000, 1);
+  samples[10] = 1.75f;  // synthesized audio may overshoot: kept, not clipped
+  samples[11] = -2.5f;
+  write_broadcast_wav(path("float.wav"), samples, BroadcastWavOptions::float32(44100));
+  const AudioInfo info = read_audio_info(path("float.wav"));
+  EXPECT_EQ(info.encoding, "float 32-bit");
+  EXPECT_EQ(info.sample_rate, 44100);
+  EXPECT_EQ(info.frames, 3000);
+  EXPECT_EQ(info.chunks, (std::vector<std::string>{"fmt ", "fact", "data"}));
+  EXPECT_TRUE(info.warnings.empty());
+  EXPECT_EQ(read_audio_samples(path("float.wav")), samples);
+  BroadcastWavOptions float24 = BroadcastWavOptions::float32(44100);
+  float24.bits = 24;
+  EXPECT_THROW(write_broadcast_wav(path("f24.wav"), samples, float24), Error);
+}
+
 TEST_F(AudioFiles, Rf64LayoutReadsBack) {
   BroadcastWavOptions o;
   o.channels = 3;

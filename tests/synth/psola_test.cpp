@@ -143,7 +143,7 @@ TEST_F(PsolaAgainstPraat, ShiftsRealSpeechAsPraatDoes) {
       const std::string ours = path("ours.wav");
       const std::vector<float> shifted = v.shifted(factor);
       ASSERT_EQ(shifted.size(), v.samples.size()) << "the duration stays";
-      write_wav(ours, shifted, v.rate);
+      formats::write_broadcast_wav(ours, shifted, formats::BroadcastWavOptions::float32(v.rate));
       const auto measure = [&](const std::string& wav) {
         Measured m;
         const auto pitch = swh::testing::praat_pitch(wav, path(""));

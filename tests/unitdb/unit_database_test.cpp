@@ -32,8 +32,10 @@ UnitNetwork two_edge_network() {
                      unit_word_key("Hello, there!"),
                      "c1",
                      {"greet", "open"},
-                     "true"});
-  n.edges.push_back({"e2", 1, 2, "", "", "c0", {}, "true"});
+                     "late & (mood(cxt) = calm)",
+                     {0, 1}});
+  n.edges.push_back({"e2", 1, 2, "", "", "c0", {}, "late", {0}});
+  n.conditions = {{"late", 3}, {"mood(cxt) = calm", 4}};
   return n;
 }
 
@@ -136,6 +138,12 @@ TEST_F(UnitDatabaseTest, WhatIsWrittenIsReadBackExactly) {
   EXPECT_EQ(network.edges[0].functions, (std::vector<std::string>{"greet", "open"}));
   EXPECT_TRUE(network.edges[1].functions.empty());
   EXPECT_EQ(network.final, 2);
+  // The conditions as compiled, so that the game needs no grammar compiler.
+  ASSERT_EQ(network.conditions.size(), 2u);
+  EXPECT_EQ(network.conditions[1].text, "mood(cxt) = calm");
+  EXPECT_EQ(network.conditions[1].line, 4);
+  EXPECT_EQ(network.edges[0].conditions, (std::vector<int>{0, 1}));
+  EXPECT_EQ(network.edges[1].conditions, (std::vector<int>{0}));
 
   const std::vector<SoundUnit> sounds = units.sound_units();
   ASSERT_EQ(sounds.size(), 2u);
