@@ -29,14 +29,21 @@ if(SWH_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-# Every library includes its headers as "core/timecode.hpp", from the repository root.
+# Every library includes its headers as "core/timecode.hpp", from the repository root; the
+# game's public headers are include/swh/ (installed as <swh/character.hpp>), and the version
+# header is generated into the build's include/swh/.
 set(SWH_SOURCE_ROOT ${CMAKE_CURRENT_SOURCE_DIR})
+configure_file(include/swh/version.hpp.in ${CMAKE_BINARY_DIR}/include/swh/version.hpp @ONLY)
+# The synthesis is also a shared library for games (synth/CMakeLists.txt): everything it
+# gathers from the static libraries is position-independent.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 # swh_add_library(name SOURCES ... [PUBLIC_DEPS ...] [PRIVATE_DEPS ...])
 function(swh_add_library name)
   cmake_parse_arguments(ARG "" "" "SOURCES;PUBLIC_DEPS;PRIVATE_DEPS" ${ARGN})
   add_library(${name} STATIC ${ARG_SOURCES})
-  target_include_directories(${name} PUBLIC ${SWH_SOURCE_ROOT})
+  target_include_directories(${name} PUBLIC ${SWH_SOURCE_ROOT} ${SWH_SOURCE_ROOT}/include
+                                            ${CMAKE_BINARY_DIR}/include)
   target_link_libraries(${name} PUBLIC ${ARG_PUBLIC_DEPS} PRIVATE ${ARG_PRIVATE_DEPS})
 endfunction()
 

@@ -19,8 +19,8 @@
 #include <set>
 
 #include "align/pronouncer.hpp"
-#include "core/error.hpp"
 #include "core/text.hpp"
+#include "swh/error.hpp"
 
 namespace swh::align {
 namespace {

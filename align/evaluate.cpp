@@ -8,10 +8,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/error.hpp"
 #include "core/file.hpp"
 #include "core/text.hpp"
 #include "formats/textgrid.hpp"
+#include "swh/error.hpp"
 
 namespace swh::align {
 namespace {

@@ -7,7 +7,7 @@
 #include <mutex>
 #include <set>
 
-#include "core/error.hpp"
+#include "swh/error.hpp"
 
 namespace swh::align {
 namespace {

@@ -11,12 +11,12 @@
 #include "author/grammar.hpp"
 #include "author/network.hpp"
 #include "author/script.hpp"
-#include "core/error.hpp"
 #include "core/file.hpp"
 #include "core/sha256.hpp"
 #include "formats/probe.hpp"
 #include "formats/take_stream.hpp"
 #include "store/session.hpp"
+#include "swh/error.hpp"
 
 namespace swh::align {
 namespace {

@@ -13,7 +13,6 @@ add_executable(swh
   swh/synth_command.cpp
   swh/timecode_command.cpp
 )
-target_compile_definitions(swh PRIVATE SWH_VERSION="${PROJECT_VERSION}")
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 target_link_libraries(swh PRIVATE swh_core swh_author swh_formats swh_formats_media swh_store swh_unitdb swh_motion swh_align swh_ingest swh_prosody swh_review swh_simulate swh_simulate_score swh_synth swh_units swh_preview CLI11::CLI11 nlohmann_json::nlohmann_json PkgConfig::HTTPLIB)
 

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "author/context.hpp"
-#include "core/error.hpp"
+#include "swh/error.hpp"
 
 namespace swh::author {
 

@@ -4,9 +4,9 @@
 #include <algorithm>
 #include <charconv>
 
-#include "core/error.hpp"
 #include "core/file.hpp"
 #include "core/text.hpp"
+#include "swh/error.hpp"
 
 namespace swh::author {
 namespace {

@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "author/condition.hpp"
-#include "core/error.hpp"
+#include "swh/error.hpp"
 
 namespace swh::author {
 

@@ -9,8 +9,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/error.hpp"
 #include "core/sha256.hpp"
+#include "swh/error.hpp"
 
 namespace swh::author {
 namespace {

@@ -110,7 +110,7 @@ void BM_RealizeUtterance(benchmark::State& state) {
     const swh::synth::UtterancePlan plan =
         swh::synth::plan_utterance(library, contexts[15 - i % 4], o);  // three phrases
     state.ResumeTiming();
-    const swh::synth::Utterance u = swh::synth::realize(file, library, plan, {});
+    const swh::synth::Realization u = swh::synth::realize(file, library, plan, {});
     spoken_s += u.speech.duration_s();
     benchmark::DoNotOptimize(u.motion.bvh.values.data());
   }

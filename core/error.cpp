@@ -1,5 +1,5 @@
 // Formatting of swh::Error positions and messages.
-#include "core/error.hpp"
+#include "swh/error.hpp"
 
 #include <cstdio>
 

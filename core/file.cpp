@@ -11,7 +11,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "core/error.hpp"
+#include "swh/error.hpp"
 
 namespace swh {
 

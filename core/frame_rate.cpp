@@ -6,8 +6,8 @@
 #include <cmath>
 #include <optional>
 
-#include "core/error.hpp"
 #include "core/text.hpp"
+#include "swh/error.hpp"
 
 namespace swh {
 namespace {

@@ -3,7 +3,7 @@
 
 #include <algorithm>
 
-#include "core/error.hpp"
+#include "swh/error.hpp"
 
 namespace swh {
 namespace {

@@ -4,8 +4,8 @@
 #include <charconv>
 #include <string>
 
-#include "core/error.hpp"
 #include "core/media_time.hpp"
+#include "swh/error.hpp"
 
 namespace swh {
 namespace {

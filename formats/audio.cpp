@@ -11,12 +11,12 @@
 #include <fstream>
 #include <map>
 
-#include "core/error.hpp"
 #include "core/file.hpp"
 #include "core/media_time.hpp"
 #include "core/rational.hpp"
 #include "core/text.hpp"
 #include "formats/byte_order.hpp"
+#include "swh/error.hpp"
 
 namespace swh::formats {
 namespace {

@@ -5,8 +5,8 @@
 #include <numbers>
 #include <optional>
 
-#include "core/error.hpp"
 #include "core/file.hpp"
+#include "swh/error.hpp"
 
 namespace swh::formats {
 namespace {

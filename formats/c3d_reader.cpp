@@ -5,9 +5,9 @@
 #include <fstream>
 #include <map>
 
-#include "core/error.hpp"
 #include "formats/c3d.hpp"
 #include "formats/c3d_encoding.hpp"
+#include "swh/error.hpp"
 
 namespace swh::formats {
 

@@ -4,10 +4,10 @@
 #include <cmath>
 #include <set>
 
-#include "core/error.hpp"
 #include "core/file.hpp"
 #include "formats/c3d.hpp"
 #include "formats/c3d_encoding.hpp"
+#include "swh/error.hpp"
 
 namespace swh::formats {
 

@@ -8,8 +8,8 @@
 #include <map>
 #include <memory>
 
-#include "core/error.hpp"
 #include "core/text.hpp"
+#include "swh/error.hpp"
 
 namespace swh::formats {
 namespace {

@@ -7,8 +7,8 @@
 #include <cmath>
 #include <cstring>
 
-#include "core/error.hpp"
 #include "core/media_time.hpp"
+#include "swh/error.hpp"
 
 namespace swh::formats {
 namespace {

@@ -1,7 +1,7 @@
 // C3D markers to positions in metres.
 #include "formats/point_tracks.hpp"
 
-#include "core/error.hpp"
+#include "swh/error.hpp"
 
 namespace swh::formats {
 

@@ -9,7 +9,6 @@
 #include <fstream>
 #include <iterator>
 
-#include "core/error.hpp"
 #include "core/file.hpp"
 #include "core/text.hpp"
 #include "formats/audio.hpp"
@@ -17,6 +16,7 @@
 #include "formats/c3d.hpp"
 #include "formats/ltc.hpp"
 #include "formats/video.hpp"
+#include "swh/error.hpp"
 
 namespace swh::formats {
 namespace {

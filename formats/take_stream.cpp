@@ -6,13 +6,13 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/error.hpp"
 #include "core/media_time.hpp"
 #include "formats/audio.hpp"
 #include "formats/bvh.hpp"
 #include "formats/c3d.hpp"
 #include "formats/ltc.hpp"
 #include "formats/video.hpp"
+#include "swh/error.hpp"
 
 namespace swh::formats {
 namespace {

@@ -7,8 +7,8 @@
 #include <cstdlib>
 #include <optional>
 
-#include "core/error.hpp"
 #include "core/file.hpp"
+#include "swh/error.hpp"
 
 namespace swh::formats {
 namespace {

@@ -13,7 +13,7 @@ extern "C" {
 #include <memory>
 #include <mutex>
 
-#include "core/error.hpp"
+#include "swh/error.hpp"
 
 namespace swh::formats {
 namespace {

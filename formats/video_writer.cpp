@@ -17,7 +17,7 @@ extern "C" {
 #include <filesystem>
 #include <vector>
 
-#include "core/error.hpp"
+#include "swh/error.hpp"
 
 namespace swh::formats {
 namespace {

@@ -11,7 +11,7 @@
 #include <mutex>
 #include <vector>
 
-#include "core/error.hpp"
+#include "swh/error.hpp"
 
 namespace swh::ingest {
 namespace {

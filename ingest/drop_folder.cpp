@@ -12,8 +12,8 @@
 #include <cstring>
 #include <filesystem>
 
-#include "core/error.hpp"
 #include "store/session.hpp"
+#include "swh/error.hpp"
 
 namespace swh::ingest {
 namespace fs = std::filesystem;

@@ -5,8 +5,8 @@
 #include <cmath>
 #include <cstdio>
 
-#include "core/error.hpp"
 #include "ingest/audio_lag.hpp"
+#include "swh/error.hpp"
 
 namespace swh::ingest {
 namespace {

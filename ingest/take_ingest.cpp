@@ -15,10 +15,10 @@
 #include <nlohmann/json.hpp>
 
 #include "core/crash_point.hpp"
-#include "core/error.hpp"
 #include "core/file.hpp"
 #include "core/timecode.hpp"
 #include "store/session.hpp"
+#include "swh/error.hpp"
 
 namespace swh::ingest {
 namespace fs = std::filesystem;

@@ -3,7 +3,7 @@
 #include <numbers>
 #include <string>
 
-#include "core/error.hpp"
+#include "swh/error.hpp"
 
 namespace swh::motion {
 

@@ -7,9 +7,9 @@
 #include <cmath>
 #include <regex>
 
-#include "core/error.hpp"
 #include "formats/video_writer.hpp"
 #include "motion/forward_kinematics.hpp"
+#include "swh/error.hpp"
 
 namespace swh::preview {
 namespace {

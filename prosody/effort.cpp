@@ -5,9 +5,9 @@
 #include <cctype>
 #include <cmath>
 
-#include "core/error.hpp"
 #include "core/text.hpp"
 #include "prosody/zero_phase_filter.hpp"
+#include "swh/error.hpp"
 
 namespace swh::prosody {
 namespace {

@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/error.hpp"
+#include "swh/error.hpp"
 
 namespace swh::prosody {
 namespace {

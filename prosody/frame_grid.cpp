@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "core/error.hpp"
+#include "swh/error.hpp"
 
 namespace swh::prosody {
 

@@ -6,7 +6,7 @@
 #include <numbers>
 #include <string>
 
-#include "core/error.hpp"
+#include "swh/error.hpp"
 
 namespace swh::prosody {
 namespace {

@@ -8,8 +8,8 @@
 #include <map>
 #include <sstream>
 
-#include "core/error.hpp"
 #include "core/text.hpp"
+#include "swh/error.hpp"
 
 namespace swh::review {
 namespace {

@@ -6,8 +6,8 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "core/error.hpp"
 #include "core/text.hpp"
+#include "swh/error.hpp"
 
 namespace swh::review {
 namespace {

@@ -5,8 +5,8 @@
 #include <cstdio>
 #include <map>
 
-#include "core/error.hpp"
 #include "formats/textgrid.hpp"
+#include "swh/error.hpp"
 
 namespace swh::review {
 

@@ -7,10 +7,10 @@
 #include <nlohmann/json.hpp>
 
 #include "align/pronouncer.hpp"
-#include "core/error.hpp"
 #include "prosody/gestures.hpp"
 #include "prosody/prominence.hpp"
 #include "store/session.hpp"
+#include "swh/error.hpp"
 
 namespace swh::review {
 namespace {

@@ -1,13 +1,13 @@
 // A stored take's speech, alignment and motion, measured for its analysts.
 #include "review/take_analysis.hpp"
 
-#include "core/error.hpp"
 #include "formats/bvh.hpp"
 #include "formats/c3d.hpp"
 #include "formats/point_tracks.hpp"
 #include "formats/take_stream.hpp"
 #include "motion/forward_kinematics.hpp"
 #include "store/session.hpp"
+#include "swh/error.hpp"
 
 namespace swh::review {
 namespace {

@@ -7,10 +7,10 @@
 #include <cmath>
 #include <random>
 
-#include "core/error.hpp"
 #include "core/media_time.hpp"
 #include "formats/video_writer.hpp"
 #include "motion/forward_kinematics.hpp"
+#include "swh/error.hpp"
 
 namespace swh::simulate {
 namespace {

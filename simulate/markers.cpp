@@ -4,8 +4,8 @@
 #include <algorithm>
 #include <random>
 
-#include "core/error.hpp"
 #include "motion/forward_kinematics.hpp"
+#include "swh/error.hpp"
 
 namespace swh::simulate {
 namespace {

@@ -6,8 +6,8 @@
 #include <numbers>
 #include <random>
 
-#include "core/error.hpp"
 #include "core/sha256.hpp"
+#include "swh/error.hpp"
 
 namespace swh::simulate {
 namespace {

@@ -16,7 +16,6 @@
 #include "author/grammar.hpp"
 #include "author/network.hpp"
 #include "author/script.hpp"
-#include "core/error.hpp"
 #include "core/file.hpp"
 #include "core/media_time.hpp"
 #include "core/sha256.hpp"
@@ -28,6 +27,7 @@
 #include "simulate/markers.hpp"
 #include "simulate/motion.hpp"
 #include "simulate/speech.hpp"
+#include "swh/error.hpp"
 
 namespace swh::simulate {
 namespace {

@@ -6,9 +6,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/error.hpp"
 #include "core/file.hpp"
 #include "store/session.hpp"
+#include "swh/error.hpp"
 
 namespace swh::simulate {
 

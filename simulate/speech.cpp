@@ -14,9 +14,9 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include "core/error.hpp"
 #include "core/text.hpp"
 #include "prosody/pitch.hpp"
+#include "swh/error.hpp"
 
 namespace swh::simulate {
 namespace {

@@ -7,8 +7,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/error.hpp"
 #include "core/file.hpp"
+#include "swh/error.hpp"
 
 namespace swh::simulate {
 namespace {

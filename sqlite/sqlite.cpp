@@ -5,7 +5,7 @@
 
 #include <utility>
 
-#include "core/error.hpp"
+#include "swh/error.hpp"
 
 namespace swh::sqlite {
 namespace {

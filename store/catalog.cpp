@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <iterator>
 
-#include "core/error.hpp"
+#include "swh/error.hpp"
 
 namespace swh::store {
 namespace {

@@ -3,7 +3,7 @@
 
 #include <map>
 
-#include "core/error.hpp"
+#include "swh/error.hpp"
 
 namespace swh::store {
 namespace {

@@ -12,11 +12,11 @@
 #include "author/grammar.hpp"
 #include "author/network.hpp"
 #include "author/script.hpp"
-#include "core/error.hpp"
 #include "core/file.hpp"
 #include "core/frame_rate.hpp"
 #include "core/sha256.hpp"
 #include "core/timecode.hpp"
+#include "swh/error.hpp"
 
 namespace swh::store {
 

@@ -16,9 +16,9 @@
 #include <set>
 
 #include "core/crash_point.hpp"
-#include "core/error.hpp"
 #include "core/file.hpp"
 #include "core/sha256.hpp"
+#include "swh/error.hpp"
 
 namespace swh::store {
 namespace fs = std::filesystem;

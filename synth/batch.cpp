@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <set>
 
-#include "core/error.hpp"
+#include "swh/error.hpp"
 
 namespace swh::synth {
 

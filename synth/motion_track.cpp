@@ -10,8 +10,8 @@
 
 #include <Eigen/Geometry>
 
-#include "core/error.hpp"
 #include "motion/forward_kinematics.hpp"
+#include "swh/error.hpp"
 
 namespace swh::synth {
 namespace {

@@ -4,8 +4,8 @@
 #include <limits>
 #include <random>
 
-#include "core/error.hpp"
 #include "core/random.hpp"
+#include "swh/error.hpp"
 
 namespace swh::synth {
 namespace {

@@ -7,8 +7,8 @@
 #include <queue>
 #include <string>
 
-#include "core/error.hpp"
 #include "core/random.hpp"
+#include "swh/error.hpp"
 
 namespace swh::synth {
 namespace {

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <limits>
 
-#include "core/error.hpp"
+#include "swh/error.hpp"
 #include "synth/costs.hpp"
 #include "synth/psola.hpp"
 

@@ -8,9 +8,9 @@
 
 #include "author/condition.hpp"
 #include "author/network.hpp"
-#include "core/error.hpp"
 #include "formats/bvh.hpp"
 #include "motion/forward_kinematics.hpp"
+#include "swh/error.hpp"
 
 namespace swh::synth {
 namespace {

@@ -1,34 +1,34 @@
 // Realising a planned utterance and writing it out.
 #include "synth/utterance.hpp"
 
-#include "core/error.hpp"
 #include "core/file.hpp"
 #include "formats/audio.hpp"
 #include "formats/bvh.hpp"
+#include "swh/error.hpp"
 
 namespace swh::synth {
 namespace {
 
 // The BML sync points of the gesture a motion unit carries, on the utterance's clock: its
 // phases' boundaries and its stroke's peak through the phrase's warp.
-nlohmann::json gesture_sync_points(const unitdb::MotionUnit& unit, const TimeWarp& warp) {
-  nlohmann::json gesture = nlohmann::json::object();
+GestureSyncPoints gesture_sync_points(const unitdb::MotionUnit& unit, const TimeWarp& warp) {
+  GestureSyncPoints gesture;
   const auto at = [&](double clip_s) { return warp.to_target(clip_s); };
   for (const unitdb::UnitMark& m : unit.marks) {
-    if (m.kind == "effort_peak" && !gesture.contains("stroke")) {
-      gesture["stroke"] = at(m.time_s);
-      gesture["side"] = m.side;
+    if (m.kind == "effort_peak" && !gesture.stroke) {
+      gesture.stroke = at(m.time_s);
+      gesture.side = m.side;
     }
     if (m.kind != "phase") continue;
     if (m.label == "preparation") {
-      gesture["start"] = at(m.time_s);
-      gesture["ready"] = at(m.end_s);
+      gesture.start = at(m.time_s);
+      gesture.ready = at(m.end_s);
     } else if (m.label == "stroke") {
-      gesture["strokeStart"] = at(m.time_s);
-      gesture["strokeEnd"] = at(m.end_s);
+      gesture.stroke_start = at(m.time_s);
+      gesture.stroke_end = at(m.end_s);
     } else if (m.label == "retraction") {
-      gesture["relax"] = at(m.time_s);
-      gesture["end"] = at(m.end_s);
+      gesture.relax = at(m.time_s);
+      gesture.end = at(m.end_s);
     }
   }
   return gesture;
@@ -36,67 +36,76 @@ nlohmann::json gesture_sync_points(const unitdb::MotionUnit& unit, const TimeWar
 
 }  // namespace
 
-Utterance realize(unitdb::UnitDatabase& file, const UnitLibrary& library, const UtterancePlan& plan,
-                  const RealizeOptions& options) {
-  Utterance u;
+Realization realize(unitdb::UnitDatabase& file, const UnitLibrary& library,
+                    const UtterancePlan& plan, const RealizeOptions& options) {
+  Realization u;
   u.speech = splice_speech(file, library, plan, options.speech);
   u.motion = perform_motion(file, library, plan, u.speech, options.motion);
   if (u.motion.silence_before_s > 0 || u.motion.silence_after_s > 0) {
     add_silence(u.speech, u.motion.silence_before_s, u.motion.silence_after_s);
     u.motion = perform_motion(file, library, plan, u.speech, options.motion);
   }
-  nlohmann::json phrases = nlohmann::json::array();
+  Timeline& timeline = u.timeline;
+  timeline.context_json = plan.context.dump();
+  timeline.duration_s = u.speech.duration_s();
+  timeline.sample_rate = u.speech.sample_rate;
+  timeline.frame_rate = u.motion.bvh.frame_rate();
+  timeline.selection = plan.strategy;
+  timeline.total_cost = plan.total;
+  timeline.blend_centres_s = u.motion.blend_centres_s;
+  timeline.bridged = u.motion.bridged;
   for (std::size_t p = 0; p < plan.phrases.size(); ++p) {
     const PlannedPhrase& planned = plan.phrases[p];
     const SpokenPhrase& spoken = u.speech.phrases[p];
     const SoundFeatures& sound = library.sounds()[planned.sound];
     const MotionFeatures& motion = library.motions()[planned.motion];
-    nlohmann::json words = nlohmann::json::array();
+    TimelinePhrase phrase;
+    phrase.edge = planned.edge_id;
+    phrase.text = planned.text;
+    phrase.start_s = spoken.start_s;
+    phrase.end_s = spoken.end_s;
+    phrase.playback_start_s = spoken.first_peak_s;
+    phrase.playback_end_s = spoken.last_peak_s;
+    phrase.pitch_peaks_s = spoken.peaks_s;
     for (const unitdb::UnitWord& w : spoken.words)
-      words.push_back({{"text", w.text}, {"start_s", w.start_s}, {"end_s", w.end_s}});
-    phrases.push_back({{"edge", planned.edge_id},
-                       {"text", planned.text},
-                       {"start_s", spoken.start_s},
-                       {"end_s", spoken.end_s},
-                       {"playback_window_s", {spoken.first_peak_s, spoken.last_peak_s}},
-                       {"pitch_peaks_s", spoken.peaks_s},
-                       {"words", words},
-                       {"sound",
-                        {{"id", sound.id},
-                         {"take", sound.origin.take},
-                         {"phrase", sound.origin.phrase},
-                         {"gain_db", spoken.gain_db},
-                         {"pitch_factor", spoken.pitch_factor}}},
-                       {"motion",
-                        {{"id", motion.id},
-                         {"take", motion.origin.take},
-                         {"phrase", motion.origin.phrase},
-                         {"class", motion.gesture_class}}},
-                       {"costs",
-                        {{"delivery", planned.delivery},
-                         {"splice",
-                          {{"joints", planned.splice.joints},
-                           {"pitch", planned.splice.pitch},
-                           {"outside", planned.splice.outside}}}}},
-                       {"gesture", gesture_sync_points(u.motion.units[p], u.motion.warps[p])}});
+      phrase.words.push_back({w.text, w.start_s, w.end_s});
+    phrase.sound = {sound.id, sound.origin.take, sound.origin.phrase};
+    phrase.gain_db = spoken.gain_db;
+    phrase.pitch_factor = spoken.pitch_factor;
+    phrase.motion = {motion.id, motion.origin.take, motion.origin.phrase};
+    phrase.gesture_class = motion.gesture_class;
+    phrase.delivery_cost = planned.delivery;
+    phrase.joints_cost = planned.splice.joints;
+    phrase.pitch_cost = planned.splice.pitch;
+    phrase.outside_cost = planned.splice.outside;
+    phrase.gesture = gesture_sync_points(u.motion.units[p], u.motion.warps[p]);
+    timeline.phrases.push_back(std::move(phrase));
   }
-  u.timeline = {{"context", plan.context},
-                {"duration_s", u.speech.duration_s()},
-                {"sample_rate", u.speech.sample_rate},
-                {"frame_rate", u.motion.bvh.frame_rate()},
-                {"strategy", plan.strategy},
-                {"total_cost", plan.total},
-                {"blend_centres_s", u.motion.blend_centres_s},
-                {"bridged", u.motion.bridged},
-                {"phrases", phrases}};
   return u;
 }
 
-void write_utterance(const Utterance& u, const std::string& stem) {
-  formats::write_broadcast_wav(stem + ".wav", u.speech.samples,
-                               formats::BroadcastWavOptions::float32(u.speech.sample_rate));
-  formats::write_bvh_file(u.motion.bvh, stem + ".bvh");
-  write_file(stem + ".json", u.timeline.dump(2) + "\n");
+Utterance utterance_of(const Realization& r) {
+  Utterance out;
+  out.sample_rate = r.speech.sample_rate;
+  out.audio = r.speech.samples;
+  out.motion_bvh = formats::write_bvh(r.motion.bvh);
+  out.timeline = r.timeline;
+  return out;
+}
+
+void write_utterance(const Realization& r, const std::string& stem) {
+  utterance_of(r).write(stem);
 }
 
 }  // namespace swh::synth
+
+namespace swh {
+
+void Utterance::write(const std::string& stem) const {
+  formats::write_broadcast_wav(stem + ".wav", audio,
+                               formats::BroadcastWavOptions::float32(sample_rate));
+  write_file(stem + ".bvh", motion_bvh);
+  write_file(stem + ".json", timeline.to_json());
+}
+
+}  // namespace swh

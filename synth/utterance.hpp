@@ -3,15 +3,14 @@
 // and gesture lies — per gesture the BML sync points (start, ready, strokeStart, stroke,
 // strokeEnd, relax, end) so that game engines and BML realizers can use it.
 //
-//   Utterance u = realize(file, library, plan, {});
+//   Realization u = realize(file, library, plan, {});
 //   write_utterance(u, "out/utterance");   // utterance.wav, utterance.bvh, utterance.json
 #pragma once
 
 #include <span>
 #include <string>
 
-#include <nlohmann/json.hpp>
-
+#include "swh/character.hpp"
 #include "synth/motion_track.hpp"
 #include "synth/speech_track.hpp"
 
@@ -22,17 +21,20 @@ struct RealizeOptions {
   MotionOptions motion;
 };
 
-struct Utterance {
+struct Realization {
   SpeechTrack speech;
   MotionTrack motion;
-  nlohmann::json timeline;
+  Timeline timeline;
 };
 
-Utterance realize(unitdb::UnitDatabase& file, const UnitLibrary& library, const UtterancePlan& plan,
-                  const RealizeOptions& options);
+Realization realize(unitdb::UnitDatabase& file, const UnitLibrary& library,
+                    const UtterancePlan& plan, const RealizeOptions& options);
+
+// What the game gets of it (swh/character.hpp): the audio, the motion as BVH text, the timeline.
+Utterance utterance_of(const Realization& realization);
 
 // Writes STEM.wav (float, the recordings' rate), STEM.bvh and STEM.json. Throws swh::Error
 // (io_error) naming the file that cannot be written.
-void write_utterance(const Utterance& utterance, const std::string& stem);
+void write_utterance(const Realization& realization, const std::string& stem);
 
 }  // namespace swh::synth

@@ -11,8 +11,8 @@
 #include <map>
 #include <sstream>
 
-#include "core/error.hpp"
 #include "core/file.hpp"
+#include "swh/error.hpp"
 
 namespace swh::unitdb {
 namespace {

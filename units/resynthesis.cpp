@@ -7,11 +7,11 @@
 #include <map>
 #include <numbers>
 
-#include "core/error.hpp"
 #include "formats/point_tracks.hpp"
 #include "motion/forward_kinematics.hpp"
 #include "prosody/effort.hpp"
 #include "prosody/gestures.hpp"
+#include "swh/error.hpp"
 #include "synth/utterance.hpp"
 
 namespace swh::units {
@@ -84,7 +84,7 @@ TakeResynthesis check_take(unitdb::UnitDatabase& file, const synth::UnitLibrary&
     p.motion = motion->second;
   }
   plan.strategy = "own units";
-  const synth::Utterance u = synth::realize(file, library, plan, {});
+  const synth::Realization u = synth::realize(file, library, plan, {});
   out.phrases = plan.phrases.size();
 
   // The strokes as swh's own proposer finds them in the resynthesised motion.
@@ -128,7 +128,7 @@ TakeResynthesis check_take(unitdb::UnitDatabase& file, const synth::UnitLibrary&
     }
     joint_error += count ? sum / static_cast<double>(count) : 0;
 
-    const std::string side = u.timeline["phrases"][p]["gesture"].value("side", "");
+    const std::string& side = u.timeline.phrases[p].gesture.side;
     double nearest = 1e9;
     for (const prosody::GestureProposal& g : strokes) {
       if ((g.side == prosody::Side::left ? "left" : "right") != side) continue;

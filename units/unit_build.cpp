@@ -10,11 +10,11 @@
 #include "author/grammar.hpp"
 #include "author/network.hpp"
 #include "core/crash_point.hpp"
-#include "core/error.hpp"
 #include "core/file.hpp"
 #include "core/sha256.hpp"
 #include "review/take_analysis.hpp"
 #include "store/session.hpp"
+#include "swh/error.hpp"
 #include "units/unit_cuts.hpp"
 
 namespace swh::units {

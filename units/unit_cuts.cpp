@@ -4,9 +4,9 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/error.hpp"
 #include "motion/forward_kinematics.hpp"
 #include "prosody/epochs.hpp"
+#include "swh/error.hpp"
 
 namespace swh::units {
 namespace {

@@ -19,9 +19,9 @@
 #include <CLI/CLI.hpp>
 
 #include "align/session_alignment.hpp"
-#include "core/error.hpp"
 #include "ingest/drop_folder.hpp"
 #include "store/store.hpp"
+#include "swh/error.hpp"
 
 namespace {
 

@@ -8,8 +8,8 @@
 #include <functional>
 #include <string>
 
-#include "core/error.hpp"
 #include "store/store.hpp"
+#include "swh/error.hpp"
 
 namespace swh::cli {
 

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/swh/cli.hpp"
+#include "swh/version.hpp"
 #include "synth/unit_library.hpp"
 #include "unitdb/unit_database.hpp"
 #include "units/resynthesis.hpp"
@@ -77,7 +78,7 @@ void add_db_build(CLI::App* db, GlobalOptions& options) {
       "the file. Exit code 0 when built; 3 no such session; 4 when the file cannot be written.");
   cmd->callback([args, &options] {
     store::Store store = open_store(args->store, store::Store::Mode::read_only);
-    args->build.builder = "swh " SWH_VERSION;
+    args->build.builder = "swh " SWH_VERSION_STRING;
     const units::UnitBuildReport r =
         units::build_unit_database(store, args->build, progress_line(options));
     if (options.json) {

@@ -10,9 +10,9 @@
 #include "author/network_dot.hpp"
 #include "author/path_count.hpp"
 #include "author/script.hpp"
-#include "core/error.hpp"
 #include "core/file.hpp"
 #include "core/text.hpp"
+#include "swh/error.hpp"
 
 namespace swh::cli {
 namespace {

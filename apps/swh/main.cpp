@@ -5,7 +5,8 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/swh/cli.hpp"
-#include "core/error.hpp"
+#include "swh/error.hpp"
+#include "swh/version.hpp"
 
 namespace {
 
@@ -49,7 +50,7 @@ int main(int argc, char** argv) {
       "performance: grammar to script, capture ingest and sync, alignment, analysis, "
       "unit database and synthesis.",
       "swh"};
-  app.set_version_flag("--version", "swh " SWH_VERSION);
+  app.set_version_flag("--version", "swh " SWH_VERSION_STRING);
   app.require_subcommand(1);
   app.footer(
       "Examples:\n"

@@ -7,11 +7,11 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/swh/cli.hpp"
-#include "core/error.hpp"
 #include "core/file.hpp"
 #include "formats/audio.hpp"
 #include "formats/bvh.hpp"
 #include "preview/utterance_preview.hpp"
+#include "swh/error.hpp"
 
 namespace swh::cli {
 

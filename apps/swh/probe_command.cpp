@@ -3,8 +3,8 @@
 #include <iostream>
 
 #include "apps/swh/cli.hpp"
-#include "core/error.hpp"
 #include "formats/probe.hpp"
+#include "swh/error.hpp"
 
 namespace swh::cli {
 namespace {

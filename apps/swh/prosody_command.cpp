@@ -9,7 +9,6 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/swh/cli.hpp"
-#include "core/error.hpp"
 #include "formats/audio.hpp"
 #include "formats/point_tracks.hpp"
 #include "formats/probe.hpp"
@@ -17,6 +16,7 @@
 #include "prosody/effort.hpp"
 #include "prosody/gestures.hpp"
 #include "prosody/pitch.hpp"
+#include "swh/error.hpp"
 
 namespace swh::cli {
 

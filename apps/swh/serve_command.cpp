@@ -14,7 +14,7 @@
 #include <httplib.h>
 
 #include "apps/swh/cli.hpp"
-#include "core/error.hpp"
+#include "swh/error.hpp"
 
 namespace swh::cli {
 

@@ -229,23 +229,21 @@ void add_synth_commands(CLI::App& app, GlobalOptions& options) {
     const synth::UtterancePlan plan = synth::plan_utterance(library, context, args->plan.options());
     synth::RealizeOptions realize;
     realize.speech.adjust_pitch = !args->keep_pitch;
-    const synth::Utterance u = synth::realize(file, library, plan, realize);
+    const synth::Realization u = synth::realize(file, library, plan, realize);
     std::filesystem::create_directories(args->out);
     const std::string stem = (std::filesystem::path(args->out) / "utterance").string();
     synth::write_utterance(u, stem);
     if (options.json) {
-      print_json(u.timeline);
+      std::fputs(u.timeline.to_json().c_str(), stdout);
       return;
     }
     std::printf("%s.wav, %s.bvh, %s.json: %.2f s, %zu phrases, total cost %.3f (%s)\n",
                 stem.c_str(), stem.c_str(), stem.c_str(), u.speech.duration_s(),
                 plan.phrases.size(), plan.total, plan.strategy.c_str());
-    for (const nlohmann::json& p : u.timeline["phrases"]) {
+    for (const TimelinePhrase& p : u.timeline.phrases) {
       std::printf("  %6.2f–%5.2f s  %-28s stroke at %.2f s, pitch peak at %.2f s, pitch %+.2f st\n",
-                  p["start_s"].get<double>(), p["end_s"].get<double>(),
-                  p["text"].get<std::string>().c_str(), p["gesture"]["stroke"].get<double>(),
-                  p["playback_window_s"][0].get<double>(),
-                  12 * std::log2(p["sound"]["pitch_factor"].get<double>()));
+                  p.start_s, p.end_s, p.text.c_str(), p.gesture.stroke.value_or(NAN),
+                  p.playback_start_s, 12 * std::log2(p.pitch_factor));
     }
   });
 }

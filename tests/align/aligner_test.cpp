@@ -19,10 +19,10 @@
 #include "align/evaluate.hpp"
 #include "align/normalise.hpp"
 #include "align/pronouncer.hpp"
-#include "core/error.hpp"
 #include "core/file.hpp"
 #include "formats/audio.hpp"
 #include "support/simulated_session.hpp"
+#include "swh/error.hpp"
 
 namespace swh::align {
 namespace {

@@ -1,5 +1,5 @@
 // Error messages carry where, what and what to do.
-#include "core/error.hpp"
+#include "swh/error.hpp"
 
 #include <gtest/gtest.h>
 

@@ -3,7 +3,7 @@
 
 #include <gtest/gtest.h>
 
-#include "core/error.hpp"
+#include "swh/error.hpp"
 
 namespace swh {
 namespace {

@@ -3,8 +3,8 @@
 
 #include <gtest/gtest.h>
 
-#include "core/error.hpp"
 #include "core/timecode.hpp"
+#include "swh/error.hpp"
 
 namespace swh {
 namespace {

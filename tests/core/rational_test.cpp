@@ -5,7 +5,7 @@
 
 #include <limits>
 
-#include "core/error.hpp"
+#include "swh/error.hpp"
 
 namespace swh {
 namespace {

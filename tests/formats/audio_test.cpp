@@ -9,9 +9,9 @@
 #include <filesystem>
 #include <fstream>
 
-#include "core/error.hpp"
 #include "core/file.hpp"
 #include "support/temp_folder.hpp"
+#include "swh/error.hpp"
 
 namespace swh::formats {
 namespace {

@@ -6,7 +6,7 @@
 
 #include <filesystem>
 
-#include "core/error.hpp"
+#include "swh/error.hpp"
 
 namespace swh::formats {
 namespace {

@@ -10,8 +10,8 @@
 #include <cmath>
 #include <filesystem>
 
-#include "core/error.hpp"
 #include "core/file.hpp"
+#include "swh/error.hpp"
 
 namespace swh::formats {
 namespace {

@@ -9,8 +9,8 @@
 #include <iterator>
 #include <sstream>
 
-#include "core/error.hpp"
 #include "core/media_time.hpp"
+#include "swh/error.hpp"
 
 namespace swh {
 // Names parameterised tests by the rate rather than by its bytes.

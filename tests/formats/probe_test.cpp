@@ -7,9 +7,9 @@
 #include <filesystem>
 #include <fstream>
 
-#include "core/error.hpp"
 #include "formats/audio.hpp"
 #include "formats/ltc.hpp"
+#include "swh/error.hpp"
 
 #include <cmath>
 

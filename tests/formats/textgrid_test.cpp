@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "core/error.hpp"
+#include "swh/error.hpp"
 
 namespace swh::formats {
 namespace {

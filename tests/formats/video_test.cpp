@@ -9,7 +9,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "core/error.hpp"
+#include "swh/error.hpp"
 
 namespace swh::formats {
 namespace {

@@ -7,8 +7,8 @@
 #include <fstream>
 #include <string>
 
-#include "core/error.hpp"
 #include "formats/audio.hpp"
+#include "swh/error.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   // The reader takes a path, as files come to it; each run writes its own file.

@@ -4,8 +4,8 @@
 #include <cstdlib>
 #include <span>
 
-#include "core/error.hpp"
 #include "formats/c3d.hpp"
+#include "swh/error.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   swh::formats::C3dFile file;

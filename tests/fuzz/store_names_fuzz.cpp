@@ -6,9 +6,9 @@
 #include <cstdlib>
 #include <string>
 
-#include "core/error.hpp"
 #include "store/session.hpp"
 #include "store/store.hpp"
+#include "swh/error.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   std::string text(reinterpret_cast<const char*>(data), size);

@@ -9,7 +9,7 @@
 #include <fstream>
 #include <string>
 
-#include "core/error.hpp"
+#include "swh/error.hpp"
 #include "unitdb/unit_database.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

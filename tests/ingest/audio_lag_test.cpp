@@ -9,12 +9,12 @@
 #include <numbers>
 #include <random>
 
-#include "core/error.hpp"
 #include "core/file.hpp"
 #include "formats/audio.hpp"
 #include "formats/video.hpp"
 #include "simulate/session.hpp"
 #include "support/temp_folder.hpp"
+#include "swh/error.hpp"
 
 #include <nlohmann/json.hpp>
 

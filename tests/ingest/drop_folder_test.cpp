@@ -11,12 +11,12 @@
 #include <nlohmann/json.hpp>
 
 #include "align/session_alignment.hpp"
-#include "core/error.hpp"
 #include "core/file.hpp"
 #include "store/session.hpp"
 #include "support/run_program.hpp"
 #include "support/simulated_session.hpp"
 #include "support/temp_folder.hpp"
+#include "swh/error.hpp"
 
 namespace swh::ingest {
 namespace {

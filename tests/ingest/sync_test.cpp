@@ -12,9 +12,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/error.hpp"
 #include "core/file.hpp"
 #include "support/simulated_session.hpp"
+#include "swh/error.hpp"
 
 namespace swh::ingest {
 namespace {

@@ -12,12 +12,12 @@
 #include <set>
 #include <thread>
 
-#include "core/error.hpp"
 #include "core/file.hpp"
 #include "core/sha256.hpp"
 #include "store/session.hpp"
 #include "support/simulated_session.hpp"
 #include "support/temp_folder.hpp"
+#include "swh/error.hpp"
 
 namespace swh::ingest {
 namespace {

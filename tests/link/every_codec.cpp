@@ -4,7 +4,6 @@
 #include <cstdio>
 #include <string>
 
-#include "core/error.hpp"
 #include "core/file.hpp"
 #include "formats/audio.hpp"
 #include "formats/bvh.hpp"
@@ -12,6 +11,7 @@
 #include "formats/eaf.hpp"
 #include "formats/ltc.hpp"
 #include "formats/textgrid.hpp"
+#include "swh/error.hpp"
 
 int main(int argc, char** argv) {
   if (argc != 2) {

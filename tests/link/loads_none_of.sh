@@ -7,7 +7,7 @@
 set -euo pipefail
 program=$1
 shift
-[ -x "$program" ] || { echo "loads_none_of: $program is not a built program" >&2; exit 2; }
+[ -f "$program" ] || { echo "loads_none_of: $program is not a built program or library" >&2; exit 2; }
 closure=$(ldd "$program")
 loaded=$(grep -c '=>' <<<"$closure" || true)
 [ "$loaded" -gt 0 ] || { echo "loads_none_of: ldd lists no shared objects for $program" >&2; exit 2; }

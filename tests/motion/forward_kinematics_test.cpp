@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <numbers>
 
-#include "core/error.hpp"
+#include "swh/error.hpp"
 
 namespace swh::motion {
 namespace {

@@ -10,9 +10,9 @@
 #include <filesystem>
 #include <numbers>
 
-#include "core/error.hpp"
 #include "formats/video.hpp"
 #include "support/temp_folder.hpp"
+#include "swh/error.hpp"
 
 namespace swh::preview {
 namespace {

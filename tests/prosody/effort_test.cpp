@@ -13,11 +13,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/error.hpp"
 #include "core/file.hpp"
 #include "formats/point_tracks.hpp"
 #include "motion/forward_kinematics.hpp"
 #include "support/simulated_session.hpp"
+#include "swh/error.hpp"
 
 namespace swh::prosody {
 namespace {

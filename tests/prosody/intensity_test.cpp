@@ -8,10 +8,10 @@
 #include <fstream>
 #include <numbers>
 
-#include "core/error.hpp"
 #include "formats/audio.hpp"
 #include "support/run_program.hpp"
 #include "support/temp_folder.hpp"
+#include "swh/error.hpp"
 
 namespace swh::prosody {
 namespace {

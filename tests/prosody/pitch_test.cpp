@@ -12,12 +12,12 @@
 #include <numbers>
 #include <sstream>
 
-#include "core/error.hpp"
 #include "formats/audio.hpp"
 #include "support/harmonic_sound.hpp"
 #include "support/praat.hpp"
 #include "support/real_speech.hpp"
 #include "support/temp_folder.hpp"
+#include "swh/error.hpp"
 
 namespace swh::prosody {
 namespace {

@@ -7,7 +7,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "core/error.hpp"
+#include "swh/error.hpp"
 
 namespace swh::prosody {
 namespace {

@@ -12,7 +12,6 @@
 
 #include "align/aligner.hpp"
 #include "align/session_alignment.hpp"
-#include "core/error.hpp"
 #include "core/file.hpp"
 #include "ingest/take_ingest.hpp"
 #include "review/session_proposals.hpp"
@@ -20,6 +19,7 @@
 #include "support/run_program.hpp"
 #include "support/simulated_session.hpp"
 #include "support/temp_folder.hpp"
+#include "swh/error.hpp"
 
 namespace swh::review {
 namespace {

@@ -17,12 +17,12 @@
 
 #include "align/aligner.hpp"
 #include "align/session_alignment.hpp"
-#include "core/error.hpp"
 #include "core/file.hpp"
 #include "ingest/take_ingest.hpp"
 #include "store/session.hpp"
 #include "support/simulated_session.hpp"
 #include "support/temp_folder.hpp"
+#include "swh/error.hpp"
 
 namespace swh::review {
 namespace {

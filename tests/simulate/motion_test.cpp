@@ -6,8 +6,8 @@
 
 #include <filesystem>
 
-#include "core/error.hpp"
 #include "motion/forward_kinematics.hpp"
+#include "swh/error.hpp"
 
 namespace swh::simulate {
 namespace {

@@ -6,7 +6,7 @@
 
 #include <cmath>
 
-#include "core/error.hpp"
+#include "swh/error.hpp"
 
 namespace swh::simulate {
 namespace {

@@ -6,8 +6,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "core/error.hpp"
 #include "support/temp_folder.hpp"
+#include "swh/error.hpp"
 
 namespace swh::sqlite {
 namespace {

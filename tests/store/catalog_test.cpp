@@ -4,8 +4,8 @@
 
 #include <gtest/gtest.h>
 
-#include "core/error.hpp"
 #include "support/temp_folder.hpp"
+#include "swh/error.hpp"
 
 namespace swh::store {
 namespace {

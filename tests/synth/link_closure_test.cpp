@@ -6,7 +6,7 @@
 #include <fstream>
 #include <string>
 
-#include "core/error.hpp"
+#include "swh/error.hpp"
 #include "synth/time_warp.hpp"
 #include "unitdb/unit_database.hpp"
 

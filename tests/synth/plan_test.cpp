@@ -14,9 +14,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/error.hpp"
 #include "motion/forward_kinematics.hpp"
 #include "support/run_program.hpp"
+#include "swh/error.hpp"
 
 namespace swh::synth {
 namespace {
@@ -264,11 +264,12 @@ TEST_F(Plan, RealizedUtterancesMeetEmphasisWithEmphasis) {
       o.strategy = strategy;
       o.seed = 3;
       const UtterancePlan plan = plan_utterance(*library_, c, o);
-      const Utterance u = realize(*file_, *library_, plan, {});
+      const Realization u = realize(*file_, *library_, plan, {});
+      const nlohmann::json timeline = nlohmann::json::parse(u.timeline.to_json());
       const std::string what = c.features().dump() + " " + strategy_name(strategy);
       ASSERT_EQ(u.speech.phrases.size(), plan.phrases.size());
       EXPECT_EQ(u.speech.sample_rate, 48000);
-      EXPECT_EQ(u.timeline["context"], c.features()) << "the timeline says what it was for";
+      EXPECT_EQ(timeline["context"], c.features()) << "the timeline says what it was for";
       // The motion's first and last effort peaks land on the speech's first and last pitch
       // peaks: the warp's landmarks.
       for (std::size_t p = 0; p < plan.phrases.size(); ++p) {
@@ -306,7 +307,7 @@ TEST_F(Plan, RealizedUtterancesMeetEmphasisWithEmphasis) {
       EXPECT_EQ(u.motion.bvh.frame_count,
                 static_cast<std::size_t>(std::ceil(u.speech.duration_s() * 120)));
       for (const double v : u.motion.bvh.values) ASSERT_TRUE(std::isfinite(v));
-      for (const nlohmann::json& phrase : u.timeline["phrases"]) {
+      for (const nlohmann::json& phrase : timeline["phrases"]) {
         const nlohmann::json& g = phrase["gesture"];
         ASSERT_TRUE(g.contains("stroke")) << phrase.dump();
         EXPECT_NEAR(g["stroke"].get<double>(), phrase["playback_window_s"][0].get<double>(), 1e-6);
@@ -362,7 +363,7 @@ TEST_F(Plan, RealizedUtterancesMeetEmphasisWithEmphasis) {
           swh::testing::run_program({SWH_BINARY, "gestures", stem + ".bvh", "--json"});
       ASSERT_EQ(measured.exit_code, 0) << measured.err;
       const nlohmann::json strokes = nlohmann::json::parse(measured.out)["gestures"];
-      for (const nlohmann::json& phrase : u.timeline["phrases"]) {
+      for (const nlohmann::json& phrase : timeline["phrases"]) {
         const double peak = phrase["playback_window_s"][0].get<double>();
         double nearest = 1e9;
         for (const nlohmann::json& g : strokes)
@@ -439,7 +440,7 @@ TEST_F(Plan, PitchErrorsAreSpreadOverTheSentenceByPsola) {
       // Realised and measured again: each pitch peak's voice is the recording's times the
       // phrase's factor, and across each join the next peak meets the one that followed the
       // previous sound in its recording.
-      const Utterance u = realize(*file_, *library_, plan, {});
+      const Realization u = realize(*file_, *library_, plan, {});
       write_utterance(u, stem);
       const MeasuredPitch measured(stem + ".wav");
       for (std::size_t p = 0; p < plan.phrases.size(); ++p) {

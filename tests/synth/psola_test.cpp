@@ -9,13 +9,13 @@
 #include <cmath>
 #include <filesystem>
 
-#include "core/error.hpp"
 #include "formats/audio.hpp"
 #include "prosody/epochs.hpp"
 #include "support/harmonic_sound.hpp"
 #include "support/praat.hpp"
 #include "support/real_speech.hpp"
 #include "support/temp_folder.hpp"
+#include "swh/error.hpp"
 #include "synth/utterance.hpp"
 
 namespace swh::synth {

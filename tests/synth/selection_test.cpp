@@ -8,7 +8,7 @@
 #include <random>
 #include <set>
 
-#include "core/error.hpp"
+#include "swh/error.hpp"
 
 namespace swh::synth {
 namespace {

@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include "core/error.hpp"
+#include "swh/error.hpp"
 
 namespace swh::synth {
 namespace {

@@ -8,9 +8,9 @@
 
 #include <filesystem>
 
-#include "core/error.hpp"
 #include "store/catalog.hpp"
 #include "support/temp_folder.hpp"
+#include "swh/error.hpp"
 
 namespace swh::unitdb {
 namespace {

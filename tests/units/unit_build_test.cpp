@@ -16,7 +16,6 @@
 
 #include "align/aligner.hpp"
 #include "align/session_alignment.hpp"
-#include "core/error.hpp"
 #include "core/file.hpp"
 #include "formats/bvh.hpp"
 #include "formats/take_stream.hpp"
@@ -29,6 +28,7 @@
 #include "support/run_program.hpp"
 #include "support/simulated_session.hpp"
 #include "support/temp_folder.hpp"
+#include "swh/error.hpp"
 
 namespace swh::units {
 namespace {
