@@ -1,6 +1,7 @@
 // Positions of named points over time — markers of a motion-capture take, or joints of a
 // skeleton — in metres, with the frames where each point was not seen: the common form in
-// which the capture readers (ingest/) hand motion to the analyses (prosody/).
+// which the codecs (formats/) and forward kinematics (motion/) hand motion to the analyses
+// (prosody/).
 #pragma once
 
 #include <array>

@@ -110,8 +110,8 @@ struct BroadcastWavOptions {
   }
 };
 
-// Writes interleaved samples in [-1, 1] (clipped) as Broadcast WAV with bext and iXML; as
-// RF64 when the data passes 4 GiB.
+// Writes interleaved samples as Broadcast WAV (with bext and iXML when given); PCM clips them to
+// [-1, 1], float keeps them as they are; RF64 when the data passes 4 GiB.
 void write_broadcast_wav(const std::string& path, std::span<const float> interleaved,
                          const BroadcastWavOptions& options);
 

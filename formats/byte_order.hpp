@@ -1,5 +1,5 @@
 // The one decoder of fixed-width integers in files: loads and stores in a stated byte order
-// (C3D's processors, RIFF's little-endian chunks, the unit database's blobs). Callers check
+// (C3D's processors and RIFF's little-endian chunks). Callers check
 // their bounds; these only move bytes.
 #pragma once
 

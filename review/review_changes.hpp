@@ -1,7 +1,7 @@
 // What an analyst's edited file (TextGrid, EAF) changes, before it is stored: each change
 // names the item (a proposal, an item an analyst added, a phrase's gesture class), the version
 // of it the file was exported with, and what now stands there. Applying them appends each as a
-// change of its item in one transaction (db/catalog.hpp): a change made on an older version
+// change of its item in one transaction (store/catalog.hpp): a change made on an older version
 // than the catalog now holds is kept and listed as a conflict, never lost.
 //
 //   std::vector<PlannedChange> plan = import_textgrid(store, take, bytes, "take.TextGrid");

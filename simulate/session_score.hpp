@@ -1,7 +1,7 @@
 // A simulated session's stages scored against the simulator's truth (each take's truth.json):
 // how far the sync placed each stream from where the simulator put it, how far the aligner put
 // each word's boundaries from the words spoken, and how the best proposals lie from the accents
-// and strokes performed (review/truth_score.hpp). What `make demo` prints at its end.
+// and strokes performed (simulate/truth_score.hpp). What `make demo` prints at its end.
 //
 //   SessionScore s = score_session(store, "demo", "/tmp/sim");
 //   s.sync["video"].median_s(), s.word_boundaries.percentile_s(0.95), s.proposals.accents_met

@@ -3,7 +3,7 @@
 // their versions, the streams of each take with the checksum of its immutable raw file, the
 // sync result of every stream, operator marks and overrides (appended, never overwritten),
 // and the journal of ingests in progress that lets an interrupted ingest be explained and
-// finished. The files themselves are the store's business (ingest/store.hpp); the catalog
+// finished. The files themselves are the store's business (store/store.hpp); the catalog
 // knows them by SHA-256.
 //
 //   Catalog catalog = Catalog::open("store/catalog.sqlite", Catalog::Mode::create);

@@ -1,7 +1,7 @@
 // The session store on disk: immutable raw media named by their SHA-256 and made read-only
 // once written, beside the catalog that records what they are.
 //
-//   STORE/catalog.sqlite            the catalog (db/catalog.hpp), WAL
+//   STORE/catalog.sqlite            the catalog (store/catalog.hpp), WAL
 //   STORE/objects/ab/ab12…ef        one raw file per distinct content, mode 0444
 //   STORE/partial/                  copies in progress; what is left here was interrupted
 //

@@ -77,8 +77,8 @@ std::vector<Eigen::Vector3d> floor_relative_pose(const formats::BvhMotion& motio
 
 class UnitLibrary {
  public:
-  // Throws swh::Error: format_error when the database's network does not compile from its
-  // grammar to the same edges, and as the database's reads do.
+  // Throws swh::Error: format_error when a stored condition of the network does not parse,
+  // and as the database's reads do.
   static UnitLibrary load(unitdb::UnitDatabase& database, const LibraryOptions& options = {});
 
   const LibraryOptions& options() const { return options_; }

@@ -139,5 +139,6 @@ add_test(NAME web.viewer COMMAND ${SWH_SOURCE_ROOT}/tests/web/viewer_test.sh ${C
 set_tests_properties(web.viewer PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 
 # The installed SDK and the stand-alone example game built against it (examples/game).
-add_test(NAME sdk.example_game COMMAND ${SWH_SOURCE_ROOT}/tests/sdk/example_game_test.sh ${CMAKE_BINARY_DIR})
+add_test(NAME sdk.example_game COMMAND ${SWH_SOURCE_ROOT}/tests/sdk/example_game_test.sh ${CMAKE_BINARY_DIR}
+         "$<$<BOOL:${SWH_SANITIZE}>:-fsanitize=address,undefined>")
 set_tests_properties(sdk.example_game PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)

@@ -1,6 +1,6 @@
 // The nightly build of the unit database (`swh db build`): every usable phrase of every
 // session's takes, cut out of the store with what analysts confirmed about it, written as one
-// self-contained file (db/unit_database.hpp) for swh_synth.
+// self-contained file (unitdb/unit_database.hpp) for swh_synth.
 //
 // A phrase becomes a sound unit when it has a confirmed pitch peak, and a motion unit when its
 // take has a skeleton stream placed by the sync and the phrase has a confirmed effort peak.

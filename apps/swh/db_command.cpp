@@ -1,5 +1,5 @@
 // swh db build: the nightly build of the unit database (units/unit_build.hpp); swh db info:
-// what a unit database holds (db/unit_database.hpp).
+// what a unit database holds (unitdb/unit_database.hpp).
 #include <cstdio>
 #include <filesystem>
 #include <map>

@@ -5,9 +5,13 @@
 # writes for the same context, selection and seed. Also: the library's soname, what it exports
 # and loads, a build through pkg-config alone, and the errors a game sees.
 #
-#   tests/sdk/example_game_test.sh BUILD_DIR
+#   tests/sdk/example_game_test.sh BUILD_DIR [COMPILER_FLAGS]
+#
+# COMPILER_FLAGS: what the game is compiled and linked with besides, e.g. the sanitizers of a
+# sanitized build, whose library needs its runtime loaded first.
 set -euo pipefail
 build=$(cd "$1" && pwd)
+flags=${2:-}
 root=$(cd "$(dirname "$0")/../.." && pwd)
 swh="$build/apps/swh"
 if [ ! -f /usr/share/assimp/models/BVH/01_01.bvh ]; then
@@ -32,7 +36,8 @@ internals=$(nm -D --defined-only "$library" | c++filt | grep -E 'swh::(synth|uni
 "$root/tests/link/loads_none_of.sh" "$library" opencv aravis v4l pocketsphinx avformat avcodec espeak ltc xml2
 
 game="$work/game"
-cmake -S "$root/examples/game" -B "$game" -G Ninja -DCMAKE_PREFIX_PATH="$prefix" >/dev/null
+cmake -S "$root/examples/game" -B "$game" -G Ninja -DCMAKE_PREFIX_PATH="$prefix" \
+  -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_EXE_LINKER_FLAGS="$flags" >/dev/null
 cmake --build "$game" >/dev/null
 
 grammar="$root/fixtures/grammars/tutor.grammar"
@@ -60,7 +65,8 @@ phrases=$(grep -c '^  ' "$work/game.txt")
 [ "$(grep -c '"edge":' "$work/reply/utterance.json")" -eq "$phrases" ] || fail "the timeline's phrases differ from the printed ones"
 
 # A game built with pkg-config alone links the same library.
-PKG_CONFIG_PATH="$prefix/lib/pkgconfig" c++ -std=c++17 "$root/examples/game/main.cpp" -o "$work/pc_game" \
+# shellcheck disable=SC2086  # the flags are words
+PKG_CONFIG_PATH="$prefix/lib/pkgconfig" c++ -std=c++17 $flags "$root/examples/game/main.cpp" -o "$work/pc_game" \
   $(PKG_CONFIG_PATH="$prefix/lib/pkgconfig" pkg-config --cflags --libs swh)
 LD_LIBRARY_PATH="$prefix/lib" "$work/pc_game" "$work/units.sqlite" "$context" "$work/pc" >/dev/null
 cmp -s "$work/pc.json" "$work/swh/utterance.json" || fail "the pkg-config build's reply differs"

@@ -1,4 +1,4 @@
-// A game links swh_synth (with the unit database's read API in swh_db): this test binary links
+// A game links swh_synth (with the unit database's read API in swh_unitdb): this test binary links
 // swh_synth alone and checks, from the shared objects the loader actually mapped, that no
 // capture dependency came along.
 #include <gtest/gtest.h>
