@@ -48,7 +48,7 @@ fuzz: bootstrap build-fuzz/build.ninja
 	cmake --build build-fuzz -j $(JOBS) --target $(FUZZ_TARGETS)
 
 SOURCE_DIRS = core author formats sqlite store unitdb motion ingest align prosody review units synth \
-  preview simulate apps tests bench examples
+  preview simulate apps tests bench examples include
 SOURCES = $(shell find $(SOURCE_DIRS) -name '*.[ch]pp' 2>/dev/null)
 format:
 	clang-format -i $(SOURCES)

@@ -1,5 +1,6 @@
 // Cutting one recorded phrase out of an analysed take as a sound unit and as a motion unit,
-// with the marks analysts confirmed about it, on the unit clip's own clock (unitdb/unit_database.hpp).
+// with the marks analysts confirmed about it, on the unit clip's own clock
+// (unitdb/unit_database.hpp).
 //
 //   SoundCut s = cut_sound_unit(analysis, phrase, peaks, 0.1);
 //   MotionCut m = cut_motion_unit(analysis, phrase, marks, 1.0);
