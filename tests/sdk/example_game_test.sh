@@ -40,15 +40,9 @@ cmake -S "$root/examples/game" -B "$game" -G Ninja -DCMAKE_PREFIX_PATH="$prefix"
   -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_EXE_LINKER_FLAGS="$flags" >/dev/null
 cmake --build "$game" >/dev/null
 
-grammar="$root/fixtures/grammars/tutor.grammar"
-export SWH_STORE="$work/store"
-"$swh" simulate --grammar "$grammar" --out "$work/sim" --renditions 1 >/dev/null
-"$swh" session create day1 --grammar "$grammar" --renditions 1 --mocap-origin 00:00:00:00 >/dev/null
-"$swh" ingest "$work"/sim/S01_* --session day1 >/dev/null
-"$swh" align --session day1 >/dev/null
-"$swh" propose --session day1 >/dev/null
-"$swh" review auto-confirm --session day1 --classes-from "$work/sim" >/dev/null
-"$swh" db build --out "$work/units.sqlite" >/dev/null
+# shellcheck source=../support/tutor_units.sh
+. "$root/tests/support/tutor_units.sh"
+tutor_units "$swh" "$root" "$work"
 
 context=$(head -1 "$root/fixtures/grammars/tutor-contexts.jsonl")
 mkdir -p "$work/reply"

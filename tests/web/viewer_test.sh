@@ -24,15 +24,9 @@ cleanup() {
   rm -rf "$work"
 }
 trap cleanup EXIT
-grammar="$root/fixtures/grammars/tutor.grammar"
-export SWH_STORE="$work/store"
-"$swh" simulate --grammar "$grammar" --out "$work/sim" --renditions 1 >/dev/null
-"$swh" session create day1 --grammar "$grammar" --renditions 1 --mocap-origin 00:00:00:00 >/dev/null
-"$swh" ingest "$work"/sim/S01_* --session day1 >/dev/null
-"$swh" align --session day1 >/dev/null
-"$swh" propose --session day1 >/dev/null
-"$swh" review auto-confirm --session day1 --classes-from "$work/sim" >/dev/null
-"$swh" db build --out "$work/units.sqlite" >/dev/null
+# shellcheck source=../support/tutor_units.sh
+. "$root/tests/support/tutor_units.sh"
+tutor_units "$swh" "$root" "$work"
 n=0
 while read -r context; do
   n=$((n + 1))
