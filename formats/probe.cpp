@@ -107,7 +107,7 @@ ProbeReport probe_c3d(const std::string& path) {
 }
 
 ProbeReport probe_bvh(const std::string& path) {
-  formats::BvhMotion motion = formats::read_bvh(path);
+  BvhMotion motion = read_bvh(path);
   ProbeReport report;
   report.path = path;
   report.format = "BVH";
@@ -117,7 +117,7 @@ ProbeReport probe_bvh(const std::string& path) {
   skeleton.frames = static_cast<std::int64_t>(motion.frame_count);
   skeleton.duration_s = static_cast<double>(motion.frame_count) * motion.frame_time_s;
   std::size_t end_sites = 0;
-  for (const formats::BvhJoint& j : motion.joints) {
+  for (const BvhJoint& j : motion.joints) {
     if (j.end_site) {
       ++end_sites;
     } else {

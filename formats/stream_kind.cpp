@@ -21,10 +21,4 @@ const char* stream_kind_name(StreamKind kind) {
   return "?";
 }
 
-std::optional<StreamKind> stream_kind_named(std::string_view name) {
-  for (const auto& [k, known] : kNames)
-    if (name == known) return k;
-  return std::nullopt;
-}
-
 }  // namespace swh::formats

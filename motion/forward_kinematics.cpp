@@ -19,20 +19,20 @@ bool is_position(BvhChannel c) {
 
 }  // namespace
 
-Eigen::Quaterniond bvh_rotation(std::span<const formats::BvhChannel> channels,
+Eigen::Quaterniond bvh_rotation(std::span<const BvhChannel> channels,
                                 std::span<const double> values) {
   Eigen::Quaterniond rotation = Eigen::Quaterniond::Identity();
   constexpr double kRadians = std::numbers::pi / 180.0;
   for (std::size_t i = 0; i < channels.size(); ++i) {
     Eigen::Vector3d axis;
     switch (channels[i]) {
-      case formats::BvhChannel::x_rotation:
+      case BvhChannel::x_rotation:
         axis = Eigen::Vector3d::UnitX();
         break;
-      case formats::BvhChannel::y_rotation:
+      case BvhChannel::y_rotation:
         axis = Eigen::Vector3d::UnitY();
         break;
-      case formats::BvhChannel::z_rotation:
+      case BvhChannel::z_rotation:
         axis = Eigen::Vector3d::UnitZ();
         break;
       default:
@@ -43,7 +43,7 @@ Eigen::Quaterniond bvh_rotation(std::span<const formats::BvhChannel> channels,
   return rotation;
 }
 
-void forward_kinematics(const formats::BvhMotion& motion, std::size_t frame, BvhPose& pose) {
+void forward_kinematics(const BvhMotion& motion, std::size_t frame, BvhPose& pose) {
   if (frame >= motion.frame_count) {
     throw Error(Errc::invalid_argument, "frame " + std::to_string(frame) + " of a motion with " +
                                             std::to_string(motion.frame_count) + " frames");
@@ -52,7 +52,7 @@ void forward_kinematics(const formats::BvhMotion& motion, std::size_t frame, Bvh
   pose.orientations.resize(motion.joints.size());
   std::span<const double> values = motion.frame(frame);
   for (std::size_t j = 0; j < motion.joints.size(); ++j) {
-    const formats::BvhJoint& joint = motion.joints[j];
+    const BvhJoint& joint = motion.joints[j];
     std::span<const double> own = values.subspan(joint.first_channel, joint.channels.size());
     Eigen::Vector3d translation = joint.offset;
     for (std::size_t c = 0; c < joint.channels.size(); ++c) {
@@ -71,19 +71,19 @@ void forward_kinematics(const formats::BvhMotion& motion, std::size_t frame, Bvh
   }
 }
 
-BvhPose forward_kinematics(const formats::BvhMotion& motion, std::size_t frame) {
+BvhPose forward_kinematics(const BvhMotion& motion, std::size_t frame) {
   BvhPose pose;
   forward_kinematics(motion, frame, pose);
   return pose;
 }
 
-PointTracks joint_tracks(const formats::BvhMotion& motion, double metres_per_unit) {
+PointTracks joint_tracks(const BvhMotion& motion, double metres_per_unit) {
   PointTracks t;
   t.source = motion.source;
   t.rate_hz = motion.frame_rate();
   t.frames = motion.frame_count;
   for (std::size_t j = 0; j < motion.joints.size(); ++j) {
-    const formats::BvhJoint& joint = motion.joints[j];
+    const BvhJoint& joint = motion.joints[j];
     // End sites are named after the joint they end.
     t.labels.push_back(joint.end_site && joint.parent >= 0
                            ? motion.joints[static_cast<std::size_t>(joint.parent)].name + "_End"

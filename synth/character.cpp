@@ -42,20 +42,7 @@ std::string Character::grammar() const {
 Utterance Character::say(const std::string& context_json, const SayOptions& options) const {
   const author::Context context = author::Context::parse(context_json, "the context");
   synth::PlanOptions plan_options;
-  switch (options.selection) {
-    case Selection::dp:
-      plan_options.strategy = synth::Strategy::dp;
-      break;
-    case Selection::astar:
-      plan_options.strategy = synth::Strategy::astar;
-      break;
-    case Selection::sample:
-      plan_options.strategy = synth::Strategy::sample;
-      break;
-    case Selection::random:
-      plan_options.strategy = synth::Strategy::random;
-      break;
-  }
+  plan_options.strategy = options.selection;
   plan_options.seed = options.seed;
   synth::RealizeOptions realize;
   realize.speech.adjust_pitch = options.adjust_pitch;

@@ -13,13 +13,15 @@
 #include <vector>
 
 #include "author/context.hpp"
+#include "swh/character.hpp"
 #include "synth/costs.hpp"
 #include "synth/selection.hpp"
 #include "synth/unit_library.hpp"
 
 namespace swh::synth {
 
-enum class Strategy { dp, astar, sample, random };
+// The public swh::Selection (swh/character.hpp), so that a game's choice needs no translation.
+using Strategy = swh::Selection;
 const char* strategy_name(Strategy strategy);  // "dp", "astar", "sample", "random"
 // Throws swh::Error (invalid_argument) naming the strategies.
 Strategy parse_strategy(const std::string& name);
