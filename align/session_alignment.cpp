@@ -102,20 +102,20 @@ std::vector<TakeAlignment> align_session(store::Store& store, Aligner& aligner,
 
   std::vector<TakeAlignment> results;
   bool found_take = !options.take;
-  for (const store::TakeRecord& take : catalog.latest_takes(session.id)) {
+  for (const store::TakeRecord& take : catalog.takes().latest_versions(session.id)) {
     if (options.take && take.name != *options.take) continue;
     found_take = true;
     TakeAlignment result;
     result.take = take.name;
     result.line = take.line;
-    std::vector<store::StreamRecord> streams = catalog.streams(take.id);
+    std::vector<store::StreamRecord> streams = catalog.streams().of_take(take.id);
     const store::StreamRecord* audio = store::reference_audio(catalog, streams);
     if (!audio) {
       result.note = "no audio stream to align";
       results.push_back(std::move(result));
       continue;
     }
-    std::optional<store::ScriptLineRecord> line = catalog.script_line(session.id, take.line);
+    std::optional<store::ScriptLineRecord> line = catalog.sessions().line(session.id, take.line);
     if (!line) {
       result.note = "line " + std::to_string(take.line) + " is not in the session's script";
       results.push_back(std::move(result));
@@ -124,21 +124,21 @@ std::vector<TakeAlignment> align_session(store::Store& store, Aligner& aligner,
     LinePhrases line_phrases = phrases_of(network, line_edges(network, session, *line));
     std::string text;
     for (const AlignedToken& t : line_phrases.tokens) text += (text.empty() ? "" : " ") + t.token;
-    if (std::optional<store::AlignmentRecord> before = catalog.latest_alignment(take.id);
+    if (std::optional<store::AlignmentRecord> before = catalog.alignments().latest(take.id);
         before && !options.force && before->aligner == kAlignerVersion &&
         before->stream_id == audio->id && before->text == text) {
       result.skipped = true;
       result.fitted = !before->note.starts_with("not fitted");
       result.suspect = before->suspect;
       result.mismatch = before->mismatch;
-      for (const store::AlignedPhraseRecord& p : catalog.aligned_phrases(before->id))
+      for (const store::AlignedPhraseRecord& p : catalog.alignments().phrases(before->id))
         result.phrases.push_back({p.edge_id, p.text, p.start_s, p.end_s});
-      result.words = catalog.aligned_words(before->id).size();
+      result.words = catalog.alignments().words(before->id).size();
       results.push_back(std::move(result));
       continue;
     }
     if (progress) progress("aligning " + take.name);
-    std::optional<store::ObjectRecord> object = catalog.find_object(audio->sha256);
+    std::optional<store::ObjectRecord> object = catalog.files().find_object(audio->sha256);
     if (!object) {
       throw Error(Errc::not_found, "the catalog lists no stored object for " + audio->file_name,
                   ErrorPosition::of(store.root()), "run `swh store check`");
@@ -210,7 +210,7 @@ std::vector<TakeAlignment> align_session(store::Store& store, Aligner& aligner,
     record.generated = json_array(result.generated);
     record.note = result.note;
     sqlite::Transaction change(catalog.database());
-    catalog.add_alignment(record, word_rows, phone_rows, phrase_rows);
+    catalog.alignments().add(record, word_rows, phone_rows, phrase_rows);
     change.commit();
     results.push_back(std::move(result));
   }
@@ -231,7 +231,7 @@ std::vector<std::pair<int, double>> identify_line(store::Store& store, Aligner& 
   const author::Network network = session_network(session);
   std::vector<int> lines;
   std::vector<std::vector<std::string>> texts;
-  for (const store::ScriptLineRecord& line : catalog.script_lines(session.id)) {
+  for (const store::ScriptLineRecord& line : catalog.sessions().lines(session.id)) {
     LinePhrases phrases = phrases_of(network, line_edges(network, session, line));
     std::vector<std::string> words;
     for (const AlignedToken& t : phrases.tokens) words.push_back(t.token);

@@ -48,7 +48,7 @@ void BM_ProposeSimulatedSession(benchmark::State& state) {
   double audio_s = 0;
   for (const swh::ingest::IngestOutcome& took :
        swh::ingest::ingest_take_folders(store, "simulated", o.out)) {
-    for (const swh::store::StreamRecord& s : store.catalog().streams(took.take_id)) {
+    for (const swh::store::StreamRecord& s : store.catalog().streams().of_take(took.take_id)) {
       if (s.kind == "audio") audio_s += s.duration_s;
     }
   }
@@ -66,7 +66,7 @@ void BM_ProposeSimulatedSession(benchmark::State& state) {
   for (const swh::review::TakeProposals& t : done) {
     const swh::store::TakeRecord take = swh::store::require_take(catalog, session, t.take);
     score += swh::simulate::score_against_truth(
-        catalog.proposals(catalog.latest_proposal_run(take.id)->id),
+        catalog.proposals().of_run(catalog.proposals().latest_run(take.id)->id),
         o.out + "/S01_" + t.take + "/truth.json", t.take);
   }
   auto share = [](std::size_t met, std::size_t of) {

@@ -33,9 +33,9 @@ void BM_BuildUnitDatabaseCaptureHour(benchmark::State& state) {
   double recorded_s = 0;
   std::size_t takes = 0;
   const swh::store::SessionRecord session = swh::store::require_session(store, "bench");
-  for (const swh::store::TakeRecord& take : store.catalog().latest_takes(session.id)) {
+  for (const swh::store::TakeRecord& take : store.catalog().takes().latest_versions(session.id)) {
     ++takes;
-    for (const swh::store::StreamRecord& s : store.catalog().streams(take.id))
+    for (const swh::store::StreamRecord& s : store.catalog().streams().of_take(take.id))
       if (s.kind == "audio") recorded_s += s.duration_s;
   }
   state.counters["takes"] = static_cast<double>(takes);

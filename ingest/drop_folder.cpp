@@ -176,7 +176,7 @@ void DropFolderWatcher::scan() {
 int DropFolderWatcher::next_take_number(int line) {
   const store::SessionRecord session = store::require_session(store_, options_.session);
   int highest = 0;
-  for (const store::TakeRecord& t : store_.catalog().takes(session.id))
+  for (const store::TakeRecord& t : store_.catalog().takes().all(session.id))
     if (t.line == line) highest = std::max(highest, t.take);
   return highest + 1;
 }

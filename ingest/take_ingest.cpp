@@ -123,7 +123,7 @@ class NewObjects {
     if (kept_) return;
     for (const store::StoredObject& object : objects_) {
       try {
-        if (store_.catalog().find_object(object.sha256)) continue;
+        if (store_.catalog().files().find_object(object.sha256)) continue;
       } catch (const Error&) {
         continue;  // cannot tell: keeping an object is safe, losing one is not
       }
@@ -156,8 +156,8 @@ TakePlan plan_take(store::Catalog& catalog, std::int64_t session_id, int line, i
                    const std::vector<formats::TakeStream>& incoming,
                    const std::vector<store::StoredObject>& objects) {
   TakePlan plan;
-  plan.latest = catalog.latest_take(session_id, line, take);
-  if (plan.latest) plan.kept = catalog.streams(plan.latest->id);
+  plan.latest = catalog.takes().latest(session_id, line, take);
+  if (plan.latest) plan.kept = catalog.streams().of_take(plan.latest->id);
   bool replaces = false;
   for (std::size_t i = 0; i < incoming.size(); ++i) {
     auto same_content =
@@ -212,7 +212,7 @@ const char* take_change_name(TakeChange change) {
 }
 
 bool already_ingested(store::Store& store, const std::string& path) {
-  std::optional<store::SourceRecord> known = store.catalog().find_source(path);
+  std::optional<store::SourceRecord> known = store.catalog().files().find_source(path);
   struct stat st {};
   if (!known || ::stat(path.c_str(), &st) != 0) return false;
   return known->size == static_cast<std::int64_t>(st.st_size) && known->mtime_ns == mtime_ns(st);
@@ -246,8 +246,8 @@ IngestOutcome ingest_take(store::Store& store, const IngestRequest& request,
   }
   if (*take <= 0)
     throw Error(Errc::invalid_argument, "take numbers start at 1", {}, "pass --take 1 or more");
-  if (!catalog.script_line(session.id, *line)) {
-    std::vector<store::ScriptLineRecord> lines = catalog.script_lines(session.id);
+  if (!catalog.sessions().line(session.id, *line)) {
+    std::vector<store::ScriptLineRecord> lines = catalog.sessions().lines(session.id);
     ErrorPosition where;
     where.source = input.source;
     throw Error(
@@ -279,12 +279,12 @@ IngestOutcome ingest_take(store::Store& store, const IngestRequest& request,
   store.clear_partial_copies();
   const std::string request_text = request_json(request, input.files);
   std::vector<std::int64_t> finished_journal;
-  for (const store::PendingIngest& p : catalog.pending()) {
+  for (const store::PendingIngest& p : catalog.files().pending_ingests()) {
     if (p.session == session.name && p.request == request_text && !process_running(p.pid))
       finished_journal.push_back(p.id);
   }
   const std::int64_t journal =
-      catalog.begin_pending({0, session.name, request_text, "", ::getpid()});
+      catalog.files().begin_ingest({0, session.name, request_text, "", ::getpid()});
   finished_journal.push_back(journal);
   NewObjects copied(store);
   try {
@@ -313,7 +313,7 @@ IngestOutcome ingest_take(store::Store& store, const IngestRequest& request,
       std::vector<formats::TakeStream> streams;
       if (outcome.change != TakeChange::unchanged) {
         for (const store::StreamRecord& s : kept) {
-          std::optional<store::ObjectRecord> object = catalog.find_object(s.sha256);
+          std::optional<store::ObjectRecord> object = catalog.files().find_object(s.sha256);
           streams.push_back(
               formats::read_take_stream(store.absolute(object->path), s.file_name, context));
         }
@@ -326,7 +326,7 @@ IngestOutcome ingest_take(store::Store& store, const IngestRequest& request,
       }
 
       sqlite::Transaction change(catalog.database());
-      if (!same_version(catalog.latest_take(session.id, *line, *take), latest)) {
+      if (!same_version(catalog.takes().latest(session.id, *line, *take), latest)) {
         if (attempt == 3) {
           throw Error(Errc::conflict,
                       "take " + outcome.take_name + " keeps changing under other ingests", {},
@@ -335,20 +335,21 @@ IngestOutcome ingest_take(store::Store& store, const IngestRequest& request,
         continue;  // rolled back; decided again
       }
       for (std::size_t i = 0; i < objects.size(); ++i) {
-        catalog.add_object({objects[i].sha256, objects[i].size, objects[i].path});
-        catalog.remember_source({input.files[i], static_cast<std::int64_t>(source_stats[i].st_size),
-                                 mtime_ns(source_stats[i]), objects[i].sha256});
+        catalog.files().add_object({objects[i].sha256, objects[i].size, objects[i].path});
+        catalog.files().remember_source({input.files[i],
+                                         static_cast<std::int64_t>(source_stats[i].st_size),
+                                         mtime_ns(source_stats[i]), objects[i].sha256});
       }
       std::int64_t take_id = latest ? latest->id : 0;
       int version = latest ? latest->version : 1;
       std::vector<std::int64_t> stream_ids;
       if (outcome.change == TakeChange::added || outcome.change == TakeChange::new_version) {
         version = latest && outcome.change == TakeChange::new_version ? latest->version + 1 : 1;
-        take_id = catalog.add_take(
+        take_id = catalog.takes().add(
             {0, session.id, *line, *take, version, outcome.take_name, input.source, ""});
         for (store::StreamRecord s : kept) {
           s.take_id = take_id;
-          stream_ids.push_back(catalog.add_stream(s));
+          stream_ids.push_back(catalog.streams().add(s));
         }
       } else {
         for (const store::StreamRecord& s : kept) stream_ids.push_back(s.id);
@@ -368,13 +369,13 @@ IngestOutcome ingest_take(store::Store& store, const IngestRequest& request,
           if (!s.starts.empty()) record.start_timecode = s.starts.front().timecode;
           record.timecode_source = s.starts.empty() ? s.timecode_problem : s.starts.front().source;
           record.details = s.details;
-          stream_ids.push_back(catalog.add_stream(record));
+          stream_ids.push_back(catalog.streams().add(record));
         }
-        catalog.clear_warnings(take_id);
+        catalog.takes().clear_warnings(take_id);
         for (std::size_t i = 0; i < streams.size(); ++i) {
           StreamPlacement placement = sync.streams[i];
           if (std::optional<store::OverrideRecord> by_hand =
-                  catalog.latest_override(stream_ids[i])) {
+                  catalog.streams().latest_override(stream_ids[i])) {
             placement.offset_s = by_hand->offset_s;
             placement.drift = by_hand->drift;
             placement.confidence = 1;
@@ -383,34 +384,34 @@ IngestOutcome ingest_take(store::Store& store, const IngestRequest& request,
                 "operator override by " + by_hand->operator_name + " at " + by_hand->at;
             placement.note = by_hand->reason;
           }
-          catalog.set_sync(sync_record(stream_ids[i], placement));
+          catalog.streams().set_sync(sync_record(stream_ids[i], placement));
           for (const std::string& w : streams[i].warnings)
-            catalog.add_warning(take_id, streams[i].file_name + ": " + w);
+            catalog.takes().add_warning(take_id, streams[i].file_name + ": " + w);
           if (placement.flagged)
-            catalog.add_warning(take_id,
-                                streams[i].file_name + ": sync flagged: " + placement.note);
+            catalog.takes().add_warning(take_id,
+                                        streams[i].file_name + ": sync flagged: " + placement.note);
           if (placement.confidence < 0.5 && !placement.flagged)
-            catalog.add_warning(take_id, streams[i].file_name + ": " + placement.note);
+            catalog.takes().add_warning(take_id, streams[i].file_name + ": " + placement.note);
         }
-        for (const std::string& w : outcome.warnings) catalog.add_warning(take_id, w);
+        for (const std::string& w : outcome.warnings) catalog.takes().add_warning(take_id, w);
       }
       crash_point("ingest.transaction");
-      for (std::int64_t id : finished_journal) catalog.end_pending(id);
+      for (std::int64_t id : finished_journal) catalog.files().end_ingest(id);
       change.commit();
       copied.keep();
       break;
     }
 
-    std::optional<store::TakeRecord> now = catalog.latest_take(session.id, *line, *take);
+    std::optional<store::TakeRecord> now = catalog.takes().latest(session.id, *line, *take);
     outcome.take_id = now->id;
     outcome.version = now->version;
-    for (const store::StreamRecord& s : catalog.streams(now->id)) {
+    for (const store::StreamRecord& s : catalog.streams().of_take(now->id)) {
       IngestedStream out{s.kind, s.file_name, s.sha256, 0, false, {}};
-      if (std::optional<store::ObjectRecord> object = catalog.find_object(s.sha256))
+      if (std::optional<store::ObjectRecord> object = catalog.files().find_object(s.sha256))
         out.size = object->size;
       for (std::size_t i = 0; i < objects.size(); ++i)
         if (objects[i].sha256 == s.sha256 && !objects[i].already_stored) out.new_file = true;
-      if (std::optional<store::SyncRecord> placed = catalog.sync(s.id)) {
+      if (std::optional<store::SyncRecord> placed = catalog.streams().sync(s.id)) {
         out.placement = {placed->offset_s,      placed->drift,  placed->confidence,
                          placed->time_of_day_s, placed->method, placed->flagged,
                          placed->note};
@@ -425,7 +426,7 @@ IngestOutcome ingest_take(store::Store& store, const IngestRequest& request,
     // The copies are removed by `copied`; the journal entry goes with them, as nothing of
     // this ingest remains to explain.
     try {
-      catalog.end_pending(journal);
+      catalog.files().end_ingest(journal);
     } catch (const Error&) {
     }
     throw;
@@ -435,7 +436,7 @@ IngestOutcome ingest_take(store::Store& store, const IngestRequest& request,
 ResumeReport resume_interrupted_ingests(store::Store& store,
                                         const std::function<void(const std::string&)>& progress) {
   ResumeReport report;
-  for (const store::PendingIngest& p : store.catalog().pending()) {
+  for (const store::PendingIngest& p : store.catalog().files().pending_ingests()) {
     if (process_running(p.pid)) continue;
     nlohmann::json j = nlohmann::json::parse(p.request, nullptr, false);
     if (j.is_discarded() || !j.contains("paths")) {
@@ -466,7 +467,7 @@ void override_sync(store::Store& store, const std::string& session_name,
   store::Catalog& catalog = store.catalog();
   store::SessionRecord session = store::require_session(store, session_name);
   store::TakeRecord take = store::require_take(catalog, session, take_name);
-  std::vector<store::StreamRecord> streams = catalog.streams(take.id);
+  std::vector<store::StreamRecord> streams = catalog.streams().of_take(take.id);
   auto found = std::find_if(streams.begin(), streams.end(),
                             [&](const store::StreamRecord& s) { return s.file_name == stream; });
   if (found == streams.end()) {
@@ -483,8 +484,8 @@ void override_sync(store::Store& store, const std::string& session_name,
   }
   sqlite::Transaction change(catalog.database());
   store::OverrideRecord record{found->id, offset_s, drift, operator_name, reason, store::utc_now()};
-  catalog.add_override(record);
-  store::SyncRecord placed = catalog.sync(found->id).value_or(store::SyncRecord{});
+  catalog.streams().add_override(record);
+  store::SyncRecord placed = catalog.streams().sync(found->id).value_or(store::SyncRecord{});
   placed.stream_id = found->id;
   placed.offset_s = offset_s;
   placed.drift = drift;
@@ -492,7 +493,7 @@ void override_sync(store::Store& store, const std::string& session_name,
   placed.flagged = false;
   placed.method = "operator override by " + operator_name + " at " + record.at;
   placed.note = reason;
-  catalog.set_sync(placed);
+  catalog.streams().set_sync(placed);
   change.commit();
 }
 
@@ -506,7 +507,7 @@ void mark_take(store::Store& store, const std::string& session_name, const std::
   store::SessionRecord session = store::require_session(store, session_name);
   store::TakeRecord take = store::require_take(catalog, session, take_name);
   sqlite::Transaction change(catalog.database());
-  catalog.add_mark(take.id, {mark, note, operator_name, ""});
+  catalog.takes().add_mark(take.id, {mark, note, operator_name, ""});
   change.commit();
 }
 

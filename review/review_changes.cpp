@@ -154,10 +154,10 @@ AppliedChanges apply_changes(store::Catalog& catalog, const store::TakeRecord& t
   for (const PlannedChange& c : changes) {
     std::int64_t item = c.item_id;
     if (c.proposal_id != 0) {
-      item = catalog.item_of_proposal(c.proposal_id);
+      item = catalog.annotations().item_of_proposal(c.proposal_id);
     } else if (item == 0) {
-      item = catalog.add_item({0, take.id, 0, c.kind, c.phrase, c.side, ""});
-    } else if (std::optional<store::AnnotationItemRecord> found = catalog.item(item);
+      item = catalog.annotations().add_item({0, take.id, 0, c.kind, c.phrase, c.side, ""});
+    } else if (std::optional<store::AnnotationItemRecord> found = catalog.annotations().item(item);
                !found || found->take_id != take.id) {
       throw Error(Errc::not_found,
                   "take " + take.name + " has no annotation item " + std::to_string(item), {},
@@ -172,7 +172,7 @@ AppliedChanges apply_changes(store::Catalog& catalog, const store::TakeRecord& t
     record.end_s = c.end_s;
     record.label = c.label;
     record.source = source;
-    done.conflicts += catalog.add_change(record).conflict;
+    done.conflicts += catalog.annotations().add_change(record).conflict;
     ++done.changes;
   }
   change.commit();
@@ -214,7 +214,7 @@ bool parse_item_key(const std::string& label, ItemKey& key) {
 std::vector<PlannedChange> marks_changes(store::Catalog& catalog, const TakeAnalysis& a,
                                          const std::string& session, const ReviewMarks& marks,
                                          const std::string& source) {
-  const std::vector<store::AnnotationState> items = catalog.annotations(a.take.id);
+  const std::vector<store::AnnotationState> items = catalog.annotations().of_take(a.take.id);
   const std::string& format = marks.format;
   if (marks.header.find("swh review") == std::string::npos) {
     throw Error(Errc::conflict, "the " + format + " names no swh take: it was not exported by swh",
@@ -268,7 +268,7 @@ std::vector<PlannedChange> marks_changes(store::Catalog& catalog, const TakeAnal
     if (version == now.version) {
       then = now;
     } else if (now.item.id != 0) {
-      then = catalog.annotation_at(now.item.id, version);
+      then = catalog.annotations().state_at(now.item.id, version);
     }
     if (!then) {
       throw beyond_recognition(source, format,

@@ -151,14 +151,14 @@ std::vector<formats::EafMedia> take_media(store::Store& store, const TakeAnalysi
       {"file://" + audio_copy, "audio/x-wav",
        "./" + std::filesystem::path(audio_copy).filename().string(), std::nullopt}};
   store::Catalog& catalog = store.catalog();
-  for (const store::StreamRecord& s : catalog.streams(a.take.id)) {
+  for (const store::StreamRecord& s : catalog.streams().of_take(a.take.id)) {
     if (s.kind != "video") continue;
-    std::optional<store::ObjectRecord> object = catalog.find_object(s.sha256);
+    std::optional<store::ObjectRecord> object = catalog.files().find_object(s.sha256);
     if (!object) continue;
     double offset = 0;
-    if (std::optional<store::OverrideRecord> set = catalog.latest_override(s.id)) {
+    if (std::optional<store::OverrideRecord> set = catalog.streams().latest_override(s.id)) {
       offset = set->offset_s;
-    } else if (std::optional<store::SyncRecord> placed = catalog.sync(s.id)) {
+    } else if (std::optional<store::SyncRecord> placed = catalog.streams().sync(s.id)) {
       offset = placed->offset_s;
     }
     const std::string ext =

@@ -7,7 +7,7 @@
 // (preparation, stroke, hold, retraction; read-only for now). An edited document read back
 // becomes analysts' changes, as a TextGrid does.
 //
-//   EafExport e = review_eaf(analysis, catalog.annotations(take.id), "day1", media);
+//   EafExport e = review_eaf(analysis, catalog.annotations().of_take(take.id), "day1", media);
 //   write_file("L001_T01.eaf", e.eaf);  write_file("L001_T01_effort.csv", e.effort_csv);
 #pragma once
 

@@ -12,15 +12,15 @@ SessionReview review_status(store::Store& store, const std::string& session_name
   store::Catalog& catalog = store.catalog();
   const store::SessionRecord session = store::require_session(store, session_name);
   SessionReview out;
-  for (const store::TakeRecord& take : catalog.latest_takes(session.id)) {
+  for (const store::TakeRecord& take : catalog.takes().latest_versions(session.id)) {
     TakeReview& r = out.takes.emplace_back();
     r.take = take.name;
-    const std::optional<store::ProposalRunRecord> run = catalog.latest_proposal_run(take.id);
+    const std::optional<store::ProposalRunRecord> run = catalog.proposals().latest_run(take.id);
     r.proposed = run.has_value();
     if (!run) continue;
-    r.phrases = catalog.aligned_phrases(run->alignment_id).size();
+    r.phrases = catalog.alignments().phrases(run->alignment_id).size();
     std::set<int> accented, classified;
-    for (const store::AnnotationState& s : catalog.annotations(take.id)) {
+    for (const store::AnnotationState& s : catalog.annotations().of_take(take.id)) {
       const bool decided = s.state != "proposed";
       if (s.item.kind == "pitch_accent" || s.item.kind == "stroke") {
         r.proposals += s.item.proposal_id != 0;
@@ -37,7 +37,7 @@ SessionReview review_status(store::Store& store, const std::string& session_name
                               " on an older version");
       }
       if (s.item.id == 0) continue;
-      for (const store::AnnotationChangeRecord& c : catalog.changes(s.item.id))
+      for (const store::AnnotationChangeRecord& c : catalog.annotations().changes(s.item.id))
         ++out.analysts[c.analyst];
     }
     accented.erase(-1);

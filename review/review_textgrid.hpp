@@ -10,7 +10,7 @@
 // or its length changed) is refused, and a change made on an old version is told from one made
 // on the latest.
 //
-//   std::string text = review_textgrid(analysis, catalog.annotations(take.id), "day1");
+//   std::string text = review_textgrid(analysis, catalog.annotations().of_take(take.id), "day1");
 //   std::vector<PlannedChange> plan = textgrid_changes(catalog, analysis, "day1", bytes,
 //   "a.TextGrid");
 #pragma once

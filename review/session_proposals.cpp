@@ -176,30 +176,30 @@ std::vector<TakeProposals> propose_session(
   if (options.take) {
     takes.push_back(store::require_take(catalog, session, *options.take));
   } else {
-    takes = catalog.latest_takes(session.id);
+    takes = catalog.takes().latest_versions(session.id);
   }
   std::vector<TakeProposals> results;
   for (const store::TakeRecord& take : takes) {
     TakeProposals& result = results.emplace_back();
     result.take = take.name;
-    if (catalog.changed_items(take.id) > 0) {
+    if (catalog.annotations().changed_items(take.id) > 0) {
       result.decided = true;
       result.notes.push_back("analysts have decided about its proposals: left as they are");
       continue;
     }
-    std::optional<store::AlignmentRecord> alignment = catalog.latest_alignment(take.id);
-    if (!alignment || catalog.aligned_phrases(alignment->id).empty()) {
+    std::optional<store::AlignmentRecord> alignment = catalog.alignments().latest(take.id);
+    if (!alignment || catalog.alignments().phrases(alignment->id).empty()) {
       result.notes.push_back("not aligned to its line: `swh align --session " + session.name +
                              "` first");
       continue;
     }
     // What a run reads; the same version over the same inputs would propose the same again.
-    std::vector<store::StreamRecord> streams = catalog.streams(take.id);
+    std::vector<store::StreamRecord> streams = catalog.streams().of_take(take.id);
     nlohmann::json inputs = {{"alignment", alignment->id}};
     for (const store::StreamRecord& s : streams) {
       if (s.kind != "video") inputs[s.kind + ":" + s.file_name] = s.sha256;
     }
-    if (std::optional<store::ProposalRunRecord> before = catalog.latest_proposal_run(take.id);
+    if (std::optional<store::ProposalRunRecord> before = catalog.proposals().latest_run(take.id);
         before && !options.force && before->algorithm == kProposerVersion &&
         before->inputs == inputs.dump()) {
       result.skipped = true;
@@ -218,7 +218,7 @@ std::vector<TakeProposals> propose_session(
     std::string note;
     for (const std::string& n : analysis.notes) note += (note.empty() ? "" : "; ") + n;
     sqlite::Transaction change(catalog.database());
-    catalog.add_proposal_run(
+    catalog.proposals().add_run(
         {0, take.id, analysis.alignment->id, kProposerVersion, inputs.dump(), note, ""}, proposals);
     change.commit();
     result.proposed = true;

@@ -13,7 +13,7 @@ namespace swh::review {
 namespace {
 
 std::string stored_path(store::Store& store, const store::StreamRecord& stream) {
-  std::optional<store::ObjectRecord> object = store.catalog().find_object(stream.sha256);
+  std::optional<store::ObjectRecord> object = store.catalog().files().find_object(stream.sha256);
   if (!object) {
     throw Error(Errc::not_found, "the catalog lists no stored object for " + stream.file_name,
                 ErrorPosition::of(store.root()), "run `swh store check`");
@@ -33,8 +33,8 @@ const store::StreamRecord* motion_stream(const std::vector<store::StreamRecord>&
 
 void measure_motion(store::Store& store, const store::StreamRecord& stream, TakeAnalysis& out) {
   store::Catalog& catalog = store.catalog();
-  std::optional<store::SyncRecord> placed = catalog.sync(stream.id);
-  if (std::optional<store::OverrideRecord> set = catalog.latest_override(stream.id)) {
+  std::optional<store::SyncRecord> placed = catalog.streams().sync(stream.id);
+  if (std::optional<store::OverrideRecord> set = catalog.streams().latest_override(stream.id)) {
     out.motion_offset_s = set->offset_s;
     out.motion_drift = set->drift;
   } else if (placed && !placed->flagged) {
@@ -70,7 +70,7 @@ TakeAnalysis analyse_take(store::Store& store, const store::TakeRecord& take) {
   store::Catalog& catalog = store.catalog();
   TakeAnalysis out;
   out.take = take;
-  const std::vector<store::StreamRecord> streams = catalog.streams(take.id);
+  const std::vector<store::StreamRecord> streams = catalog.streams().of_take(take.id);
   const store::StreamRecord* audio = store::reference_audio(catalog, streams);
   if (!audio) {
     ErrorPosition where;
@@ -86,11 +86,11 @@ TakeAnalysis analyse_take(store::Store& store, const store::TakeRecord& take) {
   out.pitch = prosody::track_pitch(out.speech, out.sample_rate);
   out.intensity = prosody::track_intensity(out.speech, out.sample_rate);
 
-  out.alignment = catalog.latest_alignment(take.id);
+  out.alignment = catalog.alignments().latest(take.id);
   if (out.alignment && out.alignment->stream_id == audio->id) {
-    out.words = catalog.aligned_words(out.alignment->id);
-    out.phones = catalog.aligned_phones(out.alignment->id);
-    out.phrases = catalog.aligned_phrases(out.alignment->id);
+    out.words = catalog.alignments().words(out.alignment->id);
+    out.phones = catalog.alignments().phones(out.alignment->id);
+    out.phrases = catalog.alignments().phrases(out.alignment->id);
   } else {
     out.alignment.reset();
     out.notes.push_back("not aligned: `swh align --session` first");

@@ -5,7 +5,7 @@
 // points. A proposal's state shows in its mark: hollow while proposed, filled once confirmed,
 // crossed when rejected.
 //
-//   write_take_plot(analyse_take(store, take), catalog.proposals(run), "take.png");
+//   write_take_plot(analyse_take(store, take), catalog.proposals().of_run(run), "take.png");
 #pragma once
 
 #include <cstdint>

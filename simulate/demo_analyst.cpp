@@ -33,13 +33,14 @@ AutomaticReview confirm_automatically(store::Store& store, const std::string& se
   store::Catalog& catalog = store.catalog();
   const store::SessionRecord session = store::require_session(store, session_name);
   AutomaticReview done;
-  for (const store::TakeRecord& take : catalog.latest_takes(session.id)) {
-    const std::optional<store::ProposalRunRecord> run = catalog.latest_proposal_run(take.id);
+  for (const store::TakeRecord& take : catalog.takes().latest_versions(session.id)) {
+    const std::optional<store::ProposalRunRecord> run = catalog.proposals().latest_run(take.id);
     if (!run) continue;
     ++done.takes;
     std::map<std::int64_t, int> gesture_of;  // proposal id -> gesture
-    for (const store::ProposalRecord& p : catalog.proposals(run->id)) gesture_of[p.id] = p.gesture;
-    const std::vector<store::AnnotationState> states = catalog.annotations(take.id);
+    for (const store::ProposalRecord& p : catalog.proposals().of_run(run->id))
+      gesture_of[p.id] = p.gesture;
+    const std::vector<store::AnnotationState> states = catalog.annotations().of_take(take.id);
 
     // What a person already decided, per kind and phrase, is theirs.
     std::set<std::pair<std::string, int>> decided;
@@ -76,7 +77,7 @@ AutomaticReview confirm_automatically(store::Store& store, const std::string& se
     }
     if (!simulated_folder.empty()) {
       const std::vector<store::AlignedPhraseRecord> phrases =
-          catalog.aligned_phrases(run->alignment_id);
+          catalog.alignments().phrases(run->alignment_id);
       for (const auto& [phrase, kind] :
            truth_gesture_classes(truth_file_for(simulated_folder, take.name))) {
         if (phrase < 0 || static_cast<std::size_t>(phrase) >= phrases.size() ||

@@ -29,7 +29,7 @@ SessionScore score_session(store::Store& store, const std::string& session_name,
   store::Catalog& catalog = store.catalog();
   const store::SessionRecord session = store::require_session(store, session_name);
   SessionScore score;
-  for (const store::TakeRecord& take : catalog.latest_takes(session.id)) {
+  for (const store::TakeRecord& take : catalog.takes().latest_versions(session.id)) {
     std::string truth_file;
     try {
       truth_file = truth_file_for(simulated_folder, take.name);
@@ -46,17 +46,19 @@ SessionScore score_session(store::Store& store, const std::string& session_name,
                   ErrorPosition::of(truth_file), "give the folder `swh simulate` wrote");
     }
     const nlohmann::json streams = truth.value("streams", nlohmann::json::object());
-    for (const store::StreamRecord& stream : catalog.streams(take.id)) {
+    for (const store::StreamRecord& stream : catalog.streams().of_take(take.id)) {
       if (stream.kind == "audio" || !streams.contains(stream.kind)) continue;
-      const std::optional<store::SyncRecord> sync = catalog.sync(stream.id);
+      const std::optional<store::SyncRecord> sync = catalog.streams().sync(stream.id);
       if (!sync) continue;
       score.sync[stream.kind].errors_s.push_back(
           std::abs(sync->offset_s - streams[stream.kind].value("offset_s", 0.0)));
     }
     const nlohmann::json words = truth.value("words", nlohmann::json::array());
     score.words += words.size();
-    if (const std::optional<store::AlignmentRecord> alignment = catalog.latest_alignment(take.id)) {
-      const std::vector<store::AlignedWordRecord> aligned = catalog.aligned_words(alignment->id);
+    if (const std::optional<store::AlignmentRecord> alignment =
+            catalog.alignments().latest(take.id)) {
+      const std::vector<store::AlignedWordRecord> aligned =
+          catalog.alignments().words(alignment->id);
       // The script's words in order: the aligner's and the simulator's are the same words
       // where the take was read as written.
       if (aligned.size() == words.size()) {
@@ -69,8 +71,9 @@ SessionScore score_session(store::Store& store, const std::string& session_name,
         }
       }
     }
-    if (const std::optional<store::ProposalRunRecord> run = catalog.latest_proposal_run(take.id))
-      score.proposals += score_against_truth(catalog.proposals(run->id), truth_file, take.name);
+    if (const std::optional<store::ProposalRunRecord> run = catalog.proposals().latest_run(take.id))
+      score.proposals +=
+          score_against_truth(catalog.proposals().of_run(run->id), truth_file, take.name);
   }
   return score;
 }

@@ -3,8 +3,8 @@
 // per gesture, whether a stroke proposal of its arm lies within 50 ms of its stroke peak, and
 // how many of its phase boundaries the proposal of that gesture has within 100 ms.
 //
-//   ProposalScore s = score_against_truth(catalog.proposals(run), "S01_L001_T01/truth.json");
-//   s.accents_met, s.phrases
+//   ProposalScore s = score_against_truth(catalog.proposals().of_run(run),
+//   "S01_L001_T01/truth.json"); s.accents_met, s.phrases
 #pragma once
 
 #include <cstddef>

@@ -4,7 +4,11 @@ swh_add_library(swh_store SOURCES
   catalog.cpp
   catalog_alignment.cpp
   catalog_annotations.cpp
+  catalog_files.cpp
   catalog_proposals.cpp
+  catalog_sessions.cpp
+  catalog_streams.cpp
+  catalog_takes.cpp
   session.cpp
   store.cpp
   PUBLIC_DEPS swh_core swh_sqlite

@@ -1,13 +1,71 @@
 // The catalog's alignments: words, phones and phrases of each run, appended as history.
-#include "store/catalog.hpp"
+#include "store/catalog_alignment.hpp"
+#include "store/catalog_migrations.hpp"
 
 namespace swh::store {
 
-std::int64_t Catalog::add_alignment(const AlignmentRecord& a,
-                                    const std::vector<AlignedWordRecord>& words,
-                                    const std::vector<AlignedPhoneRecord>& phones,
-                                    const std::vector<AlignedPhraseRecord>& phrases) {
-  sqlite::Statement insert = db_.prepare(
+namespace migrations {
+
+const char kAlignments2[] = R"sql(
+CREATE TABLE alignments (
+  id INTEGER PRIMARY KEY,
+  take_id INTEGER NOT NULL REFERENCES takes(id),
+  stream_id INTEGER NOT NULL REFERENCES streams(id),
+  aligner TEXT NOT NULL,
+  text TEXT NOT NULL,
+  duration_s REAL NOT NULL,
+  score REAL NOT NULL,
+  loop_score REAL NOT NULL,
+  mismatch REAL NOT NULL,
+  suspect INTEGER NOT NULL CHECK (suspect IN (0, 1)),
+  suspect_words TEXT NOT NULL,
+  generated TEXT NOT NULL,
+  note TEXT NOT NULL,
+  created_at TEXT NOT NULL
+);
+CREATE INDEX alignments_by_take ON alignments(take_id);
+CREATE TABLE aligned_words (
+  alignment_id INTEGER NOT NULL REFERENCES alignments(id),
+  position INTEGER NOT NULL,
+  token TEXT NOT NULL,
+  display TEXT NOT NULL,
+  variant TEXT NOT NULL,
+  pronunciation TEXT NOT NULL,
+  start_s REAL NOT NULL,
+  end_s REAL NOT NULL,
+  mismatch REAL NOT NULL,
+  phrase INTEGER NOT NULL,
+  PRIMARY KEY (alignment_id, position)
+);
+CREATE TABLE aligned_phones (
+  alignment_id INTEGER NOT NULL REFERENCES alignments(id),
+  word INTEGER NOT NULL,
+  position INTEGER NOT NULL,
+  phone TEXT NOT NULL,
+  start_s REAL NOT NULL,
+  end_s REAL NOT NULL,
+  PRIMARY KEY (alignment_id, word, position)
+);
+CREATE TABLE aligned_phrases (
+  alignment_id INTEGER NOT NULL REFERENCES alignments(id),
+  position INTEGER NOT NULL,
+  edge_id TEXT NOT NULL,
+  text TEXT NOT NULL,
+  start_s REAL NOT NULL,
+  end_s REAL NOT NULL,
+  first_word INTEGER NOT NULL,
+  last_word INTEGER NOT NULL,
+  PRIMARY KEY (alignment_id, position)
+);
+)sql";
+
+}  // namespace migrations
+
+std::int64_t AlignmentTable::add(const AlignmentRecord& a,
+                                 const std::vector<AlignedWordRecord>& words,
+                                 const std::vector<AlignedPhoneRecord>& phones,
+                                 const std::vector<AlignedPhraseRecord>& phrases) {
+  sqlite::Statement insert = db().prepare(
       "INSERT INTO alignments (take_id, stream_id, aligner, text, duration_s, score, loop_score, "
       "mismatch, "
       "suspect, suspect_words, generated, note, created_at) VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?)");
@@ -25,8 +83,8 @@ std::int64_t Catalog::add_alignment(const AlignmentRecord& a,
       .bind(12, a.note)
       .bind(13, a.created_at.empty() ? utc_now() : a.created_at);
   insert.run();
-  const std::int64_t id = db_.last_insert_rowid();
-  sqlite::Statement word = db_.prepare(
+  const std::int64_t id = db().last_insert_rowid();
+  sqlite::Statement word = db().prepare(
       "INSERT INTO aligned_words (alignment_id, position, token, display, variant, pronunciation, "
       "start_s, end_s, "
       "mismatch, phrase) VALUES (?,?,?,?,?,?,?,?,?,?)");
@@ -44,7 +102,7 @@ std::int64_t Catalog::add_alignment(const AlignmentRecord& a,
     word.run();
     word.reset();
   }
-  sqlite::Statement phone = db_.prepare(
+  sqlite::Statement phone = db().prepare(
       "INSERT INTO aligned_phones (alignment_id, word, position, phone, start_s, end_s) VALUES "
       "(?,?,?,?,?,?)");
   for (const AlignedPhoneRecord& p : phones) {
@@ -55,7 +113,7 @@ std::int64_t Catalog::add_alignment(const AlignmentRecord& a,
     phone.run();
     phone.reset();
   }
-  sqlite::Statement phrase = db_.prepare(
+  sqlite::Statement phrase = db().prepare(
       "INSERT INTO aligned_phrases (alignment_id, position, edge_id, text, start_s, end_s, "
       "first_word, last_word) "
       "VALUES (?,?,?,?,?,?,?,?)");
@@ -72,8 +130,8 @@ std::int64_t Catalog::add_alignment(const AlignmentRecord& a,
   return id;
 }
 
-std::optional<AlignmentRecord> Catalog::latest_alignment(std::int64_t take_id) {
-  sqlite::Statement query = db_.prepare(
+std::optional<AlignmentRecord> AlignmentTable::latest(std::int64_t take_id) {
+  sqlite::Statement query = db().prepare(
       "SELECT id, take_id, stream_id, aligner, text, duration_s, score, loop_score, mismatch, "
       "suspect, "
       "suspect_words, generated, note, created_at FROM alignments WHERE take_id = ? ORDER BY id "
@@ -117,9 +175,9 @@ int int_column(const sqlite::Statement& row, int column) {
 
 }  // namespace
 
-std::vector<AlignedWordRecord> Catalog::aligned_words(std::int64_t alignment_id) {
+std::vector<AlignedWordRecord> AlignmentTable::words(std::int64_t alignment_id) {
   return rows_of_alignment<AlignedWordRecord>(
-      db_,
+      db(),
       "SELECT position, token, display, variant, pronunciation, start_s, end_s, mismatch, phrase "
       "FROM aligned_words WHERE alignment_id = ? ORDER BY position",
       alignment_id, [](const sqlite::Statement& row) {
@@ -129,9 +187,9 @@ std::vector<AlignedWordRecord> Catalog::aligned_words(std::int64_t alignment_id)
       });
 }
 
-std::vector<AlignedPhoneRecord> Catalog::aligned_phones(std::int64_t alignment_id) {
+std::vector<AlignedPhoneRecord> AlignmentTable::phones(std::int64_t alignment_id) {
   return rows_of_alignment<AlignedPhoneRecord>(
-      db_,
+      db(),
       "SELECT word, position, phone, start_s, end_s FROM aligned_phones WHERE alignment_id = ? "
       "ORDER BY word, position",
       alignment_id, [](const sqlite::Statement& row) {
@@ -140,9 +198,9 @@ std::vector<AlignedPhoneRecord> Catalog::aligned_phones(std::int64_t alignment_i
       });
 }
 
-std::vector<AlignedPhraseRecord> Catalog::aligned_phrases(std::int64_t alignment_id) {
+std::vector<AlignedPhraseRecord> AlignmentTable::phrases(std::int64_t alignment_id) {
   return rows_of_alignment<AlignedPhraseRecord>(
-      db_,
+      db(),
       "SELECT position, edge_id, text, start_s, end_s, first_word, last_word FROM aligned_phrases "
       "WHERE alignment_id = ? ORDER BY position",
       alignment_id, [](const sqlite::Statement& row) {

@@ -1,19 +1,63 @@
 // The catalog's proposals for analysts, appended as runs.
-#include "store/catalog.hpp"
+#include "store/catalog_proposals.hpp"
+#include "store/catalog_migrations.hpp"
 
 namespace swh::store {
 
-std::int64_t Catalog::add_proposal_run(const ProposalRunRecord& run,
-                                       const std::vector<ProposalRecord>& proposals) {
-  sqlite::Statement insert = db_.prepare(
+namespace migrations {
+
+const char kProposals3[] = R"sql(
+CREATE TABLE proposal_runs (
+  id INTEGER PRIMARY KEY,
+  take_id INTEGER NOT NULL REFERENCES takes(id),
+  alignment_id INTEGER NOT NULL REFERENCES alignments(id),
+  algorithm TEXT NOT NULL,
+  inputs TEXT NOT NULL,
+  note TEXT NOT NULL,
+  created_at TEXT NOT NULL
+);
+CREATE INDEX proposal_runs_by_take ON proposal_runs(take_id);
+CREATE TABLE proposals (
+  id INTEGER PRIMARY KEY,
+  run_id INTEGER NOT NULL REFERENCES proposal_runs(id),
+  kind TEXT NOT NULL CHECK (kind IN ('pitch_accent', 'stroke', 'phase', 'transition')),
+  phrase INTEGER NOT NULL,
+  side TEXT NOT NULL CHECK (side IN ('', 'left', 'right')),
+  label TEXT NOT NULL,
+  time_s REAL NOT NULL,
+  end_s REAL NOT NULL CHECK (end_s >= time_s),
+  score REAL NOT NULL,
+  rank INTEGER NOT NULL,
+  gesture INTEGER NOT NULL,
+  details TEXT NOT NULL
+);
+CREATE INDEX proposals_by_run ON proposals(run_id);
+CREATE TABLE proposal_decisions (
+  id INTEGER PRIMARY KEY,
+  proposal_id INTEGER NOT NULL REFERENCES proposals(id),
+  analyst TEXT NOT NULL,
+  action TEXT NOT NULL CHECK (action IN ('confirmed', 'moved', 'rejected')),
+  time_s REAL NOT NULL,
+  end_s REAL NOT NULL,
+  note TEXT NOT NULL,
+  decided_at TEXT NOT NULL
+);
+CREATE INDEX proposal_decisions_by_proposal ON proposal_decisions(proposal_id);
+)sql";
+
+}  // namespace migrations
+
+std::int64_t ProposalTable::add_run(const ProposalRunRecord& run,
+                                    const std::vector<ProposalRecord>& proposals) {
+  sqlite::Statement insert = db().prepare(
       "INSERT INTO proposal_runs (take_id, alignment_id, algorithm, inputs, note, created_at) "
       "VALUES (?,?,?,?,?,?)");
   insert.bind(1, run.take_id).bind(2, run.alignment_id).bind(3, run.algorithm);
   insert.bind(4, run.inputs).bind(5, run.note);
   insert.bind(6, run.created_at.empty() ? utc_now() : run.created_at);
   insert.run();
-  const std::int64_t id = db_.last_insert_rowid();
-  sqlite::Statement row = db_.prepare(
+  const std::int64_t id = db().last_insert_rowid();
+  sqlite::Statement row = db().prepare(
       "INSERT INTO proposals (run_id, kind, phrase, side, label, time_s, end_s, score, rank, "
       "gesture, details) VALUES (?,?,?,?,?,?,?,?,?,?,?)");
   for (const ProposalRecord& p : proposals) {
@@ -27,8 +71,8 @@ std::int64_t Catalog::add_proposal_run(const ProposalRunRecord& run,
   return id;
 }
 
-std::optional<ProposalRunRecord> Catalog::latest_proposal_run(std::int64_t take_id) {
-  sqlite::Statement query = db_.prepare(
+std::optional<ProposalRunRecord> ProposalTable::latest_run(std::int64_t take_id) {
+  sqlite::Statement query = db().prepare(
       "SELECT id, take_id, alignment_id, algorithm, inputs, note, created_at FROM proposal_runs "
       "WHERE take_id = ? ORDER BY id DESC LIMIT 1");
   query.bind(1, take_id);
@@ -67,17 +111,17 @@ ProposalRecord proposal_row(const sqlite::Statement& row) {
 
 }  // namespace
 
-std::optional<ProposalRecord> Catalog::proposal(std::int64_t proposal_id) {
-  sqlite::Statement query = db_.prepare(std::string(kProposalColumns) + "WHERE p.id = ?");
+std::optional<ProposalRecord> ProposalTable::find(std::int64_t proposal_id) {
+  sqlite::Statement query = db().prepare(std::string(kProposalColumns) + "WHERE p.id = ?");
   query.bind(1, proposal_id);
   if (!query.step()) return std::nullopt;
   return proposal_row(query);
 }
 
-std::vector<ProposalRecord> Catalog::proposals(std::int64_t run_id) {
+std::vector<ProposalRecord> ProposalTable::of_run(std::int64_t run_id) {
   sqlite::Statement query =
-      db_.prepare(std::string(kProposalColumns) +
-                  "WHERE p.run_id = ? ORDER BY p.kind, p.phrase, p.rank, p.time_s");
+      db().prepare(std::string(kProposalColumns) +
+                   "WHERE p.run_id = ? ORDER BY p.kind, p.phrase, p.rank, p.time_s");
   query.bind(1, run_id);
   std::vector<ProposalRecord> out;
   while (query.step()) out.push_back(proposal_row(query));

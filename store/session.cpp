@@ -57,9 +57,9 @@ int SessionStatus::flagged_takes() const {
 
 store::SessionRecord require_session(Store& store, const std::string& name) {
   store::Catalog& catalog = store.catalog();
-  if (std::optional<store::SessionRecord> found = catalog.find_session(name)) return *found;
+  if (std::optional<store::SessionRecord> found = catalog.sessions().find(name)) return *found;
   std::string known;
-  for (const store::SessionRecord& s : catalog.sessions())
+  for (const store::SessionRecord& s : catalog.sessions().all())
     known += (known.empty() ? "" : ", ") + s.name;
   ErrorPosition where;
   where.source = name;
@@ -79,7 +79,7 @@ store::SessionRecord create_session(Store& store, const SessionSpec& spec) {
   if (!spec.mocap_origin.empty())
     Timecode::parse(spec.mocap_origin, rate);  // refuses a bad label here
   store::Catalog& catalog = store.catalog();
-  if (catalog.find_session(spec.name)) {
+  if (catalog.sessions().find(spec.name)) {
     ErrorPosition where;
     where.source = spec.name;
     throw Error(
@@ -129,14 +129,15 @@ store::SessionRecord create_session(Store& store, const SessionSpec& spec) {
                 ErrorPosition::of(spec.grammar), "create the session again");
   }
   sqlite::Transaction change(catalog.database());
-  catalog.add_object({kept.sha256, kept.size, kept.path});
-  record.id = catalog.add_session(record, lines);
+  catalog.files().add_object({kept.sha256, kept.size, kept.path});
+  record.id = catalog.sessions().add(record, lines);
   change.commit();
-  return *catalog.find_session(spec.name);
+  return *catalog.sessions().find(spec.name);
 }
 
 std::string session_grammar(Store& store, const store::SessionRecord& session) {
-  if (std::optional<store::ObjectRecord> kept = store.catalog().find_object(session.grammar_sha256))
+  if (std::optional<store::ObjectRecord> kept =
+          store.catalog().files().find_object(session.grammar_sha256))
     return read_file(store.absolute(kept->path));
   // Sessions created before the store kept grammars: the file, if it is still the same.
   std::string text;
@@ -160,9 +161,9 @@ SessionStatus session_status(Store& store, const std::string& name) {
   const store::SessionRecord session = require_session(store, name);
   SessionStatus status;
   status.session = session;
-  for (const store::ScriptLineRecord& l : catalog.script_lines(session.id))
+  for (const store::ScriptLineRecord& l : catalog.sessions().lines(session.id))
     status.lines.push_back({l.line, l.line_id, l.text, {}});
-  for (const store::TakeRecord& t : catalog.latest_takes(session.id)) {
+  for (const store::TakeRecord& t : catalog.takes().latest_versions(session.id)) {
     auto line = std::find_if(status.lines.begin(), status.lines.end(),
                              [&](const LineStatus& l) { return l.line == t.line; });
     if (line == status.lines.end()) continue;
@@ -171,16 +172,16 @@ SessionStatus session_status(Store& store, const std::string& name) {
     take.take = t.take;
     take.version = t.version;
     take.ingested_at = t.ingested_at;
-    if (std::optional<store::MarkRecord> mark = catalog.latest_mark(t.id)) {
+    if (std::optional<store::MarkRecord> mark = catalog.takes().latest_mark(t.id)) {
       take.mark = mark->mark;
       take.mark_note = mark->note;
     }
-    for (const store::StreamRecord& s : catalog.streams(t.id)) {
+    for (const store::StreamRecord& s : catalog.streams().of_take(t.id)) {
       StreamStatus stream;
       stream.kind = s.kind;
       stream.file_name = s.file_name;
       stream.duration_s = s.duration_s;
-      if (std::optional<store::SyncRecord> placed = catalog.sync(s.id)) {
+      if (std::optional<store::SyncRecord> placed = catalog.streams().sync(s.id)) {
         stream.offset_s = placed->offset_s;
         stream.drift = placed->drift;
         stream.confidence = placed->confidence;
@@ -190,19 +191,19 @@ SessionStatus session_status(Store& store, const std::string& name) {
       }
       take.streams.push_back(std::move(stream));
     }
-    take.warnings = catalog.warnings(t.id);
-    if (std::optional<store::AlignmentRecord> aligned = catalog.latest_alignment(t.id)) {
+    take.warnings = catalog.takes().warnings(t.id);
+    if (std::optional<store::AlignmentRecord> aligned = catalog.alignments().latest(t.id)) {
       take.alignment_suspect = aligned->suspect;
       take.alignment =
           aligned->suspect
               ? "SUSPECT: " + (aligned->note.empty() ? std::string("the speech may not be the line")
                                                      : aligned->note)
-              : "aligned: " + std::to_string(catalog.aligned_phrases(aligned->id).size()) +
+              : "aligned: " + std::to_string(catalog.alignments().phrases(aligned->id).size()) +
                     " phrases";
     }
     line->takes.push_back(std::move(take));
   }
-  for (const store::PendingIngest& p : catalog.pending())
+  for (const store::PendingIngest& p : catalog.files().pending_ingests())
     if (p.session == name) ++status.unfinished_ingests;
   return status;
 }
@@ -212,7 +213,7 @@ const store::StreamRecord* reference_audio(store::Catalog& catalog,
   const store::StreamRecord* audio = nullptr;
   for (const store::StreamRecord& s : streams) {
     if (s.kind != "audio") continue;
-    std::optional<store::SyncRecord> placed = catalog.sync(s.id);
+    std::optional<store::SyncRecord> placed = catalog.streams().sync(s.id);
     if (!audio || (placed && placed->method.starts_with("reference"))) audio = &s;
   }
   return audio;
@@ -232,7 +233,7 @@ TakeRecord require_take(Catalog& catalog, const SessionRecord& session,
                         const std::string& take_name) {
   std::optional<std::pair<int, int>> numbers = line_and_take_from_name(take_name);
   std::optional<TakeRecord> take;
-  if (numbers) take = catalog.latest_take(session.id, numbers->first, numbers->second);
+  if (numbers) take = catalog.takes().latest(session.id, numbers->first, numbers->second);
   if (!take) {
     ErrorPosition where;
     where.source = take_name;

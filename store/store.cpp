@@ -275,7 +275,8 @@ std::size_t Store::clear_partial_copies() {
 StoreCheck Store::check(bool rehash) {
   StoreCheck report;
   std::map<std::string, store::ObjectRecord> catalogued;
-  for (store::ObjectRecord& o : catalog_.objects()) catalogued.emplace(o.sha256, std::move(o));
+  for (store::ObjectRecord& o : catalog_.files().objects())
+    catalogued.emplace(o.sha256, std::move(o));
   report.objects = catalogued.size();
 
   std::set<std::string> referenced;
@@ -334,7 +335,7 @@ StoreCheck Store::check(bool rehash) {
     }
   }
 
-  std::vector<store::PendingIngest> pending = catalog_.pending();
+  std::vector<store::PendingIngest> pending = catalog_.files().pending_ingests();
   std::string pending_text;
   for (const store::PendingIngest& p : pending) {
     pending_text += (pending_text.empty() ? "" : "; ") + std::string("ingest #") +

@@ -84,15 +84,15 @@ unitdb::UnitNetwork unit_network(const author::Network& network, const std::stri
 
 // Why a take gives no units at all, or empty when it may.
 std::string reason_to_leave_out(store::Catalog& catalog, const store::TakeRecord& take) {
-  if (std::optional<store::MarkRecord> mark = catalog.latest_mark(take.id);
+  if (std::optional<store::MarkRecord> mark = catalog.takes().latest_mark(take.id);
       mark && mark->mark == "bad")
     return "marked bad by " + mark->operator_name + (mark->note.empty() ? "" : ": " + mark->note);
-  const std::optional<store::AlignmentRecord> alignment = catalog.latest_alignment(take.id);
+  const std::optional<store::AlignmentRecord> alignment = catalog.alignments().latest(take.id);
   if (!alignment) return "not aligned: run `swh align --session`";
   if (alignment->suspect)
     return "its alignment is suspect (" + alignment->note +
            "): check the take, then align it again or mark it bad";
-  const std::optional<store::ProposalRunRecord> run = catalog.latest_proposal_run(take.id);
+  const std::optional<store::ProposalRunRecord> run = catalog.proposals().latest_run(take.id);
   if (!run) return "nothing proposed for its analysts: run `swh propose --session`";
   if (run->alignment_id != alignment->id)
     return "aligned again since its proposals were made, so its annotations may not fit the "
@@ -143,9 +143,10 @@ void Builder::add_take(const store::SessionRecord& session, const store::TakeRec
     return;
   }
   const review::TakeAnalysis& a = *analysed;
-  const std::vector<store::AnnotationState> states = catalog.annotations(take.id);
+  const std::vector<store::AnnotationState> states = catalog.annotations().of_take(take.id);
   std::map<std::int64_t, int> gesture_of;  // proposal id -> the gesture its stroke or phase is of
-  for (const store::ProposalRecord& p : catalog.proposals(catalog.latest_proposal_run(take.id)->id))
+  for (const store::ProposalRecord& p :
+       catalog.proposals().of_run(catalog.proposals().latest_run(take.id)->id))
     gesture_of[p.id] = p.gesture;
   std::size_t conflicts = 0;
   for (const store::AnnotationState& s : states) conflicts += s.conflict;
@@ -286,7 +287,7 @@ UnitBuildReport build_unit_database(store::Store& store, const UnitBuildOptions&
   store::Catalog& catalog = store.catalog();
   std::vector<store::SessionRecord> sessions;
   if (options.sessions.empty()) {
-    sessions = catalog.sessions();
+    sessions = catalog.sessions().all();
   } else {
     for (const std::string& name : options.sessions)
       sessions.push_back(store::require_session(store, name));
@@ -323,7 +324,7 @@ UnitBuildReport build_unit_database(store::Store& store, const UnitBuildOptions&
   std::size_t done = 0, total = 0;
   std::vector<std::vector<store::TakeRecord>> takes;
   for (const store::SessionRecord& s : sessions) {
-    takes.push_back(catalog.latest_takes(s.id));
+    takes.push_back(catalog.takes().latest_versions(s.id));
     total += takes.back().size();
   }
   for (std::size_t i = 0; i < sessions.size(); ++i) {

@@ -104,7 +104,7 @@ void add_plot_command(CLI::App& app, GlobalOptions& options) {
     store::Store store = open_store(args->store, store::Store::Mode::read_only);
     store::Catalog& catalog = store.catalog();
     if (args->session.empty()) {
-      const std::vector<store::SessionRecord> sessions = catalog.sessions();
+      const std::vector<store::SessionRecord> sessions = catalog.sessions().all();
       if (sessions.size() != 1) {
         std::string names;
         for (const store::SessionRecord& s : sessions)
@@ -118,8 +118,8 @@ void add_plot_command(CLI::App& app, GlobalOptions& options) {
         store::require_take(catalog, store::require_session(store, args->session), args->take);
     const review::TakeAnalysis analysis = review::analyse_take(store, take);
     std::vector<store::ProposalRecord> proposals;
-    if (std::optional<store::ProposalRunRecord> run = catalog.latest_proposal_run(take.id)) {
-      proposals = catalog.proposals(run->id);
+    if (std::optional<store::ProposalRunRecord> run = catalog.proposals().latest_run(take.id)) {
+      proposals = catalog.proposals().of_run(run->id);
     }
     const std::string out = args->out.empty() ? take.name + ".png" : args->out;
     review::write_take_plot(analysis, proposals, out, args->plot);
@@ -181,7 +181,8 @@ void add_review_export(CLI::App* review, GlobalOptions& options) {
   cmd->callback([args, &options] {
     auto [store, take] = open_take(*args, store::Store::Mode::read_only);
     const review::TakeAnalysis analysis = review::analyse_take(store, take);
-    const std::vector<store::AnnotationState> items = store.catalog().annotations(take.id);
+    const std::vector<store::AnnotationState> items =
+        store.catalog().annotations().of_take(take.id);
     std::filesystem::create_directories(args->out);
     const std::filesystem::path folder = std::filesystem::absolute(args->out);
     const std::string audio = (folder / (take.name + ".wav")).string();

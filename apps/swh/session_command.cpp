@@ -221,7 +221,7 @@ void add_session_commands(CLI::App& app, GlobalOptions& options) {
   make->callback([create, &options] {
     store::Store store = open_store(create->store, store::Store::Mode::create);
     store::SessionRecord made = store::create_session(store, create->spec);
-    std::size_t lines = store.catalog().script_lines(made.id).size();
+    std::size_t lines = store.catalog().sessions().lines(made.id).size();
     if (options.json) {
       nlohmann::json j = session_json(made);
       j["lines"] = lines;
@@ -241,7 +241,7 @@ void add_session_commands(CLI::App& app, GlobalOptions& options) {
   list->callback([list_store, &options] {
     store::Store store = open_store(*list_store, store::Store::Mode::read_write);
     nlohmann::json all = nlohmann::json::array();
-    for (const store::SessionRecord& s : store.catalog().sessions()) {
+    for (const store::SessionRecord& s : store.catalog().sessions().all()) {
       if (options.json) {
         all.push_back(session_json(s));
       } else {

@@ -85,13 +85,13 @@ TEST_F(SessionAlignment, EveryTakeIsCutIntoItsEdgesPhrases) {
   }
   // Stored with the aligner's version, and not aligned again unless asked.
   store::Catalog& catalog = store_->catalog();
-  store::SessionRecord session = *catalog.find_session("day1");
-  store::TakeRecord first = catalog.takes(session.id).front();
-  std::optional<store::AlignmentRecord> stored = catalog.latest_alignment(first.id);
+  store::SessionRecord session = *catalog.sessions().find("day1");
+  store::TakeRecord first = catalog.takes().all(session.id).front();
+  std::optional<store::AlignmentRecord> stored = catalog.alignments().latest(first.id);
   ASSERT_TRUE(stored);
   EXPECT_EQ(stored->aligner, kAlignerVersion);
-  EXPECT_EQ(catalog.aligned_words(stored->id).size(), done[0].words);
-  EXPECT_FALSE(catalog.aligned_phones(stored->id).empty());
+  EXPECT_EQ(catalog.alignments().words(stored->id).size(), done[0].words);
+  EXPECT_FALSE(catalog.alignments().phones(stored->id).empty());
   EXPECT_EQ(store::session_status(*store_, "day1").lines[0].takes[0].alignment,
             "aligned: " + std::to_string(done[0].phrases.size()) + " phrases");
   std::vector<TakeAlignment> again = align_session(*store_, aligner(), "day1", {});

@@ -122,8 +122,8 @@ TEST_F(DropFolderTest, PicksUpWhatArrivedWhileDownAndNeverIngestsTwice) {
   EXPECT_EQ(done[0].take_name, "L003_T01");
   EXPECT_EQ(done[1].take_name, "L004_T01");
   EXPECT_EQ(second.takes_ingested(), 2u);
-  store::SessionRecord session = *store_->catalog().find_session("day1");
-  EXPECT_EQ(store_->catalog().takes(session.id).size(), 4u);  // one version each
+  store::SessionRecord session = *store_->catalog().sessions().find("day1");
+  EXPECT_EQ(store_->catalog().takes().all(session.id).size(), 4u);  // one version each
   EXPECT_TRUE(errors.empty());
 }
 

@@ -219,10 +219,11 @@ TEST_F(IngestTest, DifferentFileUnderTheSameNameIsANewVersion) {
   EXPECT_NE(second.warnings[0].find("new version"), std::string::npos) << second.warnings[0];
   EXPECT_EQ(second.streams.size(), 4u);
   // Both versions are kept; the status shows the latest.
-  store::SessionRecord session = *store().catalog().find_session("day1");
-  EXPECT_EQ(store().catalog().takes(session.id).size(), 2u);
+  store::SessionRecord session = *store().catalog().sessions().find("day1");
+  EXPECT_EQ(store().catalog().takes().all(session.id).size(), 2u);
   EXPECT_EQ(store::session_status(store(), "day1").lines[0].takes[0].version, 2);
-  EXPECT_EQ(store().catalog().objects().size(), 6u) << "five media files and the session's grammar";
+  EXPECT_EQ(store().catalog().files().objects().size(), 6u)
+      << "five media files and the session's grammar";
   EXPECT_TRUE(store().check(true).sound());
 }
 
@@ -246,8 +247,8 @@ TEST_F(IngestTest, TwoIngestsOfOneTakeAtOnceRegisterItOnce) {
   ASSERT_TRUE(failures.empty()) << failures.front();
   std::multiset<TakeChange> changes = {outcomes[0].change, outcomes[1].change};
   EXPECT_EQ(changes, (std::multiset<TakeChange>{TakeChange::added, TakeChange::unchanged}));
-  store::SessionRecord session = *store().catalog().find_session("day1");
-  EXPECT_EQ(store().catalog().takes(session.id).size(), 1u);
+  store::SessionRecord session = *store().catalog().sessions().find("day1");
+  EXPECT_EQ(store().catalog().takes().all(session.id).size(), 1u);
   EXPECT_TRUE(store().check(true).sound());
 }
 
@@ -335,7 +336,7 @@ TEST_F(StoreTest, RealBroadcastWavs) {
   ASSERT_EQ(done.streams.size(), 1u);
   ASSERT_TRUE(done.streams[0].placement.time_of_day_s);
   EXPECT_DOUBLE_EQ(*done.streams[0].placement.time_of_day_s, 2190940753.0 / 48000);
-  std::vector<store::StreamRecord> streams = store().catalog().streams(done.take_id);
+  std::vector<store::StreamRecord> streams = store().catalog().streams().of_take(done.take_id);
   EXPECT_EQ(streams[0].start_timecode, "12:39:59:00 at 23.976");
   EXPECT_NE(streams[0].timecode_source.find("bext TimeReference"), std::string::npos);
 

@@ -116,7 +116,7 @@ TEST_F(ReviewEaf, OutToElanAndBack) {
   store::Catalog& catalog = store_->catalog();
   const TakeAnalysis analysis = analyse_take(*store_, take_);
   const EafExport out =
-      review_eaf(analysis, catalog.annotations(take_.id), "day1",
+      review_eaf(analysis, catalog.annotations().of_take(take_.id), "day1",
                  {{"file:///review/L001_T01.wav", "audio/x-wav", "./L001_T01.wav", {}},
                   {"file:///store/cam.mov", "video/quicktime", "", -212}},
                  path("L001_T01_effort.csv"));
@@ -177,7 +177,7 @@ TEST_F(ReviewEaf, OutToElanAndBack) {
                          {"classified", 1}, {"confirmed", 1}, {"moved", 1}, {"rejected", 1}}));
   EXPECT_EQ(apply_changes(catalog, take_, plan, "ana", "eaf edited.eaf").changes, 4u);
   std::size_t decided = 0;
-  for (const store::AnnotationState& s : catalog.annotations(take_.id))
+  for (const store::AnnotationState& s : catalog.annotations().of_take(take_.id))
     decided += s.state != "proposed";
   EXPECT_EQ(decided, 4u);
 

@@ -42,7 +42,7 @@ class ReviewTextGrid : public swh::testing::TempFolderTest {
     return store::require_take(store_->catalog(), store::require_session(*store_, "day1"), name);
   }
   std::vector<store::AnnotationState> items(const store::TakeRecord& t) {
-    return store_->catalog().annotations(t.id);
+    return store_->catalog().annotations().of_take(t.id);
   }
   std::optional<store::Store> store_;
 };

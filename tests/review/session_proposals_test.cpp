@@ -44,7 +44,7 @@ class SessionProposals : public swh::testing::TempFolderTest {
     store::Catalog& catalog = store_->catalog();
     const store::TakeRecord record =
         store::require_take(catalog, store::require_session(*store_, "day1"), take);
-    return catalog.proposals(catalog.latest_proposal_run(record.id)->id);
+    return catalog.proposals().of_run(catalog.proposals().latest_run(record.id)->id);
   }
   std::optional<store::Store> store_;
   std::string session_;
@@ -95,9 +95,9 @@ TEST_F(SessionProposals, RunsAreHistoryAndAnalystsDecisionsStay) {
   store::Catalog& catalog = store_->catalog();
   const std::vector<store::ProposalRecord> before = current("L001_T01");
   ASSERT_FALSE(before.empty());
-  catalog.add_change({0, catalog.item_of_proposal(before.front().id), 0, 0, false, "ana", "moved",
-                      before.front().time_s + 0.02, before.front().end_s + 0.02, "", "", "test",
-                      ""});
+  catalog.annotations().add_change({0, catalog.annotations().item_of_proposal(before.front().id), 0,
+                                    0, false, "ana", "moved", before.front().time_s + 0.02,
+                                    before.front().end_s + 0.02, "", "", "test", ""});
   SessionProposeOptions force;
   force.force = true;
   const std::vector<TakeProposals> again = propose_session(*store_, "day1", force);
@@ -206,9 +206,9 @@ TEST_F(RealTakes, AreProposedAndPlotted) {
     EXPECT_EQ(t.accents, 2u) << "a best candidate in each phrase";
     EXPECT_GE(t.strokes, 2u) << t.take;
     const store::TakeRecord take =
-        store::require_take(catalog, *catalog.find_session("real"), t.take);
+        store::require_take(catalog, *catalog.sessions().find("real"), t.take);
     const std::vector<store::ProposalRecord> proposals =
-        catalog.proposals(catalog.latest_proposal_run(take.id)->id);
+        catalog.proposals().of_run(catalog.proposals().latest_run(take.id)->id);
     const TakeAnalysis analysis = analyse_take(store, take);
     ASSERT_TRUE(analysis.effort) << t.take;
     for (const store::ProposalRecord& p : proposals) {

@@ -10,6 +10,19 @@
 namespace swh::store {
 namespace {
 
+// Every table and column of a catalog, in one comparable text.
+std::string schema_of(Catalog& catalog) {
+  sqlite::Statement query = catalog.database().prepare(
+      "SELECT m.name, c.name, c.type, c.\"notnull\" FROM sqlite_schema AS m, "
+      "pragma_table_info(m.name) AS c WHERE m.type = 'table' ORDER BY m.name, c.name");
+  std::string out;
+  while (query.step()) {
+    out += query.column_text(0) + "." + query.column_text(1) + " " + query.column_text(2) +
+           (query.column_int(3) ? " not null\n" : "\n");
+  }
+  return out;
+}
+
 class CatalogTest : public swh::testing::TempFolderTest {
  protected:
   std::int64_t session_with_lines(Catalog& catalog) {
@@ -19,15 +32,15 @@ class CatalogTest : public swh::testing::TempFolderTest {
     s.timecode_rate = "25";
     sqlite::Transaction change(catalog.database());
     std::int64_t id =
-        catalog.add_session(s, {{1, "s1", "hello there", "[\"e1\"]"}, {2, "s2", "goodbye", ""}});
+        catalog.sessions().add(s, {{1, "s1", "hello there", "[\"e1\"]"}, {2, "s2", "goodbye", ""}});
     change.commit();
     return id;
   }
   // A take of line 1 with an audio stream and an (empty) alignment of it: what proposals need.
   std::pair<std::int64_t, std::int64_t> aligned_take(Catalog& catalog) {
     const std::int64_t take =
-        catalog.add_take({0, session_with_lines(catalog), 1, 1, 1, "L001_T01", "/drop", ""});
-    catalog.add_object({"ab", 1, "objects/ab"});
+        catalog.takes().add({0, session_with_lines(catalog), 1, 1, 1, "L001_T01", "/drop", ""});
+    catalog.files().add_object({"ab", 1, "objects/ab"});
     StreamRecord stream;
     stream.take_id = take;
     stream.kind = "audio";
@@ -35,9 +48,9 @@ class CatalogTest : public swh::testing::TempFolderTest {
     stream.sha256 = "ab";
     AlignmentRecord alignment;
     alignment.take_id = take;
-    alignment.stream_id = catalog.add_stream(stream);
+    alignment.stream_id = catalog.streams().add(stream);
     alignment.aligner = "test";
-    return {take, catalog.add_alignment(alignment, {}, {}, {})};
+    return {take, catalog.alignments().add(alignment, {}, {}, {})};
   }
 };
 
@@ -45,13 +58,13 @@ TEST_F(CatalogTest, NewCatalogHasTheCurrentSchema) {
   Catalog catalog = Catalog::open(path("c.sqlite"), Catalog::Mode::create);
   EXPECT_EQ(catalog.schema_version(), kCatalogSchemaVersion);
   std::int64_t session = session_with_lines(catalog);
-  ASSERT_TRUE(catalog.find_session("day1"));
-  EXPECT_EQ(catalog.script_lines(session).size(), 2u);
-  EXPECT_TRUE(catalog.script_line(session, 2));
-  EXPECT_FALSE(catalog.script_line(session, 3));
+  ASSERT_TRUE(catalog.sessions().find("day1"));
+  EXPECT_EQ(catalog.sessions().lines(session).size(), 2u);
+  EXPECT_TRUE(catalog.sessions().line(session, 2));
+  EXPECT_FALSE(catalog.sessions().line(session, 3));
   // Reopened, it is the same catalog, not migrated again.
   Catalog again = Catalog::open(path("c.sqlite"), Catalog::Mode::read_write);
-  EXPECT_EQ(again.sessions().size(), 1u);
+  EXPECT_EQ(again.sessions().all().size(), 1u);
 }
 
 TEST_F(CatalogTest, MigratesAVersionOneCatalogKeepingItsData) {
@@ -71,15 +84,19 @@ TEST_F(CatalogTest, MigratesAVersionOneCatalogKeepingItsData) {
       << "read-only cannot migrate";
   Catalog migrated = Catalog::open(path("c.sqlite"), Catalog::Mode::read_write);
   EXPECT_EQ(migrated.schema_version(), kCatalogSchemaVersion);
-  std::optional<SessionRecord> day1 = migrated.find_session("day1");
+  std::optional<SessionRecord> day1 = migrated.sessions().find("day1");
   ASSERT_TRUE(day1);
   EXPECT_EQ(day1->renditions, 1);
-  std::vector<ScriptLineRecord> lines = migrated.script_lines(day1->id);
+  std::vector<ScriptLineRecord> lines = migrated.sessions().lines(day1->id);
   ASSERT_EQ(lines.size(), 2u);
   EXPECT_EQ(lines[0].text, "hello there");
   EXPECT_EQ(lines[0].edges, "") << "edges of older sessions are found again from the script";
-  EXPECT_FALSE(migrated.latest_alignment(1));
-  EXPECT_FALSE(migrated.latest_proposal_run(1));
+  EXPECT_FALSE(migrated.alignments().latest(1));
+  EXPECT_FALSE(migrated.proposals().latest_run(1));
+  // Every part's later steps ran: the migrated catalog has the tables and columns of a new one.
+  Catalog fresh = Catalog::open(path("fresh.sqlite"), Catalog::Mode::create);
+  EXPECT_EQ(schema_of(migrated), schema_of(fresh));
+  EXPECT_NE(schema_of(fresh).find("annotation_changes.base_version"), std::string::npos);
 }
 
 TEST_F(CatalogTest, ProposalsAreProposedUntilAnAnalystDecides) {
@@ -100,73 +117,75 @@ TEST_F(CatalogTest, ProposalsAreProposedUntilAnAnalystDecides) {
   phase.end_s = 1.5;
   phase.gesture = 0;
   const std::int64_t run =
-      catalog.add_proposal_run({0, take, aligned, "v1", "{}", "", ""}, {accent, phase});
-  std::vector<ProposalRecord> stored = catalog.proposals(run);
+      catalog.proposals().add_run({0, take, aligned, "v1", "{}", "", ""}, {accent, phase});
+  std::vector<ProposalRecord> stored = catalog.proposals().of_run(run);
   ASSERT_EQ(stored.size(), 2u);
   EXPECT_EQ(stored[0].kind, "phase");
   EXPECT_EQ(stored[0].end_s, 1.5);
   EXPECT_EQ(stored[1].label, "hello");
   EXPECT_EQ(stored[1].state, "proposed");
-  EXPECT_EQ(catalog.latest_proposal_run(take)->id, run);
-  EXPECT_EQ(catalog.changed_items(take), 0);
+  EXPECT_EQ(catalog.proposals().latest_run(take)->id, run);
+  EXPECT_EQ(catalog.annotations().changed_items(take), 0);
 
-  const std::int64_t item = catalog.item_of_proposal(stored[1].id);
-  EXPECT_EQ(catalog.item_of_proposal(stored[1].id), item) << "one item per proposal";
+  const std::int64_t item = catalog.annotations().item_of_proposal(stored[1].id);
+  EXPECT_EQ(catalog.annotations().item_of_proposal(stored[1].id), item) << "one item per proposal";
   AnnotationChangeRecord moved{
       0, item, 0, 0, false, "ana", "moved", 1.3, 1.3, "", "peak is later", "test", ""};
-  EXPECT_EQ(catalog.add_change(moved).version, 1);
+  EXPECT_EQ(catalog.annotations().add_change(moved).version, 1);
   AnnotationChangeRecord confirmed{0,   item, 0,  1,  false,  "ben", "confirmed",
                                    1.3, 1.3,  "", "", "test", ""};
-  EXPECT_FALSE(catalog.add_change(confirmed).conflict);
-  EXPECT_EQ(catalog.proposals(run)[1].state, "confirmed") << "the latest change is the state";
-  ASSERT_EQ(catalog.changes(item).size(), 2u) << "both changes are kept";
-  EXPECT_EQ(catalog.changes(item)[0].analyst, "ana");
-  EXPECT_EQ(catalog.changed_items(take), 1);
+  EXPECT_FALSE(catalog.annotations().add_change(confirmed).conflict);
+  EXPECT_EQ(catalog.proposals().of_run(run)[1].state, "confirmed")
+      << "the latest change is the state";
+  ASSERT_EQ(catalog.annotations().changes(item).size(), 2u) << "both changes are kept";
+  EXPECT_EQ(catalog.annotations().changes(item)[0].analyst, "ana");
+  EXPECT_EQ(catalog.annotations().changed_items(take), 1);
   // The schema refuses what no proposer or analyst can mean.
   ProposalRecord backwards = accent;
   backwards.end_s = 1.0;
-  EXPECT_THROW(catalog.add_proposal_run({0, take, aligned, "v1", "{}", "", ""}, {backwards}),
+  EXPECT_THROW(catalog.proposals().add_run({0, take, aligned, "v1", "{}", "", ""}, {backwards}),
                Error);
   AnnotationChangeRecord deleted = confirmed;
   deleted.base_version = 2;
   deleted.action = "deleted";
-  EXPECT_THROW(catalog.add_change(deleted), Error);
+  EXPECT_THROW(catalog.annotations().add_change(deleted), Error);
   deleted.action = "rejected";
   deleted.base_version = 7;
-  EXPECT_THROW(catalog.add_change(deleted), Error) << "a version the item never had";
+  EXPECT_THROW(catalog.annotations().add_change(deleted), Error) << "a version the item never had";
 }
 
 TEST_F(CatalogTest, ConcurrentChangesAreBothKeptAndTheConflictListed) {
   Catalog catalog = Catalog::open(path("c.sqlite"), Catalog::Mode::create);
   std::int64_t session = session_with_lines(catalog);
-  std::int64_t take = catalog.add_take({0, session, 1, 1, 1, "L001_T01", "/drop", ""});
+  std::int64_t take = catalog.takes().add({0, session, 1, 1, 1, "L001_T01", "/drop", ""});
   // Two analysts both exported version 0 of a phrase's gesture class and both change it.
-  const std::int64_t item = catalog.add_item({0, take, 0, "gesture_class", 0, "", ""});
+  const std::int64_t item =
+      catalog.annotations().add_item({0, take, 0, "gesture_class", 0, "", ""});
   AnnotationChangeRecord ana{0, item,          0,  0,           false, "ana", "classified", 1,
                              2, "descriptive", "", "eaf a.eaf", ""};
   AnnotationChangeRecord ben = ana;
   ben.analyst = "ben";
   ben.label = "expressive";
-  EXPECT_FALSE(catalog.add_change(ana).conflict);
-  const AnnotationChangeRecord second = catalog.add_change(ben);
+  EXPECT_FALSE(catalog.annotations().add_change(ana).conflict);
+  const AnnotationChangeRecord second = catalog.annotations().add_change(ben);
   EXPECT_TRUE(second.conflict) << "ben changed version 0, ana had made version 1";
   EXPECT_EQ(second.version, 2);
-  std::optional<AnnotationState> now = catalog.annotation(item);
+  std::optional<AnnotationState> now = catalog.annotations().state(item);
   ASSERT_TRUE(now);
   EXPECT_TRUE(now->conflict);
   EXPECT_EQ(now->label, "expressive");
-  ASSERT_EQ(catalog.changes(item).size(), 2u) << "no last-write-wins: both are there";
-  EXPECT_EQ(catalog.changes(item)[0].label, "descriptive");
+  ASSERT_EQ(catalog.annotations().changes(item).size(), 2u) << "no last-write-wins: both are there";
+  EXPECT_EQ(catalog.annotations().changes(item)[0].label, "descriptive");
   // Resolved by a change based on the latest version.
   AnnotationChangeRecord settle = ana;
   settle.base_version = 2;
-  EXPECT_FALSE(catalog.add_change(settle).conflict);
-  EXPECT_FALSE(catalog.annotation(item)->conflict);
-  EXPECT_EQ(catalog.annotation(item)->label, "descriptive");
-  std::vector<AnnotationState> all = catalog.annotations(take);
+  EXPECT_FALSE(catalog.annotations().add_change(settle).conflict);
+  EXPECT_FALSE(catalog.annotations().state(item)->conflict);
+  EXPECT_EQ(catalog.annotations().state(item)->label, "descriptive");
+  std::vector<AnnotationState> all = catalog.annotations().of_take(take);
   ASSERT_EQ(all.size(), 1u);
   EXPECT_EQ(all[0].version, 3);
-  EXPECT_EQ(catalog.changed_items(take), 1) << "a class is an analyst's decision too";
+  EXPECT_EQ(catalog.annotations().changed_items(take), 1) << "a class is an analyst's decision too";
 }
 
 TEST_F(CatalogTest, MigratesSchemaThreeDecisionsIntoChanges) {
@@ -177,7 +196,7 @@ TEST_F(CatalogTest, MigratesSchemaThreeDecisionsIntoChanges) {
     accent.kind = "pitch_accent";
     accent.time_s = accent.end_s = 1;
     const std::int64_t run =
-        catalog.add_proposal_run({0, take, aligned, "v1", "{}", "", ""}, {accent});
+        catalog.proposals().add_run({0, take, aligned, "v1", "{}", "", ""}, {accent});
     // Back to schema 3, with two decisions about the proposal.
     catalog.database().exec(
         "DROP TABLE annotation_changes; DROP TABLE annotation_items;"
@@ -185,21 +204,22 @@ TEST_F(CatalogTest, MigratesSchemaThreeDecisionsIntoChanges) {
         "REFERENCES proposals(id), analyst TEXT NOT NULL, action TEXT NOT NULL, time_s REAL NOT "
         "NULL, end_s REAL NOT NULL, note TEXT NOT NULL, decided_at TEXT NOT NULL);"
         "INSERT INTO proposal_decisions VALUES (1, " +
-        std::to_string(catalog.proposals(run)[0].id) +
+        std::to_string(catalog.proposals().of_run(run)[0].id) +
         ", 'ana', 'moved', 1.1, 1.1, 'later', '2026-12-15T00:00:00.000Z');"
         "INSERT INTO proposal_decisions VALUES (2, " +
-        std::to_string(catalog.proposals(run)[0].id) +
+        std::to_string(catalog.proposals().of_run(run)[0].id) +
         ", 'ben', 'confirmed', 1.1, 1.1, '', '2026-12-15T00:01:00.000Z');"
         "PRAGMA user_version=3");
   }
   Catalog migrated = Catalog::open(path("c.sqlite"), Catalog::Mode::read_write);
   EXPECT_EQ(migrated.schema_version(), kCatalogSchemaVersion);
-  std::vector<AnnotationState> all = migrated.annotations(1);
+  std::vector<AnnotationState> all = migrated.annotations().of_take(1);
   ASSERT_EQ(all.size(), 1u);
   EXPECT_EQ(all[0].state, "confirmed");
   EXPECT_EQ(all[0].version, 2);
   EXPECT_DOUBLE_EQ(all[0].time_s, 1.1);
-  const std::vector<AnnotationChangeRecord> history = migrated.changes(all[0].item.id);
+  const std::vector<AnnotationChangeRecord> history =
+      migrated.annotations().changes(all[0].item.id);
   ASSERT_EQ(history.size(), 2u);
   EXPECT_EQ(history[0].analyst, "ana");
   EXPECT_EQ(history[0].note, "later");
@@ -209,30 +229,30 @@ TEST_F(CatalogTest, MigratesSchemaThreeDecisionsIntoChanges) {
 TEST_F(CatalogTest, TakesMustNameALineOfTheirSession) {
   Catalog catalog = Catalog::open(path("c.sqlite"), Catalog::Mode::create);
   std::int64_t session = session_with_lines(catalog);
-  EXPECT_THROW(catalog.add_take({0, session, 7, 1, 1, "L007_T01", "/drop", ""}), Error);
-  std::int64_t take = catalog.add_take({0, session, 2, 1, 1, "L002_T01", "/drop", ""});
-  EXPECT_EQ(catalog.latest_take(session, 2, 1)->id, take);
+  EXPECT_THROW(catalog.takes().add({0, session, 7, 1, 1, "L007_T01", "/drop", ""}), Error);
+  std::int64_t take = catalog.takes().add({0, session, 2, 1, 1, "L002_T01", "/drop", ""});
+  EXPECT_EQ(catalog.takes().latest(session, 2, 1)->id, take);
   // A stream must name an object the catalog holds.
   StreamRecord stream;
   stream.take_id = take;
   stream.kind = "audio";
   stream.file_name = "a.wav";
   stream.sha256 = "00";
-  EXPECT_THROW(catalog.add_stream(stream), Error);
+  EXPECT_THROW(catalog.streams().add(stream), Error);
 }
 
 TEST_F(CatalogTest, MarksAndOverridesAreHistory) {
   Catalog catalog = Catalog::open(path("c.sqlite"), Catalog::Mode::create);
   std::int64_t session = session_with_lines(catalog);
-  std::int64_t take = catalog.add_take({0, session, 1, 1, 1, "L001_T01", "/drop", ""});
-  catalog.add_mark(take, {"good", "", "ana", ""});
-  catalog.add_mark(take, {"bad", "coughed", "ben", ""});
-  EXPECT_EQ(catalog.latest_mark(take)->mark, "bad");
-  EXPECT_EQ(catalog.latest_mark(take)->operator_name, "ben");
+  std::int64_t take = catalog.takes().add({0, session, 1, 1, 1, "L001_T01", "/drop", ""});
+  catalog.takes().add_mark(take, {"good", "", "ana", ""});
+  catalog.takes().add_mark(take, {"bad", "coughed", "ben", ""});
+  EXPECT_EQ(catalog.takes().latest_mark(take)->mark, "bad");
+  EXPECT_EQ(catalog.takes().latest_mark(take)->operator_name, "ben");
   sqlite::Statement marks = catalog.database().prepare("SELECT count(*) FROM take_marks");
   ASSERT_TRUE(marks.step());
   EXPECT_EQ(marks.column_int(0), 2);
-  EXPECT_THROW(catalog.add_mark(take, {"great", "", "ana", ""}), Error);  // not a mark
+  EXPECT_THROW(catalog.takes().add_mark(take, {"great", "", "ana", ""}), Error);  // not a mark
 }
 
 TEST_F(CatalogTest, RefusesAnotherSqliteFile) {

@@ -305,10 +305,11 @@ TEST_F(UnitBuild, OnlyConfirmedAnnotationsUnlessProposalsAreAsked) {
   store::Catalog& catalog = store_->catalog();
   const store::TakeRecord take =
       store::require_take(catalog, store::require_session(*store_, "day1"), "L001_T01");
-  for (const store::AnnotationState& s : catalog.annotations(take.id)) {
+  for (const store::AnnotationState& s : catalog.annotations().of_take(take.id)) {
     if (s.item.kind != "pitch_accent" || s.item.phrase != 0) continue;
-    catalog.add_change({0, catalog.item_of_proposal(s.item.proposal_id), 0, 0, false, "ana",
-                        "rejected", s.time_s, s.end_s, "", "", "test", ""});
+    catalog.annotations().add_change({0, catalog.annotations().item_of_proposal(s.item.proposal_id),
+                                      0, 0, false, "ana", "rejected", s.time_s, s.end_s, "", "",
+                                      "test", ""});
   }
   report = build(true);
   EXPECT_TRUE(report.info.include_proposed);
@@ -347,7 +348,7 @@ TEST_F(UnitBuild, TakesThatCannotGiveUnitsAreReported) {
   align::align_session(*store_, aligner, "day2", {});
   review::propose_session(*store_, "day2", {});
   simulate::confirm_automatically(*store_, "day2", sim);
-  ASSERT_FALSE(catalog.find_session("day2") == std::nullopt);
+  ASSERT_FALSE(catalog.sessions().find("day2") == std::nullopt);
 
   const UnitBuildReport report = build();
   EXPECT_EQ(report.info.sessions, (std::vector<std::string>{"day1", "day2"}));
