@@ -266,7 +266,7 @@ LineGuess guess_line(store::Store& store, Aligner& aligner, const std::string& s
   formats::TakeStreamContext context;
   context.session_rate = FrameRate::parse(store::require_session(store, session).timecode_rate);
   for (const std::string& file : files) {
-    if (formats::recognise_stream(file) != formats::StreamKind::audio) continue;
+    if (formats::recognise_stream(file) != StreamKind::audio) continue;
     formats::TakeStream audio =
         formats::read_take_stream(file, std::filesystem::path(file).filename().string(), context);
     if (audio.sound.empty()) continue;

@@ -49,7 +49,7 @@ void BM_ProposeSimulatedSession(benchmark::State& state) {
   for (const swh::ingest::IngestOutcome& took :
        swh::ingest::ingest_take_folders(store, "simulated", o.out)) {
     for (const swh::store::StreamRecord& s : store.catalog().streams().of_take(took.take_id)) {
-      if (s.kind == "audio") audio_s += s.duration_s;
+      if (s.kind == swh::StreamKind::audio) audio_s += s.duration_s;
     }
   }
   swh::align::Aligner aligner;

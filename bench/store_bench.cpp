@@ -60,7 +60,7 @@ void BM_IngestCaptureHour(benchmark::State& state) {
     for (const auto& line : status.lines)
       for (const auto& t : line.takes)
         for (const auto& s : t.streams)
-          if (s.kind == "audio") recorded_s += s.duration_s;
+          if (s.kind == swh::StreamKind::audio) recorded_s += s.duration_s;
     state.ResumeTiming();
   }
   fs::remove_all(root);

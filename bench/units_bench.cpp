@@ -36,7 +36,7 @@ void BM_BuildUnitDatabaseCaptureHour(benchmark::State& state) {
   for (const swh::store::TakeRecord& take : store.catalog().takes().latest_versions(session.id)) {
     ++takes;
     for (const swh::store::StreamRecord& s : store.catalog().streams().of_take(take.id))
-      if (s.kind == "audio") recorded_s += s.duration_s;
+      if (s.kind == swh::StreamKind::audio) recorded_s += s.duration_s;
   }
   state.counters["takes"] = static_cast<double>(takes);
   state.counters["recorded_s"] = recorded_s;

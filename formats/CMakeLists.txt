@@ -1,7 +1,7 @@
 # Every file codec. swh_formats reads and writes on the small codec libraries alone (libsndfile,
 # libltc, libxml2), so whatever reads a C3D, a BVH or a WAV links no OpenCV, libav or SQLite
 # (tests/link checks it). Video, through libav and OpenCV, is a target of its own, and so is
-# what needs every format at once: probing a file and reading any capture file as a stream.
+# what needs every format at once: probing any file and reading any capture file as a stream.
 pkg_check_modules(SNDFILE REQUIRED IMPORTED_TARGET sndfile)
 pkg_check_modules(LTC REQUIRED IMPORTED_TARGET ltc)
 pkg_check_modules(LIBXML2 REQUIRED IMPORTED_TARGET libxml-2.0)
@@ -10,14 +10,16 @@ find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc videoio)
 
 swh_add_library(swh_formats SOURCES
   audio.cpp
+  broadcast_wav_writer.cpp
   bvh.cpp
   c3d_reader.cpp
   c3d_writer.cpp
   eaf.cpp
+  header_probe.cpp
   ltc.cpp
   point_tracks.cpp
-  stream_kind.cpp
   textgrid.cpp
+  xml_tree.cpp
   PUBLIC_DEPS swh_core Eigen3::Eigen
   PRIVATE_DEPS PkgConfig::SNDFILE PkgConfig::LTC PkgConfig::LIBXML2
 )

@@ -1,4 +1,6 @@
-// Audio metadata from the RIFF chunks, samples through libsndfile, and the Broadcast WAV writer.
+// Audio metadata from the RIFF chunks (bext, iXML through libxml2, cue) and samples through
+// libsndfile. The Broadcast WAV writer is broadcast_wav_writer.cpp, so that what only writes
+// (the game's SDK) links neither.
 #include "formats/audio.hpp"
 
 #include <sndfile.h>
@@ -16,6 +18,7 @@
 #include "core/rational.hpp"
 #include "core/text.hpp"
 #include "formats/byte_order.hpp"
+#include "formats/xml_tree.hpp"
 #include "swh/error.hpp"
 
 namespace swh::formats {
@@ -46,31 +49,19 @@ std::string fixed_text(const std::uint8_t* p, std::size_t size) {
   return text;
 }
 
-std::string xml_unescape(std::string text) {
-  const std::pair<const char*, char> entities[] = {
-      {"&lt;", '<'}, {"&gt;", '>'}, {"&quot;", '"'}, {"&apos;", '\''}, {"&amp;", '&'}};
-  for (const auto& [entity, c] : entities) {
-    for (std::size_t pos = 0; (pos = text.find(entity, pos)) != std::string::npos; ++pos)
-      text.replace(pos, std::strlen(entity), 1, c);
-  }
-  return text;
+// The trimmed text of the document's first element of this name; nullopt when it has none.
+std::optional<std::string> element_text(xmlNode* root, const char* name) {
+  xmlNode* element = first_element(root, name);
+  if (!element) return std::nullopt;
+  std::string text = xml_text(element);
+  const std::size_t b = text.find_first_not_of(" \t\r\n"), e = text.find_last_not_of(" \t\r\n");
+  return b == std::string::npos ? std::string() : text.substr(b, e - b + 1);
 }
 
-// The text of the first <tag>...</tag> in the document, trimmed.
-std::optional<std::string> xml_element(const std::string& xml, const std::string& tag) {
-  std::size_t open = xml.find("<" + tag + ">");
-  if (open == std::string::npos) return std::nullopt;
-  std::size_t begin = open + tag.size() + 2;
-  std::size_t close = xml.find("</" + tag + ">", begin);
-  if (close == std::string::npos) return std::nullopt;
-  std::string text = xml.substr(begin, close - begin);
-  std::size_t b = text.find_first_not_of(" \t\r\n"), e = text.find_last_not_of(" \t\r\n");
-  return b == std::string::npos ? std::string() : xml_unescape(text.substr(b, e - b + 1));
-}
-
-std::optional<std::uint64_t> xml_number(const std::string& xml, const std::string& tag) {
-  std::optional<std::string> text = xml_element(xml, tag);
-  if (!text || text->empty() || text->find_first_not_of("0123456789") != std::string::npos)
+std::optional<std::uint64_t> element_number(xmlNode* root, const char* name) {
+  std::optional<std::string> text = element_text(root, name);
+  if (!text || text->empty() || text->size() > 19 ||
+      text->find_first_not_of("0123456789") != std::string::npos)
     return std::nullopt;
   return std::stoull(*text);
 }
@@ -98,19 +89,26 @@ BroadcastExtension parse_bext(const std::vector<std::uint8_t>& d) {
   return b;
 }
 
-IxmlMetadata parse_ixml(std::string xml) {
+// The iXML chunk's fields, read with libxml2 in recovery mode: recorders pad the chunk with NULs
+// and some write XML that is not quite well-formed. Nullopt when even that cannot be read.
+std::optional<IxmlMetadata> parse_ixml(std::string xml, const std::string& source) {
+  xml = xml.substr(0, xml.find('\0'));
+  const XmlDocument doc = read_xml(xml, source, XML_PARSE_RECOVER);
+  xmlNode* root = doc ? xmlDocGetRootElement(doc.get()) : nullptr;
+  if (!root) return std::nullopt;
   IxmlMetadata m;
-  m.project = xml_element(xml, "PROJECT").value_or("");
-  m.scene = xml_element(xml, "SCENE").value_or("");
-  m.take = xml_element(xml, "TAKE").value_or("");
-  m.tape = xml_element(xml, "TAPE").value_or("");
-  m.note = xml_element(xml, "NOTE").value_or("");
-  m.timecode_rate = xml_element(xml, "TIMECODE_RATE").value_or("");
-  m.timecode_flag = xml_element(xml, "TIMECODE_FLAG").value_or("");
-  std::optional<std::uint64_t> low = xml_number(xml, "TIMESTAMP_SAMPLES_SINCE_MIDNIGHT_LO");
-  std::optional<std::uint64_t> high = xml_number(xml, "TIMESTAMP_SAMPLES_SINCE_MIDNIGHT_HI");
+  m.project = element_text(root, "PROJECT").value_or("");
+  m.scene = element_text(root, "SCENE").value_or("");
+  m.take = element_text(root, "TAKE").value_or("");
+  m.tape = element_text(root, "TAPE").value_or("");
+  m.note = element_text(root, "NOTE").value_or("");
+  m.timecode_rate = element_text(root, "TIMECODE_RATE").value_or("");
+  m.timecode_flag = element_text(root, "TIMECODE_FLAG").value_or("");
+  std::optional<std::uint64_t> low = element_number(root, "TIMESTAMP_SAMPLES_SINCE_MIDNIGHT_LO");
+  std::optional<std::uint64_t> high = element_number(root, "TIMESTAMP_SAMPLES_SINCE_MIDNIGHT_HI");
   if (low) m.samples_since_midnight = *low + (high.value_or(0) << 32);
-  if (std::optional<std::uint64_t> rate = xml_number(xml, "TIMESTAMP_SAMPLE_RATE"))
+  if (std::optional<std::uint64_t> rate = element_number(root, "TIMESTAMP_SAMPLE_RATE");
+      rate && *rate > 0 && *rate <= 10'000'000)
     m.timestamp_sample_rate = static_cast<int>(*rate);
   m.xml = std::move(xml);
   return m;
@@ -189,7 +187,12 @@ void read_riff_chunks(const std::string& path, AudioInfo& info) {
           info.bext = parse_bext(data);
         }
       } else if (id == "iXML") {
-        info.ixml = parse_ixml(std::string(data.begin(), data.end()));
+        info.ixml = parse_ixml(std::string(data.begin(), data.end()), path);
+        if (!info.ixml) {
+          info.warnings.push_back("the iXML chunk at byte " + std::to_string(pos) +
+                                  " is not XML swh can read; its timecode rate and timestamp "
+                                  "are not used");
+        }
       } else if (id == "cue " && size >= 4) {
         std::uint32_t count = le32(&data[0]);
         for (std::uint32_t c = 0; c < count && 4 + 24 * (c + 1) <= size; ++c) {
@@ -395,168 +398,6 @@ std::vector<float> read_audio_channel(const std::string& path, int channel) {
     if (got < kBlock) break;
   }
   return out;
-}
-
-namespace {
-
-class LittleEndianWriter {
- public:
-  void u16(std::uint16_t v) { put(v); }
-  void u32(std::uint32_t v) { put(v); }
-  void u64(std::uint64_t v) { put(v); }
-  void text(const std::string& s) { bytes += s; }
-  void fixed(const std::string& s, std::size_t size) {
-    bytes += s.substr(0, size) + std::string(size - std::min(size, s.size()), '\0');
-  }
-  std::string bytes;
-
- private:
-  template <typename Unsigned>
-  void put(Unsigned v) {
-    std::uint8_t b[sizeof(Unsigned)];
-    store<Unsigned>(v, b, ByteOrder::little);
-    bytes.append(reinterpret_cast<const char*>(b), sizeof b);
-  }
-};
-
-std::string ixml_document(const IxmlMetadata& m, int sample_rate,
-                          std::optional<std::uint64_t> samples) {
-  std::string xml =
-      "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<BWFXML>\n  <IXML_VERSION>2.10</IXML_VERSION>\n";
-  auto element = [&](const char* tag, const std::string& value) {
-    if (!value.empty())
-      xml += std::string("  <") + tag + ">" + escape_markup(value) + "</" + tag + ">\n";
-  };
-  element("PROJECT", m.project);
-  element("SCENE", m.scene);
-  element("TAKE", m.take);
-  element("TAPE", m.tape);
-  element("NOTE", m.note);
-  xml += "  <SPEED>\n";
-  if (!m.timecode_rate.empty())
-    xml += "    <TIMECODE_RATE>" + escape_markup(m.timecode_rate) + "</TIMECODE_RATE>\n";
-  if (!m.timecode_flag.empty())
-    xml += "    <TIMECODE_FLAG>" + escape_markup(m.timecode_flag) + "</TIMECODE_FLAG>\n";
-  std::optional<std::uint64_t> stamp = samples ? samples : m.samples_since_midnight;
-  if (stamp) {
-    xml += "    <TIMESTAMP_SAMPLES_SINCE_MIDNIGHT_HI>" + std::to_string(*stamp >> 32) +
-           "</TIMESTAMP_SAMPLES_SINCE_MIDNIGHT_HI>\n";
-    xml += "    <TIMESTAMP_SAMPLES_SINCE_MIDNIGHT_LO>" + std::to_string(*stamp & 0xffffffffu) +
-           "</TIMESTAMP_SAMPLES_SINCE_MIDNIGHT_LO>\n";
-    xml +=
-        "    <TIMESTAMP_SAMPLE_RATE>" + std::to_string(sample_rate) + "</TIMESTAMP_SAMPLE_RATE>\n";
-  }
-  xml += "  </SPEED>\n</BWFXML>\n";
-  return xml;
-}
-
-void chunk(LittleEndianWriter& out, const char* id, const std::string& data) {
-  out.text(id);
-  out.u32(static_cast<std::uint32_t>(data.size()));
-  out.text(data);
-  if (data.size() & 1) out.bytes.push_back('\0');
-}
-
-}  // namespace
-
-void write_broadcast_wav(const std::string& path, std::span<const float> interleaved,
-                         const BroadcastWavOptions& o) {
-  if (o.channels < 1 || o.sample_rate < 1 || (o.bits != 16 && o.bits != 24 && o.bits != 32) ||
-      (o.floating_point && o.bits != 32)) {
-    throw Error(Errc::invalid_argument,
-                "cannot write " + std::to_string(o.channels) + " channel(s) of " +
-                    std::to_string(o.bits) + "-bit " + (o.floating_point ? "float" : "PCM") +
-                    " at " + std::to_string(o.sample_rate) + " Hz",
-                {}, "use 16, 24 or 32 bits of PCM, or 32 of float, and at least one channel");
-  }
-  if (interleaved.size() % static_cast<std::size_t>(o.channels) != 0) {
-    throw Error(Errc::invalid_argument, std::to_string(interleaved.size()) +
-                                            " samples do not divide into " +
-                                            std::to_string(o.channels) + " channels");
-  }
-  const std::uint64_t bytes_per_sample = static_cast<std::uint64_t>(o.bits / 8);
-  const std::uint64_t data_size = interleaved.size() * bytes_per_sample;
-  LittleEndianWriter meta;
-  {
-    LittleEndianWriter fmt;
-    fmt.u16(o.floating_point ? 3 : 1);  // WAVE_FORMAT_IEEE_FLOAT or PCM
-    fmt.u16(static_cast<std::uint16_t>(o.channels));
-    fmt.u32(static_cast<std::uint32_t>(o.sample_rate));
-    fmt.u32(static_cast<std::uint32_t>(o.sample_rate * o.channels *
-                                       static_cast<int>(bytes_per_sample)));
-    fmt.u16(static_cast<std::uint16_t>(o.channels * static_cast<int>(bytes_per_sample)));
-    fmt.u16(static_cast<std::uint16_t>(o.bits));
-    if (o.floating_point) fmt.u16(0);  // cbSize: formats other than PCM carry it
-    chunk(meta, "fmt ", fmt.bytes);
-  }
-  if (o.floating_point) {  // and a fact chunk with their length in sample frames
-    LittleEndianWriter fact;
-    fact.u32(static_cast<std::uint32_t>(std::min<std::uint64_t>(
-        interleaved.size() / static_cast<std::size_t>(o.channels), 0xffffffffu)));
-    chunk(meta, "fact", fact.bytes);
-  }
-  if (o.bext) {
-    const BroadcastExtension& b = *o.bext;
-    LittleEndianWriter bext;
-    bext.fixed(b.description, 256);
-    bext.fixed(b.originator, 32);
-    bext.fixed(b.originator_reference, 32);
-    bext.fixed(b.origination_date, 10);
-    bext.fixed(b.origination_time, 8);
-    bext.u64(b.time_reference);
-    bext.u16(static_cast<std::uint16_t>(std::max(b.version, 1)));
-    bext.fixed("", 64 + 10 + 180);  // UMID, loudness fields, reserved
-    bext.text(b.coding_history);
-    chunk(meta, "bext", bext.bytes);
-  }
-  if (o.ixml) {
-    std::optional<std::uint64_t> stamp =
-        o.bext ? std::optional<std::uint64_t>(o.bext->time_reference) : std::nullopt;
-    chunk(meta, "iXML", ixml_document(*o.ixml, o.sample_rate, stamp));
-  }
-  const bool rf64 = o.rf64 || 4 + 36 + meta.bytes.size() + 8 + data_size > 0xffffffffull;
-  LittleEndianWriter head;
-  if (rf64) {
-    head.text("RF64");
-    head.u32(0xffffffffu);
-    head.text("WAVE");
-    head.text("ds64");
-    head.u32(28);
-    head.u64(4 + 36 + meta.bytes.size() + 8 + data_size);
-    head.u64(data_size);
-    head.u64(interleaved.size() / static_cast<std::size_t>(o.channels));
-    head.u32(0);
-  } else {
-    head.text("RIFF");
-    head.u32(static_cast<std::uint32_t>(4 + meta.bytes.size() + 8 + data_size + (data_size & 1)));
-    head.text("WAVE");
-  }
-  head.text(meta.bytes);
-  head.text("data");
-  head.u32(rf64 ? 0xffffffffu : static_cast<std::uint32_t>(data_size));
-
-  std::ofstream out(path, std::ios::binary);
-  out.write(head.bytes.data(), static_cast<std::streamsize>(head.bytes.size()));
-  const double full_scale = std::ldexp(1.0, o.bits - 1) - 1.0;
-  std::string block;
-  block.reserve(1 << 20);
-  for (std::size_t i = 0; i < interleaved.size(); ++i) {
-    std::uint32_t word = 0;
-    if (o.floating_point) {
-      word = std::bit_cast<std::uint32_t>(interleaved[i]);
-    } else {
-      double v = std::clamp(static_cast<double>(interleaved[i]), -1.0, 1.0);
-      word = static_cast<std::uint32_t>(static_cast<std::int32_t>(std::lrint(v * full_scale)));
-    }
-    for (int b = 0; b < o.bits / 8; ++b) block.push_back(static_cast<char>(word >> (8 * b)));
-    if (block.size() >= (1 << 20)) {
-      out.write(block.data(), static_cast<std::streamsize>(block.size()));
-      block.clear();
-    }
-  }
-  if (data_size & 1) block.push_back('\0');
-  out.write(block.data(), static_cast<std::streamsize>(block.size()));
-  finish_writing(out, path);
 }
 
 }  // namespace swh::formats

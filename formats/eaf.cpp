@@ -1,45 +1,16 @@
 // EAF 3.0 through libxml2 (reading) and in the schema's order (writing).
 #include "formats/eaf.hpp"
 
-#include <libxml/parser.h>
-#include <libxml/tree.h>
-
 #include <charconv>
 #include <map>
 #include <memory>
 
 #include "core/text.hpp"
+#include "formats/xml_tree.hpp"
 #include "swh/error.hpp"
 
 namespace swh::formats {
 namespace {
-
-std::string attribute(xmlNode* node, const char* name) {
-  xmlChar* value = xmlGetProp(node, reinterpret_cast<const xmlChar*>(name));
-  if (!value) return "";
-  std::string out(reinterpret_cast<const char*>(value));
-  xmlFree(value);
-  return out;
-}
-
-std::string text_of(xmlNode* node) {
-  xmlChar* value = xmlNodeGetContent(node);
-  if (!value) return "";
-  std::string out(reinterpret_cast<const char*>(value));
-  xmlFree(value);
-  return out;
-}
-
-bool named(xmlNode* node, const char* name) {
-  return node->type == XML_ELEMENT_NODE &&
-         xmlStrcmp(node->name, reinterpret_cast<const xmlChar*>(name)) == 0;
-}
-
-template <typename Visit>
-void children(xmlNode* parent, const char* name, Visit visit) {
-  for (xmlNode* n = parent->children; n; n = n->next)
-    if (named(n, name)) visit(n);
-}
 
 Error malformed(const std::string& source, long line, const std::string& what) {
   ErrorPosition where = ErrorPosition::of(source);
@@ -79,11 +50,7 @@ std::string EafDocument::property(std::string_view name) const {
 }
 
 EafDocument parse_eaf(std::string_view bytes, const std::string& source) {
-  // No network access and no entity expansion: a document cannot make swh read other files.
-  std::unique_ptr<xmlDoc, decltype(&xmlFreeDoc)> doc(
-      xmlReadMemory(bytes.data(), static_cast<int>(bytes.size()), source.c_str(), nullptr,
-                    XML_PARSE_NONET | XML_PARSE_NOERROR | XML_PARSE_NOWARNING | XML_PARSE_NOCDATA),
-      xmlFreeDoc);
+  const XmlDocument doc = read_xml(bytes, source);
   if (!doc) {
     const xmlError* e = xmlGetLastError();
     throw malformed(source, e ? e->line : 0,
@@ -91,57 +58,57 @@ EafDocument parse_eaf(std::string_view bytes, const std::string& source) {
                         (e && e->message ? std::string(e->message).substr(0, 200) : "unreadable"));
   }
   xmlNode* root = xmlDocGetRootElement(doc.get());
-  if (!root || !named(root, "ANNOTATION_DOCUMENT")) {
+  if (!root || !xml_named(root, "ANNOTATION_DOCUMENT")) {
     throw malformed(source, root ? xmlGetLineNo(root) : 0,
                     "not an ELAN document: its root is not ANNOTATION_DOCUMENT");
   }
   EafDocument out;
-  out.author = attribute(root, "AUTHOR");
-  out.date = attribute(root, "DATE");
+  out.author = xml_attribute(root, "AUTHOR");
+  out.date = xml_attribute(root, "DATE");
   std::map<std::string, std::optional<std::int64_t>> slots;
-  children(root, "HEADER", [&](xmlNode* header) {
-    children(header, "MEDIA_DESCRIPTOR", [&](xmlNode* m) {
-      out.media.push_back({attribute(m, "MEDIA_URL"), attribute(m, "MIME_TYPE"),
-                           attribute(m, "RELATIVE_MEDIA_URL"),
-                           milliseconds(attribute(m, "TIME_ORIGIN"))});
+  for_each_child(root, "HEADER", [&](xmlNode* header) {
+    for_each_child(header, "MEDIA_DESCRIPTOR", [&](xmlNode* m) {
+      out.media.push_back({xml_attribute(m, "MEDIA_URL"), xml_attribute(m, "MIME_TYPE"),
+                           xml_attribute(m, "RELATIVE_MEDIA_URL"),
+                           milliseconds(xml_attribute(m, "TIME_ORIGIN"))});
     });
-    children(header, "LINKED_FILE_DESCRIPTOR", [&](xmlNode* l) {
-      out.linked_files.push_back({attribute(l, "LINK_URL"), attribute(l, "MIME_TYPE"),
-                                  attribute(l, "RELATIVE_LINK_URL"),
-                                  milliseconds(attribute(l, "TIME_ORIGIN"))});
+    for_each_child(header, "LINKED_FILE_DESCRIPTOR", [&](xmlNode* l) {
+      out.linked_files.push_back({xml_attribute(l, "LINK_URL"), xml_attribute(l, "MIME_TYPE"),
+                                  xml_attribute(l, "RELATIVE_LINK_URL"),
+                                  milliseconds(xml_attribute(l, "TIME_ORIGIN"))});
     });
-    children(header, "PROPERTY", [&](xmlNode* p) {
-      out.properties.push_back({attribute(p, "NAME"), text_of(p)});
+    for_each_child(header, "PROPERTY", [&](xmlNode* p) {
+      out.properties.push_back({xml_attribute(p, "NAME"), xml_text(p)});
     });
   });
-  children(root, "TIME_ORDER", [&](xmlNode* order) {
-    children(order, "TIME_SLOT", [&](xmlNode* slot) {
-      const std::string value = attribute(slot, "TIME_VALUE");
+  for_each_child(root, "TIME_ORDER", [&](xmlNode* order) {
+    for_each_child(order, "TIME_SLOT", [&](xmlNode* slot) {
+      const std::string value = xml_attribute(slot, "TIME_VALUE");
       std::optional<std::int64_t> ms = milliseconds(value);
       if (!value.empty() && !ms) {
         throw malformed(source, xmlGetLineNo(slot),
-                        "time slot " + attribute(slot, "TIME_SLOT_ID") + " has the value \"" +
+                        "time slot " + xml_attribute(slot, "TIME_SLOT_ID") + " has the value \"" +
                             value + "\", not milliseconds");
       }
-      slots[attribute(slot, "TIME_SLOT_ID")] = ms;
+      slots[xml_attribute(slot, "TIME_SLOT_ID")] = ms;
     });
   });
-  children(root, "TIER", [&](xmlNode* tier) {
+  for_each_child(root, "TIER", [&](xmlNode* tier) {
     EafTier& t = out.tiers.emplace_back();
-    t.id = attribute(tier, "TIER_ID");
-    t.linguistic_type = attribute(tier, "LINGUISTIC_TYPE_REF");
-    t.parent = attribute(tier, "PARENT_REF");
-    t.annotator = attribute(tier, "ANNOTATOR");
-    children(tier, "ANNOTATION", [&](xmlNode* annotation) {
+    t.id = xml_attribute(tier, "TIER_ID");
+    t.linguistic_type = xml_attribute(tier, "LINGUISTIC_TYPE_REF");
+    t.parent = xml_attribute(tier, "PARENT_REF");
+    t.annotator = xml_attribute(tier, "ANNOTATOR");
+    for_each_child(tier, "ANNOTATION", [&](xmlNode* annotation) {
       for (xmlNode* a = annotation->children; a; a = a->next) {
         if (a->type != XML_ELEMENT_NODE) continue;
         EafAnnotation& e = t.annotations.emplace_back();
-        e.id = attribute(a, "ANNOTATION_ID");
-        e.cve_ref = attribute(a, "CVE_REF");
-        children(a, "ANNOTATION_VALUE", [&](xmlNode* v) { e.value = text_of(v); });
-        if (named(a, "ALIGNABLE_ANNOTATION")) {
+        e.id = xml_attribute(a, "ANNOTATION_ID");
+        e.cve_ref = xml_attribute(a, "CVE_REF");
+        for_each_child(a, "ANNOTATION_VALUE", [&](xmlNode* v) { e.value = xml_text(v); });
+        if (xml_named(a, "ALIGNABLE_ANNOTATION")) {
           for (const char* ref : {"TIME_SLOT_REF1", "TIME_SLOT_REF2"}) {
-            const std::string id = attribute(a, ref);
+            const std::string id = xml_attribute(a, ref);
             auto slot = slots.find(id);
             if (slot == slots.end()) {
               throw malformed(source, xmlGetLineNo(a),
@@ -151,26 +118,26 @@ EafDocument parse_eaf(std::string_view bytes, const std::string& source) {
             (ref[13] == '1' ? e.start_ms : e.end_ms) = slot->second;
           }
         } else {
-          e.ref = attribute(a, "ANNOTATION_REF");
+          e.ref = xml_attribute(a, "ANNOTATION_REF");
         }
       }
     });
   });
-  children(root, "LINGUISTIC_TYPE", [&](xmlNode* type) {
-    out.linguistic_types.push_back({attribute(type, "LINGUISTIC_TYPE_ID"),
-                                    attribute(type, "CONTROLLED_VOCABULARY_REF"),
-                                    attribute(type, "TIME_ALIGNABLE") != "false"});
+  for_each_child(root, "LINGUISTIC_TYPE", [&](xmlNode* type) {
+    out.linguistic_types.push_back({xml_attribute(type, "LINGUISTIC_TYPE_ID"),
+                                    xml_attribute(type, "CONTROLLED_VOCABULARY_REF"),
+                                    xml_attribute(type, "TIME_ALIGNABLE") != "false"});
   });
-  children(root, "CONTROLLED_VOCABULARY", [&](xmlNode* cv) {
+  for_each_child(root, "CONTROLLED_VOCABULARY", [&](xmlNode* cv) {
     EafVocabulary& v = out.vocabularies.emplace_back();
-    v.id = attribute(cv, "CV_ID");
-    children(cv, "DESCRIPTION", [&](xmlNode* d) { v.description = text_of(d); });
-    children(cv, "CV_ENTRY_ML", [&](xmlNode* entry) {
+    v.id = xml_attribute(cv, "CV_ID");
+    for_each_child(cv, "DESCRIPTION", [&](xmlNode* d) { v.description = xml_text(d); });
+    for_each_child(cv, "CV_ENTRY_ML", [&](xmlNode* entry) {
       std::string value;
-      children(entry, "CVE_VALUE", [&](xmlNode* cve) {
-        if (value.empty()) value = text_of(cve);
+      for_each_child(entry, "CVE_VALUE", [&](xmlNode* cve) {
+        if (value.empty()) value = xml_text(cve);
       });
-      v.entries.push_back({attribute(entry, "CVE_ID"), value});
+      v.entries.push_back({xml_attribute(entry, "CVE_ID"), value});
     });
   });
   return out;

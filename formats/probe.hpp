@@ -1,44 +1,17 @@
-// What a capture file holds, for people and scripts (`swh probe`): its format, its streams with
-// rates, durations and channel names, its start timecode and where that came from, and
-// anything suspicious. The format is recognised from the file's bytes, not its name.
+// Every capture format recognised and described, video included (libav): see
+// formats/header_probe.hpp for what a report holds.
 #pragma once
 
 #include <optional>
 #include <string>
-#include <vector>
 
-#include "formats/stream_kind.hpp"
+#include "formats/header_probe.hpp"
 
 namespace swh::formats {
-
-struct ProbeStream {
-  std::string kind;         // "markers", "analog", "skeleton", "audio"
-  double rate_hz = 0;       // frames or samples per second
-  std::int64_t frames = 0;  // frames or samples
-  double duration_s = 0;
-  std::size_t channels = 0;        // markers, analog channels, joints, audio channels
-  std::vector<std::string> names;  // their labels, where the file has them
-  std::string detail;              // e.g. "int16, scale 0.0833 mm"
-};
-
-struct ProbeReport {
-  std::string path;
-  std::string format;  // "C3D (Intel, int16)", "BVH"
-  std::vector<ProbeStream> streams;
-  std::optional<std::string> start_timecode;  // "22:40:10:00 at 25"
-  std::string timecode_source;                // where it came from, or why there is none
-  std::vector<std::string> notes;             // facts worth knowing (events, first frame)
-  std::vector<std::string> warnings;          // anything suspicious
-};
 
 // The kind of capture media a file holds, from its bytes; nullopt when it is none swh reads.
 // Throws swh::Error (not_found, io_error).
 std::optional<StreamKind> recognise_stream(const std::string& path);
-// Whether the name ends as capture media usually does (.wav, .mov, .c3d, ...): such a file
-// that is not recognised is damaged, not something else.
-bool has_media_extension(const std::string& path);
-// The formats swh reads, for error messages.
-extern const char* const kFormatsRead;
 
 // Throws swh::Error: not_found, io_error, format_error (damaged), unsupported (not a format
 // swh reads, with the list of those it does).

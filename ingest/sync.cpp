@@ -131,11 +131,10 @@ std::size_t choose_reference(const std::vector<formats::TakeStream>& streams) {
     return std::nullopt;
   };
   if (auto i = first([](const formats::TakeStream& s) {
-        return s.kind == formats::StreamKind::audio && !s.starts.empty();
+        return s.kind == StreamKind::audio && !s.starts.empty();
       }))
     return *i;
-  if (auto i =
-          first([](const formats::TakeStream& s) { return s.kind == formats::StreamKind::audio; }))
+  if (auto i = first([](const formats::TakeStream& s) { return s.kind == StreamKind::audio; }))
     return *i;
   if (auto i = first([](const formats::TakeStream& s) { return !s.starts.empty(); })) return *i;
   return 0;
@@ -190,7 +189,7 @@ TakeSync sync_take(const std::vector<formats::TakeStream>& streams, const SyncSe
     std::optional<double> by_timecode;
     if (reference_time && !s.starts.empty())
       by_timecode = day_difference(s.starts.front().time_of_day_s, *reference_time);
-    if (s.kind == formats::StreamKind::motion) continue;  // placed below, after the markers
+    if (s.kind == StreamKind::motion) continue;  // placed below, after the markers
 
     const bool can_match =
         !s.sound.empty() && !reference.sound.empty() && s.sound_rate == reference.sound_rate;
@@ -217,7 +216,7 @@ TakeSync sync_take(const std::vector<formats::TakeStream>& streams, const SyncSe
       p.offset_s = *by_timecode;
       p.method = s.starts.front().source;
       p.confidence = 0.8;
-      if (s.kind == formats::StreamKind::audio || s.kind == formats::StreamKind::video) {
+      if (s.kind == StreamKind::audio || s.kind == StreamKind::video) {
         p.confidence = 0.6;
         p.note = can_match ? "its sound does not clearly match the reference's: placed by timecode "
                              "alone, to the frame"
@@ -248,12 +247,11 @@ TakeSync sync_take(const std::vector<formats::TakeStream>& streams, const SyncSe
   // A skeleton solved from the take's markers shares their frames; otherwise nothing says
   // where it lies.
   for (std::size_t i = 0; i < streams.size(); ++i) {
-    if (i == sync.reference || streams[i].kind != formats::StreamKind::motion) continue;
+    if (i == sync.reference || streams[i].kind != StreamKind::motion) continue;
     StreamPlacement& p = sync.streams[i];
     for (std::size_t m = 0; m < streams.size(); ++m) {
       const formats::TakeStream& markers = streams[m];
-      if (markers.kind != formats::StreamKind::markers || sync.streams[m].method == "unplaced")
-        continue;
+      if (markers.kind != StreamKind::markers || sync.streams[m].method == "unplaced") continue;
       if (std::fabs(markers.rate_hz - streams[i].rate_hz) > 1e-6 * markers.rate_hz ||
           std::llabs(markers.frames - streams[i].frames) > 1)
         continue;

@@ -359,7 +359,7 @@ IngestOutcome ingest_take(store::Store& store, const IngestRequest& request,
           const formats::TakeStream& s = incoming[fresh[k]];
           store::StreamRecord record;
           record.take_id = take_id;
-          record.kind = formats::stream_kind_name(s.kind);
+          record.kind = s.kind;
           record.file_name = s.file_name;
           record.sha256 = objects[fresh[k]].sha256;
           record.rate_hz = s.rate_hz;
@@ -471,8 +471,9 @@ void override_sync(store::Store& store, const std::string& session_name,
   auto found = std::find_if(streams.begin(), streams.end(),
                             [&](const store::StreamRecord& s) { return s.file_name == stream; });
   if (found == streams.end()) {
-    found = std::find_if(streams.begin(), streams.end(),
-                         [&](const store::StreamRecord& s) { return s.kind == stream; });
+    found = std::find_if(streams.begin(), streams.end(), [&](const store::StreamRecord& s) {
+      return kStreamKindNames.find(stream) == s.kind;
+    });
   }
   if (found == streams.end()) {
     std::string names;
@@ -498,11 +499,7 @@ void override_sync(store::Store& store, const std::string& session_name,
 }
 
 void mark_take(store::Store& store, const std::string& session_name, const std::string& take_name,
-               const std::string& mark, const std::string& note, const std::string& operator_name) {
-  if (mark != "good" && mark != "bad" && mark != "unmarked") {
-    throw Error(Errc::invalid_argument,
-                "a take is marked good, bad or unmarked, not \"" + mark + "\"");
-  }
+               store::TakeMark mark, const std::string& note, const std::string& operator_name) {
   store::Catalog& catalog = store.catalog();
   store::SessionRecord session = store::require_session(store, session_name);
   store::TakeRecord take = store::require_take(catalog, session, take_name);

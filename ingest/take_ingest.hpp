@@ -33,7 +33,8 @@ enum class TakeChange { added, extended, new_version, unchanged };
 const char* take_change_name(TakeChange change);  // "added", "extended", "new version", "unchanged"
 
 struct IngestedStream {
-  std::string kind, file_name, sha256;
+  StreamKind kind = StreamKind::audio;
+  std::string file_name, sha256;
   std::int64_t size = 0;
   bool new_file = false;  // copied into the store by this ingest
   StreamPlacement placement;
@@ -85,6 +86,6 @@ void override_sync(store::Store& store, const std::string& session, const std::s
 
 // Records an operator's mark (good, bad or unmarked, with a note) on a take's latest version.
 void mark_take(store::Store& store, const std::string& session, const std::string& take_name,
-               const std::string& mark, const std::string& note, const std::string& operator_name);
+               store::TakeMark mark, const std::string& note, const std::string& operator_name);
 
 }  // namespace swh::ingest

@@ -113,28 +113,28 @@ std::string state_of_word(std::string word) {
   return "";
 }
 
-std::string gesture_class_of(std::string text) {
+std::optional<GestureClass> gesture_class_of(std::string text) {
   text = ascii_lowercase(first_word(text));
-  if (text == "descriptive" || text == "desc" || text == "d") return "descriptive";
-  if (text == "expressive" || text == "expr" || text == "e") return "expressive";
-  return "";
+  if (text == "desc" || text == "d") return GestureClass::descriptive;
+  if (text == "expr" || text == "e") return GestureClass::expressive;
+  return kGestureClassNames.find(text);
 }
 
 std::string describe(const PlannedChange& c) {
-  std::string what = c.kind;
+  std::string what(store::kAnnotationKindNames[c.kind]);
   for (char& ch : what)
     if (ch == '_') ch = ' ';
   std::string name = c.proposal_id ? "#p" + std::to_string(c.proposal_id)
                                    : (c.item_id ? "#i" + std::to_string(c.item_id) : "(new)");
   char times[96];
-  if (c.action == "moved") {
+  if (c.action == store::AnnotationAction::moved) {
     std::snprintf(times, sizeof times, " %.3f s -> %.3f s", c.from_s, c.time_s);
   } else if (c.end_s > c.time_s) {
     std::snprintf(times, sizeof times, " %.3f-%.3f s", c.time_s, c.end_s);
   } else {
     std::snprintf(times, sizeof times, " at %.3f s", c.time_s);
   }
-  std::string out = c.action + " " + what + " " + name;
+  std::string out = std::string(store::kAnnotationActionNames[c.action]) + " " + what + " " + name;
   if (c.phrase >= 0) out += " (phrase " + std::to_string(c.phrase) + ")";
   if (!c.side.empty()) out += " " + c.side;
   out += times;
@@ -180,9 +180,9 @@ AppliedChanges apply_changes(store::Catalog& catalog, const store::TakeRecord& t
 }
 
 std::string point_label(const store::AnnotationState& s) {
-  std::string label = s.state;
+  std::string label(store::state_name(s.state));
   if (s.item.proposal_id != 0) label += " " + score_text(s.score) + " r" + std::to_string(s.rank);
-  label += " " + (s.item.kind == "stroke" ? s.item.side : s.label);
+  label += " " + (s.item.kind == store::AnnotationKind::stroke ? s.item.side : s.label);
   while (label.back() == ' ') label.pop_back();
   return label + " #" + item_key(s);
 }
@@ -279,9 +279,11 @@ std::vector<PlannedChange> marks_changes(store::Catalog& catalog, const TakeAnal
   };
 
   for (const char* tier_name : {kTierAccents, kTierStrokes}) {
-    const std::string kind = tier_name == std::string(kTierAccents) ? "pitch_accent" : "stroke";
+    const store::AnnotationKind kind = tier_name == std::string(kTierAccents)
+                                           ? store::AnnotationKind::pitch_accent
+                                           : store::AnnotationKind::stroke;
     const std::optional<std::vector<ReviewMarks::Point>>& tier =
-        kind == "pitch_accent" ? marks.accents : marks.strokes;
+        kind == store::AnnotationKind::pitch_accent ? marks.accents : marks.strokes;
     if (!tier)
       throw beyond_recognition(source, format,
                                std::string("its tier \"") + tier_name + "\" is gone");
@@ -293,13 +295,13 @@ std::vector<PlannedChange> marks_changes(store::Catalog& catalog, const TakeAnal
         // A point the analyst added.
         PlannedChange c;
         c.kind = kind;
-        c.action = "added";
+        c.action = store::AnnotationAction::added;
         c.phrase = phrase_at(a, point.time_s);
         c.time_s = c.end_s = point.time_s;
         std::string rest = text;
         const std::string state = state_of_word(first_word(rest));
         if (!state.empty()) rest = rest.substr(std::min(rest.size(), first_word(rest).size() + 1));
-        if (kind == "stroke") {
+        if (kind == store::AnnotationKind::stroke) {
           const std::string side = ascii_lowercase(first_word(rest));
           if (side == "left" || side == "right") c.side = side;
         }
@@ -316,9 +318,10 @@ std::vector<PlannedChange> marks_changes(store::Catalog& catalog, const TakeAnal
         if (f != added.end()) now = f->second;
       }
       if (!now || now->item.kind != kind) {
-        throw beyond_recognition(source, format,
-                                 std::string("the point \"") + point.label + "\" in \"" +
-                                     tier_name + "\" names no " + kind + " of this take");
+        throw beyond_recognition(
+            source, format,
+            std::string("the point \"") + point.label + "\" in \"" + tier_name + "\" names no " +
+                std::string(store::kAnnotationKindNames[kind]) + " of this take");
       }
       present[item_key(*now).substr(0, item_key(*now).find('.'))] = true;
       const store::AnnotationState exported = as_exported(*now, key.version);
@@ -342,12 +345,12 @@ std::vector<PlannedChange> marks_changes(store::Catalog& catalog, const TakeAnal
       c.from_s = was->time_s;
       c.time_s = c.end_s = point.time_s;
       c.label = was->item.proposal_id ? "" : was->label;
-      if (state == "rejected" && was->state != "rejected") {
-        c.action = "rejected";
+      if (state == "rejected" && was->state != store::AnnotationAction::rejected) {
+        c.action = store::AnnotationAction::rejected;
       } else if (moved && state != "rejected") {
-        c.action = "moved";
-      } else if (state == "confirmed" && was->state != "confirmed") {
-        c.action = "confirmed";
+        c.action = store::AnnotationAction::moved;
+      } else if (state == "confirmed" && was->state != store::AnnotationAction::confirmed) {
+        c.action = store::AnnotationAction::confirmed;
       } else {
         continue;  // as it was
       }
@@ -361,7 +364,7 @@ std::vector<PlannedChange> marks_changes(store::Catalog& catalog, const TakeAnal
       const int version = exported_version(s);
       if (version < 0) continue;  // made after the export: not in this file
       const store::AnnotationState was = as_exported(s, version);
-      if (was.state == "rejected") continue;
+      if (was.state == store::AnnotationAction::rejected) continue;
       PlannedChange c;
       c.proposal_id = s.item.proposal_id;
       c.item_id = s.item.proposal_id ? 0 : s.item.id;
@@ -369,7 +372,7 @@ std::vector<PlannedChange> marks_changes(store::Catalog& catalog, const TakeAnal
       c.phrase = s.item.phrase;
       c.side = s.item.side;
       c.base_version = version;
-      c.action = "rejected";
+      c.action = store::AnnotationAction::rejected;
       c.from_s = c.time_s = c.end_s = was.time_s;
       c.label = s.item.proposal_id ? "" : was.label;
       out.push_back(c);
@@ -383,15 +386,15 @@ std::vector<PlannedChange> marks_changes(store::Catalog& catalog, const TakeAnal
     // Gaps between phrases come back as empty intervals; only a phrase's own interval counts.
     const std::string typed = label_text(i.label);
     if (phrase < 0 || typed.empty()) continue;
-    const std::string cls = gesture_class_of(typed);
-    if (cls.empty()) {
+    const std::optional<GestureClass> cls = gesture_class_of(typed);
+    if (!cls) {
       throw Error(Errc::invalid_argument,
                   "the gesture class of phrase " + std::to_string(phrase) + " is \"" + typed + "\"",
                   ErrorPosition::of(source), "write descriptive (d) or expressive (e)");
     }
     const store::AnnotationState* now = nullptr;
     for (const store::AnnotationState& s : items)
-      if (s.item.kind == "gesture_class" && s.item.phrase == phrase) now = &s;
+      if (s.item.kind == store::AnnotationKind::gesture_class && s.item.phrase == phrase) now = &s;
     ItemKey key;
     const bool keyed =
         parse_item_key(i.label, key) && now && !key.proposal && key.id == now->item.id;
@@ -399,14 +402,14 @@ std::vector<PlannedChange> marks_changes(store::Catalog& catalog, const TakeAnal
     // Compared with the class the file was exported with (none, when it had none).
     std::string before;
     if (now && version > 0) before = as_exported(*now, version).label;
-    if (before == cls) continue;
+    if (before == kGestureClassNames[*cls]) continue;
     PlannedChange c;
-    c.kind = "gesture_class";
+    c.kind = store::AnnotationKind::gesture_class;
     c.phrase = phrase;
-    c.action = "classified";
+    c.action = store::AnnotationAction::classified;
     c.time_s = i.start_s;
     c.end_s = i.end_s;
-    c.label = cls;
+    c.label = kGestureClassNames[*cls];
     if (now) {
       c.item_id = now->item.id;
       c.base_version = std::max(version, 0);

@@ -16,17 +16,18 @@
 
 #include "review/take_analysis.hpp"
 #include "store/catalog.hpp"
+#include "swh/gesture_class.hpp"
 
 namespace swh::review {
 
 struct PlannedChange {
   std::int64_t proposal_id = 0;  // the proposal changed, or
   std::int64_t item_id = 0;      // the item changed (0 with proposal_id 0: a new item)
-  std::string kind;              // of a new item: "pitch_accent", "stroke", "gesture_class", ...
+  store::AnnotationKind kind = store::AnnotationKind::pitch_accent;
   int phrase = -1;
   std::string side;
   int base_version = 0;
-  std::string action;            // "added", "confirmed", "moved", "rejected", "classified"
+  store::AnnotationAction action = store::AnnotationAction::added;
   double from_s = 0, to_s = 0;   // where it was (moved), for the report
   double time_s = 0, end_s = 0;  // where it now is
   std::string label;
@@ -94,8 +95,8 @@ std::vector<PlannedChange> marks_changes(store::Catalog& catalog, const TakeAnal
 // The state an analyst's word means: "confirmed" for confirmed, confirm, ok, yes, y; "rejected"
 // for rejected, reject, no, n, x; "proposed" for proposed; empty for anything else.
 std::string state_of_word(std::string word);
-// A gesture class as typed: "descriptive" (d, desc), "expressive" (e, expr), or empty.
-std::string gesture_class_of(std::string text);
+// A gesture class as typed: descriptive (d, desc), expressive (e, expr); none for anything else.
+std::optional<GestureClass> gesture_class_of(std::string text);
 
 // A point's label in an exported file: state, score and rank of a proposal, its word (an
 // accent) or side (a stroke), its key: "proposed 0.74 r1 long #p12.0".

@@ -80,9 +80,10 @@ EafExport review_eaf(const TakeAnalysis& a, const std::vector<store::AnnotationS
     phones.push_back(span(p.start_s, p.end_s, p.phone));
   std::vector<std::pair<double, std::string>> accents, strokes;
   for (const store::AnnotationState& s : items) {
-    if (s.item.kind == "pitch_accent") accents.push_back({s.time_s, point_label(s)});
-    if (s.item.kind == "stroke") strokes.push_back({s.time_s, point_label(s)});
-    if (s.item.kind == "phase" && s.end_s > s.time_s) {
+    if (s.item.kind == store::AnnotationKind::pitch_accent)
+      accents.push_back({s.time_s, point_label(s)});
+    if (s.item.kind == store::AnnotationKind::stroke) strokes.push_back({s.time_s, point_label(s)});
+    if (s.item.kind == store::AnnotationKind::phase && s.end_s > s.time_s) {
       formats::EafAnnotation phase = span(s.time_s, s.end_s, s.label);
       phase.cve_ref = "phase_" + s.label;
       (s.item.side == "left" ? left : right).push_back(phase);
@@ -91,11 +92,11 @@ EafExport review_eaf(const TakeAnalysis& a, const std::vector<store::AnnotationS
   for (const store::AlignedPhraseRecord& p : a.phrases) {
     std::string value;
     for (const store::AnnotationState& s : items)
-      if (s.item.kind == "gesture_class" && s.item.phrase == p.position)
+      if (s.item.kind == store::AnnotationKind::gesture_class && s.item.phrase == p.position)
         value = s.label + " #" + item_key(s);
     formats::EafAnnotation c = span(p.start_s, p.end_s, value);
-    const std::string chosen = gesture_class_of(value);
-    if (!chosen.empty()) c.cve_ref = "class_" + chosen;
+    if (const std::optional<GestureClass> chosen = gesture_class_of(value))
+      c.cve_ref = "class_" + std::string(kGestureClassNames[*chosen]);
     classes.push_back(c);
   }
   tier(kTierPhrases, "default", phrases);
@@ -152,7 +153,7 @@ std::vector<formats::EafMedia> take_media(store::Store& store, const TakeAnalysi
        "./" + std::filesystem::path(audio_copy).filename().string(), std::nullopt}};
   store::Catalog& catalog = store.catalog();
   for (const store::StreamRecord& s : catalog.streams().of_take(a.take.id)) {
-    if (s.kind != "video") continue;
+    if (s.kind != StreamKind::video) continue;
     std::optional<store::ObjectRecord> object = catalog.files().find_object(s.sha256);
     if (!object) continue;
     double offset = 0;

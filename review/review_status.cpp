@@ -21,19 +21,25 @@ SessionReview review_status(store::Store& store, const std::string& session_name
     r.phrases = catalog.alignments().phrases(run->alignment_id).size();
     std::set<int> accented, classified;
     for (const store::AnnotationState& s : catalog.annotations().of_take(take.id)) {
-      const bool decided = s.state != "proposed";
-      if (s.item.kind == "pitch_accent" || s.item.kind == "stroke") {
+      const bool decided = s.state.has_value();
+      if (s.item.kind == store::AnnotationKind::pitch_accent ||
+          s.item.kind == store::AnnotationKind::stroke) {
         r.proposals += s.item.proposal_id != 0;
         r.decided += s.item.proposal_id != 0 && decided;
       }
-      if (s.item.kind == "pitch_accent" &&
-          (s.state == "confirmed" || s.state == "moved" || s.state == "added")) {
+      if (s.item.kind == store::AnnotationKind::pitch_accent &&
+          (s.state == store::AnnotationAction::confirmed ||
+           s.state == store::AnnotationAction::moved ||
+           s.state == store::AnnotationAction::added)) {
         accented.insert(s.item.phrase);
       }
-      if (s.item.kind == "gesture_class" && !s.label.empty()) classified.insert(s.item.phrase);
+      if (s.item.kind == store::AnnotationKind::gesture_class && !s.label.empty())
+        classified.insert(s.item.phrase);
       if (s.conflict) {
-        r.conflicts.push_back("#" + item_key(s) + " (" + s.item.kind + ", phrase " +
-                              std::to_string(s.item.phrase) + "): " + s.state + " by " + s.analyst +
+        r.conflicts.push_back("#" + item_key(s) + " (" +
+                              std::string(store::kAnnotationKindNames[s.item.kind]) + ", phrase " +
+                              std::to_string(s.item.phrase) +
+                              "): " + std::string(store::state_name(s.state)) + " by " + s.analyst +
                               " on an older version");
       }
       if (s.item.id == 0) continue;

@@ -37,12 +37,14 @@ std::string review_textgrid(const TakeAnalysis& a, const std::vector<store::Anno
   formats::TextGridTier classes{kTierGestureClass, false, {}, {}};
   std::map<int, const store::AnnotationState*> class_of_phrase;
   for (const store::AnnotationState& s : items) {
-    if (s.item.kind == "gesture_class") {
+    if (s.item.kind == store::AnnotationKind::gesture_class) {
       class_of_phrase[s.item.phrase] = &s;
       continue;
     }
-    if (s.item.kind != "pitch_accent" && s.item.kind != "stroke") continue;
-    (s.item.kind == "pitch_accent" ? accents : strokes)
+    if (s.item.kind != store::AnnotationKind::pitch_accent &&
+        s.item.kind != store::AnnotationKind::stroke)
+      continue;
+    (s.item.kind == store::AnnotationKind::pitch_accent ? accents : strokes)
         .points.push_back({s.time_s, point_label(s)});
   }
   for (formats::TextGridTier* t : {&accents, &strokes}) {

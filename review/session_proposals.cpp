@@ -74,7 +74,7 @@ void add_accents(const TakeAnalysis& a, std::vector<store::ProposalRecord>& out)
     int rank = 0;
     for (const prosody::AccentCandidate& c : found[p].accents) {
       store::ProposalRecord r;
-      r.kind = "pitch_accent";
+      r.kind = store::AnnotationKind::pitch_accent;
       r.phrase = a.phrases[p].position;
       r.label = a.words[c.word].display;
       r.time_s = r.end_s = c.time_s;
@@ -113,7 +113,7 @@ void add_gestures(const TakeAnalysis& a, std::vector<store::ProposalRecord>& out
   for (std::size_t g = 0; g < gestures.size(); ++g) {
     const prosody::GestureProposal& gesture = gestures[g];
     store::ProposalRecord stroke;
-    stroke.kind = "stroke";
+    stroke.kind = store::AnnotationKind::stroke;
     stroke.phrase = phrase[g];
     stroke.side = side_name(gesture.side);
     stroke.label = "stroke peak";
@@ -131,7 +131,7 @@ void add_gestures(const TakeAnalysis& a, std::vector<store::ProposalRecord>& out
     for (const auto& [name, span] : phases) {
       if (span.second <= span.first) continue;  // absent
       store::ProposalRecord phase = stroke;
-      phase.kind = "phase";
+      phase.kind = store::AnnotationKind::phase;
       phase.label = name;
       phase.time_s = a.motion_time(span.first);
       phase.end_s = a.motion_time(span.second);
@@ -145,7 +145,7 @@ void add_gestures(const TakeAnalysis& a, std::vector<store::ProposalRecord>& out
   }
   for (const prosody::TransitionPoint& t : prosody::propose_transitions(*a.effort, spans)) {
     store::ProposalRecord r;
-    r.kind = "transition";
+    r.kind = store::AnnotationKind::transition;
     r.phrase = a.phrases[t.join].position;  // the phrase it follows
     r.side = side_name(t.side);
     r.label = "after " + a.phrases[t.join].text;
@@ -197,7 +197,8 @@ std::vector<TakeProposals> propose_session(
     std::vector<store::StreamRecord> streams = catalog.streams().of_take(take.id);
     nlohmann::json inputs = {{"alignment", alignment->id}};
     for (const store::StreamRecord& s : streams) {
-      if (s.kind != "video") inputs[s.kind + ":" + s.file_name] = s.sha256;
+      if (s.kind != StreamKind::video)
+        inputs[std::string(kStreamKindNames[s.kind]) + ":" + s.file_name] = s.sha256;
     }
     if (std::optional<store::ProposalRunRecord> before = catalog.proposals().latest_run(take.id);
         before && !options.force && before->algorithm == kProposerVersion &&
@@ -211,9 +212,9 @@ std::vector<TakeProposals> propose_session(
     const std::vector<store::ProposalRecord> proposals = propose_take(analysis);
     result.phrases = analysis.phrases.size();
     for (const store::ProposalRecord& p : proposals) {
-      result.accents += p.kind == "pitch_accent" && p.rank == 1;
-      result.strokes += p.kind == "stroke";
-      result.transitions += p.kind == "transition";
+      result.accents += p.kind == store::AnnotationKind::pitch_accent && p.rank == 1;
+      result.strokes += p.kind == store::AnnotationKind::stroke;
+      result.transitions += p.kind == store::AnnotationKind::transition;
     }
     std::string note;
     for (const std::string& n : analysis.notes) note += (note.empty() ? "" : "; ") + n;

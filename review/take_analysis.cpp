@@ -25,8 +25,8 @@ std::string stored_path(store::Store& store, const store::StreamRecord& stream) 
 const store::StreamRecord* motion_stream(const std::vector<store::StreamRecord>& streams) {
   const store::StreamRecord* markers = nullptr;
   for (const store::StreamRecord& s : streams) {
-    if (s.kind == "motion") return &s;
-    if (s.kind == "markers" && !markers) markers = &s;
+    if (s.kind == StreamKind::motion) return &s;
+    if (s.kind == StreamKind::markers && !markers) markers = &s;
   }
   return markers;
 }
@@ -48,7 +48,7 @@ void measure_motion(store::Store& store, const store::StreamRecord& stream, Take
   }
   const std::string path = stored_path(store, stream);
   std::optional<formats::BvhMotion> skeleton;
-  if (stream.kind == "motion") skeleton = formats::read_bvh(path);
+  if (stream.kind == StreamKind::motion) skeleton = formats::read_bvh(path);
   const PointTracks tracks =
       skeleton ? motion::joint_tracks(*skeleton) : formats::point_tracks(formats::read_c3d(path));
   try {

@@ -64,11 +64,13 @@ class Canvas {
   }
   // A point proposal's mark, its state shown: hollow proposed, filled confirmed or moved,
   // crossed rejected.
-  void mark(cv::Point at, int radius, const cv::Scalar& colour, const std::string& state) {
-    const bool decided = state == "confirmed" || state == "moved";
+  void mark(cv::Point at, int radius, const cv::Scalar& colour,
+            std::optional<store::AnnotationAction> state) {
+    const bool decided =
+        state == store::AnnotationAction::confirmed || state == store::AnnotationAction::moved;
     cv::circle(image_, at, radius, colour, decided ? cv::FILLED : (radius > 6 ? 2 : 1),
                cv::LINE_AA);
-    if (state == "rejected") {
+    if (state == store::AnnotationAction::rejected) {
       cv::line(image_, at - cv::Point(radius, radius), at + cv::Point(radius, radius), kInk, 2);
       cv::line(image_, at - cv::Point(radius, -radius), at + cv::Point(radius, -radius), kInk, 2);
     }
@@ -171,7 +173,7 @@ void draw_pitch(Canvas& c, const Panel& p, const TakeAnalysis& a,
   std::snprintf(scale, sizeof scale, "%.0f Hz", low);
   c.text(scale, {6, p.bottom() - 4}, kPitch);
   for (const store::ProposalRecord& r : proposals) {
-    if (r.kind != "pitch_accent" || !c.shown(r.time_s)) continue;
+    if (r.kind != store::AnnotationKind::pitch_accent || !c.shown(r.time_s)) continue;
     const nlohmann::json details = nlohmann::json::parse(r.details);
     const double hz = details.value("f0_hz", low);
     const cv::Point at(c.x(r.time_s), y_of_hz(std::clamp(hz, low, high)));
@@ -219,7 +221,7 @@ void draw_effort(Canvas& c, const Panel& p, const TakeAnalysis& a,
     const std::string side = left ? "left" : "right";
     const Panel half{p.top + (left ? 0 : p.height / 2), p.height / 2};
     for (const store::ProposalRecord& r : proposals) {
-      if (r.kind != "phase" || r.side != side) continue;
+      if (r.kind != store::AnnotationKind::phase || r.side != side) continue;
       for (std::size_t k = 0; k < 4; ++k) {
         if (r.label == kPhaseNames[k])
           c.shade(half, r.time_s, r.end_s,
@@ -243,11 +245,11 @@ void draw_effort(Canvas& c, const Panel& p, const TakeAnalysis& a,
     c.text(side, {6, half.top + 30}, colour);
     for (const store::ProposalRecord& r : proposals) {
       if (r.side != side || !c.shown(r.time_s)) continue;
-      if (r.kind == "stroke") {
+      if (r.kind == store::AnnotationKind::stroke) {
         cv::line(c.image(), {c.x(r.time_s), half.top + 2}, {c.x(r.time_s), half.bottom() - 2},
                  colour, 1);
         c.mark({c.x(r.time_s), half.top + 10}, 6, colour, r.state);
-      } else if (r.kind == "transition") {
+      } else if (r.kind == store::AnnotationKind::transition) {
         const cv::Point at(c.x(r.time_s), half.bottom() - 8);
         const std::vector<cv::Point> diamond = {at + cv::Point(0, -6), at + cv::Point(6, 0),
                                                 at + cv::Point(0, 6), at + cv::Point(-6, 0)};

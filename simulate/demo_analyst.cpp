@@ -19,7 +19,7 @@ review::PlannedChange confirm(const store::AnnotationState& s) {
   c.phrase = s.item.phrase;
   c.side = s.item.side;
   c.base_version = s.version;
-  c.action = "confirmed";
+  c.action = store::AnnotationAction::confirmed;
   c.time_s = s.time_s;
   c.end_s = s.end_s;
   c.label = s.label;
@@ -43,14 +43,16 @@ AutomaticReview confirm_automatically(store::Store& store, const std::string& se
     const std::vector<store::AnnotationState> states = catalog.annotations().of_take(take.id);
 
     // What a person already decided, per kind and phrase, is theirs.
-    std::set<std::pair<std::string, int>> decided;
+    std::set<std::pair<store::AnnotationKind, int>> decided;
     for (const store::AnnotationState& s : states)
-      if (s.state != "proposed") decided.insert({s.item.kind, s.item.phrase});
-    std::map<std::pair<std::string, int>, const store::AnnotationState*> best;
+      if (s.state.has_value()) decided.insert({s.item.kind, s.item.phrase});
+    std::map<std::pair<store::AnnotationKind, int>, const store::AnnotationState*> best;
     for (const store::AnnotationState& s : states) {
-      if (s.state != "proposed" || s.item.phrase < 0 || decided.count({s.item.kind, s.item.phrase}))
+      if (s.state.has_value() || s.item.phrase < 0 || decided.count({s.item.kind, s.item.phrase}))
         continue;
-      if (s.item.kind != "pitch_accent" && s.item.kind != "stroke") continue;
+      if (s.item.kind != store::AnnotationKind::pitch_accent &&
+          s.item.kind != store::AnnotationKind::stroke)
+        continue;
       const store::AnnotationState*& b = best[{s.item.kind, s.item.phrase}];
       if (!b || s.rank < b->rank) b = &s;
     }
@@ -58,7 +60,7 @@ AutomaticReview confirm_automatically(store::Store& store, const std::string& se
     std::set<int> confirmed_gestures;
     for (const auto& [key, s] : best) {
       changes.push_back(confirm(*s));
-      if (key.first == "pitch_accent") {
+      if (key.first == store::AnnotationKind::pitch_accent) {
         ++done.accents;
       } else {
         ++done.strokes;
@@ -66,11 +68,12 @@ AutomaticReview confirm_automatically(store::Store& store, const std::string& se
       }
     }
     for (const store::AnnotationState& s : states) {
-      if (s.state != "proposed" || decided.count({s.item.kind, s.item.phrase})) continue;
-      if (s.item.kind == "phase" && confirmed_gestures.count(gesture_of[s.item.proposal_id])) {
+      if (s.state.has_value() || decided.count({s.item.kind, s.item.phrase})) continue;
+      if (s.item.kind == store::AnnotationKind::phase &&
+          confirmed_gestures.count(gesture_of[s.item.proposal_id])) {
         changes.push_back(confirm(s));
         ++done.phases;
-      } else if (s.item.kind == "transition") {
+      } else if (s.item.kind == store::AnnotationKind::transition) {
         changes.push_back(confirm(s));
         ++done.transitions;
       }
@@ -81,12 +84,12 @@ AutomaticReview confirm_automatically(store::Store& store, const std::string& se
       for (const auto& [phrase, kind] :
            truth_gesture_classes(truth_file_for(simulated_folder, take.name))) {
         if (phrase < 0 || static_cast<std::size_t>(phrase) >= phrases.size() ||
-            decided.count({"gesture_class", phrase}))
+            decided.count({store::AnnotationKind::gesture_class, phrase}))
           continue;
         review::PlannedChange c;
-        c.kind = "gesture_class";
+        c.kind = store::AnnotationKind::gesture_class;
         c.phrase = phrase;
-        c.action = "classified";
+        c.action = store::AnnotationAction::classified;
         c.time_s = phrases[static_cast<std::size_t>(phrase)].start_s;
         c.end_s = phrases[static_cast<std::size_t>(phrase)].end_s;
         c.label = kind;

@@ -47,11 +47,12 @@ SessionScore score_session(store::Store& store, const std::string& session_name,
     }
     const nlohmann::json streams = truth.value("streams", nlohmann::json::object());
     for (const store::StreamRecord& stream : catalog.streams().of_take(take.id)) {
-      if (stream.kind == "audio" || !streams.contains(stream.kind)) continue;
+      const std::string kind(kStreamKindNames[stream.kind]);
+      if (stream.kind == StreamKind::audio || !streams.contains(kind)) continue;
       const std::optional<store::SyncRecord> sync = catalog.streams().sync(stream.id);
       if (!sync) continue;
-      score.sync[stream.kind].errors_s.push_back(
-          std::abs(sync->offset_s - streams[stream.kind].value("offset_s", 0.0)));
+      score.sync[kind].errors_s.push_back(
+          std::abs(sync->offset_s - streams[kind].value("offset_s", 0.0)));
     }
     const nlohmann::json words = truth.value("words", nlohmann::json::array());
     score.words += words.size();

@@ -27,7 +27,7 @@ const store::ProposalRecord* nearest_stroke(const std::vector<store::ProposalRec
                                             const std::string& arm, double t) {
   const store::ProposalRecord* best = nullptr;
   for (const store::ProposalRecord& p : all) {
-    if (p.kind != "stroke" || p.side != arm) continue;
+    if (p.kind != store::AnnotationKind::stroke || p.side != arm) continue;
     if (!best || std::abs(p.time_s - t) < std::abs(best->time_s - t)) best = &p;
   }
   return best;
@@ -94,7 +94,9 @@ ProposalScore score_against_truth(const std::vector<store::ProposalRecord>& prop
     ++score.phrases;
     const store::ProposalRecord* best = nullptr;
     for (const store::ProposalRecord& r : proposals) {
-      if (r.kind == "pitch_accent" && r.phrase == static_cast<int>(p) && r.rank == 1) best = &r;
+      if (r.kind == store::AnnotationKind::pitch_accent && r.phrase == static_cast<int>(p) &&
+          r.rank == 1)
+        best = &r;
     }
     const std::string where =
         take + " phrase " + std::to_string(p) + ": accent at " + seconds(accent);
@@ -134,7 +136,9 @@ ProposalScore score_against_truth(const std::vector<store::ProposalRecord>& prop
       if (end <= start) continue;  // the gesture has no such phase
       score.phase_boundaries += 2;
       for (const store::ProposalRecord& r : proposals) {
-        if (r.kind != "phase" || r.gesture != stroke->gesture || r.label != phase) continue;
+        if (r.kind != store::AnnotationKind::phase || r.gesture != stroke->gesture ||
+            r.label != phase)
+          continue;
         score.phase_boundaries_met += (std::abs(r.time_s - start) <= kPhaseTolerance_s) +
                                       (std::abs(r.end_s - end) <= kPhaseTolerance_s);
       }

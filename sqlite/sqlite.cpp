@@ -125,8 +125,10 @@ Statement& Statement::bind(int index, double value) {
   return *this;
 }
 Statement& Statement::bind(int index, std::string_view text) {
+  // SQLite binds a null pointer as NULL; an empty view (whose data() may be null) is text.
+  const char* bytes = text.data() ? text.data() : "";
   check_bind(
-      sqlite3_bind_text(stmt_, index, text.data(), static_cast<int>(text.size()), SQLITE_TRANSIENT),
+      sqlite3_bind_text(stmt_, index, bytes, static_cast<int>(text.size()), SQLITE_TRANSIENT),
       index);
   return *this;
 }

@@ -67,7 +67,7 @@ AnnotationItemRecord item_row(const sqlite::Statement& row) {
   return {row.column_int(0),
           row.column_int(1),
           row.column_int(2),
-          row.column_text(3),
+          column_kind(row, 3, kAnnotationKindNames),
           static_cast<int>(row.column_int(4)),
           row.column_text(5),
           row.column_text(6)};
@@ -85,7 +85,7 @@ AnnotationChangeRecord change_row(const sqlite::Statement& row) {
   c.base_version = static_cast<int>(row.column_int(3));
   c.conflict = row.column_int(4) != 0;
   c.analyst = row.column_text(5);
-  c.action = row.column_text(6);
+  c.action = column_kind(row, 6, kAnnotationActionNames);
   c.time_s = row.column_double(7);
   c.end_s = row.column_double(8);
   c.label = row.column_text(9);
@@ -115,7 +115,9 @@ std::int64_t AnnotationTable::add_item(const AnnotationItemRecord& item) {
       "(?,?,?,?,?,?)");
   insert.bind(1, item.take_id);
   if (item.proposal_id != 0) insert.bind(2, item.proposal_id);
-  insert.bind(3, item.kind).bind(4, static_cast<std::int64_t>(item.phrase)).bind(5, item.side);
+  insert.bind(3, kAnnotationKindNames[item.kind])
+      .bind(4, static_cast<std::int64_t>(item.phrase))
+      .bind(5, item.side);
   insert.bind(6, item.created_at.empty() ? utc_now() : item.created_at);
   insert.run();
   return db().last_insert_rowid();
@@ -133,7 +135,8 @@ std::int64_t AnnotationTable::item_of_proposal(std::int64_t proposal_id) {
     throw Error(Errc::not_found, "the catalog has no proposal " + std::to_string(proposal_id), {},
                 "export the take again: its proposals changed");
   }
-  return add_item({0, proposal.column_int(0), proposal_id, proposal.column_text(1),
+  return add_item({0, proposal.column_int(0), proposal_id,
+                   column_kind(proposal, 1, kAnnotationKindNames),
                    static_cast<int>(proposal.column_int(2)), proposal.column_text(3), ""});
 }
 
@@ -164,7 +167,10 @@ AnnotationChangeRecord AnnotationTable::add_change(AnnotationChangeRecord change
   insert.bind(1, change.item_id).bind(2, static_cast<std::int64_t>(change.version));
   insert.bind(3, static_cast<std::int64_t>(change.base_version));
   insert.bind(4, static_cast<std::int64_t>(change.conflict ? 1 : 0)).bind(5, change.analyst);
-  insert.bind(6, change.action).bind(7, change.time_s).bind(8, change.end_s).bind(9, change.label);
+  insert.bind(6, kAnnotationActionNames[change.action])
+      .bind(7, change.time_s)
+      .bind(8, change.end_s)
+      .bind(9, change.label);
   insert.bind(10, change.note).bind(11, change.source).bind(12, change.at);
   insert.run();
   change.id = db().last_insert_rowid();
@@ -185,7 +191,6 @@ std::optional<AnnotationState> AnnotationTable::state(std::int64_t item_id) {
   if (!found) return std::nullopt;
   AnnotationState s;
   s.item = *found;
-  s.state = "proposed";
   if (found->proposal_id != 0) {
     if (std::optional<ProposalRecord> p = ProposalTable(db()).find(found->proposal_id)) {
       s.time_s = p->time_s;
@@ -214,7 +219,7 @@ std::optional<AnnotationState> AnnotationTable::state_at(std::int64_t item_id, i
     std::optional<ProposalRecord> p =
         s->item.proposal_id ? ProposalTable(db()).find(s->item.proposal_id) : std::nullopt;
     if (!p) return std::nullopt;  // an added item has no version 0
-    s->state = "proposed";
+    s->state.reset();
     s->time_s = p->time_s;
     s->end_s = p->end_s;
     s->label = p->label;
@@ -243,7 +248,6 @@ std::vector<AnnotationState> AnnotationTable::of_take(std::int64_t take_id) {
       }
       AnnotationState s;
       s.item = {0, take_id, p.id, p.kind, p.phrase, p.side, ""};
-      s.state = "proposed";
       s.time_s = p.time_s;
       s.end_s = p.end_s;
       s.label = p.label;

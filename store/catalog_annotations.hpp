@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "store/annotation_action.hpp"
+#include "store/annotation_kind.hpp"
 #include "store/catalog_part.hpp"
 
 namespace swh::store {
@@ -17,7 +19,7 @@ struct AnnotationItemRecord {
   std::int64_t id = 0;
   std::int64_t take_id = 0;
   std::int64_t proposal_id = 0;  // 0: added by an analyst
-  std::string kind;              // a proposal's kind, or "gesture_class", "note"
+  AnnotationKind kind = AnnotationKind::pitch_accent;
   int phrase = -1;
   std::string side;
   std::string created_at;
@@ -34,12 +36,12 @@ struct AnnotationChangeRecord {
   int base_version = 0;  // the version the analyst saw
   bool conflict = false;
   std::string analyst;
-  std::string action;            // "added", "confirmed", "moved", "rejected", "classified", "noted"
+  AnnotationAction action = AnnotationAction::added;
   double time_s = 0, end_s = 0;  // where the item now is
   std::string label;             // a class, a note's text, an added point's label
   std::string note;
-  std::string
-      source;  // where it came from: "textgrid FILE", "eaf FILE", "demo analyst (automatic)"
+  // Where it came from: "textgrid FILE", "eaf FILE", "demo analyst (automatic)".
+  std::string source;
   std::string at;
 };
 
@@ -47,7 +49,7 @@ struct AnnotationChangeRecord {
 struct AnnotationState {
   AnnotationItemRecord item;
   int version = 0;
-  std::string state;  // "proposed", or the latest change's action
+  std::optional<AnnotationAction> state;  // the latest change's action; none: as proposed
   double time_s = 0, end_s = 0;
   std::string label;
   std::string analyst;    // of the latest change

@@ -61,7 +61,9 @@ std::int64_t ProposalTable::add_run(const ProposalRunRecord& run,
       "INSERT INTO proposals (run_id, kind, phrase, side, label, time_s, end_s, score, rank, "
       "gesture, details) VALUES (?,?,?,?,?,?,?,?,?,?,?)");
   for (const ProposalRecord& p : proposals) {
-    row.bind(1, id).bind(2, p.kind).bind(3, static_cast<std::int64_t>(p.phrase));
+    row.bind(1, id)
+        .bind(2, kAnnotationKindNames[p.kind])
+        .bind(3, static_cast<std::int64_t>(p.phrase));
     row.bind(4, p.side).bind(5, p.label).bind(6, p.time_s).bind(7, p.end_s).bind(8, p.score);
     row.bind(9, static_cast<std::int64_t>(p.rank)).bind(10, static_cast<std::int64_t>(p.gesture));
     row.bind(11, p.details);
@@ -84,18 +86,18 @@ std::optional<ProposalRunRecord> ProposalTable::latest_run(std::int64_t take_id)
 
 namespace {
 
-// A proposal's columns, its state being the latest change's action, else "proposed".
+// A proposal's columns, its state being the latest change's action (NULL while as proposed).
 constexpr const char* kProposalColumns =
     "SELECT p.id, p.run_id, p.kind, p.phrase, p.side, p.label, p.time_s, p.end_s, p.score, "
-    "p.rank, p.gesture, p.details, coalesce((SELECT c.action FROM annotation_changes AS c "
+    "p.rank, p.gesture, p.details, (SELECT c.action FROM annotation_changes AS c "
     "JOIN annotation_items AS i ON i.id = c.item_id WHERE i.proposal_id = p.id ORDER BY "
-    "c.version DESC LIMIT 1), 'proposed') FROM proposals AS p ";
+    "c.version DESC LIMIT 1) FROM proposals AS p ";
 
 ProposalRecord proposal_row(const sqlite::Statement& row) {
   ProposalRecord p;
   p.id = row.column_int(0);
   p.run_id = row.column_int(1);
-  p.kind = row.column_text(2);
+  p.kind = column_kind(row, 2, kAnnotationKindNames);
   p.phrase = static_cast<int>(row.column_int(3));
   p.side = row.column_text(4);
   p.label = row.column_text(5);
@@ -105,7 +107,7 @@ ProposalRecord proposal_row(const sqlite::Statement& row) {
   p.rank = static_cast<int>(row.column_int(9));
   p.gesture = static_cast<int>(row.column_int(10));
   p.details = row.column_text(11);
-  p.state = row.column_text(12);
+  if (!row.is_null(12)) p.state = column_kind(row, 12, kAnnotationActionNames);
   return p;
 }
 

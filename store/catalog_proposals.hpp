@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "store/annotation_action.hpp"
+#include "store/annotation_kind.hpp"
 #include "store/catalog_part.hpp"
 
 namespace swh::store {
@@ -27,16 +29,17 @@ struct ProposalRunRecord {
 struct ProposalRecord {
   std::int64_t id = 0;
   std::int64_t run_id = 0;
-  std::string kind;   // "pitch_accent", "stroke", "phase", "transition"
+  AnnotationKind kind = AnnotationKind::pitch_accent;  // one that is_proposal_kind
   int phrase = -1;    // position in the alignment's phrases; -1 when outside every phrase
   std::string side;   // "left", "right"; empty for speech
   std::string label;  // the word of an accent; a phase's name (preparation, stroke, ...)
-  double time_s = 0, end_s = 0;    // on the take's clock (its audio); equal for points
-  double score = 0;                // 0–1
-  int rank = 0;                    // 1 = the best of its kind in its phrase
-  int gesture = -1;                // the stroke and phases of one gesture share it
-  std::string details;             // JSON: the parts of the score, landmark flags
-  std::string state = "proposed";  // derived: the latest change's action, else "proposed"
+  double time_s = 0, end_s = 0;  // on the take's clock (its audio); equal for points
+  double score = 0;              // 0–1
+  int rank = 0;                  // 1 = the best of its kind in its phrase
+  int gesture = -1;              // the stroke and phases of one gesture share it
+  std::string details;           // JSON: the parts of the score, landmark flags
+  // Derived: the latest change's action; none while it is as proposed.
+  std::optional<AnnotationAction> state;
 };
 
 // Proposal runs are history: each appends one with its proposals.

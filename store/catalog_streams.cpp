@@ -53,7 +53,7 @@ std::int64_t StreamTable::add(const StreamRecord& s) {
       "duration_s, "
       "start_timecode, timecode_source, details) VALUES (?,?,?,?,?,?,?,?,?,?,?)");
   insert.bind(1, s.take_id)
-      .bind(2, s.kind)
+      .bind(2, kStreamKindNames[s.kind])
       .bind(3, s.file_name)
       .bind(4, s.sha256)
       .bind(5, s.rate_hz);
@@ -73,7 +73,7 @@ std::vector<StreamRecord> StreamTable::of_take(std::int64_t take_id) {
     StreamRecord s;
     s.id = query.column_int(0);
     s.take_id = query.column_int(1);
-    s.kind = query.column_text(2);
+    s.kind = column_kind(query, 2, kStreamKindNames);
     s.file_name = query.column_text(3);
     s.sha256 = query.column_text(4);
     s.rate_hz = query.column_double(5);

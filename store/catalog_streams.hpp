@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "core/stream_kind.hpp"
 #include "store/catalog_part.hpp"
 
 namespace swh::store {
@@ -14,7 +15,7 @@ namespace swh::store {
 struct StreamRecord {
   std::int64_t id = 0;
   std::int64_t take_id = 0;
-  std::string kind;       // "audio", "video", "markers", "motion"
+  StreamKind kind = StreamKind::audio;
   std::string file_name;  // as delivered
   std::string sha256;
   double rate_hz = 0;  // samples or frames per second

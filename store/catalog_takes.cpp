@@ -105,7 +105,7 @@ std::vector<TakeRecord> TakeTable::latest_versions(std::int64_t session_id) {
 void TakeTable::add_mark(std::int64_t take_id, const MarkRecord& m) {
   sqlite::Statement insert =
       db().prepare("INSERT INTO take_marks (take_id, mark, note, operator, at) VALUES (?,?,?,?,?)");
-  insert.bind(1, take_id).bind(2, m.mark).bind(3, m.note).bind(4, m.operator_name);
+  insert.bind(1, take_id).bind(2, kTakeMarkNames[m.mark]).bind(3, m.note).bind(4, m.operator_name);
   insert.bind(5, m.at.empty() ? utc_now() : m.at);
   insert.run();
 }
@@ -115,8 +115,8 @@ std::optional<MarkRecord> TakeTable::latest_mark(std::int64_t take_id) {
       "SELECT mark, note, operator, at FROM take_marks WHERE take_id = ? ORDER BY id DESC LIMIT 1");
   query.bind(1, take_id);
   if (!query.step()) return std::nullopt;
-  return MarkRecord{query.column_text(0), query.column_text(1), query.column_text(2),
-                    query.column_text(3)};
+  return MarkRecord{column_kind(query, 0, kTakeMarkNames), query.column_text(1),
+                    query.column_text(2), query.column_text(3)};
 }
 
 void TakeTable::add_warning(std::int64_t take_id, const std::string& text) {

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "store/catalog_part.hpp"
+#include "store/take_mark.hpp"
 
 namespace swh::store {
 
@@ -22,7 +23,7 @@ struct TakeRecord {
 };
 
 struct MarkRecord {
-  std::string mark;  // "good", "bad", "unmarked"
+  TakeMark mark = TakeMark::unmarked;
   std::string note;
   std::string operator_name;
   std::string at;

@@ -32,8 +32,9 @@ bool TakeStatus::flagged() const {
 }
 
 int LineStatus::good_takes() const {
-  return static_cast<int>(std::count_if(takes.begin(), takes.end(),
-                                        [](const TakeStatus& t) { return t.mark == "good"; }));
+  return static_cast<int>(std::count_if(takes.begin(), takes.end(), [](const TakeStatus& t) {
+    return t.mark == store::TakeMark::good;
+  }));
 }
 
 int SessionStatus::lines_with_takes() const {
@@ -212,7 +213,7 @@ const store::StreamRecord* reference_audio(store::Catalog& catalog,
                                            const std::vector<store::StreamRecord>& streams) {
   const store::StreamRecord* audio = nullptr;
   for (const store::StreamRecord& s : streams) {
-    if (s.kind != "audio") continue;
+    if (s.kind != StreamKind::audio) continue;
     std::optional<store::SyncRecord> placed = catalog.streams().sync(s.id);
     if (!audio || (placed && placed->method.starts_with("reference"))) audio = &s;
   }

@@ -46,7 +46,8 @@ store::SessionRecord create_session(Store& store, const SessionSpec& spec);
 std::string session_grammar(Store& store, const store::SessionRecord& session);
 
 struct StreamStatus {
-  std::string kind, file_name;
+  StreamKind kind = StreamKind::audio;
+  std::string file_name;
   double duration_s = 0;
   double offset_s = 0, drift = 0, confidence = 0;
   bool flagged = false;
@@ -56,7 +57,8 @@ struct StreamStatus {
 struct TakeStatus {
   std::string name;  // "L003_T02"
   int take = 0, version = 0;
-  std::string mark = "unmarked", mark_note;
+  TakeMark mark = TakeMark::unmarked;
+  std::string mark_note;
   std::string ingested_at;
   // "not aligned", "aligned: 3 phrases", or "SUSPECT: " and what the aligner found.
   std::string alignment = "not aligned";

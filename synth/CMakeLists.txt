@@ -39,6 +39,8 @@ install(TARGETS swh_synth_sdk EXPORT swhTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT sdk
   INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(FILES ${SWH_SOURCE_ROOT}/include/swh/character.hpp ${SWH_SOURCE_ROOT}/include/swh/error.hpp
+              ${SWH_SOURCE_ROOT}/include/swh/enum_names.hpp
+              ${SWH_SOURCE_ROOT}/include/swh/gesture_class.hpp
               ${CMAKE_BINARY_DIR}/include/swh/version.hpp
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/swh COMPONENT sdk)
 install(EXPORT swhTargets NAMESPACE swh:: FILE swhTargets.cmake

@@ -34,7 +34,7 @@ std::string Timeline::to_json() const {
     nlohmann::json sound = unit_json(p.sound), motion = unit_json(p.motion);
     sound["gain_db"] = p.gain_db;
     sound["pitch_factor"] = p.pitch_factor;
-    motion["class"] = p.gesture_class;
+    motion["class"] = gesture_class_name(p.gesture_class);
     phrase_list.push_back(
         {{"edge", p.edge},
          {"text", p.text},

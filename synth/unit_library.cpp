@@ -199,9 +199,9 @@ UnitLibrary UnitLibrary::load(unitdb::UnitDatabase& database, const LibraryOptio
                                 options.overlay_samples, scale);
     const std::size_t index = library.motions_.size();
     motions_by_edge[u.origin.edge_id].push_back(index);
-    if (u.gesture_class == "expressive")
+    if (u.gesture_class == GestureClass::expressive)
       for (const std::string& function : u.functions) expressive[function].push_back(index);
-    if (u.gesture_class == "descriptive") descriptive[u.content_key].push_back(index);
+    if (u.gesture_class == GestureClass::descriptive) descriptive[u.content_key].push_back(index);
     library.motions_.push_back(std::move(f));
   }
 

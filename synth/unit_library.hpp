@@ -46,7 +46,7 @@ struct SoundFeatures {
 struct MotionFeatures {
   std::int64_t id = 0;
   unitdb::UnitOrigin origin;
-  std::string gesture_class;
+  std::optional<GestureClass> gesture_class;
   double phrase_start_s = 0, phrase_end_s = 0, first_peak_s = 0, last_peak_s = 0;
   double clip_s = 0;
   // Joint positions (metres, relative to the root's place on the floor) at `overlay_samples`

@@ -16,7 +16,7 @@ function(swh_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-swh_add_test(core_tests LIBS swh_core SOURCES
+swh_add_test(core_tests LIBS swh_core nlohmann_json::nlohmann_json SOURCES
   core/rational_test.cpp
   core/frame_rate_test.cpp
   core/timecode_test.cpp
@@ -26,6 +26,7 @@ swh_add_test(core_tests LIBS swh_core SOURCES
   core/sha256_test.cpp
   core/random_test.cpp
   core/text_test.cpp
+  core/enum_names_test.cpp
 )
 swh_add_test(author_tests LIBS swh_author SOURCES
   author/condition_test.cpp
@@ -124,11 +125,14 @@ add_executable(every_codec link/every_codec.cpp)
 target_link_libraries(every_codec PRIVATE swh_formats)
 set(SWH_CAPTURE_LIBRARIES opencv aravis v4l pocketsphinx sphinxbase avformat avcodec avutil
     swscale swresample espeak ltc)
-foreach(program every_codec c3d_fuzz bvh_fuzz audio_fuzz textgrid_fuzz eaf_fuzz)
+foreach(program every_codec swh c3d_fuzz bvh_fuzz audio_fuzz textgrid_fuzz eaf_fuzz)
   add_test(NAME link.${program}
            COMMAND ${SWH_SOURCE_ROOT}/tests/link/loads_none_of.sh $<TARGET_FILE:${program}>
                    opencv avformat avcodec avutil sqlite3 pocketsphinx sphinxbase)
 endforeach()
+add_test(NAME link.quick_commands
+         COMMAND ${SWH_SOURCE_ROOT}/tests/link/quick_commands_test.sh $<TARGET_FILE:swh>
+                 $<TARGET_FILE:swh-commands> ${SWH_SHARED_FIXTURES})
 add_test(NAME link.synth_tests
          COMMAND ${SWH_SOURCE_ROOT}/tests/link/loads_none_of.sh $<TARGET_FILE:synth_tests>
                  ${SWH_CAPTURE_LIBRARIES})

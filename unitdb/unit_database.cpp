@@ -446,7 +446,7 @@ std::int64_t UnitDatabaseWriter::add_motion_unit(const MotionUnit& u,
       "start_positions, end_positions, frames) "
       "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
   bind_origin(s, u.origin);
-  s.bind(6, u.content_key).bind(7, u.gesture_class).bind(8, u.skeleton_id);
+  s.bind(6, u.content_key).bind(7, gesture_class_name(u.gesture_class)).bind(8, u.skeleton_id);
   s.bind(9, u.frame_rate).bind(10, u.frame_count);
   s.bind(11, u.phrase_start_s).bind(12, u.phrase_end_s);
   s.bind_blob(13, bytes_of(u.start_positions)).bind_blob(14, bytes_of(u.end_positions));
@@ -659,7 +659,9 @@ std::vector<MotionUnit> UnitDatabase::query_motion(const std::string& where,
     u.id = s.column_int(0);
     u.origin = origin_of(s);
     u.content_key = s.column_text(6);
-    u.gesture_class = s.column_text(7);
+    if (const std::string name = s.column_text(7); !name.empty())
+      u.gesture_class = kGestureClassNames.parse(
+          name, ErrorPosition::of("the unit database's motion unit " + std::to_string(u.id)));
     u.skeleton_id = s.column_int(8);
     u.frame_rate = s.column_double(9);
     u.frame_count = s.column_int(10);

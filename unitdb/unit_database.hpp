@@ -30,6 +30,7 @@
 #include <vector>
 
 #include "sqlite/sqlite.hpp"
+#include "swh/gesture_class.hpp"
 
 namespace swh::unitdb {
 
@@ -137,9 +138,9 @@ struct UnitSkeleton {
 struct MotionUnit {
   std::int64_t id = 0;
   UnitOrigin origin;
-  std::string content_key;             // of the edge it was recorded for
-  std::vector<std::string> functions;  // of that edge
-  std::string gesture_class;           // "descriptive", "expressive"; empty: not classified
+  std::string content_key;                    // of the edge it was recorded for
+  std::vector<std::string> functions;         // of that edge
+  std::optional<GestureClass> gesture_class;  // none: not classified
   std::int64_t skeleton_id = 0;
   double frame_rate = 0;
   std::int64_t frame_count = 0;

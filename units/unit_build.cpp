@@ -21,7 +21,9 @@ namespace swh::units {
 namespace {
 
 bool decided_for(const store::AnnotationState& s) {
-  return !s.conflict && (s.state == "confirmed" || s.state == "moved" || s.state == "added");
+  return !s.conflict &&
+         (s.state == store::AnnotationAction::confirmed ||
+          s.state == store::AnnotationAction::moved || s.state == store::AnnotationAction::added);
 }
 
 struct Chosen {
@@ -33,17 +35,16 @@ struct Chosen {
 // there or added; with `include_proposed`, when analysts decided none of the phrase's (and
 // rejected not all of them), its best-ranked proposal stands in, unconfirmed. In time order.
 std::vector<Chosen> chosen_items(const std::vector<store::AnnotationState>& states,
-                                 const std::string& kind, int phrase, bool include_proposed) {
+                                 store::AnnotationKind kind, int phrase, bool include_proposed) {
   std::vector<Chosen> chosen;
   const store::AnnotationState* best_proposed = nullptr;
   bool any_decided = false;
   for (const store::AnnotationState& s : states) {
     if (s.item.kind != kind || s.item.phrase != phrase) continue;
-    any_decided |= s.state != "proposed";
+    any_decided |= s.state.has_value();
     if (decided_for(s)) {
       chosen.push_back({&s, true});
-    } else if (s.state == "proposed" && s.rank >= 1 &&
-               (!best_proposed || s.rank < best_proposed->rank)) {
+    } else if (!s.state && s.rank >= 1 && (!best_proposed || s.rank < best_proposed->rank)) {
       best_proposed = &s;
     }
   }
@@ -85,7 +86,7 @@ unitdb::UnitNetwork unit_network(const author::Network& network, const std::stri
 // Why a take gives no units at all, or empty when it may.
 std::string reason_to_leave_out(store::Catalog& catalog, const store::TakeRecord& take) {
   if (std::optional<store::MarkRecord> mark = catalog.takes().latest_mark(take.id);
-      mark && mark->mark == "bad")
+      mark && mark->mark == store::TakeMark::bad)
     return "marked bad by " + mark->operator_name + (mark->note.empty() ? "" : ": " + mark->note);
   const std::optional<store::AlignmentRecord> alignment = catalog.alignments().latest(take.id);
   if (!alignment) return "not aligned: run `swh align --session`";
@@ -159,7 +160,7 @@ void Builder::add_take(const store::SessionRecord& session, const store::TakeRec
 
   bool motion_usable = a.skeleton.has_value();
   if (!motion_usable) {
-    const bool markers = a.motion && a.motion->kind == "markers";
+    const bool markers = a.motion && a.motion->kind == StreamKind::markers;
     std::string detail;
     for (const std::string& n : a.notes) detail += (detail.empty() ? "" : "; ") + n;
     if (markers) {
@@ -174,9 +175,9 @@ void Builder::add_take(const store::SessionRecord& session, const store::TakeRec
 
   std::vector<std::vector<unitdb::UnitMark>> peaks(a.phrases.size());
   for (std::size_t p = 0; p < a.phrases.size(); ++p) {
-    peaks[p] = marks_of(
-        chosen_items(states, "pitch_accent", a.phrases[p].position, options_.include_proposed),
-        "pitch_peak");
+    peaks[p] = marks_of(chosen_items(states, store::AnnotationKind::pitch_accent,
+                                     a.phrases[p].position, options_.include_proposed),
+                        "pitch_peak");
   }
   std::size_t units = 0;
   for (std::size_t p = 0; p < a.phrases.size(); ++p) {
@@ -209,8 +210,8 @@ void Builder::add_take(const store::SessionRecord& session, const store::TakeRec
     }
 
     if (!motion_usable) continue;
-    const std::vector<Chosen> strokes =
-        chosen_items(states, "stroke", phrase.position, options_.include_proposed);
+    const std::vector<Chosen> strokes = chosen_items(states, store::AnnotationKind::stroke,
+                                                     phrase.position, options_.include_proposed);
     if (strokes.empty()) {
       note("phrase left out", session.name, take.name, edge.id,
            where + ": no confirmed effort peak (stroke), so no motion unit; confirm one in review");
@@ -225,12 +226,13 @@ void Builder::add_take(const store::SessionRecord& session, const store::TakeRec
       // The phases of the gestures whose strokes are kept. Phase edits in ELAN are not read
       // back yet: a phase is marked confirmed only when an analyst confirmed it.
       const auto g = gesture_of.find(s.item.proposal_id);
-      if (s.item.kind == "phase" && s.state != "rejected" && g != gesture_of.end() &&
+      if (s.item.kind == store::AnnotationKind::phase &&
+          s.state != store::AnnotationAction::rejected && g != gesture_of.end() &&
           gestures.count(g->second))
         marks.push_back(mark_of("phase", s, decided_for(s)));
       // Transitions wherever they fall in the clip (cut_motion_unit drops the others).
-      if (s.item.kind == "transition" &&
-          (decided_for(s) || (options_.include_proposed && s.state == "proposed")))
+      if (s.item.kind == store::AnnotationKind::transition &&
+          (decided_for(s) || (options_.include_proposed && !s.state)))
         marks.push_back(mark_of("transition", s, decided_for(s)));
     }
     MotionCut motion = cut_motion_unit(a, phrase, std::move(marks), options_.motion_margin_s);
@@ -239,8 +241,9 @@ void Builder::add_take(const store::SessionRecord& session, const store::TakeRec
     motion.unit.content_key = edge.content_key;
     motion.unit.functions = edge.functions;
     for (const store::AnnotationState& s : states) {
-      if (s.item.kind == "gesture_class" && s.item.phrase == phrase.position && !s.conflict)
-        motion.unit.gesture_class = s.label;
+      if (s.item.kind == store::AnnotationKind::gesture_class && s.item.phrase == phrase.position &&
+          !s.conflict)
+        motion.unit.gesture_class = kGestureClassNames.find(s.label);
     }
     auto known = skeleton_ids_.find(a.motion->sha256);
     if (known == skeleton_ids_.end())
@@ -248,9 +251,10 @@ void Builder::add_take(const store::SessionRecord& session, const store::TakeRec
     motion.unit.skeleton_id = known->second;
     writer_.add_motion_unit(motion.unit, motion.frames);
     motion_edges_.insert(edge.id);
-    if (motion.unit.gesture_class == "expressive")
+    if (motion.unit.gesture_class == GestureClass::expressive)
       expressive_functions_.insert(edge.functions.begin(), edge.functions.end());
-    if (motion.unit.gesture_class == "descriptive") descriptive_content_.insert(edge.content_key);
+    if (motion.unit.gesture_class == GestureClass::descriptive)
+      descriptive_content_.insert(edge.content_key);
     ++units;
   }
   if (units > 0)

@@ -11,6 +11,7 @@
 #include "align/script_words.hpp"
 #include "align/session_alignment.hpp"
 #include "apps/swh/cli.hpp"
+#include "apps/swh/store_options.hpp"
 #include "core/file.hpp"
 #include "formats/audio.hpp"
 #include "formats/textgrid.hpp"

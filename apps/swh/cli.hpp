@@ -8,7 +8,7 @@
 #include <functional>
 #include <string>
 
-#include "store/store.hpp"
+#include "formats/header_probe.hpp"
 #include "swh/error.hpp"
 
 namespace swh::cli {
@@ -22,12 +22,14 @@ struct GlobalOptions {
 // The exit code of an error (docs/cli.md).
 int exit_code_for(Errc code);
 
+// swh's description, examples and --version, as both of its programs show them.
+void describe_swh(CLI::App& app);
+// Parses the arguments and runs the command they name; errors become messages and exit codes.
+int run_swh(CLI::App& app, GlobalOptions& options, int argc, char** argv);
+
 // Pretty-printed JSON on standard output.
 void print_json(const nlohmann::json& value);
 
-// --store on a command, and the store it names (else SWH_STORE, the config file, the default).
-void add_store_option(CLI::App* cmd, std::string& store);
-store::Store open_store(const std::string& flag, store::Store::Mode mode);
 // Progress of long work as one self-erasing line on a terminal's standard error; silent with
 // --json or when standard error is not a terminal.
 std::function<void(const std::string&)> progress_line(const GlobalOptions& options);
@@ -35,7 +37,10 @@ std::function<void(const std::string&)> progress_line(const GlobalOptions& optio
 // One registration function per library's group of commands.
 void add_timecode_command(CLI::App& app, GlobalOptions& options);  // swh_core
 void add_grammar_command(CLI::App& app, GlobalOptions& options);   // swh_author
-void add_probe_command(CLI::App& app, GlobalOptions& options);     // swh_ingest
+// swh_formats: describes each file with `probe` (formats::probe_by_header, or probe_file with
+// video).
+void add_probe_command(CLI::App& app, GlobalOptions& options,
+                       formats::ProbeReport (*probe)(const std::string& path));
 void add_simulate_command(CLI::App& app, GlobalOptions& options);  // swh_simulate
 void add_align_command(CLI::App& app, GlobalOptions& options);     // swh_align
 void add_prosody_commands(CLI::App& app, GlobalOptions& options);  // swh_prosody: pitch, gestures

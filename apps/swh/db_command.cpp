@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/swh/cli.hpp"
+#include "apps/swh/store_options.hpp"
 #include "swh/version.hpp"
 #include "synth/unit_library.hpp"
 #include "unitdb/unit_database.hpp"

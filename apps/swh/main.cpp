@@ -1,117 +1,74 @@
-// The swh command line: parses arguments, runs one subcommand, turns errors into exit codes.
-#include <cstdio>
-#include <iostream>
+// swh: the command line. A capture day's scripts call it thousands of times, so it answers the
+// quick commands itself — `--version`, `timecode`, and `probe` of C3D, BVH and audio files —
+// linking only core and the small codecs, and runs swh-commands, which has every command and
+// every library, for all else (the same arguments, the same output and exit codes).
+#include <unistd.h>
 
-#include <nlohmann/json.hpp>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <string>
+#include <system_error>
 
 #include "apps/swh/cli.hpp"
+#include "formats/header_probe.hpp"
 #include "swh/error.hpp"
-#include "swh/version.hpp"
 
 namespace {
 
-// Exit codes, documented in docs/cli.md.
-enum ExitCode {
-  kOk = 0,
-  kInvalidInput = 1,  // the input is malformed or out of range
-  kUsage = 2,         // unknown option, missing argument
-  kNotFound = 3,
-  kIoError = 4,
-  kConflict = 5,
-  kUnsupported = 6,
-  kInternal = 70,  // a bug in swh (sysexits EX_SOFTWARE)
-};
+namespace fs = std::filesystem;
 
-void print_error(const swh::Error& e, bool json) {
-  if (json) {
-    nlohmann::json where = nlohmann::json::object();
-    const swh::ErrorPosition& at = e.where();
-    if (!at.source.empty()) where["source"] = at.source;
-    if (at.byte_offset) where["byte_offset"] = *at.byte_offset;
-    if (at.line) where["line"] = *at.line;
-    if (at.column) where["column"] = *at.column;
-    if (at.frame) where["frame"] = *at.frame;
-    if (at.time_s) where["time_s"] = *at.time_s;
-    nlohmann::json error = {{"code", swh::errc_name(e.code())},
-                            {"message", e.message()},
-                            {"where", where},
-                            {"hint", e.hint()}};
-    std::cerr << nlohmann::json{{"error", error}}.dump() << "\n";
-    return;
+// `swh probe` with files that are all known by their first bytes: no video to open.
+bool probes_without_video(int argc, char** argv) {
+  for (int i = 2; i < argc; ++i) {
+    if (argv[i][0] == '-') continue;  // --json, --help
+    try {
+      if (!swh::formats::recognise_by_header(argv[i])) return false;
+    } catch (const swh::Error&) {
+      return false;  // swh-commands reports it
+    }
   }
-  std::cerr << "swh: error: " << e.what() << "\n";
+  return true;
+}
+
+bool answered_here(int argc, char** argv) {
+  if (argc < 2) return false;
+  const std::string command = argv[1];
+  return command == "--version" || command == "timecode" ||
+         (command == "probe" && probes_without_video(argc, argv));
+}
+
+// Where swh-commands is: installed in PREFIX/libexec/swh beside PREFIX/bin/swh, or in the same
+// folder (a build tree).
+fs::path commands_program() {
+  std::error_code error;
+  const fs::path self = fs::read_symlink("/proc/self/exe", error);
+  const fs::path folder = error ? fs::path(".") : self.parent_path();
+  for (const fs::path& candidate :
+       {folder / "../libexec/swh/swh-commands", folder / "swh-commands"}) {
+    if (fs::exists(candidate, error)) return candidate;
+  }
+  return {};
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{
-      "swh builds animated conversational characters from recordings of human "
-      "performance: grammar to script, capture ingest and sync, alignment, analysis, "
-      "unit database and synthesis.",
-      "swh"};
-  app.set_version_flag("--version", "swh " SWH_VERSION_STRING);
-  app.require_subcommand(1);
-  app.footer(
-      "Examples:\n"
-      "  swh timecode 01:00:00;00 --rate 29.97df --to frames\n"
-      "  swh timecode 107892 --rate 29.97df --json\n"
-      "  swh grammar script fixtures/grammars/tutor.grammar\n"
-      "  swh grammar generate tutor.grammar --context cxt.json\n"
-      "  swh session create day1 --grammar tutor.grammar --drop-folder /srv/drop\n"
-      "  swh ingest /srv/drop/S01_L001_T01 --session day1\n"
-      "  swh session status day1 --watch\n"
-      "  swh pitch take.wav --json\n"
-      "\nRun 'swh COMMAND --help' for a command's options. Exit codes: docs/cli.md.");
-
+  if (!answered_here(argc, argv)) {
+    const fs::path program = commands_program();
+    if (!program.empty()) execv(program.c_str(), argv);
+    std::fprintf(stderr,
+                 "swh: error: cannot run swh-commands (%s), which has every command but "
+                 "--version, timecode and probe\n  hint: reinstall swh: it belongs in "
+                 "PREFIX/libexec/swh/ beside PREFIX/bin/swh\n",
+                 program.empty() ? "not found" : std::strerror(errno));
+    return 70;
+  }
+  CLI::App app;
+  swh::cli::describe_swh(app);
   swh::cli::GlobalOptions options;
   swh::cli::add_timecode_command(app, options);
-  swh::cli::add_grammar_command(app, options);
-  swh::cli::add_probe_command(app, options);
-  swh::cli::add_simulate_command(app, options);
-  swh::cli::add_store_commands(app, options);
-  swh::cli::add_align_command(app, options);
-  swh::cli::add_prosody_commands(app, options);
-  swh::cli::add_review_commands(app, options);
-  swh::cli::add_db_commands(app, options);
-  swh::cli::add_synth_commands(app, options);
-  swh::cli::add_preview_command(app, options);
-  swh::cli::add_serve_command(app, options);
-
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    int code = app.exit(e);
-    return code == 0 ? kOk : kUsage;
-  } catch (const swh::Error& e) {
-    print_error(e, options.json);
-    return swh::cli::exit_code_for(e.code());
-  } catch (const std::exception& e) {
-    std::cerr << "swh: internal error: " << e.what()
-              << " (this is a bug in swh; please report it with the command you ran)\n";
-    return kInternal;
-  }
-  return options.exit_code;
-}
-
-int swh::cli::exit_code_for(swh::Errc code) {
-  switch (code) {
-    case swh::Errc::invalid_argument:
-    case swh::Errc::parse_error:
-    case swh::Errc::format_error:
-      return kInvalidInput;
-    case swh::Errc::not_found:
-      return kNotFound;
-    case swh::Errc::io_error:
-      return kIoError;
-    case swh::Errc::conflict:
-      return kConflict;
-    case swh::Errc::unsupported:
-      return kUnsupported;
-  }
-  return kInternal;
-}
-
-void swh::cli::print_json(const nlohmann::json& value) {
-  std::cout << value.dump(2) << "\n";
+  swh::cli::add_probe_command(app, options, swh::formats::probe_by_header);
+  return swh::cli::run_swh(app, options, argc, argv);
 }

@@ -3,7 +3,7 @@
 #include <iostream>
 
 #include "apps/swh/cli.hpp"
-#include "formats/probe.hpp"
+#include "formats/header_probe.hpp"
 #include "swh/error.hpp"
 
 namespace swh::cli {
@@ -54,7 +54,8 @@ void print_report(const formats::ProbeReport& r) {
 
 }  // namespace
 
-void add_probe_command(CLI::App& app, GlobalOptions& options) {
+void add_probe_command(CLI::App& app, GlobalOptions& options,
+                       formats::ProbeReport (*probe)(const std::string& path)) {
   auto files = std::make_shared<std::vector<std::string>>();
   CLI::App* cmd = app.add_subcommand(
       "probe", "Describe capture files: streams, rates, durations, names, timecode, problems");
@@ -65,11 +66,11 @@ void add_probe_command(CLI::App& app, GlobalOptions& options) {
       "Examples:\n  swh probe take7.c3d\n  swh probe session/*.c3d session/*.bvh --json\n"
       "Exit code: 0 when every file was read; otherwise that of the first failure\n"
       "(the others are still described).");
-  cmd->callback([files, &options] {
+  cmd->callback([files, &options, probe] {
     nlohmann::json all = nlohmann::json::array();
     for (const std::string& path : *files) {
       try {
-        formats::ProbeReport report = formats::probe_file(path);
+        formats::ProbeReport report = probe(path);
         if (options.json) {
           all.push_back(report_json(report));
         } else {

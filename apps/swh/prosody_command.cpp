@@ -65,12 +65,12 @@ void add_gestures_command(CLI::App& app, GlobalOptions& options) {
       "  swh gestures take.c3d --left-hand Sub:LWRA,Sub:LWRB --json\n"
       "  swh gestures take.bvh --bvh-unit 0.0254   # a skeleton in inches");
   cmd->callback([args, &options] {
-    const std::optional<formats::StreamKind> kind = formats::recognise_stream(args->file);
-    if (kind != formats::StreamKind::markers && kind != formats::StreamKind::motion)
+    const std::optional<StreamKind> kind = formats::recognise_stream(args->file);
+    if (kind != StreamKind::markers && kind != StreamKind::motion)
       throw Error(Errc::unsupported, "not a motion file", ErrorPosition::of(args->file),
                   "give a C3D or BVH file");
     const PointTracks tracks =
-        kind == formats::StreamKind::markers
+        kind == StreamKind::markers
             ? formats::point_tracks(formats::read_c3d(args->file))
             : motion::joint_tracks(formats::read_bvh(args->file), args->bvh_metres_per_unit);
     const prosody::Effort effort = prosody::motion_effort(tracks, args->effort);

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/swh/cli.hpp"
+#include "apps/swh/store_options.hpp"
 #include "core/file.hpp"
 #include "ingest/take_ingest.hpp"
 #include "review/review_eaf.hpp"

@@ -11,6 +11,7 @@
 
 #include "align/session_alignment.hpp"
 #include "apps/swh/cli.hpp"
+#include "apps/swh/store_options.hpp"
 #include "ingest/take_ingest.hpp"
 #include "store/session.hpp"
 #include "store/store.hpp"
@@ -73,7 +74,8 @@ void print_outcome(const ingest::IngestOutcome& o) {
   std::cout << o.session << " " << o.take_name << " v" << o.version << ": "
             << ingest::take_change_name(o.change) << (o.flagged ? "  (SYNC FLAGGED)" : "") << "\n";
   for (const ingest::IngestedStream& s : o.streams) {
-    std::cout << "  " << s.kind << std::string(s.kind.size() < 8 ? 8 - s.kind.size() : 0, ' ')
+    const std::string_view kind = kStreamKindNames[s.kind];
+    std::cout << "  " << kind << std::string(kind.size() < 8 ? 8 - kind.size() : 0, ' ')
               << s.file_name << (s.new_file ? " (copied)" : "") << "  offset "
               << fixed(s.placement.offset_s * 1000, 3) << " ms"
               << (s.placement.drift != 0 ? ", drift " + fixed(s.placement.drift * 1e6, 1) + " ppm"
@@ -106,7 +108,7 @@ nlohmann::json status_json(const store::SessionStatus& status) {
       takes.push_back({{"take", t.name},
                        {"take_number", t.take},
                        {"version", t.version},
-                       {"mark", t.mark},
+                       {"mark", store::kTakeMarkNames[t.mark]},
                        {"mark_note", t.mark_note},
                        {"ingested_at", t.ingested_at},
                        {"flagged", t.flagged()},
@@ -134,10 +136,10 @@ nlohmann::json status_json(const store::SessionStatus& status) {
 
 std::string streams_present(const store::TakeStatus& t) {
   std::string text;
-  for (const char* kind : {"audio", "video", "markers", "motion"}) {
+  for (std::string_view name : kStreamKindNames.names()) {
     int n = 0;
-    for (const store::StreamStatus& s : t.streams) n += s.kind == kind;
-    text += n > 0 ? std::string(kind) + (n > 1 ? "×" + std::to_string(n) : "") + " "
+    for (const store::StreamStatus& s : t.streams) n += kStreamKindNames[s.kind] == name;
+    text += n > 0 ? std::string(name) + (n > 1 ? "×" + std::to_string(n) : "") + " "
                   : std::string("-") + " ";
   }
   return text;
@@ -169,8 +171,9 @@ void print_status(const store::SessionStatus& status) {
       std::string sync = t.flagged()
                              ? "SYNC FLAGGED"
                              : "sync ok, worst confidence " + fixed(t.worst_confidence(), 2);
-      std::printf("    %s v%d  %-8s  %s %s; %s\n", t.name.c_str(), t.version, t.mark.c_str(),
-                  streams_present(t).c_str(), sync.c_str(), t.alignment.c_str());
+      std::printf("    %s v%d  %-8s  %s %s; %s\n", t.name.c_str(), t.version,
+                  std::string(store::kTakeMarkNames[t.mark]).c_str(), streams_present(t).c_str(),
+                  sync.c_str(), t.alignment.c_str());
       std::fflush(stdout);
       for (const std::string& w : t.warnings) warnings.push_back(t.name + ": " + w);
     }
@@ -474,7 +477,8 @@ void add_take_command(CLI::App& app, GlobalOptions&) {
   mark->add_option("take", args->take, "the take, e.g. L003_T02")->required();
   mark->add_option("mark", args->mark, "good, bad or unmarked")
       ->required()
-      ->check(CLI::IsMember({"good", "bad", "unmarked"}));
+      ->check(CLI::IsMember(std::vector<std::string>(store::kTakeMarkNames.names().begin(),
+                                                     store::kTakeMarkNames.names().end())));
   mark->add_option("--session,-s", args->session, "the session")->required();
   mark->add_option("--note", args->note, "why");
   add_store_option(mark, args->store);
@@ -482,7 +486,8 @@ void add_take_command(CLI::App& app, GlobalOptions&) {
       "Example:\n  swh take mark L003_T02 bad --session day1 --note \"laughed on the last word\"");
   mark->callback([args] {
     store::Store store = open_store(args->store, store::Store::Mode::read_write);
-    ingest::mark_take(store, args->session, args->take, args->mark, args->note, operator_name());
+    ingest::mark_take(store, args->session, args->take, store::kTakeMarkNames.parse(args->mark),
+                      args->note, operator_name());
     std::cout << args->session << " " << args->take << ": " << args->mark << "\n";
   });
 }

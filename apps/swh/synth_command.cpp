@@ -75,7 +75,7 @@ nlohmann::json plan_json(const synth::UnitLibrary& library, const synth::Utteran
                          {"take", m.origin.take},
                          {"phrase", m.origin.phrase},
                          {"edge", m.origin.edge_id},
-                         {"class", m.gesture_class},
+                         {"class", gesture_class_name(m.gesture_class)},
                          {"of", p.motion_candidates}}},
                        {"delivery", p.delivery},
                        {"splice",
@@ -126,7 +126,8 @@ void add_synth_plan(CLI::App* synth, GlobalOptions& options) {
       const synth::MotionFeatures& m = library.motions()[p.motion];
       std::printf("  %-28s sound %s/%d  motion %s/%d %-11s  delivery %.3f", p.text.c_str(),
                   s.origin.take.c_str(), s.origin.phrase, m.origin.take.c_str(), m.origin.phrase,
-                  m.gesture_class.empty() ? "-" : m.gesture_class.c_str(), p.delivery);
+                  m.gesture_class ? std::string(kGestureClassNames[*m.gesture_class]).c_str() : "-",
+                  p.delivery);
       if (&p != &plan.phrases.front())
         std::printf("  splice joints %.3f pitch %.3f outside %.3f", p.splice.joints, p.splice.pitch,
                     p.splice.outside);

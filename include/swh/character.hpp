@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "swh/error.hpp"
+#include "swh/gesture_class.hpp"
 #include "swh/version.hpp"
 
 namespace swh {
@@ -70,8 +71,8 @@ struct TimelinePhrase {
   RecordedUnit sound;
   double gain_db = 0, pitch_factor = 1;  // what the splice did to the recording
   RecordedUnit motion;
-  std::string gesture_class;  // "descriptive", "expressive", or empty
-  double delivery_cost = 0;   // the unit-selection costs of this phrase
+  std::optional<GestureClass> gesture_class;  // none: not classified
+  double delivery_cost = 0;                   // the unit-selection costs of this phrase
   double joints_cost = 0, pitch_cost = 0, outside_cost = 0;  // of its join with the one before
   GestureSyncPoints gesture;
 };

@@ -189,6 +189,53 @@ TEST_F(AudioFiles, BroadcastWavWriterRoundTrip) {
   EXPECT_TRUE(info.warnings.empty());
 }
 
+// A WAV with an iXML chunk as some recorder wrote it appended (the RIFF size kept true).
+void append_ixml(const std::string& wav, const std::string& ixml) {
+  std::string bytes = read_file(wav);
+  std::string chunk = "iXML";
+  for (int shift = 0; shift < 32; shift += 8)
+    chunk += static_cast<char>((ixml.size() >> shift) & 0xff);
+  chunk += ixml;
+  if (ixml.size() % 2) chunk += '\0';
+  bytes += chunk;
+  const std::uint32_t riff = static_cast<std::uint32_t>(bytes.size() - 8);
+  for (int i = 0; i < 4; ++i) bytes[4 + i] = static_cast<char>((riff >> (8 * i)) & 0xff);
+  write_file(wav, bytes);
+}
+
+TEST_F(AudioFiles, IxmlIsReadAsXmlNotAsText) {
+  write_broadcast_wav(path("ixml.wav"), tone(480, 1), BroadcastWavOptions{});
+  // A commented-out rate, CDATA, entities, attributes and NUL padding, as recorders write them.
+  append_ixml(path("ixml.wav"),
+              "<?xml version=\"1.0\"?>\n<BWFXML>\n"
+              "<!-- <SPEED><TIMECODE_RATE>25</TIMECODE_RATE></SPEED> -->\n"
+              "<PROJECT>Tom &amp; Jerry</PROJECT><SCENE><![CDATA[12<a>]]></SCENE>\n"
+              "<TAKE type=\"number\"> 3 </TAKE>\n"
+              "<SPEED><TIMECODE_RATE>24000/1001</TIMECODE_RATE><TIMECODE_FLAG>NDF</TIMECODE_FLAG>"
+              "<TIMESTAMP_SAMPLES_SINCE_MIDNIGHT_HI>0</TIMESTAMP_SAMPLES_SINCE_MIDNIGHT_HI>"
+              "<TIMESTAMP_SAMPLES_SINCE_MIDNIGHT_LO>172800000</TIMESTAMP_SAMPLES_SINCE_MIDNIGHT_LO>"
+              "<TIMESTAMP_SAMPLE_RATE>48000</TIMESTAMP_SAMPLE_RATE></SPEED>\n</BWFXML>" +
+                  std::string(7, '\0'));
+  const AudioInfo info = read_audio_info(path("ixml.wav"));
+  ASSERT_TRUE(info.ixml.has_value());
+  EXPECT_EQ(info.ixml->timecode_rate, "24000/1001") << "not the commented-out 25";
+  EXPECT_EQ(info.ixml->project, "Tom & Jerry");
+  EXPECT_EQ(info.ixml->scene, "12<a>");
+  EXPECT_EQ(info.ixml->take, "3");
+  EXPECT_EQ(info.ixml->samples_since_midnight, 172800000u);
+  EXPECT_EQ(info.ixml->timestamp_sample_rate, 48000);
+  ASSERT_TRUE(info.start_timecode());
+  EXPECT_EQ(info.start_timecode()->timecode.to_string(),
+            "00:59:56:09");  // 86313 frames of 24000/1001
+
+  write_broadcast_wav(path("junk.wav"), tone(480, 1), BroadcastWavOptions{});
+  append_ixml(path("junk.wav"), "TIMECODE_RATE 25 <<<");
+  const AudioInfo junk = read_audio_info(path("junk.wav"));
+  EXPECT_FALSE(junk.ixml.has_value());
+  ASSERT_EQ(junk.warnings.size(), 1u);
+  EXPECT_NE(junk.warnings[0].find("iXML chunk"), std::string::npos) << junk.warnings[0];
+}
+
 TEST_F(AudioFiles, FloatSamplesReadBackExactlyAndUnclipped) {
   std::vector<float> samples = tone(3000, 1);
   samples[10] = 1.75f;  // synthesized audio may overshoot: kept, not clipped

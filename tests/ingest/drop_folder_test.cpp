@@ -66,10 +66,10 @@ class DropFolderTest : public swh::testing::TempFolderTest {
     nlohmann::json truth =
         nlohmann::json::parse(read_file(path("drop") + "/" + folder + "/truth.json"));
     for (const IngestedStream& s : o.streams) {
-      const double expected = truth["streams"][s.kind]["offset_s"];
+      const double expected = truth["streams"][std::string(kStreamKindNames[s.kind])]["offset_s"];
       EXPECT_NEAR(s.placement.offset_s, expected,
-                  s.kind == "audio" || s.kind == "video" ? 0.001 : 0.5 / 120)
-          << o.take_name << " " << s.kind;
+                  s.kind == StreamKind::audio || s.kind == StreamKind::video ? 0.001 : 0.5 / 120)
+          << o.take_name << " " << kStreamKindNames[s.kind];
     }
   }
   std::optional<store::Store> store_;

@@ -122,9 +122,9 @@ struct Babble {
   }
 };
 
-formats::TakeStream sound_stream(formats::StreamKind kind, const std::string& name,
-                                 const Babble& babble, double seconds, double offset_s,
-                                 double drift, double time_of_day_s) {
+formats::TakeStream sound_stream(StreamKind kind, const std::string& name, const Babble& babble,
+                                 double seconds, double offset_s, double drift,
+                                 double time_of_day_s) {
   formats::TakeStream s;
   s.kind = kind;
   s.file_name = s.path = name;
@@ -135,8 +135,8 @@ formats::TakeStream sound_stream(formats::StreamKind kind, const std::string& na
   s.duration_s = seconds;
   for (std::int64_t i = 0; i < s.frames; ++i)
     s.sound.push_back(babble(offset_s + static_cast<double>(i) / babble.rate * (1 + drift)));
-  s.starts.push_back({time_of_day_s, "tc",
-                      kind == formats::StreamKind::audio ? "bext TimeReference" : "tmcd track"});
+  s.starts.push_back(
+      {time_of_day_s, "tc", kind == StreamKind::audio ? "bext TimeReference" : "tmcd track"});
   return s;
 }
 
@@ -144,10 +144,9 @@ TEST(Sync, DriftOfALongTakeIsFitted) {
   const Babble babble(62, 16000, 3);
   const double offset = 0.2375, drift = 60e-6;
   std::vector<formats::TakeStream> streams;
+  streams.push_back(sound_stream(StreamKind::audio, "recorder.wav", babble, 62, 0, 0, 36000));
   streams.push_back(
-      sound_stream(formats::StreamKind::audio, "recorder.wav", babble, 62, 0, 0, 36000));
-  streams.push_back(
-      sound_stream(formats::StreamKind::video, "cam.mov", babble, 60, offset, drift, 36000.24));
+      sound_stream(StreamKind::video, "cam.mov", babble, 60, offset, drift, 36000.24));
   TakeSync sync = sync_take(streams, at(rates::fps25));
   const StreamPlacement& cam = sync.streams[1];
   EXPECT_FALSE(cam.flagged) << cam.note;

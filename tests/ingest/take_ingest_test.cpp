@@ -306,17 +306,18 @@ TEST_F(IngestTest, RefusalsLeaveTheStoreUnchanged) {
 TEST_F(IngestTest, OperatorOverrideAndMarksAreKept) {
   ingest_take(store(), request("day1", {take_folder(1)}));
   override_sync(store(), "day1", "L001_T01", "video", 0.25, 0, "ana", "clapperboard at 1 s");
-  mark_take(store(), "day1", "L001_T01", "bad", "coughed", "ana");
+  mark_take(store(), "day1", "L001_T01", store::TakeMark::bad, "coughed", "ana");
   store::SessionStatus status = store::session_status(store(), "day1");
   const store::TakeStatus& take = status.lines[0].takes[0];
-  EXPECT_EQ(take.mark, "bad");
-  auto video = std::find_if(take.streams.begin(), take.streams.end(),
-                            [](const store::StreamStatus& s) { return s.kind == "video"; });
+  EXPECT_EQ(take.mark, store::TakeMark::bad);
+  auto video =
+      std::find_if(take.streams.begin(), take.streams.end(),
+                   [](const store::StreamStatus& s) { return s.kind == StreamKind::video; });
   ASSERT_NE(video, take.streams.end());
   EXPECT_DOUBLE_EQ(video->offset_s, 0.25);
   EXPECT_NE(video->method.find("operator override by ana"), std::string::npos);
   EXPECT_THROW(override_sync(store(), "day1", "L001_T01", "hologram", 0, 0, "ana", ""), Error);
-  EXPECT_THROW(mark_take(store(), "day1", "L009_T01", "good", "", "ana"), Error);
+  EXPECT_THROW(mark_take(store(), "day1", "L009_T01", store::TakeMark::good, "", "ana"), Error);
 }
 
 // Real field recorders' Broadcast WAVs: placed by their bext TimeReference at their iXML rate,

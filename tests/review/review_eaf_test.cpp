@@ -172,13 +172,14 @@ TEST_F(ReviewEaf, OutToElanAndBack) {
   const std::vector<PlannedChange> plan =
       eaf_changes(catalog, analysis, "day1", formats::eaf_text(edited), "edited.eaf");
   std::map<std::string, int> actions;
-  for (const PlannedChange& c : plan) ++actions[c.action];
+  for (const PlannedChange& c : plan)
+    ++actions[std::string(store::kAnnotationActionNames[c.action])];
   EXPECT_EQ(actions, (std::map<std::string, int>{
                          {"classified", 1}, {"confirmed", 1}, {"moved", 1}, {"rejected", 1}}));
   EXPECT_EQ(apply_changes(catalog, take_, plan, "ana", "eaf edited.eaf").changes, 4u);
   std::size_t decided = 0;
   for (const store::AnnotationState& s : catalog.annotations().of_take(take_.id))
-    decided += s.state != "proposed";
+    decided += s.state.has_value();
   EXPECT_EQ(decided, 4u);
 
   // A document of another session's take is refused.

@@ -59,7 +59,7 @@ std::string replace_first_word(const std::string& label, const std::string& word
 
 std::map<std::string, int> count_actions(const std::vector<PlannedChange>& plan) {
   std::map<std::string, int> out;
-  for (const PlannedChange& c : plan) ++out[c.action];
+  for (const PlannedChange& c : plan) ++out[std::string(store::kAnnotationActionNames[c.action])];
   return out;
 }
 
@@ -129,11 +129,12 @@ TEST_F(ReviewTextGrid, EditsInPraatBecomeChanges) {
   std::map<std::string, int> states;
   bool deleted_rejected = false;
   for (const store::AnnotationState& s : items(t)) {
-    ++states[s.item.kind + " " + s.state];
-    if (s.item.kind == "pitch_accent" && s.state == "rejected" &&
-        std::abs(s.time_s - deleted_at) < 1e-6)
+    ++states[std::string(store::kAnnotationKindNames[s.item.kind]) + " " +
+             std::string(store::state_name(s.state))];
+    if (s.item.kind == store::AnnotationKind::pitch_accent &&
+        s.state == store::AnnotationAction::rejected && std::abs(s.time_s - deleted_at) < 1e-6)
       deleted_rejected = true;
-    if (s.state != "proposed") {
+    if (s.state.has_value()) {
       EXPECT_EQ(s.analyst, "ana");
     }
   }
@@ -199,9 +200,9 @@ TEST(ReviewWords, StatesAndClassesAsAnalystsTypeThem) {
   EXPECT_EQ(state_of_word("x"), "rejected");
   EXPECT_EQ(state_of_word("proposed"), "proposed");
   EXPECT_EQ(state_of_word("maybe"), "");
-  EXPECT_EQ(gesture_class_of("D"), "descriptive");
-  EXPECT_EQ(gesture_class_of("expressive #i3.1"), "expressive");
-  EXPECT_EQ(gesture_class_of("beat"), "");
+  EXPECT_EQ(gesture_class_of("D"), GestureClass::descriptive);
+  EXPECT_EQ(gesture_class_of("expressive #i3.1"), GestureClass::expressive);
+  EXPECT_FALSE(gesture_class_of("beat"));
   ItemKey key;
   EXPECT_TRUE(parse_item_key("proposed 0.74 long #p12.3", key));
   EXPECT_TRUE(key.proposal);

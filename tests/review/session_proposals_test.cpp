@@ -63,8 +63,8 @@ TEST_F(SessionProposals, AccentsStrokesAndPhasesMeetTheTruth) {
     // Every phrase's candidates are proposed, the first and the last marked as landmarks.
     std::map<int, std::pair<bool, bool>> landmarks;
     for (const store::ProposalRecord& r : proposals) {
-      EXPECT_EQ(r.state, "proposed");
-      if (r.kind != "pitch_accent") continue;
+      EXPECT_FALSE(r.state);
+      if (r.kind != store::AnnotationKind::pitch_accent) continue;
       const nlohmann::json details = nlohmann::json::parse(r.details);
       landmarks[r.phrase].first |= details["first"].get<bool>();
       landmarks[r.phrase].second |= details["last"].get<bool>();
@@ -96,8 +96,9 @@ TEST_F(SessionProposals, RunsAreHistoryAndAnalystsDecisionsStay) {
   const std::vector<store::ProposalRecord> before = current("L001_T01");
   ASSERT_FALSE(before.empty());
   catalog.annotations().add_change({0, catalog.annotations().item_of_proposal(before.front().id), 0,
-                                    0, false, "ana", "moved", before.front().time_s + 0.02,
-                                    before.front().end_s + 0.02, "", "", "test", ""});
+                                    0, false, "ana", store::AnnotationAction::moved,
+                                    before.front().time_s + 0.02, before.front().end_s + 0.02, "",
+                                    "", "test", ""});
   SessionProposeOptions force;
   force.force = true;
   const std::vector<TakeProposals> again = propose_session(*store_, "day1", force);
@@ -109,7 +110,7 @@ TEST_F(SessionProposals, RunsAreHistoryAndAnalystsDecisionsStay) {
   const std::vector<store::ProposalRecord> after = current("L001_T01");
   ASSERT_EQ(after.size(), before.size());
   EXPECT_EQ(after.front().id, before.front().id);
-  EXPECT_EQ(after.front().state, "moved");
+  EXPECT_EQ(after.front().state, store::AnnotationAction::moved);
   EXPECT_EQ(after.front().time_s, before.front().time_s) << "the proposal itself is not rewritten";
 }
 
@@ -215,7 +216,7 @@ TEST_F(RealTakes, AreProposedAndPlotted) {
       EXPECT_LE(p.time_s, p.end_s);
       EXPECT_GE(p.score, 0);
       EXPECT_LE(p.score, 1);
-      if (p.kind == "pitch_accent") {
+      if (p.kind == store::AnnotationKind::pitch_accent) {
         const store::AlignedPhraseRecord& phrase =
             analysis.phrases[static_cast<std::size_t>(p.phrase)];
         EXPECT_GE(p.time_s, phrase.start_s) << p.label;

@@ -25,6 +25,7 @@ fail() { echo "example_game_test: $*" >&2; exit 1; }
 prefix="$work/prefix"
 cmake --install "$build" --prefix "$prefix" --component sdk >/dev/null
 for f in include/swh/character.hpp include/swh/error.hpp include/swh/version.hpp \
+         include/swh/enum_names.hpp include/swh/gesture_class.hpp \
          lib/cmake/swh/swhConfig.cmake lib/cmake/swh/swhConfigVersion.cmake lib/pkgconfig/swh.pc; do
   [ -f "$prefix/$f" ] || fail "the SDK installs no $f"
 done

@@ -64,6 +64,13 @@ TEST_F(SqliteTest, BindStepAndColumns) {
   EXPECT_EQ(select.column_text(1), "good ✓");
   EXPECT_DOUBLE_EQ(select.column_double(2), 2.5);
   EXPECT_FALSE(select.step());
+  // An empty view is empty text, never NULL (a default std::string_view has no data at all).
+  insert.bind(1, std::string_view()).run();
+  Statement empty = db.prepare("SELECT performer FROM session WHERE id = ?1");
+  empty.bind(1, db.last_insert_rowid());
+  ASSERT_TRUE(empty.step());
+  EXPECT_FALSE(empty.is_null(0));
+  EXPECT_EQ(empty.column_text(0), "");
 }
 
 TEST_F(SqliteTest, TransactionRollsBackUnlessCommitted) {

@@ -43,7 +43,7 @@ class CatalogTest : public swh::testing::TempFolderTest {
     catalog.files().add_object({"ab", 1, "objects/ab"});
     StreamRecord stream;
     stream.take_id = take;
-    stream.kind = "audio";
+    stream.kind = StreamKind::audio;
     stream.file_name = "a.wav";
     stream.sha256 = "ab";
     AlignmentRecord alignment;
@@ -104,14 +104,14 @@ TEST_F(CatalogTest, ProposalsAreProposedUntilAnAnalystDecides) {
   const auto [take, aligned] = aligned_take(catalog);
 
   ProposalRecord accent;
-  accent.kind = "pitch_accent";
+  accent.kind = store::AnnotationKind::pitch_accent;
   accent.phrase = 0;
   accent.label = "hello";
   accent.time_s = accent.end_s = 1.25;
   accent.score = 0.8;
   accent.rank = 1;
   ProposalRecord phase = accent;
-  phase.kind = "phase";
+  phase.kind = store::AnnotationKind::phase;
   phase.side = "left";
   phase.label = "stroke";
   phase.end_s = 1.5;
@@ -120,22 +120,23 @@ TEST_F(CatalogTest, ProposalsAreProposedUntilAnAnalystDecides) {
       catalog.proposals().add_run({0, take, aligned, "v1", "{}", "", ""}, {accent, phase});
   std::vector<ProposalRecord> stored = catalog.proposals().of_run(run);
   ASSERT_EQ(stored.size(), 2u);
-  EXPECT_EQ(stored[0].kind, "phase");
+  EXPECT_EQ(stored[0].kind, store::AnnotationKind::phase);
   EXPECT_EQ(stored[0].end_s, 1.5);
   EXPECT_EQ(stored[1].label, "hello");
-  EXPECT_EQ(stored[1].state, "proposed");
+  EXPECT_FALSE(stored[1].state);
   EXPECT_EQ(catalog.proposals().latest_run(take)->id, run);
   EXPECT_EQ(catalog.annotations().changed_items(take), 0);
 
   const std::int64_t item = catalog.annotations().item_of_proposal(stored[1].id);
   EXPECT_EQ(catalog.annotations().item_of_proposal(stored[1].id), item) << "one item per proposal";
   AnnotationChangeRecord moved{
-      0, item, 0, 0, false, "ana", "moved", 1.3, 1.3, "", "peak is later", "test", ""};
+      0,      item, 0, 0, false, "ana", AnnotationAction::moved, 1.3, 1.3, "", "peak is later",
+      "test", ""};
   EXPECT_EQ(catalog.annotations().add_change(moved).version, 1);
-  AnnotationChangeRecord confirmed{0,   item, 0,  1,  false,  "ben", "confirmed",
+  AnnotationChangeRecord confirmed{0,   item, 0,  1,  false,  "ben", AnnotationAction::confirmed,
                                    1.3, 1.3,  "", "", "test", ""};
   EXPECT_FALSE(catalog.annotations().add_change(confirmed).conflict);
-  EXPECT_EQ(catalog.proposals().of_run(run)[1].state, "confirmed")
+  EXPECT_EQ(catalog.proposals().of_run(run)[1].state, store::AnnotationAction::confirmed)
       << "the latest change is the state";
   ASSERT_EQ(catalog.annotations().changes(item).size(), 2u) << "both changes are kept";
   EXPECT_EQ(catalog.annotations().changes(item)[0].analyst, "ana");
@@ -145,11 +146,14 @@ TEST_F(CatalogTest, ProposalsAreProposedUntilAnAnalystDecides) {
   backwards.end_s = 1.0;
   EXPECT_THROW(catalog.proposals().add_run({0, take, aligned, "v1", "{}", "", ""}, {backwards}),
                Error);
+  EXPECT_THROW(catalog.database().exec(
+                   "INSERT INTO annotation_changes (item_id, version, base_version, conflict, "
+                   "analyst, action, time_s, end_s, label, note, source, at) VALUES (" +
+                   std::to_string(item) + ", 3, 2, 0, 'ben', 'deleted', 1, 1, '', '', '', '')"),
+               Error)
+      << "an action no analyst can mean";
   AnnotationChangeRecord deleted = confirmed;
-  deleted.base_version = 2;
-  deleted.action = "deleted";
-  EXPECT_THROW(catalog.annotations().add_change(deleted), Error);
-  deleted.action = "rejected";
+  deleted.action = store::AnnotationAction::rejected;
   deleted.base_version = 7;
   EXPECT_THROW(catalog.annotations().add_change(deleted), Error) << "a version the item never had";
 }
@@ -160,9 +164,10 @@ TEST_F(CatalogTest, ConcurrentChangesAreBothKeptAndTheConflictListed) {
   std::int64_t take = catalog.takes().add({0, session, 1, 1, 1, "L001_T01", "/drop", ""});
   // Two analysts both exported version 0 of a phrase's gesture class and both change it.
   const std::int64_t item =
-      catalog.annotations().add_item({0, take, 0, "gesture_class", 0, "", ""});
-  AnnotationChangeRecord ana{0, item,          0,  0,           false, "ana", "classified", 1,
-                             2, "descriptive", "", "eaf a.eaf", ""};
+      catalog.annotations().add_item({0, take, 0, AnnotationKind::gesture_class, 0, "", ""});
+  AnnotationChangeRecord ana{
+      0, item,          0,  0,           false, "ana", AnnotationAction::classified, 1,
+      2, "descriptive", "", "eaf a.eaf", ""};
   AnnotationChangeRecord ben = ana;
   ben.analyst = "ben";
   ben.label = "expressive";
@@ -193,7 +198,7 @@ TEST_F(CatalogTest, MigratesSchemaThreeDecisionsIntoChanges) {
     Catalog catalog = Catalog::open(path("c.sqlite"), Catalog::Mode::create);
     const auto [take, aligned] = aligned_take(catalog);
     ProposalRecord accent;
-    accent.kind = "pitch_accent";
+    accent.kind = store::AnnotationKind::pitch_accent;
     accent.time_s = accent.end_s = 1;
     const std::int64_t run =
         catalog.proposals().add_run({0, take, aligned, "v1", "{}", "", ""}, {accent});
@@ -215,7 +220,7 @@ TEST_F(CatalogTest, MigratesSchemaThreeDecisionsIntoChanges) {
   EXPECT_EQ(migrated.schema_version(), kCatalogSchemaVersion);
   std::vector<AnnotationState> all = migrated.annotations().of_take(1);
   ASSERT_EQ(all.size(), 1u);
-  EXPECT_EQ(all[0].state, "confirmed");
+  EXPECT_EQ(all[0].state, store::AnnotationAction::confirmed);
   EXPECT_EQ(all[0].version, 2);
   EXPECT_DOUBLE_EQ(all[0].time_s, 1.1);
   const std::vector<AnnotationChangeRecord> history =
@@ -235,7 +240,7 @@ TEST_F(CatalogTest, TakesMustNameALineOfTheirSession) {
   // A stream must name an object the catalog holds.
   StreamRecord stream;
   stream.take_id = take;
-  stream.kind = "audio";
+  stream.kind = StreamKind::audio;
   stream.file_name = "a.wav";
   stream.sha256 = "00";
   EXPECT_THROW(catalog.streams().add(stream), Error);
@@ -245,14 +250,18 @@ TEST_F(CatalogTest, MarksAndOverridesAreHistory) {
   Catalog catalog = Catalog::open(path("c.sqlite"), Catalog::Mode::create);
   std::int64_t session = session_with_lines(catalog);
   std::int64_t take = catalog.takes().add({0, session, 1, 1, 1, "L001_T01", "/drop", ""});
-  catalog.takes().add_mark(take, {"good", "", "ana", ""});
-  catalog.takes().add_mark(take, {"bad", "coughed", "ben", ""});
-  EXPECT_EQ(catalog.takes().latest_mark(take)->mark, "bad");
+  catalog.takes().add_mark(take, {TakeMark::good, "", "ana", ""});
+  catalog.takes().add_mark(take, {TakeMark::bad, "coughed", "ben", ""});
+  EXPECT_EQ(catalog.takes().latest_mark(take)->mark, store::TakeMark::bad);
   EXPECT_EQ(catalog.takes().latest_mark(take)->operator_name, "ben");
   sqlite::Statement marks = catalog.database().prepare("SELECT count(*) FROM take_marks");
   ASSERT_TRUE(marks.step());
   EXPECT_EQ(marks.column_int(0), 2);
-  EXPECT_THROW(catalog.takes().add_mark(take, {"great", "", "ana", ""}), Error);  // not a mark
+  EXPECT_THROW(catalog.database().exec("INSERT INTO take_marks (take_id, mark, note, operator, at) "
+                                       "VALUES (" +
+                                       std::to_string(take) + ", 'great', '', 'ana', '')"),
+               Error)
+      << "not a mark";
 }
 
 TEST_F(CatalogTest, RefusesAnotherSqliteFile) {

@@ -101,7 +101,7 @@ TEST_F(Plan, EveryContextIsPlannedByEveryStrategyFromTheCandidates) {
       const MotionFeatures& f = library_->motions()[m];
       own += f.origin.edge_id == edge.id;
       if (f.origin.edge_id != edge.id) {
-        EXPECT_EQ(f.gesture_class, "expressive") << edge.text();
+        EXPECT_EQ(f.gesture_class, GestureClass::expressive) << edge.text();
       }
     }
     EXPECT_GE(own, 2u) << edge.text();

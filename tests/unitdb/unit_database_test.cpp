@@ -56,7 +56,7 @@ SoundUnit sound_unit(const std::string& take, int phrase) {
   return u;
 }
 
-MotionUnit motion_unit(const std::string& take, const std::string& gesture_class,
+MotionUnit motion_unit(const std::string& take, std::optional<GestureClass> gesture_class,
                        std::int64_t skeleton) {
   MotionUnit u;
   u.origin = {"day1", take, 0, "e1"};
@@ -101,9 +101,9 @@ class UnitDatabaseTest : public swh::testing::TempFolderTest {
     SoundUnit last = sound_unit("L001_T02", 1);
     last.next_peak_f0_hz.reset();
     w.add_sound_unit(last, std::vector<float>{0.5f}, {});
-    w.add_motion_unit(motion_unit("L001_T01", "expressive", skeleton), frames_);
-    w.add_motion_unit(motion_unit("L001_T02", "descriptive", skeleton), frames_);
-    w.add_motion_unit(motion_unit("L001_T03", "", skeleton), frames_);
+    w.add_motion_unit(motion_unit("L001_T01", GestureClass::expressive, skeleton), frames_);
+    w.add_motion_unit(motion_unit("L001_T02", GestureClass::descriptive, skeleton), frames_);
+    w.add_motion_unit(motion_unit("L001_T03", std::nullopt, skeleton), frames_);
     w.add_report({"edge without motion", "", "", "e9", "nothing recorded"});
     w.finish();
   }
@@ -163,8 +163,8 @@ TEST_F(UnitDatabaseTest, WhatIsWrittenIsReadBackExactly) {
 
   const std::vector<MotionUnit> motions = units.motion_units();
   ASSERT_EQ(motions.size(), 3u);
-  EXPECT_EQ(motions[0].start_positions, motion_unit("", "", 0).start_positions);
-  EXPECT_EQ(motions[0].end_positions, motion_unit("", "", 0).end_positions);
+  EXPECT_EQ(motions[0].start_positions, motion_unit("", std::nullopt, 0).start_positions);
+  EXPECT_EQ(motions[0].end_positions, motion_unit("", std::nullopt, 0).end_positions);
   ASSERT_EQ(motions[0].marks.size(), 2u);
   EXPECT_EQ(motions[0].marks[0].kind, "phase") << "marks come in time order";
   EXPECT_FALSE(motions[0].marks[0].confirmed);

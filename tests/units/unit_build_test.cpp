@@ -189,7 +189,7 @@ TEST_F(UnitBuild, MotionUnitsAreTheSkeletonsFramesWithClassEffortAndPhases) {
     for (const nlohmann::json& g : truth["gestures"])
       if (g["phrase"] == m.origin.phrase) gesture = &g;
     ASSERT_TRUE(gesture) << what;
-    EXPECT_EQ(m.gesture_class, (*gesture)["class"]) << what;
+    EXPECT_EQ(gesture_class_name(m.gesture_class), (*gesture)["class"]) << what;
     EXPECT_DOUBLE_EQ(m.frame_rate, 120);
     // A second of frames either side of the phrase, for blending (less at a take's ends).
     EXPECT_LE(m.phrase_start_s, 1.0 + 1.0 / 120) << what;
@@ -271,7 +271,7 @@ TEST_F(UnitBuild, TheIndexesCoverTheNetworkAndTheFileStandsAlone) {
       return std::any_of(found.begin(), found.end(),
                          [&](const unitdb::MotionUnit& f) { return f.id == m.id; });
     };
-    if (m.gesture_class == "expressive") {
+    if (m.gesture_class == GestureClass::expressive) {
       ++expressive;
       ASSERT_FALSE(m.functions.empty());
       for (const std::string& f : m.functions)
@@ -306,10 +306,10 @@ TEST_F(UnitBuild, OnlyConfirmedAnnotationsUnlessProposalsAreAsked) {
   const store::TakeRecord take =
       store::require_take(catalog, store::require_session(*store_, "day1"), "L001_T01");
   for (const store::AnnotationState& s : catalog.annotations().of_take(take.id)) {
-    if (s.item.kind != "pitch_accent" || s.item.phrase != 0) continue;
+    if (s.item.kind != store::AnnotationKind::pitch_accent || s.item.phrase != 0) continue;
     catalog.annotations().add_change({0, catalog.annotations().item_of_proposal(s.item.proposal_id),
-                                      0, 0, false, "ana", "rejected", s.time_s, s.end_s, "", "",
-                                      "test", ""});
+                                      0, 0, false, "ana", store::AnnotationAction::rejected,
+                                      s.time_s, s.end_s, "", "", "test", ""});
   }
   report = build(true);
   EXPECT_TRUE(report.info.include_proposed);
@@ -327,7 +327,8 @@ TEST_F(UnitBuild, OnlyConfirmedAnnotationsUnlessProposalsAreAsked) {
 TEST_F(UnitBuild, TakesThatCannotGiveUnitsAreReported) {
   confirm();
   store::Catalog& catalog = store_->catalog();
-  ingest::mark_take(*store_, "day1", "L002_T01", "bad", "laughed in the middle", "op");
+  ingest::mark_take(*store_, "day1", "L002_T01", store::TakeMark::bad, "laughed in the middle",
+                    "op");
   // A second session whose only take has markers but no skeleton.
   store::SessionSpec spec;
   spec.name = "day2";

@@ -1,0 +1,105 @@
+// What both swh programs share: the command line's description, and how a parse and a run end
+// in a message and an exit code.
+#include <iostream>
+
+#include <nlohmann/json.hpp>
+
+#include "apps/swh/cli.hpp"
+#include "swh/error.hpp"
+#include "swh/version.hpp"
+
+namespace {
+
+// Exit codes, documented in docs/cli.md.
+enum ExitCode {
+  kOk = 0,
+  kInvalidInput = 1,  // the input is malformed or out of range
+  kUsage = 2,         // unknown option, missing argument
+  kNotFound = 3,
+  kIoError = 4,
+  kConflict = 5,
+  kUnsupported = 6,
+  kInternal = 70,  // a bug in swh (sysexits EX_SOFTWARE)
+};
+
+void print_error(const swh::Error& e, bool json) {
+  if (json) {
+    nlohmann::json where = nlohmann::json::object();
+    const swh::ErrorPosition& at = e.where();
+    if (!at.source.empty()) where["source"] = at.source;
+    if (at.byte_offset) where["byte_offset"] = *at.byte_offset;
+    if (at.line) where["line"] = *at.line;
+    if (at.column) where["column"] = *at.column;
+    if (at.frame) where["frame"] = *at.frame;
+    if (at.time_s) where["time_s"] = *at.time_s;
+    nlohmann::json error = {{"code", swh::errc_name(e.code())},
+                            {"message", e.message()},
+                            {"where", where},
+                            {"hint", e.hint()}};
+    std::cerr << nlohmann::json{{"error", error}}.dump() << "\n";
+    return;
+  }
+  std::cerr << "swh: error: " << e.what() << "\n";
+}
+
+}  // namespace
+
+void swh::cli::describe_swh(CLI::App& app) {
+  app.description(
+      "swh builds animated conversational characters from recordings of human "
+      "performance: grammar to script, capture ingest and sync, alignment, analysis, "
+      "unit database and synthesis.");
+  app.name("swh");
+  app.set_version_flag("--version", "swh " SWH_VERSION_STRING);
+  app.require_subcommand(1);
+  app.footer(
+      "Examples:\n"
+      "  swh timecode 01:00:00;00 --rate 29.97df --to frames\n"
+      "  swh timecode 107892 --rate 29.97df --json\n"
+      "  swh grammar script fixtures/grammars/tutor.grammar\n"
+      "  swh grammar generate tutor.grammar --context cxt.json\n"
+      "  swh session create day1 --grammar tutor.grammar --drop-folder /srv/drop\n"
+      "  swh ingest /srv/drop/S01_L001_T01 --session day1\n"
+      "  swh session status day1 --watch\n"
+      "  swh pitch take.wav --json\n"
+      "\nRun 'swh COMMAND --help' for a command's options. Exit codes: docs/cli.md.");
+}
+
+int swh::cli::run_swh(CLI::App& app, GlobalOptions& options, int argc, char** argv) {
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    int code = app.exit(e);
+    return code == 0 ? kOk : kUsage;
+  } catch (const swh::Error& e) {
+    print_error(e, options.json);
+    return swh::cli::exit_code_for(e.code());
+  } catch (const std::exception& e) {
+    std::cerr << "swh: internal error: " << e.what()
+              << " (this is a bug in swh; please report it with the command you ran)\n";
+    return kInternal;
+  }
+  return options.exit_code;
+}
+
+int swh::cli::exit_code_for(swh::Errc code) {
+  switch (code) {
+    case swh::Errc::invalid_argument:
+    case swh::Errc::parse_error:
+    case swh::Errc::format_error:
+      return kInvalidInput;
+    case swh::Errc::not_found:
+      return kNotFound;
+    case swh::Errc::io_error:
+      return kIoError;
+    case swh::Errc::conflict:
+      return kConflict;
+    case swh::Errc::unsupported:
+      return kUnsupported;
+  }
+  return kInternal;
+}
+
+void swh::cli::print_json(const nlohmann::json& value) {
+  std::cout << value.dump(2) << "\n";
+}
