@@ -498,6 +498,20 @@ void override_sync(store::Store& store, const std::string& session_name,
   change.commit();
 }
 
+std::vector<std::vector<std::string>> group_into_takes(const std::vector<std::string>& paths) {
+  std::vector<std::vector<std::string>> takes;
+  std::vector<std::string> loose;
+  for (const std::string& p : paths) {
+    if (std::filesystem::is_directory(p)) {
+      takes.push_back({p});
+    } else {
+      loose.push_back(p);
+    }
+  }
+  if (!loose.empty()) takes.push_back(loose);
+  return takes;
+}
+
 void mark_take(store::Store& store, const std::string& session_name, const std::string& take_name,
                store::TakeMark mark, const std::string& note, const std::string& operator_name) {
   store::Catalog& catalog = store.catalog();

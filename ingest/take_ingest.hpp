@@ -84,6 +84,10 @@ void override_sync(store::Store& store, const std::string& session, const std::s
                    const std::string& stream, double offset_s, double drift,
                    const std::string& operator_name, const std::string& reason);
 
+// The takes a list of paths names: each folder is a take, and the loose files together make
+// one (the last), in the order given.
+std::vector<std::vector<std::string>> group_into_takes(const std::vector<std::string>& paths);
+
 // Records an operator's mark (good, bad or unmarked, with a note) on a take's latest version.
 void mark_take(store::Store& store, const std::string& session, const std::string& take_name,
                store::TakeMark mark, const std::string& note, const std::string& operator_name);

@@ -81,7 +81,7 @@ AutomaticReview confirm_automatically(store::Store& store, const std::string& se
     if (!simulated_folder.empty()) {
       const std::vector<store::AlignedPhraseRecord> phrases =
           catalog.alignments().phrases(run->alignment_id);
-      for (const auto& [phrase, kind] :
+      for (const auto& [phrase, gesture_class] :
            truth_gesture_classes(truth_file_for(simulated_folder, take.name))) {
         if (phrase < 0 || static_cast<std::size_t>(phrase) >= phrases.size() ||
             decided.count({store::AnnotationKind::gesture_class, phrase}))
@@ -92,7 +92,7 @@ AutomaticReview confirm_automatically(store::Store& store, const std::string& se
         c.action = store::AnnotationAction::classified;
         c.time_s = phrases[static_cast<std::size_t>(phrase)].start_s;
         c.end_s = phrases[static_cast<std::size_t>(phrase)].end_s;
-        c.label = kind;
+        c.label = kGestureClassNames[gesture_class];
         changes.push_back(c);
         ++done.classes;
       }

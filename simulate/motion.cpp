@@ -83,7 +83,7 @@ SimulatedMotion perform_gestures(const formats::BvhMotion& skeleton, double dura
     g.phrase = static_cast<int>(p);
     bool expressive =
         !cue.functions.empty() && unit_hash(cue.content_key, static_cast<int>(seed % 1000)) < 0.5;
-    g.kind = expressive ? "expressive" : "descriptive";
+    g.gesture_class = expressive ? GestureClass::expressive : GestureClass::descriptive;
     if (expressive) {
       for (const std::string& f : cue.functions) g.key += (g.key.empty() ? "" : ",") + f;
     } else {

@@ -5,11 +5,13 @@
 // (shaped by what the phrase says, its content key) or expressive (shaped by its functions).
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
 
 #include "formats/bvh.hpp"
+#include "swh/gesture_class.hpp"
 
 namespace swh::simulate {
 
@@ -22,12 +24,23 @@ struct PhraseCue {
 
 struct GestureTruth {
   int phrase = 0;
-  std::string kind;  // "descriptive" or "expressive"
-  std::string key;   // the content key, or the functions joined by ','
-  std::string arm;   // "right" or "left"
+  GestureClass gesture_class = GestureClass::descriptive;
+  std::string key;  // the content key, or the functions joined by ','
+  std::string arm;  // "right" or "left"
   double preparation_start_s = 0, stroke_start_s = 0, stroke_peak_s = 0, stroke_end_s = 0;
   double hold_end_s = 0, retraction_end_s = 0;
   double jitter_s = 0;  // stroke peak minus the accent
+
+  struct Phase {
+    const char* name;  // "preparation", "stroke", "hold", "retraction"
+    double start_s, end_s;
+  };
+  std::array<Phase, 4> phases() const {
+    return {{{"preparation", preparation_start_s, stroke_start_s},
+             {"stroke", stroke_start_s, stroke_end_s},
+             {"hold", stroke_end_s, hold_end_s},
+             {"retraction", hold_end_s, retraction_end_s}}};
+  }
 };
 
 struct SimulatedMotion {

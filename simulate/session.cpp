@@ -27,6 +27,7 @@
 #include "simulate/markers.hpp"
 #include "simulate/motion.hpp"
 #include "simulate/speech.hpp"
+#include "simulate/truth.hpp"
 #include "swh/error.hpp"
 
 namespace swh::simulate {
@@ -161,56 +162,33 @@ SimulatedSession simulate_session(const SimulateOptions& options,
       formats::write_broadcast_wav((root / audio).string(), stereo, wav);
 
       // Ground truth, in seconds from the first sample of the take's audio.
-      nlohmann::json words = nlohmann::json::array(), phones = nlohmann::json::array(),
-                     truth_phrases = nlohmann::json::array();
+      TakeTruth truth;
       for (const SpokenWord& w : speech.words)
-        words.push_back({{"text", w.text},
-                         {"start_s", w.start_s + kLeadIn_s},
-                         {"end_s", w.end_s + kLeadIn_s},
-                         {"phrase", w.phrase},
-                         {"accented", w.accented}});
+        truth.words.push_back(
+            {w.text, w.start_s + kLeadIn_s, w.end_s + kLeadIn_s, w.phrase, w.accented});
       for (const SpokenPhone& p : speech.phones)
-        phones.push_back({{"phone", p.phone},
-                          {"start_s", p.start_s + kLeadIn_s},
-                          {"end_s", p.end_s + kLeadIn_s},
-                          {"word", p.word}});
+        truth.phones.push_back({p.phone, p.start_s + kLeadIn_s, p.end_s + kLeadIn_s, p.word});
       for (std::size_t p = 0; p < speech.phrases.size(); ++p) {
         const SpokenPhrase& phrase = speech.phrases[p];
         const author::Edge& edge = network.edges[static_cast<std::size_t>(phrase_edges[p])];
-        truth_phrases.push_back({{"edge", edge.id},
-                                 {"text", edge.text()},
-                                 {"start_s", phrase.start_s + kLeadIn_s},
-                                 {"end_s", phrase.end_s + kLeadIn_s},
-                                 {"accent_word", phrase.accent_word},
-                                 {"accent_time_s", phrase.accent_s + kLeadIn_s}});
+        truth.phrases.push_back({edge.id, edge.text(), phrase.start_s + kLeadIn_s,
+                                 phrase.end_s + kLeadIn_s, phrase.accent_word,
+                                 phrase.accent_s + kLeadIn_s});
       }
-      nlohmann::json truth = {{"take", name},
-                              {"line", line.number},
-                              {"line_id", line.id},
-                              {"take_number", take},
-                              {"text", author::path_text(network, line.edges)},
-                              {"synthetic",
-                               "everything: speech by espeak-ng, LTC by libltc, gestures composed "
-                               "on a CMU capture's standing pose; timing from the synthesis"},
-                              {"speech_style",
-                               {{"words_per_minute", speech.style.words_per_minute},
-                                {"pitch", speech.style.pitch},
-                                {"range", speech.style.range},
-                                {"break_ms", speech.style.break_ms}}},
-                              {"timecode",
-                               {{"start", clock.to_string()},
-                                {"rate", options.rate.name()},
-                                {"samples_since_midnight", start_sample}}},
-                              {"streams",
-                               {{"audio",
-                                 {{"file", name + ".wav"},
-                                  {"sample_rate", kSampleRate},
-                                  {"channels", {"speech", "ltc"}},
-                                  {"offset_s", 0.0},
-                                  {"drift", 0.0}}}}},
-                              {"words", words},
-                              {"phones", phones},
-                              {"phrases", truth_phrases}};
+      truth.take = name;
+      truth.line = line.number;
+      truth.line_id = line.id;
+      truth.take_number = take;
+      truth.text = author::path_text(network, line.edges);
+      truth.synthetic =
+          "everything: speech by espeak-ng, LTC by libltc, gestures composed on a CMU capture's "
+          "standing pose; timing from the synthesis";
+      truth.speech_style = speech.style;
+      truth.start_timecode = clock.to_string();
+      truth.timecode_rate = options.rate.name();
+      truth.samples_since_midnight = static_cast<std::int64_t>(start_sample);
+      truth.streams[StreamKind::audio] = {
+          name + ".wav", 0.0, 0.0, {{"sample_rate", kSampleRate}, {"channels", {"speech", "ltc"}}}};
 
       // The performer's motion over the same span, a gesture for each phrase on its accent.
       std::vector<PhraseCue> cues;
@@ -231,21 +209,7 @@ SimulatedSession simulate_session(const SimulateOptions& options,
                                                 options.seed * 7919u + variation, motion_start_s);
       std::string motion_file = name + "/" + name + ".bvh";
       formats::write_bvh_file(motion.bvh, (root / motion_file).string());
-      nlohmann::json gestures = nlohmann::json::array();
-      for (const GestureTruth& g : motion.gestures) {
-        gestures.push_back({{"phrase", g.phrase},
-                            {"class", g.kind},
-                            {"key", g.key},
-                            {"arm", g.arm},
-                            {"phases",
-                             {{"preparation", {g.preparation_start_s, g.stroke_start_s}},
-                              {"stroke", {g.stroke_start_s, g.stroke_end_s}},
-                              {"hold", {g.stroke_end_s, g.hold_end_s}},
-                              {"retraction", {g.hold_end_s, g.retraction_end_s}}}},
-                            {"stroke_peak_s", g.stroke_peak_s},
-                            {"jitter_s", g.jitter_s}});
-      }
-      truth["gestures"] = gestures;
+      truth.gestures = motion.gestures;
       SimulatedMarkers markers =
           place_markers(motion.bvh, first_frame, options.seed * 104729u + variation);
       std::string marker_file = name + "/" + name + ".c3d";
@@ -255,21 +219,20 @@ SimulatedSession simulate_session(const SimulateOptions& options,
       for (const OcclusionGap& g : markers.gaps)
         gaps.push_back(
             {{"marker", g.marker}, {"first_frame", g.first_frame}, {"frames", g.frame_count}});
-      truth["streams"]["markers"] = {
-          {"file", name + ".c3d"},
-          {"rate", kMotionRate},
-          {"first_frame", first_frame},
-          {"markers", markers.c3d.point_labels.size()},
-          {"millimetres_per_skeleton_unit", markers.millimetres_per_unit},
-          {"noise_mm", 0.4},
-          {"gaps", gaps},
-          {"offset_s", motion_start_s},
-          {"drift", 0.0}};
-      truth["streams"]["motion"] = {{"file", name + ".bvh"},
-                                    {"rate", kMotionRate},
-                                    {"skeleton", options.skeleton},
-                                    {"offset_s", motion_start_s},
-                                    {"drift", 0.0}};
+      truth.streams[StreamKind::markers] = {
+          name + ".c3d",
+          motion_start_s,
+          0.0,
+          {{"rate", kMotionRate},
+           {"first_frame", first_frame},
+           {"markers", markers.c3d.point_labels.size()},
+           {"millimetres_per_skeleton_unit", markers.millimetres_per_unit},
+           {"noise_mm", 0.4},
+           {"gaps", gaps}}};
+      truth.streams[StreamKind::motion] = {name + ".bvh",
+                                           motion_start_s,
+                                           0.0,
+                                           {{"rate", kMotionRate}, {"skeleton", options.skeleton}}};
 
       // The camcorder: its own clock starts a little after the recorder and runs a little fast.
       std::mt19937_64 camera_rng(options.seed * 15485863u + variation);
@@ -285,10 +248,12 @@ SimulatedSession simulate_session(const SimulateOptions& options,
       std::string video_file = name + "/" + name + "_cam.mov";
       CamcorderTruth cam = write_camcorder_take((root / video_file).string(), motion.bvh, mono,
                                                 clock, camera, camera_rng());
-      truth["streams"]["video"] = {{"file", name + "_cam.mov"},      {"rate", camera.rate.name()},
-                                   {"start", cam.start.to_string()}, {"frames", cam.frames},
-                                   {"offset_s", cam.offset_s},       {"drift", cam.drift}};
-      write_file((root / name / "truth.json").string(), truth.dump(2) + "\n");
+      truth.streams[StreamKind::video] = {
+          name + "_cam.mov",
+          cam.offset_s,
+          cam.drift,
+          {{"rate", camera.rate.name()}, {"start", cam.start.to_string()}, {"frames", cam.frames}}};
+      write_truth((root / name / "truth.json").string(), truth);
 
       session.takes.push_back(
           {line.number, take, name, audio, motion_file, marker_file, video_file, clock, duration});

@@ -4,9 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include <nlohmann/json.hpp>
-
-#include "core/file.hpp"
+#include "simulate/truth.hpp"
 #include "store/session.hpp"
 #include "swh/error.hpp"
 
@@ -38,23 +36,16 @@ SessionScore score_session(store::Store& store, const std::string& session_name,
       continue;
     }
     ++score.takes;
-    nlohmann::json truth;
-    try {
-      truth = nlohmann::json::parse(read_file(truth_file));
-    } catch (const nlohmann::json::exception& e) {
-      throw Error(Errc::parse_error, std::string("not a simulator's truth file: ") + e.what(),
-                  ErrorPosition::of(truth_file), "give the folder `swh simulate` wrote");
-    }
-    const nlohmann::json streams = truth.value("streams", nlohmann::json::object());
+    const TakeTruth truth = read_truth(truth_file);
     for (const store::StreamRecord& stream : catalog.streams().of_take(take.id)) {
-      const std::string kind(kStreamKindNames[stream.kind]);
-      if (stream.kind == StreamKind::audio || !streams.contains(kind)) continue;
+      const auto placed = truth.streams.find(stream.kind);
+      if (stream.kind == StreamKind::audio || placed == truth.streams.end()) continue;
       const std::optional<store::SyncRecord> sync = catalog.streams().sync(stream.id);
       if (!sync) continue;
-      score.sync[kind].errors_s.push_back(
-          std::abs(sync->offset_s - streams[kind].value("offset_s", 0.0)));
+      score.sync[std::string(kStreamKindNames[stream.kind])].errors_s.push_back(
+          std::abs(sync->offset_s - placed->second.offset_s));
     }
-    const nlohmann::json words = truth.value("words", nlohmann::json::array());
+    const std::vector<TruthWord>& words = truth.words;
     score.words += words.size();
     if (const std::optional<store::AlignmentRecord> alignment =
             catalog.alignments().latest(take.id)) {
@@ -65,10 +56,8 @@ SessionScore score_session(store::Store& store, const std::string& session_name,
       if (aligned.size() == words.size()) {
         for (std::size_t w = 0; w < aligned.size(); ++w) {
           ++score.words_aligned;
-          score.word_boundaries.errors_s.push_back(
-              std::abs(aligned[w].start_s - words[w].value("start_s", 0.0)));
-          score.word_boundaries.errors_s.push_back(
-              std::abs(aligned[w].end_s - words[w].value("end_s", 0.0)));
+          score.word_boundaries.errors_s.push_back(std::abs(aligned[w].start_s - words[w].start_s));
+          score.word_boundaries.errors_s.push_back(std::abs(aligned[w].end_s - words[w].end_s));
         }
       }
     }

@@ -5,9 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 
-#include <nlohmann/json.hpp>
-
-#include "core/file.hpp"
+#include "simulate/truth.hpp"
 #include "swh/error.hpp"
 
 namespace swh::simulate {
@@ -33,15 +31,6 @@ const store::ProposalRecord* nearest_stroke(const std::vector<store::ProposalRec
   return best;
 }
 
-nlohmann::json read_truth(const std::string& truth_file) {
-  try {
-    return nlohmann::json::parse(read_file(truth_file));
-  } catch (const nlohmann::json::exception& e) {
-    throw Error(Errc::parse_error, std::string("not a simulator's truth file: ") + e.what(),
-                ErrorPosition::of(truth_file), "give the truth.json that `swh simulate` wrote");
-  }
-}
-
 }  // namespace
 
 std::string truth_file_for(const std::string& simulated_folder, const std::string& take) {
@@ -59,16 +48,9 @@ std::string truth_file_for(const std::string& simulated_folder, const std::strin
               "give the folder `swh simulate` wrote for this session");
 }
 
-std::map<int, std::string> truth_gesture_classes(const std::string& truth_file) {
-  const nlohmann::json truth = read_truth(truth_file);
-  std::map<int, std::string> classes;
-  try {
-    for (const nlohmann::json& g : truth.at("gestures"))
-      classes[g.at("phrase").get<int>()] = g.at("class").get<std::string>();
-  } catch (const nlohmann::json::exception& e) {
-    throw Error(Errc::parse_error, std::string("its gestures are not a simulator's: ") + e.what(),
-                ErrorPosition::of(truth_file), "give the truth.json that `swh simulate` wrote");
-  }
+std::map<int, GestureClass> truth_gesture_classes(const std::string& truth_file) {
+  std::map<int, GestureClass> classes;
+  for (const GestureTruth& g : read_truth(truth_file).gestures) classes[g.phrase] = g.gesture_class;
   return classes;
 }
 
@@ -87,10 +69,10 @@ ProposalScore& ProposalScore::operator+=(const ProposalScore& o) {
 
 ProposalScore score_against_truth(const std::vector<store::ProposalRecord>& proposals,
                                   const std::string& truth_file, const std::string& take) {
-  const nlohmann::json truth = read_truth(truth_file);
+  const TakeTruth truth = read_truth(truth_file);
   ProposalScore score;
-  for (std::size_t p = 0; p < truth["phrases"].size(); ++p) {
-    const double accent = truth["phrases"][p]["accent_time_s"];
+  for (std::size_t p = 0; p < truth.phrases.size(); ++p) {
+    const double accent = truth.phrases[p].accent_time_s;
     ++score.phrases;
     const store::ProposalRecord* best = nullptr;
     for (const store::ProposalRecord& r : proposals) {
@@ -113,13 +95,12 @@ ProposalScore score_against_truth(const std::vector<store::ProposalRecord>& prop
                              ")");
     }
   }
-  for (const nlohmann::json& g : truth["gestures"]) {
+  for (const GestureTruth& g : truth.gestures) {
     ++score.gestures;
-    const double peak = g["stroke_peak_s"];
-    const store::ProposalRecord* stroke = nearest_stroke(proposals, g["arm"], peak);
-    const std::string where = take + " gesture of phrase " +
-                              std::to_string(g["phrase"].get<int>()) + ": stroke at " +
-                              seconds(peak);
+    const double peak = g.stroke_peak_s;
+    const store::ProposalRecord* stroke = nearest_stroke(proposals, g.arm, peak);
+    const std::string where =
+        take + " gesture of phrase " + std::to_string(g.phrase) + ": stroke at " + seconds(peak);
     if (!stroke) {
       score.misses.push_back(where + ", none proposed");
       continue;
@@ -131,8 +112,7 @@ ProposalScore score_against_truth(const std::vector<store::ProposalRecord>& prop
     } else {
       score.misses.push_back(where + ", proposed " + seconds(stroke->time_s));
     }
-    for (const char* phase : {"preparation", "stroke", "hold", "retraction"}) {
-      const double start = g["phases"][phase][0], end = g["phases"][phase][1];
+    for (const auto& [phase, start, end] : g.phases()) {
       if (end <= start) continue;  // the gesture has no such phase
       score.phase_boundaries += 2;
       for (const store::ProposalRecord& r : proposals) {

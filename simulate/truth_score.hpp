@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "store/catalog.hpp"
+#include "swh/gesture_class.hpp"
 
 namespace swh::simulate {
 
@@ -34,8 +35,8 @@ ProposalScore score_against_truth(const std::vector<store::ProposalRecord>& prop
 // take L001_T01). Throws swh::Error (not_found).
 std::string truth_file_for(const std::string& simulated_folder, const std::string& take);
 
-// The class ("descriptive", "expressive") of the gesture the simulator performed in each phrase
-// of a take, by phrase position. Throws swh::Error (not_found, parse_error).
-std::map<int, std::string> truth_gesture_classes(const std::string& truth_file);
+// The class of the gesture the simulator performed in each phrase of a take, by phrase
+// position. Throws swh::Error (not_found, parse_error).
+std::map<int, GestureClass> truth_gesture_classes(const std::string& truth_file);
 
 }  // namespace swh::simulate

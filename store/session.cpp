@@ -70,6 +70,21 @@ store::SessionRecord require_session(Store& store, const std::string& name) {
                             : "the store's sessions are: " + known);
 }
 
+store::SessionRecord session_or_only(Store& store, const std::string& name) {
+  if (!name.empty()) return require_session(store, name);
+  const std::vector<store::SessionRecord> sessions = store.catalog().sessions().all();
+  if (sessions.size() == 1) return sessions.front();
+  if (sessions.empty()) {
+    throw Error(Errc::not_found, "the store " + store.root() + " has no session", {},
+                "create one with `swh session create`, or give the right --store");
+  }
+  std::string names;
+  for (const store::SessionRecord& s : sessions) names += (names.empty() ? "" : ", ") + s.name;
+  throw Error(Errc::invalid_argument,
+              "the store has " + std::to_string(sessions.size()) + " sessions; which one?", {},
+              "name one with --session: " + names);
+}
+
 store::SessionRecord create_session(Store& store, const SessionSpec& spec) {
   if (spec.name.empty() || spec.name.find_first_of("/\\ \t\n") != std::string::npos) {
     throw Error(Errc::invalid_argument,

@@ -31,6 +31,9 @@ struct SessionSpec {
 
 // The session of that name; throws swh::Error (not_found, naming the store's sessions).
 store::SessionRecord require_session(Store& store, const std::string& name);
+// The session named, or with no name the store's only session. Throws swh::Error: not_found
+// (no such session, or none at all), invalid_argument (no name and several sessions, listed).
+store::SessionRecord session_or_only(Store& store, const std::string& name);
 
 // A take's audio recorder among its streams: the stream the take is synced to, else its first
 // audio stream; null when it has none.

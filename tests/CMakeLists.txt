@@ -71,7 +71,7 @@ swh_add_test(units_tests LIBS swh_units swh_review swh_align swh_ingest swh_stor
 )
 # The crash test runs `swh db build` and kills it midway.
 target_compile_definitions(units_tests PRIVATE SWH_BINARY="$<TARGET_FILE:swh>")
-add_dependencies(units_tests swh)
+add_dependencies(units_tests swh swh-commands)
 swh_add_test(store_tests LIBS swh_store swh_sqlite SQLite::SQLite3 SOURCES
   sqlite/sqlite_test.cpp
   store/catalog_test.cpp
@@ -88,7 +88,7 @@ swh_add_test(synth_tests LIBS swh_synth SOURCES
 )
 # The plan tests make their unit database with the swh program, not by linking the builder.
 target_compile_definitions(synth_tests PRIVATE SWH_BINARY="$<TARGET_FILE:swh>")
-add_dependencies(synth_tests swh)
+add_dependencies(synth_tests swh swh-commands)
 swh_add_test(preview_tests LIBS swh_preview swh_formats swh_formats_video swh_motion opencv_imgproc SOURCES
   preview/utterance_preview_test.cpp)
 # PSOLA is tested on real speech, whose epochs swh_prosody finds, against Praat.
@@ -102,20 +102,21 @@ swh_add_test(sync_tests LIBS swh_ingest swh_store swh_formats swh_formats_video 
 )
 # The drop-folder test runs `swh simulate --realtime` as the recorders.
 target_compile_definitions(sync_tests PRIVATE SWH_BINARY="$<TARGET_FILE:swh>")
-add_dependencies(sync_tests swh)
+add_dependencies(sync_tests swh swh-commands)
 swh_add_test(simulate_tests LIBS swh_simulate swh_formats swh_formats_video swh_formats_media swh_motion SOURCES
   simulate/motion_test.cpp
   simulate/session_test.cpp
   simulate/speech_test.cpp
+  simulate/truth_test.cpp
 )
 swh_add_test(cli_tests LIBS nlohmann_json::nlohmann_json SOURCES apps/cli_test.cpp)
 target_compile_definitions(cli_tests PRIVATE SWH_BINARY="$<TARGET_FILE:swh>")
-add_dependencies(cli_tests swh)
+add_dependencies(cli_tests swh swh-commands)
 
 # The store's commands, the daemon and crash safety, driven as programs.
 swh_add_test(store_cli_tests LIBS swh_core nlohmann_json::nlohmann_json SOURCES apps/store_cli_test.cpp)
 target_compile_definitions(store_cli_tests PRIVATE SWH_BINARY="$<TARGET_FILE:swh>" SWH_INGESTD="$<TARGET_FILE:swh-ingestd>")
-add_dependencies(store_cli_tests swh swh-ingestd)
+add_dependencies(store_cli_tests swh swh-commands swh-ingestd)
 
 add_subdirectory(fuzz)
 

@@ -104,19 +104,8 @@ void add_plot_command(CLI::App& app, GlobalOptions& options) {
   cmd->callback([args, &options] {
     store::Store store = open_store(args->store, store::Store::Mode::read_only);
     store::Catalog& catalog = store.catalog();
-    if (args->session.empty()) {
-      const std::vector<store::SessionRecord> sessions = catalog.sessions().all();
-      if (sessions.size() != 1) {
-        std::string names;
-        for (const store::SessionRecord& s : sessions)
-          names += (names.empty() ? "" : ", ") + s.name;
-        throw CLI::ValidationError("--session", "the store has " + std::to_string(sessions.size()) +
-                                                    " sessions; name one (" + names + ")");
-      }
-      args->session = sessions.front().name;
-    }
     const store::TakeRecord take =
-        store::require_take(catalog, store::require_session(store, args->session), args->take);
+        store::require_take(catalog, store::session_or_only(store, args->session), args->take);
     const review::TakeAnalysis analysis = review::analyse_take(store, take);
     std::vector<store::ProposalRecord> proposals;
     if (std::optional<store::ProposalRunRecord> run = catalog.proposals().latest_run(take.id)) {

@@ -375,17 +375,7 @@ void add_ingest_command(CLI::App& app, GlobalOptions& options) {
     if (!args->paths.empty() && args->request.session.empty()) {
       throw CLI::ValidationError("--session", "name the session the takes belong to");
     }
-    // Each folder is a take; loose files together make one.
-    std::vector<std::vector<std::string>> takes;
-    std::vector<std::string> loose;
-    for (const std::string& p : args->paths) {
-      if (std::filesystem::is_directory(p)) {
-        takes.push_back({p});
-      } else {
-        loose.push_back(p);
-      }
-    }
-    if (!loose.empty()) takes.push_back(loose);
+    const std::vector<std::vector<std::string>> takes = ingest::group_into_takes(args->paths);
     const bool guess_lines = args->line_text == "auto";
     int line = 0;
     if (!args->line_text.empty() && !guess_lines) {

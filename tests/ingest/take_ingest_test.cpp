@@ -137,6 +137,44 @@ TEST_F(StoreTest, TheSessionsGrammarIsKeptWhenItsFileChanges) {
   }
 }
 
+TEST_F(StoreTest, WithoutANameTheStoresOnlySessionIsMeant) {
+  const auto refused = [&](Errc code) -> std::string {
+    try {
+      store::session_or_only(store(), "");
+      ADD_FAILURE() << "a session was guessed";
+    } catch (const Error& e) {
+      EXPECT_EQ(e.code(), code) << e.what();
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  refused(Errc::not_found);
+  const std::string grammar =
+      write("tutor.grammar", read_file(SWH_PROJECT_FIXTURES "/grammars/tutor.grammar"));
+  store::SessionSpec spec;
+  spec.grammar = grammar;
+  spec.name = "day1";
+  store::create_session(store(), spec);
+  EXPECT_EQ(store::session_or_only(store(), "").name, "day1");
+  spec.name = "day2";
+  store::create_session(store(), spec);
+  EXPECT_EQ(store::session_or_only(store(), "day2").name, "day2");
+  EXPECT_NE(refused(Errc::invalid_argument).find("day1, day2"), std::string::npos);
+  EXPECT_THROW(store::session_or_only(store(), "day3"), Error);
+}
+
+TEST_F(StoreTest, FoldersAreTakesAndLooseFilesOneMore) {
+  fs::create_directories(path("L001_T01"));
+  fs::create_directories(path("L002_T01"));
+  const std::vector<std::vector<std::string>> takes =
+      group_into_takes({path("a.wav"), path("L001_T01"), path("a.c3d"), path("L002_T01")});
+  ASSERT_EQ(takes.size(), 3u);
+  EXPECT_EQ(takes[0], std::vector<std::string>{path("L001_T01")});
+  EXPECT_EQ(takes[1], std::vector<std::string>{path("L002_T01")});
+  EXPECT_EQ(takes[2], (std::vector<std::string>{path("a.wav"), path("a.c3d")}));
+  EXPECT_TRUE(group_into_takes({}).empty());
+}
+
 TEST_F(StoreTest, NameCarriesLineAndTake) {
   EXPECT_EQ(store::line_and_take_from_name("S01_L003_T02"), (std::pair{3, 2}));
   EXPECT_EQ(store::line_and_take_from_name("l12-t4.wav"), (std::pair{12, 4}));

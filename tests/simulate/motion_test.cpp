@@ -27,7 +27,8 @@ TEST(Motion, StrokesPeakOnTheAccents) {
   EXPECT_EQ(motion.bvh.frame_count, 660u);
   EXPECT_NEAR(motion.bvh.frame_rate(), 120.0, 1e-9);
   ASSERT_EQ(motion.gestures.size(), 3u);
-  EXPECT_EQ(motion.gestures[2].kind, "descriptive") << "no function: only the content can shape it";
+  EXPECT_EQ(motion.gestures[2].gesture_class, GestureClass::descriptive)
+      << "no function: only the content can shape it";
   motion::BvhPose pose;
   for (const GestureTruth& g : motion.gestures) {
     EXPECT_LE(std::fabs(g.jitter_s), 0.04);
@@ -55,7 +56,7 @@ TEST(Motion, StrokesPeakOnTheAccents) {
       }
     }
     EXPECT_NEAR(best_time, g.stroke_peak_s, 1.5 / kMotionRate)
-        << "gesture " << g.phrase << " (" << g.kind << ")";
+        << "gesture " << g.phrase << " (" << kGestureClassNames[g.gesture_class] << ")";
   }
   // The same seed gives the same motion; another seed other jitters.
   EXPECT_EQ(perform_gestures(skeleton, 5.5, cues(), 3).bvh.values, motion.bvh.values);
