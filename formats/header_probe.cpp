@@ -233,11 +233,8 @@ std::optional<StreamKind> recognise_by_header(const std::string& path) {
 }
 
 ProbeReport probe_by_header(const std::string& path) {
-  const std::optional<StreamKind> kind = recognise_by_header(path);
-  ErrorPosition where;
-  where.source = path;
-  if (!kind) throw Error(Errc::unsupported, "not a format swh reads", where, kFormatsRead);
-  switch (*kind) {
+  // Video is never known by its first bytes: it is left to formats::probe_file.
+  switch (recognise_by_header(path).value_or(StreamKind::video)) {
     case StreamKind::markers:
       return probe_c3d(path);
     case StreamKind::motion:
@@ -247,8 +244,7 @@ ProbeReport probe_by_header(const std::string& path) {
     case StreamKind::video:
       break;
   }
-  throw Error(Errc::unsupported, "video is not known by its first bytes", where,
-              "probe it with formats::probe_file (formats/probe.hpp)");
+  throw Error(Errc::unsupported, "not a format swh reads", ErrorPosition::of(path), kFormatsRead);
 }
 
 bool has_media_extension(const std::string& path) {

@@ -67,28 +67,29 @@ ProbeReport probe_video(const std::string& path, VideoInfo video) {
   return report;
 }
 
-}  // namespace
-
-std::optional<StreamKind> recognise_stream(const std::string& path) {
-  if (std::optional<StreamKind> known = recognise_by_header(path)) return known;
-  // Everything else FFmpeg reads and that has a video stream is camcorder video.
+// Everything FFmpeg reads that has a video stream is camcorder video; nullopt for anything else.
+std::optional<VideoInfo> camcorder_video(const std::string& path) {
   try {
-    if (read_video_info(path).video) return StreamKind::video;
+    VideoInfo info = read_video_info(path);
+    if (info.video) return info;
   } catch (const Error& e) {
     if (e.code() == Errc::not_found) throw;
   }
   return std::nullopt;
 }
 
+}  // namespace
+
+std::optional<StreamKind> recognise_stream(const std::string& path) {
+  if (std::optional<StreamKind> known = recognise_by_header(path)) return known;
+  if (camcorder_video(path)) return StreamKind::video;
+  return std::nullopt;
+}
+
 ProbeReport probe_file(const std::string& path) {
-  std::optional<StreamKind> kind = recognise_stream(path);
-  if (!kind) {
-    ErrorPosition where;
-    where.source = path;
-    throw Error(Errc::unsupported, "not a format swh reads", where, kFormatsRead);
-  }
-  if (*kind != StreamKind::video) return probe_by_header(path);
-  return probe_video(path, read_video_info(path));
+  if (recognise_by_header(path)) return probe_by_header(path);
+  if (std::optional<VideoInfo> video = camcorder_video(path)) return probe_video(path, *video);
+  throw Error(Errc::unsupported, "not a format swh reads", ErrorPosition::of(path), kFormatsRead);
 }
 
 }  // namespace swh::formats

@@ -78,7 +78,7 @@ TakeTruth read_truth(const std::string& path) {
     t.line_id = j.at("line_id").get<std::string>();
     t.take_number = j.at("take_number").get<int>();
     t.text = j.at("text").get<std::string>();
-    t.synthetic = j.value("synthetic", "");
+    t.synthetic = j.at("synthetic").get<std::string>();
     const nlohmann::json& style = j.at("speech_style");
     t.speech_style = {style.at("words_per_minute").get<int>(), style.at("pitch").get<int>(),
                       style.at("range").get<int>(), style.at("break_ms").get<int>()};

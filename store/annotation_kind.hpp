@@ -17,9 +17,4 @@ void to_json(Json& json, AnnotationKind value) {
   json = kAnnotationKindNames[value];
 }
 
-// Whether the proposer makes items of this kind (the catalog's proposals table holds only these).
-constexpr bool is_proposal_kind(AnnotationKind kind) {
-  return kind != AnnotationKind::gesture_class && kind != AnnotationKind::note;
-}
-
 }  // namespace swh::store

@@ -19,17 +19,15 @@ constexpr std::int64_t kApplicationId = 0x53574843;
 // One step of the catalog's schema: a part's SQL that takes the catalog to `version`.
 struct SchemaStep {
   int version;
-  const char* part;
   const char* sql;
 };
 
 // The catalog's whole schema history in the order it is applied: a catalog at version v gets
 // every step of a later version, in this order. Append only.
 constexpr SchemaStep kSchemaSteps[] = {
-    {1, "sessions", migrations::kSessions1},   {1, "files", migrations::kFiles1},
-    {1, "takes", migrations::kTakes1},         {1, "streams", migrations::kStreams1},
-    {2, "sessions", migrations::kSessions2},   {2, "alignments", migrations::kAlignments2},
-    {3, "proposals", migrations::kProposals3}, {4, "annotations", migrations::kAnnotations4},
+    {1, migrations::kSessions1},  {1, migrations::kFiles1},       {1, migrations::kTakes1},
+    {1, migrations::kStreams1},   {2, migrations::kSessions2},    {2, migrations::kAlignments2},
+    {3, migrations::kProposals3}, {4, migrations::kAnnotations4},
 };
 
 constexpr bool steps_in_order() {

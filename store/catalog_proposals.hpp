@@ -29,7 +29,7 @@ struct ProposalRunRecord {
 struct ProposalRecord {
   std::int64_t id = 0;
   std::int64_t run_id = 0;
-  AnnotationKind kind = AnnotationKind::pitch_accent;  // one that is_proposal_kind
+  AnnotationKind kind = AnnotationKind::pitch_accent;  // not gesture_class or note
   int phrase = -1;    // position in the alignment's phrases; -1 when outside every phrase
   std::string side;   // "left", "right"; empty for speech
   std::string label;  // the word of an accent; a phase's name (preparation, stroke, ...)

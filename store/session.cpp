@@ -56,12 +56,21 @@ int SessionStatus::flagged_takes() const {
   return n;
 }
 
+namespace {
+
+// "day1, day2": the store's sessions, for messages.
+std::string session_names(const std::vector<store::SessionRecord>& sessions) {
+  std::string names;
+  for (const store::SessionRecord& s : sessions) names += (names.empty() ? "" : ", ") + s.name;
+  return names;
+}
+
+}  // namespace
+
 store::SessionRecord require_session(Store& store, const std::string& name) {
   store::Catalog& catalog = store.catalog();
   if (std::optional<store::SessionRecord> found = catalog.sessions().find(name)) return *found;
-  std::string known;
-  for (const store::SessionRecord& s : catalog.sessions().all())
-    known += (known.empty() ? "" : ", ") + s.name;
+  const std::string known = session_names(catalog.sessions().all());
   ErrorPosition where;
   where.source = name;
   throw Error(Errc::not_found, "there is no session \"" + name + "\" in the store " + store.root(),
@@ -78,11 +87,9 @@ store::SessionRecord session_or_only(Store& store, const std::string& name) {
     throw Error(Errc::not_found, "the store " + store.root() + " has no session", {},
                 "create one with `swh session create`, or give the right --store");
   }
-  std::string names;
-  for (const store::SessionRecord& s : sessions) names += (names.empty() ? "" : ", ") + s.name;
   throw Error(Errc::invalid_argument,
               "the store has " + std::to_string(sessions.size()) + " sessions; which one?", {},
-              "name one with --session: " + names);
+              "name one with --session: " + session_names(sessions));
 }
 
 store::SessionRecord create_session(Store& store, const SessionSpec& spec) {

@@ -19,6 +19,18 @@ struct GlobalOptions {
   int exit_code = 0;  // a command that reports problems itself sets this (docs/cli.md)
 };
 
+// Exit codes, documented in docs/cli.md.
+enum ExitCode {
+  kOk = 0,
+  kInvalidInput = 1,  // the input is malformed or out of range
+  kUsage = 2,         // unknown option, missing argument
+  kNotFound = 3,
+  kIoError = 4,
+  kConflict = 5,
+  kUnsupported = 6,
+  kInternal = 70,  // a bug in swh (sysexits EX_SOFTWARE)
+};
+
 // The exit code of an error (docs/cli.md).
 int exit_code_for(Errc code);
 

@@ -63,7 +63,7 @@ int main(int argc, char** argv) {
                  "--version, timecode and probe\n  hint: reinstall swh: it belongs in "
                  "PREFIX/libexec/swh/ beside PREFIX/bin/swh\n",
                  program.empty() ? "not found" : std::strerror(errno));
-    return 70;
+    return swh::cli::kInternal;
   }
   CLI::App app;
   swh::cli::describe_swh(app);

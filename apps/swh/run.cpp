@@ -10,18 +10,6 @@
 
 namespace {
 
-// Exit codes, documented in docs/cli.md.
-enum ExitCode {
-  kOk = 0,
-  kInvalidInput = 1,  // the input is malformed or out of range
-  kUsage = 2,         // unknown option, missing argument
-  kNotFound = 3,
-  kIoError = 4,
-  kConflict = 5,
-  kUnsupported = 6,
-  kInternal = 70,  // a bug in swh (sysexits EX_SOFTWARE)
-};
-
 void print_error(const swh::Error& e, bool json) {
   if (json) {
     nlohmann::json where = nlohmann::json::object();

@@ -108,7 +108,7 @@ nlohmann::json status_json(const store::SessionStatus& status) {
       takes.push_back({{"take", t.name},
                        {"take_number", t.take},
                        {"version", t.version},
-                       {"mark", store::kTakeMarkNames[t.mark]},
+                       {"mark", t.mark},
                        {"mark_note", t.mark_note},
                        {"ingested_at", t.ingested_at},
                        {"flagged", t.flagged()},
@@ -136,11 +136,13 @@ nlohmann::json status_json(const store::SessionStatus& status) {
 
 std::string streams_present(const store::TakeStatus& t) {
   std::string text;
-  for (std::string_view name : kStreamKindNames.names()) {
+  for (std::size_t k = 0; k < kStreamKindNames.names().size(); ++k) {
+    const StreamKind kind = static_cast<StreamKind>(k);
     int n = 0;
-    for (const store::StreamStatus& s : t.streams) n += kStreamKindNames[s.kind] == name;
-    text += n > 0 ? std::string(name) + (n > 1 ? "×" + std::to_string(n) : "") + " "
-                  : std::string("-") + " ";
+    for (const store::StreamStatus& s : t.streams) n += s.kind == kind;
+    text += n > 0
+                ? std::string(kStreamKindNames[kind]) + (n > 1 ? "×" + std::to_string(n) : "") + " "
+                : std::string("-") + " ";
   }
   return text;
 }
