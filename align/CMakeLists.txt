@@ -13,6 +13,7 @@ find_library(ESPEAK_NG espeak-ng REQUIRED)
 
 swh_add_library(swh_align SOURCES
   aligner.cpp
+  alignment_json.cpp
   alignment_textgrid.cpp
   evaluate.cpp
   normalise.cpp

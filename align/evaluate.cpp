@@ -6,8 +6,7 @@
 #include <filesystem>
 #include <sstream>
 
-#include <nlohmann/json.hpp>
-
+#include "align/alignment_json.hpp"
 #include "core/file.hpp"
 #include "core/text.hpp"
 #include "formats/textgrid.hpp"
@@ -78,22 +77,6 @@ std::vector<TimedLabel> tier_labels(const formats::TextGrid& grid, const std::st
   std::vector<TimedLabel> labels;
   for (const formats::TextGridInterval& i : found->intervals)
     if (!is_silence(i.text)) labels.push_back({i.text, i.start_s, i.end_s});
-  return labels;
-}
-
-std::vector<TimedLabel> alignment_json_labels(const std::string& path) {
-  nlohmann::json j = nlohmann::json::parse(read_file(path), nullptr, false);
-  if (j.is_discarded() || !j.contains("words")) {
-    ErrorPosition where;
-    where.source = path;
-    throw Error(Errc::parse_error, "not an alignment JSON (no \"words\")", where,
-                "write one with `swh align FILE --json`");
-  }
-  std::vector<TimedLabel> labels;
-  // swh align --json names the word "word"; the simulator's truth.json names it "text".
-  for (const nlohmann::json& w : j["words"])
-    labels.push_back(
-        {w.value("word", w.value("text", "")), w.value("start_s", 0.0), w.value("end_s", 0.0)});
   return labels;
 }
 

@@ -24,8 +24,6 @@ struct TimedLabel {
 std::vector<TimedLabel> read_timit_labels(const std::string& path, int sample_rate = 16000);
 // The non-empty intervals of a tier (silence labels "", "sil", "sp", "<sil>" dropped).
 std::vector<TimedLabel> tier_labels(const formats::TextGrid& grid, const std::string& tier);
-// The words of an alignment JSON written by `swh align --json`.
-std::vector<TimedLabel> alignment_json_labels(const std::string& path);
 // Whatever the file is, by its name: .wrd/.phn, .TextGrid (tier `tier`), .json.
 std::vector<TimedLabel> read_labels(const std::string& path, const std::string& tier = "words");
 

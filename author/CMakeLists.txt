@@ -3,6 +3,7 @@ swh_add_library(swh_author SOURCES
   context.cpp
   generator.cpp
   grammar.cpp
+  grammar_json.cpp
   network.cpp
   network_compiler.cpp
   network_dot.cpp

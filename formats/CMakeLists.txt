@@ -18,9 +18,10 @@ swh_add_library(swh_formats SOURCES
   header_probe.cpp
   ltc.cpp
   point_tracks.cpp
+  probe_report_json.cpp
   textgrid.cpp
   xml_tree.cpp
-  PUBLIC_DEPS swh_core Eigen3::Eigen
+  PUBLIC_DEPS swh_core Eigen3::Eigen nlohmann_json::nlohmann_json
   PRIVATE_DEPS PkgConfig::SNDFILE PkgConfig::LTC PkgConfig::LIBXML2
 )
 
@@ -35,5 +36,5 @@ swh_add_library(swh_formats_media SOURCES
   probe.cpp
   take_stream.cpp
   PUBLIC_DEPS swh_formats
-  PRIVATE_DEPS swh_formats_video nlohmann_json::nlohmann_json
+  PRIVATE_DEPS swh_formats_video
 )

@@ -42,8 +42,9 @@ std::string fixed(double value, int digits) {
 std::string summary(const IngestOutcome& o) {
   double worst = 1;
   for (const IngestedStream& s : o.streams) worst = std::min(worst, s.placement.confidence);
-  return o.take_name + " v" + std::to_string(o.version) + " " + take_change_name(o.change) + ": " +
-         std::to_string(o.streams.size()) + " streams, " +
+  return o.take_name + " v" + std::to_string(o.version) + " " +
+         std::string(kTakeChangeNames[o.change]) + ": " + std::to_string(o.streams.size()) +
+         " streams, " +
          (o.flagged ? std::string("sync FLAGGED")
                     : "sync ok (worst confidence " + fixed(worst, 2) + ")");
 }

@@ -197,20 +197,6 @@ bool same_version(const std::optional<store::TakeRecord>& a,
 
 }  // namespace
 
-const char* take_change_name(TakeChange change) {
-  switch (change) {
-    case TakeChange::added:
-      return "added";
-    case TakeChange::extended:
-      return "extended";
-    case TakeChange::new_version:
-      return "new version";
-    case TakeChange::unchanged:
-      return "unchanged";
-  }
-  return "?";
-}
-
 bool already_ingested(store::Store& store, const std::string& path) {
   std::optional<store::SourceRecord> known = store.catalog().files().find_source(path);
   struct stat st {};

@@ -18,6 +18,7 @@
 
 #include "ingest/sync.hpp"
 #include "store/store.hpp"
+#include "swh/enum_names.hpp"
 
 namespace swh::ingest {
 
@@ -30,7 +31,8 @@ struct IngestRequest {
 };
 
 enum class TakeChange { added, extended, new_version, unchanged };
-const char* take_change_name(TakeChange change);  // "added", "extended", "new version", "unchanged"
+inline constexpr EnumNames<TakeChange, 4> kTakeChangeNames{
+    "take change", {"added", "extended", "new version", "unchanged"}};
 
 struct IngestedStream {
   StreamKind kind = StreamKind::audio;

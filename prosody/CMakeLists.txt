@@ -8,7 +8,8 @@ swh_add_library(swh_prosody SOURCES
   intensity.cpp
   pitch.cpp
   prominence.cpp
+  prosody_json.cpp
   zero_phase_filter.cpp
-  PUBLIC_DEPS swh_core
+  PUBLIC_DEPS swh_core nlohmann_json::nlohmann_json
   PRIVATE_DEPS PkgConfig::FFTWF
 )

@@ -115,7 +115,7 @@ Effort motion_effort(const PointTracks& tracks, const EffortOptions& options) {
   e.rate_hz = tracks.rate_hz;
   e.frames = tracks.frames;
   for (Side side : {Side::left, Side::right}) {
-    const char* side_name = side == Side::left ? "left" : "right";
+    const std::string side_name(kSideNames[side]);
     const std::vector<std::string>& named =
         side == Side::left ? options.left_hand : options.right_hand;
     std::vector<std::size_t> points;
@@ -148,7 +148,7 @@ Effort motion_effort(const PointTracks& tracks, const EffortOptions& options) {
       }
     }
     if (hand.labels.empty()) {
-      e.notes.push_back("no " + std::string(side_name) + " hand point found");
+      e.notes.push_back("no " + side_name + " hand point found");
       continue;
     }
     const double n = static_cast<double>(hand.labels.size());

@@ -13,10 +13,12 @@
 #include <vector>
 
 #include "core/point_tracks.hpp"
+#include "swh/enum_names.hpp"
 
 namespace swh::prosody {
 
 enum class Side { left, right };
+inline constexpr EnumNames<Side, 2> kSideNames{"side", {"left", "right"}};
 
 struct EffortOptions {
   // The points of the hands, by label; empty: found by their names (see hand_points).

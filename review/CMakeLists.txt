@@ -7,9 +7,10 @@ swh_add_library(swh_review SOURCES
   review_status.cpp
   review_textgrid.cpp
   session_proposals.cpp
+  session_proposals_json.cpp
   take_analysis.cpp
   take_plot.cpp
-  PUBLIC_DEPS swh_core swh_formats swh_store swh_prosody
-  PRIVATE_DEPS swh_align swh_formats_media swh_motion nlohmann_json::nlohmann_json opencv_imgproc
+  PUBLIC_DEPS swh_core nlohmann_json::nlohmann_json swh_formats swh_store swh_prosody
+  PRIVATE_DEPS swh_align swh_formats_media swh_motion opencv_imgproc
   opencv_imgcodecs
 )

@@ -15,10 +15,6 @@
 namespace swh::review {
 namespace {
 
-const char* side_name(prosody::Side side) {
-  return side == prosody::Side::left ? "left" : "right";
-}
-
 // Each phrase's vowels, the stressed vowel of each word marked.
 std::vector<prosody::PhraseNuclei> phrase_nuclei(const TakeAnalysis& a) {
   std::vector<prosody::PhraseNuclei> out;
@@ -115,7 +111,7 @@ void add_gestures(const TakeAnalysis& a, std::vector<store::ProposalRecord>& out
     store::ProposalRecord stroke;
     stroke.kind = store::AnnotationKind::stroke;
     stroke.phrase = phrase[g];
-    stroke.side = side_name(gesture.side);
+    stroke.side = prosody::kSideNames[gesture.side];
     stroke.label = "stroke peak";
     stroke.time_s = stroke.end_s = a.motion_time(gesture.stroke_peak_s);
     stroke.score = gesture.score;
@@ -147,7 +143,7 @@ void add_gestures(const TakeAnalysis& a, std::vector<store::ProposalRecord>& out
     store::ProposalRecord r;
     r.kind = store::AnnotationKind::transition;
     r.phrase = a.phrases[t.join].position;  // the phrase it follows
-    r.side = side_name(t.side);
+    r.side = prosody::kSideNames[t.side];
     r.label = "after " + a.phrases[t.join].text;
     r.time_s = r.end_s = a.motion_time(t.time_s);
     r.score = t.score;

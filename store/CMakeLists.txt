@@ -10,7 +10,8 @@ swh_add_library(swh_store SOURCES
   catalog_streams.cpp
   catalog_takes.cpp
   session.cpp
+  session_json.cpp
   store.cpp
-  PUBLIC_DEPS swh_core swh_sqlite
-  PRIVATE_DEPS swh_author nlohmann_json::nlohmann_json
+  PUBLIC_DEPS swh_core nlohmann_json::nlohmann_json swh_sqlite
+  PRIVATE_DEPS swh_author
 )

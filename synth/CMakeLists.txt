@@ -6,6 +6,7 @@ swh_add_library(swh_synth SOURCES
   costs.cpp
   motion_track.cpp
   plan.cpp
+  plan_json.cpp
   psola.cpp
   selection.cpp
   speech_track.cpp

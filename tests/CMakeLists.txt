@@ -49,6 +49,7 @@ swh_add_test(formats_tests LIBS swh_formats swh_formats_media swh_formats_video 
 swh_add_test(motion_tests LIBS swh_motion SOURCES motion/forward_kinematics_test.cpp)
 swh_add_test(align_tests LIBS swh_align swh_ingest swh_store swh_simulate swh_author nlohmann_json::nlohmann_json SOURCES
   align/aligner_test.cpp
+  align/alignment_json_test.cpp
   align/normalise_test.cpp
   align/session_alignment_test.cpp
   align/script_words_test.cpp
@@ -97,6 +98,7 @@ swh_add_test(psola_tests LIBS swh_synth swh_prosody swh_formats SOURCES synth/ps
 swh_add_test(sync_tests LIBS swh_ingest swh_store swh_formats swh_formats_video swh_formats_media swh_align swh_simulate SOURCES
   ingest/audio_lag_test.cpp
   ingest/drop_folder_test.cpp
+  ingest/ingest_json_test.cpp
   ingest/sync_test.cpp
   ingest/take_ingest_test.cpp
 )

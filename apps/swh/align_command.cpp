@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "align/aligner.hpp"
+#include "align/alignment_json.hpp"
 #include "align/alignment_textgrid.hpp"
 #include "align/evaluate.hpp"
 #include "align/normalise.hpp"
@@ -19,48 +20,6 @@
 
 namespace swh::cli {
 namespace {
-
-nlohmann::json alignment_json(const align::Alignment& a,
-                              const std::vector<align::AlignedToken>& tokens) {
-  nlohmann::json words = nlohmann::json::array();
-  for (std::size_t i = 0; i < a.words.size(); ++i) {
-    const align::AlignedWord& w = a.words[i];
-    nlohmann::json phones = nlohmann::json::array();
-    for (const align::AlignedPhone& p : w.phones)
-      phones.push_back({{"phone", p.phone}, {"start_s", p.start_s}, {"end_s", p.end_s}});
-    words.push_back({{"word", w.token},
-                     {"display", tokens[i].display},
-                     {"variant", w.variant},
-                     {"pronunciation", w.pronunciation},
-                     {"start_s", w.start_s},
-                     {"end_s", w.end_s},
-                     {"mismatch", w.mismatch},
-                     {"phones", phones}});
-  }
-  nlohmann::json suspect = nlohmann::json::array();
-  for (std::size_t i : a.suspect_words) suspect.push_back(a.words[i].token);
-  return {{"aligner", align::kAlignerVersion},
-          {"duration_s", a.duration_s},
-          {"score", a.score},
-          {"loop_score", a.loop_score},
-          {"mismatch", a.mismatch},
-          {"suspect", a.suspect},
-          {"suspect_words", suspect},
-          {"generated_pronunciations", a.generated},
-          {"cuts_s", a.cuts_s},
-          {"words", words}};
-}
-
-nlohmann::json errors_json(const align::BoundaryErrors& e) {
-  return {{"words", e.words},
-          {"unmatched", e.unmatched},
-          {"boundaries", e.errors_s.size()},
-          {"within_10ms", e.within_10ms},
-          {"within_25ms", e.within_25ms},
-          {"within_50ms", e.within_50ms},
-          {"median_ms", e.median_ms},
-          {"mean_ms", e.mean_ms}};
-}
 
 void add_eval_command(CLI::App* align, GlobalOptions& options) {
   struct Args {
@@ -85,14 +44,14 @@ void add_eval_command(CLI::App* align, GlobalOptions& options) {
       parts.push_back(
           align::compare_boundaries(align::read_labels(args->pairs[i], args->tier),
                                     align::read_labels(args->pairs[i + 1], args->tier)));
-      nlohmann::json j = errors_json(parts.back());
+      nlohmann::json j = parts.back();
       j["gold"] = args->pairs[i];
       j["test"] = args->pairs[i + 1];
       each.push_back(j);
     }
     align::BoundaryErrors all = align::pool(parts);
     if (options.json) {
-      print_json({{"pairs", each}, {"all", errors_json(all)}});
+      print_json({{"pairs", each}, {"all", all}});
     } else {
       std::printf("%zu words, %zu boundaries (%zu words unmatched)\n", all.words,
                   all.errors_s.size(), all.unmatched);
@@ -170,23 +129,7 @@ void add_align_command(CLI::App& app, GlobalOptions& options) {
       for (const align::TakeAlignment& t : done) {
         if (t.suspect) options.exit_code = exit_code_for(Errc::conflict);
         if (options.json) {
-          nlohmann::json phrases = nlohmann::json::array();
-          for (const align::PhraseSpan& p : t.phrases)
-            phrases.push_back({{"edge", p.edge_id},
-                               {"text", p.text},
-                               {"start_s", p.start_s},
-                               {"end_s", p.end_s}});
-          all.push_back({{"take", t.take},
-                         {"line", t.line},
-                         {"skipped", t.skipped},
-                         {"fitted", t.fitted},
-                         {"suspect", t.suspect},
-                         {"mismatch", t.mismatch},
-                         {"words", t.words},
-                         {"phrases", phrases},
-                         {"suspect_words", t.suspect_words},
-                         {"generated_pronunciations", t.generated},
-                         {"note", t.note}});
+          all.push_back(t);
           continue;
         }
         std::printf("%s line %d: %s%zu words, %zu phrases, fit %.1f%s\n", t.take.c_str(), t.line,
@@ -217,7 +160,7 @@ void add_align_command(CLI::App& app, GlobalOptions& options) {
       write_file(args->textgrid, formats::textgrid_text(align::alignment_textgrid(a, tokens)));
     }
     if (options.json) {
-      print_json(alignment_json(a, tokens));
+      print_json(align::alignment_json(a, tokens));
     } else {
       for (std::size_t i = 0; i < a.words.size(); ++i) {
         const align::AlignedWord& w = a.words[i];

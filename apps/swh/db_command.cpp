@@ -13,23 +13,13 @@
 #include "swh/version.hpp"
 #include "synth/unit_library.hpp"
 #include "unitdb/unit_database.hpp"
+#include "unitdb/unit_report_json.hpp"
 #include "units/resynthesis.hpp"
+#include "units/resynthesis_json.hpp"
 #include "units/unit_build.hpp"
 
 namespace swh::cli {
 namespace {
-
-nlohmann::json report_json(const std::vector<unitdb::UnitReportEntry>& entries) {
-  nlohmann::json out = nlohmann::json::array();
-  for (const unitdb::UnitReportEntry& e : entries) {
-    out.push_back({{"kind", e.kind},
-                   {"session", e.session},
-                   {"take", e.take},
-                   {"edge", e.edge_id},
-                   {"detail", e.detail}});
-  }
-  return out;
-}
 
 void print_report(const std::vector<unitdb::UnitReportEntry>& entries) {
   std::map<std::string, std::size_t> kinds;
@@ -93,7 +83,7 @@ void add_db_build(CLI::App* db, GlobalOptions& options) {
                   {"speech_s", r.speech_s},
                   {"takes_used", r.takes_used},
                   {"takes_left_out", r.takes_left_out},
-                  {"missing", report_json(r.missing)}});
+                  {"missing", r.missing}});
       return;
     }
     std::printf(
@@ -149,7 +139,7 @@ void add_db_info(CLI::App* db, GlobalOptions& options) {
                   {"sound_units", info.sound_units},
                   {"motion_units", info.motion_units},
                   {"edges", edges},
-                  {"report", report_json(report)}});
+                  {"report", report}});
       return;
     }
     std::printf("%s: schema %d, built %s by %s%s\n", file->c_str(), info.schema_version,
@@ -198,18 +188,7 @@ void add_validate(CLI::App& app, GlobalOptions& options) {
     const units::ResynthesisReport r =
         units::check_by_resynthesis(file, library, progress_line(options));
     if (options.json) {
-      nlohmann::json takes = nlohmann::json::array();
-      for (const units::TakeResynthesis& t : r.takes) {
-        takes.push_back({{"session", t.session},
-                         {"take", t.take},
-                         {"phrases", t.phrases},
-                         {"joint_error_m", t.joint_error_m},
-                         {"spectral_distance_db", t.spectral_distance_db},
-                         {"worst_stroke_offset_s", t.worst_stroke_offset_s},
-                         {"worst_phrase", t.worst_phrase},
-                         {"note", t.note}});
-      }
-      print_json({{"checked", r.checked}, {"skipped", r.skipped}, {"takes", takes}});
+      print_json(r);
       return;
     }
     std::printf("%zu recorded utterances resynthesised, %zu could not be\n", r.checked, r.skipped);

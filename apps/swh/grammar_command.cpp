@@ -6,6 +6,7 @@
 #include "apps/swh/cli.hpp"
 #include "author/generator.hpp"
 #include "author/grammar.hpp"
+#include "author/grammar_json.hpp"
 #include "author/network.hpp"
 #include "author/network_dot.hpp"
 #include "author/path_count.hpp"
@@ -19,14 +20,6 @@ namespace {
 
 using namespace swh::author;
 
-nlohmann::json diagnostic_json(const Diagnostic& d) {
-  return {{"severity", d.severity == Diagnostic::Severity::error ? "error" : "warning"},
-          {"line", d.where.line.value_or(0)},
-          {"column", d.where.column.value_or(0)},
-          {"message", d.message},
-          {"hint", d.hint}};
-}
-
 // Loads and compiles, printing warnings to standard error (errors throw).
 Network compile(const std::string& path, bool quiet) {
   GrammarCheck check = check_grammar(read_file(path), path);
@@ -36,17 +29,6 @@ Network compile(const std::string& path, bool quiet) {
     }
   }
   return compile_network(std::move(check).grammar_or_throw());
-}
-
-nlohmann::json edge_json(const Network& network, const Edge& edge) {
-  return {{"id", edge.id},
-          {"from", edge.from},
-          {"to", edge.to},
-          {"text", edge.text()},
-          {"words", edge.words},
-          {"content_key", edge.content_key},
-          {"functions", edge.functions},
-          {"condition", network.condition_text(edge)}};
 }
 
 void write_output(const std::string& text, const std::string& out_path) {
@@ -69,23 +51,6 @@ void write_svg(const std::string& dot, const std::string& svg_path) {
         "Graphviz 'dot' failed or is not installed (exit status " + std::to_string(status) + ")",
         {}, "install it (apt-get install graphviz), or use --dot and render it elsewhere");
   }
-}
-
-// The features a failed condition reads, with their values in the context.
-nlohmann::json failure_json(const Network& network, const Context& cxt, int condition) {
-  const NetworkCondition& c = network.conditions[static_cast<std::size_t>(condition)];
-  nlohmann::json features = nlohmann::json::object();
-  for (const std::string& name : c.condition.features()) features[name] = cxt.describe(name);
-  return {{"condition", c.text}, {"line", c.line}, {"features", features}};
-}
-
-nlohmann::json path_json(const Network& network, const Path& path) {
-  nlohmann::json edges = nlohmann::json::array();
-  for (int e : path) {
-    if (!network.edges[static_cast<std::size_t>(e)].empty())
-      edges.push_back(network.edges[static_cast<std::size_t>(e)].id);
-  }
-  return {{"text", path_text(network, path)}, {"edges", edges}};
 }
 
 struct GrammarArgs {
@@ -115,13 +80,11 @@ void add_check(CLI::App& parent, GlobalOptions& options) {
     std::optional<NetworkCounts> counts;
     if (check.ok()) counts = count_network(compile_network(*check.grammar));
     if (options.json) {
-      nlohmann::json diagnostics = nlohmann::json::array();
-      for (const Diagnostic& d : check.diagnostics) diagnostics.push_back(diagnostic_json(d));
       nlohmann::json out = {{"grammar", args->grammar},
                             {"ok", check.ok()},
                             {"errors", errors},
                             {"warnings", warnings},
-                            {"diagnostics", diagnostics}};
+                            {"diagnostics", check.diagnostics}};
       if (counts) {
         out["productions"] = check.grammar->productions.size();
         out["nonterminals"] = check.grammar->nonterminals.size();

@@ -4,29 +4,11 @@
 
 #include "apps/swh/cli.hpp"
 #include "formats/header_probe.hpp"
+#include "formats/probe_report_json.hpp"
 #include "swh/error.hpp"
 
 namespace swh::cli {
 namespace {
-
-nlohmann::json report_json(const formats::ProbeReport& r) {
-  nlohmann::json streams = nlohmann::json::array();
-  for (const formats::ProbeStream& s : r.streams) {
-    streams.push_back({{"kind", s.kind},
-                       {"rate_hz", s.rate_hz},
-                       {"frames", s.frames},
-                       {"duration_s", s.duration_s},
-                       {"channels", s.channels},
-                       {"names", s.names},
-                       {"detail", s.detail}});
-  }
-  nlohmann::json out = {{"path", r.path},     {"format", r.format},
-                        {"streams", streams}, {"timecode_source", r.timecode_source},
-                        {"notes", r.notes},   {"warnings", r.warnings}};
-  out["start_timecode"] =
-      r.start_timecode ? nlohmann::json(*r.start_timecode) : nlohmann::json(nullptr);
-  return out;
-}
 
 std::string names_preview(const std::vector<std::string>& names) {
   std::string text;
@@ -72,7 +54,7 @@ void add_probe_command(CLI::App& app, GlobalOptions& options,
       try {
         formats::ProbeReport report = probe(path);
         if (options.json) {
-          all.push_back(report_json(report));
+          all.push_back(report);
         } else {
           print_report(report);
         }

@@ -1,7 +1,6 @@
 // swh pitch: the f0 track of any audio file (prosody/pitch.hpp); swh gestures: the hands'
 // effort and the gestures proposed from it for a motion file (prosody/effort.hpp,
 // prosody/gestures.hpp).
-#include <algorithm>
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -16,6 +15,7 @@
 #include "prosody/effort.hpp"
 #include "prosody/gestures.hpp"
 #include "prosody/pitch.hpp"
+#include "prosody/prosody_json.hpp"
 #include "swh/error.hpp"
 
 namespace swh::cli {
@@ -75,34 +75,17 @@ void add_gestures_command(CLI::App& app, GlobalOptions& options) {
             : motion::joint_tracks(formats::read_bvh(args->file), args->bvh_metres_per_unit);
     const prosody::Effort effort = prosody::motion_effort(tracks, args->effort);
     const std::vector<prosody::GestureProposal> gestures = prosody::propose_gestures(effort);
-    auto side_name = [](prosody::Side s) { return s == prosody::Side::left ? "left" : "right"; };
     if (options.json) {
-      nlohmann::json hands = nlohmann::json::array(), gaps = nlohmann::json::array(),
-                     proposals = nlohmann::json::array();
-      for (const prosody::HandEffort& h : effort.hands)
-        hands.push_back({{"side", side_name(h.side)},
-                         {"points", h.labels},
-                         {"peak_speed_m_s", *std::max_element(h.speed.begin(), h.speed.end())}});
-      for (const prosody::TrackGap& g : effort.gaps)
-        gaps.push_back({{"point", g.label}, {"first_frame", g.first_frame}, {"frames", g.frames}});
-      for (const prosody::GestureProposal& g : gestures)
-        proposals.push_back({{"side", side_name(g.side)},
-                             {"stroke_peak_s", g.stroke_peak_s},
-                             {"score", g.score},
-                             {"preparation", {g.preparation_start_s, g.stroke_start_s}},
-                             {"stroke", {g.stroke_start_s, g.stroke_end_s}},
-                             {"hold", {g.stroke_end_s, g.hold_end_s}},
-                             {"retraction", {g.hold_end_s, g.retraction_end_s}}});
       print_json({{"file", args->file},
                   {"rate_hz", effort.rate_hz},
-                  {"hands", hands},
-                  {"gaps", gaps},
+                  {"hands", effort.hands},
+                  {"gaps", effort.gaps},
                   {"notes", effort.notes},
-                  {"gestures", proposals}});
+                  {"gestures", gestures}});
       return;
     }
     for (const prosody::HandEffort& h : effort.hands) {
-      std::printf("%s hand:", side_name(h.side));
+      std::printf("%s hand:", prosody::kSideNames[h.side].data());
       for (const std::string& l : h.labels) std::printf(" %s", l.c_str());
       std::printf("\n");
     }
@@ -113,9 +96,9 @@ void add_gestures_command(CLI::App& app, GlobalOptions& options) {
         "# side   peak_s  score  preparation    stroke         hold           retraction\n");
     for (const prosody::GestureProposal& g : gestures)
       std::printf("%-6s %7.3f  %5.2f  %6.3f-%6.3f  %6.3f-%6.3f  %6.3f-%6.3f  %6.3f-%6.3f\n",
-                  side_name(g.side), g.stroke_peak_s, g.score, g.preparation_start_s,
-                  g.stroke_start_s, g.stroke_start_s, g.stroke_end_s, g.stroke_end_s, g.hold_end_s,
-                  g.hold_end_s, g.retraction_end_s);
+                  prosody::kSideNames[g.side].data(), g.stroke_peak_s, g.score,
+                  g.preparation_start_s, g.stroke_start_s, g.stroke_start_s, g.stroke_end_s,
+                  g.stroke_end_s, g.hold_end_s, g.hold_end_s, g.retraction_end_s);
   });
 }
 
@@ -153,10 +136,8 @@ void add_pitch_command(CLI::App& app, GlobalOptions& options) {
     const prosody::PitchTrack track = prosody::track_pitch(
         formats::read_audio_channel(args->file, args->channel - 1), info.sample_rate, args->pitch);
     if (options.json) {
-      nlohmann::json frames = nlohmann::json::array();
-      for (const prosody::PitchFrame& f : track.frames)
-        frames.push_back({{"time_s", f.time_s}, {"f0_hz", f.f0_hz}, {"strength", f.strength}});
-      print_json({{"file", args->file}, {"time_step_s", track.time_step_s}, {"frames", frames}});
+      print_json(
+          {{"file", args->file}, {"time_step_s", track.time_step_s}, {"frames", track.frames}});
       return;
     }
     std::printf("# time_s   f0_hz   strength\n");

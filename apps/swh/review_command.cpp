@@ -15,6 +15,7 @@
 #include "review/review_status.hpp"
 #include "review/review_textgrid.hpp"
 #include "review/session_proposals.hpp"
+#include "review/session_proposals_json.hpp"
 #include "review/take_plot.hpp"
 #include "simulate/demo_analyst.hpp"
 #include "simulate/session_score.hpp"
@@ -51,19 +52,7 @@ void add_propose_command(CLI::App& app, GlobalOptions& options) {
     const std::vector<review::TakeProposals> done =
         review::propose_session(store, args->session, o, progress_line(options));
     if (options.json) {
-      nlohmann::json all = nlohmann::json::array();
-      for (const review::TakeProposals& t : done) {
-        all.push_back({{"take", t.take},
-                       {"proposed", t.proposed},
-                       {"skipped", t.skipped},
-                       {"decided", t.decided},
-                       {"phrases", t.phrases},
-                       {"accents", t.accents},
-                       {"strokes", t.strokes},
-                       {"transitions", t.transitions},
-                       {"notes", t.notes}});
-      }
-      print_json({{"proposer", review::kProposerVersion}, {"takes", all}});
+      print_json({{"proposer", review::kProposerVersion}, {"takes", done}});
       return;
     }
     for (const review::TakeProposals& t : done) {

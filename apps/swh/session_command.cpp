@@ -12,8 +12,10 @@
 #include "align/session_alignment.hpp"
 #include "apps/swh/cli.hpp"
 #include "apps/swh/store_options.hpp"
+#include "ingest/ingest_json.hpp"
 #include "ingest/take_ingest.hpp"
 #include "store/session.hpp"
+#include "store/session_json.hpp"
 #include "store/store.hpp"
 
 namespace swh::cli {
@@ -32,47 +34,9 @@ std::string fixed(double value, int digits) {
   return text;
 }
 
-nlohmann::json session_json(const store::SessionRecord& s) {
-  return {{"name", s.name},
-          {"date", s.date},
-          {"performer", s.performer},
-          {"grammar", s.grammar_path},
-          {"grammar_sha256", s.grammar_sha256},
-          {"script_sha256", s.script_sha256},
-          {"timecode_rate", s.timecode_rate},
-          {"mocap_origin", s.mocap_origin},
-          {"drop_folder", s.drop_folder},
-          {"created_at", s.created_at}};
-}
-
-nlohmann::json placement_json(const ingest::StreamPlacement& p) {
-  nlohmann::json j = {{"offset_s", p.offset_s},     {"drift", p.drift},
-                      {"confidence", p.confidence}, {"method", p.method},
-                      {"flagged", p.flagged},       {"note", p.note}};
-  j["time_of_day_s"] = p.time_of_day_s ? nlohmann::json(*p.time_of_day_s) : nlohmann::json(nullptr);
-  return j;
-}
-
-nlohmann::json outcome_json(const ingest::IngestOutcome& o) {
-  nlohmann::json streams = nlohmann::json::array();
-  for (const ingest::IngestedStream& s : o.streams) {
-    streams.push_back({{"kind", s.kind},
-                       {"file", s.file_name},
-                       {"sha256", s.sha256},
-                       {"size", s.size},
-                       {"new_file", s.new_file},
-                       {"sync", placement_json(s.placement)}});
-  }
-  return {{"session", o.session},   {"take", o.take_name},
-          {"line", o.line},         {"take_number", o.take},
-          {"version", o.version},   {"change", ingest::take_change_name(o.change)},
-          {"flagged", o.flagged},   {"streams", streams},
-          {"warnings", o.warnings}, {"ignored", o.ignored}};
-}
-
 void print_outcome(const ingest::IngestOutcome& o) {
   std::cout << o.session << " " << o.take_name << " v" << o.version << ": "
-            << ingest::take_change_name(o.change) << (o.flagged ? "  (SYNC FLAGGED)" : "") << "\n";
+            << ingest::kTakeChangeNames[o.change] << (o.flagged ? "  (SYNC FLAGGED)" : "") << "\n";
   for (const ingest::IngestedStream& s : o.streams) {
     const std::string_view kind = kStreamKindNames[s.kind];
     std::cout << "  " << kind << std::string(kind.size() < 8 ? 8 - kind.size() : 0, ' ')
@@ -86,52 +50,6 @@ void print_outcome(const ingest::IngestOutcome& o) {
   }
   for (const std::string& w : o.warnings) std::cout << "  WARNING " << w << "\n";
   for (const std::string& i : o.ignored) std::cout << "  ignored " << i << "\n";
-}
-
-nlohmann::json status_json(const store::SessionStatus& status) {
-  nlohmann::json lines = nlohmann::json::array();
-  for (const store::LineStatus& l : status.lines) {
-    nlohmann::json takes = nlohmann::json::array();
-    for (const store::TakeStatus& t : l.takes) {
-      nlohmann::json streams = nlohmann::json::array();
-      for (const store::StreamStatus& s : t.streams) {
-        streams.push_back({{"kind", s.kind},
-                           {"file", s.file_name},
-                           {"duration_s", s.duration_s},
-                           {"offset_s", s.offset_s},
-                           {"drift", s.drift},
-                           {"confidence", s.confidence},
-                           {"flagged", s.flagged},
-                           {"method", s.method},
-                           {"note", s.note}});
-      }
-      takes.push_back({{"take", t.name},
-                       {"take_number", t.take},
-                       {"version", t.version},
-                       {"mark", t.mark},
-                       {"mark_note", t.mark_note},
-                       {"ingested_at", t.ingested_at},
-                       {"flagged", t.flagged()},
-                       {"worst_confidence", t.worst_confidence()},
-                       {"alignment", t.alignment},
-                       {"alignment_suspect", t.alignment_suspect},
-                       {"streams", streams},
-                       {"warnings", t.warnings}});
-    }
-    lines.push_back({{"line", l.line},
-                     {"line_id", l.line_id},
-                     {"text", l.text},
-                     {"takes", takes},
-                     {"good_takes", l.good_takes()},
-                     {"needs_take", l.takes.empty()}});
-  }
-  return {{"session", session_json(status.session)},
-          {"lines", lines},
-          {"lines_with_takes", status.lines_with_takes()},
-          {"line_count", status.lines.size()},
-          {"takes", status.take_count()},
-          {"flagged_takes", status.flagged_takes()},
-          {"unfinished_ingests", status.unfinished_ingests}};
 }
 
 std::string streams_present(const store::TakeStatus& t) {
@@ -228,7 +146,7 @@ void add_session_commands(CLI::App& app, GlobalOptions& options) {
     store::SessionRecord made = store::create_session(store, create->spec);
     std::size_t lines = store.catalog().sessions().lines(made.id).size();
     if (options.json) {
-      nlohmann::json j = session_json(made);
+      nlohmann::json j = made;
       j["lines"] = lines;
       j["store"] = store.root();
       print_json(j);
@@ -248,7 +166,7 @@ void add_session_commands(CLI::App& app, GlobalOptions& options) {
     nlohmann::json all = nlohmann::json::array();
     for (const store::SessionRecord& s : store.catalog().sessions().all()) {
       if (options.json) {
-        all.push_back(session_json(s));
+        all.push_back(s);
       } else {
         std::cout << s.name << "  " << s.date << "  " << s.grammar_path << "\n";
       }
@@ -284,9 +202,9 @@ void add_session_commands(CLI::App& app, GlobalOptions& options) {
       store::SessionStatus now = store::session_status(store, status->name);
       if (options.json) {
         if (watch) {
-          std::cout << status_json(now).dump() << std::endl;
+          std::cout << nlohmann::json(now).dump() << std::endl;
         } else {
-          print_json(status_json(now));
+          print_json(nlohmann::json(now));
         }
       } else {
         if (watch && isatty(STDOUT_FILENO)) std::cout << "\x1b[H\x1b[2J";
@@ -343,7 +261,7 @@ void add_ingest_command(CLI::App& app, GlobalOptions& options) {
     nlohmann::json all = nlohmann::json::array();
     auto report = [&](const ingest::IngestOutcome& outcome) {
       if (options.json) {
-        all.push_back(outcome_json(outcome));
+        all.push_back(outcome);
       } else {
         print_outcome(outcome);
       }

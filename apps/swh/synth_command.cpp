@@ -16,6 +16,7 @@
 #include "core/file.hpp"
 #include "synth/batch.hpp"
 #include "synth/plan.hpp"
+#include "synth/plan_json.hpp"
 #include "synth/utterance.hpp"
 
 namespace swh::cli {
@@ -56,42 +57,6 @@ author::Context context_argument(const std::string& given) {
   return author::Context::parse(text ? given : read_file(given), text ? "--context" : given);
 }
 
-nlohmann::json plan_json(const synth::UnitLibrary& library, const synth::UtterancePlan& plan) {
-  nlohmann::json phrases = nlohmann::json::array();
-  for (const synth::PlannedPhrase& p : plan.phrases) {
-    const synth::SoundFeatures& s = library.sounds()[p.sound];
-    const synth::MotionFeatures& m = library.motions()[p.motion];
-    phrases.push_back({{"edge", p.edge_id},
-                       {"text", p.text},
-                       {"sound",
-                        {{"id", s.id},
-                         {"session", s.origin.session},
-                         {"take", s.origin.take},
-                         {"phrase", s.origin.phrase},
-                         {"of", p.sound_candidates}}},
-                       {"motion",
-                        {{"id", m.id},
-                         {"session", m.origin.session},
-                         {"take", m.origin.take},
-                         {"phrase", m.origin.phrase},
-                         {"edge", m.origin.edge_id},
-                         {"class", gesture_class_name(m.gesture_class)},
-                         {"of", p.motion_candidates}}},
-                       {"delivery", p.delivery},
-                       {"splice",
-                        {{"joints", p.splice.joints},
-                         {"pitch", p.splice.pitch},
-                         {"outside", p.splice.outside}}}});
-  }
-  return {{"context", plan.context},
-          {"strategy", plan.strategy},
-          {"total", plan.total},
-          {"states", plan.states},
-          {"states_expanded", plan.states_expanded},
-          {"wordings", plan.wordings_planned},
-          {"phrases", phrases}};
-}
-
 void add_synth_plan(CLI::App* synth, GlobalOptions& options) {
   struct Args {
     PlanArgs plan;
@@ -116,7 +81,7 @@ void add_synth_plan(CLI::App* synth, GlobalOptions& options) {
     const author::Context context = context_argument(args->context);
     const synth::UtterancePlan plan = synth::plan_utterance(library, context, args->plan.options());
     if (options.json) {
-      print_json(plan_json(library, plan));
+      print_json(synth::plan_json(library, plan));
       return;
     }
     std::printf("%s: total %.3f (%zu of %zu states expanded)\n", plan.strategy.c_str(), plan.total,

@@ -1,0 +1,52 @@
+#include "store/session_json.hpp"
+
+#include <nlohmann/json.hpp>
+
+namespace swh::store {
+
+void to_json(nlohmann::json& json, const SessionRecord& session) {
+  json = {{"name", session.name},
+          {"date", session.date},
+          {"performer", session.performer},
+          {"grammar", session.grammar_path},
+          {"grammar_sha256", session.grammar_sha256},
+          {"script_sha256", session.script_sha256},
+          {"timecode_rate", session.timecode_rate},
+          {"mocap_origin", session.mocap_origin},
+          {"drop_folder", session.drop_folder},
+          {"created_at", session.created_at}};
+}
+
+void to_json(nlohmann::json& json, const StreamStatus& stream) {
+  json = {
+      {"kind", stream.kind},         {"file", stream.file_name}, {"duration_s", stream.duration_s},
+      {"offset_s", stream.offset_s}, {"drift", stream.drift},    {"confidence", stream.confidence},
+      {"flagged", stream.flagged},   {"method", stream.method},  {"note", stream.note}};
+}
+
+void to_json(nlohmann::json& json, const TakeStatus& take) {
+  json = {{"take", take.name},           {"take_number", take.take},
+          {"version", take.version},     {"mark", take.mark},
+          {"mark_note", take.mark_note}, {"ingested_at", take.ingested_at},
+          {"flagged", take.flagged()},   {"worst_confidence", take.worst_confidence()},
+          {"alignment", take.alignment}, {"alignment_suspect", take.alignment_suspect},
+          {"streams", take.streams},     {"warnings", take.warnings}};
+}
+
+void to_json(nlohmann::json& json, const LineStatus& line) {
+  json = {
+      {"line", line.line},   {"line_id", line.line_id},         {"text", line.text},
+      {"takes", line.takes}, {"good_takes", line.good_takes()}, {"needs_take", line.takes.empty()}};
+}
+
+void to_json(nlohmann::json& json, const SessionStatus& status) {
+  json = {{"session", status.session},
+          {"lines", status.lines},
+          {"lines_with_takes", status.lines_with_takes()},
+          {"line_count", status.lines.size()},
+          {"takes", status.take_count()},
+          {"flagged_takes", status.flagged_takes()},
+          {"unfinished_ingests", status.unfinished_ingests}};
+}
+
+}  // namespace swh::store
