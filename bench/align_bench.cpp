@@ -10,14 +10,13 @@
 #include <fstream>
 #include <sstream>
 
-#include <nlohmann/json.hpp>
-
 #include "align/aligner.hpp"
 #include "align/evaluate.hpp"
 #include "align/normalise.hpp"
 #include "core/file.hpp"
 #include "formats/audio.hpp"
 #include "simulate/session.hpp"
+#include "simulate/truth.hpp"
 
 namespace {
 
@@ -126,15 +125,15 @@ std::vector<Utterance> kitchen_takes() {
     if (entry.is_directory()) takes.push_back(entry.path());
   std::sort(takes.begin(), takes.end());
   for (const fs::path& take : takes) {
-    nlohmann::json truth = nlohmann::json::parse(swh::read_file((take / "truth.json").string()));
+    const swh::simulate::TakeTruth truth =
+        swh::simulate::read_truth((take / "truth.json").string());
     std::string text;
     std::vector<swh::align::TimedLabel> gold;
-    for (const nlohmann::json& w : truth["words"]) {
-      text += w["text"].get<std::string>() + " ";
-      gold.push_back({w["text"], w["start_s"], w["end_s"]});
+    for (const swh::simulate::TruthWord& w : truth.words) {
+      text += w.text + " ";
+      gold.push_back({w.text, w.start_s, w.end_s});
     }
-    u.push_back(
-        load((take / truth["streams"]["audio"]["file"].get<std::string>()).string(), text, gold));
+    u.push_back(load((take / truth.streams.at(swh::StreamKind::audio).file).string(), text, gold));
   }
   return u;
 }
