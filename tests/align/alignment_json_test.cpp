@@ -16,8 +16,16 @@ using AlignmentJson = swh::testing::TempFolderTest;
 
 Alignment two_words() {
   Alignment a;
-  a.words.push_back({"twenty", "twenty(2)", "T W EH N IY", 0.12, 0.48, 1.5,
-                     {{"T", 0.12, 0.2}, {"W", 0.2, 0.26}, {"EH", 0.26, 0.34}, {"N", 0.34, 0.4},
+  a.words.push_back({"twenty",
+                     "twenty(2)",
+                     "T W EH N IY",
+                     0.12,
+                     0.48,
+                     1.5,
+                     {{"T", 0.12, 0.2},
+                      {"W", 0.2, 0.26},
+                      {"EH", 0.26, 0.34},
+                      {"N", 0.34, 0.4},
                       {"IY", 0.4, 0.48}}});
   a.words.push_back({"one", "one", "W AH N", 0.5, 0.81, 9.0, {}});
   a.duration_s = 1.2;
@@ -42,8 +50,8 @@ TEST_F(AlignmentJson, WordsReadBackAsWritten) {
 }
 
 TEST_F(AlignmentJson, OtherJsonIsRefusedWithItsPath) {
-  for (const char* text : {"{\"take\": 1}", "[1, 2]", "not json", "{\"words\": [3]}",
-                           "{\"words\": \"twenty\"}"}) {
+  for (const char* text :
+       {"{\"take\": 1}", "[1, 2]", "not json", "{\"words\": [3]}", "{\"words\": \"twenty\"}"}) {
     const std::string file = write("other.json", text);
     try {
       alignment_json_labels(file);
