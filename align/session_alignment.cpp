@@ -12,6 +12,7 @@
 #include "author/network.hpp"
 #include "author/script.hpp"
 #include "core/file.hpp"
+#include "core/json_text.hpp"
 #include "core/sha256.hpp"
 #include "formats/probe.hpp"
 #include "formats/take_stream.hpp"
@@ -85,7 +86,7 @@ LinePhrases phrases_of(const author::Network& network, const std::vector<std::st
 }
 
 std::string json_array(const std::vector<std::string>& items) {
-  return nlohmann::json(items).dump();
+  return json_text(items);
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 
 #include "core/file.hpp"
 #include "core/text.hpp"
+#include "core/text_encoding.hpp"
 
 namespace swh::author {
 namespace {
@@ -116,8 +117,18 @@ std::size_t edit_distance(std::string_view a, std::string_view b) {
 
 class GrammarReader {
  public:
-  GrammarReader(std::string_view text, std::string source) : text_(text) {
+  GrammarReader(std::string_view text, std::string source) : text_(text_as_utf8(text)) {
     grammar_.source = std::move(source);
+    if (const std::optional<std::size_t> non_utf8 = first_non_utf8_byte(text)) {
+      // Everything before the first such byte is UTF-8, and the same in the decoded text.
+      const std::string_view before = text.substr(0, *non_utf8);
+      const std::size_t line_start = before.rfind('\n') + 1;  // npos + 1 == 0
+      warning(static_cast<int>(std::count(before.begin(), before.end(), '\n')) + 1,
+              column_after(before.substr(line_start)),
+              "the grammar is not UTF-8 (byte " + std::to_string(*non_utf8) +
+                  " is not): it was read as Windows-1252",
+              "save it as UTF-8 if its words look wrong");
+    }
   }
 
   GrammarCheck run() {
@@ -530,7 +541,7 @@ class GrammarReader {
     }
   }
 
-  std::string_view text_;
+  std::string text_;
   Grammar grammar_;
   GrammarCheck check_;
   std::vector<RawProduction> raw_;

@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/json_text.hpp"
 #include "core/sha256.hpp"
 #include "swh/error.hpp"
 
@@ -476,7 +477,7 @@ std::string script_json(const Network& network, const Script& script) {
                         {"bottleneck", bottleneck},
                         {"lines", lines},
                         {"edges", edges}};
-  return out.dump(2) + "\n";
+  return json_text(out, 2) + "\n";
 }
 
 std::string script_csv(const Network& network, const Script& script) {

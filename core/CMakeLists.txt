@@ -7,7 +7,9 @@ swh_add_library(swh_core SOURCES
   random.cpp
   rational.cpp
   sha256.cpp
+  subprocess.cpp
   text.cpp
+  text_encoding.cpp
   time_conversion.cpp
   timecode.cpp
 )

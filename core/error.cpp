@@ -3,6 +3,8 @@
 
 #include <cstdio>
 
+#include "core/text_encoding.hpp"
+
 namespace swh {
 
 const char* errc_name(Errc code) {
@@ -54,13 +56,20 @@ std::string full_text(const ErrorPosition& where, const std::string& message,
   if (!hint.empty()) text += " (" + hint + ")";
   return text;
 }
+
+// A message quotes what it found, and a file's bytes need not be UTF-8: the error's texts are
+// made so (text_encoding.hpp), so that writing one as JSON or to a terminal never fails.
+ErrorPosition readable(ErrorPosition where) {
+  where.source = text_as_utf8(where.source);
+  return where;
+}
 }  // namespace
 
 Error::Error(Errc code, std::string message, ErrorPosition where, std::string hint)
-    : std::runtime_error(full_text(where, message, hint)),
+    : std::runtime_error(full_text(readable(where), text_as_utf8(message), text_as_utf8(hint))),
       code_(code),
-      where_(std::move(where)),
-      message_(std::move(message)),
-      hint_(std::move(hint)) {}
+      where_(readable(std::move(where))),
+      message_(text_as_utf8(message)),
+      hint_(text_as_utf8(hint)) {}
 
 }  // namespace swh

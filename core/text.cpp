@@ -1,6 +1,8 @@
 // Spoken forms of written words.
 #include "core/text.hpp"
 
+#include "core/text_encoding.hpp"
+
 namespace swh {
 namespace {
 
@@ -85,7 +87,7 @@ std::string ascii_uppercase(std::string_view text) {
 std::string escape_markup(std::string_view text) {
   std::string out;
   out.reserve(text.size());
-  for (char c : text) {
+  for (char c : markup_safe_text(text)) {
     switch (c) {
       case '&':
         out += "&amp;";

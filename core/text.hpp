@@ -18,7 +18,8 @@ std::string spoken_form(std::string_view word);
 std::string ascii_lowercase(std::string_view text);
 std::string ascii_uppercase(std::string_view text);
 
-// `text` with & < > " written as XML/HTML entities, for DOT labels and iXML documents.
+// `text` with & < > " written as XML/HTML entities, and made what markup may hold
+// (markup_safe_text): for DOT labels, iXML and EAF documents.
 std::string escape_markup(std::string_view text);
 
 // The 1-based column, in characters (UTF-8 code points), just after `line_prefix`: where an

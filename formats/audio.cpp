@@ -17,6 +17,7 @@
 #include "core/media_time.hpp"
 #include "core/rational.hpp"
 #include "core/text.hpp"
+#include "core/text_encoding.hpp"
 #include "formats/byte_order.hpp"
 #include "formats/xml_tree.hpp"
 #include "swh/error.hpp"
@@ -66,13 +67,18 @@ std::optional<std::uint64_t> element_number(xmlNode* root, const char* name) {
   return std::stoull(*text);
 }
 
-BroadcastExtension parse_bext(const std::vector<std::uint8_t>& d) {
+// `at` is the chunk's data in the file, for the warnings of `text`.
+BroadcastExtension parse_bext(const std::vector<std::uint8_t>& d, FileTextDecoder& text,
+                              std::uint64_t at) {
+  const auto field = [&](std::size_t offset, std::size_t size, const char* name) {
+    return text.decode(fixed_text(&d[offset], size), name, at + offset);
+  };
   BroadcastExtension b;
-  b.description = fixed_text(&d[0], 256);
-  b.originator = fixed_text(&d[256], 32);
-  b.originator_reference = fixed_text(&d[288], 32);
-  b.origination_date = fixed_text(&d[320], 10);
-  b.origination_time = fixed_text(&d[330], 8);
+  b.description = field(0, 256, "bext Description");
+  b.originator = field(256, 32, "bext Originator");
+  b.originator_reference = field(288, 32, "bext OriginatorReference");
+  b.origination_date = field(320, 10, "bext OriginationDate");
+  b.origination_time = field(330, 8, "bext OriginationTime");
   b.time_reference = le64(&d[338]);
   b.version = load_u16(&d[346], ByteOrder::little);
   bool umid_set =
@@ -85,7 +91,7 @@ BroadcastExtension parse_bext(const std::vector<std::uint8_t>& d) {
     }
   }
   if (d.size() > kBextFixedSize)
-    b.coding_history = fixed_text(&d[kBextFixedSize], d.size() - kBextFixedSize);
+    b.coding_history = field(kBextFixedSize, d.size() - kBextFixedSize, "bext CodingHistory");
   return b;
 }
 
@@ -135,6 +141,7 @@ void read_riff_chunks(const std::string& path, AudioInfo& info) {
   }
   std::map<std::string, std::uint64_t> large_sizes;  // from ds64
   std::map<std::uint32_t, std::string> labels;
+  FileTextDecoder text;
   std::uint64_t pos = 12;
   while (pos + 8 <= riff_end) {
     std::uint8_t header[8];
@@ -160,11 +167,10 @@ void read_riff_chunks(const std::string& path, AudioInfo& info) {
     info.chunks.push_back(id);
     std::uint64_t data_at = pos + 8;
     if (data_at + size > file_size) {
-      info.warnings.push_back("chunk '" + id + "' at byte " + std::to_string(pos) + " claims " +
-                              std::to_string(size) + " bytes but only " +
-                              std::to_string(file_size - data_at) +
-                              " remain: the file is truncated");
-      info.truncated = true;
+      info.truncation = "chunk '" + id + "' at byte " + std::to_string(pos) + " claims " +
+                        std::to_string(size) + " bytes but only " +
+                        std::to_string(file_size - data_at) + " remain";
+      info.warnings.push_back(info.truncation + ": the file is truncated");
     }
     bool wanted = id == "bext" || id == "iXML" || id == "cue " || id == "LIST" || id == "ds64";
     if (wanted && size <= kLargestMetadataChunk && data_at + size <= file_size) {
@@ -184,7 +190,7 @@ void read_riff_chunks(const std::string& path, AudioInfo& info) {
                                   std::to_string(size) +
                                   " bytes, fewer than the 602 its fields need; it is ignored");
         } else {
-          info.bext = parse_bext(data);
+          info.bext = parse_bext(data, text, data_at);
         }
       } else if (id == "iXML") {
         info.ixml = parse_ixml(std::string(data.begin(), data.end()), path);
@@ -204,7 +210,10 @@ void read_riff_chunks(const std::string& path, AudioInfo& info) {
           std::uint32_t sub_size = le32(&data[sub + 4]);
           if (sub + 8 + sub_size > size) break;
           if (std::memcmp(&data[sub], "labl", 4) == 0 && sub_size >= 4) {
-            labels[le32(&data[sub + 8])] = fixed_text(&data[sub + 12], sub_size - 4);
+            const std::uint32_t cue_id = le32(&data[sub + 8]);
+            labels[cue_id] =
+                text.decode(fixed_text(&data[sub + 12], sub_size - 4),
+                            "the label of cue " + std::to_string(cue_id), data_at + sub + 12);
           }
           sub += 8 + sub_size + (sub_size & 1);
         }
@@ -215,6 +224,7 @@ void read_riff_chunks(const std::string& path, AudioInfo& info) {
   for (CueMarker& cue : info.cues) {
     if (auto it = labels.find(cue.id); it != labels.end()) cue.label = it->second;
   }
+  if (std::optional<std::string> w = text.warning()) info.warnings.push_back(*w);
 }
 
 std::string container_name(int format) {

@@ -70,7 +70,9 @@ struct AudioInfo {
   std::optional<IxmlMetadata> ixml;
   std::vector<CueMarker> cues;
   std::vector<std::string> warnings;
-  bool truncated = false;  // a chunk runs past the end of the file (see `warnings`)
+  // What a chunk that runs past the end of the file lacks ("chunk 'data' at byte 36 claims …");
+  // empty for a whole file. The samples that are there are read.
+  std::string truncation;
 
   double duration_s() const {
     return sample_rate > 0 ? static_cast<double>(frames) / sample_rate : 0;

@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "core/file.hpp"
+#include "core/text_encoding.hpp"
 #include "swh/error.hpp"
 
 namespace swh::formats {
@@ -40,6 +41,7 @@ class BvhParser {
            "the frame time " + std::to_string(motion_.frame_time_s) + " s is not positive",
            "write e.g. 'Frame Time: 0.008333' for 120 fps");
     read_values(frames);
+    if (std::optional<std::string> w = names_.warning()) motion_.warnings.push_back(*w);
     return std::move(motion_);
   }
 
@@ -131,7 +133,8 @@ class BvhParser {
       std::string_view name = next();
       if (name.empty() || name == "{")
         fail(token_start_, "the joint has no name", "write e.g. 'JOINT LeftArm'");
-      joint.name = std::string(name);
+      joint.name = names_.decode(
+          name, "the name of joint " + std::to_string(motion_.joints.size() + 1), token_start_);
     }
     expect("{");
     read_offset(joint);
@@ -201,18 +204,24 @@ class BvhParser {
       motion_.values.push_back(value);
     }
     std::size_t frames = channels == 0 ? declared : motion_.values.size() / channels;
-    if (channels > 0 && motion_.values.size() % channels != 0) {
+    const std::size_t partial = channels == 0 ? 0 : motion_.values.size() % channels;
+    if (partial != 0 && frames >= declared) {
       fail(frame_start_at,
-           "frame " + std::to_string(frames + 1) + " has " +
-               std::to_string(motion_.values.size() % channels) + " of its " +
+           "frame " + std::to_string(frames + 1) + " has " + std::to_string(partial) + " of its " +
                std::to_string(channels) + " values",
-           "the file is truncated, or a line of the motion lost values");
+           "a line of the motion lost values");
     }
     if (frames < declared) {
-      fail(pos_,
-           "'Frames: " + std::to_string(declared) + "' but the file holds " +
-               std::to_string(frames) + " frame(s)",
-           "the file is truncated, or the Frames: line is wrong");
+      // A short file, cut in a frame or between frames: its whole frames are read.
+      if (frames == 0)
+        fail(pos_, "'Frames: " + std::to_string(declared) + "' but the file holds none",
+             "the file is truncated: copy it again");
+      motion_.values.resize(frames * channels);
+      motion_.missing_frames = declared - frames;
+      motion_.warnings.push_back("'Frames: " + std::to_string(declared) + "' but the file holds " +
+                                 std::to_string(frames) + " whole frame(s): it is short by " +
+                                 std::to_string(motion_.missing_frames) + "; the " +
+                                 std::to_string(frames) + " are read");
     }
     if (frames > declared) {
       // Some exporters count one frame short; the frames are there, so they are kept.
@@ -223,6 +232,7 @@ class BvhParser {
   }
 
   std::string_view text_;
+  FileTextDecoder names_;
   std::size_t pos_ = 0;
   std::size_t token_start_ = 0;
   BvhMotion motion_;

@@ -38,7 +38,8 @@ struct BvhMotion {
   std::string source;
   std::vector<BvhJoint> joints;  // parents before children, in file order
   double frame_time_s = 0;
-  std::size_t frame_count = 0;
+  std::size_t frame_count = 0;        // the whole frames the file holds
+  std::size_t missing_frames = 0;     // declared by 'Frames:' past the end of a short file
   std::size_t channel_count = 0;      // values per frame
   std::vector<double> values;         // frame_count × channel_count
   std::vector<std::string> warnings;  // what looked wrong but could be read

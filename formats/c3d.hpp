@@ -62,7 +62,9 @@ struct C3dFile {
   double point_scale = -1;       // POINT:SCALE; |scale| is the int16 unit and the residual unit
   double point_rate = 0;         // frames per second
   std::int64_t first_frame = 1;  // as recorded (1-based by convention)
-  std::int64_t frame_count = 0;
+  std::int64_t frame_count = 0;  // the whole frames the file holds
+  // Frames the header declares past the end of the file: a short file, read as far as it goes.
+  std::int64_t missing_frames = 0;
   int max_interpolation_gap = 0;
   std::string point_units;  // POINT:UNITS, usually "mm"
   std::vector<std::string> point_labels;
@@ -74,6 +76,10 @@ struct C3dFile {
   std::vector<float> positions;
   std::vector<std::int16_t> residuals;
   std::vector<std::uint8_t> camera_masks;
+  // Every residual word was -1 (invalid, by the C3D guide) though the points have coordinates:
+  // some writers fill the word so. Such points are read as valid wherever they are not at the
+  // origin, with no residual (0) and no camera mask.
+  bool residuals_unrecorded = false;
 
   double analog_rate = 0;
   int analog_samples_per_frame = 0;  // analog samples of each channel per point frame

@@ -1,10 +1,12 @@
 // C3D reading: header, parameter section, and the data section streamed in whole frames.
 #include <algorithm>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
 
+#include "core/text_encoding.hpp"
 #include "formats/c3d.hpp"
 #include "formats/c3d_encoding.hpp"
 #include "swh/error.hpp"
@@ -109,6 +111,7 @@ class C3dReader {
     read_parameter_section();
     read_header_and_core_parameters();
     read_events();
+    if (std::optional<std::string> w = text_.warning()) warn(*w);
     read_data();
   }
 
@@ -214,7 +217,7 @@ class C3dReader {
           group.id = -id;
           group.name = trim_right(name);
           group.locked = length_byte < 0;
-          group.description = read_description(body, limit, at);
+          group.description = read_description(name, body, limit, at);
           group_names[group.id] = group.name;
           file_.groups.push_back(std::move(group));
         } else {
@@ -257,15 +260,23 @@ class C3dReader {
     }
   }
 
-  std::string read_description(std::size_t pos, std::size_t limit, std::uint64_t at) const {
+  // The text of `length` bytes at `pos` of the parameter section, trailing blanks dropped.
+  std::string parameter_text(std::size_t pos, std::size_t length, const std::string& field) {
+    return text_.decode(
+        trim_right(std::string(reinterpret_cast<const char*>(&params_[pos]), length)), field,
+        parameter_offset_ + pos);
+  }
+
+  std::string read_description(const std::string& name, std::size_t pos, std::size_t limit,
+                               std::uint64_t at) {
     if (pos >= limit) return {};
     std::size_t length = params_[pos];
     need(pos + 1, length, limit, at);
-    return trim_right(std::string(reinterpret_cast<const char*>(&params_[pos + 1]), length));
+    return parameter_text(pos + 1, length, "the description of " + trim_right(name));
   }
 
   C3dParameter read_parameter(const std::string& name, bool locked, std::size_t pos,
-                              std::size_t limit, std::uint64_t at) const {
+                              std::size_t limit, std::uint64_t at) {
     C3dParameter p;
     p.name = trim_right(name);
     p.locked = locked;
@@ -300,9 +311,10 @@ class C3dReader {
         std::size_t column =
             p.dimensions.size() <= 1 ? elements : static_cast<std::size_t>(p.dimensions[0]);
         std::size_t columns = p.dimensions.size() <= 1 ? 1 : (column == 0 ? 0 : elements / column);
+        const std::size_t first = static_cast<std::size_t>(data - params_.data());
         for (std::size_t c = 0; c < columns; ++c) {
-          p.strings.push_back(
-              trim_right(std::string(reinterpret_cast<const char*>(data + c * column), column)));
+          p.strings.push_back(parameter_text(first + c * column, column,
+                                             p.name + "[" + std::to_string(c + 1) + "]"));
         }
         break;
       }
@@ -318,7 +330,7 @@ class C3dReader {
           p.numbers.push_back(load_float(data + 4 * i, file_.processor));
         break;
     }
-    p.description = read_description(pos + elements * width, limit, at);
+    p.description = read_description(p.name, pos + elements * width, limit, at);
     return p;
   }
 
@@ -554,8 +566,9 @@ class C3dReader {
       C3dEvent e;
       e.time_s = load_float(header_.data() + 304 + 4 * i, file_.processor);
       e.displayed = header_[376 + i] != 0;
-      e.label =
-          trim_right(std::string(reinterpret_cast<const char*>(header_.data() + 396 + 4 * i), 4));
+      e.label = text_.decode(
+          trim_right(std::string(reinterpret_cast<const char*>(header_.data() + 396 + 4 * i), 4)),
+          "the header's event label " + std::to_string(i + 1), 396 + 4 * i);
       file_.events.push_back(std::move(e));
     }
   }
@@ -589,11 +602,22 @@ class C3dReader {
     std::uint64_t available =
         offset <= source_.size() ? (source_.size() - offset) / frame_bytes : 0;
     if (available < frames) {
-      fail(offset + available * frame_bytes,
-           "the data section holds " + std::to_string(available) + " whole frame(s) of the " +
-               std::to_string(frames) + " the file declares (" + std::to_string(frame_bytes) +
-               " bytes each, from byte " + std::to_string(offset) + ")",
-           "the file is truncated: copy it again from the capture machine");
+      const std::string held = "the data section holds " + std::to_string(available) +
+                               " whole frame(s) of the " + std::to_string(frames) +
+                               " the file declares (" + std::to_string(frame_bytes) +
+                               " bytes each, from byte " + std::to_string(offset) + ")";
+      if (available == 0)
+        fail(offset, held, "the file is truncated: copy it again from the capture machine");
+      file_.missing_frames = static_cast<std::int64_t>(frames - available);
+      const double rate = file_.point_rate > 0 ? file_.point_rate : 0;
+      char missing[64] = "";
+      if (rate > 0)
+        std::snprintf(missing, sizeof missing, " (%.3f s)",
+                      static_cast<double>(file_.missing_frames) / rate);
+      warn(held + ": the file is short by " + std::to_string(file_.missing_frames) + " frame(s)" +
+           missing + "; the " + std::to_string(available) + " are read");
+      frames = available;
+      file_.frame_count = static_cast<std::int64_t>(available);
     }
     // Sized only now, by counts checked against the bytes that are really there.
     file_.positions.resize(frames * points * 3);
@@ -607,6 +631,22 @@ class C3dReader {
           static_cast<std::size_t>(std::min<std::uint64_t>(chunk_frames, frames - frame));
       source_.read(offset + frame * frame_bytes, count * frame_bytes, chunk.data());
       decode_chunk(chunk.data(), static_cast<std::size_t>(frame), count, frame_bytes);
+    }
+    read_unrecorded_residuals();
+  }
+
+  // A file whose every residual word is -1 while its points have coordinates did not record
+  // residuals at all: its points are valid wherever they are not at the origin (where the C3D
+  // guide puts invalid ones), rather than the whole capture occluded.
+  void read_unrecorded_residuals() {
+    const std::vector<std::int16_t>& r = file_.residuals;
+    if (r.empty() || std::any_of(r.begin(), r.end(), [](std::int16_t v) { return v >= 0; })) return;
+    const std::vector<float>& p = file_.positions;
+    if (std::all_of(p.begin(), p.end(), [](float v) { return v == 0; })) return;
+    file_.residuals_unrecorded = true;
+    for (std::size_t i = 0; i < r.size(); ++i) {
+      const bool at_origin = p[3 * i] == 0 && p[3 * i + 1] == 0 && p[3 * i + 2] == 0;
+      file_.residuals[i] = at_origin ? -1 : 0;
     }
   }
 
@@ -678,6 +718,7 @@ class C3dReader {
   C3dFile& file_;
   std::vector<std::uint8_t> header_;
   std::vector<std::uint8_t> params_;
+  FileTextDecoder text_;
   std::uint64_t parameter_offset_ = 0;
   std::size_t data_block_ = 0;
 };

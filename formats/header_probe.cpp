@@ -78,6 +78,12 @@ ProbeReport probe_c3d(const std::string& path) {
     report.notes.push_back(std::to_string(c3d.events.size()) + " events: " + events);
   }
   report.warnings = c3d.warnings;
+  if (c3d.residuals_unrecorded) {
+    report.notes.push_back(
+        "every residual word is -1 (invalid, by the C3D guide) though the points move: the "
+        "file records no residuals, and a point is read as valid wherever it is not at the "
+        "origin");
+  }
   // Occlusion: how much of the marker data is missing, and the worst marker.
   if (c3d.frame_count > 0 && c3d.point_count() > 0) {
     std::vector<std::size_t> missing(c3d.point_count(), 0);

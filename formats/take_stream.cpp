@@ -3,9 +3,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include <nlohmann/json.hpp>
 
+#include "core/json_text.hpp"
 #include "core/media_time.hpp"
 #include "formats/audio.hpp"
 #include "formats/bvh.hpp"
@@ -32,12 +34,18 @@ std::string label_at(const Timecode& timecode) {
   throw Error(Errc::format_error, what, where, hint);
 }
 
+// "1 of its 500 frames (0.008 s)".
+std::string frames_lacking(std::int64_t missing, std::int64_t held, double rate_hz) {
+  char seconds[48] = "";
+  if (rate_hz > 0)
+    std::snprintf(seconds, sizeof seconds, " (%.3f s)", static_cast<double>(missing) / rate_hz);
+  return std::to_string(missing) + " of its " + std::to_string(missing + held) + " frames" +
+         seconds;
+}
+
 void read_audio_stream(TakeStream& s, const TakeStreamContext& context) {
   AudioInfo info = read_audio_info(s.path);
-  if (info.truncated) {
-    refuse(s.path, "the audio file is truncated: " + info.warnings.back(),
-           "copy it again from the recorder's card, then ingest it");
-  }
+  if (!info.truncation.empty()) s.shortfall = "the end of its data: " + info.truncation;
   s.format = info.container;
   s.rate_hz = info.sample_rate;
   s.channels = info.channels;
@@ -104,7 +112,7 @@ void read_audio_stream(TakeStream& s, const TakeStreamContext& context) {
                        {"timecode_rate", info.ixml->timecode_rate},
                        {"timecode_flag", info.ixml->timecode_flag}};
   }
-  s.details = details.dump();
+  s.details = json_text(details);
 }
 
 void read_video_stream(TakeStream& s) {
@@ -137,7 +145,7 @@ void read_video_stream(TakeStream& s) {
     details["audio"] = {{"codec", info.audio->codec},
                         {"sample_rate", info.audio->sample_rate},
                         {"channels", info.audio->channels}};
-  s.details = details.dump();
+  s.details = json_text(details);
 }
 
 void read_marker_stream(TakeStream& s, const TakeStreamContext& context) {
@@ -149,6 +157,8 @@ void read_marker_stream(TakeStream& s, const TakeStreamContext& context) {
   s.frames = c3d.frame_count;
   s.duration_s = c3d.point_rate > 0 ? static_cast<double>(c3d.frame_count) / c3d.point_rate : 0;
   s.warnings = c3d.warnings;
+  if (c3d.missing_frames > 0)
+    s.shortfall = frames_lacking(c3d.missing_frames, c3d.frame_count, c3d.point_rate);
   if (c3d.point_rate <= 0) {
     s.timecode_problem = "the C3D gives no frame rate";
   } else if (!context.mocap_origin) {
@@ -168,13 +178,12 @@ void read_marker_stream(TakeStream& s, const TakeStreamContext& context) {
                             " Hz from the session's mocap origin " +
                             context.mocap_origin->to_string()});
   }
-  s.details = nlohmann::json{{"format", s.format},
-                             {"first_frame", c3d.first_frame},
-                             {"units", c3d.point_units},
-                             {"labels", c3d.point_labels},
-                             {"analog_channels", c3d.analog_channel_count()},
-                             {"analog_rate", c3d.analog_rate}}
-                  .dump();
+  s.details = json_text({{"format", s.format},
+                         {"first_frame", c3d.first_frame},
+                         {"units", c3d.point_units},
+                         {"labels", c3d.point_labels},
+                         {"analog_channels", c3d.analog_channel_count()},
+                         {"analog_rate", c3d.analog_rate}});
 }
 
 void read_motion_stream(TakeStream& s) {
@@ -186,9 +195,11 @@ void read_motion_stream(TakeStream& s) {
   s.frames = static_cast<std::int64_t>(bvh.frame_count);
   s.duration_s = static_cast<double>(bvh.frame_count) * bvh.frame_time_s;
   s.warnings = bvh.warnings;
+  if (bvh.missing_frames > 0)
+    s.shortfall = frames_lacking(static_cast<std::int64_t>(bvh.missing_frames),
+                                 static_cast<std::int64_t>(bvh.frame_count), s.rate_hz);
   s.timecode_problem = "BVH carries no timecode";
-  s.details =
-      nlohmann::json{{"frame_time_s", bvh.frame_time_s}, {"channels", bvh.channel_count}}.dump();
+  s.details = json_text({{"frame_time_s", bvh.frame_time_s}, {"channels", bvh.channel_count}});
 }
 
 }  // namespace
@@ -229,6 +240,21 @@ TakeStream read_take_stream(const std::string& path, const std::string& file_nam
     where.source = path;
     throw Error(Errc::format_error, "the file holds no samples or frames", where,
                 "the recording is empty: check the device");
+  }
+  if (!s.shortfall.empty()) {
+    if (!context.accept_short) {
+      ErrorPosition where;
+      where.source = path;
+      throw Error(Errc::conflict,
+                  "the file is short: it lacks " + s.shortfall +
+                      " (its header declares more than it holds, as in a file still being "
+                      "written)",
+                  where,
+                  "ingest it again once the recorder has closed it; if it is complete as it is "
+                  "(the recorder stopped), ingest it with --accept-short");
+    }
+    s.warnings.push_back("stored short: the file lacks " + s.shortfall +
+                         "; what it holds is stored, nothing is made up for the rest");
   }
   return s;
 }

@@ -42,6 +42,9 @@ struct TakeStream {
   int sound_rate = 0;
   std::string details;  // JSON of format facts kept in the catalog
   std::vector<std::string> warnings;
+  // What a short file lacks ("1 of its 500 frames (0.008 s)"): it holds less than its header
+  // declares. Empty for a whole file.
+  std::string shortfall;
 };
 
 struct TakeStreamContext {
@@ -49,11 +52,15 @@ struct TakeStreamContext {
   // The time of day of the motion-capture system's frame 0; without it C3D frame numbers place
   // nothing.
   std::optional<Timecode> mocap_origin;
+  // Store a short file with what it holds (a recorder that stopped writing), rather than refuse
+  // it as one that may still be written.
+  bool accept_short = false;
 };
 
 // Reads the whole file. `file_name` is its delivered name (the path may be a stored object).
-// Throws swh::Error naming the file: format_error for damaged or truncated media, unsupported
-// for files that are not capture media.
+// Throws swh::Error naming the file: format_error for damaged media, conflict for a short one
+// (unless context.accept_short: it is read as far as it goes, with a warning), unsupported for
+// files that are not capture media.
 TakeStream read_take_stream(const std::string& path, const std::string& file_name,
                             const TakeStreamContext& context);
 

@@ -8,31 +8,15 @@
 #include <optional>
 
 #include "core/file.hpp"
+#include "core/text_encoding.hpp"
 #include "swh/error.hpp"
 
 namespace swh::formats {
 namespace {
 
-void append_utf8(std::string& out, char32_t c) {
-  if (c < 0x80) {
-    out += static_cast<char>(c);
-  } else if (c < 0x800) {
-    out += static_cast<char>(0xC0 | (c >> 6));
-    out += static_cast<char>(0x80 | (c & 0x3F));
-  } else if (c < 0x10000) {
-    out += static_cast<char>(0xE0 | (c >> 12));
-    out += static_cast<char>(0x80 | ((c >> 6) & 0x3F));
-    out += static_cast<char>(0x80 | (c & 0x3F));
-  } else {
-    out += static_cast<char>(0xF0 | (c >> 18));
-    out += static_cast<char>(0x80 | ((c >> 12) & 0x3F));
-    out += static_cast<char>(0x80 | ((c >> 6) & 0x3F));
-    out += static_cast<char>(0x80 | (c & 0x3F));
-  }
-}
-
 // The text as UTF-8: a UTF-16 file (by its byte-order mark, or by the zero bytes of ASCII
-// characters when it has none) is converted; a UTF-8 mark is dropped.
+// characters when it has none) is converted; a UTF-8 mark is dropped; other text that is not
+// UTF-8 is read as Windows-1252, as older Praat and other programs on Windows wrote it.
 std::string as_utf8(std::string_view bytes) {
   auto byte = [&](std::size_t i) { return static_cast<unsigned char>(bytes[i]); };
   bool big = false, utf16 = false;
@@ -51,7 +35,7 @@ std::string as_utf8(std::string_view bytes) {
   if (!utf16) {
     if (bytes.size() >= 3 && byte(0) == 0xEF && byte(1) == 0xBB && byte(2) == 0xBF)
       bytes.remove_prefix(3);
-    return std::string(bytes);
+    return text_as_utf8(bytes);
   }
   std::string out;
   for (std::size_t i = start; i + 1 < bytes.size(); i += 2) {
@@ -171,7 +155,7 @@ class Values {
 
 std::string praat_quoted(const std::string& text) {
   std::string out = "\"";
-  for (char c : text) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  for (char c : markup_safe_text(text)) out += c == '"' ? std::string("\"\"") : std::string(1, c);
   return out + "\"";
 }
 

@@ -168,7 +168,7 @@ void DropFolderWatcher::scan() {
     Candidate& c = candidates_[key];
     if (c.signature != take.second) {
       c.signature = take.second;
-      c.changed = now;
+      c.changed = c.modified = now;
     }
     c.paths = take.first;
   }
@@ -227,6 +227,8 @@ std::vector<IngestOutcome> DropFolderWatcher::poll(std::chrono::milliseconds wai
     request.paths = c.paths;
     request.operator_name = "swh-ingestd";
     request.tolerance_frames = options_.tolerance_frames;
+    request.accept_short =
+        now - c.modified >= std::chrono::duration<double>(options_.short_grace_s);
     try {
       bool named = false;
       for (const std::string& p : c.paths)

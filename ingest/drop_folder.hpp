@@ -40,6 +40,9 @@ struct DropFolderOptions {
   // hold (swh-ingestd hands in the aligner's; swh_ingest cannot depend on swh_align). Such a
   // take is given the line's next free take number. Unset: such takes are not ingested.
   std::function<int(const std::vector<std::string>& paths)> guess_line;
+  // A take with a short file (less than its header declares) is retried while a recorder may
+  // still be writing it; closed and unchanged this long, it is stored as it is, with a warning.
+  double short_grace_s = 60.0;
 };
 
 class DropFolderWatcher {
@@ -64,8 +67,9 @@ class DropFolderWatcher {
   struct Candidate {
     std::vector<std::string> paths;  // a take folder, or the files of a take at the top
     std::string signature;           // names, sizes and times of its files
-    std::chrono::steady_clock::time_point changed;
-    std::string done_signature;    // what was ingested (or found ingested)
+    std::chrono::steady_clock::time_point changed;   // when to count its settling from
+    std::chrono::steady_clock::time_point modified;  // when its files last changed
+    std::string done_signature;                      // what was ingested (or found ingested)
     std::string failed_signature;  // what last failed, not retried until it changes
   };
   void watch_folder(const std::string& path);

@@ -16,6 +16,7 @@
 
 #include "core/crash_point.hpp"
 #include "core/file.hpp"
+#include "core/json_text.hpp"
 #include "core/timecode.hpp"
 #include "store/session.hpp"
 #include "swh/error.hpp"
@@ -85,7 +86,7 @@ std::string request_json(const IngestRequest& request, const std::vector<std::st
                       {"tolerance_frames", request.tolerance_frames}};
   if (request.line) j["line"] = *request.line;
   if (request.take) j["take"] = *request.take;
-  return j.dump();
+  return json_text(j);
 }
 
 std::int64_t mtime_ns(const struct stat& st) {
@@ -253,7 +254,8 @@ IngestOutcome ingest_take(store::Store& store, const IngestRequest& request,
   outcome.ignored = input.ignored;
 
   // Every file read whole before anything is stored: damaged media stops here.
-  const formats::TakeStreamContext context = context_of(session);
+  formats::TakeStreamContext context = context_of(session);
+  context.accept_short = request.accept_short;
   std::vector<formats::TakeStream> incoming;
   for (const std::string& file : input.files) {
     say("reading " + fs::path(file).filename().string());
@@ -298,10 +300,13 @@ IngestOutcome ingest_take(store::Store& store, const IngestRequest& request,
       outcome.warnings = plan.warnings;
       std::vector<formats::TakeStream> streams;
       if (outcome.change != TakeChange::unchanged) {
+        // A stored file was accepted when it was stored, short or not.
+        formats::TakeStreamContext stored = context;
+        stored.accept_short = true;
         for (const store::StreamRecord& s : kept) {
           std::optional<store::ObjectRecord> object = catalog.files().find_object(s.sha256);
           streams.push_back(
-              formats::read_take_stream(store.absolute(object->path), s.file_name, context));
+              formats::read_take_stream(store.absolute(object->path), s.file_name, stored));
         }
         for (std::size_t i : fresh) streams.push_back(incoming[i]);
       }

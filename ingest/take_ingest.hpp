@@ -28,6 +28,10 @@ struct IngestRequest {
   std::optional<int> line, take;   // else read from the folder's or files' names (L003_T02)
   std::string operator_name;
   double tolerance_frames = 1.0;  // see SyncSettings
+  // Store short files (less than their headers declare) as they are, with a take warning,
+  // rather than refuse them as still being written: the operator's --accept-short, or the
+  // daemon once such a file has been closed and unchanged past its grace time.
+  bool accept_short = false;
 };
 
 enum class TakeChange { added, extended, new_version, unchanged };

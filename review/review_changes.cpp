@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <map>
 #include <sstream>
 
@@ -91,6 +92,82 @@ std::string first_word(const std::string& text) {
   std::string w;
   in >> w;
   return w;
+}
+
+// What an item's state says of it: rejected, accepted (confirmed, moved, added, classified) or
+// as proposed.
+enum class Standing { proposed, accepted, rejected };
+Standing standing(std::optional<store::AnnotationAction> action) {
+  if (!action) return Standing::proposed;
+  return *action == store::AnnotationAction::rejected ? Standing::rejected : Standing::accepted;
+}
+
+// Whether the item already stands as the change would leave it: the same edit imported again.
+bool already_stands(const PlannedChange& c, const store::AnnotationState& now, double unmoved_s) {
+  if (c.kind == store::AnnotationKind::gesture_class) return now.label == c.label;
+  if (standing(c.action) != standing(now.state)) return false;
+  return c.action == store::AnnotationAction::rejected ||
+         std::abs(now.time_s - c.time_s) <= unmoved_s;
+}
+
+// A point an analyst added that an import of this file already stored.
+bool already_added(const PlannedChange& c, const std::vector<store::AnnotationState>& items,
+                   double unmoved_s) {
+  return std::any_of(items.begin(), items.end(), [&](const store::AnnotationState& s) {
+    return s.item.proposal_id == 0 && s.item.kind == c.kind && s.item.side == c.side &&
+           s.label == c.label && standing(s.state) == Standing::accepted &&
+           std::abs(s.time_s - c.time_s) <= unmoved_s;
+  });
+}
+
+bool same_file(const std::string& a, const std::string& b) {
+  std::error_code ea, eb;
+  const std::filesystem::path pa = std::filesystem::weakly_canonical(a, ea);
+  const std::filesystem::path pb = std::filesystem::weakly_canonical(b, eb);
+  return ea || eb ? a == b : pa == pb;
+}
+
+// Every change made to the item after `version` came from importing the file at `path` (a
+// change's source is "textgrid PATH", "eaf PATH"): the analyst's own earlier saves, not someone
+// else's edits.
+bool changed_since_only_from(store::Catalog& catalog, std::int64_t item, int version,
+                             const std::string& path) {
+  for (const store::AnnotationChangeRecord& r : catalog.annotations().changes(item)) {
+    if (r.version <= version) continue;
+    const std::size_t space = r.source.find(' ');
+    if (space == std::string::npos || !same_file(r.source.substr(space + 1), path)) return false;
+  }
+  return true;
+}
+
+// The changes a file makes against the catalog as it now stands: those whose result already
+// stands are dropped (importing the same file twice is no change), and those to an item that
+// only earlier imports of this same file changed since the export are based on its latest
+// version (a later save of the file is no conflict with the earlier ones).
+std::vector<PlannedChange> against_latest(store::Catalog& catalog,
+                                          const std::vector<store::AnnotationState>& items,
+                                          std::vector<PlannedChange> planned,
+                                          const std::string& path, double unmoved_s) {
+  std::vector<PlannedChange> out;
+  for (PlannedChange& c : planned) {
+    const store::AnnotationState* now = nullptr;
+    for (const store::AnnotationState& s : items) {
+      if ((c.proposal_id != 0 && s.item.proposal_id == c.proposal_id) ||
+          (c.proposal_id == 0 && c.item_id != 0 && s.item.id == c.item_id))
+        now = &s;
+    }
+    if (!now) {
+      if (c.proposal_id == 0 && c.item_id == 0 && already_added(c, items, unmoved_s)) continue;
+      out.push_back(std::move(c));
+      continue;
+    }
+    if (already_stands(c, *now, unmoved_s)) continue;
+    if (now->version > c.base_version && now->item.id != 0 &&
+        changed_since_only_from(catalog, now->item.id, c.base_version, path))
+      c.base_version = now->version;
+    out.push_back(std::move(c));
+  }
+  return out;
 }
 
 Error beyond_recognition(const std::string& source, const std::string& format,
@@ -416,7 +493,7 @@ std::vector<PlannedChange> marks_changes(store::Catalog& catalog, const TakeAnal
     }
     out.push_back(c);
   }
-  return out;
+  return against_latest(catalog, items, std::move(out), source, marks.unmoved_s);
 }
 
 }  // namespace swh::review

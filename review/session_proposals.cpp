@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "align/pronouncer.hpp"
+#include "core/json_text.hpp"
 #include "prosody/gestures.hpp"
 #include "prosody/prominence.hpp"
 #include "store/session.hpp"
@@ -198,7 +199,7 @@ std::vector<TakeProposals> propose_session(
     }
     if (std::optional<store::ProposalRunRecord> before = catalog.proposals().latest_run(take.id);
         before && !options.force && before->algorithm == kProposerVersion &&
-        before->inputs == inputs.dump()) {
+        before->inputs == json_text(inputs)) {
       result.skipped = true;
       continue;
     }
@@ -216,7 +217,8 @@ std::vector<TakeProposals> propose_session(
     for (const std::string& n : analysis.notes) note += (note.empty() ? "" : "; ") + n;
     sqlite::Transaction change(catalog.database());
     catalog.proposals().add_run(
-        {0, take.id, analysis.alignment->id, kProposerVersion, inputs.dump(), note, ""}, proposals);
+        {0, take.id, analysis.alignment->id, kProposerVersion, json_text(inputs), note, ""},
+        proposals);
     change.commit();
     result.proposed = true;
   }

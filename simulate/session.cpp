@@ -17,6 +17,7 @@
 #include "author/network.hpp"
 #include "author/script.hpp"
 #include "core/file.hpp"
+#include "core/json_text.hpp"
 #include "core/media_time.hpp"
 #include "core/sha256.hpp"
 #include "formats/audio.hpp"
@@ -292,7 +293,7 @@ SimulatedSession simulate_session(const SimulateOptions& options,
       {"synthetic", "the whole session is simulated; see each take's truth.json"},
       {"takes", takes}};
   session.manifest = (out / "session.json").string();
-  write_file(session.manifest, manifest.dump(2) + "\n");
+  write_file(session.manifest, json_text(manifest, 2) + "\n");
   return session;
 }
 

@@ -2,6 +2,7 @@
 #include "simulate/truth.hpp"
 
 #include "core/file.hpp"
+#include "core/json_text.hpp"
 #include "swh/error.hpp"
 
 namespace swh::simulate {
@@ -65,7 +66,7 @@ void write_truth(const std::string& path, const TakeTruth& t) {
                                 {"phones", phones},
                                 {"phrases", phrases},
                                 {"gestures", gestures}};
-  write_file(path, truth.dump(2) + "\n");
+  write_file(path, json_text(truth, 2) + "\n");
 }
 
 TakeTruth read_truth(const std::string& path) {

@@ -3,6 +3,7 @@
 
 #include <sqlite3.h>
 
+#include <cerrno>
 #include <utility>
 
 #include "swh/error.hpp"
@@ -23,6 +24,17 @@ namespace {
     errc = Errc::format_error;
   else if (primary == SQLITE_ERROR)
     errc = Errc::invalid_argument;
+  // SQLite reports a full disk as SQLITE_FULL or, for its WAL index, as an I/O error whose
+  // errno is ENOSPC; a read-only file system as SQLITE_READONLY or EROFS.
+  const int system_errno = db ? sqlite3_system_errno(db) : 0;
+  if (primary == SQLITE_FULL || system_errno == ENOSPC) {
+    throw Error(Errc::io_error, doing + ": the disk holding the database is full", where,
+                "free space on that disk and try again; the database is as it was");
+  }
+  if (primary == SQLITE_READONLY || system_errno == EROFS) {
+    throw Error(Errc::io_error, doing + ": the database cannot be written (" + detail + ")", where,
+                "check that its disk is mounted read-write and the file is writable");
+  }
   std::string hint;
   if (primary == SQLITE_BUSY || primary == SQLITE_LOCKED) {
     hint = "another process holds the database; try again when it has finished";

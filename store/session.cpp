@@ -14,6 +14,7 @@
 #include "author/script.hpp"
 #include "core/file.hpp"
 #include "core/frame_rate.hpp"
+#include "core/json_text.hpp"
 #include "core/sha256.hpp"
 #include "core/timecode.hpp"
 #include "swh/error.hpp"
@@ -142,7 +143,7 @@ store::SessionRecord create_session(Store& store, const SessionSpec& spec) {
     nlohmann::json edges = nlohmann::json::array();
     for (int e : line.edges) edges.push_back(network.edges[static_cast<std::size_t>(e)].id);
     lines.push_back(
-        {line.number, line.id, author::path_text(network, line.edges, " "), edges.dump()});
+        {line.number, line.id, author::path_text(network, line.edges, " "), json_text(edges)});
   }
   // The grammar is kept in the store too: the unit database is built from it long after the
   // file it was read from may have changed.

@@ -49,4 +49,13 @@ void to_json(nlohmann::json& json, const SessionStatus& status) {
           {"unfinished_ingests", status.unfinished_ingests}};
 }
 
+void to_json(nlohmann::json& json, const StoreProblem& problem) {
+  json = {{"what", problem.what}, {"path", problem.path}, {"explanation", problem.explanation}};
+}
+
+void to_json(nlohmann::json& json, const StoreCheck& check) {
+  json = {{"sound", check.sound()}, {"objects", check.objects},   {"streams", check.streams},
+          {"takes", check.takes},   {"problems", check.problems}, {"explained", check.explained}};
+}
+
 }  // namespace swh::store

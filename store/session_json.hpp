@@ -1,4 +1,5 @@
-// A session and its status as JSON: what `swh session create | list | status --json` print.
+// A session and its status, and the store's check, as JSON: what `swh session create | list |
+// status --json` and `swh store check --json` print.
 //
 //   nlohmann::json j = session_status(store, "day1");   // {session, lines[takes[streams]]...}
 #pragma once
@@ -7,6 +8,7 @@
 
 #include "store/catalog_sessions.hpp"
 #include "store/session.hpp"
+#include "store/store.hpp"
 
 namespace swh::store {
 
@@ -15,5 +17,8 @@ void to_json(nlohmann::json& json, const StreamStatus& stream);
 void to_json(nlohmann::json& json, const TakeStatus& take);
 void to_json(nlohmann::json& json, const LineStatus& line);
 void to_json(nlohmann::json& json, const SessionStatus& status);
+void to_json(nlohmann::json& json, const StoreProblem& problem);
+// {sound, objects, streams, takes, problems[], explained[]}
+void to_json(nlohmann::json& json, const StoreCheck& check);
 
 }  // namespace swh::store

@@ -152,6 +152,30 @@ StoreLocation resolve_store_location(const std::optional<std::string>& flag) {
   return {home_based("XDG_DATA_HOME", ".local/share") + "/swh/store", "default"};
 }
 
+namespace {
+
+// A store opened to write must be writable throughout: refused here, by name, rather than by
+// SQLite's "attempt to write a readonly database" halfway through an ingest.
+void require_writable(const fs::path& base) {
+  for (const fs::path& part : {base, base / "objects", base / "partial", base / "catalog.sqlite"}) {
+    if (!fs::exists(part) || ::access(part.c_str(), W_OK) == 0) continue;
+    const int error = errno;
+    ErrorPosition where;
+    where.source = base.string();
+    throw Error(Errc::io_error,
+                error == EROFS ? "the session store is on a read-only file system"
+                               : "the session store is not writable by this user (" +
+                                     part.filename().string() + ": " + std::strerror(error) + ")",
+                where,
+                error == EROFS
+                    ? "mount it read-write, or copy it to a writable disk; reading commands "
+                      "(session status, review export) work as it is"
+                    : "run as the store's owner, or give write permission to its folder");
+  }
+}
+
+}  // namespace
+
 Store Store::open(const std::string& root, Mode mode) {
   fs::path base(root);
   if (mode == Mode::create) {
@@ -171,6 +195,7 @@ Store Store::open(const std::string& root, Mode mode) {
                 "create a session first (`swh session create --store " + root +
                     " ...`), or give the right --store");
   }
+  if (mode != Mode::read_only) require_writable(base);
   store::Catalog::Mode catalog_mode = mode == Mode::read_only    ? store::Catalog::Mode::read_only
                                       : mode == Mode::read_write ? store::Catalog::Mode::read_write
                                                                  : store::Catalog::Mode::create;

@@ -4,6 +4,7 @@
 #include <limits>
 #include <random>
 
+#include "core/json_text.hpp"
 #include "core/random.hpp"
 #include "swh/error.hpp"
 
@@ -44,7 +45,8 @@ std::vector<int> phrases_of(const author::Network& network, const author::Path& 
     }
   }
   throw Error(Errc::not_found,
-              "no utterance of the grammar is valid in the context " + context.features().dump() +
+              "no utterance of the grammar is valid in the context " +
+                  json_text(context.features()) +
                   (closest.empty() ? "" : "; the closest fails " + closest),
               {}, "give the features those conditions test");
 }

@@ -4,6 +4,8 @@
 
 #include "swh/character.hpp"
 
+#include "core/json_text.hpp"
+
 namespace swh {
 namespace {
 
@@ -61,7 +63,7 @@ std::string Timeline::to_json() const {
       {"blend_centres_s", blend_centres_s},
       {"bridged", bridged},
       {"phrases", phrase_list}};
-  return timeline.dump(2) + "\n";
+  return json_text(timeline, 2) + "\n";
 }
 
 }  // namespace swh

@@ -2,6 +2,7 @@
 #include "synth/utterance.hpp"
 
 #include "core/file.hpp"
+#include "core/json_text.hpp"
 #include "formats/audio.hpp"
 #include "formats/bvh.hpp"
 #include "swh/error.hpp"
@@ -46,7 +47,7 @@ Realization realize(unitdb::UnitDatabase& file, const UnitLibrary& library,
     u.motion = perform_motion(file, library, plan, u.speech, options.motion);
   }
   Timeline& timeline = u.timeline;
-  timeline.context_json = plan.context.dump();
+  timeline.context_json = json_text(plan.context);
   timeline.duration_s = u.speech.duration_s();
   timeline.sample_rate = u.speech.sample_rate;
   timeline.frame_rate = u.motion.bvh.frame_rate();

@@ -26,6 +26,7 @@ swh_add_test(core_tests LIBS swh_core nlohmann_json::nlohmann_json SOURCES
   core/sha256_test.cpp
   core/random_test.cpp
   core/text_test.cpp
+  core/text_encoding_test.cpp
   core/enum_names_test.cpp
 )
 swh_add_test(author_tests LIBS swh_author SOURCES
@@ -111,7 +112,7 @@ swh_add_test(simulate_tests LIBS swh_simulate swh_formats swh_formats_video swh_
   simulate/speech_test.cpp
   simulate/truth_test.cpp
 )
-swh_add_test(cli_tests LIBS nlohmann_json::nlohmann_json SOURCES apps/cli_test.cpp)
+swh_add_test(cli_tests LIBS nlohmann_json::nlohmann_json SOURCES apps/cli_test.cpp apps/foreign_text_test.cpp)
 target_compile_definitions(cli_tests PRIVATE SWH_BINARY="$<TARGET_FILE:swh>")
 add_dependencies(cli_tests swh swh-commands)
 

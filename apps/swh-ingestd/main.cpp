@@ -57,7 +57,7 @@ int main(int argc, char** argv) {
       "soon as its files are complete, once only, surviving restarts.",
       "swh-ingestd"};
   std::string session, store_flag, folder, log_file;
-  double settle = 2, rescan = 5, tolerance = 1;
+  double settle = 2, rescan = 5, tolerance = 1, short_grace = 60;
   app.add_option("--session,-s", session, "the session whose drop folder is watched")->required();
   app.add_option("--store", store_flag,
                  "the session store (else SWH_STORE, the config file, ~/.local/share/swh/store)");
@@ -68,6 +68,10 @@ int main(int argc, char** argv) {
                  "seconds a take's files must stay unchanged, after closing, before ingest")
       ->capture_default_str();
   app.add_option("--rescan", rescan, "seconds between full rescans of the folder")
+      ->capture_default_str();
+  app.add_option("--short-grace", short_grace,
+                 "seconds a take with a short file (less than its header declares) must stay "
+                 "closed and unchanged before it is stored as it is, with a warning")
       ->capture_default_str();
   app.add_option("--tolerance-frames", tolerance, "sync disagreement tolerance, in timecode frames")
       ->capture_default_str();
@@ -112,6 +116,7 @@ int main(int argc, char** argv) {
       }
     };
     swh::ingest::DropFolderOptions watch{session, folder, settle, rescan, tolerance, {}};
+    watch.short_grace_s = short_grace;
     // Takes whose names carry no line are heard: the aligner is loaded on first need.
     std::optional<swh::align::Aligner> aligner;
     watch.guess_line = [&](const std::vector<std::string>& paths) {

@@ -12,6 +12,8 @@
 #include "author/path_count.hpp"
 #include "author/script.hpp"
 #include "core/file.hpp"
+#include "core/json_text.hpp"
+#include "core/subprocess.hpp"
 #include "core/text.hpp"
 #include "swh/error.hpp"
 
@@ -40,16 +42,18 @@ void write_output(const std::string& text, const std::string& out_path) {
 }
 
 void write_svg(const std::string& dot, const std::string& svg_path) {
-  std::string command = "dot -Tsvg -o '" + svg_path + "'";
-  FILE* pipe = popen(command.c_str(), "w");
-  if (pipe == nullptr) throw Error(Errc::io_error, "cannot start Graphviz 'dot'");
-  std::fwrite(dot.data(), 1, dot.size(), pipe);
-  int status = pclose(pipe);
+  const std::string hint =
+      "install it (apt-get install graphviz), or use --dot and render it "
+      "elsewhere";
+  int status = 0;
+  try {
+    status = run_program_with_input({"dot", "-Tsvg", "-o", svg_path}, dot);
+  } catch (const Error& e) {
+    throw Error(Errc::unsupported, "Graphviz 'dot' is not installed: " + e.message(), {}, hint);
+  }
   if (status != 0) {
-    throw Error(
-        Errc::unsupported,
-        "Graphviz 'dot' failed or is not installed (exit status " + std::to_string(status) + ")",
-        {}, "install it (apt-get install graphviz), or use --dot and render it elsewhere");
+    throw Error(Errc::unsupported,
+                "Graphviz 'dot' failed (exit status " + std::to_string(status) + ")", {}, hint);
   }
 }
 
@@ -205,7 +209,7 @@ void add_count(CLI::App& parent, GlobalOptions& options) {
               << "states             " << counts.states << "\n"
               << "distinct contents  " << counts.contents << "\n";
     for (const nlohmann::json& c : per_context) {
-      std::cout << "in " << c["context"].dump() << ": " << c["utterances"].get<std::string>()
+      std::cout << "in " << json_text(c["context"]) << ": " << c["utterances"].get<std::string>()
                 << "\n";
     }
   });
@@ -308,7 +312,7 @@ void add_generate(CLI::App& parent, GlobalOptions& options) {
       return;
     }
     for (const nlohmann::json& r : results) {
-      std::cout << "context " << r["context"].dump() << ": " << r["count"].get<std::string>()
+      std::cout << "context " << json_text(r["context"]) << ": " << r["count"].get<std::string>()
                 << " utterance(s)\n";
       for (const nlohmann::json& u : r["utterances"])
         std::cout << "  " << u["text"].get<std::string>() << "\n";

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/swh/cli.hpp"
+#include "core/json_text.hpp"
 #include "swh/error.hpp"
 #include "swh/version.hpp"
 
@@ -24,7 +25,7 @@ void print_error(const swh::Error& e, bool json) {
                             {"message", e.message()},
                             {"where", where},
                             {"hint", e.hint()}};
-    std::cerr << nlohmann::json{{"error", error}}.dump() << "\n";
+    std::cerr << swh::json_text({{"error", error}}) << "\n";
     return;
   }
   std::cerr << "swh: error: " << e.what() << "\n";
@@ -89,5 +90,5 @@ int swh::cli::exit_code_for(swh::Errc code) {
 }
 
 void swh::cli::print_json(const nlohmann::json& value) {
-  std::cout << value.dump(2) << "\n";
+  std::cout << swh::json_text(value, 2) << "\n";
 }

@@ -12,6 +12,7 @@
 #include "align/session_alignment.hpp"
 #include "apps/swh/cli.hpp"
 #include "apps/swh/store_options.hpp"
+#include "core/json_text.hpp"
 #include "ingest/ingest_json.hpp"
 #include "ingest/take_ingest.hpp"
 #include "store/session.hpp"
@@ -202,7 +203,7 @@ void add_session_commands(CLI::App& app, GlobalOptions& options) {
       store::SessionStatus now = store::session_status(store, status->name);
       if (options.json) {
         if (watch) {
-          std::cout << nlohmann::json(now).dump() << std::endl;
+          std::cout << json_text(now) << std::endl;
         } else {
           print_json(nlohmann::json(now));
         }
@@ -243,6 +244,9 @@ void add_ingest_command(CLI::App& app, GlobalOptions& options) {
   cmd->add_option("--tolerance-frames", args->request.tolerance_frames,
                   "placements of a stream further apart than this many timecode frames flag it")
       ->capture_default_str();
+  cmd->add_flag("--accept-short", args->request.accept_short,
+                "store a file that holds less than its header declares as it is, with a warning "
+                "(a recorder that stopped); without it such a file is refused as still written");
   cmd->add_flag("--resume", args->resume,
                 "finish every ingest that was interrupted (killed, power cut)");
   add_store_option(cmd, args->store);
@@ -421,20 +425,10 @@ void add_store_command(CLI::App& app, GlobalOptions& options) {
   check->callback([args, &options] {
     store::Store store = open_store(args->store, store::Store::Mode::read_only);
     store::StoreCheck report = store.check(args->rehash);
-    auto problems_json = [](const std::vector<store::StoreProblem>& list) {
-      nlohmann::json out = nlohmann::json::array();
-      for (const store::StoreProblem& p : list)
-        out.push_back({{"what", p.what}, {"path", p.path}, {"explanation", p.explanation}});
-      return out;
-    };
     if (options.json) {
-      print_json({{"store", store.root()},
-                  {"sound", report.sound()},
-                  {"objects", report.objects},
-                  {"streams", report.streams},
-                  {"takes", report.takes},
-                  {"problems", problems_json(report.problems)},
-                  {"explained", problems_json(report.explained)}});
+      nlohmann::json j = report;
+      j["store"] = store.root();
+      print_json(j);
     } else {
       std::cout << store.root() << ": " << report.objects << " objects, " << report.streams
                 << " streams, " << report.takes

@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "support/run_program.hpp"
 #include "support/temp_folder.hpp"
 
 namespace {
@@ -168,6 +169,14 @@ TEST_F(CliFiles, GrammarNetworkAsTableJsonDotAndSvg) {
   CommandResult svg = swh({"grammar", "network", kTutor, "--svg", path("tutor.svg")});
   EXPECT_EQ(svg.exit_code, 0) << svg.err;
   EXPECT_NE(slurp(path("tutor.svg")).find("<svg"), std::string::npos);
+  // A path with a quote and a command in it is a path: no shell reads it.
+  const std::string odd = path("it's; touch pwned.svg");
+  const swh::testing::ProgramResult quoted =
+      swh::testing::run_program({SWH_BINARY, "grammar", "network", kTutor, "--svg", odd});
+  EXPECT_EQ(quoted.exit_code, 0) << quoted.err;
+  EXPECT_NE(slurp(odd).find("<svg"), std::string::npos);
+  EXPECT_FALSE(std::filesystem::exists("pwned.svg"));
+  EXPECT_FALSE(std::filesystem::exists(path("pwned.svg")));
 }
 
 TEST_F(CliFiles, GrammarCountWithContexts) {

@@ -2,6 +2,8 @@
 // swh-ingestd daemon as programs — and as crashes leave it: kill -9 at every stage of an
 // ingest, many times, must leave a consistent store that the next run completes.
 #include <gtest/gtest.h>
+#include <sched.h>
+#include <sys/mount.h>
 
 #include <chrono>
 #include <filesystem>
@@ -146,6 +148,95 @@ TEST_F(StoreCli, ErrorsHaveExitCodes) {
     EXPECT_EQ(help.exit_code, 0) << command;
   }
   EXPECT_NE(run_program({SWH_BINARY, "ingest", "--help"}).out.find("Examples:"), std::string::npos);
+}
+
+// A file that holds less than its header declares may still be being written: refused, with
+// the store untouched, until the operator accepts it as it is; then it is stored with a warning
+// the session's status shows, its missing part not made up.
+TEST_F(StoreCli, AShortFileIsRefusedUntilAccepted) {
+  create_session(path("store"));
+  const std::string folder = path("S01_L003_T01");
+  fs::copy(take(3), folder);
+  std::string c3d;
+  for (const auto& entry : fs::directory_iterator(folder))
+    if (entry.path().extension() == ".c3d") c3d = entry.path().string();
+  ASSERT_FALSE(c3d.empty());
+  fs::resize_file(c3d, fs::file_size(c3d) - 20000);
+
+  ProgramResult probe = run_program({SWH_BINARY, "probe", c3d, "--json"});
+  ASSERT_EQ(probe.exit_code, 0) << probe.err;
+  bool described = false;
+  const nlohmann::json report = nlohmann::json::parse(probe.out);
+  for (const std::string w : report[0]["warnings"])
+    described |= w.find("the file is short by") != std::string::npos;
+  EXPECT_TRUE(described) << probe.out;
+
+  ProgramResult refused = swh({"ingest", folder, "--session", "day1"});
+  EXPECT_EQ(refused.exit_code, 5) << refused.err;
+  EXPECT_NE(refused.err.find("--accept-short"), std::string::npos) << refused.err;
+  EXPECT_EQ(status()["takes"], 0);
+  EXPECT_TRUE(check()["problems"].empty());
+
+  ProgramResult accepted = swh({"ingest", folder, "--session", "day1", "--accept-short"});
+  ASSERT_EQ(accepted.exit_code, 0) << accepted.err;
+  const nlohmann::json t = status()["lines"][2]["takes"][0];
+  bool warned = false;
+  for (const std::string w : t["warnings"]) warned |= w.find("stored short") != std::string::npos;
+  EXPECT_TRUE(warned) << t.dump(1);
+  EXPECT_TRUE(check()["problems"].empty());
+}
+
+// A small file system of this test's own (tmpfs in a private mount namespace, so that nothing
+// outside sees it), for a store that runs out of space; false where mounting is refused.
+bool mount_small_disk(const std::string& where, const std::string& size) {
+  fs::create_directories(where);
+  if (::unshare(CLONE_NEWNS) != 0) return false;
+  if (::mount(nullptr, "/", nullptr, MS_REC | MS_PRIVATE, nullptr) != 0) return false;
+  return ::mount("tmpfs", where.c_str(), "tmpfs", 0, ("size=" + size).c_str()) == 0;
+}
+
+bool remount(const std::string& where, unsigned long flags, const std::string& options) {
+  return ::mount("tmpfs", where.c_str(), "tmpfs", MS_REMOUNT | flags, options.c_str()) == 0;
+}
+
+// The disk fills during a capture day: every take that no longer fits fails with exit 4 and a
+// message naming the store's disk, nothing half-registered; once there is space the same
+// ingest completes. A store on a read-only disk is refused at open, by name; reading works.
+TEST_F(StoreCli, AFullOrReadOnlyDiskIsAClearErrorAndLosesNothing) {
+  const std::string disk = path("disk");
+  if (!mount_small_disk(disk, "6m"))
+    GTEST_SKIP() << "cannot mount a tmpfs here (needs CAP_SYS_ADMIN): skipped";
+  const struct Unmount {
+    std::string at;
+    ~Unmount() { ::umount2(at.c_str(), MNT_DETACH); }
+  } unmount{disk};
+  create_session(disk + "/store");
+  const ProgramResult first = swh({"ingest", take(1), "--session", "day1"});
+  ASSERT_TRUE(first.exit_code == 0 || first.exit_code == 5) << first.err;
+  for (int line : {2, 3, 4}) {
+    const ProgramResult full = swh({"ingest", take(line), "--session", "day1", "--json"});
+    EXPECT_EQ(full.exit_code, 4) << full.err;
+    const nlohmann::json j = nlohmann::json::parse(full.out);
+    const std::string message = j[0]["error"]["message"];
+    EXPECT_EQ(j[0]["error"]["code"], "io_error");
+    EXPECT_NE(message.find(disk + "/store"), std::string::npos) << message;
+    EXPECT_NE(message.find("No space left on device"), std::string::npos) << message;
+  }
+  EXPECT_EQ(status()["takes"], 1);
+  EXPECT_TRUE(check()["problems"].empty()) << "nothing half-registered";
+
+  ASSERT_TRUE(remount(disk, 0, "size=64m"));
+  const ProgramResult freed = swh({"ingest", take(2), "--session", "day1"});
+  EXPECT_TRUE(freed.exit_code == 0 || freed.exit_code == 5) << freed.err;
+  EXPECT_EQ(status()["takes"], 2);
+  EXPECT_TRUE(check()["problems"].empty());
+
+  ASSERT_TRUE(remount(disk, MS_RDONLY, "size=64m"));
+  const ProgramResult read_only = swh({"ingest", take(3), "--session", "day1"});
+  EXPECT_EQ(read_only.exit_code, 4) << read_only.err;
+  EXPECT_NE(read_only.err.find("read-only file system"), std::string::npos) << read_only.err;
+  EXPECT_NE(read_only.err.find(disk + "/store"), std::string::npos) << read_only.err;
+  EXPECT_EQ(status()["takes"], 2) << "reading a read-only store works";
 }
 
 // The analyst's flow as programs: align, propose (again: nothing to do), plot.

@@ -102,14 +102,14 @@ INSTANTIATE_TEST_SUITE_P(
                "found 'the end of the file'"},
         BadBvh{"bad offset", "HIERARCHY\nROOT Hips\n{\n OFFSET 0 x 0\n}\n", 4, 11,
                "expected a number for an OFFSET"},
-        BadBvh{"short frame",
+        BadBvh{"values past the last frame",
                "HIERARCHY\nROOT Hips\n{\n OFFSET 0 0 0\n CHANNELS 3 Xposition Yposition "
-               "Zposition\n}\nMOTION\nFrames: 2\nFrame Time: 0.1\n1 2 3\n4 5\n",
+               "Zposition\n}\nMOTION\nFrames: 1\nFrame Time: 0.1\n1 2 3\n4 5\n",
                11, 1, "frame 2 has 2 of its 3 values"},
-        BadBvh{"missing frames",
+        BadBvh{"no frame at all",
                "HIERARCHY\nROOT Hips\n{\n OFFSET 0 0 0\n CHANNELS 3 Xposition Yposition "
-               "Zposition\n}\nMOTION\nFrames: 3\nFrame Time: 0.1\n1 2 3\n4 5 6\n",
-               12, 1, "'Frames: 3' but the file holds 2"},
+               "Zposition\n}\nMOTION\nFrames: 3\nFrame Time: 0.1\n1 2\n",
+               11, 1, "'Frames: 3' but the file holds none"},
         BadBvh{"stray value",
                "HIERARCHY\nROOT Hips\n{\n OFFSET 0 0 0\n CHANNELS 3 Xposition Yposition "
                "Zposition\n}\nMOTION\nFrames: 1\nFrame Time: 0.1\n1 2 3 4\n",
@@ -126,6 +126,22 @@ INSTANTIATE_TEST_SUITE_P(
       for (char& c : name) c = std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
       return name;
     });
+
+// A file cut short, between frames or inside one, as a recorder that stopped leaves it: its
+// whole frames are read, and it says how many are missing.
+TEST(Bvh, AShortFileIsReadAsFarAsItGoes) {
+  const std::string head =
+      "HIERARCHY\nROOT Hips\n{\n OFFSET 0 0 0\n CHANNELS 3 Xposition Yposition "
+      "Zposition\n}\nMOTION\nFrames: 4\nFrame Time: 0.1\n1 2 3\n4 5 6\n";
+  for (const std::string& tail : {std::string(), std::string("7 8\n")}) {
+    const BvhMotion m = parse_bvh(head + tail, "short.bvh");
+    EXPECT_EQ(m.frame_count, 2u);
+    EXPECT_EQ(m.missing_frames, 2u);
+    EXPECT_EQ(m.values, (std::vector<double>{1, 2, 3, 4, 5, 6}));
+    ASSERT_FALSE(m.warnings.empty());
+    EXPECT_NE(m.warnings.back().find("short by 2"), std::string::npos) << m.warnings.back();
+  }
+}
 
 }  // namespace
 }  // namespace swh::formats

@@ -382,7 +382,8 @@ TEST_P(C3dMalformed, IsAClearErrorWithAByteOffset) {
 
 INSTANTIATE_TEST_SUITE_P(
     Rows, C3dMalformed,
-    ::testing::Values(Damage{"truncated data", 100000, SIZE_MAX, 0, "the file is truncated"},
+    ::testing::Values(Damage{"truncated before its first frame", 5300, SIZE_MAX, 0,
+                             "the file is truncated"},
                       Damage{"shorter than a header", 300, SIZE_MAX, 0, "less than the 512-byte"},
                       Damage{"not c3d", 0, 1, 0x51, "byte 2 is 81"},
                       Damage{"parameters past the end", 20000, 0, 100, "past the end"},
@@ -432,6 +433,50 @@ TEST(C3d, FloatResidualWordsOutOfRangeMarkOrClampTheirPoint) {
   EXPECT_TRUE(read.valid(0, 0));
   EXPECT_EQ(read.camera_masks[0], 0x7f);
   EXPECT_FALSE(read.valid(0, 1));
+}
+
+TEST(C3d, AShortFileIsReadAsFarAsItGoes) {
+  const C3dFile whole = synthetic(2, 100, 1);
+  std::vector<std::uint8_t> bytes = write_c3d(whole, {C3dProcessor::intel, C3dStorage::real, 0});
+  // 100 frames of 2 points × 16 bytes, padded to 7 blocks; cut inside the 97th frame.
+  const std::size_t data = bytes.size() - 7 * 512;
+  bytes.resize(data + 96 * 32 + 5);
+  const C3dFile read = parse_c3d(bytes, "short.c3d");
+  EXPECT_EQ(read.frame_count, 96);
+  EXPECT_EQ(read.missing_frames, 4);
+  EXPECT_EQ(read.positions,
+            std::vector<float>(whole.positions.begin(), whole.positions.begin() + 96 * 2 * 3));
+  ASSERT_FALSE(read.warnings.empty());
+  EXPECT_NE(read.warnings.back().find("short by 4 frame(s) (0.033 s); the 96 are read"),
+            std::string::npos)
+      << read.warnings.back();
+}
+
+TEST(C3d, ResidualWordsAllMinusOneWhilePointsMoveAreUnrecorded) {
+  // Some writers fill every fourth word with -1: by the letter of the C3D guide the whole
+  // capture is occluded, though every point moves. Points at the origin stay invalid.
+  std::vector<std::uint8_t> bytes =
+      write_c3d(synthetic(2, 2, 1), {C3dProcessor::intel, C3dStorage::real, 0});
+  const std::size_t data = bytes.size() - 512;
+  for (std::size_t k = 0; k < 4; ++k) {
+    const std::uint32_t bits = std::bit_cast<std::uint32_t>(-1.0f);
+    for (int i = 0; i < 4; ++i)
+      bytes[data + 12 + 16 * k + static_cast<std::size_t>(i)] =
+          static_cast<std::uint8_t>(bits >> (8 * i));
+  }
+  const C3dFile read = parse_c3d(bytes, "unrecorded.c3d");
+  EXPECT_TRUE(read.residuals_unrecorded);
+  EXPECT_TRUE(read.valid(0, 0));
+  EXPECT_FALSE(read.valid(0, 1)) << "at the origin: invalid, as the writer stored it";
+  EXPECT_TRUE(read.valid(1, 0));
+  EXPECT_TRUE(read.valid(1, 1));
+  EXPECT_EQ(read.residual(1, 1), 0.0f);
+  // One real residual anywhere, and the words mean what the guide says.
+  std::vector<std::uint8_t> one = bytes;
+  one[data + 12] = 0, one[data + 13] = 0, one[data + 14] = 0, one[data + 15] = 0;  // 0.0f
+  const C3dFile literal = parse_c3d(one, "literal.c3d");
+  EXPECT_FALSE(literal.residuals_unrecorded);
+  EXPECT_FALSE(literal.valid(1, 1));
 }
 
 TEST(C3d, ReadingIntoAnExistingFileReusesItsMemory) {

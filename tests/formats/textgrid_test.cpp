@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "formats/eaf.hpp"
 #include "swh/error.hpp"
 
 namespace swh::formats {
@@ -109,6 +110,24 @@ TEST(TextGrid, ImpossibleTimesAreRefused) {
       EXPECT_TRUE(e.where().line.has_value());
     }
   }
+}
+
+// Labels from anywhere (a marker name in Latin-1, a control character pasted in) are written as
+// text Praat reads back, and the EAF writer's XML stays well-formed: libxml2 reads it again.
+TEST(TextGrid, WritersNeverWriteWhatTheirFormatsForbid) {
+  TextGrid g;
+  g.end_s = 1;
+  g.tiers.push_back({"words", false, {{0.1, 0.5, std::string("M\xfcller\x01 \x1b[1m", 12)}}, {}});
+  const TextGrid back = parse_textgrid(textgrid_text(g), "t.TextGrid");
+  EXPECT_EQ(back.tiers[0].intervals[1].text, "Müller\xEF\xBF\xBD \xEF\xBF\xBD[1m");
+
+  EafDocument d;
+  d.author = "ana\x02";
+  d.tiers.push_back({"words", "default", "", "", {{"a1", 0, 500, "M\xfcller \x07 <b>&", "", ""}}});
+  d.linguistic_types = {{"default", "", true}};
+  const EafDocument read = parse_eaf(eaf_text(d), "t.eaf");
+  ASSERT_NE(read.tier("words"), nullptr);
+  EXPECT_EQ(read.tier("words")->annotations[0].value, "Müller \xEF\xBF\xBD <b>&");
 }
 
 }  // namespace

@@ -322,11 +322,12 @@ TEST_F(IngestTest, RefusalsLeaveTheStoreUnchanged) {
   std::string truncated = copy_of(2);
   fs::resize_file(truncated + "/S01_L002_T01.c3d",
                   fs::file_size(truncated + "/S01_L002_T01.c3d") / 2);
-  refused(request("day1", {truncated}), Errc::format_error, "truncated");
+  // A short file may still be being written: refused until the operator accepts it.
+  refused(request("day1", {truncated}), Errc::conflict, "the file is short: it lacks");
   std::string short_wav = copy_of(3);
   fs::resize_file(short_wav + "/S01_L003_T01.wav",
                   fs::file_size(short_wav + "/S01_L003_T01.wav") - 1000);
-  refused(request("day1", {short_wav}), Errc::format_error, "truncated");
+  refused(request("day1", {short_wav}), Errc::conflict, "but only");
   std::string broken_video = copy_of(4);
   fs::resize_file(broken_video + "/S01_L004_T01_cam.mov", 20000);
   refused(request("day1", {broken_video}), Errc::format_error, "S01_L004_T01_cam.mov");

@@ -162,6 +162,44 @@ TEST_F(ReviewTextGrid, EditsInPraatBecomeChanges) {
   EXPECT_EQ(conflicts, 1u);
 }
 
+TEST_F(ReviewTextGrid, SavingAndImportingAgainStoresOnlyWhatChanged) {
+  const store::TakeRecord t = take("L002_T01");
+  const TakeAnalysis analysis = analyse_take(*store_, t);
+  formats::TextGrid grid =
+      formats::parse_textgrid(review_textgrid(analysis, items(t), "day1"), "b.TextGrid");
+  std::vector<formats::TextGridPoint>& accents = tier(grid, kTierAccents).points;
+  ASSERT_GE(accents.size(), 3u);
+  // One accent moved and confirmed, one rejected, one added.
+  accents[0].time_s += 0.02;
+  accents[0].mark = replace_first_word(accents[0].mark, "ok");
+  accents[1].mark = replace_first_word(accents[1].mark, "x");
+  accents.push_back({analysis.phrases.back().end_s - 0.05, "confirmed missed"});
+  const std::string first_save = formats::textgrid_text(grid);
+  const std::string file = path("b.TextGrid");
+  auto import = [&](const std::string& bytes) {
+    const std::vector<PlannedChange> plan =
+        textgrid_changes(store_->catalog(), analysis, "day1", bytes, file);
+    const AppliedChanges done =
+        apply_changes(store_->catalog(), t, plan, "ana", "textgrid " + file);
+    EXPECT_EQ(done.conflicts, 0u);
+    return plan.size();
+  };
+  EXPECT_EQ(import(first_save), 3u);
+  const std::vector<store::AnnotationState> after_first = items(t);
+  // The same file again: nothing to store, no conflict, no new version.
+  EXPECT_EQ(import(first_save), 0u);
+  EXPECT_EQ(items(t).size(), after_first.size());
+  for (std::size_t i = 0; i < after_first.size(); ++i)
+    EXPECT_EQ(items(t)[i].version, after_first[i].version);
+  // A later save of it, the moved accent moved once more and another rejected: those two only.
+  accents[0].time_s += 0.02;
+  accents[2].mark = replace_first_word(accents[2].mark, "x");
+  EXPECT_EQ(import(formats::textgrid_text(grid)), 2u);
+  std::size_t conflicts = 0;
+  for (const store::AnnotationState& s : items(t)) conflicts += s.conflict;
+  EXPECT_EQ(conflicts, 0u);
+}
+
 TEST_F(ReviewTextGrid, FilesOfAnotherTakeOrBeyondRecognitionAreRefused) {
   const store::TakeRecord one = take("L001_T01"), two = take("L002_T01");
   const TakeAnalysis first = analyse_take(*store_, one), second = analyse_take(*store_, two);
