@@ -1,6 +1,6 @@
 # swh: the README's commands. Every target installs what it needs (scripts/bootstrap), then
 # configures once and builds with ccache into build/ (build-asan/ for the sanitizer run).
-.PHONY: all bootstrap build test test-asan bench demo fuzz format format-check clean
+.PHONY: all bootstrap build test test-asan bench demo fuzz fuzz-campaign format format-check clean
 
 JOBS ?= 2
 CMAKE_FLAGS = -G Ninja -DCMAKE_C_COMPILER_LAUNCHER=ccache -DCMAKE_CXX_COMPILER_LAUNCHER=ccache
@@ -46,6 +46,13 @@ demo: build
 FUZZ_TARGETS = $(patsubst tests/fuzz/%.cpp,%,$(filter-out tests/fuzz/replay_main.cpp,$(wildcard tests/fuzz/*.cpp)))
 fuzz: bootstrap build-fuzz/build.ninja
 	cmake --build build-fuzz -j $(JOBS) --target $(FUZZ_TARGETS)
+
+# The mutation campaign for longer than CI's sample (tests/mutation/campaign.cpp): every input
+# that fails is kept in fixtures/mutants, which CI replays.
+HOURS ?= 1
+fuzz-campaign: build
+	build/tests/mutation/swh-mutation-campaign --work build/mutation-campaign --hours $(HOURS) \
+	  --seed $$(date +%s) --jobs $(JOBS) --failures fixtures/mutants
 
 SOURCE_DIRS = core author formats sqlite store unitdb motion ingest align prosody review units synth \
   preview simulate apps tests bench examples include

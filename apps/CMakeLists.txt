@@ -8,8 +8,10 @@ target_link_libraries(swh_cli_common PUBLIC swh_core swh_formats CLI11::CLI11 nl
 add_executable(swh swh/main.cpp)
 target_link_libraries(swh PRIVATE swh_cli_common)
 
-add_executable(swh-commands
-  swh/commands_main.cpp
+# Every command, as a library: swh-commands is its main, and the mutation campaign
+# (tests/mutation/) runs the commands in its own processes.
+add_library(swh_commands STATIC
+  swh/every_command.cpp
   swh/align_command.cpp
   swh/db_command.cpp
   swh/grammar_command.cpp
@@ -22,7 +24,9 @@ add_executable(swh-commands
   swh/synth_command.cpp
 )
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
-target_link_libraries(swh-commands PRIVATE swh_cli_common swh_author swh_formats_media swh_store swh_unitdb swh_motion swh_align swh_ingest swh_prosody swh_review swh_simulate swh_simulate_score swh_synth swh_units swh_preview PkgConfig::HTTPLIB)
+target_link_libraries(swh_commands PUBLIC swh_cli_common swh_author swh_formats_media swh_store swh_unitdb swh_motion swh_align swh_ingest swh_prosody swh_review swh_simulate swh_simulate_score swh_synth swh_units swh_preview PkgConfig::HTTPLIB)
+add_executable(swh-commands swh/commands_main.cpp)
+target_link_libraries(swh-commands PRIVATE swh_commands)
 
 # The ingest daemon; its systemd unit is installed beside it.
 find_package(spdlog REQUIRED)

@@ -122,6 +122,7 @@ target_compile_definitions(store_cli_tests PRIVATE SWH_BINARY="$<TARGET_FILE:swh
 add_dependencies(store_cli_tests swh swh-commands swh-ingestd)
 
 add_subdirectory(fuzz)
+add_subdirectory(mutation)
 
 # What each library brings along, by the loader's closure of programs that use it: the codecs
 # bring no OpenCV, libav, SQLite or pocketsphinx, and the game's synthesis no capture library.

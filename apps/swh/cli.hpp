@@ -39,6 +39,10 @@ void describe_swh(CLI::App& app);
 // Parses the arguments and runs the command they name; errors become messages and exit codes.
 int run_swh(CLI::App& app, GlobalOptions& options, int argc, char** argv);
 
+// Every command, as swh-commands runs them: a whole run of `swh ARGS...` in this process
+// (the mutation campaign runs commands so, tests/mutation/).
+int run_every_command(int argc, char** argv);
+
 // Pretty-printed JSON on standard output.
 void print_json(const nlohmann::json& value);
 
