@@ -35,4 +35,15 @@ add_executable(swh-ingestd swh-ingestd/main.cpp)
 target_link_libraries(swh-ingestd PRIVATE swh_ingest swh_store swh_align CLI11::CLI11 spdlog::spdlog PkgConfig::SYSTEMD)
 install(TARGETS swh swh-ingestd RUNTIME DESTINATION bin)
 install(TARGETS swh-commands RUNTIME DESTINATION libexec/swh)
-install(FILES swh-ingestd/swh-ingestd@.service DESTINATION lib/systemd/system)
+# The systemd unit names the installed paths; a copy naming the build's daemon is what
+# tests/systemd/ verifies.
+include(GNUInstallDirs)
+set(SWH_SYSCONFDIR ${CMAKE_INSTALL_FULL_SYSCONFDIR})
+set(SWH_DOCDIR ${CMAKE_INSTALL_FULL_DOCDIR})
+set(SWH_INGESTD ${CMAKE_INSTALL_FULL_BINDIR}/swh-ingestd)
+configure_file(swh-ingestd/swh-ingestd@.service.in swh-ingestd@.service @ONLY)
+set(SWH_INGESTD $<TARGET_FILE:swh-ingestd>)
+configure_file(swh-ingestd/swh-ingestd@.service.in swh-ingestd-build@.service.in @ONLY)
+file(GENERATE OUTPUT ${CMAKE_BINARY_DIR}/systemd/swh-ingestd@.service
+     INPUT ${CMAKE_CURRENT_BINARY_DIR}/swh-ingestd-build@.service.in)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/swh-ingestd@.service DESTINATION lib/systemd/system)

@@ -8,10 +8,15 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <span>
+#include <vector>
 
 #include "bench/capture_hour.hpp"
+#include "core/random.hpp"
+#include "core/sha256.hpp"
 #include "ingest/take_ingest.hpp"
 #include "simulate/session.hpp"
+#include "store/media_hash.hpp"
 #include "store/session.hpp"
 
 namespace {
@@ -73,5 +78,30 @@ void BM_IngestCaptureHour(benchmark::State& state) {
       benchmark::Counter(recorded_s, benchmark::Counter::kIsIterationInvariantRate);
 }
 BENCHMARK(BM_IngestCaptureHour)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
+
+// Hashing 64 MiB of media, as the store does for every byte it copies in: swh's own SHA-256
+// (core/sha256.hpp, kept for the game) against OpenSSL's (store/media_hash.hpp). Their ratio is
+// what the ingest's hashing share fell by.
+template <typename Hasher>
+void hash_media(benchmark::State& state) {
+  std::vector<std::uint8_t> media(64u << 20);
+  swh::Random random(7);
+  for (std::uint8_t& b : media) b = static_cast<std::uint8_t>(random.next());
+  for (auto _ : state) {
+    Hasher hasher;
+    for (std::size_t at = 0; at < media.size(); at += 1u << 20)
+      hasher.update(std::span(media).subspan(at, 1u << 20));
+    benchmark::DoNotOptimize(hasher.finish());
+  }
+  state.SetBytesProcessed(static_cast<std::int64_t>(media.size()) * state.iterations());
+}
+void BM_HashMediaOwnSha256(benchmark::State& state) {
+  hash_media<swh::Sha256>(state);
+}
+void BM_HashMediaOpenSsl(benchmark::State& state) {
+  hash_media<swh::store::MediaHasher>(state);
+}
+BENCHMARK(BM_HashMediaOwnSha256)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_HashMediaOpenSsl)->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -17,7 +17,7 @@ namespace {
 // The text as UTF-8: a UTF-16 file (by its byte-order mark, or by the zero bytes of ASCII
 // characters when it has none) is converted; a UTF-8 mark is dropped; other text that is not
 // UTF-8 is read as Windows-1252, as older Praat and other programs on Windows wrote it.
-std::string as_utf8(std::string_view bytes) {
+std::string as_utf8(std::string_view bytes, std::vector<std::string>& warnings) {
   auto byte = [&](std::size_t i) { return static_cast<unsigned char>(bytes[i]); };
   bool big = false, utf16 = false;
   std::size_t start = 0;
@@ -35,6 +35,10 @@ std::string as_utf8(std::string_view bytes) {
   if (!utf16) {
     if (bytes.size() >= 3 && byte(0) == 0xEF && byte(1) == 0xBB && byte(2) == 0xBF)
       bytes.remove_prefix(3);
+    if (const std::optional<std::size_t> bad = first_non_utf8_byte(bytes)) {
+      warnings.push_back("the file is not UTF-8 (byte " + std::to_string(*bad) +
+                         " is not) nor UTF-16: it was read as Windows-1252");
+    }
     return text_as_utf8(bytes);
   }
   std::string out;
@@ -217,10 +221,12 @@ std::string textgrid_text(const TextGrid& grid) {
 }
 
 TextGrid parse_textgrid(std::string_view bytes, const std::string& source) {
-  Values v(as_utf8(bytes), source);
+  std::vector<std::string> warnings;
+  Values v(as_utf8(bytes, warnings), source);
   if (v.string("the file type") != "ooTextFile") v.fail("the file type is not \"ooTextFile\"");
   if (v.string("the object class") != "TextGrid") v.fail("the object is not a TextGrid");
   TextGrid grid;
+  grid.warnings = std::move(warnings);
   grid.start_s = v.number("xmin");
   grid.end_s = v.number("xmax");
   if (grid.end_s < grid.start_s) v.fail("a TextGrid that ends before it starts");

@@ -32,6 +32,7 @@ struct TextGridTier {
 struct TextGrid {
   double start_s = 0, end_s = 0;
   std::vector<TextGridTier> tiers;
+  std::vector<std::string> warnings;  // what was read though it looked wrong (an encoding)
   const TextGridTier* tier(std::string_view name) const;  // nullptr when absent
 };
 

@@ -206,6 +206,7 @@ std::vector<IngestOutcome> DropFolderWatcher::poll(std::chrono::milliseconds wai
   const auto now = std::chrono::steady_clock::now();
   if (dirty_ || now - last_scan_ >= std::chrono::duration<double>(options_.rescan_s)) scan();
   std::vector<IngestOutcome> done;
+  bool attempted = false, waiting = false;
   const auto settle = std::chrono::duration<double>(options_.settle_s);
   for (auto& [key, c] : candidates_) {
     if (c.signature == c.done_signature || c.signature == c.failed_signature) continue;
@@ -222,6 +223,8 @@ std::vector<IngestOutcome> DropFolderWatcher::poll(std::chrono::milliseconds wai
       c.done_signature = c.signature;
       continue;
     }
+    attempted = true;
+    status("ingesting " + key.substr(key.find_last_of('/') + 1));
     IngestRequest request;
     request.session = options_.session;
     request.paths = c.paths;
@@ -254,6 +257,9 @@ std::vector<IngestOutcome> DropFolderWatcher::poll(std::chrono::milliseconds wai
       if (e.code() == Errc::io_error || e.code() == Errc::conflict) {
         // The disk, the catalog's lock, a file still moving: tried again after settling.
         log_(LogLevel::warning, key + ": not ingested yet: " + e.what() + "; trying again");
+        status("waiting: " + key.substr(key.find_last_of('/') + 1) +
+               " not ingested yet: " + e.what());
+        waiting = true;
         c.changed = std::chrono::steady_clock::now();
       } else {
         // The media or the request is wrong: not retried until the take's files change.
@@ -263,7 +269,14 @@ std::vector<IngestOutcome> DropFolderWatcher::poll(std::chrono::milliseconds wai
     }
     if (stop_ && stop_->load()) break;  // stop after the take in hand
   }
+  if (attempted && !waiting) status("idle: " + std::to_string(ingested_) + " takes ingested");
   return done;
+}
+
+void DropFolderWatcher::status(const std::string& line) {
+  if (line == last_status_) return;
+  last_status_ = line;
+  if (options_.on_status) options_.on_status(line);
 }
 
 void DropFolderWatcher::run(const std::atomic<bool>& stop) {
@@ -278,7 +291,11 @@ void DropFolderWatcher::run(const std::atomic<bool>& stop) {
          "removed " + std::to_string(removed) + " partial copies left by interrupted ingests");
   log_(LogLevel::info, "watching " + folder_ + " for session " + options_.session + " (store " +
                            store_.root() + ")");
-  while (!stop.load()) poll(std::chrono::milliseconds(250));
+  status("idle: " + std::to_string(ingested_) + " takes ingested");
+  while (!stop.load()) {
+    if (options_.on_alive) options_.on_alive();
+    poll(std::chrono::milliseconds(250));
+  }
   log_(LogLevel::info, "stopped; " + std::to_string(ingested_) + " takes ingested");
 }
 

@@ -43,6 +43,12 @@ struct DropFolderOptions {
   // A take with a short file (less than its header declares) is retried while a recorder may
   // still be writing it; closed and unchanged this long, it is stored as it is, with a warning.
   double short_grace_s = 60.0;
+  // What the watcher is doing, as one line whenever it changes ("ingesting S01_L003_T02",
+  // "idle: 42 takes ingested", "waiting: no space left on the store's disk ..."): systemd's
+  // STATUS=, and the status file `swh session status` shows.
+  std::function<void(const std::string&)> on_status;
+  // Called several times a second while the watcher runs: the service manager's watchdog.
+  std::function<void()> on_alive;
 };
 
 class DropFolderWatcher {
@@ -77,6 +83,7 @@ class DropFolderWatcher {
   void scan();
   bool take_already_ingested(const std::vector<std::string>& files);
   int next_take_number(int line);
+  void status(const std::string& line);  // to on_status, when it changed
 
   store::Store& store_;
   DropFolderOptions options_;
@@ -91,6 +98,7 @@ class DropFolderWatcher {
   bool dirty_ = true;
   const std::atomic<bool>* stop_ = nullptr;  // run()'s, checked between takes
   std::size_t ingested_ = 0;
+  std::string last_status_;
 };
 
 }  // namespace swh::ingest

@@ -2,11 +2,14 @@
 #include "review/review_changes.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <functional>
 #include <map>
+#include <optional>
 #include <sstream>
 
 #include "core/text.hpp"
@@ -106,8 +109,10 @@ Standing standing(std::optional<store::AnnotationAction> action) {
 bool already_stands(const PlannedChange& c, const store::AnnotationState& now, double unmoved_s) {
   if (c.kind == store::AnnotationKind::gesture_class) return now.label == c.label;
   if (standing(c.action) != standing(now.state)) return false;
-  return c.action == store::AnnotationAction::rejected ||
-         std::abs(now.time_s - c.time_s) <= unmoved_s;
+  if (c.action == store::AnnotationAction::rejected) return true;
+  const bool span = c.kind == store::AnnotationKind::phase || c.kind == store::AnnotationKind::note;
+  return std::abs(now.time_s - c.time_s) <= unmoved_s &&
+         (!span || (std::abs(now.end_s - c.end_s) <= unmoved_s && now.label == c.label));
 }
 
 // A point an analyst added that an import of this file already stored.
@@ -116,7 +121,7 @@ bool already_added(const PlannedChange& c, const std::vector<store::AnnotationSt
   return std::any_of(items.begin(), items.end(), [&](const store::AnnotationState& s) {
     return s.item.proposal_id == 0 && s.item.kind == c.kind && s.item.side == c.side &&
            s.label == c.label && standing(s.state) == Standing::accepted &&
-           std::abs(s.time_s - c.time_s) <= unmoved_s;
+           std::abs(s.time_s - c.time_s) <= unmoved_s && std::abs(s.end_s - c.end_s) <= unmoved_s;
   });
 }
 
@@ -138,6 +143,91 @@ bool changed_since_only_from(store::Catalog& catalog, std::int64_t item, int ver
     if (space == std::string::npos || !same_file(r.source.substr(space + 1), path)) return false;
   }
   return true;
+}
+
+// The names of ELAN's gesture-phase vocabulary, as the export writes them.
+constexpr std::array<std::string_view, 4> kPhaseNames = {"preparation", "stroke", "hold",
+                                                         "retraction"};
+
+// A tier of spans that carry no keys (each hand's gesture phases, the notes) against the items
+// of `kind` and `side` as the file was exported with them. A span is first matched with an item
+// of its label at its place (unchanged); then, for notes, with one at its place whose text
+// changed (noted); then with one of its label it overlaps (moved or resized). Items left were
+// deleted (rejected); spans left were added.
+template <typename AsExported>
+void span_changes(store::AnnotationKind kind, const std::string& side,
+                  const std::vector<ReviewMarks::Span>& spans,
+                  const std::vector<store::AnnotationState>& items, const AsExported& as_exported,
+                  const TakeAnalysis& a, double unmoved_s, std::vector<PlannedChange>& out) {
+  std::vector<store::AnnotationState> exported;
+  for (const store::AnnotationState& s : items) {
+    if (s.item.kind != kind || s.item.side != side) continue;
+    if (std::optional<store::AnnotationState> was = as_exported(s);
+        was && was->state != store::AnnotationAction::rejected)
+      exported.push_back(*was);
+  }
+  std::vector<bool> item_matched(exported.size(), false), span_matched(spans.size(), false);
+  auto same_place = [&](const ReviewMarks::Span& span, const store::AnnotationState& was) {
+    return std::abs(span.start_s - was.time_s) <= unmoved_s &&
+           std::abs(span.end_s - was.end_s) <= unmoved_s;
+  };
+  auto change = [&](const store::AnnotationState& was, store::AnnotationAction action,
+                    const ReviewMarks::Span& span) {
+    PlannedChange c;
+    c.proposal_id = was.item.proposal_id;
+    c.item_id = was.item.proposal_id ? 0 : was.item.id;
+    c.kind = kind;
+    c.phrase = was.item.phrase;
+    c.side = side;
+    c.base_version = was.version;
+    c.action = action;
+    c.from_s = was.time_s;
+    c.time_s = span.start_s;
+    c.end_s = span.end_s;
+    c.label = span.label;
+    out.push_back(c);
+  };
+  using Match = std::function<bool(const ReviewMarks::Span&, const store::AnnotationState&)>;
+  const std::vector<std::pair<Match, std::optional<store::AnnotationAction>>> passes = {
+      {[&](const auto& s, const auto& w) { return s.label == w.label && same_place(s, w); },
+       std::nullopt},
+      {[&](const auto& s, const auto& w) {
+         return kind == store::AnnotationKind::note && same_place(s, w);
+       },
+       store::AnnotationAction::noted},
+      {[&](const auto& s, const auto& w) {
+         return s.label == w.label && s.start_s < w.end_s && w.time_s < s.end_s;
+       },
+       store::AnnotationAction::moved}};
+  for (const auto& [matches, action] : passes) {
+    for (std::size_t i = 0; i < spans.size(); ++i) {
+      if (span_matched[i]) continue;
+      for (std::size_t k = 0; k < exported.size(); ++k) {
+        if (item_matched[k] || !matches(spans[i], exported[k])) continue;
+        span_matched[i] = item_matched[k] = true;
+        if (action) change(exported[k], *action, spans[i]);
+        break;
+      }
+    }
+  }
+  for (std::size_t k = 0; k < exported.size(); ++k) {
+    if (item_matched[k]) continue;
+    ReviewMarks::Span where{exported[k].time_s, exported[k].end_s, exported[k].label};
+    change(exported[k], store::AnnotationAction::rejected, where);
+  }
+  for (std::size_t i = 0; i < spans.size(); ++i) {
+    if (span_matched[i]) continue;
+    PlannedChange c;
+    c.kind = kind;
+    c.side = side;
+    c.phrase = phrase_at(a, 0.5 * (spans[i].start_s + spans[i].end_s));
+    c.action = kind == store::AnnotationKind::note ? store::AnnotationAction::noted
+                                                   : store::AnnotationAction::added;
+    c.time_s = spans[i].start_s;
+    c.end_s = spans[i].end_s;
+    c.label = spans[i].label;
+    out.push_back(c);
+  }
 }
 
 // The changes a file makes against the catalog as it now stands: those whose result already
@@ -492,6 +582,33 @@ std::vector<PlannedChange> marks_changes(store::Catalog& catalog, const TakeAnal
       c.base_version = std::max(version, 0);
     }
     out.push_back(c);
+  }
+  // Phases and notes: an item as the file was exported with it, none when it is not in it.
+  auto exported_state =
+      [&](const store::AnnotationState& s) -> std::optional<store::AnnotationState> {
+    const int version = exported_version(s);
+    if (version < 0) return std::nullopt;
+    return as_exported(s, version);
+  };
+  for (const auto& [tier, side] :
+       {std::pair{&marks.phases_left, "left"}, std::pair{&marks.phases_right, "right"}}) {
+    if (!*tier) continue;
+    for (const ReviewMarks::Span& span : **tier) {
+      if (std::find(kPhaseNames.begin(), kPhaseNames.end(), span.label) == kPhaseNames.end()) {
+        throw Error(Errc::invalid_argument,
+                    "the " + std::string(side) + " hand's gesture phase at " +
+                        score_text(span.start_s) + " s is \"" + span.label + "\"",
+                    ErrorPosition::of(source), "choose preparation, stroke, hold or retraction");
+      }
+    }
+    span_changes(store::AnnotationKind::phase, side, **tier, items, exported_state, a,
+                 marks.unmoved_s, out);
+  }
+  if (marks.notes) {
+    std::vector<ReviewMarks::Span> notes = *marks.notes;
+    std::erase_if(notes, [](const ReviewMarks::Span& n) { return n.label.empty(); });
+    span_changes(store::AnnotationKind::note, "", notes, items, exported_state, a, marks.unmoved_s,
+                 out);
   }
   return against_latest(catalog, items, std::move(out), source, marks.unmoved_s);
 }

@@ -54,6 +54,7 @@ inline constexpr const char* kTierPhones = "phones";
 inline constexpr const char* kTierAccents = "pitch accents";
 inline constexpr const char* kTierStrokes = "strokes";
 inline constexpr const char* kTierGestureClass = "gesture class";
+inline constexpr const char* kTierNotes = "notes";  // EAF only: analysts' notes, free text
 
 // What an exported file holds once read back, whatever its format.
 struct ReviewMarks {
@@ -71,6 +72,9 @@ struct ReviewMarks {
   };
   std::optional<std::vector<Point>> accents, strokes;  // none: the tier is gone
   std::optional<std::vector<Span>> classes;
+  // Tiers only an EAF has: each hand's gesture phases and the notes. None: the file has no
+  // such tier (a TextGrid, an older export), and nothing of that kind changes.
+  std::optional<std::vector<Span>> phases_left, phases_right, notes;
   // A point an analyst did not touch comes back within this of where it was (a TextGrid keeps
   // many digits, an EAF milliseconds).
   double unmoved_s = 0.0005;
@@ -85,9 +89,10 @@ std::string review_header(const TakeAnalysis& analysis,
 // The changes a file read back makes: each item is compared with the file as it was exported
 // (the item at the version the header names), so that an old file changes only what its
 // analyst changed. Points: moved, state word changed ("ok", "x"), deleted (rejected), added;
-// classes typed. Throws swh::Error: conflict for a file of another take or an older alignment,
-// or one edited beyond recognition (its words or its length changed, a tier gone), saying
-// what differs; invalid_argument for a label swh cannot read.
+// classes typed; phases and notes (spans without keys, matched by place and label): moved or
+// resized, their text changed (notes), deleted (rejected), added. Throws swh::Error: conflict for a
+// file of another take or an older alignment, or one edited beyond recognition (its words or its
+// length changed, a tier gone), saying what differs; invalid_argument for a label swh cannot read.
 std::vector<PlannedChange> marks_changes(store::Catalog& catalog, const TakeAnalysis& analysis,
                                          const std::string& session, const ReviewMarks& marks,
                                          const std::string& source);

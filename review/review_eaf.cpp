@@ -71,7 +71,7 @@ EafExport review_eaf(const TakeAnalysis& a, const std::vector<store::AnnotationS
     d.tiers.push_back({id, type, "", "", std::move(annotations)});
   };
   tier(kTierSwh, "default", {span(0, a.duration_s(), review_header(a, items, session))});
-  std::vector<formats::EafAnnotation> phrases, words, phones, classes, left, right;
+  std::vector<formats::EafAnnotation> phrases, words, phones, classes, left, right, notes;
   for (const store::AlignedPhraseRecord& p : a.phrases)
     phrases.push_back(span(p.start_s, p.end_s, p.text + " [" + p.edge_id + "]"));
   for (const store::AlignedWordRecord& w : a.words)
@@ -83,7 +83,10 @@ EafExport review_eaf(const TakeAnalysis& a, const std::vector<store::AnnotationS
     if (s.item.kind == store::AnnotationKind::pitch_accent)
       accents.push_back({s.time_s, point_label(s)});
     if (s.item.kind == store::AnnotationKind::stroke) strokes.push_back({s.time_s, point_label(s)});
-    if (s.item.kind == store::AnnotationKind::phase && s.end_s > s.time_s) {
+    const bool rejected = s.state == store::AnnotationAction::rejected;
+    if (s.item.kind == store::AnnotationKind::note && !rejected)
+      notes.push_back(span(s.time_s, s.end_s, s.label));
+    if (s.item.kind == store::AnnotationKind::phase && s.end_s > s.time_s && !rejected) {
       formats::EafAnnotation phase = span(s.time_s, s.end_s, s.label);
       phase.cve_ref = "phase_" + s.label;
       (s.item.side == "left" ? left : right).push_back(phase);
@@ -111,6 +114,9 @@ EafExport review_eaf(const TakeAnalysis& a, const std::vector<store::AnnotationS
   }
   tier(kTierPhasesLeft, "gesture phase", left);
   tier(kTierPhasesRight, "gesture phase", right);
+  std::sort(notes.begin(), notes.end(),
+            [](const auto& x, const auto& y) { return *x.start_ms < *y.start_ms; });
+  tier(kTierNotes, "default", notes);
   d.linguistic_types = {{"default", "", true},
                         {"gesture class", "gesture class", true},
                         {"gesture phase", "gesture phases", true}};
@@ -207,12 +213,19 @@ std::vector<PlannedChange> eaf_changes(store::Catalog& catalog, const TakeAnalys
   };
   marks.accents = centres(kTierAccents);
   marks.strokes = centres(kTierStrokes);
-  if (const formats::EafTier* classes = d.tier(kTierGestureClass)) {
-    marks.classes.emplace();
-    for (const formats::EafAnnotation& a : in_time_order(classes->annotations))
-      marks.classes->push_back({static_cast<double>(*a.start_ms) / 1000,
-                                static_cast<double>(*a.end_ms) / 1000, a.value});
-  }
+  auto spans = [&](const char* id) -> std::optional<std::vector<ReviewMarks::Span>> {
+    const formats::EafTier* t = d.tier(id);
+    if (!t) return std::nullopt;
+    std::vector<ReviewMarks::Span> out;
+    for (const formats::EafAnnotation& a : in_time_order(t->annotations))
+      out.push_back({static_cast<double>(*a.start_ms) / 1000, static_cast<double>(*a.end_ms) / 1000,
+                     a.value});
+    return out;
+  };
+  marks.classes = spans(kTierGestureClass);
+  marks.phases_left = spans(kTierPhasesLeft);
+  marks.phases_right = spans(kTierPhasesRight);
+  marks.notes = spans(kTierNotes);
   return marks_changes(catalog, analysis, session, marks, source);
 }
 

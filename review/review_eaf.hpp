@@ -4,8 +4,8 @@
 // edge ids, words, phones, pitch accents and strokes (each point a 20 ms annotation centred on
 // it, its label "proposed 0.74 r1 long #p12.0"), the gesture class of each phrase from a
 // controlled vocabulary — plus each hand's gesture phases in ELAN's gesture vocabulary
-// (preparation, stroke, hold, retraction; read-only for now). An edited document read back
-// becomes analysts' changes, as a TextGrid does.
+// (preparation, stroke, hold, retraction) and the analysts' notes. An edited document read back
+// becomes analysts' changes, as a TextGrid does, phases and notes included.
 //
 //   EafExport e = review_eaf(analysis, catalog.annotations().of_take(take.id), "day1", media);
 //   write_file("L001_T01.eaf", e.eaf);  write_file("L001_T01_effort.csv", e.effort_csv);

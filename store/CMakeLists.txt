@@ -1,5 +1,6 @@
 # The session store: content-addressed media, the catalog (SQLite) and the lookups every stage
-# uses (a session, a take, its reference audio).
+# uses (a session, a take, its reference audio). Media is hashed by OpenSSL's libcrypto.
+find_package(OpenSSL 3 REQUIRED COMPONENTS Crypto)
 swh_add_library(swh_store SOURCES
   catalog.cpp
   catalog_alignment.cpp
@@ -9,9 +10,10 @@ swh_add_library(swh_store SOURCES
   catalog_sessions.cpp
   catalog_streams.cpp
   catalog_takes.cpp
+  media_hash.cpp
   session.cpp
   session_json.cpp
   store.cpp
   PUBLIC_DEPS swh_core nlohmann_json::nlohmann_json swh_sqlite
-  PRIVATE_DEPS swh_author
+  PRIVATE_DEPS swh_author OpenSSL::Crypto
 )

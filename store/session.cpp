@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <ctime>
 #include <filesystem>
+#include <fstream>
 #include <regex>
 
 #include <nlohmann/json.hpp>
@@ -229,7 +230,18 @@ SessionStatus session_status(Store& store, const std::string& name) {
   }
   for (const store::PendingIngest& p : catalog.files().pending_ingests())
     if (p.session == name) ++status.unfinished_ingests;
+  std::ifstream daemon(daemon_status_path(store, name));
+  std::string line;
+  if (std::getline(daemon, line)) {
+    const std::size_t tab = line.find('\t');
+    status.daemon_status_at = line.substr(0, tab);
+    status.daemon_status = tab == std::string::npos ? "" : line.substr(tab + 1);
+  }
   return status;
+}
+
+std::string daemon_status_path(const Store& store, const std::string& session) {
+  return store.root() + "/logs/ingestd-" + session + ".status";
 }
 
 const store::StreamRecord* reference_audio(store::Catalog& catalog,

@@ -83,6 +83,9 @@ struct SessionStatus {
   store::SessionRecord session;
   std::vector<LineStatus> lines;
   std::size_t unfinished_ingests = 0;  // running now, or interrupted (see `swh store check`)
+  // What the session's swh-ingestd last said it was doing ("idle: 42 takes ingested",
+  // "waiting: ... no space left on device"), and when; empty when none has run.
+  std::string daemon_status, daemon_status_at;
   int lines_with_takes() const;
   int take_count() const;
   int flagged_takes() const;
@@ -90,6 +93,10 @@ struct SessionStatus {
 
 // Throws swh::Error (not_found).
 SessionStatus session_status(Store& store, const std::string& session);
+
+// The file where swh-ingestd keeps its status line for a session: "AT\tSTATUS", rewritten
+// whenever it changes.
+std::string daemon_status_path(const Store& store, const std::string& session);
 
 // The line and take a name such as "S01_L003_T02" or "l3-t2.wav" carries.
 std::optional<std::pair<int, int>> line_and_take_from_name(const std::string& name);

@@ -46,7 +46,8 @@ void to_json(nlohmann::json& json, const SessionStatus& status) {
           {"line_count", status.lines.size()},
           {"takes", status.take_count()},
           {"flagged_takes", status.flagged_takes()},
-          {"unfinished_ingests", status.unfinished_ingests}};
+          {"unfinished_ingests", status.unfinished_ingests},
+          {"daemon", {{"status", status.daemon_status}, {"at", status.daemon_status_at}}}};
 }
 
 void to_json(nlohmann::json& json, const StoreProblem& problem) {

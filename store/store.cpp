@@ -18,6 +18,7 @@
 #include "core/crash_point.hpp"
 #include "core/file.hpp"
 #include "core/sha256.hpp"
+#include "store/media_hash.hpp"
 #include "swh/error.hpp"
 
 namespace swh::store {
@@ -209,7 +210,7 @@ std::string Store::absolute(const std::string& relative) const {
 
 std::string Store::hash_file(const std::string& path) {
   FileHandle in(path, O_RDONLY);
-  Sha256 hasher;
+  MediaHasher hasher;
   read_blocks(in, path, [&](std::span<const std::uint8_t> bytes) { hasher.update(bytes); });
   return to_hex(hasher.finish());
 }
@@ -226,7 +227,7 @@ StoredObject Store::put(const std::string& source,
                 "ingest media files or take folders");
   }
   const fs::path partial = fs::path(root_) / "partial" / unique_partial_name();
-  Sha256 hasher;
+  MediaHasher hasher;
   std::int64_t copied = 0;
   {
     FileHandle out(partial.string(), O_WRONLY | O_CREAT | O_EXCL, 0644);

@@ -77,6 +77,7 @@ add_dependencies(units_tests swh swh-commands)
 swh_add_test(store_tests LIBS swh_store swh_sqlite SQLite::SQLite3 SOURCES
   sqlite/sqlite_test.cpp
   store/catalog_test.cpp
+  store/media_hash_test.cpp
 )
 swh_add_test(unitdb_tests LIBS swh_unitdb swh_store swh_sqlite SQLite::SQLite3 SOURCES
   unitdb/unit_database_test.cpp
@@ -141,6 +142,12 @@ add_test(NAME link.quick_commands
 add_test(NAME link.synth_tests
          COMMAND ${SWH_SOURCE_ROOT}/tests/link/loads_none_of.sh $<TARGET_FILE:synth_tests>
                  ${SWH_CAPTURE_LIBRARIES})
+
+# The daemon's systemd unit: verified, and its exposure at most 1.0 ("SAFE"); 9.6 before issue 20.
+add_test(NAME systemd.ingestd_unit
+         COMMAND ${SWH_SOURCE_ROOT}/tests/systemd/unit_test.sh
+                 ${CMAKE_BINARY_DIR}/systemd/swh-ingestd@.service 10)
+set_tests_properties(systemd.ingestd_unit PROPERTIES SKIP_RETURN_CODE 77)
 
 # The utterance viewer in headless Chromium (web/test/viewer.test.mjs), from file:// and from
 # `swh serve`; skipped (77) without the simulator's skeleton.

@@ -78,6 +78,9 @@ void print_status(const store::SessionStatus& status) {
   if (status.unfinished_ingests > 0)
     std::cout << "   ingests unfinished " << status.unfinished_ingests
               << " (see `swh store check`)";
+  if (!status.daemon_status.empty())
+    std::cout << "\n  swh-ingestd " << status.daemon_status << " (" << status.daemon_status_at
+              << ")";
   std::cout << "\n\n";
   std::vector<std::string> warnings;
   for (const store::LineStatus& l : status.lines) {

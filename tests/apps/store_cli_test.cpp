@@ -2,11 +2,10 @@
 // swh-ingestd daemon as programs — and as crashes leave it: kill -9 at every stage of an
 // ingest, many times, must leave a consistent store that the next run completes.
 #include <gtest/gtest.h>
-#include <sched.h>
-#include <sys/mount.h>
 
 #include <chrono>
 #include <filesystem>
+#include <fstream>
 #include <random>
 #include <sstream>
 #include <thread>
@@ -15,6 +14,7 @@
 
 #include "core/file.hpp"
 #include "support/run_program.hpp"
+#include "support/small_disk.hpp"
 #include "support/temp_folder.hpp"
 
 namespace {
@@ -186,30 +186,13 @@ TEST_F(StoreCli, AShortFileIsRefusedUntilAccepted) {
   EXPECT_TRUE(check()["problems"].empty());
 }
 
-// A small file system of this test's own (tmpfs in a private mount namespace, so that nothing
-// outside sees it), for a store that runs out of space; false where mounting is refused.
-bool mount_small_disk(const std::string& where, const std::string& size) {
-  fs::create_directories(where);
-  if (::unshare(CLONE_NEWNS) != 0) return false;
-  if (::mount(nullptr, "/", nullptr, MS_REC | MS_PRIVATE, nullptr) != 0) return false;
-  return ::mount("tmpfs", where.c_str(), "tmpfs", 0, ("size=" + size).c_str()) == 0;
-}
-
-bool remount(const std::string& where, unsigned long flags, const std::string& options) {
-  return ::mount("tmpfs", where.c_str(), "tmpfs", MS_REMOUNT | flags, options.c_str()) == 0;
-}
-
 // The disk fills during a capture day: every take that no longer fits fails with exit 4 and a
 // message naming the store's disk, nothing half-registered; once there is space the same
 // ingest completes. A store on a read-only disk is refused at open, by name; reading works.
 TEST_F(StoreCli, AFullOrReadOnlyDiskIsAClearErrorAndLosesNothing) {
   const std::string disk = path("disk");
-  if (!mount_small_disk(disk, "6m"))
-    GTEST_SKIP() << "cannot mount a tmpfs here (needs CAP_SYS_ADMIN): skipped";
-  const struct Unmount {
-    std::string at;
-    ~Unmount() { ::umount2(at.c_str(), MNT_DETACH); }
-  } unmount{disk};
+  swh::testing::SmallDisk small(disk, "6m");
+  if (!small.mounted()) GTEST_SKIP() << "cannot mount a tmpfs here (needs CAP_SYS_ADMIN): skipped";
   create_session(disk + "/store");
   const ProgramResult first = swh({"ingest", take(1), "--session", "day1"});
   ASSERT_TRUE(first.exit_code == 0 || first.exit_code == 5) << first.err;
@@ -225,13 +208,33 @@ TEST_F(StoreCli, AFullOrReadOnlyDiskIsAClearErrorAndLosesNothing) {
   EXPECT_EQ(status()["takes"], 1);
   EXPECT_TRUE(check()["problems"].empty()) << "nothing half-registered";
 
-  ASSERT_TRUE(remount(disk, 0, "size=64m"));
+  ASSERT_TRUE(small.resize("64m"));
   const ProgramResult freed = swh({"ingest", take(2), "--session", "day1"});
   EXPECT_TRUE(freed.exit_code == 0 || freed.exit_code == 5) << freed.err;
   EXPECT_EQ(status()["takes"], 2);
   EXPECT_TRUE(check()["problems"].empty());
 
-  ASSERT_TRUE(remount(disk, MS_RDONLY, "size=64m"));
+  // The nightly build on a full disk leaves the last database as it was.
+  const std::string units = disk + "/units.sqlite";
+  const ProgramResult built = swh({"db", "build", "--out", units});
+  ASSERT_EQ(built.exit_code, 0) << built.err;
+  const ProgramResult info = run_program({SWH_BINARY, "db", "info", units, "--json"});
+  ASSERT_EQ(info.exit_code, 0) << info.err;
+  {
+    std::ofstream filler(disk + "/filler", std::ios::binary);
+    const std::string block(1 << 20, '\0');
+    for (int i = 0; i < 128 && filler.write(block.data(), block.size()); ++i) {
+    }
+  }
+  const ProgramResult full_build = swh({"db", "build", "--out", units});
+  EXPECT_EQ(full_build.exit_code, 4) << full_build.err;
+  const ProgramResult still = run_program({SWH_BINARY, "db", "info", units, "--json"});
+  ASSERT_EQ(still.exit_code, 0) << still.err;
+  EXPECT_EQ(nlohmann::json::parse(still.out)["built_at"],
+            nlohmann::json::parse(info.out)["built_at"]);
+  fs::remove(disk + "/filler");
+
+  ASSERT_TRUE(small.make_read_only());
   const ProgramResult read_only = swh({"ingest", take(3), "--session", "day1"});
   EXPECT_EQ(read_only.exit_code, 4) << read_only.err;
   EXPECT_NE(read_only.err.find("read-only file system"), std::string::npos) << read_only.err;

@@ -114,6 +114,16 @@ TEST(TextGrid, ImpossibleTimesAreRefused) {
 
 // Labels from anywhere (a marker name in Latin-1, a control character pasted in) are written as
 // text Praat reads back, and the EAF writer's XML stays well-formed: libxml2 reads it again.
+TEST(TextGrid, Windows1252IsReadWithAWarning) {
+  std::string text = textgrid_text(sample());
+  text.replace(text.find("hello"), 5, "h\xe9llo");  // as a Windows program wrote it
+  const TextGrid grid = parse_textgrid(text, "cp1252.TextGrid");
+  EXPECT_EQ(grid.tier("words")->intervals[1].text, "héllo");
+  ASSERT_EQ(grid.warnings.size(), 1u);
+  EXPECT_NE(grid.warnings[0].find("Windows-1252"), std::string::npos) << grid.warnings[0];
+  EXPECT_TRUE(parse_textgrid(textgrid_text(sample()), "t.TextGrid").warnings.empty());
+}
+
 TEST(TextGrid, WritersNeverWriteWhatTheirFormatsForbid) {
   TextGrid g;
   g.end_s = 1;

@@ -15,6 +15,7 @@
 #include "store/session.hpp"
 #include "support/run_program.hpp"
 #include "support/simulated_session.hpp"
+#include "support/small_disk.hpp"
 #include "support/temp_folder.hpp"
 #include "swh/error.hpp"
 
@@ -125,6 +126,46 @@ TEST_F(DropFolderTest, PicksUpWhatArrivedWhileDownAndNeverIngestsTwice) {
   store::SessionRecord session = *store_->catalog().sessions().find("day1");
   EXPECT_EQ(store_->catalog().takes().all(session.id).size(), 4u);  // one version each
   EXPECT_TRUE(errors.empty());
+}
+
+// The store's disk fills on a capture day: the watcher keeps running, says so in its status
+// (systemd's STATUS= and `swh session status`), leaves nothing half-registered, and ingests
+// the takes that waited once there is space.
+TEST_F(DropFolderTest, WaitsOutAFullDiskAndGoesOn) {
+  swh::testing::SmallDisk disk(path("disk"), "6m");
+  if (!disk.mounted()) GTEST_SKIP() << "cannot mount a tmpfs here (needs CAP_SYS_ADMIN): skipped";
+  store::Store small = store::Store::open(path("disk") + "/store", store::Store::Mode::create);
+  store::SessionSpec spec;
+  spec.name = "day1";
+  spec.grammar = SWH_PROJECT_FIXTURES "/grammars/tutor.grammar";
+  spec.mocap_origin = "00:00:00:00";
+  spec.drop_folder = path("drop");
+  store::create_session(small, spec);
+  const std::string& made = swh::testing::simulated_session();
+  fs::create_directories(path("drop"));
+  for (const char* take : {"S01_L001_T01", "S01_L002_T01", "S01_L003_T01"})
+    fs::copy(made + "/" + take, path("drop") + "/" + take);
+  DropFolderOptions o = options();
+  std::vector<std::string> statuses;
+  o.on_status = [&](const std::string& s) { statuses.push_back(s); };
+  DropFolderWatcher watcher(small, o, log());
+  std::vector<IngestOutcome> done = poll_until(watcher, 1);
+  for (int round = 0; round < 20; ++round)
+    for (IngestOutcome& out : watcher.poll(100ms)) done.push_back(std::move(out));
+  EXPECT_EQ(done.size(), 1u) << "one take fits on the disk";
+  ASSERT_FALSE(statuses.empty());
+  EXPECT_EQ(statuses.back().rfind("waiting: ", 0), 0u) << statuses.back();
+  EXPECT_TRUE(statuses.back().find("No space left on device") != std::string::npos ||
+              statuses.back().find("the disk holding the database is full") != std::string::npos)
+      << statuses.back();
+  EXPECT_TRUE(small.check(true).sound()) << "nothing half-registered";
+
+  ASSERT_TRUE(disk.resize("64m"));
+  for (IngestOutcome& out : poll_until(watcher, 2)) done.push_back(std::move(out));
+  EXPECT_EQ(done.size(), 3u);
+  EXPECT_EQ(statuses.back(), "idle: 3 takes ingested");
+  EXPECT_TRUE(small.check(true).sound());
+  EXPECT_TRUE(errors.empty()) << "a full disk is waited out, not an error: " << errors.front();
 }
 
 TEST_F(DropFolderTest, FlatDeliveryIsGroupedByName) {

@@ -289,8 +289,9 @@ struct Reader {
 std::vector<Reader> readers(Format f, const World& w, const fs::path& scratch_store) {
   const std::string store = "--store=" + w.store.string();
   const std::string scratch = "--store=" + scratch_store.string();
+  // Each mutant its own take, so that one stored earlier does not make the next a conflict.
   const Command ingest{
-      {"ingest", "{}", "--session", "day1", "--line", "1", "--take", "9", "--json", scratch},
+      {"ingest", "{}", "--session", "day1", "--line", "1", "--take", "{take}", "--json", scratch},
       true,
       true};
   switch (f) {
@@ -319,7 +320,7 @@ std::vector<Reader> readers(Format f, const World& w, const fs::path& scratch_st
       return {{{{"grammar", "generate", w.grammar.string(), "--context", "{}", "--json"}}},
               {{{"synth", "plan", "--db", w.units.string(), "--context", "{}", "--json"}}, 2}};
     case Format::unitdb:
-      return {{{{"db", "info", "--db", "{}", "--json"}}},
+      return {{{{"db", "info", "{}", "--json"}}},
               {{{"synth", "plan", "--db", "{}", "--context", w.context.string(), "--json"}}, 2}};
   }
   return {};
@@ -345,9 +346,11 @@ bool json_parses(const std::string& text) {
 }
 
 // Runs `swh ARGS` in a fork of this process, its output into files beside the mutant.
-Run run_command(const Command& command, const fs::path& file, const fs::path& scratch_store) {
+Run run_command(const Command& command, const fs::path& file, std::size_t index,
+                const fs::path& scratch_store) {
   std::vector<std::string> args = {"swh"};
-  for (const std::string& a : command.args) args.push_back(a == "{}" ? file.string() : a);
+  for (const std::string& a : command.args)
+    args.push_back(a == "{}" ? file.string() : a == "{take}" ? std::to_string(1 + index % 99) : a);
   const fs::path out = file.string() + ".out", err = file.string() + ".err";
   std::cout.flush();
   std::fflush(nullptr);
@@ -422,7 +425,8 @@ struct Result {
 
 std::string command_text(const Command& c) {
   std::string t = "swh";
-  for (const std::string& a : c.args) t += " " + (a.rfind("--store=", 0) == 0 ? "--store=…" : a);
+  for (const std::string& a : c.args)
+    t += " " + (a.rfind("--store=", 0) == 0 ? std::string("--store=…") : a);
   return t;
 }
 
@@ -472,7 +476,7 @@ void work(std::size_t job, std::size_t jobs, std::size_t first, std::size_t coun
     for (const Reader& reader : readers(format, w, scratch)) {
       if (mutating && random.below(static_cast<std::uint64_t>(reader.every)) != 0) continue;
       if (reader.command.ingest && ++ingests % 40 == 0) make_scratch_store(scratch, w, swh);
-      const Run run = run_command(reader.command, file, scratch);
+      const Run run = run_command(reader.command, file, i, scratch);
       nlohmann::json line = {{"index", i},
                              {"seed", input.string()},
                              {"how", m.how},

@@ -188,5 +188,57 @@ TEST_F(ReviewEaf, OutToElanAndBack) {
   EXPECT_THROW(eaf_changes(catalog, analysis, "day1", other, "other.eaf"), Error);
 }
 
+// Gesture phases and notes come back from ELAN too: a phase resized, one deleted, one drawn
+// for the other hand, a note written; importing the same document again changes nothing, and
+// a note's text edited later is one change.
+TEST_F(ReviewEaf, PhaseEditsAndNotesComeBack) {
+  store::Catalog& catalog = store_->catalog();
+  const TakeAnalysis analysis = analyse_take(*store_, take_);
+  auto export_now = [&] {
+    return formats::parse_eaf(review_eaf(analysis, catalog.annotations().of_take(take_.id), "day1",
+                                         {}, path("effort.csv"))
+                                  .eaf,
+                              "L001_T01.eaf");
+  };
+  formats::EafDocument d = export_now();
+  auto tier = [&](formats::EafDocument& doc, const char* id) -> formats::EafTier& {
+    return *std::find_if(doc.tiers.begin(), doc.tiers.end(),
+                         [&](const formats::EafTier& t) { return t.id == id; });
+  };
+  ASSERT_TRUE(d.tier(kTierNotes));
+  std::vector<formats::EafAnnotation>& left = tier(d, kTierPhasesLeft).annotations;
+  std::vector<formats::EafAnnotation>& right = tier(d, kTierPhasesRight).annotations;
+  std::vector<formats::EafAnnotation>& phases = left.size() >= 2 ? left : right;
+  ASSERT_GE(phases.size(), 2u);
+  *phases[0].end_ms += 60;
+  phases.erase(phases.begin() + 1);
+  const std::int64_t end_ms = static_cast<std::int64_t>(analysis.duration_s() * 1000);
+  (&phases == &left ? right : left)
+      .push_back({"a900", end_ms - 300, end_ms - 100, "hold", "phase_hold", ""});
+  tier(d, kTierNotes).annotations.push_back({"a901", 200, 900, "breath before the line", "", ""});
+  const std::string edited = formats::eaf_text(d);
+  const std::vector<PlannedChange> plan =
+      eaf_changes(catalog, analysis, "day1", edited, path("L001_T01.eaf"));
+  std::map<std::string, int> actions;
+  for (const PlannedChange& c : plan)
+    ++actions[std::string(store::kAnnotationActionNames[c.action])];
+  EXPECT_EQ(actions, (std::map<std::string, int>{
+                         {"added", 1}, {"moved", 1}, {"noted", 1}, {"rejected", 1}}));
+  const std::string source = "eaf " + path("L001_T01.eaf");
+  EXPECT_EQ(apply_changes(catalog, take_, plan, "ana", source).conflicts, 0u);
+  EXPECT_TRUE(eaf_changes(catalog, analysis, "day1", edited, path("L001_T01.eaf")).empty())
+      << "the same document again";
+
+  formats::EafDocument again = export_now();
+  ASSERT_EQ(tier(again, kTierNotes).annotations.size(), 1u);
+  EXPECT_EQ(tier(again, kTierNotes).annotations[0].value, "breath before the line");
+  tier(again, kTierNotes).annotations[0].value = "breath, then the line";
+  const std::vector<PlannedChange> note =
+      eaf_changes(catalog, analysis, "day1", formats::eaf_text(again), path("L001_T01.again.eaf"));
+  ASSERT_EQ(note.size(), 1u);
+  EXPECT_EQ(note[0].action, store::AnnotationAction::noted);
+  EXPECT_EQ(note[0].label, "breath, then the line");
+}
+
 }  // namespace
 }  // namespace swh::review
