@@ -65,6 +65,7 @@ void Sha256::compress(const std::uint8_t* block) {
 }
 
 void Sha256::update(std::span<const std::uint8_t> bytes) {
+  if (bytes.empty()) return;  // an empty span's data() may be null, which memcpy must not get
   total_bytes_ += bytes.size();
   std::size_t pos = 0;
   if (buffered_ > 0) {

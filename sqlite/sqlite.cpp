@@ -25,8 +25,9 @@ namespace {
   else if (primary == SQLITE_ERROR)
     errc = Errc::invalid_argument;
   // SQLite reports a full disk as SQLITE_FULL or, for its WAL index, as an I/O error whose
-  // errno is ENOSPC; a read-only file system as SQLITE_READONLY or EROFS.
-  const int system_errno = db ? sqlite3_system_errno(db) : 0;
+  // errno is ENOSPC; a read-only file system as SQLITE_READONLY or an I/O error with EROFS.
+  // (The errno is the connection's last, so it is read only with an I/O error.)
+  const int system_errno = db && primary == SQLITE_IOERR ? sqlite3_system_errno(db) : 0;
   if (primary == SQLITE_FULL || system_errno == ENOSPC) {
     throw Error(Errc::io_error, doing + ": the disk holding the database is full", where,
                 "free space on that disk and try again; the database is as it was");
