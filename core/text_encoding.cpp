@@ -115,9 +115,10 @@ std::string markup_safe_text(std::string_view text) {
 
 std::string FileTextDecoder::decode(std::string_view bytes, std::string_view field,
                                     std::uint64_t offset) {
-  if (is_utf8(bytes)) return std::string(bytes);
+  const std::optional<std::size_t> bad = first_non_utf8_byte(bytes);
+  if (!bad) return std::string(bytes);
   std::string text = windows1252_to_utf8(bytes);
-  fields_.push_back({std::string(field), offset + *first_non_utf8_byte(bytes), text});
+  fields_.push_back({std::string(field), offset + *bad, text});
   return text;
 }
 

@@ -609,11 +609,10 @@ class C3dReader {
       if (available == 0)
         fail(offset, held, "the file is truncated: copy it again from the capture machine");
       file_.missing_frames = static_cast<std::int64_t>(frames - available);
-      const double rate = file_.point_rate > 0 ? file_.point_rate : 0;
       char missing[64] = "";
-      if (rate > 0)
+      if (file_.point_rate > 0)
         std::snprintf(missing, sizeof missing, " (%.3f s)",
-                      static_cast<double>(file_.missing_frames) / rate);
+                      static_cast<double>(file_.missing_frames) / file_.point_rate);
       warn(held + ": the file is short by " + std::to_string(file_.missing_frames) + " frame(s)" +
            missing + "; the " + std::to_string(available) + " are read");
       frames = available;

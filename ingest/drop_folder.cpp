@@ -224,7 +224,8 @@ std::vector<IngestOutcome> DropFolderWatcher::poll(std::chrono::milliseconds wai
       continue;
     }
     attempted = true;
-    status("ingesting " + key.substr(key.find_last_of('/') + 1));
+    const std::string take = fs::path(key).filename().string();
+    status("ingesting " + take);
     IngestRequest request;
     request.session = options_.session;
     request.paths = c.paths;
@@ -257,8 +258,7 @@ std::vector<IngestOutcome> DropFolderWatcher::poll(std::chrono::milliseconds wai
       if (e.code() == Errc::io_error || e.code() == Errc::conflict) {
         // The disk, the catalog's lock, a file still moving: tried again after settling.
         log_(LogLevel::warning, key + ": not ingested yet: " + e.what() + "; trying again");
-        status("waiting: " + key.substr(key.find_last_of('/') + 1) +
-               " not ingested yet: " + e.what());
+        status("waiting: " + take + " not ingested yet: " + e.what());
         waiting = true;
         c.changed = std::chrono::steady_clock::now();
       } else {
@@ -269,8 +269,12 @@ std::vector<IngestOutcome> DropFolderWatcher::poll(std::chrono::milliseconds wai
     }
     if (stop_ && stop_->load()) break;  // stop after the take in hand
   }
-  if (attempted && !waiting) status("idle: " + std::to_string(ingested_) + " takes ingested");
+  if (attempted && !waiting) status(idle_status());
   return done;
+}
+
+std::string DropFolderWatcher::idle_status() const {
+  return "idle: " + std::to_string(ingested_) + " takes ingested";
 }
 
 void DropFolderWatcher::status(const std::string& line) {
@@ -291,7 +295,7 @@ void DropFolderWatcher::run(const std::atomic<bool>& stop) {
          "removed " + std::to_string(removed) + " partial copies left by interrupted ingests");
   log_(LogLevel::info, "watching " + folder_ + " for session " + options_.session + " (store " +
                            store_.root() + ")");
-  status("idle: " + std::to_string(ingested_) + " takes ingested");
+  status(idle_status());
   while (!stop.load()) {
     if (options_.on_alive) options_.on_alive();
     poll(std::chrono::milliseconds(250));

@@ -84,6 +84,7 @@ class DropFolderWatcher {
   bool take_already_ingested(const std::vector<std::string>& files);
   int next_take_number(int line);
   void status(const std::string& line);  // to on_status, when it changed
+  std::string idle_status() const;
 
   store::Store& store_;
   DropFolderOptions options_;

@@ -6,7 +6,9 @@
 //   for (const GestureProposal& g : propose_gestures(effort)) g.stroke_peak_s;
 #pragma once
 
+#include <array>
 #include <cstddef>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -21,6 +23,11 @@ struct GestureOptions {
   // A movement ending at most this long before the stroke starts is its preparation.
   double preparation_pause_s = 0.15;
 };
+
+// A gesture's phases in time order (Kita, van Gijn & van der Hulst 1998), by the names the
+// catalog, the review files and the plots give them.
+inline constexpr std::array<std::string_view, 4> kGesturePhaseNames = {"preparation", "stroke",
+                                                                       "hold", "retraction"};
 
 struct GestureProposal {
   Side side = Side::left;

@@ -2,17 +2,16 @@
 #include "review/review_changes.hpp"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <functional>
 #include <map>
 #include <optional>
 #include <sstream>
 
 #include "core/text.hpp"
+#include "prosody/gestures.hpp"
 #include "swh/error.hpp"
 
 namespace swh::review {
@@ -125,29 +124,14 @@ bool already_added(const PlannedChange& c, const std::vector<store::AnnotationSt
   });
 }
 
-bool same_file(const std::string& a, const std::string& b) {
-  std::error_code ea, eb;
-  const std::filesystem::path pa = std::filesystem::weakly_canonical(a, ea);
-  const std::filesystem::path pb = std::filesystem::weakly_canonical(b, eb);
-  return ea || eb ? a == b : pa == pb;
-}
-
-// Every change made to the item after `version` came from importing the file at `path` (a
-// change's source is "textgrid PATH", "eaf PATH"): the analyst's own earlier saves, not someone
-// else's edits.
+// Every change made to the item after `version` came from importing the same file (stored as
+// `own_source`): the analyst's own earlier saves, not someone else's edits.
 bool changed_since_only_from(store::Catalog& catalog, std::int64_t item, int version,
-                             const std::string& path) {
-  for (const store::AnnotationChangeRecord& r : catalog.annotations().changes(item)) {
-    if (r.version <= version) continue;
-    const std::size_t space = r.source.find(' ');
-    if (space == std::string::npos || !same_file(r.source.substr(space + 1), path)) return false;
-  }
+                             const std::string& own_source) {
+  for (const store::AnnotationChangeRecord& r : catalog.annotations().changes(item))
+    if (r.version > version && r.source != own_source) return false;
   return true;
 }
-
-// The names of ELAN's gesture-phase vocabulary, as the export writes them.
-constexpr std::array<std::string_view, 4> kPhaseNames = {"preparation", "stroke", "hold",
-                                                         "retraction"};
 
 // A tier of spans that carry no keys (each hand's gesture phases, the notes) against the items
 // of `kind` and `side` as the file was exported with them. A span is first matched with an item
@@ -187,29 +171,27 @@ void span_changes(store::AnnotationKind kind, const std::string& side,
     c.label = span.label;
     out.push_back(c);
   };
-  using Match = std::function<bool(const ReviewMarks::Span&, const store::AnnotationState&)>;
-  const std::vector<std::pair<Match, std::optional<store::AnnotationAction>>> passes = {
-      {[&](const auto& s, const auto& w) { return s.label == w.label && same_place(s, w); },
-       std::nullopt},
-      {[&](const auto& s, const auto& w) {
-         return kind == store::AnnotationKind::note && same_place(s, w);
-       },
-       store::AnnotationAction::noted},
-      {[&](const auto& s, const auto& w) {
-         return s.label == w.label && s.start_s < w.end_s && w.time_s < s.end_s;
-       },
-       store::AnnotationAction::moved}};
-  for (const auto& [matches, action] : passes) {
+  // Pairs each span left with the first item left that `matches` it, as `action` (none: as
+  // it was).
+  auto pair_up = [&](const auto& matches, std::optional<store::AnnotationAction> action) {
     for (std::size_t i = 0; i < spans.size(); ++i) {
-      if (span_matched[i]) continue;
-      for (std::size_t k = 0; k < exported.size(); ++k) {
+      for (std::size_t k = 0; k < exported.size() && !span_matched[i]; ++k) {
         if (item_matched[k] || !matches(spans[i], exported[k])) continue;
         span_matched[i] = item_matched[k] = true;
         if (action) change(exported[k], *action, spans[i]);
-        break;
       }
     }
-  }
+  };
+  pair_up([&](const auto& s, const auto& w) { return s.label == w.label && same_place(s, w); },
+          std::nullopt);
+  if (kind == store::AnnotationKind::note)
+    pair_up([&](const auto& s, const auto& w) { return same_place(s, w); },
+            store::AnnotationAction::noted);
+  pair_up(
+      [&](const auto& s, const auto& w) {
+        return s.label == w.label && s.start_s < w.end_s && w.time_s < s.end_s;
+      },
+      store::AnnotationAction::moved);
   for (std::size_t k = 0; k < exported.size(); ++k) {
     if (item_matched[k]) continue;
     ReviewMarks::Span where{exported[k].time_s, exported[k].end_s, exported[k].label};
@@ -237,7 +219,7 @@ void span_changes(store::AnnotationKind kind, const std::string& side,
 std::vector<PlannedChange> against_latest(store::Catalog& catalog,
                                           const std::vector<store::AnnotationState>& items,
                                           std::vector<PlannedChange> planned,
-                                          const std::string& path, double unmoved_s) {
+                                          const std::string& own_source, double unmoved_s) {
   std::vector<PlannedChange> out;
   for (PlannedChange& c : planned) {
     const store::AnnotationState* now = nullptr;
@@ -253,7 +235,7 @@ std::vector<PlannedChange> against_latest(store::Catalog& catalog,
     }
     if (already_stands(c, *now, unmoved_s)) continue;
     if (now->version > c.base_version && now->item.id != 0 &&
-        changed_since_only_from(catalog, now->item.id, c.base_version, path))
+        changed_since_only_from(catalog, now->item.id, c.base_version, own_source))
       c.base_version = now->version;
     out.push_back(std::move(c));
   }
@@ -307,6 +289,12 @@ std::string describe(const PlannedChange& c) {
   out += times;
   if (!c.label.empty()) out += " \"" + c.label + "\"";
   return out;
+}
+
+std::string import_source(std::string_view format, const std::string& path) {
+  std::error_code unresolved;
+  const std::filesystem::path absolute = std::filesystem::weakly_canonical(path, unresolved);
+  return std::string(format) + " " + (unresolved ? path : absolute.string());
 }
 
 AppliedChanges apply_changes(store::Catalog& catalog, const store::TakeRecord& take,
@@ -594,7 +582,8 @@ std::vector<PlannedChange> marks_changes(store::Catalog& catalog, const TakeAnal
        {std::pair{&marks.phases_left, "left"}, std::pair{&marks.phases_right, "right"}}) {
     if (!*tier) continue;
     for (const ReviewMarks::Span& span : **tier) {
-      if (std::find(kPhaseNames.begin(), kPhaseNames.end(), span.label) == kPhaseNames.end()) {
+      if (std::find(prosody::kGesturePhaseNames.begin(), prosody::kGesturePhaseNames.end(),
+                    span.label) == prosody::kGesturePhaseNames.end()) {
         throw Error(Errc::invalid_argument,
                     "the " + std::string(side) + " hand's gesture phase at " +
                         score_text(span.start_s) + " s is \"" + span.label + "\"",
@@ -610,7 +599,8 @@ std::vector<PlannedChange> marks_changes(store::Catalog& catalog, const TakeAnal
     span_changes(store::AnnotationKind::note, "", notes, items, exported_state, a, marks.unmoved_s,
                  out);
   }
-  return against_latest(catalog, items, std::move(out), source, marks.unmoved_s);
+  return against_latest(catalog, items, std::move(out),
+                        import_source(ascii_lowercase(marks.format), source), marks.unmoved_s);
 }
 
 }  // namespace swh::review

@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "review/take_analysis.hpp"
@@ -39,6 +40,10 @@ std::string describe(const PlannedChange& change);
 struct AppliedChanges {
   std::size_t changes = 0, conflicts = 0;
 };
+
+// The source an import's changes are stored with (`apply_changes`): "textgrid PATH" or
+// "eaf PATH", the path absolute, so that importing the same file again knows its own changes.
+std::string import_source(std::string_view format, const std::string& path);
 
 // Throws swh::Error (not_found) for a proposal or item the catalog lacks; nothing is stored
 // then.

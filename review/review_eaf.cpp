@@ -7,6 +7,7 @@
 #include <filesystem>
 
 #include "core/text.hpp"
+#include "prosody/gestures.hpp"
 #include "swh/error.hpp"
 
 namespace swh::review {
@@ -120,15 +121,14 @@ EafExport review_eaf(const TakeAnalysis& a, const std::vector<store::AnnotationS
   d.linguistic_types = {{"default", "", true},
                         {"gesture class", "gesture class", true},
                         {"gesture phase", "gesture phases", true}};
+  formats::EafVocabulary phases{
+      "gesture phases", "Gesture phases (Kita, van Gijn & van der Hulst 1998)", {}};
+  for (std::string_view name : prosody::kGesturePhaseNames)
+    phases.entries.push_back({"phase_" + std::string(name), std::string(name)});
   d.vocabularies = {{"gesture class",
                      "How a phrase's gesture relates to its words (Stone et al. 2004)",
                      {{"class_descriptive", "descriptive"}, {"class_expressive", "expressive"}}},
-                    {"gesture phases",
-                     "Gesture phases (Kita, van Gijn & van der Hulst 1998)",
-                     {{"phase_preparation", "preparation"},
-                      {"phase_stroke", "stroke"},
-                      {"phase_hold", "hold"},
-                      {"phase_retraction", "retraction"}}}};
+                    phases};
 
   EafExport out;
   if (a.effort) {
@@ -137,7 +137,7 @@ EafExport review_eaf(const TakeAnalysis& a, const std::vector<store::AnnotationS
                               std::nullopt});
     out.effort_csv = "time_s";
     for (const prosody::HandEffort& h : a.effort->hands) {
-      const std::string side = h.side == prosody::Side::left ? "left" : "right";
+      const std::string side(prosody::kSideNames[h.side]);
       out.effort_csv += "," + side + "_speed_m_s," + side + "_energy_j_kg";
     }
     out.effort_csv += "\n";

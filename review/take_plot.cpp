@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/file.hpp"
+#include "prosody/gestures.hpp"
 #include "swh/error.hpp"
 
 namespace swh::review {
@@ -21,7 +22,6 @@ const cv::Scalar kInk(40, 40, 40), kGrid(225, 225, 225), kPhraseShade(250, 240, 
 const cv::Scalar kWave(120, 90, 60), kPitch(0, 94, 213), kIntensity(180, 180, 180);
 const cv::Scalar kLeft(178, 114, 0), kRight(0, 159, 230), kTransition(115, 158, 0);
 const cv::Scalar kPhaseColours[] = {{66, 228, 240}, {0, 94, 213}, {200, 200, 200}, {115, 158, 0}};
-const char* const kPhaseNames[] = {"preparation", "stroke", "hold", "retraction"};
 
 constexpr int kMargin = 70;  // left, for the panels' names and scales
 constexpr double kFont = 0.45;
@@ -218,12 +218,12 @@ void draw_effort(Canvas& c, const Panel& p, const TakeAnalysis& a,
   for (std::size_t h = 0; h < a.effort->hands.size(); ++h) {
     const prosody::HandEffort& hand = a.effort->hands[h];
     const bool left = hand.side == prosody::Side::left;
-    const std::string side = left ? "left" : "right";
+    const std::string side(prosody::kSideNames[hand.side]);
     const Panel half{p.top + (left ? 0 : p.height / 2), p.height / 2};
     for (const store::ProposalRecord& r : proposals) {
       if (r.kind != store::AnnotationKind::phase || r.side != side) continue;
       for (std::size_t k = 0; k < 4; ++k) {
-        if (r.label == kPhaseNames[k])
+        if (r.label == prosody::kGesturePhaseNames[k])
           c.shade(half, r.time_s, r.end_s,
                   kPhaseColours[k] * 0.35 + cv::Scalar(255, 255, 255) * 0.65);
       }
@@ -274,7 +274,8 @@ void draw_legend(Canvas& c, int y) {
   item("accent candidate (large: best of its phrase; tick: landmark)", kInk, false);
   item("stroke", kLeft, false);
   item("transition", kTransition, false);
-  for (std::size_t k = 0; k < 4; ++k) item(kPhaseNames[k], kPhaseColours[k], true);
+  for (std::size_t k = 0; k < 4; ++k)
+    item(std::string(prosody::kGesturePhaseNames[k]), kPhaseColours[k], true);
   c.text("hollow: proposed, filled: confirmed, crossed: rejected", {x, y});
 }
 

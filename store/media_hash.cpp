@@ -6,30 +6,24 @@
 
 namespace swh::store {
 
-struct MediaHasher::Context {
-  EVP_MD_CTX* md = nullptr;
-  ~Context() { EVP_MD_CTX_free(md); }
-};
+void MediaHasher::Free::operator()(evp_md_ctx_st* context) const {
+  EVP_MD_CTX_free(context);
+}
 
-MediaHasher::MediaHasher() : context_(std::make_unique<Context>()) {
-  context_->md = EVP_MD_CTX_new();
-  if (!context_->md || EVP_DigestInit_ex(context_->md, EVP_sha256(), nullptr) != 1)
+MediaHasher::MediaHasher() : context_(EVP_MD_CTX_new()) {
+  if (!context_ || EVP_DigestInit_ex(context_.get(), EVP_sha256(), nullptr) != 1)
     throw Error(Errc::unsupported, "OpenSSL's libcrypto offers no SHA-256", {},
                 "install libssl3 (Debian) as it comes");
 }
 
-MediaHasher::~MediaHasher() = default;
-MediaHasher::MediaHasher(MediaHasher&&) noexcept = default;
-MediaHasher& MediaHasher::operator=(MediaHasher&&) noexcept = default;
-
 void MediaHasher::update(std::span<const std::uint8_t> bytes) {
-  EVP_DigestUpdate(context_->md, bytes.data(), bytes.size());
+  EVP_DigestUpdate(context_.get(), bytes.data(), bytes.size());
 }
 
 std::array<std::uint8_t, 32> MediaHasher::finish() {
   std::array<std::uint8_t, 32> digest{};
   unsigned int length = 0;
-  EVP_DigestFinal_ex(context_->md, digest.data(), &length);
+  EVP_DigestFinal_ex(context_.get(), digest.data(), &length);
   return digest;
 }
 

@@ -13,21 +13,22 @@
 #include <memory>
 #include <span>
 
+struct evp_md_ctx_st;  // OpenSSL's EVP_MD_CTX, kept out of the header
+
 namespace swh::store {
 
 class MediaHasher {
  public:
   MediaHasher();  // throws swh::Error (unsupported) when OpenSSL offers no SHA-256
-  ~MediaHasher();
-  MediaHasher(MediaHasher&&) noexcept;
-  MediaHasher& operator=(MediaHasher&&) noexcept;
 
   void update(std::span<const std::uint8_t> bytes);
   std::array<std::uint8_t, 32> finish();  // the hasher must not be used afterwards
 
  private:
-  struct Context;
-  std::unique_ptr<Context> context_;
+  struct Free {
+    void operator()(evp_md_ctx_st* context) const;
+  };
+  std::unique_ptr<evp_md_ctx_st, Free> context_;
 };
 
 }  // namespace swh::store

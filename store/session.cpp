@@ -67,6 +67,10 @@ std::string session_names(const std::vector<store::SessionRecord>& sessions) {
   return names;
 }
 
+std::string daemon_status_path(const Store& store, const std::string& session) {
+  return store.root() + "/logs/ingestd-" + session + ".status";
+}
+
 }  // namespace
 
 store::SessionRecord require_session(Store& store, const std::string& name) {
@@ -240,8 +244,11 @@ SessionStatus session_status(Store& store, const std::string& name) {
   return status;
 }
 
-std::string daemon_status_path(const Store& store, const std::string& session) {
-  return store.root() + "/logs/ingestd-" + session + ".status";
+void write_daemon_status(const Store& store, const std::string& session,
+                         const std::string& status) {
+  const std::string path = daemon_status_path(store, session);
+  write_file(path + ".partial", utc_now() + "\t" + status + "\n");
+  replace_file(path + ".partial", path);
 }
 
 const store::StreamRecord* reference_audio(store::Catalog& catalog,

@@ -94,9 +94,10 @@ struct SessionStatus {
 // Throws swh::Error (not_found).
 SessionStatus session_status(Store& store, const std::string& session);
 
-// The file where swh-ingestd keeps its status line for a session: "AT\tSTATUS", rewritten
-// whenever it changes.
-std::string daemon_status_path(const Store& store, const std::string& session);
+// What swh-ingestd says it is doing for a session, kept for `session_status` in
+// STORE/logs/ingestd-SESSION.status as "AT\tSTATUS", replaced whole. Throws swh::Error
+// (io_error; the old line stays).
+void write_daemon_status(const Store& store, const std::string& session, const std::string& status);
 
 // The line and take a name such as "S01_L003_T02" or "l3-t2.wav" carries.
 std::optional<std::pair<int, int>> line_and_take_from_name(const std::string& name);

@@ -131,7 +131,7 @@ TakeResynthesis check_take(unitdb::UnitDatabase& file, const synth::UnitLibrary&
     const std::string& side = u.timeline.phrases[p].gesture.side;
     double nearest = 1e9;
     for (const prosody::GestureProposal& g : strokes) {
-      if ((g.side == prosody::Side::left ? "left" : "right") != side) continue;
+      if (prosody::kSideNames[g.side] != side) continue;
       nearest = std::min(nearest, std::abs(g.stroke_peak_s - spoken.first_peak_s));
     }
     if (nearest > out.worst_stroke_offset_s) {

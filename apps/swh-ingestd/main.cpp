@@ -8,9 +8,7 @@
 
 #include <atomic>
 #include <csignal>
-#include <ctime>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <optional>
 
@@ -49,22 +47,6 @@ std::shared_ptr<spdlog::logger> make_logger(const std::string& file, const std::
   logger->set_pattern("%Y-%m-%dT%H:%M:%S.%e%z %l [" + session + "] %v");
   logger->flush_on(spdlog::level::info);
   return logger;
-}
-
-// The status line for `swh session status`, replaced whole (written beside, then renamed); on a
-// full disk it stays as it was, which the journal and the log say.
-void write_status_file(const std::string& path, const std::string& status) {
-  const std::time_t now = std::time(nullptr);
-  char at[32];
-  std::strftime(at, sizeof at, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
-  const std::string partial = path + ".partial";
-  {
-    std::ofstream out(partial, std::ios::trunc);
-    out << at << "\t" << status << "\n";
-    if (!out.flush()) return;
-  }
-  std::error_code ignored;
-  std::filesystem::rename(partial, path, ignored);
 }
 
 }  // namespace
@@ -141,16 +123,17 @@ int main(int argc, char** argv) {
     watch.rescan_s = rescan;
     watch.tolerance_frames = tolerance;
     watch.short_grace_s = short_grace;
-    const std::string status_file = swh::store::daemon_status_path(store, session);
     watch.on_status = [&](const std::string& status) {
       sd_notify(0, ("STATUS=" + status).c_str());
-      write_status_file(status_file, status);
+      try {
+        swh::store::write_daemon_status(store, session, status);
+      } catch (const swh::Error& e) {
+        // A full disk, most likely: the journal and the log still say what the daemon does.
+        logger->warn("cannot write the status for `swh session status`: {}", e.what());
+      }
     };
     // WATCHDOG=1 whenever the loop comes round; systemd restarts a daemon that stops doing so.
-    std::uint64_t watchdog_usec = 0;
-    if (sd_watchdog_enabled(0, &watchdog_usec) > 0) {
-      watch.on_alive = [] { sd_notify(0, "WATCHDOG=1"); };
-    }
+    if (sd_watchdog_enabled(0, nullptr) > 0) watch.on_alive = [] { sd_notify(0, "WATCHDOG=1"); };
     // Takes whose names carry no line are heard: the aligner is loaded on first need.
     std::optional<swh::align::Aligner> aligner;
     watch.guess_line = [&](const std::vector<std::string>& paths) {

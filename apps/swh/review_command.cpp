@@ -231,7 +231,7 @@ void add_review_import(CLI::App* review, GlobalOptions& options) {
     review::AppliedChanges done;
     if (!args->dry_run && !plan.empty()) {
       done = review::apply_changes(catalog, take, plan, args->analyst,
-                                   std::string(eaf ? "eaf " : "textgrid ") + args->file);
+                                   review::import_source(eaf ? "eaf" : "textgrid", args->file));
       if (done.conflicts) options.exit_code = exit_code_for(Errc::conflict);
     }
     if (options.json) {

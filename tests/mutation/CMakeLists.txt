@@ -2,7 +2,7 @@
 # failed (fixtures/mutants); `make fuzz-campaign HOURS=N` runs it for longer.
 add_executable(swh-mutation-campaign campaign.cpp)
 target_link_libraries(swh-mutation-campaign PRIVATE swh_commands)
-target_include_directories(swh-mutation-campaign PRIVATE ${SWH_SOURCE_ROOT})
+target_include_directories(swh-mutation-campaign PRIVATE ${SWH_SOURCE_ROOT} ${SWH_SOURCE_ROOT}/tests)
 target_compile_definitions(swh-mutation-campaign PRIVATE
   SWH_BINARY="$<TARGET_FILE:swh>"
   SWH_SHARED_FIXTURES="${SWH_SHARED_FIXTURES}"

@@ -35,8 +35,10 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/swh/cli.hpp"
+#include "core/json_text.hpp"
 #include "core/random.hpp"
 #include "store/store.hpp"
+#include "support/run_program.hpp"
 #include "swh/enum_names.hpp"
 
 namespace fs = std::filesystem;
@@ -91,12 +93,19 @@ struct World {
   fs::path sim;
 };
 
-int run_swh_program(const std::string& binary, std::vector<std::string> args,
-                    const std::string& quiet_log) {
-  std::string command = "'" + binary + "'";
-  for (const std::string& a : args) command += " '" + a + "'";
-  command += " >>'" + quiet_log + "' 2>&1 </dev/null";
-  return std::system(command.c_str());
+// Runs `swh ARGS` as a program, its output appended to `log`; whether it ended in 0 or 5 (a
+// flagged sync, a suspect alignment: the world is still usable).
+bool run_swh_program(const std::string& binary, std::vector<std::string> args,
+                     const std::string& log) {
+  args.insert(args.begin(), binary);
+  const swh::testing::ProgramResult r = swh::testing::run_program(args);
+  std::ofstream(log, std::ios::app) << r.out << r.err;
+  return r.exit_code == 0 || r.exit_code == 5;
+}
+
+std::vector<std::string> session_create(const fs::path& grammar, const fs::path& store) {
+  return {"session",      "create", "day1",           "--grammar",   grammar.string(),
+          "--renditions", "1",      "--mocap-origin", "00:00:00:00", "--store=" + store.string()};
 }
 
 World make_world(const fs::path& root, const std::string& swh, const std::string& fixtures) {
@@ -116,8 +125,7 @@ World make_world(const fs::path& root, const std::string& swh, const std::string
     const std::string store = "--store=" + w.store.string();
     const std::vector<std::vector<std::string>> steps = {
         {"simulate", "--grammar", w.grammar.string(), "--out", w.sim.string(), "--renditions", "1"},
-        {"session", "create", "day1", "--grammar", w.grammar.string(), "--renditions", "1",
-         "--mocap-origin", "00:00:00:00", store},
+        session_create(w.grammar, w.store),
         {"ingest", (w.sim / "S01_L001_T01").string(), (w.sim / "S01_L002_T01").string(),
          (w.sim / "S01_L003_T01").string(), (w.sim / "S01_L004_T01").string(), "--session", "day1",
          store},
@@ -130,9 +138,7 @@ World make_world(const fs::path& root, const std::string& swh, const std::string
         {"review", "export", "-s", "day1", "--take", "L001_T01", "--format", "eaf", "--out",
          (root / "review").string(), store}};
     for (const std::vector<std::string>& step : steps) {
-      const int status = run_swh_program(swh, step, log);
-      // Exit 5 is a flagged sync or a suspect alignment: the world is still usable.
-      if (!WIFEXITED(status) || (WEXITSTATUS(status) != 0 && WEXITSTATUS(status) != 5)) {
+      if (!run_swh_program(swh, step, log)) {
         std::cerr << "swh-mutation-campaign: making the world failed at `swh " << step[0] << " "
                   << step[1] << "` (see " << log << ")\n";
         std::exit(2);
@@ -432,22 +438,28 @@ std::string command_text(const Command& c) {
 
 void make_scratch_store(const fs::path& store, const World& w, const std::string& swh) {
   fs::remove_all(store);
-  const int status =
-      run_swh_program(swh,
-                      {"session", "create", "day1", "--grammar", w.grammar.string(), "--renditions",
-                       "1", "--mocap-origin", "00:00:00:00", "--store=" + store.string()},
-                      (store.parent_path() / "scratch.log").string());
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+  if (!run_swh_program(swh, session_create(w.grammar, store),
+                       (store.parent_path() / "scratch.log").string())) {
     std::cerr << "swh-mutation-campaign: cannot make the scratch store " << store << "\n";
     std::exit(2);
   }
 }
 
+// What the campaign runs: mutants first … first + count − 1 of `inputs` (or for `hours`), or
+// the inputs as they are; failing inputs are kept in `failures`.
+struct Plan {
+  std::size_t first = 0, count = 0, jobs = 1;
+  std::optional<double> hours;
+  std::uint64_t seed = 1;
+  std::vector<fs::path> inputs;
+  bool mutating = true;
+  fs::path failures;
+};
+
 // One worker's share of the mutants: those with index % jobs == job, written as JSON lines.
-void work(std::size_t job, std::size_t jobs, std::size_t first, std::size_t count,
-          std::optional<double> hours, std::uint64_t seed, const std::vector<fs::path>& inputs,
-          bool mutating, const World& w, const std::string& swh, const fs::path& folder,
-          const fs::path& results) {
+void work(std::size_t job, const Plan& plan, const World& w, const std::string& swh,
+          const fs::path& folder, const fs::path& results) {
+  const auto& [first, count, jobs, hours, seed, inputs, mutating, failures] = plan;
   fs::create_directories(folder);
   const fs::path scratch = folder / "store";
   make_scratch_store(scratch, w, swh);
@@ -458,7 +470,6 @@ void work(std::size_t job, std::size_t jobs, std::size_t first, std::size_t coun
   std::size_t ingests = 0;
   for (std::size_t i = first + job;; i += jobs) {
     if (hours ? std::chrono::steady_clock::now() >= deadline : i >= first + count) break;
-    if (!mutating && i >= inputs.size()) break;
     swh::Random random = swh::Random::stream(seed, i);
     const fs::path& input = inputs[mutating ? random.below(inputs.size()) : i];
     const Format format = *format_of(input);
@@ -485,10 +496,9 @@ void work(std::size_t job, std::size_t jobs, std::size_t first, std::size_t coun
                              {"exit_code", run.exit_code},
                              {"seconds", run.seconds}};
       if (is_failure(run.outcome)) line["detail"] = run.detail;
-      out << line.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
+      out << swh::json_text(line) << "\n";
       if (is_failure(run.outcome))
-        fs::copy_file(file, folder / ("failed-" + file.filename().string()),
-                      fs::copy_options::overwrite_existing);
+        fs::copy_file(file, failures / file.filename(), fs::copy_options::overwrite_existing);
     }
     fs::remove(file);
   }
@@ -500,16 +510,17 @@ int main(int argc, char** argv) {
   CLI::App app{"The mutation campaign: swh's readers and commands against damaged real files"};
   std::string work_folder, failures, replay, shared = SWH_SHARED_FIXTURES,
                                              fixtures = SWH_PROJECT_FIXTURES;
-  std::size_t mutants = 2000, jobs = 2, first = 0;
-  std::optional<double> hours;
-  std::uint64_t seed = 1;
+  Plan plan;
+  plan.count = 2000;
+  plan.jobs = 2;
   app.add_option("--work", work_folder, "a folder for the world and the mutants")->required();
-  app.add_option("--mutants", mutants, "how many mutants")->capture_default_str();
-  app.add_option("--first", first, "the index of the first mutant (to go on from a campaign)");
-  app.add_option("--hours", hours, "run for this long instead of a number of mutants");
-  app.add_option("--seed", seed, "the campaign's seed")->capture_default_str();
-  app.add_option("--jobs,-j", jobs, "worker processes")->capture_default_str();
-  app.add_option("--failures", failures, "copy every failing input here (e.g. fixtures/mutants)");
+  app.add_option("--mutants", plan.count, "how many mutants")->capture_default_str();
+  app.add_option("--first", plan.first, "the index of the first mutant (to go on from a campaign)");
+  app.add_option("--hours", plan.hours, "run for this long instead of a number of mutants");
+  app.add_option("--seed", plan.seed, "the campaign's seed")->capture_default_str();
+  app.add_option("--jobs,-j", plan.jobs, "worker processes")->capture_default_str();
+  app.add_option("--failures", failures,
+                 "copy every failing input here (e.g. fixtures/mutants; default WORK/failures)");
   app.add_option("--replay", replay, "run every file of this folder as it is, unmutated");
   app.footer(
       "Examples:\n  swh-mutation-campaign --work /tmp/c --mutants 2000\n"
@@ -518,22 +529,26 @@ int main(int argc, char** argv) {
       "Exit code 0 when no command failed (refusals are fine), 1 otherwise, 2 for a campaign "
       "that could not start.");
   CLI11_PARSE(app, argc, argv);
-  jobs = std::max<std::size_t>(jobs, 1);
+  const std::size_t jobs = plan.jobs = std::max<std::size_t>(plan.jobs, 1);
 
   const fs::path root = fs::absolute(work_folder);
+  plan.failures = failures.empty() ? root / "failures" : fs::absolute(failures);
+  fs::create_directories(plan.failures);
   const World w = make_world(root / "world", SWH_BINARY, fixtures);
-  std::vector<fs::path> inputs;
-  const bool mutating = replay.empty();
-  if (mutating) {
-    inputs = seeds(w, shared, fixtures);
+  plan.mutating = replay.empty();
+  if (plan.mutating) {
+    plan.inputs = seeds(w, shared, fixtures);
   } else {
     for (const auto& e : fs::directory_iterator(replay))
-      if (e.is_regular_file() && format_of(e.path())) inputs.push_back(e.path());
-    std::sort(inputs.begin(), inputs.end());
-    mutants = inputs.size();
+      if (e.is_regular_file() && format_of(e.path())) plan.inputs.push_back(e.path());
+    std::sort(plan.inputs.begin(), plan.inputs.end());
+    plan.first = 0;
+    plan.count = plan.inputs.size();
+    plan.hours.reset();
   }
-  std::cerr << "swh-mutation-campaign: " << inputs.size() << " inputs, "
-            << (hours ? std::to_string(*hours) + " h" : std::to_string(mutants) + " mutants")
+  std::cerr << "swh-mutation-campaign: " << plan.inputs.size() << " inputs, "
+            << (plan.hours ? std::to_string(*plan.hours) + " h"
+                           : std::to_string(plan.count) + " mutants")
             << ", " << jobs << " jobs\n";
 
   std::vector<pid_t> workers;
@@ -541,8 +556,7 @@ int main(int argc, char** argv) {
     std::fflush(nullptr);
     const pid_t pid = ::fork();
     if (pid == 0) {
-      work(job, jobs, first, mutants, hours, seed, inputs, mutating, w, SWH_BINARY,
-           root / ("job" + std::to_string(job)),
+      work(job, plan, w, SWH_BINARY, root / ("job" + std::to_string(job)),
            root / ("results-" + std::to_string(job) + ".jsonl"));
       ::_exit(0);
     }
@@ -568,7 +582,7 @@ int main(int argc, char** argv) {
   std::size_t failed = 0;
   std::ofstream report(root / "report.jsonl");
   for (const nlohmann::json& r : all) {
-    report << r.dump() << "\n";
+    report << swh::json_text(r) << "\n";
     ++outcomes[r["outcome"].get<std::string>()];
     mutant_indexes.insert(r["index"].get<std::size_t>());
     if (r.contains("detail")) {
@@ -577,16 +591,6 @@ int main(int argc, char** argv) {
                 << r["command"].get<std::string>() << " on mutant " << r["index"] << " of "
                 << r["seed"].get<std::string>() << " (" << r["how"].get<std::string>() << ")\n  "
                 << r["detail"].get<std::string>() << "\n";
-      if (!failures.empty()) {
-        fs::create_directories(failures);
-        const fs::path kept = root /
-                              ("job" + std::to_string(r["index"].get<std::size_t>() % jobs)) /
-                              ("failed-mutant-" + std::to_string(r["index"].get<std::size_t>()) +
-                               lower(fs::path(r["seed"].get<std::string>()).extension().string()));
-        if (fs::exists(kept))
-          fs::copy_file(kept, fs::path(failures) / kept.filename().string().substr(7),
-                        fs::copy_options::overwrite_existing);
-      }
     }
   }
   std::cout << mutant_indexes.size() << " inputs, " << all.size() << " command runs:";

@@ -224,7 +224,7 @@ TEST_F(ReviewEaf, PhaseEditsAndNotesComeBack) {
     ++actions[std::string(store::kAnnotationActionNames[c.action])];
   EXPECT_EQ(actions, (std::map<std::string, int>{
                          {"added", 1}, {"moved", 1}, {"noted", 1}, {"rejected", 1}}));
-  const std::string source = "eaf " + path("L001_T01.eaf");
+  const std::string source = import_source("eaf", path("L001_T01.eaf"));
   EXPECT_EQ(apply_changes(catalog, take_, plan, "ana", source).conflicts, 0u);
   EXPECT_TRUE(eaf_changes(catalog, analysis, "day1", edited, path("L001_T01.eaf")).empty())
       << "the same document again";

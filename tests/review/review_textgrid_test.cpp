@@ -180,7 +180,7 @@ TEST_F(ReviewTextGrid, SavingAndImportingAgainStoresOnlyWhatChanged) {
     const std::vector<PlannedChange> plan =
         textgrid_changes(store_->catalog(), analysis, "day1", bytes, file);
     const AppliedChanges done =
-        apply_changes(store_->catalog(), t, plan, "ana", "textgrid " + file);
+        apply_changes(store_->catalog(), t, plan, "ana", import_source("textgrid", file));
     EXPECT_EQ(done.conflicts, 0u);
     return plan.size();
   };
