@@ -52,6 +52,27 @@ void write_file(const std::string& path, std::string_view bytes) {
   finish_writing(out, path);
 }
 
+void make_folder(const std::string& path) {
+  std::error_code ec;
+  std::filesystem::create_directories(path, ec);
+  if (ec) {
+    throw Error(Errc::io_error, "cannot make the folder: " + ec.message(), ErrorPosition::of(path),
+                "check that no file stands in its way and that its parent is writable");
+  }
+}
+
+Error file_system_error(const std::filesystem::filesystem_error& e) {
+  // libstdc++ says "filesystem error: OPERATION: REASON [PATH]"; the path goes to the position.
+  std::string what = e.what();
+  if (what.starts_with("filesystem error: ")) what.erase(0, std::strlen("filesystem error: "));
+  if (const std::size_t bracket = what.find(" ["); bracket != std::string::npos)
+    what.erase(bracket);
+  const bool missing = e.code() == std::errc::no_such_file_or_directory;
+  return Error(
+      missing ? Errc::not_found : Errc::io_error, what, ErrorPosition::of(e.path1().string()),
+      missing ? "check the path" : "check that the folder exists, is writable and has room");
+}
+
 void sync_folder(const std::string& folder) {
   const int fd = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
   if (fd < 0) return;

@@ -2,9 +2,12 @@
 #pragma once
 
 #include <cstdint>
+#include <filesystem>
 #include <fstream>
 #include <string>
 #include <string_view>
+
+#include "swh/error.hpp"
 
 namespace swh {
 
@@ -20,6 +23,13 @@ void finish_writing(std::ofstream& out, const std::string& path);
 // and flushes the folder, so that after a crash `to` is the old file or the new one, whole.
 // Throws swh::Error (io_error) naming the file; `to` is untouched then.
 void replace_file(const std::string& from, const std::string& to);
+// Makes the folder and any missing parents; swh::Error (io_error) naming it if it cannot (a
+// file in the way, no permission, no room).
+void make_folder(const std::string& path);
+// What the file system refused (not a folder, no permission, no room), as swh's I/O error
+// naming the path: a command's environment, not a bug in swh.
+Error file_system_error(const std::filesystem::filesystem_error& e);
+
 // Flushes a folder's entries (a rename into it) to disk; best effort, as the rename itself is
 // atomic.
 void sync_folder(const std::string& folder);

@@ -286,6 +286,8 @@ class SoundFile {
     std::error_code ec;
     if (!std::filesystem::exists(path, ec))
       throw Error(Errc::not_found, "no such file", at(path, 0), "check the path");
+    if (std::filesystem::is_directory(path, ec))
+      throw Error(Errc::io_error, "is a folder, not a file", at(path, 0), "name a file inside it");
     std::memset(&info_, 0, sizeof info_);
     file_ = sf_open(path.c_str(), SFM_READ, &info_);
     if (file_ == nullptr) {

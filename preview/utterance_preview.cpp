@@ -131,7 +131,8 @@ void render(const formats::BvhMotion& motion, std::span<const float> speech, int
     throw Error(Errc::invalid_argument, "the utterance's motion has no frames",
                 ErrorPosition::of(path), "give the BVH swh synth wrote");
   }
-  if (!timeline.contains("phrases") || !timeline["phrases"].is_array()) {
+  if (!timeline.contains("phrases") || !timeline["phrases"].is_array() ||
+      timeline["phrases"].empty()) {
     throw Error(Errc::invalid_argument, "the timeline has no phrases", ErrorPosition::of(path),
                 "give the utterance.json swh synth wrote");
   }

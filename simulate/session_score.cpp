@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 
 #include "simulate/truth.hpp"
 #include "store/session.hpp"
@@ -26,6 +27,10 @@ SessionScore score_session(store::Store& store, const std::string& session_name,
                            const std::string& simulated_folder) {
   store::Catalog& catalog = store.catalog();
   const store::SessionRecord session = store::require_session(store, session_name);
+  if (!std::filesystem::is_directory(simulated_folder)) {
+    throw Error(Errc::not_found, "there is no simulated session here",
+                ErrorPosition::of(simulated_folder), "give the folder `swh simulate --out` wrote");
+  }
   SessionScore score;
   for (const store::TakeRecord& take : catalog.takes().latest_versions(session.id)) {
     std::string truth_file;

@@ -84,12 +84,14 @@ swh_add_test(unitdb_tests LIBS swh_unitdb swh_store swh_sqlite SQLite::SQLite3 S
 )
 # Linked against swh_synth alone, so that its link-closure test sees what a game would load.
 swh_add_test(synth_tests LIBS swh_synth SOURCES
+  synth/command_errors_test.cpp
   synth/plan_test.cpp
   synth/selection_test.cpp
   synth/time_warp_test.cpp
   synth/link_closure_test.cpp
 )
-# The plan tests make their unit database with the swh program, not by linking the builder.
+# The plan tests make their unit database with the swh program, not by linking the builder, and
+# run the game developer's commands on it.
 target_compile_definitions(synth_tests PRIVATE SWH_BINARY="$<TARGET_FILE:swh>")
 add_dependencies(synth_tests swh swh-commands)
 swh_add_test(preview_tests LIBS swh_preview swh_formats swh_formats_video swh_motion opencv_imgproc SOURCES

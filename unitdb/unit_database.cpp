@@ -210,6 +210,20 @@ void remove_abandoned_partials(const std::string& path) {
   }
 }
 
+// Whether a build may take this file's place: nothing there, an empty file, or a unit database
+// (of any schema version); anything else (a catalog, a recording) a mistyped --out would lose.
+bool replaceable_by_a_build(const std::string& path) {
+  std::error_code ec;
+  if (!fs::exists(path, ec)) return true;
+  if (fs::is_regular_file(path, ec) && fs::file_size(path, ec) == 0) return true;
+  try {
+    sqlite::Database db = sqlite::Database::open(path, sqlite::OpenMode::read_only);
+    return pragma_int(db, "application_id") == kApplicationId;
+  } catch (const Error&) {
+    return false;
+  }
+}
+
 const char* kSoundColumns =
     "id, session, take, phrase, edge_id, clip_start_s, text, word_key, sample_rate, sample_count, "
     "phrase_start_s, phrase_end_s, f0_start_hz, f0_end_hz, next_peak_f0_hz, loudness_db, "
@@ -267,6 +281,10 @@ std::string unit_word_key(std::string_view text) {
 
 UnitDatabaseWriter UnitDatabaseWriter::begin(const std::string& path,
                                              const UnitDatabaseInfo& info) {
+  if (!replaceable_by_a_build(path)) {
+    throw Error(Errc::conflict, "this file is not a unit database, and a build would replace it",
+                ErrorPosition::of(path), "give another --out, or remove the file first");
+  }
   remove_abandoned_partials(path);
   const std::string partial = path + ".partial-" + std::to_string(::getpid());
   std::error_code ec;

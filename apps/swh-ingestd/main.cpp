@@ -19,6 +19,7 @@
 #include <CLI/CLI.hpp>
 
 #include "align/session_alignment.hpp"
+#include "core/file.hpp"
 #include "ingest/drop_folder.hpp"
 #include "store/session.hpp"
 #include "store/store.hpp"
@@ -36,8 +37,13 @@ bool under_journal() {
 
 std::shared_ptr<spdlog::logger> make_logger(const std::string& file, const std::string& session) {
   std::vector<spdlog::sink_ptr> sinks;
-  sinks.push_back(
-      std::make_shared<spdlog::sinks::rotating_file_sink_mt>(file, 64 * 1024 * 1024, 5));
+  try {
+    sinks.push_back(
+        std::make_shared<spdlog::sinks::rotating_file_sink_mt>(file, 64 * 1024 * 1024, 5));
+  } catch (const spdlog::spdlog_ex& e) {
+    throw swh::Error(swh::Errc::io_error, std::string("cannot open the log: ") + e.what(),
+                     swh::ErrorPosition::of(file), "give a --log in a writable folder");
+  }
   if (under_journal()) {
     sinks.push_back(std::make_shared<spdlog::sinks::systemd_sink_mt>("swh-ingestd"));
   } else {
@@ -67,14 +73,18 @@ int main(int argc, char** argv) {
       "the drop folder (default: the session's, from `swh session create --drop-folder`)");
   app.add_option("--settle", settle,
                  "seconds a take's files must stay unchanged, after closing, before ingest")
+      ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   app.add_option("--rescan", rescan, "seconds between full rescans of the folder")
+      ->check(CLI::PositiveNumber)
       ->capture_default_str();
   app.add_option("--short-grace", short_grace,
                  "seconds a take with a short file (less than its header declares) must stay "
                  "closed and unchanged before it is stored as it is, with a warning")
+      ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   app.add_option("--tolerance-frames", tolerance, "sync disagreement tolerance, in timecode frames")
+      ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   app.add_option("--log", log_file, "log file (default STORE/logs/ingestd-SESSION.log)");
   app.footer(
@@ -83,14 +93,18 @@ int main(int argc, char** argv) {
       "Stops on SIGTERM or SIGINT after the take in hand. Exit codes: 0 stopped, 3 no such "
       "session,\n"
       "4 I/O, 5 another swh-ingestd already watches the session, 2 usage.");
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;  // --help is 0; CLI11's own codes are not swh's
+  }
 
   try {
     swh::store::StoreLocation location = swh::store::resolve_store_location(
         store_flag.empty() ? std::nullopt : std::optional(store_flag));
     swh::store::Store store =
         swh::store::Store::open(location.root, swh::store::Store::Mode::read_write);
-    std::filesystem::create_directories(store.root() + "/logs");
+    swh::make_folder(store.root() + "/logs");
     const std::string lock_path = store.root() + "/logs/ingestd-" + session + ".lock";
     int lock = ::open(lock_path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
     if (lock < 0 || ::flock(lock, LOCK_EX | LOCK_NB) != 0) {

@@ -66,7 +66,8 @@ void add_db_build(CLI::App* db, GlobalOptions& options) {
       "Only what analysts confirmed goes in, unless --include-proposed. The file is written\n"
       "beside --out and renamed over it when complete: a failed build leaves the old one.\n"
       "What could not be used (takes, phrases, edges no unit covers) is printed and kept in\n"
-      "the file. Exit code 0 when built; 3 no such session; 4 when the file cannot be written.");
+      "the file. Exit code 0 when built; 3 no such session or grammar; 4 when the file cannot\n"
+      "be written; 5 when --out names a file that is not a unit database (it is kept).");
   cmd->callback([args, &options] {
     store::Store store = open_store(args->store, store::Store::Mode::read_only);
     args->build.builder = "swh " SWH_VERSION_STRING;

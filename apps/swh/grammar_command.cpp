@@ -1,6 +1,7 @@
 // `swh grammar check | network | count | script | generate`: the script writer's commands.
 #include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 
 #include "apps/swh/cli.hpp"
@@ -42,6 +43,9 @@ void write_output(const std::string& text, const std::string& out_path) {
 }
 
 void write_svg(const std::string& dot, const std::string& svg_path) {
+  // The file is made here first, so that a folder that is not there or not writable is said as
+  // such, not as a failure of Graphviz.
+  write_file(svg_path, "");
   const std::string hint =
       "install it (apt-get install graphviz), or use --dot and render it "
       "elsewhere";
@@ -49,11 +53,14 @@ void write_svg(const std::string& dot, const std::string& svg_path) {
   try {
     status = run_program_with_input({"dot", "-Tsvg", "-o", svg_path}, dot);
   } catch (const Error& e) {
+    std::filesystem::remove(svg_path);
     throw Error(Errc::unsupported, "Graphviz 'dot' is not installed: " + e.message(), {}, hint);
   }
   if (status != 0) {
-    throw Error(Errc::unsupported,
-                "Graphviz 'dot' failed (exit status " + std::to_string(status) + ")", {}, hint);
+    std::filesystem::remove(svg_path);
+    throw Error(Errc::io_error,
+                "Graphviz 'dot' failed (exit status " + std::to_string(status) + ")",
+                ErrorPosition::of(svg_path), "its message above says why; --dot prints the input");
   }
 }
 

@@ -162,7 +162,7 @@ void add_review_export(CLI::App* review, GlobalOptions& options) {
     const review::TakeAnalysis analysis = review::analyse_take(store, take);
     const std::vector<store::AnnotationState> items =
         store.catalog().annotations().of_take(take.id);
-    std::filesystem::create_directories(args->out);
+    make_folder(args->out);
     const std::filesystem::path folder = std::filesystem::absolute(args->out);
     const std::string audio = (folder / (take.name + ".wav")).string();
     std::filesystem::copy_file(analysis.audio_path, audio,
@@ -362,7 +362,8 @@ void add_score_command(CLI::App& app, GlobalOptions& options) {
       "Per stage the errors' median, 95th percentile and worst: each stream's sync offset against\n"
       "where the simulator put it, each aligned word's start and end against the words spoken,\n"
       "the best pitch-accent proposal of each phrase against its accent, the nearest stroke\n"
-      "proposal against each gesture's stroke peak. Exit code 0; 3 no such session.");
+      "proposal against each gesture's stroke peak. Exit code 0; 3 no such session or truth\n"
+      "folder.");
   cmd->callback([args, &options] {
     store::Store store = open_store(args->store, store::Store::Mode::read_only);
     const simulate::SessionScore s = simulate::score_session(store, args->session, args->simulated);

@@ -1,10 +1,12 @@
 // What both swh programs share: the command line's description, and how a parse and a run end
 // in a message and an exit code.
+#include <filesystem>
 #include <iostream>
 
 #include <nlohmann/json.hpp>
 
 #include "apps/swh/cli.hpp"
+#include "core/file.hpp"
 #include "core/json_text.hpp"
 #include "swh/error.hpp"
 #include "swh/version.hpp"
@@ -63,6 +65,10 @@ int swh::cli::run_swh(CLI::App& app, GlobalOptions& options, int argc, char** ar
   } catch (const swh::Error& e) {
     print_error(e, options.json);
     return swh::cli::exit_code_for(e.code());
+  } catch (const std::filesystem::filesystem_error& e) {
+    const swh::Error error = swh::file_system_error(e);
+    print_error(error, options.json);
+    return swh::cli::exit_code_for(error.code());
   } catch (const std::exception& e) {
     std::cerr << "swh: internal error: " << e.what()
               << " (this is a bug in swh; please report it with the command you ran)\n";

@@ -29,12 +29,14 @@ void add_serve_command(CLI::App& app, GlobalOptions&) {
   cmd->add_option("folder", args->folder, "the folder (make demo's out/, swh synth --out)")
       ->required();
   cmd->add_option("--port", args->port, "the port (0: any free one, printed)")
+      ->check(CLI::Range(0, 65535))
       ->capture_default_str();
   cmd->footer(
       "Examples:\n  swh serve out/              # then open http://127.0.0.1:8080/\n"
       "  swh serve out/ --port 0     # prints the port it got\n"
       "Serves files only, read-only, to this machine only (127.0.0.1); stops on Ctrl-C or\n"
-      "SIGTERM. Exit code 0 when stopped; 3 no such folder; 4 the port cannot be bound.");
+      "SIGTERM. Exit code 0 when stopped; 2 a port outside 0..65535; 3 no such folder; 4 the\n"
+      "port cannot be bound.");
   cmd->callback([args] {
     // SIGINT and SIGTERM are taken by a thread of their own, blocked everywhere else from the
     // start (the server's threads inherit that), so that no handler runs inside the server and

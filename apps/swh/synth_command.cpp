@@ -124,7 +124,7 @@ void add_synth_batch(CLI::App* synth, GlobalOptions& options) {
       "tutor-contexts.jsonl --strategy sample\n"
       "The paper's comparison (section 4): how many distinct units and patterns of units each\n"
       "strategy uses and the median score of its utterances. Exit code 0; 1 for a contexts\n"
-      "file that cannot be read.");
+      "file that is not JSON; 3 when it or the database does not exist.");
   cmd->callback([args, &options] {
     unitdb::UnitDatabase file = unitdb::UnitDatabase::open(args->plan.db);
     const synth::UnitLibrary library = synth::UnitLibrary::load(file);
@@ -196,7 +196,7 @@ void add_synth_commands(CLI::App& app, GlobalOptions& options) {
     synth::RealizeOptions realize;
     realize.speech.adjust_pitch = !args->keep_pitch;
     const synth::Realization u = synth::realize(file, library, plan, realize);
-    std::filesystem::create_directories(args->out);
+    make_folder(args->out);
     const std::string stem = (std::filesystem::path(args->out) / "utterance").string();
     synth::write_utterance(u, stem);
     if (options.json) {

@@ -177,6 +177,10 @@ TEST_F(CliFiles, GrammarNetworkAsTableJsonDotAndSvg) {
   EXPECT_NE(slurp(odd).find("<svg"), std::string::npos);
   EXPECT_FALSE(std::filesystem::exists("pwned.svg"));
   EXPECT_FALSE(std::filesystem::exists(path("pwned.svg")));
+  // A folder that is not there is the operator's to mend (4), not a missing Graphviz (6).
+  CommandResult nowhere = swh({"grammar", "network", kTutor, "--svg", path("no/such/t.svg")});
+  EXPECT_EQ(nowhere.exit_code, 4) << nowhere.err;
+  EXPECT_NE(nowhere.err.find(path("no/such/t.svg")), std::string::npos) << nowhere.err;
 }
 
 TEST_F(CliFiles, GrammarCountWithContexts) {
@@ -310,6 +314,9 @@ TEST(Cli, PitchTableJsonAndOptions) {
   EXPECT_EQ(swh({"pitch", file, "--floor", "400", "--ceiling", "100"}).exit_code, 1);
   EXPECT_EQ(swh({"pitch", file, "--channel", "2"}).exit_code, 2);
   EXPECT_EQ(swh({"pitch", "/nonexistent.wav"}).exit_code, 3);
+  const CommandResult folder = swh({"pitch", std::filesystem::path(file).parent_path().string()});
+  EXPECT_EQ(folder.exit_code, 4);
+  EXPECT_NE(folder.err.find("is a folder"), std::string::npos) << folder.err;
   EXPECT_EQ(swh({"pitch", "--help"}).exit_code, 0);
 }
 

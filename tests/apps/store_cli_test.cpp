@@ -460,4 +460,25 @@ TEST_F(StoreCli, DaemonKilledMidSessionResumesWithoutIngestingTwice) {
   EXPECT_EQ(fourth.wait().exit_code, 5);
 }
 
+// Each way swh-ingestd cannot start has its exit code and a message, never an internal error.
+TEST_F(StoreCli, DaemonRefusesToStartWithTheReasonsExitCode) {
+  create_session(path("store"), path("drop"));
+  auto daemon = [&](std::vector<std::string> args, int code) {
+    args.insert(args.begin(), SWH_INGESTD);
+    const ProgramResult r = swh::testing::run_program(args);
+    EXPECT_EQ(r.exit_code, code) << args[1] << " " << r.err;
+    EXPECT_FALSE(r.err.empty());
+    EXPECT_EQ(r.err.find("internal error"), std::string::npos) << r.err;
+  };
+  daemon({"--store", store_}, 2);
+  daemon({"--session", "day1", "--store", store_, "--settle", "-1"}, 2);
+  daemon({"--session", "day1", "--store", store_, "--rescan", "0"}, 2);
+  daemon({"--session", "nope", "--store", store_}, 3);
+  daemon({"--session", "day1", "--store", path("no-store")}, 3);
+  write("a-file", "");
+  daemon({"--session", "day1", "--store", store_, "--folder", path("a-file/drop")}, 4);
+  daemon({"--session", "day1", "--store", store_, "--log", path("a-file/ingestd.log")}, 4);
+  EXPECT_EQ(swh::testing::run_program({SWH_INGESTD, "--help"}).exit_code, 0);
+}
+
 }  // namespace

@@ -509,7 +509,7 @@ void work(std::size_t job, const Plan& plan, const World& w, const std::string& 
 int main(int argc, char** argv) {
   CLI::App app{"The mutation campaign: swh's readers and commands against damaged real files"};
   std::string work_folder, failures, replay, shared = SWH_SHARED_FIXTURES,
-                                             fixtures = SWH_PROJECT_FIXTURES;
+                                             fixtures = SWH_PROJECT_FIXTURES, swh = SWH_BINARY;
   Plan plan;
   plan.count = 2000;
   plan.jobs = 2;
@@ -522,6 +522,8 @@ int main(int argc, char** argv) {
   app.add_option("--failures", failures,
                  "copy every failing input here (e.g. fixtures/mutants; default WORK/failures)");
   app.add_option("--replay", replay, "run every file of this folder as it is, unmutated");
+  app.add_option("--swh", swh, "the swh to test (a copy keeps a long campaign apart from rebuilds)")
+      ->capture_default_str();
   app.footer(
       "Examples:\n  swh-mutation-campaign --work /tmp/c --mutants 2000\n"
       "  swh-mutation-campaign --work /tmp/c --hours 1 --failures fixtures/mutants\n"
@@ -534,7 +536,7 @@ int main(int argc, char** argv) {
   const fs::path root = fs::absolute(work_folder);
   plan.failures = failures.empty() ? root / "failures" : fs::absolute(failures);
   fs::create_directories(plan.failures);
-  const World w = make_world(root / "world", SWH_BINARY, fixtures);
+  const World w = make_world(root / "world", swh, fixtures);
   plan.mutating = replay.empty();
   if (plan.mutating) {
     plan.inputs = seeds(w, shared, fixtures);
@@ -556,7 +558,7 @@ int main(int argc, char** argv) {
     std::fflush(nullptr);
     const pid_t pid = ::fork();
     if (pid == 0) {
-      work(job, plan, w, SWH_BINARY, root / ("job" + std::to_string(job)),
+      work(job, plan, w, swh, root / ("job" + std::to_string(job)),
            root / ("results-" + std::to_string(job) + ".jsonl"));
       ::_exit(0);
     }

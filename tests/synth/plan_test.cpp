@@ -16,54 +16,14 @@
 
 #include "motion/forward_kinematics.hpp"
 #include "support/run_program.hpp"
+#include "support/tutor_units.hpp"
 #include "swh/error.hpp"
 
 namespace swh::synth {
 namespace {
 
 namespace fs = std::filesystem;
-
-void run(const std::vector<std::string>& args) {
-  std::vector<std::string> argv = {SWH_BINARY};
-  argv.insert(argv.end(), args.begin(), args.end());
-  const swh::testing::ProgramResult r = swh::testing::run_program(argv);
-  if (r.exit_code != 0) {
-    std::string command;
-    for (const std::string& a : args) command += " " + a;
-    throw std::runtime_error("swh" + command + " failed: " + r.err);
-  }
-}
-
-// The tutor script performed twice and reviewed automatically, built into a unit database once
-// per test program; empty when the skeleton the simulator needs is absent.
-const std::string& tutor_units() {
-  static const std::string file = [] {
-    if (!fs::exists("/usr/share/assimp/models/BVH/01_01.bvh")) return std::string();
-    const fs::path root = fs::temp_directory_path() / ("swh_plan_" + std::to_string(::getpid()));
-    fs::remove_all(root);
-    const std::string grammar = SWH_PROJECT_FIXTURES "/grammars/tutor.grammar";
-    const std::string sim = (root / "sim").string(), store = (root / "store").string();
-    run({"simulate", "--grammar", grammar, "--out", sim, "--renditions", "2"});
-    run({"session", "create", "day1", "--grammar", grammar, "--renditions", "2", "--mocap-origin",
-         "00:00:00:00", "--store", store});
-    std::vector<std::string> ingest = {"ingest"};
-    for (const fs::directory_entry& e : fs::directory_iterator(sim))
-      if (e.is_directory()) ingest.push_back(e.path().string());
-    ingest.insert(ingest.end(), {"--session", "day1", "--store", store});
-    run(ingest);
-    run({"align", "--session", "day1", "--store", store});
-    run({"propose", "--session", "day1", "--store", store});
-    run({"review", "auto-confirm", "-s", "day1", "--classes-from", sim, "--store", store});
-    run({"db", "build", "--out", (root / "units.sqlite").string(), "--store", store});
-    return (root / "units.sqlite").string();
-  }();
-  static const struct Cleanup {
-    ~Cleanup() {
-      if (!file.empty()) fs::remove_all(fs::path(file).parent_path());
-    }
-  } cleanup;
-  return file;
-}
+using swh::testing::tutor_units;
 
 author::Context context(bool contrastive, bool reminder, const std::string& error,
                         const std::string& action) {
