@@ -92,6 +92,22 @@ std::string text_as_utf8(std::string_view bytes) {
   return is_utf8(bytes) ? std::string(bytes) : windows1252_to_utf8(bytes);
 }
 
+std::string mostly_utf8_to_utf8(std::string_view bytes) {
+  std::string out;
+  out.reserve(bytes.size() + bytes.size() / 8);
+  for (std::size_t i = 0; i < bytes.size();) {
+    const std::size_t length = sequence_length(bytes, i);
+    if (length == 0) {
+      out += windows1252_to_utf8(bytes.substr(i, 1));
+      ++i;
+    } else {
+      out.append(bytes.substr(i, length));
+      i += length;
+    }
+  }
+  return out;
+}
+
 std::string markup_safe_text(std::string_view text) {
   const std::string utf8 = text_as_utf8(text);
   std::string out;

@@ -28,6 +28,10 @@ std::optional<std::size_t> first_non_utf8_byte(std::string_view bytes);
 std::string windows1252_to_utf8(std::string_view bytes);
 // `bytes` as it is when it is UTF-8, else read as Windows-1252.
 std::string text_as_utf8(std::string_view bytes);
+// A document that is UTF-8 but for a few bytes (a Latin-1 name typed into an editor that kept
+// the file's UTF-8 declaration): every well-formed UTF-8 sequence kept, every other byte read as
+// Windows-1252.
+std::string mostly_utf8_to_utf8(std::string_view bytes);
 // `text` as UTF-8 (text_as_utf8) with every character XML 1.0 forbids — the C0 controls other
 // than tab, line feed and carriage return, U+FFFE and U+FFFF — as U+FFFD: what markup (EAF,
 // iXML, DOT) and Praat's text files may hold.

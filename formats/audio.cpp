@@ -97,11 +97,15 @@ BroadcastExtension parse_bext(const std::vector<std::uint8_t>& d, FileTextDecode
 
 // The iXML chunk's fields, read with libxml2 in recovery mode: recorders pad the chunk with NULs
 // and some write XML that is not quite well-formed. Nullopt when even that cannot be read.
-std::optional<IxmlMetadata> parse_ixml(std::string xml, const std::string& source) {
+std::optional<IxmlMetadata> parse_ixml(std::string xml, const std::string& source,
+                                       std::uint64_t chunk_at, std::vector<std::string>& warnings) {
   xml = xml.substr(0, xml.find('\0'));
-  const XmlDocument doc = read_xml(xml, source, XML_PARSE_RECOVER);
-  xmlNode* root = doc ? xmlDocGetRootElement(doc.get()) : nullptr;
+  const XmlRead read = read_xml(xml, source, XML_PARSE_RECOVER);
+  xmlNode* root = read.doc ? xmlDocGetRootElement(read.doc.get()) : nullptr;
   if (!root) return std::nullopt;
+  if (read.encoding_warning)
+    warnings.push_back("the iXML chunk at byte " + std::to_string(chunk_at) + ": " +
+                       *read.encoding_warning);
   IxmlMetadata m;
   m.project = element_text(root, "PROJECT").value_or("");
   m.scene = element_text(root, "SCENE").value_or("");
@@ -193,7 +197,7 @@ void read_riff_chunks(const std::string& path, AudioInfo& info) {
           info.bext = parse_bext(data, text, data_at);
         }
       } else if (id == "iXML") {
-        info.ixml = parse_ixml(std::string(data.begin(), data.end()), path);
+        info.ixml = parse_ixml(std::string(data.begin(), data.end()), path, pos, info.warnings);
         if (!info.ixml) {
           info.warnings.push_back("the iXML chunk at byte " + std::to_string(pos) +
                                   " is not XML swh can read; its timecode rate and timestamp "

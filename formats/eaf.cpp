@@ -50,7 +50,8 @@ std::string EafDocument::property(std::string_view name) const {
 }
 
 EafDocument parse_eaf(std::string_view bytes, const std::string& source) {
-  const XmlDocument doc = read_xml(bytes, source);
+  const XmlRead read = read_xml(bytes, source);
+  const XmlDocument& doc = read.doc;
   if (!doc) {
     const xmlError* e = xmlGetLastError();
     throw malformed(source, e ? e->line : 0,
@@ -63,6 +64,7 @@ EafDocument parse_eaf(std::string_view bytes, const std::string& source) {
                     "not an ELAN document: its root is not ANNOTATION_DOCUMENT");
   }
   EafDocument out;
+  if (read.encoding_warning) out.warnings.push_back(*read.encoding_warning);
   out.author = xml_attribute(root, "AUTHOR");
   out.date = xml_attribute(root, "DATE");
   std::map<std::string, std::optional<std::int64_t>> slots;

@@ -56,6 +56,7 @@ struct EafDocument {
   std::vector<EafTier> tiers;
   std::vector<EafLinguisticType> linguistic_types;
   std::vector<EafVocabulary> vocabularies;
+  std::vector<std::string> warnings;  // what was read though it looked wrong (an encoding)
   const EafTier* tier(std::string_view id) const;     // nullptr when absent
   std::string property(std::string_view name) const;  // empty when absent
 };

@@ -13,6 +13,7 @@ extern "C" {
 #include <memory>
 #include <mutex>
 
+#include "core/text_encoding.hpp"
 #include "swh/error.hpp"
 
 namespace swh::formats {
@@ -63,6 +64,15 @@ Format open_format(const std::string& path) {
 const char* tag(AVDictionary* metadata, const char* key) {
   AVDictionaryEntry* entry = av_dict_get(metadata, key, nullptr, 0);
   return entry ? entry->value : nullptr;
+}
+
+// libavformat hands a tag over as the file holds it, in whatever encoding its writer used.
+std::string tag_text(const char* value, std::string_view where,
+                     std::vector<std::string>& warnings) {
+  if (is_utf8(value)) return value;
+  warnings.push_back("the timecode tag of the " + std::string(where) +
+                     " is not UTF-8 and was read as Windows-1252");
+  return windows1252_to_utf8(value);
 }
 
 int bcd(std::uint8_t byte, int tens_mask) {
@@ -131,7 +141,7 @@ VideoInfo read_video_info(const std::string& path) {
                      : static_cast<std::int64_t>(std::llround(duration * av_q2d(rate)));
       info.video = v;
       if (const char* tc = tag(s->metadata, "timecode")) {
-        info.timecode_text = tc;
+        info.timecode_text = tag_text(tc, "video stream", info.warnings);
         info.timecode_origin = "video stream tag";
       }
     } else if (p->codec_type == AVMEDIA_TYPE_AUDIO && !info.audio) {
@@ -139,13 +149,13 @@ VideoInfo read_video_info(const std::string& path) {
                                   p->ch_layout.nb_channels, duration};
     } else if (p->codec_type == AVMEDIA_TYPE_DATA && p->codec_tag == MKTAG('t', 'm', 'c', 'd')) {
       if (const char* tc = tag(s->metadata, "timecode")) {
-        info.timecode_text = tc;
+        info.timecode_text = tag_text(tc, "tmcd track", info.warnings);
         info.timecode_origin = "tmcd track";
       }
     }
   }
   if (const char* tc = tag(format->metadata, "timecode"); tc && !info.timecode_text) {
-    info.timecode_text = tc;
+    info.timecode_text = tag_text(tc, "container", info.warnings);
     info.timecode_origin =
         std::string(info.container) == "dv" ? "DV timecode pack" : "container tag";
   }

@@ -6,6 +6,7 @@
 #include <libxml/tree.h>
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -13,9 +14,18 @@ namespace swh::formats {
 
 using XmlDocument = std::unique_ptr<xmlDoc, decltype(&xmlFreeDoc)>;
 
-// The parsed document, or a null one when libxml2 cannot read it (xmlGetLastError() says why).
-// `options` adds to the safe ones, e.g. XML_PARSE_RECOVER for what recorders write.
-XmlDocument read_xml(std::string_view bytes, const std::string& source, int options = 0);
+struct XmlRead {
+  XmlDocument doc{nullptr, xmlFreeDoc};  // null when libxml2 cannot read it (xmlGetLastError())
+  // Set when the document says (or XML assumes) UTF-8 but holds other bytes, which were read as
+  // Windows-1252: where the first one is, for the reader's warnings.
+  std::optional<std::string> encoding_warning;
+};
+
+// The parsed document. `options` adds to the safe ones, e.g. XML_PARSE_RECOVER for what
+// recorders write. A document in an encoding it declares (ISO-8859-1, UTF-16 with its mark) is
+// libxml2's to read; one that claims UTF-8 but is not is repaired (mostly_utf8_to_utf8) and
+// warned of, as capture software's other text.
+XmlRead read_xml(std::string_view bytes, const std::string& source, int options = 0);
 
 bool xml_named(const xmlNode* node, const char* name);
 std::string xml_attribute(xmlNode* node, const char* name);  // "" when absent

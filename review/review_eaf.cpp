@@ -181,8 +181,10 @@ std::vector<formats::EafMedia> take_media(store::Store& store, const TakeAnalysi
 
 std::vector<PlannedChange> eaf_changes(store::Catalog& catalog, const TakeAnalysis& analysis,
                                        const std::string& session, std::string_view bytes,
-                                       const std::string& source) {
+                                       const std::string& source,
+                                       std::vector<std::string>* warnings) {
   const formats::EafDocument d = formats::parse_eaf(bytes, source);
+  if (warnings) warnings->insert(warnings->end(), d.warnings.begin(), d.warnings.end());
   ReviewMarks marks;
   marks.format = "EAF";
   marks.unmoved_s = 0.0015;

@@ -44,9 +44,11 @@ std::vector<formats::EafMedia> take_media(store::Store& store, const TakeAnalysi
                                           const std::string& audio_copy);
 
 // The changes an edited EAF makes (marks_changes). Throws swh::Error: parse_error for a file
-// that is not an EAF, and as marks_changes does.
+// that is not an EAF, and as marks_changes does. What the file's reader warned of (an encoding) is
+// appended to `warnings`.
 std::vector<PlannedChange> eaf_changes(store::Catalog& catalog, const TakeAnalysis& analysis,
                                        const std::string& session, std::string_view bytes,
-                                       const std::string& source);
+                                       const std::string& source,
+                                       std::vector<std::string>* warnings = nullptr);
 
 }  // namespace swh::review

@@ -70,8 +70,10 @@ std::string review_textgrid(const TakeAnalysis& a, const std::vector<store::Anno
 
 std::vector<PlannedChange> textgrid_changes(store::Catalog& catalog, const TakeAnalysis& analysis,
                                             const std::string& session, std::string_view bytes,
-                                            const std::string& source) {
+                                            const std::string& source,
+                                            std::vector<std::string>* warnings) {
   const formats::TextGrid grid = formats::parse_textgrid(bytes, source);
+  if (warnings) warnings->insert(warnings->end(), grid.warnings.begin(), grid.warnings.end());
   ReviewMarks marks;
   marks.format = "TextGrid";
   marks.end_s = grid.end_s;

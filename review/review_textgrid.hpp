@@ -32,9 +32,11 @@ std::string review_textgrid(const TakeAnalysis& analysis,
                             const std::string& session);
 
 // The changes an edited TextGrid (long or short format, UTF-8 or UTF-16) makes (marks_changes).
-// Throws swh::Error: parse_error for a file that is not a TextGrid, and as marks_changes does.
+// Throws swh::Error: parse_error for a file that is not a TextGrid, and as marks_changes does. What
+// the file's reader warned of (an encoding) is appended to `warnings`.
 std::vector<PlannedChange> textgrid_changes(store::Catalog& catalog, const TakeAnalysis& analysis,
                                             const std::string& session, std::string_view bytes,
-                                            const std::string& source);
+                                            const std::string& source,
+                                            std::vector<std::string>* warnings = nullptr);
 
 }  // namespace swh::review

@@ -210,7 +210,7 @@ void add_review_import(CLI::App* review, GlobalOptions& options) {
   add_take_options(cmd, *args);
   cmd->add_option("--analyst,-a", args->analyst, "who made the edits")->required();
   cmd->add_flag("--dry-run,-n", args->dry_run, "print the changes, store nothing");
-  cmd->add_flag("--json", options.json, "print {take, changes[...], stored, conflicts}");
+  cmd->add_flag("--json", options.json, "print {take, changes[...], stored, conflicts, warnings}");
   cmd->footer(
       "Examples:\n  swh review import L001_T01.TextGrid -s day1 --take L001_T01 -a ana --dry-run\n"
       "  swh review import L001_T01.TextGrid -s day1 --take L001_T01 -a ana\n"
@@ -225,9 +225,11 @@ void add_review_import(CLI::App* review, GlobalOptions& options) {
     // An ELAN document is XML; anything else is read as a TextGrid.
     const std::string bytes = read_file(args->file);
     const bool eaf = bytes.find("<ANNOTATION_DOCUMENT") != std::string::npos;
+    std::vector<std::string> warnings;
     const std::vector<review::PlannedChange> plan =
-        eaf ? review::eaf_changes(catalog, analysis, args->session, bytes, args->file)
-            : review::textgrid_changes(catalog, analysis, args->session, bytes, args->file);
+        eaf ? review::eaf_changes(catalog, analysis, args->session, bytes, args->file, &warnings)
+            : review::textgrid_changes(catalog, analysis, args->session, bytes, args->file,
+                                       &warnings);
     review::AppliedChanges done;
     if (!args->dry_run && !plan.empty()) {
       done = review::apply_changes(catalog, take, plan, args->analyst,
@@ -240,9 +242,12 @@ void add_review_import(CLI::App* review, GlobalOptions& options) {
       print_json({{"take", take.name},
                   {"changes", changes},
                   {"stored", !args->dry_run},
-                  {"conflicts", done.conflicts}});
+                  {"conflicts", done.conflicts},
+                  {"warnings", warnings}});
       return;
     }
+    for (const std::string& w : warnings)
+      std::fprintf(stderr, "%s: warning: %s\n", args->file.c_str(), w.c_str());
     for (const review::PlannedChange& c : plan) std::printf("%s\n", review::describe(c).c_str());
     if (args->dry_run) {
       std::printf("%zu changes; nothing stored (--dry-run)\n", plan.size());

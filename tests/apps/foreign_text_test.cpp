@@ -117,6 +117,42 @@ TEST_F(ForeignText, BroadcastWavDescriptionInWindows1252) {
   EXPECT_TRUE(warned) << j.dump(1);
 }
 
+TEST_F(ForeignText, IxmlThatSaysUtf8ButHoldsLatin1) {
+  const std::string original = SWH_SHARED_FIXTURES "/bwf/sounddevices_A101_1.WAV";
+  if (!std::filesystem::exists(original)) GTEST_SKIP() << "../shared/fixtures is absent: skipped";
+  // The recorder's project name "BMH" typed as "BMÉ" on a Latin-1 machine, the chunk still
+  // declaring UTF-8.
+  const std::string file = changed_copy(original, "<PROJECT>BMH</PROJECT>",
+                                        "<PROJECT>BM\xc9</PROJECT>", 0, "latin1-ixml.wav");
+  const ProgramResult probe = swh({"probe", file, "--json"});
+  ASSERT_EQ(probe.exit_code, 0) << probe.err;
+  const nlohmann::json j = nlohmann::json::parse(probe.out)[0];
+  bool described = false, warned = false;
+  for (const std::string n : j["notes"]) described |= n.find("project BMÉ") != std::string::npos;
+  for (const std::string w : j["warnings"])
+    warned |= w.starts_with("the iXML chunk at byte ") && w.find("line 4") != std::string::npos;
+  EXPECT_TRUE(described) << j.dump(1);
+  EXPECT_TRUE(warned) << j.dump(1);
+  // Its timecode is read as before.
+  const ProgramResult clean = swh({"probe", original, "--json"});
+  EXPECT_EQ(j["start_timecode"], nlohmann::json::parse(clean.out)[0]["start_timecode"]);
+}
+
+// A file name is not text swh may re-encode (the path would name another file): JSON shows its
+// bytes that are not UTF-8 as U+FFFD, the terminal as they are, and the file is read all the same.
+TEST_F(ForeignText, FileNameInLatin1) {
+  const std::string original = SWH_SHARED_FIXTURES "/bwf/sounddevices_A101_1.WAV";
+  if (!std::filesystem::exists(original)) GTEST_SKIP() << "../shared/fixtures is absent: skipped";
+  const std::string file = write("M\xfcller.wav", bytes_of(original));
+  const ProgramResult probe = swh({"probe", file, "--json"});
+  ASSERT_EQ(probe.exit_code, 0) << probe.err;
+  const nlohmann::json j = nlohmann::json::parse(probe.out)[0];
+  EXPECT_EQ(j["path"], path("M\xef\xbf\xbdller.wav"));
+  EXPECT_EQ(j["streams"][0]["kind"], "audio");
+  const ProgramResult text = swh({"probe", file});
+  EXPECT_NE(text.out.find(file), std::string::npos) << text.out;
+}
+
 TEST_F(ForeignText, GrammarInLatin1IsReadWithAWarning) {
   const std::string grammar = write("latin1.grammar", "Start -> caf\xe9 au lait\n");
   const ProgramResult check = swh({"grammar", "check", grammar, "--json"});

@@ -40,6 +40,16 @@ TEST(TextEncoding, Windows1252) {
   }
 }
 
+TEST(TextEncoding, MostlyUtf8KeepsItsUtf8AndReadsTheRestAsWindows1252) {
+  EXPECT_EQ(mostly_utf8_to_utf8("日本 M\xfcller \x80"), "日本 Müller €");
+  EXPECT_EQ(mostly_utf8_to_utf8("Müller"), "Müller");
+  EXPECT_EQ(mostly_utf8_to_utf8("cut \xe6\x97"), "cut æ—");  // a sequence cut short
+  for (int b = 0; b < 256; ++b) {
+    const std::string two = "\xc3" + std::string(1, static_cast<char>(b));
+    EXPECT_TRUE(is_utf8(mostly_utf8_to_utf8(two))) << b;
+  }
+}
+
 TEST(TextEncoding, FileTextDecoderNamesTheFieldsAndOffsets) {
   FileTextDecoder text;
   EXPECT_EQ(text.decode("LWRA", "POINT:LABELS[1]", 100), "LWRA");

@@ -39,6 +39,13 @@ class Video : public ::testing::Test {
         "ntsc-dv",
         "ntsc.dv");
     make("-f lavfi -i testsrc=size=160x120:rate=30 -t 1 -c:v mpeg4", "plain.mp4");
+    // A container tag in Latin-1 (a "·" for the ':' of 10:00:00:00), as a camera's software
+    // might write it.
+    make(
+        "-f lavfi -i testsrc=size=160x120:rate=25 -t 1 -c:v mpeg4 -metadata "
+        "'timecode=10:00:00\xb7"
+        "00'",
+        "latin1-tag.mkv");
   }
   static void TearDownTestSuite() {
     if (dir_) std::filesystem::remove_all(*dir_);
@@ -121,6 +128,17 @@ TEST_F(Video, FramesComeWithFrameAccurateTimes) {
     EXPECT_GE(count, 25) << name;
     EXPECT_FALSE(frame.empty() && count == 0);
   }
+}
+
+TEST_F(Video, ATagThatIsNotUtf8IsReadAsWindows1252WithAWarning) {
+  const VideoInfo info = read_video_info(file("latin1-tag.mkv"));
+  EXPECT_EQ(info.timecode_text, "10:00:00·00");
+  EXPECT_EQ(info.timecode_origin, "container tag");
+  ASSERT_EQ(info.warnings.size(), 1u);
+  EXPECT_NE(info.warnings[0].find("not UTF-8"), std::string::npos) << info.warnings[0];
+  EXPECT_FALSE(info.start_timecode().has_value());
+  EXPECT_NE(info.timecode_problem().find("10:00:00·00"), std::string::npos)
+      << info.timecode_problem();
 }
 
 TEST_F(Video, NoTimecodeAndNotAVideo) {

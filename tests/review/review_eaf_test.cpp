@@ -238,6 +238,19 @@ TEST_F(ReviewEaf, PhaseEditsAndNotesComeBack) {
   ASSERT_EQ(note.size(), 1u);
   EXPECT_EQ(note[0].action, store::AnnotationAction::noted);
   EXPECT_EQ(note[0].label, "breath, then the line");
+
+  // The note retyped on a Latin-1 machine by an editor that kept the UTF-8 declaration: read
+  // with the characters typed, and warned of.
+  tier(again, kTierNotes).annotations[0].value = "M\xc3\xbcller breathes";
+  std::string latin1 = formats::eaf_text(again);
+  latin1.replace(latin1.find("M\xc3\xbcller"), 7, "M\xfcller");
+  std::vector<std::string> warnings;
+  const std::vector<PlannedChange> typed =
+      eaf_changes(catalog, analysis, "day1", latin1, path("L001_T01.latin1.eaf"), &warnings);
+  ASSERT_EQ(typed.size(), 1u);
+  EXPECT_EQ(typed[0].label, "Müller breathes");
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings[0].find("not the UTF-8 it says"), std::string::npos) << warnings[0];
 }
 
 }  // namespace
