@@ -26,6 +26,7 @@ swh_add_library(swh_formats SOURCES
 )
 
 swh_add_library(swh_formats_video SOURCES
+  camera_file_writer.cpp
   video.cpp
   video_writer.cpp
   PUBLIC_DEPS swh_formats opencv_core opencv_videoio

@@ -4,11 +4,16 @@ include(GoogleTest)
 # saying so, where the folder is absent.
 set(SWH_SHARED_FIXTURES "${SWH_SOURCE_ROOT}/../shared/fixtures")
 
-# swh_add_test(name SOURCES ... LIBS ...)
+# swh_add_test(name SOURCES ... LIBS ... [MAIN source]): MAIN replaces gtest's main.
 function(swh_add_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
-  add_executable(${name} ${ARG_SOURCES})
-  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
+  cmake_parse_arguments(ARG "" "MAIN" "SOURCES;LIBS" ${ARGN})
+  if(ARG_MAIN)
+    add_executable(${name} ${ARG_SOURCES} ${ARG_MAIN})
+    target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest)
+  else()
+    add_executable(${name} ${ARG_SOURCES})
+    target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
+  endif()
   target_include_directories(${name} PRIVATE ${SWH_SOURCE_ROOT} ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE
     SWH_SHARED_FIXTURES="${SWH_SHARED_FIXTURES}"
@@ -37,7 +42,7 @@ swh_add_test(author_tests LIBS swh_author SOURCES
   author/network_test.cpp
   author/script_test.cpp
 )
-swh_add_test(formats_tests LIBS swh_formats swh_formats_media swh_formats_video swh_motion SOURCES
+swh_add_test(formats_tests LIBS swh_formats swh_formats_media swh_formats_video swh_motion opencv_imgcodecs SOURCES
   formats/audio_test.cpp
   formats/bvh_test.cpp
   formats/byte_order_test.cpp
@@ -45,6 +50,7 @@ swh_add_test(formats_tests LIBS swh_formats swh_formats_media swh_formats_video 
   formats/ltc_test.cpp
   formats/probe_test.cpp
   formats/textgrid_test.cpp
+  formats/camera_file_writer_test.cpp
   formats/video_test.cpp
 )
 swh_add_test(motion_tests LIBS swh_motion SOURCES motion/forward_kinematics_test.cpp)
@@ -114,6 +120,12 @@ swh_add_test(simulate_tests LIBS swh_simulate swh_formats swh_formats_video swh_
   simulate/session_test.cpp
   simulate/speech_test.cpp
   simulate/truth_test.cpp
+)
+# Cameras: every test of the program inside a network namespace of its own, only loopback there.
+swh_add_test(capture_tests LIBS swh_capture MAIN support/private_network_main.cpp SOURCES
+  capture/aravis_source_test.cpp
+  capture/camera_clock_test.cpp
+  capture/frame_sidecar_test.cpp
 )
 swh_add_test(cli_tests LIBS nlohmann_json::nlohmann_json SOURCES apps/cli_test.cpp apps/foreign_text_test.cpp)
 target_compile_definitions(cli_tests PRIVATE SWH_BINARY="$<TARGET_FILE:swh>")
