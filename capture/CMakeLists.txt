@@ -5,6 +5,7 @@ swh_add_library(swh_capture SOURCES
   aravis_source.cpp
   camera_clock.cpp
   frame_sidecar.cpp
+  v4l2_source.cpp
   PUBLIC_DEPS swh_core
   PRIVATE_DEPS PkgConfig::ARAVIS
 )

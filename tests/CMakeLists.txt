@@ -126,6 +126,7 @@ swh_add_test(capture_tests LIBS swh_capture MAIN support/private_network_main.cp
   capture/aravis_source_test.cpp
   capture/camera_clock_test.cpp
   capture/frame_sidecar_test.cpp
+  capture/v4l2_source_test.cpp
 )
 swh_add_test(cli_tests LIBS nlohmann_json::nlohmann_json SOURCES apps/cli_test.cpp apps/foreign_text_test.cpp)
 target_compile_definitions(cli_tests PRIVATE SWH_BINARY="$<TARGET_FILE:swh>")
