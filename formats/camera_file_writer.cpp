@@ -7,7 +7,11 @@ extern "C" {
 #include <libavutil/opt.h>
 }
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <cstring>
 #include <thread>
@@ -28,7 +32,10 @@ struct CameraFileWriter::State {
   std::uint64_t frames = 0, bytes_on_disk = 0;
   bool finished = false;
 
+  int sync_fd = -1;  // the file again, for fdatasync (libav's own descriptor is not exposed)
+
   ~State() {
+    if (sync_fd >= 0) ::close(sync_fd);
     if (format) {
       if (format->pb) avio_closep(&format->pb);
       avformat_free_context(format);
@@ -179,6 +186,16 @@ void CameraFileWriter::write(std::span<const std::uint8_t> frame, std::int64_t t
   s.flush();
 }
 
+void CameraFileWriter::sync_to_disk() {
+  State& s = *state_;
+  if (s.sync_fd < 0) s.sync_fd = ::open(s.path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (s.sync_fd < 0 || ::fdatasync(s.sync_fd) != 0) {
+    throw Error(Errc::io_error,
+                std::string("cannot flush the recording to disk: ") + std::strerror(errno),
+                ErrorPosition::of(s.path), "check the disk");
+  }
+}
+
 void CameraFileWriter::finish() {
   State& s = *state_;
   if (s.finished) return;
@@ -188,6 +205,7 @@ void CameraFileWriter::finish() {
   if (rc < 0) libav::fail(s.path, "cannot finish the Matroska file", rc);
   s.flush();
   avio_closep(&s.format->pb);
+  sync_to_disk();
 }
 
 std::uint64_t CameraFileWriter::bytes_written() const {

@@ -46,7 +46,9 @@ class CameraFileWriter {
   // `time_ns` after the first frame; times must increase. Throws swh::Error (io_error) when the
   // file cannot take it (a full disk), invalid_argument for a frame of the wrong size.
   void write(std::span<const std::uint8_t> frame, std::int64_t time_ns);
-  // Flushes the encoder and writes the index and duration; once.
+  // What was written so far, to the disk itself (fdatasync): a power cut keeps it.
+  void sync_to_disk();
+  // Flushes the encoder and writes the index and duration, to the disk; once.
   void finish();
   std::uint64_t bytes_written() const;
   std::uint64_t frames_written() const;

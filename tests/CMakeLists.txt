@@ -122,9 +122,10 @@ swh_add_test(simulate_tests LIBS swh_simulate swh_formats swh_formats_video swh_
   simulate/truth_test.cpp
 )
 # Cameras: every test of the program inside a network namespace of its own, only loopback there.
-swh_add_test(capture_tests LIBS swh_capture MAIN support/private_network_main.cpp SOURCES
+swh_add_test(capture_tests LIBS swh_capture_devices swh_formats_video MAIN support/private_network_main.cpp SOURCES
   capture/aravis_source_test.cpp
   capture/camera_clock_test.cpp
+  capture/camera_recorder_test.cpp
   capture/frame_sidecar_test.cpp
   capture/v4l2_source_test.cpp
 )
