@@ -135,14 +135,18 @@ CameraClockFit CameraClock::fit() const {
   return fit;
 }
 
-double local_time_of_day_s(std::int64_t real_time_ns) {
-  const std::int64_t seconds = real_time_ns / 1'000'000'000;
-  const std::int64_t rest = real_time_ns - seconds * 1'000'000'000;
-  const time_t t = static_cast<time_t>(seconds);
+int local_utc_offset_s(std::int64_t real_time_ns) {
+  const time_t t = static_cast<time_t>(real_time_ns / 1'000'000'000);
   tm local{};
   localtime_r(&t, &local);
-  return local.tm_hour * 3600.0 + local.tm_min * 60.0 + local.tm_sec +
-         static_cast<double>(rest) * 1e-9;
+  return static_cast<int>(local.tm_gmtoff);
+}
+
+double time_of_day_s(std::int64_t real_time_ns, int utc_offset_s) {
+  constexpr std::int64_t kDayNs = 86'400'000'000'000;
+  std::int64_t in_day = (real_time_ns + std::int64_t{utc_offset_s} * 1'000'000'000) % kDayNs;
+  if (in_day < 0) in_day += kDayNs;
+  return static_cast<double>(in_day) * 1e-9;
 }
 
 Timecode timecode_at(double time_of_day_s, const FrameRate& rate) {

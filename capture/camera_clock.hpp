@@ -84,9 +84,12 @@ class CameraClock {
   std::vector<std::size_t> hull_;      // the lower convex hull of (x, y), indices in order
 };
 
-// A real time (nanoseconds since the epoch) as the time of day on the host's local clock, in
-// seconds since midnight; the day wraps.
-double local_time_of_day_s(std::int64_t real_time_ns);
+// The host's local time zone at that real time (nanoseconds since the epoch): seconds east of
+// UTC, summer time included.
+int local_utc_offset_s(std::int64_t real_time_ns);
+// A real time as the time of day in a zone `utc_offset_s` east of UTC, in seconds since
+// midnight; the day wraps.
+double time_of_day_s(std::int64_t real_time_ns, int utc_offset_s);
 // That time of day as the timecode label of the frame it falls in, at the session's rate.
 Timecode timecode_at(double time_of_day_s, const FrameRate& rate);
 // A confidence 0–1 for a placement by this clock, for the sync report: 0.9 for a camera or

@@ -99,7 +99,16 @@ void CameraRecorder::start() {
     std::lock_guard lock(mutex_);
     status_.recording = true;
   }
-  thread_ = std::thread([this] { run(); });
+  thread_ = std::thread([this] {
+    try {
+      run();
+    } catch (const std::exception& e) {
+      // Nothing may escape a thread; whatever it was ends this camera's recording, said.
+      std::lock_guard lock(mutex_);
+      status_.error = std::string("the recorder failed: ") + e.what();
+      status_.recording = false;
+    }
+  });
 }
 
 void CameraRecorder::stop() {
@@ -182,10 +191,7 @@ void CameraRecorder::record_from(FrameSource& source, int part) {
   header.clock = source.clock();
   header.nominal_fps = source.fps();
   header.session_rate = options_.session_rate;
-  on_disk([&] {
-    sidecar.emplace(stem + ".frames.csv");
-    sidecar->append(sidecar_header(header));
-  });
+  on_disk([&] { sidecar.emplace(stem + ".frames.csv"); });
   CameraClock clock(source.clock(), source.fps());
   CameraClockFit fit;
   std::int64_t first_real_ns = 0;
@@ -196,8 +202,15 @@ void CameraRecorder::record_from(FrameSource& source, int part) {
   auto finish = [&] {
     source.stop();
     on_disk([&] {
-      if (writer) writer->finish();
-      sidecar->sync();
+      if (writer) {
+        writer->finish();
+        sidecar->sync();
+      } else {
+        // Not one frame came: nothing of this part stays.
+        sidecar.reset();
+        std::error_code ignored;
+        std::filesystem::remove(stem + ".frames.csv", ignored);
+      }
     });
   };
 
@@ -234,7 +247,12 @@ void CameraRecorder::record_from(FrameSource& source, int part) {
     record.frame_id = frame->frame_id;
     record.device_ns = frame->device_ns;
     record.host_ns = frame->host_ns;
-    record.time_of_day_s = local_time_of_day_s(real_ns);
+    if (clock.size() == 1) {
+      // The zone of the take's first frame holds for the take, across a change of summer time.
+      header.utc_offset_s = local_utc_offset_s(real_ns);
+      on_disk([&] { sidecar->append(sidecar_header(header)); });
+    }
+    record.time_of_day_s = time_of_day_s(real_ns, header.utc_offset_s);
     record.timecode = timecode_at(record.time_of_day_s, options_.session_rate).to_string();
     record.lost_before = last_id && frame->frame_id > last_id ? frame->frame_id - last_id - 1 : 0;
     record.incomplete = !frame->complete;

@@ -1,6 +1,7 @@
 #include "capture/frame_sidecar.hpp"
 
 #include <charconv>
+#include <cstdlib>
 #include <cstdio>
 
 #include "swh/error.hpp"
@@ -49,7 +50,8 @@ std::string sidecar_header(const FrameSidecar& sidecar) {
   std::snprintf(fps, sizeof fps, "%.6g", sidecar.nominal_fps);
   return std::string(kMagic) + "\n# camera " + sidecar.camera + "; clock " +
          std::string(kClockSourceNames[sidecar.clock]) + "; nominal_fps " + fps +
-         "; session_rate " + sidecar.session_rate.name() + "\n" + std::string(kColumns) + "\n";
+         "; session_rate " + sidecar.session_rate.name() + "; utc_offset_s " +
+         std::to_string(sidecar.utc_offset_s) + "\n" + std::string(kColumns) + "\n";
 }
 
 std::string sidecar_line(const FrameRecord& f) {
@@ -115,6 +117,9 @@ SidecarRead parse_sidecar(std::string_view text, const std::string& source) {
           if (!read_number(value, s.nominal_fps) || !(s.nominal_fps > 0 && s.nominal_fps < 10000))
             fail(column, "the nominal rate \"" + std::string(value) + "\" is not a frame rate");
           have_rate = true;
+        } else if (key == "utc_offset_s") {
+          if (!read_number(value, s.utc_offset_s) || std::abs(s.utc_offset_s) > 14 * 3600)
+            fail(column, "the time zone \"" + std::string(value) + "\" is not seconds from UTC");
         } else if (key == "session_rate") {
           try {
             s.session_rate = FrameRate::parse(value);

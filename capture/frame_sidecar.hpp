@@ -4,7 +4,7 @@
 // ingest reads it to place the video by the camera's clock.
 //
 //   # swh camera frames 1
-//   # camera cam1; clock camera clock; nominal_fps 30; session_rate 25
+//   # camera cam1; clock camera clock; nominal_fps 30; session_rate 25; utc_offset_s 3600
 //   frame,device_ns,host_ns,time_of_day_s,timecode,flags
 //   1,1000000000,1765958400123456789,43200.123457,12:00:00:03,
 //   3,1066666666,1765958400190123456,43200.190123,12:00:00:04,lost 1
@@ -36,6 +36,7 @@ struct FrameSidecar {
   ClockSource clock = ClockSource::camera;
   double nominal_fps = 25;
   FrameRate session_rate = rates::fps25;
+  int utc_offset_s = 0;  // the recorder's time zone: its times of day are real time plus this
   std::vector<FrameRecord> frames;
 
   // The clock samples of its frames, for a fit over the whole take.

@@ -120,7 +120,9 @@ TEST(CameraClock, RealTimeAsTimeOfDayAndTimecode) {
   local.tm_hour = 12;
   local.tm_min = local.tm_sec = 0;
   const std::int64_t noon = std::int64_t{mktime(&local)} * 1'000'000'000 + 500'000'000;
-  EXPECT_NEAR(local_time_of_day_s(noon), 43200.5, 1e-6);
+  EXPECT_NEAR(time_of_day_s(noon, local_utc_offset_s(noon)), 43200.5, 1e-6);
+  EXPECT_NEAR(time_of_day_s(kEpoch, 0), 8 * 3600, 1e-6) << "08:00 UTC";
+  EXPECT_NEAR(time_of_day_s(kEpoch, -9 * 3600), 23 * 3600, 1e-6) << "the day before, in Alaska";
   EXPECT_EQ(timecode_at(43200.5, rates::fps25).to_string(), "12:00:00:12");
   EXPECT_EQ(timecode_at(43200.5, rates::fps29_97_df).to_string(),
             "12:00:00;16");  // DF keeps to the clock

@@ -15,6 +15,7 @@ FrameSidecar three_frames() {
   s.clock = ClockSource::camera;
   s.nominal_fps = 30;
   s.session_rate = rates::fps29_97_df;
+  s.utc_offset_s = 3600;
   s.frames.push_back(
       {1, 1'000'000'000, 1'765'958'400'123'456'789, 43200.123457, "12:00:00;03", 0, false});
   s.frames.push_back(
@@ -43,6 +44,7 @@ TEST(FrameSidecar, WrittenAndReadBack) {
   EXPECT_EQ(read.sidecar.clock, ClockSource::camera);
   EXPECT_EQ(read.sidecar.nominal_fps, 30);
   EXPECT_EQ(read.sidecar.session_rate, rates::fps29_97_df);
+  EXPECT_EQ(read.sidecar.utc_offset_s, 3600);
   ASSERT_EQ(read.sidecar.frames.size(), 3u);
   const FrameRecord& f = read.sidecar.frames[1];
   EXPECT_EQ(f.frame_id, 3u);
@@ -87,6 +89,7 @@ TEST(FrameSidecar, WhatIsNotASidecarIsRefusedWithItsPlace) {
   EXPECT_EQ(error_of(replaced("clock camera clock", "clock sundial")).where().line, 2);
   EXPECT_EQ(error_of(replaced("nominal_fps 30", "nominal_fps -3")).where().line, 2);
   EXPECT_EQ(error_of(replaced("session_rate 29.97df", "session_rate 29.97")).where().line, 2);
+  EXPECT_EQ(error_of(replaced("utc_offset_s 3600", "utc_offset_s 99999")).where().line, 2);
   const Error id = error_of(replaced("\n3,1066666666", "\n3x,1066666666"));
   EXPECT_EQ(id.where().line, 5);
   EXPECT_EQ(id.where().column, 1);
