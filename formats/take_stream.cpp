@@ -63,7 +63,7 @@ void read_audio_stream(TakeStream& s, const TakeStreamContext& context) {
   }
   if (std::optional<StartTimecode> start = info.start_timecode()) {
     s.starts.push_back({static_cast<double>(start->samples_since_midnight) / info.sample_rate,
-                        label_at(start->timecode), start->source});
+                        label_at(start->timecode), start->source, std::nullopt});
   }
   const std::size_t head =
       std::min(samples.size(), static_cast<std::size_t>(info.sample_rate) * kLtcSearchSeconds *
@@ -74,7 +74,7 @@ void read_audio_stream(TakeStream& s, const TakeStreamContext& context) {
     std::optional<double> frame = ltc->track.frame_at_sample(0);
     std::optional<Timecode> label = ltc->track.timecode_at_sample(0);
     s.starts.push_back({*frame / ltc->track.rate.fps.to_double(), label_at(*label),
-                        "LTC on channel " + std::to_string(ltc->channel + 1)});
+                        "LTC on channel " + std::to_string(ltc->channel + 1), std::nullopt});
     if (!(ltc->track.rate == context.session_rate)) {
       s.warnings.push_back("LTC runs at " + ltc->track.rate.name() + ", the session at " +
                            context.session_rate.name());
@@ -127,7 +127,7 @@ void read_video_stream(TakeStream& s) {
   s.duration_s = info.video->duration_s;
   s.warnings = info.warnings;
   if (std::optional<Timecode> start = info.start_timecode()) {
-    s.starts.push_back({time_of_day(*start), label_at(*start), info.timecode_origin});
+    s.starts.push_back({time_of_day(*start), label_at(*start), info.timecode_origin, std::nullopt});
   } else {
     s.timecode_problem = info.timecode_problem();
   }
@@ -176,7 +176,8 @@ void read_marker_stream(TakeStream& s, const TakeStreamContext& context) {
                         "C3D first frame " + std::to_string(c3d.first_frame) + " at " +
                             std::to_string(static_cast<int>(std::lround(c3d.point_rate))) +
                             " Hz from the session's mocap origin " +
-                            context.mocap_origin->to_string()});
+                            context.mocap_origin->to_string(),
+                        std::nullopt});
   }
   s.details = json_text({{"format", s.format},
                          {"first_frame", c3d.first_frame},

@@ -21,6 +21,9 @@ struct RecordedStart {
   double time_of_day_s = 0;  // of the first sample or frame
   std::string timecode;      // "10:00:00:00 at 25"
   std::string source;        // "bext TimeReference …", "LTC on channel 2", "tmcd track", ...
+  // How sure the placement by it is, 0–1, when its clock says (a camera clock fitted over the
+  // take's frames: capture/camera_clock.hpp); a timecode label is sure to its frame.
+  std::optional<double> confidence;
 };
 
 struct TakeStream {

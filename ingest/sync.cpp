@@ -216,7 +216,11 @@ TakeSync sync_take(const std::vector<formats::TakeStream>& streams, const SyncSe
       p.offset_s = *by_timecode;
       p.method = s.starts.front().source;
       p.confidence = 0.8;
-      if (s.kind == StreamKind::audio || s.kind == StreamKind::video) {
+      if (s.starts.front().confidence) {
+        // A clock that knows how sure it is: a recorded camera's, fitted over its frames.
+        p.confidence = *s.starts.front().confidence;
+        p.note = "placed by the camera's own clock, to well under a frame";
+      } else if (s.kind == StreamKind::audio || s.kind == StreamKind::video) {
         p.confidence = 0.6;
         p.note = can_match ? "its sound does not clearly match the reference's: placed by timecode "
                              "alone, to the frame"

@@ -18,6 +18,7 @@
 #include "core/file.hpp"
 #include "core/json_text.hpp"
 #include "core/timecode.hpp"
+#include "ingest/camera_timing.hpp"
 #include "store/session.hpp"
 #include "swh/error.hpp"
 
@@ -32,7 +33,8 @@ std::string take_label(int line, int take) {
 }
 
 struct Expanded {
-  std::vector<std::string> files;  // absolute paths
+  std::vector<std::string> files;     // absolute paths
+  std::vector<std::string> sidecars;  // the per-frame files of recorded cameras
   std::vector<std::string> ignored;
   std::string source;     // the folder, or the files' folder
   std::string name_hint;  // the folder's name, for the line and take
@@ -59,6 +61,8 @@ Expanded expand(const std::vector<std::string>& paths) {
         if (name.starts_with(".")) continue;  // hidden: a recorder's or the OS's own
         if (!fs::is_regular_file(entry, ec)) {
           out.ignored.push_back(name + ": not a regular file");
+        } else if (is_sidecar_name(name)) {
+          out.sidecars.push_back(entry.string());
         } else if (formats::has_media_extension(name) ||
                    formats::recognise_stream(entry.string())) {
           out.files.push_back(entry.string());
@@ -66,6 +70,8 @@ Expanded expand(const std::vector<std::string>& paths) {
           out.ignored.push_back(name + ": not capture media");
         }
       }
+    } else if (is_sidecar_name(path.filename().string())) {
+      out.sidecars.push_back(path.string());
     } else {
       out.files.push_back(path.string());
       if (out.source.empty()) out.source = path.parent_path().string();
@@ -262,6 +268,29 @@ IngestOutcome ingest_take(store::Store& store, const IngestRequest& request,
     incoming.push_back(
         formats::read_take_stream(file, fs::path(file).filename().string(), context));
   }
+  // A recorded camera's frames file places its video by the camera's clock; one that cannot
+  // be read costs that placement only (the video's timecode still places it), said.
+  std::vector<std::optional<CameraTiming>> timings(incoming.size());
+  std::vector<std::string> sidecar_of(incoming.size());
+  for (std::size_t i = 0; i < incoming.size(); ++i) {
+    const std::string sidecar = sidecar_path_for(input.files[i]);
+    if (incoming[i].kind != StreamKind::video ||
+        std::find(input.sidecars.begin(), input.sidecars.end(), sidecar) == input.sidecars.end())
+      continue;
+    try {
+      timings[i] = camera_timing(read_file(sidecar), sidecar, context.session_rate);
+      sidecar_of[i] = sidecar;
+    } catch (const Error& e) {
+      incoming[i].warnings.push_back(std::string("its frames file is not used: ") + e.what());
+    }
+  }
+  for (const std::string& sidecar : input.sidecars) {
+    if (std::find(sidecar_of.begin(), sidecar_of.end(), sidecar) == sidecar_of.end() &&
+        std::none_of(incoming.begin(), incoming.end(), [&](const formats::TakeStream& s) {
+          return sidecar_path_for(s.path) == sidecar;
+        }))
+      outcome.ignored.push_back(fs::path(sidecar).filename().string() + ": no video of its name");
+  }
 
   // The journal entry first: whatever a crash leaves from here on is accounted for by it.
   store.clear_partial_copies();
@@ -286,6 +315,13 @@ IngestOutcome ingest_take(store::Store& store, const IngestRequest& request,
       objects.push_back(store.put(file));
       copied.add(objects.back());
     }
+    std::vector<store::StoredObject> sidecar_objects;
+    for (std::size_t i = 0; i < incoming.size(); ++i) {
+      if (!timings[i]) continue;
+      sidecar_objects.push_back(store.put(sidecar_of[i]));
+      copied.add(sidecar_objects.back());
+      apply_camera_timing(incoming[i], *timings[i], sidecar_objects.back().sha256);
+    }
     crash_point("ingest.copied");
 
     // The take's new version is decided and synced outside the write lock, then checked again
@@ -307,6 +343,15 @@ IngestOutcome ingest_take(store::Store& store, const IngestRequest& request,
           std::optional<store::ObjectRecord> object = catalog.files().find_object(s.sha256);
           streams.push_back(
               formats::read_take_stream(store.absolute(object->path), s.file_name, stored));
+          if (const std::string sha = sidecar_sha256_of(s.details); !sha.empty()) {
+            if (const std::optional<store::ObjectRecord> frames =
+                    catalog.files().find_object(sha)) {
+              apply_camera_timing(streams.back(),
+                                  camera_timing(read_file(store.absolute(frames->path)),
+                                                frames->path, context.session_rate),
+                                  sha);
+            }
+          }
         }
         for (std::size_t i : fresh) streams.push_back(incoming[i]);
       }
@@ -331,6 +376,8 @@ IngestOutcome ingest_take(store::Store& store, const IngestRequest& request,
                                          static_cast<std::int64_t>(source_stats[i].st_size),
                                          mtime_ns(source_stats[i]), objects[i].sha256});
       }
+      for (const store::StoredObject& frames : sidecar_objects)
+        catalog.files().add_object({frames.sha256, frames.size, frames.path});
       std::int64_t take_id = latest ? latest->id : 0;
       int version = latest ? latest->version : 1;
       std::vector<std::int64_t> stream_ids;

@@ -127,8 +127,11 @@ swh_add_test(capture_tests LIBS swh_capture_devices swh_formats_video MAIN suppo
   capture/camera_clock_test.cpp
   capture/camera_recorder_test.cpp
   capture/frame_sidecar_test.cpp
+  capture/recorded_take_test.cpp
   capture/v4l2_source_test.cpp
 )
+target_compile_definitions(capture_tests PRIVATE SWH_BINARY="$<TARGET_FILE:swh>")
+add_dependencies(capture_tests swh swh-commands)
 swh_add_test(cli_tests LIBS nlohmann_json::nlohmann_json SOURCES apps/cli_test.cpp apps/foreign_text_test.cpp)
 target_compile_definitions(cli_tests PRIVATE SWH_BINARY="$<TARGET_FILE:swh>")
 add_dependencies(cli_tests swh swh-commands)

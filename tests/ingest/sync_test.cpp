@@ -135,8 +135,9 @@ formats::TakeStream sound_stream(StreamKind kind, const std::string& name, const
   s.duration_s = seconds;
   for (std::int64_t i = 0; i < s.frames; ++i)
     s.sound.push_back(babble(offset_s + static_cast<double>(i) / babble.rate * (1 + drift)));
-  s.starts.push_back(
-      {time_of_day_s, "tc", kind == StreamKind::audio ? "bext TimeReference" : "tmcd track"});
+  s.starts.push_back({time_of_day_s, "tc",
+                      kind == StreamKind::audio ? "bext TimeReference" : "tmcd track",
+                      std::nullopt});
   return s;
 }
 
