@@ -13,6 +13,7 @@ target_link_libraries(swh PRIVATE swh_cli_common)
 add_library(swh_commands STATIC
   swh/every_command.cpp
   swh/align_command.cpp
+  swh/capture_command.cpp
   swh/db_command.cpp
   swh/grammar_command.cpp
   swh/preview_command.cpp
@@ -24,16 +25,23 @@ add_library(swh_commands STATIC
   swh/synth_command.cpp
 )
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
-target_link_libraries(swh_commands PUBLIC swh_cli_common swh_author swh_formats_media swh_store swh_unitdb swh_motion swh_align swh_ingest swh_prosody swh_review swh_simulate swh_simulate_score swh_synth swh_units swh_preview PkgConfig::HTTPLIB)
+target_link_libraries(swh_commands PUBLIC swh_cli_common swh_author swh_formats_media swh_store swh_unitdb swh_motion swh_align swh_ingest swh_prosody swh_review swh_simulate swh_simulate_score swh_synth swh_units swh_preview swh_capture_devices PkgConfig::HTTPLIB)
 add_executable(swh-commands swh/commands_main.cpp)
 target_link_libraries(swh-commands PRIVATE swh_commands)
 
 # The ingest daemon; its systemd unit is installed beside it.
 find_package(spdlog REQUIRED)
 pkg_check_modules(SYSTEMD REQUIRED IMPORTED_TARGET libsystemd)
+# What both daemons share: options, the store, the session's lock, the log, exit codes.
+add_library(swh_daemon STATIC daemon/daemon.cpp)
+target_link_libraries(swh_daemon PUBLIC swh_store CLI11::CLI11 spdlog::spdlog)
+target_include_directories(swh_daemon PUBLIC ${SWH_SOURCE_ROOT})
 add_executable(swh-ingestd swh-ingestd/main.cpp)
-target_link_libraries(swh-ingestd PRIVATE swh_ingest swh_store swh_align CLI11::CLI11 spdlog::spdlog PkgConfig::SYSTEMD)
-install(TARGETS swh swh-ingestd RUNTIME DESTINATION bin)
+target_link_libraries(swh-ingestd PRIVATE swh_daemon swh_ingest swh_align PkgConfig::SYSTEMD)
+# The capture daemon: the session's cameras recorded into takes (capture/session_capture.hpp).
+add_executable(swh-captured swh-captured/main.cpp)
+target_link_libraries(swh-captured PRIVATE swh_daemon swh_capture_devices PkgConfig::SYSTEMD)
+install(TARGETS swh swh-ingestd swh-captured RUNTIME DESTINATION bin)
 install(TARGETS swh-commands RUNTIME DESTINATION libexec/swh)
 # The systemd unit names the installed paths; a copy naming the build's daemon is what
 # tests/systemd/ verifies.
@@ -47,3 +55,10 @@ configure_file(swh-ingestd/swh-ingestd@.service.in swh-ingestd-build@.service.in
 file(GENERATE OUTPUT ${CMAKE_BINARY_DIR}/systemd/swh-ingestd@.service
      INPUT ${CMAKE_CURRENT_BINARY_DIR}/swh-ingestd-build@.service.in)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/swh-ingestd@.service DESTINATION lib/systemd/system)
+set(SWH_CAPTURED ${CMAKE_INSTALL_FULL_BINDIR}/swh-captured)
+configure_file(swh-captured/swh-captured@.service.in swh-captured@.service @ONLY)
+set(SWH_CAPTURED $<TARGET_FILE:swh-captured>)
+configure_file(swh-captured/swh-captured@.service.in swh-captured-build@.service.in @ONLY)
+file(GENERATE OUTPUT ${CMAKE_BINARY_DIR}/systemd/swh-captured@.service
+     INPUT ${CMAKE_CURRENT_BINARY_DIR}/swh-captured-build@.service.in)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/swh-captured@.service DESTINATION lib/systemd/system)

@@ -11,7 +11,8 @@ swh_add_library(swh_capture SOURCES
 swh_add_library(swh_capture_devices SOURCES
   aravis_source.cpp
   camera_recorder.cpp
+  session_capture.cpp
   v4l2_source.cpp
-  PUBLIC_DEPS swh_capture
+  PUBLIC_DEPS swh_capture swh_store
   PRIVATE_DEPS swh_formats_video PkgConfig::ARAVIS
 )

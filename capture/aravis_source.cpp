@@ -216,12 +216,25 @@ class AravisSource final : public FrameSource {
         arv_stream_push_buffer(stream_, buffer);
         continue;
       }
+      const std::optional<std::uint64_t> id = frame_number(arv_buffer_get_frame_id(buffer));
+      if (!id) {
+        // A frame older than one already delivered (completed late): its place is gone.
+        arv_stream_push_buffer(stream_, buffer);
+        ++late_frames_;
+        continue;
+      }
       held_ = buffer;
       CapturedFrame f;
-      f.frame_id = arv_buffer_get_frame_id(buffer);
+      f.frame_id = *id;
       if (const guint64 t = arv_buffer_get_timestamp(buffer); t != 0) {
         f.device_ns = static_cast<std::int64_t>(t);
+      } else if (last_device_ns_) {
+        // Its leader packet, which carries the timestamp, was lost: the time its number implies.
+        f.device_ns = *last_device_ns_ + std::llround(static_cast<double>(*id - last_id_) * 1e9 / fps_);
       }
+      if (f.device_ns && (!last_device_ns_ || *f.device_ns > *last_device_ns_))
+        last_device_ns_ = f.device_ns;
+      last_id_ = *id;
       // Aravis stamps arrival with the real-time clock; a stamp far from it is not that.
       const std::int64_t now = real_time_now_ns();
       const auto system = static_cast<std::int64_t>(arv_buffer_get_system_timestamp(buffer));
@@ -256,6 +269,7 @@ class AravisSource final : public FrameSource {
     s.completed = completed;
     s.failures = failures;
     s.underruns = underruns;
+    s.failures += late_frames_;
     if (ARV_IS_GV_STREAM(stream_)) {
       guint64 resent = 0, missing = 0;
       arv_gv_stream_get_statistics(ARV_GV_STREAM(stream_), &resent, &missing);
@@ -266,6 +280,31 @@ class AravisSource final : public FrameSource {
   }
 
  private:
+  // The camera's frame id as a count that only grows: GigE Vision 1.x block ids are 16 bits,
+  // wrap past 65535 to 1, and are 0 for a frame whose leader packet was lost. Nullopt for a
+  // frame older than the last one delivered.
+  std::optional<std::uint64_t> frame_number(std::uint64_t raw) {
+    if (last_id_ == 0) {
+      last_raw_ = raw;
+      return raw == 0 ? 1 : raw;
+    }
+    if (raw == 0) {
+      last_raw_ = last_raw_ == 65535 ? 1 : last_raw_ + 1;
+      return last_id_ + 1;
+    }
+    std::uint64_t step = 0;
+    if (raw < 65536 && last_raw_ < 65536) {
+      step = (raw + 65536 - last_raw_) % 65536;
+      if (raw < last_raw_ && step > 0) step -= 1;  // the wrap skips block id 0
+      if (step == 0 || step > 32768) return std::nullopt;
+    } else {
+      if (raw <= last_raw_) return std::nullopt;
+      step = raw - last_raw_;
+    }
+    last_raw_ = raw;
+    return last_id_ + step;
+  }
+
   [[noreturn]] void refuse(const std::string& what, const std::string& offered) const {
     throw Error(Errc::unsupported, "the camera refuses " + what, ErrorPosition::of(description_),
                 offered);
@@ -289,6 +328,8 @@ class AravisSource final : public FrameSource {
   double fps_ = 0;
   std::size_t payload_ = 0;
   std::vector<std::vector<std::uint8_t>> memory_;  // the buffers' memory, ours to zero
+  std::uint64_t last_raw_ = 0, last_id_ = 0, late_frames_ = 0;
+  std::optional<std::int64_t> last_device_ns_;
   bool running_ = false;
 };
 

@@ -233,16 +233,20 @@ void CameraRecorder::record_from(FrameSource& source, int part) {
     }
     last_frame = now;
     const ClockSample sample{frame->frame_id, frame->device_ns, frame->host_ns};
-    try {
-      clock.add(sample);
-    } catch (const Error&) {
-      finish();
-      throw;
+    // An incomplete frame came late (after its packets' timeout), perhaps with a camera time its
+    // number implied: it is placed by the clock but does not shape it.
+    if (frame->complete && (sample.device_ns || source.clock() != ClockSource::camera)) {
+      try {
+        clock.add(sample);
+      } catch (const Error&) {
+        finish();
+        throw;
+      }
+      // Refitted as the take goes on: every frame at first, then once a second.
+      if (clock.size() <= 30 || clock.size() % static_cast<std::size_t>(source.fps() + 1) == 0)
+        fit = clock.fit();
     }
-    // Refitted as the take goes on: every frame at first, then once a second.
-    if (clock.size() <= 30 || clock.size() % static_cast<std::size_t>(source.fps() + 1) == 0)
-      fit = clock.fit();
-    const std::int64_t real_ns = fit.real_time_ns(sample);
+    const std::int64_t real_ns = clock.size() == 0 ? frame->host_ns : fit.real_time_ns(sample);
     FrameRecord record;
     record.frame_id = frame->frame_id;
     record.device_ns = frame->device_ns;

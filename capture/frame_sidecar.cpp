@@ -35,7 +35,10 @@ std::vector<std::string_view> fields_of(std::string_view line) {
 std::vector<ClockSample> FrameSidecar::clock_samples() const {
   std::vector<ClockSample> samples;
   samples.reserve(frames.size());
-  for (const FrameRecord& f : frames) samples.push_back({f.frame_id, f.device_ns, f.host_ns});
+  for (const FrameRecord& f : frames) {
+    if (f.incomplete || (clock == ClockSource::camera && !f.device_ns)) continue;
+    samples.push_back({f.frame_id, f.device_ns, f.host_ns});
+  }
   return samples;
 }
 

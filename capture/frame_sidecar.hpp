@@ -39,7 +39,8 @@ struct FrameSidecar {
   int utc_offset_s = 0;  // the recorder's time zone: its times of day are real time plus this
   std::vector<FrameRecord> frames;
 
-  // The clock samples of its frames, for a fit over the whole take.
+  // The clock samples of its whole frames, for a fit over the take (an incomplete frame came
+  // late, after its packets' timeout, and its camera time may be the one its number implied).
   std::vector<ClockSample> clock_samples() const;
   std::uint64_t frames_lost() const;
 };

@@ -5,6 +5,7 @@ swh_add_library(swh_store SOURCES
   catalog.cpp
   catalog_alignment.cpp
   catalog_annotations.cpp
+  catalog_capture.cpp
   catalog_files.cpp
   catalog_proposals.cpp
   catalog_sessions.cpp

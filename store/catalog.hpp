@@ -9,6 +9,7 @@
 //   alignments()   forced alignments of takes                  store/catalog_alignment.hpp
 //   proposals()    the proposer's runs for analysts            store/catalog_proposals.hpp
 //   annotations()  analysts' items and their changes           store/catalog_annotations.hpp
+//   capture()      cameras and the takes recorded with them    store/catalog_capture.hpp
 //
 // History is appended, never overwritten: marks, overrides, alignments, proposal runs and
 // annotation changes. The files themselves are the store's business (store/store.hpp); the
@@ -25,6 +26,7 @@
 #include "sqlite/sqlite.hpp"
 #include "store/catalog_alignment.hpp"
 #include "store/catalog_annotations.hpp"
+#include "store/catalog_capture.hpp"
 #include "store/catalog_files.hpp"
 #include "store/catalog_proposals.hpp"
 #include "store/catalog_sessions.hpp"
@@ -34,7 +36,7 @@
 namespace swh::store {
 
 // The version this build writes; older catalogs are migrated when opened for writing.
-inline constexpr int kCatalogSchemaVersion = 4;
+inline constexpr int kCatalogSchemaVersion = 5;
 
 class Catalog {
  public:
@@ -54,6 +56,7 @@ class Catalog {
   AlignmentTable alignments() { return AlignmentTable(db_); }
   ProposalTable proposals() { return ProposalTable(db_); }
   AnnotationTable annotations() { return AnnotationTable(db_); }
+  CaptureTable capture() { return CaptureTable(db_); }
 
  private:
   explicit Catalog(sqlite::Database db) : db_(std::move(db)) {}

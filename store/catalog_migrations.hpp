@@ -16,5 +16,7 @@ extern const char kAlignments2[];
 extern const char kProposals3[];
 // Schema 4: analysts' annotations (issue 9).
 extern const char kAnnotations4[];
+// Schema 5: live capture (issue 21).
+extern const char kCapture5[];
 
 }  // namespace swh::store::migrations

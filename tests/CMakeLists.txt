@@ -125,13 +125,15 @@ swh_add_test(simulate_tests LIBS swh_simulate swh_formats swh_formats_video swh_
 swh_add_test(capture_tests LIBS swh_capture_devices swh_formats_video MAIN support/private_network_main.cpp SOURCES
   capture/aravis_source_test.cpp
   capture/camera_clock_test.cpp
+  capture/capture_daemon_test.cpp
   capture/camera_recorder_test.cpp
   capture/frame_sidecar_test.cpp
   capture/recorded_take_test.cpp
   capture/v4l2_source_test.cpp
 )
-target_compile_definitions(capture_tests PRIVATE SWH_BINARY="$<TARGET_FILE:swh>")
-add_dependencies(capture_tests swh swh-commands)
+target_compile_definitions(capture_tests PRIVATE SWH_BINARY="$<TARGET_FILE:swh>"
+  SWH_INGESTD="$<TARGET_FILE:swh-ingestd>" SWH_CAPTURED="$<TARGET_FILE:swh-captured>")
+add_dependencies(capture_tests swh swh-commands swh-ingestd swh-captured)
 swh_add_test(cli_tests LIBS nlohmann_json::nlohmann_json SOURCES apps/cli_test.cpp apps/foreign_text_test.cpp)
 target_compile_definitions(cli_tests PRIVATE SWH_BINARY="$<TARGET_FILE:swh>")
 add_dependencies(cli_tests swh swh-commands)
@@ -167,6 +169,11 @@ add_test(NAME systemd.ingestd_unit
          COMMAND ${SWH_SOURCE_ROOT}/tests/systemd/unit_test.sh
                  ${CMAKE_BINARY_DIR}/systemd/swh-ingestd@.service 10)
 set_tests_properties(systemd.ingestd_unit PROPERTIES SKIP_RETURN_CODE 77)
+# The capture daemon's has the network and the video devices it needs: at most 4.0.
+add_test(NAME systemd.captured_unit
+         COMMAND ${SWH_SOURCE_ROOT}/tests/systemd/unit_test.sh
+                 ${CMAKE_BINARY_DIR}/systemd/swh-captured@.service 40)
+set_tests_properties(systemd.captured_unit PROPERTIES SKIP_RETURN_CODE 77)
 
 # The utterance viewer in headless Chromium (web/test/viewer.test.mjs), from file:// and from
 # `swh serve`; skipped (77) without the simulator's skeleton.

@@ -67,5 +67,9 @@ void add_serve_command(CLI::App& app, GlobalOptions& options);     // cpp-httpli
 void add_preview_command(CLI::App& app, GlobalOptions& options);   // swh_preview
 // session, ingest, sync, take, store: the session store (swh_ingest)
 void add_store_commands(CLI::App& app, GlobalOptions& options);
+// capture: the session's cameras and the takes swh-captured records (swh_capture_devices)
+void add_capture_commands(CLI::App& app, GlobalOptions& options);
+// The cameras' lines of swh-captured's status (`swh capture status`, `swh session status`).
+void print_capture_status(const nlohmann::json& status);
 
 }  // namespace swh::cli

@@ -11,6 +11,7 @@ int swh::cli::run_every_command(int argc, char** argv) {
   add_probe_command(app, options, formats::probe_file);
   add_simulate_command(app, options);
   add_store_commands(app, options);
+  add_capture_commands(app, options);
   add_align_command(app, options);
   add_prosody_commands(app, options);
   add_review_commands(app, options);

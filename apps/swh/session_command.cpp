@@ -12,6 +12,7 @@
 #include "align/session_alignment.hpp"
 #include "apps/swh/cli.hpp"
 #include "apps/swh/store_options.hpp"
+#include "capture/session_capture.hpp"
 #include "core/json_text.hpp"
 #include "ingest/ingest_json.hpp"
 #include "ingest/take_ingest.hpp"
@@ -204,15 +205,22 @@ void add_session_commands(CLI::App& app, GlobalOptions& options) {
     std::signal(SIGTERM, [](int) { interrupted = 1; });
     for (;;) {
       store::SessionStatus now = store::session_status(store, status->name);
+      const nlohmann::json cameras = capture::read_capture_status(store, status->name);
       if (options.json) {
+        nlohmann::json j(now);
+        j["capture"] = cameras;
         if (watch) {
-          std::cout << json_text(now) << std::endl;
+          std::cout << json_text(j) << std::endl;
         } else {
-          print_json(nlohmann::json(now));
+          print_json(j);
         }
       } else {
         if (watch && isatty(STDOUT_FILENO)) std::cout << "\x1b[H\x1b[2J";
         print_status(now);
+        if (!cameras.is_null()) {
+          std::cout.flush();
+          print_capture_status(cameras);
+        }
         if (watch)
           std::cout << "\n(refreshing every " << every << " s; Ctrl-C to stop)" << std::endl;
       }

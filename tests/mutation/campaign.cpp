@@ -551,7 +551,7 @@ int main(int argc, char** argv) {
   std::cerr << "swh-mutation-campaign: " << plan.inputs.size() << " inputs, "
             << (plan.hours ? std::to_string(*plan.hours) + " h"
                            : std::to_string(plan.count) + " mutants")
-            << ", " << jobs << " jobs\n";
+            << ", " << jobs << " jobs, seed " << plan.seed << "\n";
 
   std::vector<pid_t> workers;
   for (std::size_t job = 0; job < jobs; ++job) {

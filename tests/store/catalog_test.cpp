@@ -73,6 +73,7 @@ TEST_F(CatalogTest, MigratesAVersionOneCatalogKeepingItsData) {
     session_with_lines(catalog);
     // Back to what version 1 wrote: no alignment tables, no edges, renditions or seed.
     catalog.database().exec(
+        "DROP TABLE capture_takes; DROP TABLE cameras;"
         "DROP TABLE annotation_changes; DROP TABLE annotation_items;"
         "DROP TABLE proposals; DROP TABLE proposal_runs;"
         "DROP TABLE aligned_phrases; DROP TABLE aligned_phones; DROP TABLE aligned_words; DROP "
@@ -204,6 +205,7 @@ TEST_F(CatalogTest, MigratesSchemaThreeDecisionsIntoChanges) {
         catalog.proposals().add_run({0, take, aligned, "v1", "{}", "", ""}, {accent});
     // Back to schema 3, with two decisions about the proposal.
     catalog.database().exec(
+        "DROP TABLE capture_takes; DROP TABLE cameras;"
         "DROP TABLE annotation_changes; DROP TABLE annotation_items;"
         "CREATE TABLE proposal_decisions (id INTEGER PRIMARY KEY, proposal_id INTEGER NOT NULL "
         "REFERENCES proposals(id), analyst TEXT NOT NULL, action TEXT NOT NULL, time_s REAL NOT "
@@ -307,6 +309,56 @@ TEST_F(CatalogTest, UtcTimesSortAsText) {
   EXPECT_EQ(a.size(), 24u);
   EXPECT_EQ(a.back(), 'Z');
   EXPECT_LE(a, utc_now());
+}
+
+TEST_F(CatalogTest, CamerasAndTheTakesRecordedWithThem) {
+  Catalog catalog = Catalog::open(path("c.sqlite"), Catalog::Mode::create);
+  const std::int64_t session = session_with_lines(catalog);
+  CameraRecord cam1;
+  cam1.session_id = session;
+  cam1.name = "cam1";
+  cam1.address = "127.0.0.1";
+  cam1.settings = R"({"fps": 30})";
+  catalog.capture().add_camera(cam1);
+  CameraRecord cam2 = cam1;
+  cam2.name = "cam2";
+  cam2.kind = CameraKind::v4l2;
+  cam2.address = "";
+  cam2.device = "/dev/video0";
+  catalog.capture().add_camera(cam2);
+  EXPECT_THROW(catalog.capture().add_camera(cam1), Error) << "a name once";
+  std::vector<CameraRecord> cameras = catalog.capture().cameras(session);
+  ASSERT_EQ(cameras.size(), 2u);
+  EXPECT_EQ(cameras[1].kind, CameraKind::v4l2);
+  EXPECT_EQ(cameras[1].device, "/dev/video0");
+  EXPECT_EQ(cameras[0].settings, R"({"fps": 30})");
+  catalog.capture().remove_camera(session, "cam1");
+  EXPECT_EQ(catalog.capture().cameras(session).size(), 1u);
+  EXPECT_THROW(catalog.capture().remove_camera(session, "cam1"), Error);
+  catalog.capture().add_camera(cam1);  // the name is free again
+
+  EXPECT_FALSE(catalog.capture().open_take(session));
+  CaptureTakeRecord take;
+  take.session_id = session;
+  take.line = 2;
+  take.take = 1;
+  take.folder = "/drop/S01_L002_T01";
+  const std::int64_t id = catalog.capture().request_take(take);
+  std::optional<CaptureTakeRecord> open = catalog.capture().open_take(session);
+  ASSERT_TRUE(open);
+  EXPECT_TRUE(open->started_at.empty());
+  catalog.capture().mark_started(id);
+  catalog.capture().request_stop(id);
+  open = catalog.capture().open_take(session);
+  ASSERT_TRUE(open);
+  EXPECT_FALSE(open->started_at.empty());
+  EXPECT_FALSE(open->stop_requested_at.empty());
+  catalog.capture().mark_stopped(id, R"({"cam1": {"frames": 90}})");
+  EXPECT_FALSE(catalog.capture().open_take(session));
+  ASSERT_EQ(catalog.capture().takes(session).size(), 1u);
+  EXPECT_EQ(catalog.capture().takes(session)[0].report, R"({"cam1": {"frames": 90}})");
+  take.line = 9;  // not in the script
+  EXPECT_THROW(catalog.capture().request_take(take), Error);
 }
 
 }  // namespace
