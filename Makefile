@@ -37,6 +37,7 @@ test-asan: bootstrap build-asan/build.ninja
 
 bench: build
 	build/bench/swh_bench
+	build/bench/swh_capture_bench
 
 demo: build
 	scripts/demo build

@@ -7,3 +7,8 @@ add_dependencies(swh_bench swh swh-commands)
 # ingest_bench.cpp replaces operator new/delete with malloc/free to count the heap; GCC cannot
 # see that the pair matches and warns at every inlined delete.
 target_compile_options(swh_bench PRIVATE -Wno-mismatched-new-delete)
+
+# Cameras: a program of its own, which runs itself in a private network namespace.
+add_executable(swh_capture_bench capture_bench.cpp)
+target_link_libraries(swh_capture_bench PRIVATE swh_capture_devices benchmark::benchmark)
+target_include_directories(swh_capture_bench PRIVATE ${SWH_SOURCE_ROOT}/tests)

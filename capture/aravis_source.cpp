@@ -337,6 +337,10 @@ class AravisSource final : public FrameSource {
 
 std::unique_ptr<FrameSource> open_aravis_camera(const CameraAddress& where,
                                                 const CameraSettings& settings) {
+  // Aravis's device and GenICam set-up is not safe from several threads at once (two cameras
+  // opened together mixed their registers up): one camera is opened at a time.
+  static std::mutex opening;
+  std::lock_guard lock(opening);
   GErrorHolder e;
   ArvCamera* camera = nullptr;
   std::string description;

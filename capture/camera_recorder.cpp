@@ -161,7 +161,6 @@ void CameraRecorder::run() {
       std::lock_guard lock(mutex_);
       status_.camera_lost = true;
     }
-    ++part;
     if (end == PartEnd::camera_gone) {
       source.reset();
       if (!waited_out(options_.reopen_every)) break;
@@ -171,11 +170,19 @@ void CameraRecorder::run() {
   status_.recording = false;
 }
 
-void CameraRecorder::record_from(FrameSource& source, int part) {
-  const std::string stem =
-      (std::filesystem::path(options_.folder) /
-       (options_.name + (part > 1 ? "_part" + std::to_string(part) : "")))
-          .string();
+void CameraRecorder::record_from(FrameSource& source, int& part) {
+  // A part already there (a recorder killed mid-take and started again) is kept: the next free
+  // part is written.
+  std::string stem;
+  for (;; ++part) {
+    stem = (std::filesystem::path(options_.folder) /
+            (options_.name + (part > 1 ? "_part" + std::to_string(part) : "")))
+               .string();
+    std::error_code ec;
+    if (!std::filesystem::exists(stem + ".mkv", ec) &&
+        !std::filesystem::exists(stem + ".frames.csv", ec))
+      break;
+  }
   const std::string video = stem + ".mkv";
   std::optional<SidecarFile> sidecar;
   std::optional<formats::CameraFileWriter> writer;
@@ -225,7 +232,7 @@ void CameraRecorder::record_from(FrameSource& source, int part) {
     }
     const auto now = Clock::now();
     if (!frame) {
-      if (now - last_frame > options_.gone_after) {
+      if (now - last_frame > (writer ? options_.gone_after : options_.first_frame_within)) {
         finish();
         return;
       }

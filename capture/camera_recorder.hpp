@@ -3,7 +3,8 @@
 // sidecar (capture/frame_sidecar.hpp) with its time on the session clock, both files flushed to
 // disk every second, so that a kill or a power cut loses at most the last second. A camera that
 // stops sending ends its file cleanly and is opened again until it returns, into a file of its
-// own; a disk that fills stops the recording and says so.
+// own (NAME_part2.mkv), as does a recorder started again on a take that has files; a disk that
+// fills stops the recording and says so.
 //
 //   CameraRecorder cam(open_camera, {.name = "cam1", .folder = take_folder, .session_rate = r});
 //   cam.start();
@@ -32,6 +33,9 @@ struct RecorderOptions {
   FrameRate session_rate = rates::fps25;
   // No frame for this long: the camera is gone (its file is closed, it is opened again).
   std::chrono::milliseconds gone_after{2000};
+  // A camera just opened may take longer for its first frame (GigE Vision cameras wait out the
+  // last controller's heartbeat, 3 s by default).
+  std::chrono::milliseconds first_frame_within{6000};
   std::chrono::milliseconds reopen_every{1000};
 };
 
@@ -66,7 +70,7 @@ class CameraRecorder {
 
  private:
   void run();
-  void record_from(FrameSource& source, int part);
+  void record_from(FrameSource& source, int& part);
 
   Opener open_;
   RecorderOptions options_;

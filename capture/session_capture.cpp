@@ -89,6 +89,7 @@ nlohmann::json read_capture_status(const store::Store& store, const std::string&
 
 struct SessionCapture::Recording {
   store::CaptureTakeRecord take;
+  bool resumed = false;  // started before this swh-captured: what fell between is lost
   std::vector<std::pair<std::string, std::unique_ptr<CameraRecorder>>> cameras;
   Clock::time_point started = Clock::now();
 };
@@ -143,6 +144,7 @@ void SessionCapture::run(const std::atomic<bool>& stop) {
 void SessionCapture::start_take(const store::CaptureTakeRecord& take) {
   recording_ = std::make_unique<Recording>();
   recording_->take = take;
+  recording_->resumed = !take.started_at.empty();
   make_folder(take.folder);
   for (const store::CameraRecord& camera : store_.catalog().capture().cameras(session_id_)) {
     RecorderOptions o;
@@ -156,13 +158,15 @@ void SessionCapture::start_take(const store::CaptureTakeRecord& take) {
   }
   store_.catalog().capture().mark_started(take.id);
   if (options_.log)
-    options_.log("recording " + std::filesystem::path(take.folder).filename().string() + " with " +
-                 std::to_string(recording_->cameras.size()) + " cameras");
+    options_.log((recording_->resumed ? "recording again " : "recording ") +
+                 std::filesystem::path(take.folder).filename().string() + " with " +
+                 std::to_string(recording_->cameras.size()) + " cameras" +
+                 (recording_->resumed ? " (swh-captured was restarted mid-take)" : ""));
 }
 
 void SessionCapture::stop_take(const std::string& why) {
   nlohmann::json cameras = nlohmann::json::array();
-  bool lost = false;
+  bool lost = recording_->resumed;
   for (auto& [name, recorder] : recording_->cameras) {
     recorder->stop();
     const RecorderStatus s = recorder->status();
@@ -171,6 +175,7 @@ void SessionCapture::stop_take(const std::string& why) {
   }
   const nlohmann::json report = {{"cameras", cameras},
                                  {"lost_frames", lost},
+                                 {"restarted_mid_take", recording_->resumed},
                                  {"stopped_because", why.empty() ? "stopped by the operator" : why}};
   store_.catalog().capture().mark_stopped(recording_->take.id, json_text(report));
   if (options_.log)

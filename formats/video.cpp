@@ -117,6 +117,34 @@ std::string VideoInfo::timecode_problem() const {
          to_decimal_string(video->frame_rate, 3) + " fps";
 }
 
+namespace {
+
+struct PacketCount {
+  std::int64_t packets = 0;
+  double end_s = 0;
+};
+
+PacketCount count_packets(const std::string& path, int stream) {
+  Format format = open_format(path);
+  PacketCount c;
+  AVPacket* packet = av_packet_alloc();
+  const AVRational base = format->streams[stream]->time_base;
+  while (av_read_frame(format.get(), packet) >= 0) {
+    if (packet->stream_index == stream) {
+      ++c.packets;
+      if (packet->pts != AV_NOPTS_VALUE)
+        c.end_s = std::max(c.end_s, static_cast<double>(
+                                        packet->pts + std::max<std::int64_t>(packet->duration, 0)) *
+                                        av_q2d(base));
+    }
+    av_packet_unref(packet);
+  }
+  av_packet_free(&packet);
+  return c;
+}
+
+}  // namespace
+
 VideoInfo read_video_info(const std::string& path) {
   Format format = open_format(path);
   VideoInfo info;
@@ -128,6 +156,17 @@ VideoInfo read_video_info(const std::string& path) {
     double duration = s->duration != AV_NOPTS_VALUE
                           ? static_cast<double>(s->duration) * av_q2d(s->time_base)
                           : static_cast<double>(format->duration) / AV_TIME_BASE;
+    std::int64_t counted = -1;
+    if (s->duration == AV_NOPTS_VALUE && format->duration == AV_NOPTS_VALUE &&
+        p->codec_type == AVMEDIA_TYPE_VIDEO && !info.video) {
+      // A file whose writer never finished it (a recorder killed mid-take) says no length: its
+      // packets are counted, and its length runs to the last one's end.
+      const PacketCount c = count_packets(path, static_cast<int>(i));
+      counted = c.packets;
+      duration = c.end_s;
+      info.warnings.push_back("the file records no length (its writer did not finish it): " +
+                              std::to_string(c.packets) + " frames counted");
+    }
     if (p->codec_type == AVMEDIA_TYPE_VIDEO && !info.video) {
       VideoStreamInfo v;
       v.codec = avcodec_get_name(p->codec_id);
@@ -136,7 +175,8 @@ VideoInfo read_video_info(const std::string& path) {
       AVRational rate = s->avg_frame_rate.num > 0 ? s->avg_frame_rate : s->r_frame_rate;
       if (rate.num > 0 && rate.den > 0) v.frame_rate = Rational::of(rate.num, rate.den);
       v.duration_s = duration;
-      v.frames = s->nb_frames > 0
+      v.frames = counted >= 0 ? counted
+                 : s->nb_frames > 0
                      ? s->nb_frames
                      : static_cast<std::int64_t>(std::llround(duration * av_q2d(rate)));
       info.video = v;

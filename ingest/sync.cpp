@@ -280,7 +280,11 @@ TakeSync sync_take(const std::vector<formats::TakeStream>& streams, const SyncSe
       p.time_of_day_s = std::fmod(*reference_time + p.offset_s + kSecondsPerDay, kSecondsPerDay);
     if (i == sync.reference || p.method == "unplaced") continue;
     const double end = p.offset_s + streams[i].duration_s * (1 + p.drift);
-    if (end <= 0 || p.offset_s >= reference_length) {
+    // Two clocks that both know the time of day (a recorded camera's part after a restart, and
+    // the part before it) place streams that follow one another truly: no overlap is needed.
+    const bool both_clocked = !streams[i].starts.empty() && streams[i].starts.front().confidence &&
+                              !reference.starts.empty() && reference.starts.front().confidence;
+    if (!both_clocked && (end <= 0 || p.offset_s >= reference_length)) {
       ErrorPosition where;
       where.source = streams[i].path;
       where.time_s = p.offset_s;

@@ -169,10 +169,10 @@ add_test(NAME systemd.ingestd_unit
          COMMAND ${SWH_SOURCE_ROOT}/tests/systemd/unit_test.sh
                  ${CMAKE_BINARY_DIR}/systemd/swh-ingestd@.service 10)
 set_tests_properties(systemd.ingestd_unit PROPERTIES SKIP_RETURN_CODE 77)
-# The capture daemon's has the network and the video devices it needs: at most 4.0.
+# The capture daemon's unit has the network and the video devices it needs: at most 2.0 (1.7).
 add_test(NAME systemd.captured_unit
          COMMAND ${SWH_SOURCE_ROOT}/tests/systemd/unit_test.sh
-                 ${CMAKE_BINARY_DIR}/systemd/swh-captured@.service 40)
+                 ${CMAKE_BINARY_DIR}/systemd/swh-captured@.service 20)
 set_tests_properties(systemd.captured_unit PROPERTIES SKIP_RETURN_CODE 77)
 
 # The utterance viewer in headless Chromium (web/test/viewer.test.mjs), from file:// and from

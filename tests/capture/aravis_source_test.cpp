@@ -4,14 +4,13 @@
 // Aravis may send nothing beyond loopback.
 #include "capture/aravis_source.hpp"
 
-#include <net/if.h>
-
 #include <gtest/gtest.h>
 
 #include <chrono>
 #include <filesystem>
 #include <thread>
 
+#include "support/private_network.hpp"
 #include "support/run_program.hpp"
 #include "swh/error.hpp"
 
@@ -20,21 +19,10 @@ namespace {
 
 using namespace std::chrono_literals;
 
-// Only loopback: the namespace private_network_main.cpp made. (/sys/class/net would show the
-// host's: sysfs is the mount namespace's, not the network's.)
-bool only_loopback() {
-  struct if_nameindex* interfaces = ::if_nameindex();
-  bool only_lo = interfaces != nullptr;
-  for (struct if_nameindex* i = interfaces; i && i->if_index != 0; ++i)
-    only_lo = only_lo && std::string(i->if_name) == "lo";
-  if (interfaces) ::if_freenameindex(interfaces);
-  return only_lo;
-}
-
 class Aravis : public ::testing::Test {
  protected:
   void SetUp() override {
-    if (!only_loopback())
+    if (!swh::testing::only_loopback())
       GTEST_SKIP() << "not in a private network namespace (unshare --net is refused here): "
                       "skipped, as Aravis must send nothing beyond loopback";
     use_only_aravis_fake_interface();

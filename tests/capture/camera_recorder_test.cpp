@@ -3,8 +3,6 @@
 // and a disk that fills. Inside the private network namespace of private_network_main.cpp.
 #include "capture/camera_recorder.hpp"
 
-#include <net/if.h>
-
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -15,6 +13,7 @@
 #include "capture/aravis_source.hpp"
 #include "capture/frame_sidecar.hpp"
 #include "formats/video.hpp"
+#include "support/private_network.hpp"
 #include "support/run_program.hpp"
 #include "support/small_disk.hpp"
 #include "support/temp_folder.hpp"
@@ -23,15 +22,6 @@ namespace swh::capture {
 namespace {
 
 using namespace std::chrono_literals;
-
-bool only_loopback() {
-  struct if_nameindex* interfaces = ::if_nameindex();
-  bool only_lo = interfaces != nullptr;
-  for (struct if_nameindex* i = interfaces; i && i->if_index != 0; ++i)
-    only_lo = only_lo && std::string(i->if_name) == "lo";
-  if (interfaces) ::if_freenameindex(interfaces);
-  return only_lo;
-}
 
 std::string slurp(const std::string& file) {
   std::ifstream in(file, std::ios::binary);
@@ -51,7 +41,7 @@ class Recorder : public swh::testing::TempFolderTest {
  protected:
   void SetUp() override {
     TempFolderTest::SetUp();
-    if (!only_loopback())
+    if (!swh::testing::only_loopback())
       GTEST_SKIP() << "not in a private network namespace (unshare --net is refused here): "
                       "skipped, as Aravis must send nothing beyond loopback";
     use_only_aravis_fake_interface();

@@ -3,8 +3,6 @@
 // `swh capture`, swh-ingestd ingesting them as they are finished, `swh session status` showing
 // each camera's video placed by its clock. Inside the private network namespace of
 // private_network_main.cpp.
-#include <net/if.h>
-
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -13,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "support/private_network.hpp"
 #include "support/run_program.hpp"
 #include "support/temp_folder.hpp"
 
@@ -24,20 +23,12 @@ using swh::testing::ProgramResult;
 
 constexpr const char* kFakeCamera = "/usr/bin/arv-fake-gv-camera-0.8";
 
-bool only_loopback() {
-  struct if_nameindex* interfaces = ::if_nameindex();
-  bool only_lo = interfaces != nullptr;
-  for (struct if_nameindex* i = interfaces; i && i->if_index != 0; ++i)
-    only_lo = only_lo && std::string(i->if_name) == "lo";
-  if (interfaces) ::if_freenameindex(interfaces);
-  return only_lo;
-}
-
 class CaptureDay : public swh::testing::TempFolderTest {
  protected:
   void SetUp() override {
     TempFolderTest::SetUp();
-    if (!only_loopback()) GTEST_SKIP() << "not in a private network namespace: skipped";
+    if (!swh::testing::only_loopback())
+      GTEST_SKIP() << "not in a private network namespace: skipped";
     if (!std::filesystem::exists(kFakeCamera)) GTEST_SKIP() << "aravis-tools is absent: skipped";
     store_ = path("store");
   }
@@ -53,6 +44,7 @@ class CaptureDay : public swh::testing::TempFolderTest {
     return nlohmann::json::parse(r.out, nullptr, false);
   }
   std::string store_;
+  ProgramResult r_;
 };
 
 TEST_F(CaptureDay, TwoCamerasRecordedIntoTakesThatAreIngestedAndPlacedByTheirClocks) {
@@ -142,6 +134,66 @@ TEST_F(CaptureDay, TwoCamerasRecordedIntoTakesThatAreIngestedAndPlacedByTheirClo
   EXPECT_EQ(ingestd.wait().exit_code, 0);
   r = swh({"store", "check", "--rehash"});
   EXPECT_EQ(r.exit_code, 0) << r.out;
+}
+
+// swh-captured killed mid-take (a power cut, kill -9): the file it was writing plays up to its
+// last second, and when it is started again it records the rest of the take into a part of its
+// own, the take flagged.
+TEST_F(CaptureDay, ADaemonKilledMidTakeLosesAtMostASecond) {
+  auto camera = std::make_unique<Program>(
+      std::vector<std::string>{kFakeCamera, "-i", "127.0.0.2", "-s", "GV02"});
+  std::this_thread::sleep_for(500ms);
+  const std::string grammar = SWH_PROJECT_FIXTURES "/grammars/tutor.grammar";
+  ASSERT_EQ(swh({"session", "create", "day1", "--grammar", grammar, "--drop-folder", path("drop")})
+                .exit_code,
+            0);
+  ASSERT_EQ(
+      swh({"capture", "add-camera", "cam1", "-s", "day1", "--address", "127.0.0.2"}).exit_code, 0);
+  auto captured = std::make_unique<Program>(
+      std::vector<std::string>{SWH_CAPTURED, "--session", "day1", "--store", store_});
+  ASSERT_EQ(swh({"capture", "start", "-s", "day1", "--line", "2"}).exit_code, 0);
+  std::this_thread::sleep_for(3500ms);
+  const nlohmann::json live = json_of({"capture", "status", "-s", "day1"});
+  const int frames_then = live["daemon"]["cameras"][0].value("frames", 0);
+  const double fps = live["daemon"]["cameras"][0].value("measured_fps", 0.0);
+  captured->signal(SIGKILL);
+  EXPECT_EQ(captured->wait().exit_code, -SIGKILL);
+  captured.reset();
+  const std::string first = path("drop/L002_T01/cam1.mkv");
+  ASSERT_TRUE(std::filesystem::exists(first));
+  r_ = swh::testing::run_program({SWH_BINARY, "probe", first, "--json"});
+  ASSERT_EQ(r_.exit_code, 0) << r_.err;
+  const nlohmann::json probed = nlohmann::json::parse(r_.out)[0];
+  const int frames_kept = probed["streams"][0]["frames"].get<int>();
+  EXPECT_GE(frames_kept, frames_then - static_cast<int>(fps) - 2)
+      << "at most the last second (" << fps << " frames) lost of " << frames_then;
+
+  // A real camera takes orders again once its dead controller's heartbeat times out (3 s);
+  // Aravis's fake renews the dead one's lease whenever anyone reads the privilege register, as
+  // a waiting controller does, so here the camera is restarted.
+  camera.reset();
+  camera = std::make_unique<Program>(
+      std::vector<std::string>{kFakeCamera, "-i", "127.0.0.2", "-s", "GV02"});
+  std::this_thread::sleep_for(500ms);
+  captured = std::make_unique<Program>(
+      std::vector<std::string>{SWH_CAPTURED, "--session", "day1", "--store", store_});
+  std::this_thread::sleep_for(3000ms);
+  ASSERT_EQ(swh({"capture", "stop", "-s", "day1"}).exit_code, 0);
+  std::this_thread::sleep_for(1000ms);
+  EXPECT_TRUE(std::filesystem::exists(path("drop/L002_T01/cam1_part2.mkv")))
+      << swh::testing::slurp_file(store_ + "/logs/captured-day1.log")
+      << swh::testing::slurp_file(store_ + "/logs/captured-day1.status.json");
+  const nlohmann::json recorded = json_of({"capture", "status", "-s", "day1"});
+  ASSERT_EQ(recorded["takes"].size(), 1u);
+  EXPECT_TRUE(recorded["takes"][0]["lost_frames"].get<bool>());
+  EXPECT_TRUE(recorded["takes"][0]["report"]["restarted_mid_take"].get<bool>());
+  EXPECT_EQ(swh({"capture", "status", "-s", "day1"}).exit_code, 5) << "a take lost frames";
+  // Both parts are ingested as the take's videos, each placed by the camera's clock.
+  const ProgramResult ingested = swh({"ingest", path("drop/L002_T01"), "-s", "day1", "--json"});
+  ASSERT_EQ(ingested.exit_code, 0) << ingested.err << ingested.out;
+  EXPECT_EQ(nlohmann::json::parse(ingested.out)[0]["streams"].size(), 2u);
+  captured->signal(SIGTERM);
+  EXPECT_EQ(captured->wait().exit_code, 0);
 }
 
 }  // namespace

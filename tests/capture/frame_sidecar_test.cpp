@@ -56,7 +56,10 @@ TEST(FrameSidecar, WrittenAndReadBack) {
   EXPECT_TRUE(f.incomplete);
   EXPECT_FALSE(read.sidecar.frames[2].device_ns);
   EXPECT_EQ(read.sidecar.frames_lost(), 1u);
-  EXPECT_EQ(read.sidecar.clock_samples()[1].device_ns, 1'066'666'666);
+  // The clock is fitted to whole frames with camera times: frame 3 came incomplete, frame 4
+  // without a camera time.
+  ASSERT_EQ(read.sidecar.clock_samples().size(), 1u);
+  EXPECT_EQ(read.sidecar.clock_samples()[0].device_ns, 1'000'000'000);
 }
 
 TEST(FrameSidecar, ALineCutByAKillIsLeftOut) {

@@ -1,8 +1,6 @@
 // A camera recorded by swh beside a take's other recorders is placed by its own clock when the
 // take is ingested: Aravis's fake camera recorded into a simulated take whose timecode is this
 // moment's, then `swh ingest` and `swh session status` as an operator runs them.
-#include <net/if.h>
-
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -14,6 +12,7 @@
 #include "capture/aravis_source.hpp"
 #include "capture/camera_clock.hpp"
 #include "capture/camera_recorder.hpp"
+#include "support/private_network.hpp"
 #include "support/run_program.hpp"
 #include "support/temp_folder.hpp"
 
@@ -27,12 +26,8 @@ class RecordedTake : public swh::testing::TempFolderTest {
  protected:
   void SetUp() override {
     TempFolderTest::SetUp();
-    struct if_nameindex* interfaces = ::if_nameindex();
-    bool only_lo = interfaces != nullptr;
-    for (struct if_nameindex* i = interfaces; i && i->if_index != 0; ++i)
-      only_lo = only_lo && std::string(i->if_name) == "lo";
-    if (interfaces) ::if_freenameindex(interfaces);
-    if (!only_lo) GTEST_SKIP() << "not in a private network namespace: skipped";
+    if (!swh::testing::only_loopback())
+      GTEST_SKIP() << "not in a private network namespace: skipped";
     if (!std::filesystem::exists("/usr/share/assimp/models/BVH/01_01.bvh"))
       GTEST_SKIP() << "assimp-testmodels is absent (the simulator's skeleton): skipped";
     use_only_aravis_fake_interface();
