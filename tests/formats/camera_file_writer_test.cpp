@@ -31,7 +31,7 @@ std::vector<std::uint8_t> picture(int i) {
     for (int x = 0; x < kWidth; ++x) {
       const bool square = std::abs(x - (i * 7) % kWidth) < 20 && std::abs(y - 120) < 20;
       p[static_cast<std::size_t>(y) * kWidth + x] =
-          square ? 250 : static_cast<std::uint8_t>((x + y + i) % 200);
+          static_cast<std::uint8_t>(square ? 250 : (x + y + i) % 200);
     }
   return p;
 }
