@@ -43,22 +43,20 @@ add_executable(swh-captured swh-captured/main.cpp)
 target_link_libraries(swh-captured PRIVATE swh_daemon swh_capture_devices PkgConfig::SYSTEMD)
 install(TARGETS swh swh-ingestd swh-captured RUNTIME DESTINATION bin)
 install(TARGETS swh-commands RUNTIME DESTINATION libexec/swh)
-# The systemd unit names the installed paths; a copy naming the build's daemon is what
-# tests/systemd/ verifies.
+# Each daemon's systemd unit names the installed paths (its @PLACEHOLDER@ the installed
+# program); a copy naming the build's daemon is what tests/systemd/ verifies, in
+# build/systemd/.
 include(GNUInstallDirs)
 set(SWH_SYSCONFDIR ${CMAKE_INSTALL_FULL_SYSCONFDIR})
 set(SWH_DOCDIR ${CMAKE_INSTALL_FULL_DOCDIR})
-set(SWH_INGESTD ${CMAKE_INSTALL_FULL_BINDIR}/swh-ingestd)
-configure_file(swh-ingestd/swh-ingestd@.service.in swh-ingestd@.service @ONLY)
-set(SWH_INGESTD $<TARGET_FILE:swh-ingestd>)
-configure_file(swh-ingestd/swh-ingestd@.service.in swh-ingestd-build@.service.in @ONLY)
-file(GENERATE OUTPUT ${CMAKE_BINARY_DIR}/systemd/swh-ingestd@.service
-     INPUT ${CMAKE_CURRENT_BINARY_DIR}/swh-ingestd-build@.service.in)
-install(FILES ${CMAKE_CURRENT_BINARY_DIR}/swh-ingestd@.service DESTINATION lib/systemd/system)
-set(SWH_CAPTURED ${CMAKE_INSTALL_FULL_BINDIR}/swh-captured)
-configure_file(swh-captured/swh-captured@.service.in swh-captured@.service @ONLY)
-set(SWH_CAPTURED $<TARGET_FILE:swh-captured>)
-configure_file(swh-captured/swh-captured@.service.in swh-captured-build@.service.in @ONLY)
-file(GENERATE OUTPUT ${CMAKE_BINARY_DIR}/systemd/swh-captured@.service
-     INPUT ${CMAKE_CURRENT_BINARY_DIR}/swh-captured-build@.service.in)
-install(FILES ${CMAKE_CURRENT_BINARY_DIR}/swh-captured@.service DESTINATION lib/systemd/system)
+function(swh_daemon_unit daemon placeholder)
+  set(${placeholder} ${CMAKE_INSTALL_FULL_BINDIR}/${daemon})
+  configure_file(${daemon}/${daemon}@.service.in ${daemon}@.service @ONLY)
+  set(${placeholder} $<TARGET_FILE:${daemon}>)
+  configure_file(${daemon}/${daemon}@.service.in ${daemon}-build@.service.in @ONLY)
+  file(GENERATE OUTPUT ${CMAKE_BINARY_DIR}/systemd/${daemon}@.service
+       INPUT ${CMAKE_CURRENT_BINARY_DIR}/${daemon}-build@.service.in)
+  install(FILES ${CMAKE_CURRENT_BINARY_DIR}/${daemon}@.service DESTINATION lib/systemd/system)
+endfunction()
+swh_daemon_unit(swh-ingestd SWH_INGESTD)
+swh_daemon_unit(swh-captured SWH_CAPTURED)

@@ -15,9 +15,9 @@
 #include <thread>
 
 #include "capture/aravis_source.hpp"
-#include "capture/camera_clock.hpp"
 #include "capture/camera_recorder.hpp"
 #include "capture/frame_sidecar.hpp"
+#include "support/cameras.hpp"
 #include "support/private_network.hpp"
 #include "support/run_program.hpp"
 
@@ -69,12 +69,10 @@ void record_fake_cameras(benchmark::State& state, int cameras, int lost) {
     }
     std::this_thread::sleep_for(500ms);
     for (int c = 0; c < cameras; ++c) {
-      swh::capture::CameraAddress at;
-      at.address = "127.0.0." + std::to_string(2 + c);
-      swh::capture::CameraSettings settings;
-      settings.pixel_format = "Mono8";
-      settings.width = settings.height = 2048;
-      settings.fps = 30;
+      const swh::capture::CameraAddress at =
+          swh::testing::camera_at("127.0.0." + std::to_string(2 + c));
+      const swh::capture::CameraSettings settings =
+          swh::testing::camera_settings("Mono8", 2048, 2048, 30);
       swh::capture::RecorderOptions o;
       o.name = "cam" + std::to_string(c + 1);
       o.folder = root.string();
@@ -99,9 +97,7 @@ void record_fake_cameras(benchmark::State& state, int cameras, int lost) {
       const std::string sidecar = (root / ("cam" + std::to_string(c + 1) + ".frames.csv")).string();
       const swh::capture::FrameSidecar f =
           swh::capture::parse_sidecar(slurp(sidecar), sidecar).sidecar;
-      swh::capture::CameraClock clock(f.clock, f.nominal_fps);
-      for (const swh::capture::ClockSample& sample : f.clock_samples()) clock.add(sample);
-      if (clock.size() > 0) jitter_s = std::max(jitter_s, clock.fit().jitter_s);
+      jitter_s = std::max(jitter_s, f.fit_clock(sidecar).jitter_s);
       if (!f.frames.empty()) expected += f.frames.back().frame_id - f.frames.front().frame_id + 1;
     }
   }

@@ -52,7 +52,7 @@ class SidecarFile {
   int fd_ = -1;
 };
 
-std::optional<formats::CameraPixels> pixels_of(PixelLayout layout) {
+formats::CameraPixels pixels_of(PixelLayout layout) {
   switch (layout) {
     case PixelLayout::mjpeg:
       return formats::CameraPixels::mjpeg;
@@ -151,6 +151,7 @@ void CameraRecorder::run() {
     } catch (const DiskFailure& failure) {
       std::lock_guard lock(mutex_);
       status_.error = failure.message;
+      status_.disk_failed = true;
       break;
     } catch (const Error& e) {
       // The camera failed (gone for good, or its clock went back): a new part when it returns.
@@ -273,7 +274,7 @@ void CameraRecorder::record_from(FrameSource& source, int& part) {
         formats::CameraFileOptions o;
         o.width = frame->width;
         o.height = frame->height;
-        o.pixels = *pixels_of(frame->layout);
+        o.pixels = pixels_of(frame->layout);
         o.fps = source.fps();
         o.bayer_pattern = bayer_pattern(frame->layout);
         o.timecode = record.timecode;

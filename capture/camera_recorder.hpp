@@ -44,6 +44,7 @@ struct RecorderStatus {
   bool recording = false;
   bool camera_lost = false;  // it went away during the take (it may have come back)
   std::string error;         // what stopped the recording (a full disk), empty while fine
+  bool disk_failed = false;  // the error is the disk's (every camera of a take writes there)
   std::uint64_t frames = 0, frames_lost = 0, frames_incomplete = 0;
   double measured_fps = 0;        // over the last second
   double write_bytes_per_s = 0;   // over the last second

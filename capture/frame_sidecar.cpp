@@ -42,6 +42,16 @@ std::vector<ClockSample> FrameSidecar::clock_samples() const {
   return samples;
 }
 
+CameraClockFit FrameSidecar::fit_clock(const std::string& source) const {
+  CameraClock fitted(clock, nominal_fps);
+  for (const ClockSample& sample : clock_samples()) fitted.add(sample);
+  if (fitted.size() == 0) {
+    throw Error(Errc::parse_error, "the frames file has no whole frame to fit the clock to",
+                ErrorPosition::of(source), "the video is placed by its timecode instead");
+  }
+  return fitted.fit();
+}
+
 std::uint64_t FrameSidecar::frames_lost() const {
   std::uint64_t lost = 0;
   for (const FrameRecord& f : frames) lost += f.lost_before;

@@ -42,6 +42,9 @@ struct FrameSidecar {
   // The clock samples of its whole frames, for a fit over the take (an incomplete frame came
   // late, after its packets' timeout, and its camera time may be the one its number implied).
   std::vector<ClockSample> clock_samples() const;
+  // The camera's clock fitted over those. Throws swh::Error (parse_error) when there is no
+  // whole frame to fit it to.
+  CameraClockFit fit_clock(const std::string& source) const;
   std::uint64_t frames_lost() const;
 };
 

@@ -122,11 +122,11 @@ void SessionCapture::run(const std::atomic<bool>& stop) {
     } else if (recording_ && !open->stop_requested_at.empty()) {
       stop_take("");
     } else if (recording_) {
-      // A full disk ends the take: every camera writes to the same one.
+      // A disk that fails (fills, most likely) ends the take: every camera writes to it.
       for (const auto& [name, recorder] : recording_->cameras) {
         const RecorderStatus s = recorder->status();
-        if (!s.recording && s.error.find("disk is full") != std::string::npos) {
-          stop_take("the disk is full: " + s.error);
+        if (s.disk_failed) {
+          stop_take(name + "'s disk failed: " + s.error);
           break;
         }
       }

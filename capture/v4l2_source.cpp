@@ -171,7 +171,7 @@ class V4l2Source final : public FrameSource {
     const std::uint32_t c = (caps.capabilities & V4L2_CAP_DEVICE_CAPS) ? caps.device_caps
                                                                         : caps.capabilities;
     if (!(c & V4L2_CAP_VIDEO_CAPTURE) || !(c & V4L2_CAP_STREAMING))
-      fail("is not a video capture device that streams", Errc::unsupported);
+      fail("is not a video capture device that streams", Errc::unsupported, 0);
     description_ = std::string(reinterpret_cast<const char*>(caps.card)) + " at " + path_;
     const V4l2Choice choice = choose_v4l2_mode(modes(), settings, path_);
     v4l2_format format{};
@@ -237,7 +237,8 @@ class V4l2Source final : public FrameSource {
     pollfd p{fd_, POLLIN, 0};
     const int ready = ::poll(&p, 1, static_cast<int>(timeout.count()));
     if (ready == 0) return std::nullopt;
-    if (ready < 0 || (p.revents & (POLLERR | POLLHUP | POLLNVAL))) fail("is gone");
+    if (ready < 0) fail("is gone");
+    if (p.revents & (POLLERR | POLLHUP | POLLNVAL)) fail("is gone", Errc::io_error, 0);
     v4l2_buffer b{};
     b.type = V4L2_BUF_TYPE_VIDEO_CAPTURE;
     b.memory = V4L2_MEMORY_MMAP;
@@ -281,8 +282,10 @@ class V4l2Source final : public FrameSource {
     std::size_t length;
   };
 
-  [[noreturn]] void fail(const std::string& what, Errc code = Errc::io_error) const {
-    throw Error(code, "the device " + what + (errno ? std::string(": ") + std::strerror(errno) : ""),
+  // `error`: the errno of the call that failed; 0 for a failure no call reported.
+  [[noreturn]] void fail(const std::string& what, Errc code = Errc::io_error,
+                         int error = errno) const {
+    throw Error(code, "the device " + what + (error ? std::string(": ") + std::strerror(error) : ""),
                 ErrorPosition::of(path_), "check the device with v4l2-ctl --all");
   }
 

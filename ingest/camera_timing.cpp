@@ -33,13 +33,7 @@ CameraTiming camera_timing(std::string_view sidecar_text, const std::string& sou
     throw Error(Errc::parse_error, "the frames file lists no frames", ErrorPosition::of(source),
                 "the camera recorded nothing: leave the file out");
   }
-  capture::CameraClock clock(s.clock, s.nominal_fps);
-  for (const capture::ClockSample& sample : s.clock_samples()) clock.add(sample);
-  if (clock.size() == 0) {
-    throw Error(Errc::parse_error, "the frames file has no whole frame to fit the clock to",
-                ErrorPosition::of(source), "the video is placed by its timecode instead");
-  }
-  const capture::CameraClockFit fit = clock.fit();
+  const capture::CameraClockFit fit = s.fit_clock(source);
   const capture::FrameRecord& first = s.frames.front();
   const std::int64_t first_ns = fit.real_time_ns({first.frame_id, first.device_ns, first.host_ns});
   CameraTiming timing;

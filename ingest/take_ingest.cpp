@@ -285,8 +285,7 @@ IngestOutcome ingest_take(store::Store& store, const IngestRequest& request,
     }
   }
   for (const std::string& sidecar : input.sidecars) {
-    if (std::find(sidecar_of.begin(), sidecar_of.end(), sidecar) == sidecar_of.end() &&
-        std::none_of(incoming.begin(), incoming.end(), [&](const formats::TakeStream& s) {
+    if (std::none_of(incoming.begin(), incoming.end(), [&](const formats::TakeStream& s) {
           return sidecar_path_for(s.path) == sidecar;
         }))
       outcome.ignored.push_back(fs::path(sidecar).filename().string() + ": no video of its name");

@@ -1,5 +1,7 @@
 #include "store/session_json.hpp"
 
+#include <filesystem>
+
 #include <nlohmann/json.hpp>
 
 namespace swh::store {
@@ -57,6 +59,24 @@ void to_json(nlohmann::json& json, const StoreProblem& problem) {
 void to_json(nlohmann::json& json, const StoreCheck& check) {
   json = {{"sound", check.sound()}, {"objects", check.objects},   {"streams", check.streams},
           {"takes", check.takes},   {"problems", check.problems}, {"explained", check.explained}};
+}
+
+void to_json(nlohmann::json& json, const CameraRecord& camera) {
+  json = {{"camera", camera.name},
+          {"kind", kCameraKindNames[camera.kind]},
+          {"address", camera.address},
+          {"device_id", camera.device_id},
+          {"device", camera.device},
+          {"settings", nlohmann::json::parse(camera.settings, nullptr, false)}};
+}
+
+void to_json(nlohmann::json& json, const CaptureTakeRecord& take) {
+  const nlohmann::json report = nlohmann::json::parse(take.report, nullptr, false);
+  json = {{"take", std::filesystem::path(take.folder).filename().string()},
+          {"started_at", take.started_at},
+          {"stopped_at", take.stopped_at},
+          {"lost_frames", report.is_object() && report.value("lost_frames", false)},
+          {"report", report.is_discarded() ? nlohmann::json(nullptr) : report}};
 }
 
 }  // namespace swh::store

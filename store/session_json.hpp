@@ -6,6 +6,7 @@
 
 #include <nlohmann/json_fwd.hpp>
 
+#include "store/catalog_capture.hpp"
 #include "store/catalog_sessions.hpp"
 #include "store/session.hpp"
 #include "store/store.hpp"
@@ -20,5 +21,9 @@ void to_json(nlohmann::json& json, const SessionStatus& status);
 void to_json(nlohmann::json& json, const StoreProblem& problem);
 // {sound, objects, streams, takes, problems[], explained[]}
 void to_json(nlohmann::json& json, const StoreCheck& check);
+// {camera, kind, address, device_id, device, settings}
+void to_json(nlohmann::json& json, const CameraRecord& camera);
+// {take, started_at, stopped_at, lost_frames, report}: the take named by its folder
+void to_json(nlohmann::json& json, const CaptureTakeRecord& take);
 
 }  // namespace swh::store

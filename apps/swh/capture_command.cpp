@@ -12,6 +12,7 @@
 #include "capture/session_capture.hpp"
 #include "core/json_text.hpp"
 #include "store/session.hpp"
+#include "store/session_json.hpp"
 #include "swh/error.hpp"
 
 namespace swh::cli {
@@ -86,13 +87,9 @@ void add_camera_add(CLI::App* capture, GlobalOptions& options) {
     }
     camera.id = store.catalog().capture().add_camera(camera);
     if (options.json) {
-      print_json({{"camera", camera.name},
-                  {"kind", store::kCameraKindNames[camera.kind]},
-                  {"address", camera.address},
-                  {"device_id", camera.device_id},
-                  {"device", camera.device},
-                  {"settings", nlohmann::json::parse(camera.settings)},
-                  {"checked", description}});
+      nlohmann::json added(camera);
+      added["checked"] = description;
+      print_json(added);
       return;
     }
     std::printf("%s added to %s: %s\n", camera.name.c_str(), session.name.c_str(),
@@ -139,12 +136,7 @@ void add_cameras_list(CLI::App* capture, GlobalOptions& options) {
                     std::string(store::kCameraKindNames[c.kind]).c_str(), where.c_str(),
                     c.settings.c_str());
       }
-      out.push_back({{"camera", c.name},
-                     {"kind", store::kCameraKindNames[c.kind]},
-                     {"address", c.address},
-                     {"device_id", c.device_id},
-                     {"device", c.device},
-                     {"settings", nlohmann::json::parse(c.settings, nullptr, false)}});
+      out.push_back(c);
     }
     if (options.json) print_json(out);
   });
@@ -247,18 +239,9 @@ void add_capture_status(CLI::App* capture, GlobalOptions& options) {
     store::Store store = open_store(args->store, store::Store::Mode::read_only);
     const store::SessionRecord session = store::require_session(store, args->session);
     nlohmann::json status = capture::read_capture_status(store, session.name);
-    nlohmann::json takes = nlohmann::json::array();
+    const nlohmann::json takes = store.catalog().capture().takes(session.id);
     bool lost = false;
-    for (const store::CaptureTakeRecord& t : store.catalog().capture().takes(session.id)) {
-      const nlohmann::json report = nlohmann::json::parse(t.report, nullptr, false);
-      const bool take_lost = report.is_object() && report.value("lost_frames", false);
-      lost = lost || take_lost;
-      takes.push_back({{"take", std::filesystem::path(t.folder).filename().string()},
-                       {"started_at", t.started_at},
-                       {"stopped_at", t.stopped_at},
-                       {"lost_frames", take_lost},
-                       {"report", report.is_discarded() ? nlohmann::json(nullptr) : report}});
-    }
+    for (const nlohmann::json& t : takes) lost = lost || t["lost_frames"].get<bool>();
     if (lost) options.exit_code = exit_code_for(Errc::conflict);
     if (options.json) {
       print_json({{"daemon", status}, {"takes", takes}});

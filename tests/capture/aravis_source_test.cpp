@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <thread>
 
+#include "support/cameras.hpp"
 #include "support/private_network.hpp"
 #include "support/run_program.hpp"
 #include "swh/error.hpp"
@@ -28,25 +29,6 @@ class Aravis : public ::testing::Test {
     use_only_aravis_fake_interface();
   }
 };
-
-CameraAddress by_id(const std::string& id) {
-  CameraAddress a;
-  a.device_id = id;
-  return a;
-}
-CameraAddress at(const std::string& address) {
-  CameraAddress a;
-  a.address = address;
-  return a;
-}
-CameraSettings asking(const std::string& pixel_format, int width, int height, double fps) {
-  CameraSettings s;
-  s.pixel_format = pixel_format;
-  s.width = width;
-  s.height = height;
-  s.fps = fps;
-  return s;
-}
 
 struct Grabbed {
   std::size_t frames = 0, complete = 0;
@@ -77,8 +59,8 @@ Grabbed grab(FrameSource& camera, std::size_t count) {
 }
 
 TEST_F(Aravis, TheInProcessFakeCameraIsSetAndStreams) {
-  std::unique_ptr<FrameSource> camera =
-      open_aravis_camera(by_id("Fake_1"), asking("Mono8", 640, 480, 25));
+  std::unique_ptr<FrameSource> camera = open_aravis_camera(
+      swh::testing::camera_by_id("Fake_1"), swh::testing::camera_settings("Mono8", 640, 480, 25));
   EXPECT_EQ(camera->width(), 640);
   EXPECT_EQ(camera->height(), 480);
   EXPECT_DOUBLE_EQ(camera->fps(), 25);
@@ -94,20 +76,22 @@ TEST_F(Aravis, TheInProcessFakeCameraIsSetAndStreams) {
 TEST_F(Aravis, ASettingTheCameraRefusesNamesWhatItOffers) {
   auto refusal = [](const CameraSettings& settings) -> std::string {
     try {
-      open_aravis_camera(by_id("Fake_1"), settings);
+      open_aravis_camera(swh::testing::camera_by_id("Fake_1"), settings);
     } catch (const Error& e) {
       EXPECT_EQ(e.code(), Errc::unsupported) << e.what();
       return e.what();
     }
     return "accepted";
   };
-  const std::string format = refusal(asking("RGB8Planar", 0, 0, 0));
+  const std::string format = refusal(swh::testing::camera_settings("RGB8Planar", 0, 0, 0));
   EXPECT_NE(format.find("it offers"), std::string::npos) << format;
   EXPECT_NE(format.find("Mono8"), std::string::npos) << format;
-  EXPECT_NE(refusal(asking("", 0, 0, 100000)).find("fps"), std::string::npos);
-  EXPECT_NE(refusal(asking("", 100000, 0, 0)).find("widths"), std::string::npos);
+  EXPECT_NE(refusal(swh::testing::camera_settings("", 0, 0, 100000)).find("fps"),
+            std::string::npos);
+  EXPECT_NE(refusal(swh::testing::camera_settings("", 100000, 0, 0)).find("widths"),
+            std::string::npos);
   try {
-    open_aravis_camera(by_id("NoSuchCamera"), {});
+    open_aravis_camera(swh::testing::camera_by_id("NoSuchCamera"), {});
     ADD_FAILURE() << "opened a camera that is not there";
   } catch (const Error& e) {
     EXPECT_EQ(e.code(), Errc::not_found);
@@ -136,7 +120,8 @@ bool have_fake_gige_camera() {
 TEST_F(Aravis, AGigECameraOpenedByAddressDeliversEveryFrame) {
   if (!have_fake_gige_camera()) GTEST_SKIP() << "aravis-tools is absent: skipped";
   FakeGigECamera fake("127.0.0.1", "GV01");
-  std::unique_ptr<FrameSource> camera = open_aravis_camera(at("127.0.0.1"), {});
+  std::unique_ptr<FrameSource> camera =
+      open_aravis_camera(swh::testing::camera_at("127.0.0.1"), {});
   EXPECT_NE(camera->description().find("127.0.0.1"), std::string::npos);
   EXPECT_NE(camera->description().find("GV01"), std::string::npos);
   const Grabbed g = grab(*camera, 60);
@@ -152,7 +137,8 @@ TEST_F(Aravis, AGigECameraOpenedByAddressDeliversEveryFrame) {
 TEST_F(Aravis, FramesThatLostPacketsAreKeptAndFlagged) {
   if (!have_fake_gige_camera()) GTEST_SKIP() << "aravis-tools is absent: skipped";
   FakeGigECamera fake("127.0.0.1", "GV02", 10);  // 1% of packets dropped
-  std::unique_ptr<FrameSource> camera = open_aravis_camera(at("127.0.0.1"), {});
+  std::unique_ptr<FrameSource> camera =
+      open_aravis_camera(swh::testing::camera_at("127.0.0.1"), {});
   const Grabbed g = grab(*camera, 60);
   EXPECT_EQ(g.frames, 60u);
   EXPECT_LT(g.complete, 60u);
@@ -164,7 +150,7 @@ TEST_F(Aravis, FramesThatLostPacketsAreKeptAndFlagged) {
 
 TEST_F(Aravis, NoCameraAtAnAddressIsNotFound) {
   try {
-    open_aravis_camera(at("127.0.0.9"), {});
+    open_aravis_camera(swh::testing::camera_at("127.0.0.9"), {});
     ADD_FAILURE() << "opened a camera that is not there";
   } catch (const Error& e) {
     EXPECT_EQ(e.code(), Errc::not_found) << e.what();

@@ -13,6 +13,7 @@
 #include "capture/aravis_source.hpp"
 #include "capture/frame_sidecar.hpp"
 #include "formats/video.hpp"
+#include "support/cameras.hpp"
 #include "support/private_network.hpp"
 #include "support/run_program.hpp"
 #include "support/small_disk.hpp"
@@ -57,24 +58,13 @@ class Recorder : public swh::testing::TempFolderTest {
   }
 };
 
-CameraAddress by_id(const std::string& id) {
-  CameraAddress a;
-  a.device_id = id;
-  return a;
-}
-
-CameraSettings small(double fps) {
-  CameraSettings s;
-  s.pixel_format = "Mono8";
-  s.width = 320;
-  s.height = 240;
-  s.fps = fps;
-  return s;
-}
-
 TEST_F(Recorder, EveryFrameIsInTheFileAndTheSidecarOnTheSessionClock) {
-  CameraRecorder recorder([] { return open_aravis_camera(by_id("Fake_1"), small(25)); },
-                          options(path("")));
+  CameraRecorder recorder(
+      [] {
+        return open_aravis_camera(swh::testing::camera_by_id("Fake_1"),
+                                  swh::testing::camera_settings("Mono8", 320, 240, 25));
+      },
+      options(path("")));
   recorder.start();
   std::this_thread::sleep_for(2500ms);
   const RecorderStatus live = recorder.status();
@@ -112,9 +102,9 @@ TEST_F(Recorder, ACameraThatGoesAwayEndsItsFileAndIsRecordedAgainWhenItReturns) 
   auto camera = std::make_unique<swh::testing::Program>(
       std::vector<std::string>{fake, "-i", "127.0.0.1", "-s", "GV01"});
   std::this_thread::sleep_for(500ms);
-  CameraAddress at;
-  at.address = "127.0.0.1";
-  CameraRecorder recorder([at] { return open_aravis_camera(at, {}); }, options(path("")));
+  CameraRecorder recorder(
+      [] { return open_aravis_camera(swh::testing::camera_at("127.0.0.1"), {}); },
+      options(path("")));
   recorder.start();
   std::this_thread::sleep_for(2000ms);
   camera->signal(SIGKILL);  // its cable pulled
@@ -143,11 +133,12 @@ TEST_F(Recorder, ACameraThatGoesAwayEndsItsFileAndIsRecordedAgainWhenItReturns) 
 TEST_F(Recorder, AFullDiskStopsTheRecordingAndSaysSo) {
   swh::testing::SmallDisk disk(path("disk"), "3m");
   if (!disk.mounted()) GTEST_SKIP() << "cannot mount a tmpfs here: skipped";
-  CameraSettings big = small(25);
+  CameraSettings big = swh::testing::camera_settings("Mono8", 640, 480, 25);
   big.width = 640;
   big.height = 480;
-  CameraRecorder recorder([big] { return open_aravis_camera(by_id("Fake_1"), big); },
-                          options(path("disk")));
+  CameraRecorder recorder(
+      [big] { return open_aravis_camera(swh::testing::camera_by_id("Fake_1"), big); },
+      options(path("disk")));
   recorder.start();
   for (int i = 0; i < 100 && recorder.status().recording; ++i) std::this_thread::sleep_for(100ms);
   const RecorderStatus s = recorder.status();

@@ -12,6 +12,7 @@
 #include "capture/aravis_source.hpp"
 #include "capture/camera_clock.hpp"
 #include "capture/camera_recorder.hpp"
+#include "support/cameras.hpp"
 #include "support/private_network.hpp"
 #include "support/run_program.hpp"
 #include "support/temp_folder.hpp"
@@ -53,14 +54,8 @@ TEST_F(RecordedTake, IsPlacedByTheCamerasClock) {
   options.folder = take;
   CameraRecorder camera(
       [] {
-        CameraAddress fake;
-        fake.device_id = "Fake_1";
-        CameraSettings s;
-        s.pixel_format = "Mono8";
-        s.width = 320;
-        s.height = 240;
-        s.fps = 25;
-        return open_aravis_camera(fake, s);
+        return open_aravis_camera(swh::testing::camera_by_id("Fake_1"),
+                                  swh::testing::camera_settings("Mono8", 320, 240, 25));
       },
       options);
   camera.start();

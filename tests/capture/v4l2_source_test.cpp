@@ -6,6 +6,7 @@
 
 #include <filesystem>
 
+#include "support/cameras.hpp"
 #include "swh/error.hpp"
 
 namespace swh::capture {
@@ -17,15 +18,6 @@ std::vector<V4l2Mode> webcam() {
           {V4L2_PIX_FMT_MJPEG, 1280, 720, {30}},
           {V4L2_PIX_FMT_YUYV, 640, 480, {30}},
           {V4L2_PIX_FMT_YUYV, 1920, 1080, {5}}};
-}
-
-CameraSettings asking(const std::string& format, int width, int height, double fps) {
-  CameraSettings s;
-  s.pixel_format = format;
-  s.width = width;
-  s.height = height;
-  s.fps = fps;
-  return s;
 }
 
 TEST(V4l2, FourccNamesAndLayouts) {
@@ -43,16 +35,16 @@ TEST(V4l2, TheModeIsTheOneAskedForElseTheLargestMjpegAtItsHighestRate) {
   EXPECT_EQ(fourcc_name(c.mode.fourcc), "MJPG");
   EXPECT_EQ(c.mode.width, 1920);
   EXPECT_EQ(c.fps, 60);
-  c = choose_v4l2_mode(webcam(), asking("YUYV", 0, 0, 0), "/dev/video0");
+  c = choose_v4l2_mode(webcam(), swh::testing::camera_settings("YUYV", 0, 0, 0), "/dev/video0");
   EXPECT_EQ(c.mode.width, 1920);
   EXPECT_EQ(c.fps, 5);
-  c = choose_v4l2_mode(webcam(), asking("YUYV", 0, 0, 30), "/dev/video0");
+  c = choose_v4l2_mode(webcam(), swh::testing::camera_settings("YUYV", 0, 0, 30), "/dev/video0");
   EXPECT_EQ(c.mode.width, 640);
-  c = choose_v4l2_mode(webcam(), asking("", 1280, 720, 0), "/dev/video0");
+  c = choose_v4l2_mode(webcam(), swh::testing::camera_settings("", 1280, 720, 0), "/dev/video0");
   EXPECT_EQ(fourcc_name(c.mode.fourcc), "MJPG");
   EXPECT_EQ(c.mode.height, 720);
   try {
-    choose_v4l2_mode(webcam(), asking("GREY", 0, 0, 0), "/dev/video0");
+    choose_v4l2_mode(webcam(), swh::testing::camera_settings("GREY", 0, 0, 0), "/dev/video0");
     ADD_FAILURE() << "chose a format the device lacks";
   } catch (const Error& e) {
     EXPECT_EQ(e.code(), Errc::unsupported);
@@ -60,7 +52,9 @@ TEST(V4l2, TheModeIsTheOneAskedForElseTheLargestMjpegAtItsHighestRate) {
               std::string::npos)
         << e.what();
   }
-  EXPECT_THROW(choose_v4l2_mode(webcam(), asking("H264", 0, 0, 0), "/dev/video0"), Error);
+  EXPECT_THROW(
+      choose_v4l2_mode(webcam(), swh::testing::camera_settings("H264", 0, 0, 0), "/dev/video0"),
+      Error);
   EXPECT_THROW(choose_v4l2_mode({}, {}, "/dev/video0"), Error);
 }
 

@@ -43,10 +43,11 @@ class CommandErrors : public swh::testing::TempFolderTest {
     for (const std::string& a : args) command += " " + a;
     EXPECT_EQ(r.exit_code, code) << command << "\n" << r.err;
     if (code != 0) {
-      // Usage errors name the option (CLI11's words); the rest are swh's "error: ...".
-      EXPECT_NE(r.err.find(code == 2 ? "" : "error: "), std::string::npos) << command << "\n"
-                                                                           << r.err;
+      // Usage errors name the option in CLI11's words; the rest are swh's "error: ...".
       EXPECT_FALSE(r.err.empty()) << command;
+      if (code != 2) {
+        EXPECT_NE(r.err.find("error: "), std::string::npos) << command << "\n" << r.err;
+      }
       EXPECT_EQ(r.err.find("internal error"), std::string::npos) << command << "\n" << r.err;
     }
     return r;
