@@ -10,5 +10,9 @@ target_compile_options(swh_bench PRIVATE -Wno-mismatched-new-delete)
 
 # Cameras: a program of its own, which runs itself in a private network namespace.
 add_executable(swh_capture_bench capture_bench.cpp)
-target_link_libraries(swh_capture_bench PRIVATE swh_capture_devices benchmark::benchmark)
+target_link_libraries(swh_capture_bench PRIVATE swh_capture_devices nlohmann_json::nlohmann_json
+  benchmark::benchmark)
 target_include_directories(swh_capture_bench PRIVATE ${SWH_SOURCE_ROOT}/tests)
+target_compile_definitions(swh_capture_bench PRIVATE SWH_PROJECT_FIXTURES="${SWH_SOURCE_ROOT}/fixtures"
+  SWH_BINARY="$<TARGET_FILE:swh>" SWH_CAPTURED="$<TARGET_FILE:swh-captured>")
+add_dependencies(swh_capture_bench swh swh-captured)

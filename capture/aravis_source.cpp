@@ -91,7 +91,8 @@ class AravisSource final : public FrameSource {
     GErrorHolder e;
     if (!settings.pixel_format.empty()) {
       guint n = 0;
-      const char** offered = arv_camera_dup_available_pixel_formats_as_strings(camera_, &n, nullptr);
+      const char** offered =
+          arv_camera_dup_available_pixel_formats_as_strings(camera_, &n, nullptr);
       std::string list;
       bool found = false;
       for (guint i = 0; offered && i < n; ++i) {
@@ -116,8 +117,8 @@ class AravisSource final : public FrameSource {
                    " and heights " + std::to_string(hmin) + "–" + std::to_string(hmax));
       }
       arv_camera_set_region(camera_, 0, 0, want_w, want_h, e.out());
-      if (e.error) refuse("a size of " + std::to_string(want_w) + "x" + std::to_string(want_h),
-                          e.message());
+      if (e.error)
+        refuse("a size of " + std::to_string(want_w) + "x" + std::to_string(want_h), e.message());
     }
     if (settings.fps > 0) {
       double low = 0, high = 0;
@@ -142,7 +143,8 @@ class AravisSource final : public FrameSource {
     ArvPixelFormat format = arv_camera_get_pixel_format(camera_, nullptr);
     const std::optional<PixelLayout> layout = layout_of(format);
     if (!layout) {
-      refuse(std::string("its pixel format ") + arv_camera_get_pixel_format_as_string(camera_, nullptr),
+      refuse(std::string("its pixel format ") +
+                 arv_camera_get_pixel_format_as_string(camera_, nullptr),
              "swh records Mono8, Bayer*8 and YUV422 (YUYV); set one with --pixel-format");
     }
     layout_ = *layout;
@@ -208,7 +210,8 @@ class AravisSource final : public FrameSource {
       const auto left = std::chrono::duration_cast<std::chrono::microseconds>(
           deadline - std::chrono::steady_clock::now());
       if (left.count() <= 0) return std::nullopt;
-      ArvBuffer* buffer = arv_stream_timeout_pop_buffer(stream_, static_cast<guint64>(left.count()));
+      ArvBuffer* buffer =
+          arv_stream_timeout_pop_buffer(stream_, static_cast<guint64>(left.count()));
       if (!buffer) return std::nullopt;
       const ArvBufferStatus status = arv_buffer_get_status(buffer);
       if (status != ARV_BUFFER_STATUS_SUCCESS && status != ARV_BUFFER_STATUS_MISSING_PACKETS &&
@@ -230,7 +233,8 @@ class AravisSource final : public FrameSource {
         f.device_ns = static_cast<std::int64_t>(t);
       } else if (last_device_ns_) {
         // Its leader packet, which carries the timestamp, was lost: the time its number implies.
-        f.device_ns = *last_device_ns_ + std::llround(static_cast<double>(*id - last_id_) * 1e9 / fps_);
+        f.device_ns =
+            *last_device_ns_ + std::llround(static_cast<double>(*id - last_id_) * 1e9 / fps_);
       }
       if (f.device_ns && (!last_device_ns_ || *f.device_ns > *last_device_ns_))
         last_device_ns_ = f.device_ns;
@@ -352,8 +356,8 @@ std::unique_ptr<FrameSource> open_aravis_camera(const CameraAddress& where,
     g_object_unref(interface_address);
     g_object_unref(device_address);
     if (!device) {
-      throw Error(Errc::not_found, "no GigE Vision camera answers at " + where.address + ": " +
-                                       e.message(),
+      throw Error(Errc::not_found,
+                  "no GigE Vision camera answers at " + where.address + ": " + e.message(),
                   ErrorPosition::of(where.address),
                   "check the camera's power, address and network (arv-tool-0.8 lists cameras)");
     }

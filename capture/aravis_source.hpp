@@ -5,7 +5,8 @@
 // path carries; what the camera refuses is an error that names what it offers.
 //
 //   CameraAddress at{.address = "192.168.10.21"};
-//   std::unique_ptr<FrameSource> cam = open_aravis_camera(at, {.pixel_format = "Mono8", .fps = 30});
+//   std::unique_ptr<FrameSource> cam = open_aravis_camera(at, {.pixel_format = "Mono8", .fps =
+//   30});
 #pragma once
 
 #include <memory>

@@ -26,10 +26,9 @@ long double turn(std::int64_t ax, std::int64_t ay, std::int64_t bx, std::int64_t
 
 std::int64_t CameraClockFit::real_time_ns(const ClockSample& frame) const {
   if (source == ClockSource::driver) return frame.host_ns;
-  const double x =
-      source == ClockSource::camera
-          ? static_cast<double>(frame.device_ns.value_or(x0_ns) - x0_ns)
-          : static_cast<double>(frame.frame_id - first_frame_id) * 1e9 / nominal_fps;
+  const double x = source == ClockSource::camera
+                       ? static_cast<double>(frame.device_ns.value_or(x0_ns) - x0_ns)
+                       : static_cast<double>(frame.frame_id - first_frame_id) * 1e9 / nominal_fps;
   return origin_ns + std::llround(rate * x);
 }
 
@@ -59,11 +58,10 @@ void CameraClock::add(const ClockSample& sample) {
     x0_ns_ = sample.device_ns.value_or(0);
     host0_ns_ = sample.host_ns;
   }
-  const std::int64_t x =
-      source_ == ClockSource::camera
-          ? *sample.device_ns - x0_ns_
-          : std::llround(static_cast<double>(sample.frame_id - first_frame_id_) * 1e9 /
-                         nominal_fps_);
+  const std::int64_t x = source_ == ClockSource::camera
+                             ? *sample.device_ns - x0_ns_
+                             : std::llround(static_cast<double>(sample.frame_id - first_frame_id_) *
+                                            1e9 / nominal_fps_);
   if (!xs_.empty() && x <= xs_.back()) {
     throw Error(Errc::invalid_argument,
                 "the camera's timestamp of frame " + std::to_string(sample.frame_id) +

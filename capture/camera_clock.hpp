@@ -34,9 +34,9 @@ inline constexpr EnumNames<ClockSource, 3> kClockSourceNames{
     "camera clock source", {"camera clock", "driver clock", "host arrival"}};
 
 struct ClockSample {
-  std::uint64_t frame_id = 0;            // the camera's count (gaps are lost frames)
-  std::optional<std::int64_t> device_ns; // the camera's timestamp, in its nanoseconds
-  std::int64_t host_ns = 0;              // host real time (CLOCK_REALTIME) of arrival or stamp
+  std::uint64_t frame_id = 0;             // the camera's count (gaps are lost frames)
+  std::optional<std::int64_t> device_ns;  // the camera's timestamp, in its nanoseconds
+  std::int64_t host_ns = 0;               // host real time (CLOCK_REALTIME) of arrival or stamp
 };
 
 struct CameraClockFit {
@@ -51,7 +51,7 @@ struct CameraClockFit {
   double rate = 1.0;    // the host's seconds per camera second
   double jitter_s = 0;  // the spread (standard deviation) of arrivals about their mean latency
   std::size_t samples = 0;
-  double span_s = 0;    // from the first sample to the last, camera time
+  double span_s = 0;  // from the first sample to the last, camera time
 
   // The frame's time on the host's real-time clock, in nanoseconds since the epoch: when it
   // would have arrived with the least latency seen (a driver's stamp as it is).

@@ -91,7 +91,9 @@ struct DiskFailure {
 CameraRecorder::CameraRecorder(Opener open, RecorderOptions options)
     : open_(std::move(open)), options_(std::move(options)) {}
 
-CameraRecorder::~CameraRecorder() { stop(); }
+CameraRecorder::~CameraRecorder() {
+  stop();
+}
 
 void CameraRecorder::start() {
   stopping_ = false;

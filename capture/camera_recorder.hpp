@@ -46,8 +46,8 @@ struct RecorderStatus {
   std::string error;         // what stopped the recording (a full disk), empty while fine
   bool disk_failed = false;  // the error is the disk's (every camera of a take writes there)
   std::uint64_t frames = 0, frames_lost = 0, frames_incomplete = 0;
-  double measured_fps = 0;        // over the last second
-  double write_bytes_per_s = 0;   // over the last second
+  double measured_fps = 0;       // over the last second
+  double write_bytes_per_s = 0;  // over the last second
   std::uint64_t bytes_written = 0;
   SourceStatistics camera_statistics;
   std::vector<std::string> files;  // the videos written, each with its .frames.csv

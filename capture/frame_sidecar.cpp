@@ -1,8 +1,8 @@
 #include "capture/frame_sidecar.hpp"
 
 #include <charconv>
-#include <cstdlib>
 #include <cstdio>
+#include <cstdlib>
 
 #include "swh/error.hpp"
 
@@ -94,15 +94,18 @@ SidecarRead parse_sidecar(std::string_view text, const std::string& source) {
     const std::size_t newline = text.find('\n', start);
     if (newline == std::string_view::npos) {
       // A recorder killed mid-line leaves it unterminated: the frames before it stand.
-      if (header_done && line_number > 3) read.cut_short = true;
-      else fail(1, "the file ends inside its header");
+      if (header_done && line_number > 3)
+        read.cut_short = true;
+      else
+        fail(1, "the file ends inside its header");
       break;
     }
     const std::string_view line = text.substr(start, newline - start);
     start = newline + 1;
     if (line_number == 1) {
-      if (line != kMagic) fail(1, "not an swh camera frames file (its first line is not \"" +
-                                      std::string(kMagic) + "\")");
+      if (line != kMagic)
+        fail(1, "not an swh camera frames file (its first line is not \"" + std::string(kMagic) +
+                    "\")");
       continue;
     }
     if (line_number == 2) {
@@ -113,7 +116,8 @@ SidecarRead parse_sidecar(std::string_view text, const std::string& source) {
       while (!rest.empty()) {
         const std::size_t semicolon = rest.find("; ");
         const std::string_view item = rest.substr(0, semicolon);
-        rest = semicolon == std::string_view::npos ? std::string_view() : rest.substr(semicolon + 2);
+        rest =
+            semicolon == std::string_view::npos ? std::string_view() : rest.substr(semicolon + 2);
         const std::size_t space = item.find(' ');
         const std::string_view key = item.substr(0, space);
         const std::string_view value =

@@ -25,8 +25,8 @@ struct FrameRecord {
   std::uint64_t frame_id = 0;
   std::optional<std::int64_t> device_ns;
   std::int64_t host_ns = 0;
-  double time_of_day_s = 0;  // on the session clock, at the time the recorder had fitted
-  std::string timecode;      // its label at the session's rate
+  double time_of_day_s = 0;       // on the session clock, at the time the recorder had fitted
+  std::string timecode;           // its label at the session's rate
   std::uint64_t lost_before = 0;  // frames the camera sent that never came, just before it
   bool incomplete = false;        // written with packets missing (the gaps are black)
 };

@@ -24,8 +24,8 @@ namespace swh::capture {
 // pattern in the file's tags): demosaicing belongs to whoever looks at them.
 enum class PixelLayout { mono8, bayer_rggb8, bayer_grbg8, bayer_gbrg8, bayer_bggr8, yuyv, mjpeg };
 inline constexpr EnumNames<PixelLayout, 7> kPixelLayoutNames{
-    "pixel layout", {"mono8", "bayer_rggb8", "bayer_grbg8", "bayer_gbrg8", "bayer_bggr8", "yuyv",
-                     "mjpeg"}};
+    "pixel layout",
+    {"mono8", "bayer_rggb8", "bayer_grbg8", "bayer_gbrg8", "bayer_bggr8", "yuyv", "mjpeg"}};
 
 // What a camera is asked to deliver; zero or empty: as the camera is set.
 struct CameraSettings {
@@ -46,9 +46,9 @@ struct CapturedFrame {
 };
 
 struct SourceStatistics {
-  std::uint64_t completed = 0;   // frames delivered whole
-  std::uint64_t failures = 0;    // frames that came incomplete or not at all
-  std::uint64_t underruns = 0;   // frames dropped for want of a free buffer
+  std::uint64_t completed = 0;  // frames delivered whole
+  std::uint64_t failures = 0;   // frames that came incomplete or not at all
+  std::uint64_t underruns = 0;  // frames dropped for want of a free buffer
   std::uint64_t resent_packets = 0, missing_packets = 0;  // GigE Vision only
 };
 

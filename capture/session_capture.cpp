@@ -114,7 +114,8 @@ SessionCapture::~SessionCapture() {
 void SessionCapture::run(const std::atomic<bool>& stop) {
   auto last_status = Clock::now() - std::chrono::seconds(10);
   while (!stop) {
-    std::optional<store::CaptureTakeRecord> open = store_.catalog().capture().open_take(session_id_);
+    std::optional<store::CaptureTakeRecord> open =
+        store_.catalog().capture().open_take(session_id_);
     if (open && !recording_) {
       start_take(*open);
     } else if (recording_ && (!open || open->id != recording_->take.id)) {
@@ -151,8 +152,7 @@ void SessionCapture::start_take(const store::CaptureTakeRecord& take) {
     o.name = camera.name;
     o.folder = take.folder;
     o.session_rate = rate_;
-    auto recorder =
-        std::make_unique<CameraRecorder>([camera] { return open_camera(camera); }, o);
+    auto recorder = std::make_unique<CameraRecorder>([camera] { return open_camera(camera); }, o);
     recorder->start();
     recording_->cameras.emplace_back(camera.name, std::move(recorder));
   }
@@ -173,10 +173,11 @@ void SessionCapture::stop_take(const std::string& why) {
     lost = lost || s.lost_frames() || !s.error.empty();
     cameras.push_back(recorder_json(name, s));
   }
-  const nlohmann::json report = {{"cameras", cameras},
-                                 {"lost_frames", lost},
-                                 {"restarted_mid_take", recording_->resumed},
-                                 {"stopped_because", why.empty() ? "stopped by the operator" : why}};
+  const nlohmann::json report = {
+      {"cameras", cameras},
+      {"lost_frames", lost},
+      {"restarted_mid_take", recording_->resumed},
+      {"stopped_because", why.empty() ? "stopped by the operator" : why}};
   store_.catalog().capture().mark_stopped(recording_->take.id, json_text(report));
   if (options_.log)
     options_.log("stopped " + std::filesystem::path(recording_->take.folder).filename().string() +
@@ -195,8 +196,7 @@ void SessionCapture::write_status() {
     status["take"] = std::filesystem::path(recording_->take.folder).filename().string();
     status["line"] = recording_->take.line;
     status["take_number"] = recording_->take.take;
-    status["seconds"] =
-        std::chrono::duration<double>(Clock::now() - recording_->started).count();
+    status["seconds"] = std::chrono::duration<double>(Clock::now() - recording_->started).count();
     status["cameras"] = cameras;
     summary = "recording " + status["take"].get<std::string>();
   } else {

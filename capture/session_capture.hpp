@@ -27,8 +27,8 @@ namespace swh::capture {
 
 struct SessionCaptureOptions {
   std::string session;
-  std::chrono::milliseconds poll{100};  // how often the catalog is read for start and stop
-  std::function<void(const std::string&)> log;     // what happens, a line at a time
+  std::chrono::milliseconds poll{100};          // how often the catalog is read for start and stop
+  std::function<void(const std::string&)> log;  // what happens, a line at a time
   std::function<void(const std::string&)> on_status;  // a one-line summary, for systemd
 };
 

@@ -19,7 +19,9 @@
 namespace swh::capture {
 namespace {
 
-std::int64_t ns_of(const timespec& t) { return std::int64_t{t.tv_sec} * 1'000'000'000 + t.tv_nsec; }
+std::int64_t ns_of(const timespec& t) {
+  return std::int64_t{t.tv_sec} * 1'000'000'000 + t.tv_nsec;
+}
 
 int xioctl(int fd, unsigned long request, void* argument) {
   int rc;
@@ -85,7 +87,8 @@ V4l2Choice choose_v4l2_mode(const std::vector<V4l2Mode>& offered, const CameraSe
   if (!settings.pixel_format.empty()) {
     const std::optional<std::uint32_t> asked = fourcc_of(settings.pixel_format);
     if (!asked || !layout_of_fourcc(*asked)) {
-      throw Error(Errc::unsupported, "swh does not record the pixel format " + settings.pixel_format,
+      throw Error(Errc::unsupported,
+                  "swh does not record the pixel format " + settings.pixel_format,
                   ErrorPosition::of(device), "give MJPG, YUYV, GREY or an 8-bit Bayer format");
     }
     formats = {*asked};
@@ -135,11 +138,10 @@ std::int64_t measure_real_minus_monotonic_ns() {
   return offset;
 }
 
-V4l2Stamp v4l2_stamp(const v4l2_buffer& buffer, std::int64_t real_minus_monotonic_ns,
-                     double fps) {
+V4l2Stamp v4l2_stamp(const v4l2_buffer& buffer, std::int64_t real_minus_monotonic_ns, double fps) {
   V4l2Stamp stamp;
-  const std::int64_t t =
-      std::int64_t{buffer.timestamp.tv_sec} * 1'000'000'000 + std::int64_t{buffer.timestamp.tv_usec} * 1000;
+  const std::int64_t t = std::int64_t{buffer.timestamp.tv_sec} * 1'000'000'000 +
+                         std::int64_t{buffer.timestamp.tv_usec} * 1000;
   const bool monotonic =
       (buffer.flags & V4L2_BUF_FLAG_TIMESTAMP_MASK) == V4L2_BUF_FLAG_TIMESTAMP_MONOTONIC;
   stamp.host_ns = monotonic ? t + real_minus_monotonic_ns : t;
@@ -168,8 +170,8 @@ class V4l2Source final : public FrameSource {
   void configure(const CameraSettings& settings) {
     v4l2_capability caps{};
     if (xioctl(fd_, VIDIOC_QUERYCAP, &caps) != 0) fail("is not a V4L2 device");
-    const std::uint32_t c = (caps.capabilities & V4L2_CAP_DEVICE_CAPS) ? caps.device_caps
-                                                                        : caps.capabilities;
+    const std::uint32_t c =
+        (caps.capabilities & V4L2_CAP_DEVICE_CAPS) ? caps.device_caps : caps.capabilities;
     if (!(c & V4L2_CAP_VIDEO_CAPTURE) || !(c & V4L2_CAP_STREAMING))
       fail("is not a video capture device that streams", Errc::unsupported, 0);
     description_ = std::string(reinterpret_cast<const char*>(caps.card)) + " at " + path_;
@@ -187,7 +189,8 @@ class V4l2Source final : public FrameSource {
     v4l2_streamparm parm{};
     parm.type = V4L2_BUF_TYPE_VIDEO_CAPTURE;
     if (choice.fps > 0) {
-      parm.parm.capture.timeperframe = {1000, static_cast<std::uint32_t>(std::lround(choice.fps * 1000))};
+      parm.parm.capture.timeperframe = {1000,
+                                        static_cast<std::uint32_t>(std::lround(choice.fps * 1000))};
       xioctl(fd_, VIDIOC_S_PARM, &parm);
     }
     if (xioctl(fd_, VIDIOC_G_PARM, &parm) == 0 && parm.parm.capture.timeperframe.numerator > 0) {
@@ -252,8 +255,10 @@ class V4l2Source final : public FrameSource {
     const V4l2Stamp stamp = v4l2_stamp(b, real_minus_monotonic_ns_, fps_);
     f.host_ns = stamp.host_ns;
     f.complete = !(b.flags & V4L2_BUF_FLAG_ERROR);
-    if (f.complete) ++completed_;
-    else ++failures_;
+    if (f.complete)
+      ++completed_;
+    else
+      ++failures_;
     f.width = width_;
     f.height = height_;
     f.layout = layout_;
@@ -285,7 +290,8 @@ class V4l2Source final : public FrameSource {
   // `error`: the errno of the call that failed; 0 for a failure no call reported.
   [[noreturn]] void fail(const std::string& what, Errc code = Errc::io_error,
                          int error = errno) const {
-    throw Error(code, "the device " + what + (error ? std::string(": ") + std::strerror(error) : ""),
+    throw Error(code,
+                "the device " + what + (error ? std::string(": ") + std::strerror(error) : ""),
                 ErrorPosition::of(path_), "check the device with v4l2-ctl --all");
   }
 

@@ -54,8 +54,7 @@ struct V4l2Stamp {
 };
 // A dequeued buffer's time: its timestamp (monotonic, or already real time on old drivers)
 // moved by `real_minus_monotonic_ns`; an end-of-frame stamp moved back by one frame period.
-V4l2Stamp v4l2_stamp(const v4l2_buffer& buffer, std::int64_t real_minus_monotonic_ns,
-                     double fps);
+V4l2Stamp v4l2_stamp(const v4l2_buffer& buffer, std::int64_t real_minus_monotonic_ns, double fps);
 
 // Throws swh::Error: not_found (no such device), unsupported (not a streaming capture device, or
 // no mode matches: naming what it offers), io_error.

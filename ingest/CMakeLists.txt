@@ -3,6 +3,7 @@ pkg_check_modules(FFTW REQUIRED IMPORTED_TARGET fftw3)
 swh_add_library(swh_ingest SOURCES
   audio_lag.cpp
   camera_timing.cpp
+  captured_take.cpp
   drop_folder.cpp
   ingest_json.cpp
   sync.cpp

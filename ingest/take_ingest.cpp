@@ -19,6 +19,7 @@
 #include "core/json_text.hpp"
 #include "core/timecode.hpp"
 #include "ingest/camera_timing.hpp"
+#include "ingest/captured_take.hpp"
 #include "store/session.hpp"
 #include "swh/error.hpp"
 
@@ -188,6 +189,8 @@ TakePlan plan_take(store::Catalog& catalog, std::int64_t session_id, int line, i
                 : plan.fresh.empty() ? TakeChange::unchanged
                 : replaces           ? TakeChange::new_version
                                      : TakeChange::extended;
+  if (std::optional<std::string> lost = capture_loss_warning(catalog, session_id, line, take))
+    plan.warnings.push_back(*lost);
   if (replaces) {
     std::set<std::string> replaced;
     for (std::size_t i : plan.fresh) replaced.insert(incoming[i].file_name);

@@ -191,7 +191,12 @@ TEST_F(CaptureDay, ADaemonKilledMidTakeLosesAtMostASecond) {
   // Both parts are ingested as the take's videos, each placed by the camera's clock.
   const ProgramResult ingested = swh({"ingest", path("drop/L002_T01"), "-s", "day1", "--json"});
   ASSERT_EQ(ingested.exit_code, 0) << ingested.err << ingested.out;
-  EXPECT_EQ(nlohmann::json::parse(ingested.out)[0]["streams"].size(), 2u);
+  const nlohmann::json ingest = nlohmann::json::parse(ingested.out)[0];
+  EXPECT_EQ(ingest["streams"].size(), 2u);
+  // With a warning of its own that says what was lost, beside the unfinished file's.
+  const std::string warnings = ingest["warnings"].dump();
+  EXPECT_NE(warnings.find("restarted mid-take"), std::string::npos) << warnings;
+  EXPECT_NE(warnings.find("records no length"), std::string::npos) << warnings;
   captured->signal(SIGTERM);
   EXPECT_EQ(captured->wait().exit_code, 0);
 }

@@ -59,11 +59,15 @@ try {
   const duration = await page.evaluate(() => document.getElementById("audio").duration);
   check(duration > 0.5, `the utterance's audio loads (${duration.toFixed(2)} s)`);
 
-  // Pixels of the skeleton's canvas and of the timeline, read from a screenshot.
+  // Pixels of the skeleton's canvas and of the timeline, from a screenshot decoded and kept in
+  // the page (window.viewerTestShots): only the counts come back, as the pixels themselves took
+  // seconds to pass to node.
+  let shots = 0;
   const grab = async (selector) => {
     const box = await page.locator(selector).boundingBox();
     const png = await page.screenshot({ clip: box });
-    return page.evaluate(async (data) => {
+    const name = `shot${++shots}`;
+    await page.evaluate(async ([name, data]) => {
       const img = new Image();
       img.src = `data:image/png;base64,${data}`;
       await img.decode();
@@ -72,30 +76,37 @@ try {
       c.height = img.height;
       const g = c.getContext("2d");
       g.drawImage(img, 0, 0);
-      return { width: c.width, height: c.height, pixels: [...g.getImageData(0, 0, c.width, c.height).data] };
-    }, png.toString("base64"));
+      window.viewerTestShots = window.viewerTestShots || {};
+      window.viewerTestShots[name] = g.getImageData(0, 0, c.width, c.height);
+    }, [name, png.toString("base64")]);
+    return name;
   };
   // The cursor's column: where the timeline's bottom row (below the tracks, under the seconds)
   // has the cursor's red.
-  const cursorColumn = (shot) => {
-    const row = (shot.height - 3) * shot.width * 4;
-    for (let x = 0; x < shot.width; ++x) {
-      const [r, g, b] = shot.pixels.slice(row + x * 4, row + x * 4 + 3);
+  const cursorColumn = (shot) => page.evaluate((shot) => {
+    const { width, height, data } = window.viewerTestShots[shot];
+    const row = (height - 3) * width * 4;
+    for (let x = 0; x < width; ++x) {
+      const [r, g, b] = data.slice(row + x * 4, row + x * 4 + 3);
       if (r > 200 && g < 60 && b > 50 && b < 110) return x;
     }
     return -1;
-  };
-  const changed = (a, b) => {
+  }, shot);
+  // Pixels that differ between two shots, or (without a second) from the canvas's background.
+  const changed = (a, b) => page.evaluate(([a, b]) => {
+    const first = window.viewerTestShots[a].data;
+    const background = [0xf4, 0xf4, 0xf0];
+    const second = b ? window.viewerTestShots[b].data : first.map((v, i) => (i % 4 === 3 ? v : background[i % 4]));
     let n = 0;
-    for (let i = 0; i < a.pixels.length; i += 4)
-      if (Math.abs(a.pixels[i] - b.pixels[i]) + Math.abs(a.pixels[i + 1] - b.pixels[i + 1]) +
-          Math.abs(a.pixels[i + 2] - b.pixels[i + 2]) > 60) ++n;
+    for (let i = 0; i < first.length; i += 4)
+      if (Math.abs(first[i] - second[i]) + Math.abs(first[i + 1] - second[i + 1]) +
+          Math.abs(first[i + 2] - second[i + 2]) > 60) ++n;
     return n;
-  };
+  }, [a, b]);
 
   const skeletonBefore = await grab("#skeleton");
   const timelineBefore = await grab("#timeline");
-  const drawn = changed(skeletonBefore, { pixels: skeletonBefore.pixels.map((v, i) => (i % 4 === 3 ? v : [0xf4, 0xf4, 0xf0][i % 4])) });
+  const drawn = await changed(skeletonBefore);
   check(drawn > 200, `the skeleton stands in its canvas (${drawn} pixels not background)`);
   await page.click("#play");
   await page.waitForFunction(() => document.getElementById("audio").currentTime > 0.8, null, { timeout: 15000 });
@@ -103,9 +114,9 @@ try {
   await page.click("#play");  // pause, so that both pictures are of one moment
   const skeletonAfter = await grab("#skeleton");
   const timelineAfter = await grab("#timeline");
-  const moved = changed(skeletonBefore, skeletonAfter);
+  const moved = await changed(skeletonBefore, skeletonAfter);
   check(moved > 100, `the skeleton moved while the utterance played (${moved} pixels changed)`);
-  const from = cursorColumn(timelineBefore), to = cursorColumn(timelineAfter);
+  const from = await cursorColumn(timelineBefore), to = await cursorColumn(timelineAfter);
   check(from >= 0 && to > from + 20, `the cursor advanced (column ${from} -> ${to})`);
   const played = await page.evaluate(() => document.getElementById("audio").currentTime);
   const clock = await page.locator("#clock").textContent();
@@ -121,7 +132,7 @@ try {
     }
   }, duration);
   const middle = await grab("#skeleton");
-  const away = changed(skeletonBefore, middle);
+  const away = await changed(skeletonBefore, middle);
   check(away > 100, `after the end, the middle's pose comes back (${away} pixels from the first)`);
   check(errors.length === 0, `no errors in the page${errors.length ? ": " + errors.join("; ") : ""}`);
 } finally {
