@@ -261,8 +261,10 @@ void CameraRecorder::record_from(FrameSource& source, int& part) {
     record.frame_id = frame->frame_id;
     record.device_ns = frame->device_ns;
     record.host_ns = frame->host_ns;
-    if (clock.size() == 1) {
+    if (!writer) {
       // The zone of the take's first frame holds for the take, across a change of summer time.
+      // Written at the first frame, whole or not: a take whose every frame lost packets still
+      // has its frames file.
       header.utc_offset_s = local_utc_offset_s(real_ns);
       on_disk([&] { sidecar->append(sidecar_header(header)); });
     }

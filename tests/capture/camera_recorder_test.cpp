@@ -130,6 +130,31 @@ TEST_F(Recorder, ACameraThatGoesAwayEndsItsFileAndIsRecordedAgainWhenItReturns) 
   }
 }
 
+// A camera on a network that loses a tenth of its packets (arv-fake-gv-camera's -r 100 drops
+// 100 in a thousand; the fake answers no resend): every frame comes incomplete, none shapes the
+// camera clock, and still the frames file has its header and a line per frame. (The benchmark
+// found a frames file without its header: it was written with the clock's first whole frame.)
+TEST_F(Recorder, EveryFrameIncompleteStillMakesAFramesFile) {
+  const char* fake = "/usr/bin/arv-fake-gv-camera-0.8";
+  if (!std::filesystem::exists(fake)) GTEST_SKIP() << "aravis-tools is absent: skipped";
+  swh::testing::Program camera({fake, "-i", "127.0.0.1", "-s", "GV01", "-r", "100"});
+  std::this_thread::sleep_for(500ms);
+  CameraRecorder recorder(
+      [] { return open_aravis_camera(swh::testing::camera_at("127.0.0.1"), {}); },
+      options(path("")));
+  recorder.start();
+  std::this_thread::sleep_for(2500ms);
+  recorder.stop();
+  const RecorderStatus done = recorder.status();
+  ASSERT_GT(done.frames, 5u) << done.error;
+  EXPECT_EQ(done.frames_incomplete, done.frames);
+  EXPECT_TRUE(done.lost_frames());
+  const SidecarRead sidecar = parse_sidecar(slurp(path("cam1.frames.csv")), "cam1.frames.csv");
+  EXPECT_EQ(sidecar.sidecar.frames.size(), done.frames);
+  for (const FrameRecord& f : sidecar.sidecar.frames) EXPECT_TRUE(f.incomplete);
+  EXPECT_EQ(frames_in(path("cam1.mkv")), static_cast<int>(done.frames));
+}
+
 TEST_F(Recorder, AFullDiskStopsTheRecordingAndSaysSo) {
   swh::testing::SmallDisk disk(path("disk"), "3m");
   if (!disk.mounted()) GTEST_SKIP() << "cannot mount a tmpfs here: skipped";
