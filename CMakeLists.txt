@@ -25,7 +25,7 @@ if(SWH_FUZZ)
   add_link_options(-fsanitize=address,undefined)
 endif()
 if(SWH_SANITIZE)
-  # -O1, as AddressSanitizer's documentation advises for a usable speed (-O0 doubled CI's time).
+  # -O1, as AddressSanitizer's documentation advises for a usable speed.
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
                       -O1)
   add_link_options(-fsanitize=address,undefined)

@@ -1,5 +1,5 @@
-add_executable(swh_bench timecode_bench.cpp grammar_bench.cpp ingest_bench.cpp simulate_bench.cpp store_bench.cpp align_bench.cpp pitch_bench.cpp propose_bench.cpp startup_bench.cpp synth_bench.cpp units_bench.cpp)
-target_link_libraries(swh_bench PRIVATE swh_core swh_author swh_formats swh_formats_video swh_formats_media swh_store swh_unitdb swh_motion swh_align swh_ingest swh_prosody swh_review swh_units swh_synth swh_simulate swh_simulate_score nlohmann_json::nlohmann_json benchmark::benchmark benchmark::benchmark_main)
+add_executable(swh_bench timecode_bench.cpp grammar_bench.cpp ingest_bench.cpp simulate_bench.cpp store_bench.cpp align_bench.cpp pitch_bench.cpp propose_bench.cpp startup_bench.cpp synth_bench.cpp units_bench.cpp solve_bench.cpp)
+target_link_libraries(swh_bench PRIVATE swh_core swh_author swh_formats swh_formats_video swh_formats_media swh_store swh_unitdb swh_motion swh_marker_solve swh_align swh_ingest swh_prosody swh_review swh_units swh_synth swh_simulate swh_simulate_score nlohmann_json::nlohmann_json benchmark::benchmark benchmark::benchmark_main)
 target_compile_definitions(swh_bench PRIVATE SWH_PROJECT_FIXTURES="${SWH_SOURCE_ROOT}/fixtures"
   SWH_SOURCE_ROOT="${SWH_SOURCE_ROOT}" SWH_BENCH_DATA="${CMAKE_BINARY_DIR}/bench-data"
   SWH_SHARED_FIXTURES="${SWH_SOURCE_ROOT}/../shared/fixtures" SWH_PROGRAM="$<TARGET_FILE:swh>")

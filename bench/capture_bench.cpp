@@ -70,6 +70,7 @@ void record_fake_cameras(benchmark::State& state, int cameras, int lost) {
       fs::temp_directory_path() / ("swh_capture_bench_" + std::to_string(::getpid()));
   std::uint64_t frames = 0, incomplete = 0, lost_frames = 0, bytes = 0, expected = 0;
   double jitter_s = 0, cpu_s = 0, seconds = 0;
+  int clocked = 0;
   for (auto _ : state) {
     fs::remove_all(root);
     fs::create_directories(root);
@@ -102,6 +103,7 @@ void record_fake_cameras(benchmark::State& state, int cameras, int lost) {
     cpu_s = cpu_seconds() - cpu_before;
     frames = incomplete = lost_frames = bytes = 0;
     jitter_s = 0;
+    clocked = 0;
     for (int c = 0; c < cameras; ++c) {
       const swh::capture::RecorderStatus s = recorders[static_cast<std::size_t>(c)]->status();
       frames += s.frames;
@@ -111,7 +113,9 @@ void record_fake_cameras(benchmark::State& state, int cameras, int lost) {
       const std::string sidecar = (root / ("cam" + std::to_string(c + 1) + ".frames.csv")).string();
       const swh::capture::FrameSidecar f =
           swh::capture::parse_sidecar(slurp(sidecar), sidecar).sidecar;
-      jitter_s = std::max(jitter_s, f.fit_clock(sidecar).jitter_s);
+      // A take without one whole frame (every frame lost packets) has no camera clock.
+      if (!f.clock_samples().empty()) jitter_s = std::max(jitter_s, f.fit_clock(sidecar).jitter_s);
+      clocked += f.clock_samples().empty() ? 0 : 1;
       if (!f.frames.empty()) expected += f.frames.back().frame_id - f.frames.front().frame_id + 1;
     }
   }
@@ -124,7 +128,7 @@ void record_fake_cameras(benchmark::State& state, int cameras, int lost) {
   state.counters["frames_lost"] = static_cast<double>(lost_frames);
   state.counters["cpu_per_camera_pct"] = 100.0 * cpu_s / seconds / cameras;
   state.counters["MB_per_s_written"] = static_cast<double>(bytes) / seconds / 1e6;
-  state.counters["jitter_ms"] = jitter_s * 1e3;
+  state.counters["jitter_ms"] = clocked ? jitter_s * 1e3 : -1;
 }
 
 void BM_RecordFakeGigECamera(benchmark::State& state) {

@@ -28,6 +28,8 @@ struct Subject {
   // Per joint, mm² per rad² of rotation from the zero pose: the set's stiffened joints (a
   // clavicle, the pelvis's halves), else IkOptions::rest_pull.
   std::vector<double> stiffness;
+  // Per marker, the residual RMS the calibration left (none: the subject was not calibrated).
+  std::vector<double> calibrated_rms_mm;
 };
 
 struct IkOptions {

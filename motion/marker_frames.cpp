@@ -4,8 +4,15 @@
 
 namespace swh::motion {
 
-MarkerFrames marker_frames(const PointTracks& tracks, const MarkerSet& set, LabUp up) {
-  const MarkerBinding binding = bind_markers(set, tracks);
+MarkerFrames marker_frames(const PointTracks& tracks, const MarkerSet& set, LabUp up,
+                           const std::string& subject) {
+  const MarkerBinding binding = bind_markers(set, tracks, subject);
+  if (!binding.subjects.empty()) {
+    std::string names;
+    for (const std::string& s : binding.subjects) names += (names.empty() ? "" : ", ") + s;
+    throw Error(Errc::invalid_argument, "the take holds the markers of several subjects: " + names,
+                ErrorPosition::of(tracks.source), "choose one with --subject");
+  }
   if (!binding.missing.empty()) {
     std::string missing;
     for (const std::string& m : binding.missing) missing += (missing.empty() ? "" : ", ") + m;

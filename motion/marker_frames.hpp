@@ -26,7 +26,9 @@ struct MarkerFrames {
   const char* seen_in(std::size_t f) const { return seen.data() + f * markers; }
 };
 
-// Throws swh::Error (invalid_argument) when the tracks lack markers of the set, naming them.
-MarkerFrames marker_frames(const PointTracks& tracks, const MarkerSet& set, LabUp up = LabUp::z);
+// Throws swh::Error (invalid_argument) when the tracks lack markers of the set, naming them, or
+// hold several subjects and `subject` names none of them.
+MarkerFrames marker_frames(const PointTracks& tracks, const MarkerSet& set, LabUp up = LabUp::z,
+                           const std::string& subject = {});
 
 }  // namespace swh::motion

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <charconv>
+#include <cmath>
 #include <set>
 
 #include "core/file.hpp"
@@ -95,7 +96,8 @@ std::vector<std::string_view> words_of(std::string_view line) {
 std::optional<double> number_of(std::string_view word) {
   double value = 0;
   auto [end, ec] = std::from_chars(word.data(), word.data() + word.size(), value);
-  if (ec != std::errc() || end != word.data() + word.size()) return std::nullopt;
+  if (ec != std::errc() || end != word.data() + word.size() || !std::isfinite(value))
+    return std::nullopt;
   return value;
 }
 
@@ -197,19 +199,33 @@ MarkerSet read_marker_set(const std::string& path) {
   return parse_marker_set(read_file(path), path);
 }
 
-MarkerBinding bind_markers(const MarkerSet& set, const PointTracks& tracks) {
+MarkerBinding bind_markers(const MarkerSet& set, const PointTracks& tracks,
+                           const std::string& subject) {
   MarkerBinding b;
   std::vector<bool> used(tracks.labels.size(), false);
+  std::set<std::string> subjects;
   for (const MarkerPlacement& m : set.markers) {
     int found = -1;
-    for (std::size_t p = 0; p < tracks.labels.size() && found < 0; ++p)
-      if (upper(without_subject(tracks.labels[p])) == m.label) found = static_cast<int>(p);
+    std::set<std::string> matched_subjects;
+    for (std::size_t p = 0; p < tracks.labels.size(); ++p) {
+      const std::string_view label = tracks.labels[p];
+      const std::size_t colon = label.rfind(':');
+      const std::string_view prefix =
+          colon == std::string_view::npos ? std::string_view() : label.substr(0, colon);
+      if (!subject.empty() && prefix != subject) continue;
+      if (upper(without_subject(label)) != m.label) continue;
+      matched_subjects.insert(std::string(prefix));
+      if (found < 0) found = static_cast<int>(p);
+    }
+    if (matched_subjects.size() > 1)
+      subjects.insert(matched_subjects.begin(), matched_subjects.end());
     b.point_of_marker.push_back(found);
     if (found < 0)
       b.missing.push_back(m.label);
     else
       used[static_cast<std::size_t>(found)] = true;
   }
+  b.subjects.assign(subjects.begin(), subjects.end());
   for (std::size_t p = 0; p < tracks.labels.size(); ++p)
     if (!used[p]) b.unused.push_back(tracks.labels[p]);
   return b;

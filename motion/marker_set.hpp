@@ -57,13 +57,16 @@ MarkerSet parse_marker_set(std::string_view text, std::string source);
 MarkerSet read_marker_set(const std::string& path);
 
 // Which tracked point each marker of the set is: a label matches with or without a subject
-// prefix ("Nick01:LFHD" is LFHD), case aside.
+// prefix ("Nick01:LFHD" is LFHD), case aside; given a subject, only that subject's points.
 struct MarkerBinding {
   std::vector<int> point_of_marker;  // per marker of the set: index in the tracks, or -1
   std::vector<std::string> missing;  // the set's markers the tracks lack
   std::vector<std::string> unused;   // tracked points the set does not name
+  // The subjects whose points match a marker, when more than one does ("Human1", "Human2").
+  std::vector<std::string> subjects;
 };
-MarkerBinding bind_markers(const MarkerSet& set, const PointTracks& tracks);
+MarkerBinding bind_markers(const MarkerSet& set, const PointTracks& tracks,
+                           const std::string& subject = {});
 
 // Checks that every segment is a joint of the skeleton; throws swh::Error (invalid_argument)
 // naming the first that is not.

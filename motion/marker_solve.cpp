@@ -1,35 +1,40 @@
 #include "motion/marker_solve.hpp"
 
 #include <cmath>
+#include <optional>
 
 namespace swh::motion {
+namespace {
 
-SolvedTake solve_take(const Subject& subject, const formats::BvhMotion& skeleton,
-                      const MarkerFrames& frames, const IkOptions& options) {
-  SolvedTake out;
-  out.mm_per_unit = subject.mm_per_unit;
-  formats::BvhMotion& bvh = out.bvh;
-  bvh.source = skeleton.source + " solved";
-  bvh.joints = skeleton.joints;
-  for (std::size_t j = 0; j < bvh.joints.size(); ++j)
-    if (bvh.joints[j].parent >= 0)
-      bvh.joints[j].offset *= subject.body.scales[j] / subject.mm_per_unit;
-  bvh.channel_count = skeleton.channel_count;
-  bvh.frame_time_s = frames.rate_hz > 0 ? 1.0 / frames.rate_hz : skeleton.frame_time_s;
-  bvh.frame_count = frames.frames;
-  bvh.values.assign(bvh.frame_count * bvh.channel_count, 0.0);
+// A marker counts as moved when its residual is this many times what the calibration left it,
+// and above a floor that noise does not reach.
+constexpr double kMovedFactor = 3;
+constexpr double kMovedFloor_mm = 3;
+constexpr int kMovedMinFrames = 10;
+constexpr int kMovedMaxMarkers = 5;
 
+struct FramesSolved {
+  std::vector<BodyPose> poses;
+  std::vector<FrameFit> fits;
+  std::vector<double> marker_rms_mm;
+  std::vector<int> marker_frames;  // frames each marker was seen in
+  double rms_mm = 0;
+};
+
+FramesSolved solve_frames(const Subject& subject, const MarkerFrames& frames,
+                          const IkOptions& options) {
+  FramesSolved out;
   IkOptions first = options;
   first.max_iterations = std::max(200, options.max_iterations);
   InverseKinematics start(subject, first), ik(subject, options);
-  BodyPose pose = BodyPose::rest(subject.body), previous;
+  BodyPose pose = BodyPose::rest(subject.body);
   bool started = false;
-  std::vector<Eigen::Vector3d> angles(bvh.joints.size(), Eigen::Vector3d::Zero());
   std::vector<double> squares(frames.markers, 0);
-  std::vector<int> counts(frames.markers, 0);
+  out.marker_frames.assign(frames.markers, 0);
   double all_squares = 0;
   int all_seen = 0;
   WorldPose world;
+  out.poses.reserve(frames.frames);
   for (std::size_t f = 0; f < frames.frames; ++f) {
     const Eigen::Vector3d* observed = frames.frame(f);
     const char* seen = frames.seen_in(f);
@@ -39,55 +44,118 @@ SolvedTake solve_take(const Subject& subject, const formats::BvhMotion& skeleton
       fit = start.solve(observed, seen, pose, nullptr);
       started = fit.seen > 0;
     } else {
-      previous = pose;
-      fit = ik.solve(observed, seen, pose, &previous);
+      fit = ik.solve(observed, seen, pose, &out.poses.back());
     }
-    out.frames.push_back(fit);
+    out.fits.push_back(fit);
+    out.poses.push_back(pose);
     all_squares += fit.rms_mm * fit.rms_mm * fit.seen;
     all_seen += fit.seen;
     world_pose(subject.body, pose, world);
     for (std::size_t m = 0; m < frames.markers; ++m) {
-      if (!seen[m]) continue;
+      if (!seen[m] || subject.weights[m] <= 0) continue;
       const std::size_t s = static_cast<std::size_t>(subject.segments[m]);
       squares[m] += (world.positions[s] + world.rotations[s] * subject.offsets_mm[m] - observed[m])
                         .squaredNorm();
-      ++counts[m];
+      ++out.marker_frames[m];
     }
+  }
+  for (std::size_t m = 0; m < frames.markers; ++m)
+    out.marker_rms_mm.push_back(out.marker_frames[m] ? std::sqrt(squares[m] / out.marker_frames[m])
+                                                     : 0);
+  out.rms_mm = all_seen ? std::sqrt(all_squares / all_seen) : 0;
+  return out;
+}
+
+// Each marker's place on its segment from poses the others decided: the mean, over the frames
+// it was seen in, of where it sat in its segment's frame.
+Eigen::Vector3d place_on_segment(const Subject& subject, std::size_t marker,
+                                 const MarkerFrames& frames, const std::vector<BodyPose>& poses) {
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  int n = 0;
+  WorldPose world;
+  const std::size_t s = static_cast<std::size_t>(subject.segments[marker]);
+  for (std::size_t f = 0; f < frames.frames; ++f) {
+    if (!frames.seen_in(f)[marker]) continue;
+    world_pose(subject.body, poses[f], world);
+    sum += world.rotations[s].transpose() * (frames.frame(f)[marker] - world.positions[s]);
+    ++n;
+  }
+  return n ? Eigen::Vector3d(sum / n) : subject.offsets_mm[marker];
+}
+
+void write_motion(const Subject& subject, const formats::BvhMotion& skeleton,
+                  const MarkerFrames& frames, const std::vector<BodyPose>& poses,
+                  formats::BvhMotion& bvh) {
+  bvh.source = skeleton.source + " solved";
+  bvh.joints = skeleton.joints;
+  for (std::size_t j = 0; j < bvh.joints.size(); ++j)
+    if (bvh.joints[j].parent >= 0)
+      bvh.joints[j].offset *= subject.body.scales[j] / subject.mm_per_unit;
+  bvh.channel_count = skeleton.channel_count;
+  bvh.frame_time_s = frames.rate_hz > 0 ? 1.0 / frames.rate_hz : skeleton.frame_time_s;
+  bvh.frame_count = poses.size();
+  bvh.values.assign(bvh.frame_count * bvh.channel_count, 0.0);
+  std::vector<Eigen::Vector3d> angles(bvh.joints.size(), Eigen::Vector3d::Zero());
+  for (std::size_t f = 0; f < poses.size(); ++f) {
+    const BodyPose& pose = poses[f];
     double* values = bvh.values.data() + f * bvh.channel_count;
     for (std::size_t j = 0; j < bvh.joints.size(); ++j) {
       const formats::BvhJoint& joint = bvh.joints[j];
-      if (joint.channels.empty()) continue;
       bool rotates = false;
       for (std::size_t c = 0; c < joint.channels.size(); ++c) {
-        double& value = values[joint.first_channel + c];
-        switch (joint.channels[c]) {
-          case formats::BvhChannel::x_position:
-          case formats::BvhChannel::y_position:
-          case formats::BvhChannel::z_position: {
-            if (joint.parent >= 0) break;
-            const int axis = static_cast<int>(joint.channels[c]);
-            value = pose.root_mm[axis] / subject.mm_per_unit - joint.offset[axis];
-            break;
-          }
-          default:
-            rotates = true;
+        const formats::BvhChannel channel = joint.channels[c];
+        if (channel >= formats::BvhChannel::x_rotation) {
+          rotates = true;
+        } else if (joint.parent < 0) {
+          const int axis = static_cast<int>(channel);
+          values[joint.first_channel + c] =
+              pose.root_mm[axis] / subject.mm_per_unit - joint.offset[axis];
         }
       }
       if (!rotates) continue;
       angles[j] = rotation_channels_near(pose.rotations[j], joint.channels, angles[j]);
       int k = 0;
-      for (std::size_t c = 0; c < joint.channels.size(); ++c) {
-        const formats::BvhChannel channel = joint.channels[c];
-        if (channel == formats::BvhChannel::x_rotation ||
-            channel == formats::BvhChannel::y_rotation ||
-            channel == formats::BvhChannel::z_rotation)
+      for (std::size_t c = 0; c < joint.channels.size(); ++c)
+        if (joint.channels[c] >= formats::BvhChannel::x_rotation)
           values[joint.first_channel + c] = angles[j][k++];
-      }
     }
   }
-  for (std::size_t m = 0; m < frames.markers; ++m)
-    out.marker_rms_mm.push_back(counts[m] ? std::sqrt(squares[m] / counts[m]) : 0);
-  out.rms_mm = all_seen ? std::sqrt(all_squares / all_seen) : 0;
+}
+
+}  // namespace
+
+SolvedTake solve_take(const Subject& subject, const formats::BvhMotion& skeleton,
+                      const MarkerFrames& frames, const IkOptions& options) {
+  SolvedTake out;
+  out.mm_per_unit = subject.mm_per_unit;
+  out.subject = subject;
+  FramesSolved solved = solve_frames(subject, frames, options);
+
+  // Markers moved since the calibration, the worst first (a moved marker raises its
+  // neighbours' residuals too): each placed again from the poses the other markers decide.
+  for (int round = 0; round < kMovedMaxMarkers; ++round) {
+    std::optional<std::size_t> worst;
+    for (std::size_t m = 0; m < frames.markers && m < subject.calibrated_rms_mm.size(); ++m) {
+      const bool moved = solved.marker_frames[m] >= kMovedMinFrames &&
+                         solved.marker_rms_mm[m] >
+                             std::max(kMovedFactor * subject.calibrated_rms_mm[m], kMovedFloor_mm);
+      if (moved && (!worst || solved.marker_rms_mm[m] > solved.marker_rms_mm[*worst])) worst = m;
+    }
+    if (!worst) break;
+    const std::size_t m = *worst;
+    Subject without = out.subject;
+    without.weights[m] = 0;
+    const FramesSolved by_the_others = solve_frames(without, frames, options);
+    const Eigen::Vector3d place = place_on_segment(out.subject, m, frames, by_the_others.poses);
+    out.moved.push_back(
+        {subject.labels[m], solved.marker_rms_mm[m], (place - out.subject.offsets_mm[m]).norm()});
+    out.subject.offsets_mm[m] = place;
+    solved = solve_frames(out.subject, frames, options);
+  }
+  write_motion(out.subject, skeleton, frames, solved.poses, out.bvh);
+  out.frames = std::move(solved.fits);
+  out.marker_rms_mm = std::move(solved.marker_rms_mm);
+  out.rms_mm = solved.rms_mm;
   return out;
 }
 

@@ -7,6 +7,7 @@
 //   formats::write_bvh_file(solved.bvh, "take7.solved.bvh");
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include "formats/bvh.hpp"
@@ -14,6 +15,13 @@
 #include "motion/marker_frames.hpp"
 
 namespace swh::motion {
+
+// A marker whose place on its segment changed since the calibration (re-taped between takes).
+struct MovedMarker {
+  std::string label;
+  double rms_mm = 0;    // its residual at the calibration's place
+  double moved_mm = 0;  // from that place to the one this take shows
+};
 
 struct SolvedTake {
   // The template's joints and channels; its unit the template's own on this performer
@@ -23,6 +31,11 @@ struct SolvedTake {
   std::vector<FrameFit> frames;
   std::vector<double> marker_rms_mm;  // per marker of the set, over the frames it was seen
   double rms_mm = 0;                  // over every seen marker of every frame
+  // Markers found moved (their residual far above what the calibration left them), placed
+  // again from the poses the other markers decide, the take then solved with them there; and
+  // the subject with those places.
+  std::vector<MovedMarker> moved;
+  Subject subject;
 };
 
 SolvedTake solve_take(const Subject& subject, const formats::BvhMotion& skeleton,

@@ -305,6 +305,7 @@ Calibration calibrate_subject(const formats::BvhMotion& skeleton, const MarkerSe
   }
   for (std::size_t m = 0; m < squares.size(); ++m)
     out.marker_rms_mm.push_back(counts[m] ? std::sqrt(squares[m] / counts[m]) : 0);
+  subject.calibrated_rms_mm = out.marker_rms_mm;
   const BodyModel& body = subject.body;
   for (std::size_t j = 0; j < body.size(); ++j) {
     if (body.parents[j] < 0 || body.end_sites[j] || body.template_offsets[j].norm() == 0) continue;

@@ -53,10 +53,13 @@ swh_add_test(formats_tests LIBS swh_formats swh_formats_media swh_formats_video 
   formats/camera_file_writer_test.cpp
   formats/video_test.cpp
 )
-swh_add_test(motion_tests LIBS swh_motion swh_simulate swh_formats swh_prosody SOURCES
+swh_add_test(motion_tests LIBS swh_marker_solve swh_motion swh_simulate swh_formats swh_prosody SOURCES
   motion/forward_kinematics_test.cpp
   motion/marker_solve_test.cpp
+  motion/solve_command_test.cpp
 )
+target_compile_definitions(motion_tests PRIVATE SWH_BINARY="$<TARGET_FILE:swh>")
+add_dependencies(motion_tests swh swh-commands)
 swh_add_test(align_tests LIBS swh_align swh_ingest swh_store swh_simulate swh_author nlohmann_json::nlohmann_json SOURCES
   align/aligner_test.cpp
   align/alignment_json_test.cpp

@@ -58,6 +58,7 @@ void add_grammar_command(CLI::App& app, GlobalOptions& options);   // swh_author
 void add_probe_command(CLI::App& app, GlobalOptions& options,
                        formats::ProbeReport (*probe)(const std::string& path));
 void add_simulate_command(CLI::App& app, GlobalOptions& options);  // swh_simulate
+void add_solve_command(CLI::App& app, GlobalOptions& options);     // swh_marker_solve
 void add_align_command(CLI::App& app, GlobalOptions& options);     // swh_align
 void add_prosody_commands(CLI::App& app, GlobalOptions& options);  // swh_prosody: pitch, gestures
 void add_review_commands(CLI::App& app, GlobalOptions& options);   // swh_review: propose, plot

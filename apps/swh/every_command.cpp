@@ -10,6 +10,7 @@ int swh::cli::run_every_command(int argc, char** argv) {
   add_grammar_command(app, options);
   add_probe_command(app, options, formats::probe_file);
   add_simulate_command(app, options);
+  add_solve_command(app, options);
   add_store_commands(app, options);
   add_capture_commands(app, options);
   add_align_command(app, options);

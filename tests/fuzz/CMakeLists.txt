@@ -25,3 +25,4 @@ swh_add_fuzz_target(store_names_fuzz SOURCES store_names_fuzz.cpp LIBS swh_store
 swh_add_fuzz_target(textgrid_fuzz SOURCES textgrid_fuzz.cpp LIBS swh_formats)
 swh_add_fuzz_target(eaf_fuzz SOURCES eaf_fuzz.cpp LIBS swh_formats)
 swh_add_fuzz_target(unit_database_fuzz SOURCES unit_database_fuzz.cpp LIBS swh_unitdb)
+swh_add_fuzz_target(marker_set_fuzz SOURCES marker_set_fuzz.cpp LIBS swh_marker_solve)

@@ -135,6 +135,41 @@ TEST(MarkerSolve, EachFrameReportsItsResidualAndConfidence) {
   }
 }
 
+// A marker re-taped between takes: the take solved with the other take's calibration finds it,
+// places it again, and solves as well as with its own.
+TEST(MarkerSolve, AMarkerMovedSinceTheCalibrationIsFoundAndPlacedAgain) {
+  REQUIRE_CMU();
+  const Simulated calibration_take = simulate_take(8, 21);
+  const Calibration c = calibrate_subject(calibration_take.skeleton, plug_in_gait_full_body(),
+                                          calibration_take.frames);
+  Simulated s = simulate_take(8, 22);
+  EXPECT_TRUE(solve_take(c.subject, s.skeleton, s.frames).moved.empty())
+      << "nothing moved: nothing found";
+
+  // LELB slid 25 mm along the forearm, in its segment's frame.
+  const std::size_t marker = static_cast<std::size_t>(s.markers.c3d.point_index("LELB"));
+  const std::size_t forearm = static_cast<std::size_t>(s.truth.bvh.joint_index("LeftForeArm"));
+  const Eigen::Vector3d slide(25, 0, 0);
+  BvhPose pose;
+  for (std::size_t f = 0; f < s.frames.frames; ++f) {
+    forward_kinematics(s.truth.bvh, f, pose);
+    const Eigen::Vector3d w = pose.orientations[forearm] * slide;
+    if (!s.markers.c3d.valid(static_cast<std::int64_t>(f), marker)) continue;
+    float* p = &s.markers.c3d.positions[3 * (f * s.markers.c3d.point_count() + marker)];
+    p[0] += static_cast<float>(w.x());
+    p[1] += static_cast<float>(-w.z());
+    p[2] += static_cast<float>(w.y());
+  }
+  s.frames = marker_frames(formats::point_tracks(s.markers.c3d), plug_in_gait_full_body());
+  const SolvedTake solved = solve_take(c.subject, s.skeleton, s.frames);
+  ASSERT_EQ(solved.moved.size(), 1u);
+  EXPECT_EQ(solved.moved[0].label, "LELB");
+  EXPECT_NEAR(solved.moved[0].moved_mm, 25, 3);
+  EXPECT_GT(solved.moved[0].rms_mm, 3);
+  EXPECT_LE(solved.rms_mm, 1.5);
+  EXPECT_LE(solved.marker_rms_mm[marker], 1.5);
+}
+
 TEST(MarkerSolve, ATakeWithoutTheSetsMarkersNamesThem) {
   REQUIRE_CMU();
   Simulated s = simulate_take(2, 3);
@@ -153,6 +188,27 @@ TEST(MarkerSolve, ATakeWithoutTheSetsMarkersNamesThem) {
   tracks.labels[3] = "Sub:rbhd";
   tracks.labels[9] = "Sub:LSHO";
   EXPECT_EQ(marker_frames(tracks, plug_in_gait_full_body()).markers, 35u);
+  // Two subjects: one must be chosen.
+  PointTracks two = tracks;
+  for (std::string& l : two.labels)
+    if (l.find(':') == std::string::npos) l = "Sub:" + l;
+  const std::size_t one = two.labels.size();
+  for (std::size_t p = 0; p < one; ++p) two.labels.push_back("Other:" + two.labels[p].substr(4));
+  two.positions.clear();
+  two.seen.clear();
+  for (std::size_t f = 0; f < two.frames; ++f)
+    for (int copy = 0; copy < 2; ++copy)
+      for (std::size_t p = 0; p < one; ++p) {
+        two.positions.push_back(tracks.positions[tracks.index(f, p)]);
+        two.seen.push_back(tracks.seen[tracks.index(f, p)]);
+      }
+  try {
+    marker_frames(two, plug_in_gait_full_body());
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_NE(e.message().find("Other, Sub"), std::string::npos) << e.message();
+  }
+  EXPECT_EQ(marker_frames(two, plug_in_gait_full_body(), LabUp::z, "Other").markers, 35u);
 }
 
 TEST(MarkerSet, AFilePlacesMarkersAndStiffensJoints) {
@@ -189,6 +245,7 @@ TEST(MarkerSet, BadLinesAreNamedByTheirNumber) {
   EXPECT_EQ(line_of("LFHD Head\nRFHD\n"), 2);
   EXPECT_EQ(line_of("LFHD Head 0\n"), 1);
   EXPECT_EQ(line_of("LFHD Head 1 2 x 3\n"), 1);
+  EXPECT_EQ(line_of("LFHD Head 1 2 inf 3\n"), 1);
   EXPECT_EQ(line_of("LFHD Head\n# note\nlfhd Neck\n"), 3) << "placed twice";
   EXPECT_EQ(line_of("stiffen Head\n"), 1);
   EXPECT_EQ(line_of("# nothing\n"), 0) << "a set without markers names only its file";
