@@ -28,6 +28,11 @@ if(SWH_SANITIZE)
   # -O1, as AddressSanitizer's documentation advises for a usable speed.
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
                       -O1)
+  # At -O1 with the sanitizers GCC 12 warns of std::regex's own members as maybe uninitialized
+  # (a known false positive); the RelWithDebInfo build keeps the warning.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    add_compile_options(-Wno-maybe-uninitialized)
+  endif()
   add_link_options(-fsanitize=address,undefined)
 endif()
 

@@ -21,7 +21,7 @@ BodyModel body_model_of(const formats::BvhMotion& skeleton, double mm_per_unit) 
     body.parents.push_back(j.parent);
     body.end_sites.push_back(j.end_site);
     body.template_offsets.push_back(j.parent < 0 ? Eigen::Vector3d::Zero() : j.offset);
-    body.scales.push_back(mm_per_unit);
+    body.offsets_mm.push_back(body.template_offsets.back() * mm_per_unit);
   }
   return body;
 }

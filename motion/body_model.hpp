@@ -1,5 +1,5 @@
 // The skeleton the marker solver poses: a BVH hierarchy's joints (end sites included, so that
-// indexes match the BVH's), each bone its template's offset scaled to the performer in
+// indexes match the BVH's), each bone its template's offset fitted to the performer in
 // millimetres, each joint's local rotation a quaternion, the root's translation. World
 // transforms follow formats/bvh.hpp: world = parent's world · (offset, local rotation).
 #pragma once
@@ -18,19 +18,18 @@ struct BodyModel {
   std::vector<std::string> names;
   std::vector<int> parents;  // -1 for the root
   std::vector<bool> end_sites;
-  // Each joint's offset from its parent in the template, in the template's units; the bone the
-  // calibration scales (a zero offset has nothing to scale).
+  // Each joint's offset from its parent in the template, in the template's units, and on the
+  // performer in millimetres (the calibration's: a bone's length and, a little, its direction).
   std::vector<Eigen::Vector3d> template_offsets;
-  std::vector<double> scales;  // mm per template unit, per bone
+  std::vector<Eigen::Vector3d> offsets_mm;
 
   std::size_t size() const { return names.size(); }
-  Eigen::Vector3d offset_mm(std::size_t joint) const {
-    return template_offsets[joint] * scales[joint];
-  }
+  const Eigen::Vector3d& offset_mm(std::size_t joint) const { return offsets_mm[joint]; }
   int index(const std::string& name) const;  // -1 if absent
 };
 
-// The template's hierarchy, every bone `mm_per_unit` (its root offset is the translation's).
+// The template's hierarchy, every bone scaled by `mm_per_unit` (the root's offset is the
+// translation's).
 BodyModel body_model_of(const formats::BvhMotion& skeleton, double mm_per_unit);
 
 struct BodyPose {

@@ -87,6 +87,21 @@ BodyPose InverseKinematics::initial_pose(const Eigen::Vector3d* observed, const 
   return pose;
 }
 
+void InverseKinematics::move_onto(const Eigen::Vector3d* observed, const char* seen,
+                                  BodyPose& pose) const {
+  WorldPose world;
+  world_pose(subject_.body, pose, world);
+  Eigen::Vector3d shift = Eigen::Vector3d::Zero();
+  int n = 0;
+  for (std::size_t m = 0; m < subject_.segments.size(); ++m) {
+    if (!seen[m]) continue;
+    const std::size_t s = static_cast<std::size_t>(subject_.segments[m]);
+    shift += observed[m] - (world.positions[s] + world.rotations[s] * subject_.offsets_mm[m]);
+    ++n;
+  }
+  if (n) pose.root_mm += shift / n;
+}
+
 double InverseKinematics::pull(std::size_t joint) const {
   return joint < subject_.stiffness.size() && subject_.stiffness[joint] > 0
              ? subject_.stiffness[joint]

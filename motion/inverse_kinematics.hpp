@@ -56,6 +56,8 @@ class InverseKinematics {
   // A start for a frame without a previous one: the rest pose turned and moved onto the seen
   // markers as a rigid body.
   BodyPose initial_pose(const Eigen::Vector3d* observed, const char* seen) const;
+  // `pose` moved so that its seen markers' centroid is the observed one.
+  void move_onto(const Eigen::Vector3d* observed, const char* seen, BodyPose& pose) const;
   // Solves the frame from `pose` (the previous frame's solution, or initial_pose) into `pose`.
   // `previous`, when given, is the smoothness term's reference.
   FrameFit solve(const Eigen::Vector3d* observed, const char* seen, BodyPose& pose,

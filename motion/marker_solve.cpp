@@ -1,5 +1,6 @@
 #include "motion/marker_solve.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
 
@@ -12,6 +13,7 @@ constexpr double kMovedFactor = 3;
 constexpr double kMovedFloor_mm = 3;
 constexpr int kMovedMinFrames = 10;
 constexpr int kMovedMaxMarkers = 5;
+constexpr std::size_t kStarts = 24;
 
 struct FramesSolved {
   std::vector<BodyPose> poses;
@@ -21,8 +23,31 @@ struct FramesSolved {
   double rms_mm = 0;
 };
 
+// The first seen frame's pose, from the best of several starts: the rest pose on the markers,
+// and some of the performer's poses `starts` moved onto them (a take that begins crouched or
+// turned away finds its pose where the rest pose would not).
+BodyPose first_pose(InverseKinematics& ik, const Eigen::Vector3d* observed, const char* seen,
+                    const std::vector<BodyPose>& starts) {
+  std::vector<BodyPose> candidates = {ik.initial_pose(observed, seen)};
+  const std::size_t tries = std::min<std::size_t>(starts.size(), kStarts);
+  for (std::size_t k = 0; k < tries; ++k) {
+    candidates.push_back(starts[k * starts.size() / tries]);
+    ik.move_onto(observed, seen, candidates.back());
+  }
+  BodyPose best;
+  double best_rms = 1e300;
+  for (BodyPose& candidate : candidates) {
+    const FrameFit fit = ik.solve(observed, seen, candidate, nullptr);
+    if (fit.rms_mm < best_rms) {
+      best_rms = fit.rms_mm;
+      best = candidate;
+    }
+  }
+  return best;
+}
+
 FramesSolved solve_frames(const Subject& subject, const MarkerFrames& frames,
-                          const IkOptions& options) {
+                          const IkOptions& options, const std::vector<BodyPose>& starts) {
   FramesSolved out;
   IkOptions first = options;
   first.max_iterations = std::max(200, options.max_iterations);
@@ -40,7 +65,7 @@ FramesSolved solve_frames(const Subject& subject, const MarkerFrames& frames,
     const char* seen = frames.seen_in(f);
     FrameFit fit;
     if (!started) {
-      pose = start.initial_pose(observed, seen);
+      pose = first_pose(start, observed, seen, starts);
       fit = start.solve(observed, seen, pose, nullptr);
       started = fit.seen > 0;
     } else {
@@ -90,7 +115,7 @@ void write_motion(const Subject& subject, const formats::BvhMotion& skeleton,
   bvh.joints = skeleton.joints;
   for (std::size_t j = 0; j < bvh.joints.size(); ++j)
     if (bvh.joints[j].parent >= 0)
-      bvh.joints[j].offset *= subject.body.scales[j] / subject.mm_per_unit;
+      bvh.joints[j].offset = subject.body.offset_mm(j) / subject.mm_per_unit;
   bvh.channel_count = skeleton.channel_count;
   bvh.frame_time_s = frames.rate_hz > 0 ? 1.0 / frames.rate_hz : skeleton.frame_time_s;
   bvh.frame_count = poses.size();
@@ -125,11 +150,12 @@ void write_motion(const Subject& subject, const formats::BvhMotion& skeleton,
 }  // namespace
 
 SolvedTake solve_take(const Subject& subject, const formats::BvhMotion& skeleton,
-                      const MarkerFrames& frames, const IkOptions& options) {
+                      const MarkerFrames& frames, const IkOptions& options,
+                      const std::vector<BodyPose>& starts) {
   SolvedTake out;
   out.mm_per_unit = subject.mm_per_unit;
   out.subject = subject;
-  FramesSolved solved = solve_frames(subject, frames, options);
+  FramesSolved solved = solve_frames(subject, frames, options, starts);
 
   // Markers moved since the calibration, the worst first (a moved marker raises its
   // neighbours' residuals too): each placed again from the poses the other markers decide.
@@ -145,12 +171,12 @@ SolvedTake solve_take(const Subject& subject, const formats::BvhMotion& skeleton
     const std::size_t m = *worst;
     Subject without = out.subject;
     without.weights[m] = 0;
-    const FramesSolved by_the_others = solve_frames(without, frames, options);
+    const FramesSolved by_the_others = solve_frames(without, frames, options, starts);
     const Eigen::Vector3d place = place_on_segment(out.subject, m, frames, by_the_others.poses);
     out.moved.push_back(
         {subject.labels[m], solved.marker_rms_mm[m], (place - out.subject.offsets_mm[m]).norm()});
     out.subject.offsets_mm[m] = place;
-    solved = solve_frames(out.subject, frames, options);
+    solved = solve_frames(out.subject, frames, options, starts);
   }
   write_motion(out.subject, skeleton, frames, solved.poses, out.bvh);
   out.frames = std::move(solved.fits);

@@ -3,7 +3,7 @@
 // hierarchy — the skeleton the synthesis blends — with each frame's residual and confidence.
 //
 //   Calibration c = calibrate_subject(skeleton, plug_in_gait_full_body(), frames);
-//   SolvedTake solved = solve_take(c.subject, skeleton, frames);
+//   SolvedTake solved = solve_take(c.subject, skeleton, frames, {}, c.poses);
 //   formats::write_bvh_file(solved.bvh, "take7.solved.bvh");
 #pragma once
 
@@ -38,7 +38,10 @@ struct SolvedTake {
   Subject subject;
 };
 
+// `starts`: poses of the performer (the calibration's) to try for the first frame beside the
+// rest pose.
 SolvedTake solve_take(const Subject& subject, const formats::BvhMotion& skeleton,
-                      const MarkerFrames& frames, const IkOptions& options = {});
+                      const MarkerFrames& frames, const IkOptions& options = {},
+                      const std::vector<BodyPose>& starts = {});
 
 }  // namespace swh::motion

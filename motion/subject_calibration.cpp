@@ -15,6 +15,7 @@ namespace {
 // motion cannot tell a bone's length from its markers' places, a nominal place the marker set
 // gives outweighs the first guess of the body's size; a marker without one is left to the data.
 constexpr double kScalePrior = 1;
+constexpr double kDirectionPrior = 10;
 constexpr double kNominalPrior = 100;
 constexpr double kGuessPrior = 0.01;
 
@@ -55,32 +56,44 @@ std::vector<std::size_t> frames_to_use(const MarkerFrames& frames,
   return used;
 }
 
-// The linear step: bones' scales and markers' offsets that best fit the held poses, each
-// frame's root translation eliminated (the markers centred on their weighted mean).
+// The linear step: the bones and the markers' offsets that best fit the held poses, each
+// frame's root translation eliminated (the markers centred on their weighted mean). With
+// `one_scale`, the bones are the template's all scaled alike (one column); else each bone is
+// its own offset (three columns), drawn toward the template's direction at the body's scale.
 void fit_body(Subject& subject, const std::vector<Eigen::Vector3d>& nominal,
               const std::vector<double>& nominal_weight, const MarkerFrames& frames,
               const std::vector<std::size_t>& used, const std::vector<BodyPose>& poses,
               bool one_scale, double scale_prior) {
   BodyModel& body = subject.body;
   const std::size_t markers = subject.segments.size();
-  // Columns: the bones' scales (one for all in the first stage), then three per marker.
-  std::vector<int> bone_column(body.size(), -1);
-  int bones = 0;
+  // Columns: the bones (one for all, or three each), then three per marker.
+  std::vector<Eigen::Index> bone_column(body.size(), -1);
+  Eigen::Index bones = 0;
   for (int segment : subject.segments)
     for (int j = segment; body.parents[static_cast<std::size_t>(j)] >= 0;
          j = body.parents[static_cast<std::size_t>(j)]) {
       const std::size_t jj = static_cast<std::size_t>(j);
-      if (bone_column[jj] < 0 && body.template_offsets[jj].norm() > 0)
-        bone_column[jj] = one_scale ? 0 : bones++;
+      if (bone_column[jj] >= 0 || body.template_offsets[jj].norm() == 0) continue;
+      bone_column[jj] = one_scale ? 0 : bones;
+      bones = one_scale ? 1 : bones + 3;
     }
-  if (one_scale) bones = 1;
   const Eigen::Index n = bones + 3 * static_cast<Eigen::Index>(markers);
   Eigen::MatrixXd H = Eigen::MatrixXd::Zero(n, n);
   Eigen::VectorXd b = Eigen::VectorXd::Zero(n);
   Eigen::MatrixXd S(3, n);
   WorldPose world;
   std::vector<Eigen::Index> columns;
-  Eigen::Matrix<double, 3, Eigen::Dynamic> A;
+  std::vector<Eigen::Vector3d> vectors;
+  // The marker's position gains `v` per unit of column `c`.
+  const auto add = [&](Eigen::Index c, const Eigen::Vector3d& v) {
+    const auto same = std::find(columns.begin(), columns.end(), c);
+    if (same != columns.end()) {
+      vectors[static_cast<std::size_t>(same - columns.begin())] += v;
+    } else {
+      columns.push_back(c);
+      vectors.push_back(v);
+    }
+  };
   for (std::size_t k = 0; k < used.size(); ++k) {
     const std::size_t f = used[k];
     world_pose(body, poses[k], world);
@@ -90,38 +103,29 @@ void fit_body(Subject& subject, const std::vector<Eigen::Vector3d>& nominal,
     for (std::size_t m = 0; m < markers; ++m) {
       if (!frames.seen_in(f)[m]) continue;
       columns.clear();
-      std::vector<Eigen::Vector3d> bone_vectors;
+      vectors.clear();
       const int segment = subject.segments[m];
       for (int j = segment; body.parents[static_cast<std::size_t>(j)] >= 0;
            j = body.parents[static_cast<std::size_t>(j)]) {
         const std::size_t jj = static_cast<std::size_t>(j);
         if (bone_column[jj] < 0) continue;
-        const Eigen::Vector3d v =
-            world.rotations[static_cast<std::size_t>(body.parents[jj])] * body.template_offsets[jj];
-        auto same = std::find(columns.begin(), columns.end(), bone_column[jj]);
-        if (same != columns.end()) {
-          bone_vectors[static_cast<std::size_t>(same - columns.begin())] += v;
+        const Eigen::Matrix3d& parent = world.rotations[static_cast<std::size_t>(body.parents[jj])];
+        if (one_scale) {
+          add(0, parent * body.template_offsets[jj]);
         } else {
-          columns.push_back(bone_column[jj]);
-          bone_vectors.push_back(v);
+          for (int axis = 0; axis < 3; ++axis) add(bone_column[jj] + axis, parent.col(axis));
         }
       }
-      const Eigen::Index q = static_cast<Eigen::Index>(columns.size());
-      A.resize(3, q + 3);
-      for (Eigen::Index c = 0; c < q; ++c) A.col(c) = bone_vectors[static_cast<std::size_t>(c)];
-      A.block<3, 3>(0, q) = world.rotations[static_cast<std::size_t>(segment)];
+      const Eigen::Matrix3d& rotation = world.rotations[static_cast<std::size_t>(segment)];
       for (int axis = 0; axis < 3; ++axis)
-        columns.push_back(bones + 3 * static_cast<Eigen::Index>(m) + axis);
+        add(bones + 3 * static_cast<Eigen::Index>(m) + axis, rotation.col(axis));
       const double w = subject.weights[m];
       const Eigen::Vector3d& o = frames.frame(f)[m];
-      const Eigen::MatrixXd AtA = w * A.transpose() * A;
-      const Eigen::VectorXd Ato = w * A.transpose() * o;
       for (std::size_t r = 0; r < columns.size(); ++r) {
-        b(columns[r]) += Ato(static_cast<Eigen::Index>(r));
-        S.col(columns[r]) += w * A.col(static_cast<Eigen::Index>(r));
+        b(columns[r]) += w * vectors[r].dot(o);
+        S.col(columns[r]) += w * vectors[r];
         for (std::size_t c = 0; c < columns.size(); ++c)
-          H(columns[r], columns[c]) +=
-              AtA(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c));
+          H(columns[r], columns[c]) += w * vectors[r].dot(vectors[c]);
       }
       observed_sum += w * o;
       weight_sum += w;
@@ -132,9 +136,20 @@ void fit_body(Subject& subject, const std::vector<Eigen::Vector3d>& nominal,
   }
   for (std::size_t j = 0; j < body.size(); ++j) {
     if (bone_column[j] < 0) continue;
-    const double weight = kScalePrior * body.template_offsets[j].squaredNorm();
-    H(bone_column[j], bone_column[j]) += weight;
-    b(bone_column[j]) += weight * scale_prior;
+    const Eigen::Vector3d& t = body.template_offsets[j];
+    if (one_scale) {
+      const double weight = kScalePrior * t.squaredNorm();
+      H(0, 0) += weight;
+      b(0) += weight * scale_prior;
+    } else {
+      // Its length drawn as the body's scale says, its direction as the template's, harder.
+      const Eigen::Vector3d u = t.normalized();
+      const Eigen::Matrix3d along = u * u.transpose();
+      const Eigen::Matrix3d prior =
+          kScalePrior * along + kDirectionPrior * (Eigen::Matrix3d::Identity() - along);
+      H.block<3, 3>(bone_column[j], bone_column[j]) += prior;
+      b.segment<3>(bone_column[j]) += prior * (t * scale_prior);
+    }
   }
   for (std::size_t m = 0; m < markers; ++m) {
     const Eigen::Index i = bones + 3 * static_cast<Eigen::Index>(m);
@@ -144,7 +159,9 @@ void fit_body(Subject& subject, const std::vector<Eigen::Vector3d>& nominal,
   const Eigen::VectorXd x = H.ldlt().solve(b);
   if (one_scale) subject.mm_per_unit = x(0);
   for (std::size_t j = 0; j < body.size(); ++j)
-    body.scales[j] = bone_column[j] >= 0 ? x(bone_column[j]) : subject.mm_per_unit;
+    body.offsets_mm[j] = bone_column[j] < 0 || one_scale
+                             ? Eigen::Vector3d(body.template_offsets[j] * subject.mm_per_unit)
+                             : Eigen::Vector3d(x.segment<3>(bone_column[j]));
   for (std::size_t m = 0; m < markers; ++m)
     subject.offsets_mm[m] = x.segment<3>(bones + 3 * static_cast<Eigen::Index>(m));
 }
@@ -306,6 +323,7 @@ Calibration calibrate_subject(const formats::BvhMotion& skeleton, const MarkerSe
   for (std::size_t m = 0; m < squares.size(); ++m)
     out.marker_rms_mm.push_back(counts[m] ? std::sqrt(squares[m] / counts[m]) : 0);
   subject.calibrated_rms_mm = out.marker_rms_mm;
+  out.poses = std::move(poses);
   const BodyModel& body = subject.body;
   for (std::size_t j = 0; j < body.size(); ++j) {
     if (body.parents[j] < 0 || body.end_sites[j] || body.template_offsets[j].norm() == 0) continue;

@@ -2,10 +2,11 @@
 // estimated from any take of theirs (a range of motion is best) by least squares, as Vicon's
 // subject calibration and OpenSim's scaling do. It alternates two exact steps over frames
 // spread through the take: the poses by inverse kinematics with the body held, then the body
-// with the poses held — linear in the bones' scales and the markers' offsets once the poses
-// are fixed. First with one scale for the whole skeleton, then a scale per bone; weak priors
-// keep what the take's motion cannot tell apart (a bone that never bends against its parent)
-// at the template's proportions and the markers' nominal places.
+// with the poses held — linear in the bones' and the markers' offsets once the poses are
+// fixed. First with one scale for the whole skeleton, then each bone its own offset (its
+// length free, its direction drawn toward the template's); weak priors keep what the take's
+// motion cannot tell apart (a bone that never bends against its parent) at the template's
+// proportions and the markers' nominal places.
 #pragma once
 
 #include <string>
@@ -37,6 +38,8 @@ struct Calibration {
   double rms_mm = 0;
   int frames_used = 0;
   int rounds = 0;
+  // The performer's poses in the frames used: starts for solving a take's first frame.
+  std::vector<BodyPose> poses;
 };
 
 // `skeleton`: the template whose hierarchy the performer's body takes (its frames unused).

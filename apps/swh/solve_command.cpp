@@ -115,7 +115,8 @@ void add_solve_command(CLI::App& app, GlobalOptions& options) {
     const motion::Calibration calibration = motion::calibrate_subject(
         skeleton, set,
         args->calibrate_on.empty() ? frames : frames_of(args->calibrate_on, set, *args));
-    const motion::SolvedTake solved = motion::solve_take(calibration.subject, skeleton, frames);
+    const motion::SolvedTake solved =
+        motion::solve_take(calibration.subject, skeleton, frames, {}, calibration.poses);
     const std::string out = args->out.empty() ? default_out(args->file) : args->out;
     formats::write_bvh_file(solved.bvh, out);
     if (!args->residuals.empty()) write_residuals(solved, args->residuals);
