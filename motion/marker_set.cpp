@@ -12,10 +12,7 @@
 namespace swh::motion {
 namespace {
 
-// The capture simulator stands its skeleton (CMU 01_01) 1.75 m tall, 65.887 mm a unit: the
-// placements below are in those units, as simulate/markers.cpp tapes them, and scaled to
-// millimetres here.
-constexpr double kCmuMillimetresPerUnit = 65.887;
+// In the CMU skeleton's units (01_01's), scaled to millimetres by kCmuMillimetresPerUnit.
 
 struct BuiltIn {
   const char* label;

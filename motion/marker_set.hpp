@@ -48,8 +48,10 @@ struct MarkerSet {
   const MarkerPlacement* find(std::string_view label) const;
 };
 
-// Plug-in Gait's full-body markers on the CMU skeleton, as the capture simulator places them.
+// Plug-in Gait's full-body markers on the CMU skeleton, as the capture simulator tapes them:
+// their nominal places for the CMU skeleton stood 1.75 m tall, kCmuMillimetresPerUnit a unit.
 const MarkerSet& plug_in_gait_full_body();
+inline constexpr double kCmuMillimetresPerUnit = 65.887;
 
 // Throws swh::Error (parse_error with the line) for a line that is not a placement, a weight
 // that is not positive or a label given twice.

@@ -17,7 +17,8 @@ swh_add_library(swh_simulate SOURCES
   session.cpp
   speech.cpp
   PUBLIC_DEPS swh_core swh_author swh_formats swh_motion swh_simulate_truth
-  PRIVATE_DEPS swh_formats_video swh_prosody PkgConfig::SOXR ${ESPEAK_NG} opencv_imgproc
+  PRIVATE_DEPS swh_formats_video swh_prosody swh_marker_solve PkgConfig::SOXR ${ESPEAK_NG}
+    opencv_imgproc
 )
 
 # Scoring against the simulator's truth: what the pipeline made of a simulated session, and the

@@ -5,55 +5,11 @@
 #include <random>
 
 #include "motion/forward_kinematics.hpp"
+#include "motion/marker_set.hpp"
 #include "swh/error.hpp"
 
 namespace swh::simulate {
 namespace {
-
-struct Placement {
-  const char* label;
-  const char* joint;  // CMU joint the marker rides on
-  double x, y, z;     // offset in that joint's frame, in skeleton units
-};
-
-// Plug-in Gait's full-body set, each marker on the segment it is taped to.
-constexpr Placement kMarkerSet[] = {
-    {"LFHD", "Head", 1.5, 2.5, 2.5},
-    {"RFHD", "Head", -1.5, 2.5, 2.5},
-    {"LBHD", "Head", 1.5, 2.0, -2.5},
-    {"RBHD", "Head", -1.5, 2.0, -2.5},
-    {"C7", "Neck", 0.0, 0.0, -1.5},
-    {"T10", "Spine", 0.0, 0.0, -2.0},
-    {"CLAV", "Neck", 0.0, -0.5, 1.5},
-    {"STRN", "Spine1", 0.0, 0.0, 2.5},
-    {"RBAK", "Spine1", -2.0, 1.0, -2.0},
-    {"LSHO", "LeftArm", 0.0, 0.8, 0.0},
-    {"LELB", "LeftForeArm", 0.0, 0.0, -0.8},
-    {"LWRA", "LeftHand", 0.0, 0.0, 0.6},
-    {"LWRB", "LeftHand", 0.0, 0.0, -0.6},
-    {"LFIN", "LeftFingerBase", 0.0, 0.5, 0.0},
-    {"RSHO", "RightArm", 0.0, 0.8, 0.0},
-    {"RELB", "RightForeArm", 0.0, 0.0, -0.8},
-    {"RWRA", "RightHand", 0.0, 0.0, 0.6},
-    {"RWRB", "RightHand", 0.0, 0.0, -0.6},
-    {"RFIN", "RightFingerBase", 0.0, 0.5, 0.0},
-    {"LASI", "LHipJoint", 0.5, 0.5, 1.5},
-    {"RASI", "RHipJoint", -0.5, 0.5, 1.5},
-    {"LPSI", "LHipJoint", 0.3, 0.5, -1.5},
-    {"RPSI", "RHipJoint", -0.3, 0.5, -1.5},
-    {"LTHI", "LeftUpLeg", 1.0, -3.0, 0.0},
-    {"LKNE", "LeftLeg", 1.0, 0.0, 0.0},
-    {"LTIB", "LeftLeg", 1.0, -3.0, 0.0},
-    {"LANK", "LeftFoot", 1.0, 0.0, 0.0},
-    {"LHEE", "LeftFoot", 0.0, -0.5, -1.5},
-    {"LTOE", "LeftToeBase", 0.0, 0.0, 0.5},
-    {"RTHI", "RightUpLeg", -1.0, -3.0, 0.0},
-    {"RKNE", "RightLeg", -1.0, 0.0, 0.0},
-    {"RTIB", "RightLeg", -1.0, -3.0, 0.0},
-    {"RANK", "RightFoot", -1.0, 0.0, 0.0},
-    {"RHEE", "RightFoot", 0.0, -0.5, -1.5},
-    {"RTOE", "RightToeBase", 0.0, 0.0, 0.5},
-};
 
 constexpr double kPerformerHeight_mm = 1750;
 constexpr double kNoise_mm = 0.4;
@@ -63,14 +19,19 @@ constexpr int kGaps = 3;
 
 SimulatedMarkers place_markers(const formats::BvhMotion& motion, std::int64_t first_frame,
                                std::uint64_t seed) {
+  // Plug-in Gait's full body, each marker on the segment it is taped to, at its nominal place
+  // in the CMU skeleton's units.
+  const std::vector<motion::MarkerPlacement>& set = motion::plug_in_gait_full_body().markers;
   std::vector<int> joints;
-  for (const Placement& p : kMarkerSet) {
-    int j = motion.joint_index(p.joint);
+  std::vector<Eigen::Vector3d> offsets;
+  for (const motion::MarkerPlacement& p : set) {
+    int j = motion.joint_index(p.segment);
     if (j < 0)
       throw Error(Errc::invalid_argument,
-                  std::string("the skeleton has no joint '") + p.joint + "' for marker " + p.label,
-                  {}, "use a CMU-style BVH");
+                  "the skeleton has no joint '" + p.segment + "' for marker " + p.label, {},
+                  "use a CMU-style BVH");
     joints.push_back(j);
+    offsets.push_back(*p.nominal_mm / motion::kCmuMillimetresPerUnit);
   }
   if (motion.frame_count == 0) throw Error(Errc::invalid_argument, "the motion has no frames");
   // Scale the skeleton to a performer of 1.75 m, from head to toe in the first frame.
@@ -87,13 +48,13 @@ SimulatedMarkers place_markers(const formats::BvhMotion& motion, std::int64_t fi
   std::normal_distribution<double> noise(0.0,
                                          kNoise_mm);  // libstdc++'s: the same everywhere swh builds
   formats::C3dFile& c3d = out.c3d;
-  const std::size_t markers = std::size(kMarkerSet);
+  const std::size_t markers = set.size();
   c3d.point_rate = 1.0 / motion.frame_time_s;
   c3d.point_scale = -0.1;
   c3d.point_units = "mm";
   c3d.first_frame = first_frame;
   c3d.frame_count = static_cast<std::int64_t>(motion.frame_count);
-  for (const Placement& p : kMarkerSet) c3d.point_labels.push_back(p.label);
+  for (const motion::MarkerPlacement& p : set) c3d.point_labels.push_back(p.label);
   c3d.point_descriptions.assign(markers, "");
   c3d.positions.resize(motion.frame_count * markers * 3);
   c3d.residuals.assign(motion.frame_count * markers, 5);  // 0.5 mm
@@ -101,10 +62,8 @@ SimulatedMarkers place_markers(const formats::BvhMotion& motion, std::int64_t fi
   for (std::size_t f = 0; f < motion.frame_count; ++f) {
     motion::forward_kinematics(motion, f, pose);
     for (std::size_t m = 0; m < markers; ++m) {
-      const Placement& p = kMarkerSet[m];
       std::size_t j = static_cast<std::size_t>(joints[m]);
-      Eigen::Vector3d world =
-          pose.positions[j] + pose.orientations[j] * Eigen::Vector3d(p.x, p.y, p.z);
+      Eigen::Vector3d world = pose.positions[j] + pose.orientations[j] * offsets[m];
       // C3D's lab frame is z-up; the BVH is y-up.
       Eigen::Vector3d lab(world.x(), -world.z(), world.y());
       for (int axis = 0; axis < 3; ++axis) {
