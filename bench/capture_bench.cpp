@@ -48,11 +48,6 @@ double cpu_seconds() {
          static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec) * 1e-6;
 }
 
-std::string slurp(const std::string& file) {
-  std::ifstream in(file, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
-
 std::int64_t realtime_ns() {
   return std::chrono::duration_cast<std::chrono::nanoseconds>(
              std::chrono::system_clock::now().time_since_epoch())
@@ -112,7 +107,7 @@ void record_fake_cameras(benchmark::State& state, int cameras, int lost) {
       bytes += s.bytes_written;
       const std::string sidecar = (root / ("cam" + std::to_string(c + 1) + ".frames.csv")).string();
       const swh::capture::FrameSidecar f =
-          swh::capture::parse_sidecar(slurp(sidecar), sidecar).sidecar;
+          swh::capture::parse_sidecar(swh::testing::slurp_file(sidecar), sidecar).sidecar;
       // A take without one whole frame (every frame lost packets) has no camera clock.
       if (!f.clock_samples().empty()) jitter_s = std::max(jitter_s, f.fit_clock(sidecar).jitter_s);
       clocked += f.clock_samples().empty() ? 0 : 1;
@@ -218,7 +213,7 @@ void BM_KillCapturedMidTake(benchmark::State& state) {
         const auto kept = info[0]["streams"][0].value("frames", std::int64_t{0});
         const std::string sidecar = (take_folder / "cam1.frames.csv").string();
         const swh::capture::FrameSidecar f =
-            swh::capture::parse_sidecar(slurp(sidecar), sidecar).sidecar;
+            swh::capture::parse_sidecar(swh::testing::slurp_file(sidecar), sidecar).sidecar;
         const std::int64_t last_ns =
             f.frames.empty() ? 0
             : kept > 0 && static_cast<std::size_t>(kept) <= f.frames.size()

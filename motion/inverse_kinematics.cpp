@@ -60,8 +60,7 @@ BodyPose InverseKinematics::initial_pose(const Eigen::Vector3d* observed, const 
   std::vector<Eigen::Vector3d> model, data;
   for (std::size_t m = 0; m < subject_.segments.size(); ++m) {
     if (!seen[m]) continue;
-    const std::size_t s = static_cast<std::size_t>(subject_.segments[m]);
-    model.push_back(world.positions[s] + world.rotations[s] * subject_.offsets_mm[m]);
+    model.push_back(marker_position(subject_, world, m));
     data.push_back(observed[m]);
   }
   if (data.empty()) return pose;
@@ -95,8 +94,7 @@ void InverseKinematics::move_onto(const Eigen::Vector3d* observed, const char* s
   int n = 0;
   for (std::size_t m = 0; m < subject_.segments.size(); ++m) {
     if (!seen[m]) continue;
-    const std::size_t s = static_cast<std::size_t>(subject_.segments[m]);
-    shift += observed[m] - (world.positions[s] + world.rotations[s] * subject_.offsets_mm[m]);
+    shift += observed[m] - marker_position(subject_, world, m);
     ++n;
   }
   if (n) pose.root_mm += shift / n;
@@ -108,18 +106,14 @@ double InverseKinematics::pull(std::size_t joint) const {
              : options_.rest_pull;
 }
 
-Eigen::Vector3d InverseKinematics::marker_position(std::size_t marker) const {
-  const std::size_t s = static_cast<std::size_t>(subject_.segments[marker]);
-  return world_.positions[s] + world_.rotations[s] * subject_.offsets_mm[marker];
-}
-
 double InverseKinematics::cost(const Eigen::Vector3d* observed, const char* seen,
                                const BodyPose& pose, const BodyPose* previous) {
   world_pose(subject_.body, pose, world_);
   double total = 0;
   for (std::size_t m = 0; m < subject_.segments.size(); ++m) {
     if (!seen[m]) continue;
-    total += subject_.weights[m] * (marker_position(m) - observed[m]).squaredNorm();
+    total +=
+        subject_.weights[m] * (marker_position(subject_, world_, m) - observed[m]).squaredNorm();
   }
   for (int j : solved_joints_) {
     const Eigen::Quaterniond& r = pose.rotations[static_cast<std::size_t>(j)];
@@ -151,7 +145,7 @@ FrameFit InverseKinematics::solve(const Eigen::Vector3d* observed, const char* s
     g.setZero();
     for (std::size_t m = 0; m < markers; ++m) {
       if (!seen[m]) continue;
-      const Eigen::Vector3d p = marker_position(m);
+      const Eigen::Vector3d p = marker_position(subject_, world_, m);
       const Eigen::Vector3d r = p - observed[m];
       const double w = subject_.weights[m];
       const std::vector<int>& chain = chains_[m];
@@ -223,7 +217,7 @@ FrameFit InverseKinematics::solve(const Eigen::Vector3d* observed, const char* s
   double squares = 0;
   world_pose(subject_.body, pose, world_);
   for (std::size_t m = 0; m < markers; ++m)
-    if (seen[m]) squares += (marker_position(m) - observed[m]).squaredNorm();
+    if (seen[m]) squares += (marker_position(subject_, world_, m) - observed[m]).squaredNorm();
   fit.rms_mm = fit.seen ? std::sqrt(squares / fit.seen) : 0;
   fit.confidence = static_cast<double>(fit.seen) /
                    static_cast<double>(std::max<std::size_t>(1, markers)) /

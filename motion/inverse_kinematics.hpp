@@ -32,6 +32,13 @@ struct Subject {
   std::vector<double> calibrated_rms_mm;
 };
 
+// Where a marker of the subject is in a world pose of its body.
+inline Eigen::Vector3d marker_position(const Subject& subject, const WorldPose& world,
+                                       std::size_t marker) {
+  const std::size_t s = static_cast<std::size_t>(subject.segments[marker]);
+  return world.positions[s] + world.rotations[s] * subject.offsets_mm[marker];
+}
+
 struct IkOptions {
   int max_iterations = 30;
   // mm² per rad² of a joint's change from the previous frame, and from the zero pose (of a
@@ -69,8 +76,7 @@ class InverseKinematics {
   // The objective at `pose`, leaving its world transforms in world_.
   double cost(const Eigen::Vector3d* observed, const char* seen, const BodyPose& pose,
               const BodyPose* previous);
-  Eigen::Vector3d marker_position(std::size_t marker) const;  // from world_
-  double pull(std::size_t joint) const;                       // toward the zero pose
+  double pull(std::size_t joint) const;  // toward the zero pose
 
   const Subject& subject_;
   IkOptions options_;

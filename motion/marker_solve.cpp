@@ -78,9 +78,7 @@ FramesSolved solve_frames(const Subject& subject, const MarkerFrames& frames,
     world_pose(subject.body, pose, world);
     for (std::size_t m = 0; m < frames.markers; ++m) {
       if (!seen[m] || subject.weights[m] <= 0) continue;
-      const std::size_t s = static_cast<std::size_t>(subject.segments[m]);
-      squares[m] += (world.positions[s] + world.rotations[s] * subject.offsets_mm[m] - observed[m])
-                        .squaredNorm();
+      squares[m] += (marker_position(subject, world, m) - observed[m]).squaredNorm();
       ++out.marker_frames[m];
     }
   }

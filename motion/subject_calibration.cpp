@@ -314,9 +314,7 @@ Calibration calibrate_subject(const formats::BvhMotion& skeleton, const MarkerSe
     world_pose(subject.body, poses[k], world);
     for (std::size_t m = 0; m < subject.segments.size(); ++m) {
       if (!frames.seen_in(used[k])[m]) continue;
-      const std::size_t s = static_cast<std::size_t>(subject.segments[m]);
-      const Eigen::Vector3d p = world.positions[s] + world.rotations[s] * subject.offsets_mm[m];
-      squares[m] += (p - frames.frame(used[k])[m]).squaredNorm();
+      squares[m] += (marker_position(subject, world, m) - frames.frame(used[k])[m]).squaredNorm();
       ++counts[m];
     }
   }
