@@ -33,7 +33,7 @@ test-asan: bootstrap build-asan/build.ninja
 	cmake --build build-asan -j $(JOBS)
 	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
 	  LSAN_OPTIONS=suppressions=$(CURDIR)/tests/sanitizer/lsan.supp \
-	  ctest --test-dir build-asan -j $(JOBS) --output-on-failure
+	  ctest --test-dir build-asan -j $(JOBS) --output-on-failure --label-exclude accuracy
 
 bench: build
 	build/bench/swh_bench

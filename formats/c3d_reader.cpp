@@ -632,6 +632,53 @@ class C3dReader {
       decode_chunk(chunk.data(), static_cast<std::size_t>(frame), count, frame_bytes);
     }
     read_unrecorded_residuals();
+    if (file_.storage == C3dStorage::integer) drop_wrapped_coordinates();
+  }
+
+  // A writer whose scale is too fine for the lab (0.049 mm reaches only 1.6 m) lets a
+  // coordinate overflow its int16 and wrap to the other end of the range: the point jumps by
+  // metres between two frames. Such a jump (more than half the range) starts a run of wrapped
+  // samples, which the jump back ends; they are read as missing, not as a point 3 m away.
+  void drop_wrapped_coordinates() {
+    const std::size_t points = file_.point_count();
+    const std::size_t frames = static_cast<std::size_t>(file_.frame_count);
+    const float scale = static_cast<float>(std::fabs(file_.point_scale));
+    if (scale <= 0) return;
+    const float half_range = 32768.0f * scale;
+    for (std::size_t m = 0; m < points; ++m) {
+      bool inside_wrap = false, previous_seen = false;
+      std::size_t wrapped = 0, first_wrapped = 0, last_wrapped = 0;
+      for (std::size_t f = 0; f < frames; ++f) {
+        const std::size_t i = f * points + m;
+        const bool seen = file_.residuals[i] >= 0;
+        if (seen && previous_seen) {
+          const float* xyz = file_.positions.data() + 3 * i;
+          for (int axis = 0; axis < 3; ++axis)
+            if (std::fabs(xyz[axis] - xyz[axis - 3 * static_cast<int>(points)]) > half_range) {
+              inside_wrap = !inside_wrap;
+              break;
+            }
+        }
+        previous_seen = seen;
+        if (!seen || !inside_wrap) continue;
+        if (wrapped++ == 0) first_wrapped = f;
+        last_wrapped = f;
+        file_.residuals[i] = -1;
+        file_.camera_masks[i] = 0;
+      }
+      if (wrapped == 0) continue;
+      char range[160];
+      std::snprintf(range, sizeof range,
+                    "%zu sample(s) in frames %lld-%lld overflow the int16 range (+-%.0f mm at "
+                    "this file's scale of %g mm) and wrap around",
+                    wrapped, static_cast<long long>(file_.first_frame + first_wrapped),
+                    static_cast<long long>(file_.first_frame + last_wrapped), half_range,
+                    static_cast<double>(scale));
+      const std::string label =
+          m < file_.point_labels.size() ? file_.point_labels[m] : "#" + std::to_string(m + 1);
+      warn("point " + label + ": " + range +
+           "; they are read as missing (export the take as float C3D to keep them)");
+    }
   }
 
   // A file whose every residual word is -1 while its points have coordinates did not record

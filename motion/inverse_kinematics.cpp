@@ -29,14 +29,15 @@ Eigen::Quaterniond exp_of(const Eigen::Vector3d& v) {
 
 }  // namespace
 
-InverseKinematics::InverseKinematics(const Subject& subject, IkOptions options)
-    : subject_(subject), options_(options) {
+InverseKinematics::InverseKinematics(const Subject& subject, IkOptions options, double rate_hz)
+    : subject_(subject), options_(options), rate_hz_(rate_hz) {
   const BodyModel& body = subject_.body;
   std::vector<bool> solved(body.size(), false);
   for (int segment : subject_.segments)
     for (int j = segment; j >= 0; j = body.parents[static_cast<std::size_t>(j)])
       solved[static_cast<std::size_t>(j)] = !body.end_sites[static_cast<std::size_t>(j)];
   parameter_of_joint_.assign(body.size(), -1);
+  frames_unseen_.assign(body.size(), 0);
   for (std::size_t j = 0; j < body.size(); ++j) {
     if (!solved[j]) continue;
     parameter_of_joint_[j] = 1 + static_cast<int>(solved_joints_.size());
@@ -137,6 +138,9 @@ FrameFit InverseKinematics::solve(const Eigen::Vector3d* observed, const char* s
   double current = cost(observed, seen, pose, previous);
   double lambda = 1e-3;
   const double limit = options_.joint_limit_deg * std::numbers::pi / 180;
+  const double max_turn = rate_hz_ > 0 && previous
+                              ? options_.max_joint_speed_deg_s * std::numbers::pi / 180 / rate_hz_
+                              : 0;
   std::vector<Eigen::Matrix3d> blocks;
   for (int iteration = 0; fit.seen > 0 && iteration < options_.max_iterations; ++iteration) {
     fit.iterations = iteration + 1;
@@ -194,6 +198,12 @@ FrameFit InverseKinematics::solve(const Eigen::Vector3d* observed, const char* s
         const std::size_t jj = static_cast<std::size_t>(j);
         Eigen::Quaterniond& rotation = candidate.rotations[jj];
         rotation = (rotation * exp_of(step.segment<3>(3 * parameter_of_joint_[jj]))).normalized();
+        if (max_turn > 0) {
+          const double most = max_turn * (1 + frames_unseen_[jj]);
+          const Eigen::Vector3d turn = log_of(previous->rotations[jj].conjugate() * rotation);
+          if (turn.norm() > most)
+            rotation = previous->rotations[jj] * exp_of(turn * (most / turn.norm()));
+        }
         if (j == 0) continue;
         const Eigen::AngleAxisd aa(rotation);
         if (aa.angle() > limit) rotation = Eigen::Quaterniond(Eigen::AngleAxisd(limit, aa.axis()));
@@ -214,6 +224,10 @@ FrameFit InverseKinematics::solve(const Eigen::Vector3d* observed, const char* s
     }
     if (!accepted) break;
   }
+  for (int& unseen : frames_unseen_) unseen = previous ? unseen + 1 : 0;
+  for (std::size_t m = 0; m < markers; ++m)
+    if (seen[m])
+      for (int j : chains_[m]) frames_unseen_[static_cast<std::size_t>(j)] = 0;
   double squares = 0;
   world_pose(subject_.body, pose, world_);
   for (std::size_t m = 0; m < markers; ++m)

@@ -3,7 +3,8 @@
 // Levenberg–Marquardt over rotation increments (R ← R·exp(δ), so no Euler angle locks), warm
 // started from the previous frame, with a smoothness term toward it that carries a joint
 // through its markers' gaps, a weak pull toward the skeleton's zero pose for what no marker
-// decides (a finger's twist), and a limit on each joint's rotation from that pose.
+// decides (a finger's twist), and a limit on each joint's rotation from that pose and on its turn
+// from the previous frame.
 #pragma once
 
 #include <cstddef>
@@ -46,6 +47,11 @@ struct IkOptions {
   double smoothness = 100;
   double rest_pull = 1;
   double joint_limit_deg = 170;  // from the zero pose; the root turns freely
+  // No joint, the root included, turns faster from the previous frame (or from the last frame
+  // its markers were seen in): a real body does not (a forearm's fastest twist is about
+  // 1000°/s), and a solve that would is leaving one local minimum for another (markers
+  // briefly misplaced turn a forearm half round in a frame).
+  double max_joint_speed_deg_s = 1500;
 };
 
 struct FrameFit {
@@ -58,7 +64,9 @@ struct FrameFit {
 
 class InverseKinematics {
  public:
-  explicit InverseKinematics(const Subject& subject, IkOptions options = {});
+  // `rate_hz`: the take's frame rate, which bounds each joint's turn from the previous frame
+  // (0: unbounded).
+  explicit InverseKinematics(const Subject& subject, IkOptions options = {}, double rate_hz = 0);
 
   // A start for a frame without a previous one: the rest pose turned and moved onto the seen
   // markers as a rigid body.
@@ -80,9 +88,13 @@ class InverseKinematics {
 
   const Subject& subject_;
   IkOptions options_;
+  double rate_hz_;
   std::vector<int> parameter_of_joint_;  // block index (1 + k) of a solved joint, or -1
   std::vector<int> solved_joints_;
   std::vector<std::vector<int>> chains_;  // per marker: the solved joints above it, itself too
+  // Per joint, the frames since one of the markers it moves was seen: through a gap it may
+  // have turned as far as it could in that time.
+  std::vector<int> frames_unseen_;
   WorldPose world_;
 };
 

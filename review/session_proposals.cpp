@@ -197,6 +197,9 @@ std::vector<TakeProposals> propose_session(
       if (s.kind != StreamKind::video)
         inputs[std::string(kStreamKindNames[s.kind]) + ":" + s.file_name] = s.sha256;
     }
+    if (const std::optional<store::SolvedMotionRecord> solved =
+            catalog.solves().latest_motion(take.id))
+      inputs["solved"] = solved->sha256;
     if (std::optional<store::ProposalRunRecord> before = catalog.proposals().latest_run(take.id);
         before && !options.force && before->algorithm == kProposerVersion &&
         before->inputs == json_text(inputs)) {

@@ -12,13 +12,17 @@
 namespace swh::review {
 namespace {
 
-std::string stored_path(store::Store& store, const store::StreamRecord& stream) {
-  std::optional<store::ObjectRecord> object = store.catalog().files().find_object(stream.sha256);
+std::string stored_path(store::Store& store, const std::string& sha256, const std::string& what) {
+  std::optional<store::ObjectRecord> object = store.catalog().files().find_object(sha256);
   if (!object) {
-    throw Error(Errc::not_found, "the catalog lists no stored object for " + stream.file_name,
+    throw Error(Errc::not_found, "the catalog lists no stored object for " + what,
                 ErrorPosition::of(store.root()), "run `swh store check`");
   }
   return store.absolute(object->path);
+}
+
+std::string stored_path(store::Store& store, const store::StreamRecord& stream) {
+  return stored_path(store, stream.sha256, stream.file_name);
 }
 
 // The skeleton when there is one (what the synthesis will play), else the markers.
@@ -31,7 +35,9 @@ const store::StreamRecord* motion_stream(const std::vector<store::StreamRecord>&
   return markers;
 }
 
-void measure_motion(store::Store& store, const store::StreamRecord& stream, TakeAnalysis& out) {
+// `solved`: the skeleton solved from the markers `stream`, measured in their place.
+void measure_motion(store::Store& store, const store::StreamRecord& stream,
+                    const std::optional<store::SolvedMotionRecord>& solved, TakeAnalysis& out) {
   store::Catalog& catalog = store.catalog();
   std::optional<store::SyncRecord> placed = catalog.streams().sync(stream.id);
   if (std::optional<store::OverrideRecord> set = catalog.streams().latest_override(stream.id)) {
@@ -46,15 +52,18 @@ void measure_motion(store::Store& store, const store::StreamRecord& stream, Take
                                 : ": not synced to the take's audio"));
     return;
   }
-  const std::string path = stored_path(store, stream);
+  const std::string path =
+      solved ? stored_path(store, solved->sha256, "the skeleton solved from " + stream.file_name)
+             : stored_path(store, stream);
   std::optional<formats::BvhMotion> skeleton;
-  if (stream.kind == StreamKind::motion) skeleton = formats::read_bvh(path);
+  if (stream.kind == StreamKind::motion || solved) skeleton = formats::read_bvh(path);
   const PointTracks tracks =
       skeleton ? motion::joint_tracks(*skeleton) : formats::point_tracks(formats::read_c3d(path));
   try {
     out.effort = prosody::motion_effort(tracks);
     out.skeleton = std::move(skeleton);
     out.motion = stream;
+    out.solved = solved;
     out.motion_path = path;
     for (const std::string& note : out.effort->notes)
       out.notes.push_back(stream.file_name + ": " + note);
@@ -97,7 +106,13 @@ TakeAnalysis analyse_take(store::Store& store, const store::TakeRecord& take) {
   }
 
   if (const store::StreamRecord* motion = motion_stream(streams)) {
-    measure_motion(store, *motion, out);
+    // A markers-only take's skeleton is the one solved from those markers (`swh solve`).
+    std::optional<store::SolvedMotionRecord> solved;
+    if (motion->kind == StreamKind::markers) {
+      solved = catalog.solves().latest_motion(take.id);
+      if (solved && solved->markers_stream_id != motion->id) solved.reset();
+    }
+    measure_motion(store, *motion, solved, out);
   } else {
     out.notes.push_back("no motion stream");
   }

@@ -1,7 +1,8 @@
 // Everything swh measures of one stored take for its analysts, on the take's clock (seconds
 // from the first sample of its audio recorder): the speech, its pitch and intensity, the
 // current alignment (words, phones, phrases), and the hands' effort from its motion (the
-// skeleton if there is one, else the markers), placed by the motion stream's sync.
+// skeleton if there is one or was solved from the markers, else the markers), placed by the motion
+// stream's sync.
 //
 //   TakeAnalysis a = analyse_take(store, take);
 //   a.pitch.frames[i].f0_hz;  a.effort->hands[0].energy[f];  a.motion_time(f)
@@ -39,6 +40,9 @@ struct TakeAnalysis {
   std::string motion_path;                    // its stored object
   std::optional<prosody::Effort> effort;
   std::optional<formats::BvhMotion> skeleton;  // the motion stream's frames, when it is a skeleton
+  // When the motion stream is markers and a skeleton was solved from them (`swh solve`): that
+  // skeleton is `skeleton` and `motion_path`, placed by the markers' sync.
+  std::optional<store::SolvedMotionRecord> solved;
   double motion_offset_s = 0, motion_drift = 0;  // its placement on the take's clock
 
   std::vector<std::string> notes;  // what could not be measured, and why

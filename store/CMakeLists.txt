@@ -8,6 +8,7 @@ swh_add_library(swh_store SOURCES
   catalog_capture.cpp
   catalog_files.cpp
   catalog_proposals.cpp
+  catalog_solves.cpp
   catalog_sessions.cpp
   catalog_streams.cpp
   catalog_takes.cpp

@@ -10,10 +10,11 @@
 //   proposals()    the proposer's runs for analysts            store/catalog_proposals.hpp
 //   annotations()  analysts' items and their changes           store/catalog_annotations.hpp
 //   capture()      cameras and the takes recorded with them    store/catalog_capture.hpp
+//   solves()       calibrations, skeletons solved from markers store/catalog_solves.hpp
 //
 // History is appended, never overwritten: marks, overrides, alignments, proposal runs and
-// annotation changes. The files themselves are the store's business (store/store.hpp); the
-// catalog knows them by SHA-256.
+// annotation changes, calibrations and solved motions. The files themselves are the store's
+// business (store/store.hpp); the catalog knows them by SHA-256.
 //
 //   Catalog catalog = Catalog::open("store/catalog.sqlite", Catalog::Mode::create);
 //   sqlite::Transaction change(catalog.database());
@@ -30,13 +31,14 @@
 #include "store/catalog_files.hpp"
 #include "store/catalog_proposals.hpp"
 #include "store/catalog_sessions.hpp"
+#include "store/catalog_solves.hpp"
 #include "store/catalog_streams.hpp"
 #include "store/catalog_takes.hpp"
 
 namespace swh::store {
 
 // The version this build writes; older catalogs are migrated when opened for writing.
-inline constexpr int kCatalogSchemaVersion = 5;
+inline constexpr int kCatalogSchemaVersion = 6;
 
 class Catalog {
  public:
@@ -55,6 +57,7 @@ class Catalog {
   FileTable files() { return FileTable(db_); }
   AlignmentTable alignments() { return AlignmentTable(db_); }
   ProposalTable proposals() { return ProposalTable(db_); }
+  SolveTable solves() { return SolveTable(db_); }
   AnnotationTable annotations() { return AnnotationTable(db_); }
   CaptureTable capture() { return CaptureTable(db_); }
 

@@ -18,5 +18,7 @@ extern const char kProposals3[];
 extern const char kAnnotations4[];
 // Schema 5: live capture (issue 21).
 extern const char kCapture5[];
+// Schema 6: skeletons solved from markers (issue 22).
+extern const char kSolves6[];
 
 }  // namespace swh::store::migrations

@@ -53,13 +53,38 @@ swh_add_test(formats_tests LIBS swh_formats swh_formats_media swh_formats_video 
   formats/camera_file_writer_test.cpp
   formats/video_test.cpp
 )
-swh_add_test(motion_tests LIBS swh_marker_solve swh_motion swh_simulate swh_formats swh_prosody SOURCES
+swh_add_test(motion_tests LIBS swh_marker_solve swh_motion swh_simulate swh_formats swh_prosody nlohmann_json::nlohmann_json SOURCES
   motion/forward_kinematics_test.cpp
   motion/marker_solve_test.cpp
+  motion/parallel_solve_test.cpp
+  motion/session_solve_test.cpp
   motion/solve_command_test.cpp
 )
 target_compile_definitions(motion_tests PRIVATE SWH_BINARY="$<TARGET_FILE:swh>")
 add_dependencies(motion_tests swh swh-commands)
+# The solver's accuracy on real captures: labelled so that the sanitizer build, which runs the
+# same code on the simulated takes above, need not spend half an hour on them at -O1.
+add_executable(motion_accuracy_tests motion/real_capture_solve_test.cpp)
+target_link_libraries(motion_accuracy_tests PRIVATE swh_marker_solve swh_motion swh_formats
+                      GTest::gtest GTest::gtest_main)
+target_include_directories(motion_accuracy_tests PRIVATE ${SWH_SOURCE_ROOT} ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(motion_accuracy_tests PRIVATE
+  SWH_SHARED_FIXTURES="${SWH_SHARED_FIXTURES}" SWH_PROJECT_FIXTURES="${SWH_SOURCE_ROOT}/fixtures")
+gtest_discover_tests(motion_accuracy_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS accuracy)
+# The solver's workers under ThreadSanitizer: its sources built again with it, beside the
+# parallel solve test (not in the ASan build, which TSan cannot join).
+if(NOT SWH_SANITIZE AND NOT SWH_FUZZ)
+  list(TRANSFORM SWH_MARKER_SOLVE_SOURCES PREPEND "${SWH_SOURCE_ROOT}/motion/"
+       OUTPUT_VARIABLE marker_solve_sources)
+  add_executable(motion_tsan_tests motion/parallel_solve_test.cpp ${marker_solve_sources})
+  target_link_libraries(motion_tsan_tests PRIVATE swh_simulate swh_formats swh_motion Eigen3::Eigen
+                        GTest::gtest GTest::gtest_main)
+  target_include_directories(motion_tsan_tests PRIVATE ${SWH_SOURCE_ROOT} ${CMAKE_CURRENT_SOURCE_DIR})
+  gtest_discover_tests(motion_tsan_tests TEST_PREFIX "tsan." DISCOVERY_TIMEOUT 60)
+  target_compile_options(motion_tsan_tests PRIVATE -fsanitize=thread -O1)
+  # A race reported makes the program exit 66: the test fails.
+  target_link_options(motion_tsan_tests PRIVATE -fsanitize=thread)
+endif()
 swh_add_test(align_tests LIBS swh_align swh_ingest swh_store swh_simulate swh_author nlohmann_json::nlohmann_json SOURCES
   align/aligner_test.cpp
   align/alignment_json_test.cpp

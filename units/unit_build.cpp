@@ -165,8 +165,8 @@ void Builder::add_take(const store::SessionRecord& session, const store::TakeRec
     for (const std::string& n : a.notes) detail += (detail.empty() ? "" : "; ") + n;
     if (markers) {
       note("needs skeleton solve", session.name, take.name, "",
-           "its motion is optical markers only: solve a skeleton (BVH) from them and ingest it "
-           "into the take; its sound units are built meanwhile");
+           "its motion is optical markers only: solve a skeleton from them (`swh solve --session " +
+               session.name + "`); its sound units are built meanwhile");
     } else {
       note("motion left out", session.name, take.name, "",
            "no motion units: " + (detail.empty() ? std::string("no skeleton stream") : detail));

@@ -9,10 +9,12 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/swh/cli.hpp"
+#include "apps/swh/store_options.hpp"
 #include "core/file.hpp"
 #include "formats/c3d.hpp"
 #include "formats/point_tracks.hpp"
 #include "motion/marker_solve.hpp"
+#include "motion/session_solve.hpp"
 #include "motion/subject_calibration.hpp"
 #include "swh/error.hpp"
 
@@ -21,8 +23,11 @@ namespace {
 
 struct SolveArgs {
   std::string file;
+  std::string session, take, store;
+  int threads = 0;
+  bool force = false;
   std::string marker_set;
-  std::string skeleton = "/usr/share/assimp/models/BVH/01_01.bvh";
+  std::string skeleton = motion::kDefaultSkeleton;
   std::string calibrate_on;
   std::string subject;
   std::string up = "z";
@@ -66,6 +71,68 @@ nlohmann::json markers_json(const std::vector<std::string>& labels,
   return out;
 }
 
+nlohmann::json moved_json(const std::vector<motion::MovedMarker>& moved) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const motion::MovedMarker& m : moved)
+    out.push_back({{"label", m.label}, {"rms_mm", m.rms_mm}, {"moved_mm", m.moved_mm}});
+  return out;
+}
+
+// `swh solve --session S`: the session's markers-only takes, stored as their skeletons.
+void solve_session(const SolveArgs& args, GlobalOptions& options) {
+  store::Store store = open_store(args.store, store::Store::Mode::read_write);
+  motion::SessionSolveOptions o;
+  if (!args.take.empty()) o.take = args.take;
+  if (!args.calibrate_on.empty()) o.calibrate_on = args.calibrate_on;
+  o.marker_set = args.marker_set;
+  o.skeleton = args.skeleton;
+  o.subject = args.subject;
+  o.up = args.up == "y" ? motion::LabUp::y : motion::LabUp::z;
+  o.force = args.force;
+  o.threads = args.threads;
+  const motion::SessionSolve run =
+      motion::solve_session(store, args.session, o, progress_line(options));
+  for (const motion::TakeSolve& t : run.takes)
+    if (!t.solved) options.exit_code = exit_code_for(Errc::invalid_argument);
+  if (options.json) {
+    nlohmann::json calibrations = nlohmann::json::array(), takes = nlohmann::json::array();
+    for (const motion::SubjectCalibrated& c : run.calibrations)
+      calibrations.push_back({{"subject", c.subject},
+                              {"take", c.take},
+                              {"frames_used", c.frames_used},
+                              {"rms_mm", c.rms_mm},
+                              {"mm_per_unit", c.mm_per_unit}});
+    for (const motion::TakeSolve& t : run.takes)
+      takes.push_back({{"take", t.take},
+                       {"subject", t.subject},
+                       {"solved", t.solved},
+                       {"skipped", t.skipped},
+                       {"frames", t.frames},
+                       {"rms_mm", t.rms_mm},
+                       {"lowest_confidence", t.lowest_confidence},
+                       {"moved", moved_json(t.moved)},
+                       {"sha256", t.sha256},
+                       {"note", t.note}});
+    print_json({{"session", args.session}, {"calibrations", calibrations}, {"takes", takes}});
+    return;
+  }
+  for (const motion::SubjectCalibrated& c : run.calibrations)
+    std::printf("calibrated %s on %s: %d frames, markers %.2f mm RMS, %.1f mm a skeleton unit\n",
+                c.subject.empty() ? "the performer" : c.subject.c_str(), c.take.c_str(),
+                c.frames_used, c.rms_mm, c.mm_per_unit);
+  for (const motion::TakeSolve& t : run.takes) {
+    if (!t.solved) {
+      std::printf("%s: not solved: %s\n", t.take.c_str(), t.note.c_str());
+      continue;
+    }
+    std::printf("%s: %s%zu frames, markers %.2f mm RMS, lowest confidence %.2f\n", t.take.c_str(),
+                t.skipped ? "(already solved) " : "", t.frames, t.rms_mm, t.lowest_confidence);
+    for (const motion::MovedMarker& m : t.moved)
+      std::printf("    marker %s moved %.0f mm since the calibration: placed again\n",
+                  m.label.c_str(), m.moved_mm);
+  }
+}
+
 }  // namespace
 
 void add_solve_command(CLI::App& app, GlobalOptions& options) {
@@ -74,7 +141,16 @@ void add_solve_command(CLI::App& app, GlobalOptions& options) {
       "solve",
       "A take's markers solved into skeleton motion (BVH): the performer calibrated, "
       "then inverse kinematics frame by frame");
-  cmd->add_option("file", args->file, "the take's markers (C3D)")->required();
+  cmd->add_option("file", args->file, "the take's markers (C3D)");
+  cmd->add_option("--session,-s", args->session,
+                  "solve the session's takes that have markers and no skeleton, in the store");
+  cmd->add_option("--take", args->take, "with --session: this take only, e.g. L003_T02");
+  cmd->add_option("--threads", args->threads,
+                  "with --session: takes solved at once (0: a core each)")
+      ->capture_default_str();
+  cmd->add_flag("--force", args->force,
+                "with --session: solve again what this solver solved from the same inputs");
+  add_store_option(cmd, args->store);
   cmd->add_option("--marker-set", args->marker_set,
                   "the markers' placement on the skeleton (docs/solve.md); default: Plug-in "
                   "Gait full body");
@@ -82,8 +158,9 @@ void add_solve_command(CLI::App& app, GlobalOptions& options) {
                   "the BVH whose hierarchy the performer's body takes (its motion unused)")
       ->capture_default_str();
   cmd->add_option("--calibrate-on", args->calibrate_on,
-                  "a take of the same performer to calibrate on (a range of motion); default: "
-                  "the take itself");
+                  "a take of the same performer to calibrate on (a range of motion; with "
+                  "--session, a take's name); default: the take itself (with --session, each "
+                  "performer's first take)");
   cmd->add_option("--subject", args->subject,
                   "the subject whose markers to solve, when the take holds several (Human1)");
   cmd->add_option("--up", args->up, "the lab's vertical axis")
@@ -96,14 +173,20 @@ void add_solve_command(CLI::App& app, GlobalOptions& options) {
                 "print {file, out, calibration{frames_used, rms_mm, mm_per_unit, segments, "
                 "markers}, solve{frames, rate_hz, rms_mm, markers, lowest_confidence}}");
   cmd->footer(
-      "Exit codes: 0 solved; 1 the take lacks the set's markers or cannot be calibrated;\n"
-      "2 usage; 3 a file is not there; 4 a file cannot be read or written.\n"
+      "Exit codes: 0 solved; 1 the take (with --session, a take) lacks the set's markers or\n"
+      "cannot be calibrated; 2 usage; 3 a file, session or take is not there; 4 a file cannot\n"
+      "be read or written.\n"
       "Examples:\n"
       "  swh solve take7.c3d                        # take7.solved.bvh, Plug-in Gait markers\n"
+      "  swh solve --session day1                   # every markers-only take, stored\n"
+      "  swh solve --session day1 --calibrate-on L001_T01 --take L003_T02 --json\n"
       "  swh solve take7.c3d --calibrate-on rom.c3d --residuals take7.residuals.csv\n"
       "  swh solve art.c3d --marker-set fixtures/marker-sets/art-human.markers --subject "
       "Human1");
   cmd->callback([args, &options] {
+    if (args->session.empty() == args->file.empty())
+      throw CLI::ValidationError("file", "give a C3D file or --session, one of them");
+    if (!args->session.empty()) return solve_session(*args, options);
     const motion::MarkerSet set = args->marker_set.empty()
                                       ? motion::plug_in_gait_full_body()
                                       : motion::read_marker_set(args->marker_set);

@@ -157,7 +157,8 @@ TEST(C3d, WholeBodyAndFacialCaptures) {
     EXPECT_EQ(f.storage, e.storage) << e.file;
     double seconds = static_cast<double>(f.frame_count) / f.point_rate;
     EXPECT_GT(seconds, 15.0) << e.file;
-    EXPECT_TRUE(f.warnings.empty()) << e.file;
+    // An integer take's one warning is its wrapped head point (below).
+    EXPECT_EQ(f.warnings.size(), e.storage == C3dStorage::integer ? 1u : 0u) << e.file;
   }
   EXPECT_EQ(read_c3d(kShared + "Facial-Sing.c3d").frame_count, 3000);
 }
@@ -343,6 +344,66 @@ TEST(C3d, ParametersOfEveryTypeDimensionAndLock) {
     for (const C3dGroup& g : back.groups)
       group_locked |= g.name == "SWH" && g.locked && g.description == "made by the tests";
     EXPECT_TRUE(group_locked);
+  }
+}
+
+// A.R.T.'s integer takes are int16 at 0.049 and 0.048 mm, which reach 1606 and 1573 mm: a head
+// point (HEADZ, above the head) rises past that and wraps to -1600 mm. Those samples are read
+// as missing with a warning, every other sample as it is.
+TEST(C3d, CoordinatesWrappedPastTheInt16RangeAreMissing) {
+  REQUIRE_FILE(kShared + "ART-Human_tools_integer_6dofLimbs.c3d");
+  const C3dFile tools = read_c3d(kShared + "ART-Human_tools_integer_6dofLimbs.c3d");
+  ASSERT_EQ(tools.warnings.size(), 1u);
+  EXPECT_NE(tools.warnings[0].find("point Human3:HEADZ: 62 sample(s) in frames 23-84 overflow"),
+            std::string::npos)
+      << tools.warnings[0];
+
+  const C3dFile f = read_c3d(kShared + "ART-Human_2persons_integer.c3d");
+  ASSERT_EQ(f.warnings.size(), 1u);
+  EXPECT_NE(f.warnings[0].find("point Human1:HEADZ: 10 sample(s) in frames 963-972 overflow"),
+            std::string::npos)
+      << f.warnings[0];
+  const std::size_t headz = 20;
+  ASSERT_EQ(f.point_labels[headz], "Human1:HEADZ");
+  for (std::int64_t frame = 0; frame < f.frame_count; ++frame) {
+    EXPECT_EQ(f.valid(frame, headz), frame < 962) << frame;
+    if (f.valid(frame, headz)) {
+      EXPECT_GT(f.positions[3 * (static_cast<std::size_t>(frame) * f.point_count() + headz) + 2],
+                1000.0f);
+    }
+  }
+}
+
+// The same on a file of known values: a point whose z is pushed past +3276.7 mm (scale 0.1)
+// for frames 10-14 of 30, written as the overflowing writer writes it (wrapped to negative).
+TEST(C3d, AWrapAroundIsFoundInAnyEncoding) {
+  C3dFile f = synthetic(2, 30, 1);
+  for (std::size_t i = 0; i < f.positions.size(); ++i) f.positions[i] = 3000.0f;
+  for (C3dProcessor processor : {C3dProcessor::intel, C3dProcessor::dec, C3dProcessor::mips}) {
+    std::vector<std::uint8_t> bytes = write_c3d(f, {processor, C3dStorage::integer, 0.1});
+    C3dFile plain = parse_c3d(bytes, "plain.c3d");
+    ASSERT_TRUE(plain.warnings.empty());
+    // The data starts at the block header word 9 names; point 1's z is the third int16 of the
+    // point's four, in the file's byte order.
+    const bool big_endian = processor == C3dProcessor::mips;
+    const std::size_t block = big_endian ? bytes[16] << 8 | bytes[17] : bytes[16] | bytes[17] << 8;
+    const std::size_t data = (block - 1) * 512;
+    const std::size_t frame_bytes = 2 * 4 * 2;
+    for (std::size_t frame = 10; frame < 15; ++frame) {
+      const std::size_t z = data + frame * frame_bytes + 4 * 2 + 2 * 2;
+      const std::uint16_t wrapped = static_cast<std::uint16_t>(-30000);
+      bytes[z] = static_cast<std::uint8_t>(big_endian ? wrapped >> 8 : wrapped & 0xff);
+      bytes[z + 1] = static_cast<std::uint8_t>(big_endian ? wrapped & 0xff : wrapped >> 8);
+    }
+    const C3dFile read = parse_c3d(bytes, "wrapped.c3d");
+    ASSERT_EQ(read.warnings.size(), 1u);
+    EXPECT_NE(read.warnings[0].find("point M1: 5 sample(s) in frames 11-15"), std::string::npos)
+        << read.warnings[0];
+    for (std::int64_t frame = 0; frame < 30; ++frame) {
+      EXPECT_EQ(read.valid(frame, 1), plain.valid(frame, 1) && (frame < 10 || frame >= 15))
+          << frame;
+      EXPECT_EQ(read.valid(frame, 0), plain.valid(frame, 0)) << frame;
+    }
   }
 }
 
