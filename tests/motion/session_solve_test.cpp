@@ -81,8 +81,8 @@ TEST_F(SessionSolve, AMarkersOnlySessionBecomesMotionUnitsAndSynthesizes) {
     EXPECT_GT(t["frames"].get<int>(), 100);
   }
   // Solved again from the same markers by the same solver: nothing to do.
-  for (const nlohmann::json& t : swh_json({"solve", "--session", "day1"})["takes"])
-    EXPECT_TRUE(t["skipped"].get<bool>()) << t.dump();
+  const nlohmann::json again = swh_json({"solve", "--session", "day1"});
+  for (const nlohmann::json& t : again["takes"]) EXPECT_TRUE(t["skipped"].get<bool>()) << t.dump();
 
   ASSERT_EQ(swh({"align", "--session", "day1"}).exit_code, 0);
   ASSERT_EQ(swh({"propose", "--session", "day1"}).exit_code, 0);
