@@ -77,6 +77,7 @@ add_subdirectory(units)
 add_subdirectory(synth)
 add_subdirectory(preview)
 add_subdirectory(simulate)
+add_subdirectory(studio)
 add_subdirectory(apps)
 add_subdirectory(web)
 

@@ -20,13 +20,15 @@ add_library(swh_commands STATIC
   swh/prosody_command.cpp
   swh/review_command.cpp
   swh/serve_command.cpp
+  swh/studio_command.cpp
+  swh/until_stopped.cpp
   swh/session_command.cpp
   swh/simulate_command.cpp
   swh/solve_command.cpp
   swh/synth_command.cpp
 )
-pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
-target_link_libraries(swh_commands PUBLIC swh_cli_common swh_author swh_formats_media swh_store swh_unitdb swh_motion swh_marker_solve swh_session_solve swh_align swh_ingest swh_prosody swh_review swh_simulate swh_simulate_score swh_synth swh_units swh_preview swh_capture_devices PkgConfig::HTTPLIB)
+target_link_libraries(swh_commands PUBLIC swh_cli_common swh_author swh_formats_media swh_store swh_unitdb swh_motion swh_marker_solve swh_session_solve swh_align swh_ingest swh_prosody swh_review swh_simulate swh_simulate_score swh_synth swh_units swh_preview swh_capture_devices swh_studio PkgConfig::HTTPLIB)
+target_compile_definitions(swh_commands PRIVATE SWH_STUDIO_PAGES="${CMAKE_BINARY_DIR}/web/studio")
 add_executable(swh-commands swh/commands_main.cpp)
 target_link_libraries(swh-commands PRIVATE swh_commands)
 

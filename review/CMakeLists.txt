@@ -2,6 +2,7 @@ find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
 # What analysts review: the measurements of a stored take, the proposals made from them, the
 # take's picture, and review in Praat or ELAN.
 swh_add_library(swh_review SOURCES
+  agreement.cpp
   review_changes.cpp
   review_eaf.cpp
   review_status.cpp

@@ -157,15 +157,10 @@ void span_changes(store::AnnotationKind kind, const std::string& side,
   };
   auto change = [&](const store::AnnotationState& was, store::AnnotationAction action,
                     const ReviewMarks::Span& span) {
-    PlannedChange c;
-    c.proposal_id = was.item.proposal_id;
+    PlannedChange c = change_of(was, action);
     c.item_id = was.item.proposal_id ? 0 : was.item.id;
     c.kind = kind;
-    c.phrase = was.item.phrase;
     c.side = side;
-    c.base_version = was.version;
-    c.action = action;
-    c.from_s = was.time_s;
     c.time_s = span.start_s;
     c.end_s = span.end_s;
     c.label = span.label;
@@ -340,6 +335,22 @@ std::string point_label(const store::AnnotationState& s) {
   label += " " + (s.item.kind == store::AnnotationKind::stroke ? s.item.side : s.label);
   while (label.back() == ' ') label.pop_back();
   return label + " #" + item_key(s);
+}
+
+PlannedChange change_of(const store::AnnotationState& s, store::AnnotationAction action) {
+  PlannedChange c;
+  c.proposal_id = s.item.proposal_id;
+  c.item_id = s.item.id;
+  c.kind = s.item.kind;
+  c.phrase = s.item.phrase;
+  c.side = s.item.side;
+  c.base_version = s.version;
+  c.action = action;
+  c.from_s = s.time_s;
+  c.time_s = s.time_s;
+  c.end_s = s.end_s;
+  c.label = s.label;
+  return c;
 }
 
 std::string item_key(const store::AnnotationState& s) {

@@ -34,6 +34,10 @@ struct PlannedChange {
   std::string label;
 };
 
+// A change to an item as it stands — its ids, kind, phrase, side and version — leaving it where
+// it is with its label, by `action`: what an analyst who decides on it without moving it makes.
+PlannedChange change_of(const store::AnnotationState& state, store::AnnotationAction action);
+
 // One line for the report: "moved pitch accent #p12 (phrase 1) 3.134 s -> 3.150 s".
 std::string describe(const PlannedChange& change);
 

@@ -12,18 +12,7 @@ namespace swh::simulate {
 namespace {
 
 review::PlannedChange confirm(const store::AnnotationState& s) {
-  review::PlannedChange c;
-  c.proposal_id = s.item.proposal_id;
-  c.item_id = s.item.id;
-  c.kind = s.item.kind;
-  c.phrase = s.item.phrase;
-  c.side = s.item.side;
-  c.base_version = s.version;
-  c.action = store::AnnotationAction::confirmed;
-  c.time_s = s.time_s;
-  c.end_s = s.end_s;
-  c.label = s.label;
-  return c;
+  return review::change_of(s, store::AnnotationAction::confirmed);
 }
 
 }  // namespace

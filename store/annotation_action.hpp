@@ -1,5 +1,7 @@
 // What an analyst's change does to an annotation item. An item that no change touched is as
-// proposed: its state is an empty std::optional<AnnotationAction>, named "proposed".
+// proposed: its state is an empty std::optional<AnnotationAction>, named "proposed". A change
+// that takes an analyst's decision back (an undo) to where the proposal put the item is
+// `reverted`: the item is then as proposed again, its history kept.
 #pragma once
 
 #include <optional>
@@ -9,10 +11,11 @@
 
 namespace swh::store {
 
-enum class AnnotationAction { added, confirmed, moved, rejected, classified, noted };
+enum class AnnotationAction { added, confirmed, moved, rejected, classified, noted, reverted };
 
-inline constexpr EnumNames<AnnotationAction, 6> kAnnotationActionNames{
-    "annotation action", {"added", "confirmed", "moved", "rejected", "classified", "noted"}};
+inline constexpr EnumNames<AnnotationAction, 7> kAnnotationActionNames{
+    "annotation action",
+    {"added", "confirmed", "moved", "rejected", "classified", "noted", "reverted"}};
 
 // As JSON (nlohmann::json, found by ADL), a kind is its name, never its number.
 template <typename Json>

@@ -56,6 +56,31 @@ INSERT INTO annotation_changes (item_id, version, base_version, conflict, analys
 DROP TABLE proposal_decisions;
 )sql";
 
+// An analyst's undo back to the proposal: a seventh action. SQLite cannot change a CHECK, so
+// the table is made again with it and its rows copied as they are.
+const char kAnnotations7[] = R"sql(
+CREATE TABLE annotation_changes_7 (
+  id INTEGER PRIMARY KEY,
+  item_id INTEGER NOT NULL REFERENCES annotation_items(id),
+  version INTEGER NOT NULL CHECK (version > 0),
+  base_version INTEGER NOT NULL CHECK (base_version >= 0 AND base_version < version),
+  conflict INTEGER NOT NULL CHECK (conflict IN (0, 1)),
+  analyst TEXT NOT NULL CHECK (analyst <> ''),
+  action TEXT NOT NULL CHECK (action IN ('added', 'confirmed', 'moved', 'rejected',
+                                         'classified', 'noted', 'reverted')),
+  time_s REAL NOT NULL,
+  end_s REAL NOT NULL CHECK (end_s >= time_s),
+  label TEXT NOT NULL,
+  note TEXT NOT NULL,
+  source TEXT NOT NULL,
+  at TEXT NOT NULL,
+  UNIQUE (item_id, version)
+);
+INSERT INTO annotation_changes_7 SELECT * FROM annotation_changes;
+DROP TABLE annotation_changes;
+ALTER TABLE annotation_changes_7 RENAME TO annotation_changes;
+)sql";
+
 }  // namespace migrations
 namespace {
 
@@ -99,7 +124,8 @@ AnnotationChangeRecord change_row(const sqlite::Statement& row) {
 // unless it gives one; an added item's label is always its change's.
 void take_change(AnnotationState& s, const AnnotationChangeRecord& c) {
   s.version = c.version;
-  s.state = c.action;
+  s.state = c.action == AnnotationAction::reverted ? std::nullopt
+                                                   : std::optional<AnnotationAction>(c.action);
   s.time_s = c.time_s;
   s.end_s = c.end_s;
   if (!c.label.empty() || s.item.proposal_id == 0) s.label = c.label;

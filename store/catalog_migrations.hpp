@@ -20,5 +20,7 @@ extern const char kAnnotations4[];
 extern const char kCapture5[];
 // Schema 6: skeletons solved from markers (issue 22).
 extern const char kSolves6[];
+// Schema 7: an analyst's undo back to the proposal (issue 23).
+extern const char kAnnotations7[];
 
 }  // namespace swh::store::migrations

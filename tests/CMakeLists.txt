@@ -101,9 +101,13 @@ swh_add_test(prosody_tests LIBS swh_prosody swh_formats swh_motion swh_simulate 
   prosody/zero_phase_filter_test.cpp
 )
 swh_add_test(review_tests LIBS swh_review swh_align swh_ingest swh_store swh_simulate swh_simulate_score nlohmann_json::nlohmann_json SOURCES
+  review/agreement_test.cpp
   review/review_eaf_test.cpp
   review/review_textgrid_test.cpp
   review/session_proposals_test.cpp
+)
+swh_add_test(studio_tests LIBS swh_studio swh_review swh_align swh_ingest swh_store swh_simulate PkgConfig::HTTPLIB nlohmann_json::nlohmann_json SOURCES
+  studio/studio_server_test.cpp
 )
 swh_add_test(units_tests LIBS swh_units swh_review swh_align swh_ingest swh_store swh_unitdb swh_motion swh_simulate swh_simulate_score nlohmann_json::nlohmann_json SOURCES
   units/unit_build_test.cpp
@@ -210,6 +214,12 @@ set_tests_properties(systemd.captured_unit PROPERTIES SKIP_RETURN_CODE 77)
 # `swh serve`; skipped (77) without the simulator's skeleton.
 add_test(NAME web.viewer COMMAND ${SWH_SOURCE_ROOT}/tests/web/viewer_test.sh ${CMAKE_BINARY_DIR})
 set_tests_properties(web.viewer PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+
+# The analysts' review page in headless Chromium against `swh studio` (web/test/studio.test.mjs):
+# a take reviewed with the keyboard, the catalog holding exactly those decisions.
+add_test(NAME studio.review_page COMMAND ${SWH_SOURCE_ROOT}/tests/studio/review_page_test.sh
+         ${CMAKE_BINARY_DIR})
+set_tests_properties(studio.review_page PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 
 # The installed SDK and the stand-alone example game built against it (examples/game).
 add_test(NAME sdk.example_game COMMAND ${SWH_SOURCE_ROOT}/tests/sdk/example_game_test.sh ${CMAKE_BINARY_DIR}

@@ -15,3 +15,21 @@ add_custom_command(
   DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/viewer.js ${CMAKE_CURRENT_SOURCE_DIR}/package-lock.json
   COMMENT "Bundling the utterance viewer (three.js) with esbuild")
 add_custom_target(swh_viewer ALL DEPENDS ${SWH_VIEWER_JS})
+
+# The studio's pages (`swh studio`): each page's script bundled the same way, beside its HTML.
+set(SWH_STUDIO_PAGES ${CMAKE_BINARY_DIR}/web/studio CACHE INTERNAL "the studio's pages")
+set(studio ${CMAKE_CURRENT_SOURCE_DIR}/src/studio)
+add_custom_command(
+  OUTPUT ${SWH_STUDIO_PAGES}/review.js ${SWH_STUDIO_PAGES}/review.html
+         ${SWH_STUDIO_PAGES}/operator.js ${SWH_STUDIO_PAGES}/operator.html
+  COMMAND ${esbuild} ${studio}/review.js --bundle --format=iife --minify --target=es2020
+          --log-level=warning --outfile=${SWH_STUDIO_PAGES}/review.js
+  COMMAND ${esbuild} ${studio}/operator.js --bundle --format=iife --minify --target=es2020
+          --log-level=warning --outfile=${SWH_STUDIO_PAGES}/operator.js
+  COMMAND ${CMAKE_COMMAND} -E copy ${studio}/review.html ${studio}/operator.html
+          ${SWH_STUDIO_PAGES}/
+  DEPENDS ${studio}/review.js ${studio}/decisions.js ${studio}/review.html ${studio}/operator.js
+          ${studio}/operator.html ${CMAKE_CURRENT_SOURCE_DIR}/package-lock.json
+  COMMENT "Bundling the studio's pages with esbuild")
+add_custom_target(swh_studio_pages ALL DEPENDS ${SWH_STUDIO_PAGES}/review.js
+                  ${SWH_STUDIO_PAGES}/operator.js)

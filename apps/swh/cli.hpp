@@ -65,6 +65,7 @@ void add_review_commands(CLI::App& app, GlobalOptions& options);   // swh_review
 void add_db_commands(CLI::App& app, GlobalOptions& options);       // swh_units: db build, info
 void add_synth_commands(CLI::App& app, GlobalOptions& options);    // swh_synth: plan, batch
 void add_serve_command(CLI::App& app, GlobalOptions& options);     // cpp-httplib
+void add_studio_command(CLI::App& app, GlobalOptions& options);    // swh_studio
 void add_preview_command(CLI::App& app, GlobalOptions& options);   // swh_preview
 // session, ingest, sync, take, store: the session store (swh_ingest)
 void add_store_commands(CLI::App& app, GlobalOptions& options);

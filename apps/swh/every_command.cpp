@@ -20,5 +20,6 @@ int swh::cli::run_every_command(int argc, char** argv) {
   add_synth_commands(app, options);
   add_preview_command(app, options);
   add_serve_command(app, options);
+  add_studio_command(app, options);
   return run_swh(app, options, argc, argv);
 }

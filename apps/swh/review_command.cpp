@@ -11,6 +11,7 @@
 #include "apps/swh/store_options.hpp"
 #include "core/file.hpp"
 #include "ingest/take_ingest.hpp"
+#include "review/agreement.hpp"
 #include "review/review_eaf.hpp"
 #include "review/review_status.hpp"
 #include "review/review_textgrid.hpp"
@@ -309,6 +310,83 @@ void add_review_status(CLI::App* review, GlobalOptions& options) {
   });
 }
 
+void add_review_agreement(CLI::App* review, GlobalOptions& options) {
+  struct Args {
+    std::string session, store;
+    std::vector<std::string> analysts;
+    double tolerance_ms = 50;
+  };
+  auto args = std::make_shared<Args>();
+  CLI::App* cmd = review->add_subcommand(
+      "agreement", "How far two analysts agree: accents and strokes within a tolerance, classes");
+  cmd->add_option("--session,-s", args->session, "the session")->required();
+  cmd->add_option("--analysts", args->analysts, "the two analysts, as they named themselves")
+      ->required()
+      ->delimiter(',')
+      ->expected(2);
+  cmd->add_option("--tolerance-ms", args->tolerance_ms,
+                  "how far apart two analysts' points may be and still agree")
+      ->check(CLI::Range(0.0, 1000.0))
+      ->capture_default_str();
+  add_store_option(cmd, args->store);
+  cmd->add_flag("--json", options.json,
+                "print {analysts, tolerance_ms, accents{phrases, agreed, share}, strokes{...}, "
+                "classes{phrases, agreed, kappa}, disagreements[{take, phrase, tier, first, "
+                "second}]}");
+  cmd->footer(
+      "Example:\n  swh review agreement -s day1 --analysts ana,ben\n"
+      "Each analyst's own decisions (the latest change each made to an item), phrase by phrase:\n"
+      "a tier agrees in a phrase both decided when they placed the same points, each within the\n"
+      "tolerance of the other's; gesture classes by Cohen's kappa. The phrases they differ on\n"
+      "are listed for a third look. Exit code 0; 2 the same analyst twice; 3 no such session.");
+  cmd->callback([args, &options] {
+    store::Store store = open_store(args->store, store::Store::Mode::read_only);
+    if (args->analysts[0] == args->analysts[1])
+      throw CLI::ValidationError("--analysts", "name two different analysts");
+    const review::Agreement a = review::review_agreement(
+        store, args->session, args->analysts[0], args->analysts[1], args->tolerance_ms / 1000);
+    auto tier = [](const review::TierAgreement& t) {
+      return nlohmann::json{{"phrases", t.phrases}, {"agreed", t.agreed}, {"share", t.share()}};
+    };
+    if (options.json) {
+      nlohmann::json listed = nlohmann::json::array();
+      for (const review::Disagreement& d : a.disagreements)
+        listed.push_back({{"take", d.take},
+                          {"phrase", d.phrase},
+                          {"tier", d.tier},
+                          {"first", d.first},
+                          {"second", d.second}});
+      print_json({{"session", args->session},
+                  {"analysts", {a.first, a.second}},
+                  {"tolerance_ms", args->tolerance_ms},
+                  {"accents", tier(a.accents)},
+                  {"strokes", tier(a.strokes)},
+                  {"classes",
+                   {{"phrases", a.classes.phrases},
+                    {"agreed", a.classes.agreed},
+                    {"kappa", a.classes.kappa}}},
+                  {"disagreements", listed}});
+      return;
+    }
+    std::printf("%s and %s, within %.0f ms:\n", a.first.c_str(), a.second.c_str(),
+                args->tolerance_ms);
+    std::printf("  pitch accents  %zu of %zu phrases agree (%.0f%%)\n", a.accents.agreed,
+                a.accents.phrases, 100 * a.accents.share());
+    std::printf("  strokes        %zu of %zu phrases agree (%.0f%%)\n", a.strokes.agreed,
+                a.strokes.phrases, 100 * a.strokes.share());
+    std::printf("  gesture class  %zu of %zu phrases agree, Cohen's kappa %.2f\n", a.classes.agreed,
+                a.classes.phrases, a.classes.kappa);
+    for (const review::Disagreement& d : a.disagreements) {
+      std::string first, second;
+      for (const std::string& x : d.first) first += (first.empty() ? "" : ", ") + x;
+      for (const std::string& x : d.second) second += (second.empty() ? "" : ", ") + x;
+      std::printf("  %s phrase %d %s: %s: %s; %s: %s\n", d.take.c_str(), d.phrase, d.tier.c_str(),
+                  a.first.c_str(), first.empty() ? "none" : first.c_str(), a.second.c_str(),
+                  second.empty() ? "none" : second.c_str());
+    }
+  });
+}
+
 void add_review_auto_confirm(CLI::App* review, GlobalOptions& options) {
   struct Args {
     std::string session, store, simulated;
@@ -438,6 +516,7 @@ void add_review_commands(CLI::App& app, GlobalOptions& options) {
   add_review_export(review, options);
   add_review_import(review, options);
   add_review_status(review, options);
+  add_review_agreement(review, options);
   add_review_auto_confirm(review, options);
 }
 

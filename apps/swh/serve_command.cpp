@@ -1,19 +1,14 @@
 // swh serve: a folder of synthesized utterances (its index.html, WAVs, BVHs, timelines) over
 // HTTP on the loopback interface only, for browsers that will not play a page from file://.
-#include <pthread.h>
-
-#include <atomic>
-#include <chrono>
-#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
 #include <string>
-#include <thread>
 
 #include <httplib.h>
 
 #include "apps/swh/cli.hpp"
+#include "apps/swh/until_stopped.hpp"
 #include "swh/error.hpp"
 
 namespace swh::cli {
@@ -38,14 +33,7 @@ void add_serve_command(CLI::App& app, GlobalOptions&) {
       "SIGTERM. Exit code 0 when stopped; 2 a port outside 0..65535; 3 no such folder; 4 the\n"
       "port cannot be bound.");
   cmd->callback([args] {
-    // SIGINT and SIGTERM are taken by a thread of their own, blocked everywhere else from the
-    // start (the server's threads inherit that), so that no handler runs inside the server and
-    // none is missed while it starts.
-    sigset_t stopping;
-    sigemptyset(&stopping);
-    sigaddset(&stopping, SIGINT);
-    sigaddset(&stopping, SIGTERM);
-    pthread_sigmask(SIG_BLOCK, &stopping, nullptr);
+    block_stop_signals();
     const std::filesystem::path folder(args->folder);
     if (!std::filesystem::is_directory(folder)) {
       throw Error(Errc::not_found, "no folder to serve", ErrorPosition::of(args->folder),
@@ -76,19 +64,8 @@ void add_serve_command(CLI::App& app, GlobalOptions&) {
     }
     std::printf("serving %s at http://%s:%d/ (Ctrl-C stops)\n", args->folder.c_str(), host, port);
     std::fflush(stdout);
-    std::atomic<bool> listening_ended = false;
-    std::thread waiter([&] {
-      int received = 0;
-      sigwait(&stopping, &received);
-      // A signal before the server runs would be lost on stop(): wait until it runs.
-      while (!server.is_running() && !listening_ended)
-        std::this_thread::sleep_for(std::chrono::milliseconds(5));
-      server.stop();
-    });
-    server.listen_after_bind();
-    listening_ended = true;
-    pthread_kill(waiter.native_handle(), SIGTERM);  // when the server stopped on its own
-    waiter.join();
+    serve_until_stopped([&] { server.listen_after_bind(); }, [&] { server.stop(); },
+                        [&] { return server.is_running(); });
   });
 }
 

@@ -16,6 +16,7 @@
 #include "ingest/take_ingest.hpp"
 #include "review/session_proposals.hpp"
 #include "store/session.hpp"
+#include "support/proposed_session.hpp"
 #include "support/run_program.hpp"
 #include "support/simulated_session.hpp"
 #include "support/temp_folder.hpp"
@@ -97,14 +98,7 @@ class ReviewEaf : public swh::testing::TempFolderTest {
   void SetUp() override {
     swh::testing::TempFolderTest::SetUp();
     if (!swh::testing::skeleton_available()) GTEST_SKIP() << "assimp-testmodels is absent: skipped";
-    store_.emplace(swh::testing::tutor_store(path("store")));
-    ingest::IngestRequest r;
-    r.session = "day1";
-    r.paths = {swh::testing::simulated_session() + "/S01_L001_T01"};
-    ingest::ingest_take(*store_, r);
-    align::Aligner aligner;
-    align::align_session(*store_, aligner, "day1", {});
-    propose_session(*store_, "day1", {});
+    store_.emplace(swh::testing::proposed_tutor_store(path("store"), {"S01_L001_T01"}));
     take_ =
         store::require_take(store_->catalog(), store::require_session(*store_, "day1"), "L001_T01");
   }

@@ -14,6 +14,7 @@
 #include "ingest/take_ingest.hpp"
 #include "review/session_proposals.hpp"
 #include "store/session.hpp"
+#include "support/proposed_session.hpp"
 #include "support/simulated_session.hpp"
 #include "support/temp_folder.hpp"
 #include "swh/error.hpp"
@@ -26,17 +27,8 @@ class ReviewTextGrid : public swh::testing::TempFolderTest {
   void SetUp() override {
     swh::testing::TempFolderTest::SetUp();
     if (!swh::testing::skeleton_available()) GTEST_SKIP() << "assimp-testmodels is absent: skipped";
-    store_.emplace(swh::testing::tutor_store(path("store")));
-    const std::string session = swh::testing::simulated_session();
-    for (int line : {1, 2}) {
-      ingest::IngestRequest r;
-      r.session = "day1";
-      r.paths = {session + "/S01_L00" + std::to_string(line) + "_T01"};
-      ingest::ingest_take(*store_, r);
-    }
-    align::Aligner aligner;
-    align::align_session(*store_, aligner, "day1", {});
-    propose_session(*store_, "day1", {});
+    store_.emplace(
+        swh::testing::proposed_tutor_store(path("store"), {"S01_L001_T01", "S01_L002_T01"}));
   }
   store::TakeRecord take(const std::string& name) {
     return store::require_take(store_->catalog(), store::require_session(*store_, "day1"), name);

@@ -1,0 +1,95 @@
+// The operator's page of a session (`swh studio`, /): the script's lines with their takes, the
+// lines that still need one, each take's streams with how they were synced (method, offset,
+// confidence, flags), the live capture's cameras (fps, losses) and the ingests in progress. It
+// follows the catalog: when anything changes (an ingest by swh-ingestd, a decision), it fetches
+// the session again, so the page is under a second behind.
+const token = document.querySelector('meta[name="swh-token"]').content;
+
+function api(path) {
+  return fetch(path, { headers: { "X-Swh-Token": token }, cache: "no-store" }).then((r) => r.json());
+}
+
+function cell(row, text, className) {
+  const td = document.createElement("td");
+  if (text instanceof Node) td.appendChild(text);
+  else td.textContent = text;
+  if (className) td.className = className;
+  row.appendChild(td);
+  return td;
+}
+
+function takeEntry(take) {
+  const box = document.createElement("div");
+  box.className = "take";
+  box.dataset.take = take.take;
+  const link = document.createElement("a");
+  link.href = `/take/${take.take}`;
+  link.textContent = take.take;
+  box.appendChild(link);
+  const facts = [take.mark !== "unmarked" ? take.mark : "", take.alignment].filter(Boolean);
+  box.appendChild(document.createTextNode(` ${facts.join(", ")}`));
+  if (take.flagged) {
+    const flag = document.createElement("span");
+    flag.className = "flagged";
+    flag.textContent = " FLAGGED";
+    box.appendChild(flag);
+  }
+  for (const s of take.streams) {
+    const line = document.createElement("div");
+    line.className = "stream" + (s.flagged ? " flagged" : "");
+    line.textContent = `${s.kind} ${s.file}: ${s.method}, ${s.offset_s.toFixed(3)} s, ` +
+      `confidence ${s.confidence.toFixed(2)}${s.flagged ? " (flagged)" : ""}${s.note ? " — " + s.note : ""}`;
+    box.appendChild(line);
+  }
+  return box;
+}
+
+function show(view) {
+  const status = view.session;
+  document.getElementById("summary").textContent =
+    `${status.lines_with_takes} of ${status.line_count} lines taken, ${status.takes} takes` +
+    (status.flagged_takes ? `, ${status.flagged_takes} flagged` : "") +
+    (status.unfinished_ingests ? `, ${status.unfinished_ingests} ingests in progress` : "");
+  document.getElementById("daemon").textContent = status.daemon.status
+    ? `swh-ingestd: ${status.daemon.status}` : "";
+  const body = document.getElementById("lines");
+  body.replaceChildren();
+  for (const line of status.lines) {
+    const row = document.createElement("tr");
+    if (line.needs_take) row.className = "needs";
+    cell(row, String(line.line));
+    cell(row, line.text);
+    const takes = document.createElement("div");
+    if (line.needs_take) takes.textContent = "needs a take";
+    for (const take of line.takes) takes.appendChild(takeEntry(take));
+    cell(row, takes);
+    body.appendChild(row);
+  }
+  const cameras = document.getElementById("cameras");
+  cameras.replaceChildren();
+  for (const c of (view.capture && view.capture.cameras) || []) {
+    const line = document.createElement("div");
+    line.className = "camera" + (c.error || c.camera_lost ? " flagged" : "");
+    line.textContent = `${c.camera}: ${c.recording ? "recording" : "idle"}, ` +
+      `${(c.measured_fps || 0).toFixed(1)} fps, ${c.lost_frames} frames lost` +
+      (c.error ? ` — ${c.error}` : "");
+    cameras.appendChild(line);
+  }
+  document.body.dataset.ready = "yes";
+}
+
+let version = null;
+async function follow() {
+  try {
+    const now = (await api("/api/version")).version;
+    if (now !== version) {
+      show(await api("/api/session"));
+      version = now;
+    }
+    document.getElementById("offline").textContent = "";
+  } catch (unreachable) {
+    document.getElementById("offline").textContent = "the studio is not answering";
+  }
+  setTimeout(follow, 300);
+}
+follow();

@@ -1,0 +1,131 @@
+// The analysts' review page in headless Chromium (Debian's, driven by playwright-core), against
+// a running `swh studio`: an analyst reviews a take with the keyboard alone — names themself,
+// confirms or moves every accent (every other one moved 10 ms later with the arrows), rejects
+// the first stroke and confirms the rest, sets two phrases' gesture classes, undoes the last
+// decision — and the page has stored every decision when it says so. It prints, as JSON on its
+// last line, the decisions it made in order ({key, action, time_s}) and what it measured: the
+// first paint of the take, the page's bytes, the time from a key to the stored change.
+//
+// With CATALOG (the store's catalog.sqlite), it then reads the catalog's changes (sqlite3) and
+// checks that they are exactly those decisions, in that order, under the analyst's name.
+//
+//   node web/test/studio.test.mjs http://127.0.0.1:PORT/take/L001_T01 ANALYST [CATALOG]
+import { execFileSync } from "node:child_process";
+import { mkdtempSync, rmSync } from "node:fs";
+import { tmpdir } from "node:os";
+import { join } from "node:path";
+import { chromium } from "playwright-core";
+
+const [url, analyst, catalog] = process.argv.slice(2);
+if (!url || !analyst) {
+  console.error("usage: node web/test/studio.test.mjs TAKE_URL ANALYST");
+  process.exit(2);
+}
+const failures = [];
+const check = (ok, what) => {
+  console.log(`${ok ? "ok" : "FAILED"}: ${what}`);
+  if (!ok) failures.push(what);
+};
+
+const profile = mkdtempSync(join(tmpdir(), "swh-studio-profile-"));
+const browser = await chromium.launchPersistentContext(profile, {
+  executablePath: "/usr/bin/chromium",
+  headless: true,
+  viewport: { width: 1400, height: 800 },
+  args: ["--no-sandbox", "--disable-gpu", "--no-first-run", "--disable-background-networking",
+         "--disable-component-update", "--disable-sync"],
+});
+const made = [];
+let measured = {};
+try {
+  const page = browser.pages()[0] || (await browser.newPage());
+  const errors = [];
+  page.on("pageerror", (e) => errors.push(e.message));
+  page.on("console", (m) => m.type() === "error" && errors.push(m.text()));
+  const started = Date.now();
+  await page.goto(url);
+  await page.waitForFunction(() => document.body.dataset.ready === "yes");
+  const firstPaint = Date.now() - started;
+
+  await page.fill("#analyst", analyst);
+  await page.press("#analyst", "Enter");
+  await page.locator("#timeline").click({ position: { x: 5, y: 5 } });
+
+  const reviewable = await page.evaluate(() =>
+    window.swhReview.reviewable().map((i) => ({ key: i.key, kind: i.kind, time_s: i.time_s })));
+  check(reviewable.length >= 3, `${reviewable.length} proposals to review`);
+  const latencies = [];
+  let accents = 0, strokes = 0;
+  for (const item of reviewable) {
+    const selected = await page.evaluate(() => window.swhReview.current().key);
+    check(selected === item.key, `${item.key} is selected in turn`);
+    let action = "confirmed", time = item.time_s;
+    if (item.kind === "pitch_accent" && accents++ % 2 === 1) {
+      await page.keyboard.press("ArrowRight");
+      await page.keyboard.press("ArrowRight");
+      action = "moved";
+      time = item.time_s + 0.010;
+    }
+    const key = item.kind === "stroke" && strokes++ === 0 ? "x" : "Enter";
+    if (key === "x") action = "rejected";
+    const pressed = Date.now();
+    await page.keyboard.press(key);
+    await page.waitForFunction(() => window.swhReview.queue.pending.length === 0);
+    latencies.push(Date.now() - pressed);
+    made.push({ key: item.key, action, time_s: time });
+  }
+  // Classes: the first proposal's phrase descriptive, the last's expressive.
+  await page.evaluate(() => window.swhReview.select(0));
+  await page.keyboard.press("d");
+  await page.waitForFunction(() => window.swhReview.queue.pending.length === 0);
+  await page.evaluate(() => window.swhReview.select(window.swhReview.reviewable().length - 1));
+  await page.keyboard.press("e");
+  await page.waitForFunction(() => window.swhReview.queue.pending.length === 0);
+  const phrases = await page.evaluate(() => {
+    const all = window.swhReview.reviewable();
+    return [all[0].phrase, all[all.length - 1].phrase];
+  });
+  made.push({ kind: "gesture_class", phrase: phrases[0], action: "classified", label: "descriptive" });
+  made.push({ kind: "gesture_class", phrase: phrases[1], action: "classified", label: "expressive" });
+  // Undo: the last class taken back.
+  await page.keyboard.press("u");
+  await page.waitForFunction(() => window.swhReview.queue.pending.length === 0);
+  // Undone, a class given to a phrase that had none is removed (rejected); one given over
+  // another is back to that one.
+  made.push(phrases[0] === phrases[1]
+    ? { kind: "gesture_class", phrase: phrases[1], action: "classified", label: "descriptive" }
+    : { kind: "gesture_class", phrase: phrases[1], action: "rejected" });
+  const status = await page.locator("#status").textContent();
+  check(!status.startsWith("refused"), `no decision was refused (${status})`);
+  check(errors.length === 0, `no page errors${errors.length ? ": " + errors.join("; ") : ""}`);
+
+  const bytes = await page.evaluate(() =>
+    performance.getEntriesByType("navigation").concat(performance.getEntriesByType("resource"))
+      .reduce((sum, e) => sum + (e.transferSize || e.encodedBodySize || 0), 0));
+  latencies.sort((a, b) => a - b);
+  measured = {
+    first_paint_ms: firstPaint,
+    page_bytes: bytes,
+    key_to_stored_ms_median: latencies[Math.floor(latencies.length / 2)],
+    key_to_stored_ms_max: latencies[latencies.length - 1],
+  };
+  await page.screenshot({ path: join(tmpdir(), "swh-studio-review.png") });
+} finally {
+  await browser.close();
+  rmSync(profile, { recursive: true, force: true });
+}
+if (catalog) {
+  const rows = JSON.parse(execFileSync("sqlite3", ["-json", catalog,
+    "SELECT i.proposal_id AS proposal, i.kind, i.phrase, c.action, c.time_s, c.label, c.analyst " +
+    "FROM annotation_changes c JOIN annotation_items i ON i.id = c.item_id ORDER BY c.id"]).toString() || "[]");
+  check(rows.length === made.length, `the catalog holds ${rows.length} changes for the ${made.length} decisions`);
+  made.forEach((m, i) => {
+    const row = rows[i] || {};
+    const same = row.analyst === analyst && row.action === m.action &&
+      (m.key ? `p${row.proposal}` === m.key && Math.abs(row.time_s - m.time_s) < 1e-6
+             : row.kind === m.kind && row.phrase === m.phrase && (m.label === undefined || row.label === m.label));
+    check(same, `change ${i + 1} is ${JSON.stringify(m)}: ${JSON.stringify(row)}`);
+  });
+}
+console.log(JSON.stringify({ made, measured, failures }));
+process.exit(failures.length ? 1 : 0);
