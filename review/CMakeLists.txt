@@ -6,6 +6,7 @@ swh_add_library(swh_review SOURCES
   review_changes.cpp
   review_eaf.cpp
   review_status.cpp
+  review_status_json.cpp
   review_textgrid.cpp
   session_proposals.cpp
   session_proposals_json.cpp

@@ -12,6 +12,7 @@
 #include "capture/session_capture.hpp"
 #include "core/file.hpp"
 #include "core/json_text.hpp"
+#include "review/review_status_json.hpp"
 #include "review/take_analysis.hpp"
 #include "store/session.hpp"
 #include "store/session_json.hpp"
@@ -226,6 +227,7 @@ void StudioServer::routes() {
   });
   server_->Get("/api/session", guarded([this](const httplib::Request&, httplib::Response& r) {
                  send_json(r, {{"session", store::session_status(store_, options_.session)},
+                               {"review", review::review_status(store_, options_.session)},
                                {"capture", capture::read_capture_status(store_, options_.session)}});
                }));
   server_->Get(R"(/api/take/([A-Za-z0-9_]+))",
@@ -236,6 +238,11 @@ void StudioServer::routes() {
   server_->Get(R"(/api/take/([A-Za-z0-9_]+)/items)",
                guarded([this, take_named](const httplib::Request& request, httplib::Response& r) {
                  send_json(r, items_view(store_.catalog(), take_named(request)));
+               }));
+  server_->Get(R"(/api/take/([A-Za-z0-9_]+)/items/([pi][0-9]+)/changes)",
+               guarded([this, take_named](const httplib::Request& request, httplib::Response& r) {
+                 send_json(r, item_changes(store_.catalog(), take_named(request),
+                                           request.matches[2]));
                }));
   server_->Post(R"(/api/take/([A-Za-z0-9_]+)/decisions)",
                 guarded([this, take_named](const httplib::Request& request, httplib::Response& r) {

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "store/session.hpp"
+#include "swh/error.hpp"
 
 namespace swh::studio {
 namespace {
@@ -88,6 +89,31 @@ nlohmann::json items_view(store::Catalog& catalog, const store::TakeRecord& take
   for (const store::AnnotationState& s : catalog.annotations().of_take(take.id))
     items.push_back(item_json(s));
   return {{"take", take.name}, {"items", items}};
+}
+
+nlohmann::json item_changes(store::Catalog& catalog, const store::TakeRecord& take,
+                            const std::string& key) {
+  for (const store::AnnotationState& s : catalog.annotations().of_take(take.id)) {
+    if (item_key(s) != key) continue;
+    nlohmann::json changes = nlohmann::json::array();
+    if (s.item.id != 0) {
+      for (const store::AnnotationChangeRecord& c : catalog.annotations().changes(s.item.id))
+        changes.push_back({{"version", c.version},
+                           {"base_version", c.base_version},
+                           {"conflict", c.conflict},
+                           {"analyst", c.analyst},
+                           {"action", store::kAnnotationActionNames[c.action]},
+                           {"time_s", c.time_s},
+                           {"end_s", c.end_s},
+                           {"label", c.label},
+                           {"at", c.at}});
+    }
+    return {{"key", key}, {"changes", changes}};
+  }
+  ErrorPosition where;
+  where.source = key;
+  throw Error(Errc::not_found, key + " is not an item of take " + take.name, where,
+              "reload the take's page");
 }
 
 nlohmann::json take_view(store::Store& store, const review::TakeAnalysis& a) {

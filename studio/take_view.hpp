@@ -33,4 +33,10 @@ nlohmann::json item_json(const store::AnnotationState& state);
 // analyst's.
 nlohmann::json items_view(store::Catalog& catalog, const store::TakeRecord& take);
 
+// An item's history, for a conflict to be shown with both changes: {key, changes[{version,
+// base_version, conflict, analyst, action, time_s, end_s, label, at}]} (none yet: a proposal
+// no one changed). Throws swh::Error (not_found) for a key that is not an item of the take.
+nlohmann::json item_changes(store::Catalog& catalog, const store::TakeRecord& take,
+                            const std::string& key);
+
 }  // namespace swh::studio

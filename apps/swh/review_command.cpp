@@ -14,6 +14,7 @@
 #include "review/agreement.hpp"
 #include "review/review_eaf.hpp"
 #include "review/review_status.hpp"
+#include "review/review_status_json.hpp"
 #include "review/review_textgrid.hpp"
 #include "review/session_proposals.hpp"
 #include "review/session_proposals_json.hpp"
@@ -277,19 +278,9 @@ void add_review_status(CLI::App* review, GlobalOptions& options) {
     store::Store store = open_store(args->store, store::Store::Mode::read_only);
     const review::SessionReview r = review::review_status(store, args->session);
     if (options.json) {
-      nlohmann::json takes = nlohmann::json::array();
-      for (const review::TakeReview& t : r.takes) {
-        takes.push_back({{"take", t.take},
-                         {"proposed", t.proposed},
-                         {"phrases", t.phrases},
-                         {"phrases_with_accent", t.phrases_with_accent},
-                         {"phrases_classified", t.phrases_classified},
-                         {"proposals", t.proposals},
-                         {"decided", t.decided},
-                         {"conflicts", t.conflicts},
-                         {"done", t.done()}});
-      }
-      print_json({{"session", args->session}, {"takes", takes}, {"analysts", r.analysts}});
+      nlohmann::json out = r;
+      out["session"] = args->session;
+      print_json(out);
       return;
     }
     std::size_t done = 0;

@@ -127,6 +127,19 @@ TEST_F(Studio, OnTheLoopbackItServesAndTakesTokenedDecisions) {
       client.Post("/api/take/L001_T01/decisions", tokened, late.dump(), "application/json");
   ASSERT_TRUE(conflicting);
   EXPECT_EQ(json_of(conflicting)["item"]["conflict"], true) << conflicting->body;
+  // Both changes, for the page to show them side by side.
+  const std::string key = accent["key"];
+  const nlohmann::json history =
+      json_of(client.Get(("/api/take/L001_T01/items/" + key + "/changes").c_str()));
+  ASSERT_EQ(history["changes"].size(), 2u) << history.dump();
+  EXPECT_EQ(history["changes"][0]["analyst"], "ana");
+  EXPECT_EQ(history["changes"][1]["analyst"], "ben");
+  EXPECT_EQ(history["changes"][1]["base_version"], 0);
+  EXPECT_TRUE(history["changes"][1]["conflict"].get<bool>());
+  const nlohmann::json overview = json_of(client.Get("/api/session"));
+  ASSERT_EQ(overview["review"]["takes"].size(), 1u) << overview.dump();
+  EXPECT_EQ(overview["review"]["takes"][0]["conflicts"].size(), 1u);
+  EXPECT_EQ(overview["review"]["analysts"]["ben"], 1);
 
   // A class for the first phrase, a point added by hand.
   const httplib::Result classified = client.Post("/api/take/L001_T01/decisions", tokened,

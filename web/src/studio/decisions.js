@@ -2,15 +2,18 @@
 // made. A decision the server could not be reached for is kept — in the page and in the
 // browser's storage, so a reload keeps it too — and sent when the server answers again. A
 // decision the server refused (400: a value it will not take) is dropped with its reason
-// shown; nothing else is ever dropped.
+// shown; nothing else is ever dropped. Refused for its token (401: a studio restarted with a new
+// one), it is kept until the page is loaded again with the new token.
 
 const STORAGE_KEY = "swh-studio-pending";
 
 export class DecisionQueue {
   // `post(decision)` resolves to {ok, status, body}; `onStored(item, decision)` and
-  // `onRefused(reason, decision)` report each outcome; `onPending(count)` the queue's length.
-  constructor({ post, onStored, onRefused, onPending, storage = window.localStorage }) {
+  // `onRefused(reason, decision)` report each outcome; `onPending(count)` the queue's length;
+  // `onLocked(count)` that the page's token is no longer the studio's.
+  constructor({ post, onStored, onRefused, onPending, onLocked, storage = window.localStorage }) {
     this.post = post;
+    this.onLocked = onLocked;
     this.onStored = onStored;
     this.onRefused = onRefused;
     this.onPending = onPending;
@@ -47,6 +50,10 @@ export class DecisionQueue {
           return;
         }
         this.retryMs = 250;
+        if (answer.status === 401) {
+          this.onLocked(this.pending.length);
+          return;
+        }
         if (answer.status >= 500) {
           setTimeout(() => this.flush(), 1000);
           return;

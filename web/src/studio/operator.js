@@ -18,7 +18,7 @@ function cell(row, text, className) {
   return td;
 }
 
-function takeEntry(take) {
+function takeEntry(take, review) {
   const box = document.createElement("div");
   box.className = "take";
   box.dataset.take = take.take;
@@ -28,6 +28,14 @@ function takeEntry(take) {
   box.appendChild(link);
   const facts = [take.mark !== "unmarked" ? take.mark : "", take.alignment].filter(Boolean);
   box.appendChild(document.createTextNode(` ${facts.join(", ")}`));
+  if (review && review.proposed) {
+    const progress = document.createElement("span");
+    progress.className = "review" + (review.conflicts.length ? " flagged" : "");
+    progress.textContent = ` — review: accents ${review.phrases_with_accent}/${review.phrases}, ` +
+      `classes ${review.phrases_classified}/${review.phrases}, decided ${review.decided}/${review.proposals}` +
+      (review.conflicts.length ? `, ${review.conflicts.length} conflicts` : "") + (review.done ? ", DONE" : "");
+    box.appendChild(progress);
+  }
   if (take.flagged) {
     const flag = document.createElement("span");
     flag.className = "flagged";
@@ -52,6 +60,10 @@ function show(view) {
     (status.unfinished_ingests ? `, ${status.unfinished_ingests} ingests in progress` : "");
   document.getElementById("daemon").textContent = status.daemon.status
     ? `swh-ingestd: ${status.daemon.status}` : "";
+  const reviewOf = {};
+  for (const r of (view.review && view.review.takes) || []) reviewOf[r.take] = r;
+  document.getElementById("analysts").textContent = Object.entries((view.review || {}).analysts || {})
+    .map(([name, changes]) => `${name}: ${changes} changes`).join(", ");
   const body = document.getElementById("lines");
   body.replaceChildren();
   for (const line of status.lines) {
@@ -61,7 +73,7 @@ function show(view) {
     cell(row, line.text);
     const takes = document.createElement("div");
     if (line.needs_take) takes.textContent = "needs a take";
-    for (const take of line.takes) takes.appendChild(takeEntry(take));
+    for (const take of line.takes) takes.appendChild(takeEntry(take, reviewOf[take.take]));
     cell(row, takes);
     body.appendChild(row);
   }

@@ -57,6 +57,8 @@ class ReviewPage {
       post: (decision) => this.post(decision),
       onStored: (item, decision) => this.stored(item, decision),
       onRefused: (reason) => this.say(`refused: ${reason}`),
+      onLocked: (count) =>
+        this.say(`the studio has a new token: reload the page (your ${count} decisions are kept)`),
       onPending: (count) => {
         document.getElementById("pending").textContent = count ? `${count} not yet stored` : "";
       },
@@ -317,9 +319,26 @@ class ReviewPage {
     g.lineTo(this.xAt(this.cursor), canvas.height);
     g.stroke();
     const item = this.current();
+    this.showConflict(item);
     document.getElementById("selection").textContent = item
       ? `${item.kind} ${item.key} phrase ${item.phrase}: ${item.state}${item.conflict ? " — CONFLICT" : ""} at ${(item.time_s + this.offset).toFixed(3)} s${this.offset ? ` (moved ${(this.offset * 1000).toFixed(0)} ms)` : ""}`
       : "";
+  }
+
+  // A conflict is shown with both changes; a decision on the latest version settles it.
+  async showConflict(item) {
+    const box = document.getElementById("conflict");
+    if (!item || !item.conflict) {
+      box.textContent = "";
+      return;
+    }
+    const shown = `${item.key}.${item.version}`;
+    if (box.dataset.shown === shown) return;
+    box.dataset.shown = shown;
+    const { changes } = await (await api(`/api/take/${takeName}/items/${item.key}/changes`)).json();
+    const told = changes.slice(-2).map((c) =>
+      `${c.analyst} ${c.action} at ${c.time_s.toFixed(3)} s (version ${c.version}, made on ${c.base_version})`);
+    box.textContent = `CONFLICT: ${told.join("; ")}. Decide again (Enter, x, arrows) to settle it.`;
   }
 
   drawSpans(g, spans, y, h, colour) {
