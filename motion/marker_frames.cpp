@@ -23,6 +23,12 @@ MarkerFrames marker_frames(const PointTracks& tracks, const MarkerSet& set, LabU
                 "give the marker set its markers were placed by (--marker-set FILE)");
   }
   MarkerFrames out;
+  if (!binding.point_of_marker.empty()) {
+    const std::string& bound =
+        tracks.labels[static_cast<std::size_t>(binding.point_of_marker.front())];
+    if (const std::size_t colon = bound.find(':'); colon != std::string::npos)
+      out.subject = bound.substr(0, colon);
+  }
   out.rate_hz = tracks.rate_hz;
   out.frames = tracks.frames;
   out.markers = set.markers.size();

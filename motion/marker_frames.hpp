@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstddef>
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
@@ -19,6 +20,9 @@ struct MarkerFrames {
   double rate_hz = 0;
   std::size_t frames = 0;
   std::size_t markers = 0;
+  // The prefix of the tracks' labels the set was bound to ("Nick01" of "Nick01:LFHD"); empty
+  // when they carry none: which performer the markers are.
+  std::string subject;
   std::vector<Eigen::Vector3d> positions_mm;  // frame-major
   std::vector<char> seen;
 

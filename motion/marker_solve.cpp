@@ -31,9 +31,9 @@ struct FramesSolved {
 
 // The first seen frame's pose, from the best of several starts: the rest pose on the markers,
 // and some of the performer's poses `starts` moved onto them (a take that begins crouched or
-// turned away finds its pose where the rest pose would not).
+// turned away finds its pose where the rest pose would not). `fit`: the best one's.
 BodyPose first_pose(InverseKinematics& ik, const Eigen::Vector3d* observed, const char* seen,
-                    const std::vector<BodyPose>& starts) {
+                    const std::vector<BodyPose>& starts, FrameFit& fit) {
   std::vector<BodyPose> candidates = {ik.initial_pose(observed, seen)};
   const std::size_t tries = std::min<std::size_t>(starts.size(), kStarts);
   for (std::size_t k = 0; k < tries; ++k) {
@@ -41,11 +41,11 @@ BodyPose first_pose(InverseKinematics& ik, const Eigen::Vector3d* observed, cons
     ik.move_onto(observed, seen, candidates.back());
   }
   BodyPose best;
-  double best_rms = 1e300;
+  fit.rms_mm = 1e300;
   for (BodyPose& candidate : candidates) {
-    const FrameFit fit = ik.solve(observed, seen, candidate, nullptr);
-    if (fit.rms_mm < best_rms) {
-      best_rms = fit.rms_mm;
+    const FrameFit tried = ik.solve(observed, seen, candidate, nullptr);
+    if (tried.rms_mm < fit.rms_mm) {
+      fit = tried;
       best = candidate;
     }
   }
@@ -117,15 +117,14 @@ FramesSolved solve_frames(const Subject& subject, const MarkerFrames& frames,
     const char* seen = frames.seen_in(f);
     FrameFit fit;
     if (!started) {
-      pose = first_pose(start, observed, seen, starts);
-      fit = start.solve(observed, seen, pose, nullptr);
+      pose = first_pose(start, observed, seen, starts, fit);
       started = fit.seen > 0;
     } else {
       fit = ik.solve(observed, seen, pose, &out.poses.back());
       if (fit.rms_mm > kLost_mm && f >= next_retry) {
         next_retry = f + retry_frames;
-        BodyPose fresh = first_pose(start, observed, seen, starts);
-        const FrameFit fresh_fit = start.solve(observed, seen, fresh, nullptr);
+        FrameFit fresh_fit;
+        BodyPose fresh = first_pose(start, observed, seen, starts, fresh_fit);
         if (fresh_fit.rms_mm < kRecoveredShare * fit.rms_mm) {
           pose = std::move(fresh);
           fit = fresh_fit;

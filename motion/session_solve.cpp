@@ -1,16 +1,13 @@
 // A session's markers-only takes solved into skeletons and stored as their derived stream.
 #include "motion/session_solve.hpp"
 
+#include <atomic>
 #include <cstdio>
-#include <filesystem>
 #include <map>
 #include <mutex>
-#include <set>
 
-#include <unistd.h>
 #include <nlohmann/json.hpp>
 
-#include "core/file.hpp"
 #include "core/json_text.hpp"
 #include "core/parallel.hpp"
 #include "core/sha256.hpp"
@@ -18,12 +15,11 @@
 #include "formats/c3d.hpp"
 #include "formats/point_tracks.hpp"
 #include "motion/subject_calibration.hpp"
+#include "store/session.hpp"
 #include "swh/error.hpp"
 
 namespace swh::motion {
 namespace {
-
-namespace fs = std::filesystem;
 
 // A markers-only take as read for solving.
 struct MarkersTake {
@@ -56,18 +52,6 @@ std::string marker_set_digest(const MarkerSet& set) {
   return sha256_hex(text);
 }
 
-// The prefix of the points a set's markers were bound to ("Nick01" of "Nick01:LFHD").
-std::string subject_of(const MarkerSet& set, const PointTracks& tracks, const std::string& asked) {
-  const MarkerBinding binding = bind_markers(set, tracks, asked);
-  for (int point : binding.point_of_marker) {
-    if (point < 0) continue;
-    const std::string& label = tracks.labels[static_cast<std::size_t>(point)];
-    const std::size_t colon = label.find(':');
-    return colon == std::string::npos ? std::string() : label.substr(0, colon);
-  }
-  return asked;
-}
-
 // On a worker thread: only the file, never the catalog.
 void read_markers(const MarkerSet& set, const SessionSolveOptions& options, MarkersTake& t) {
   if (t.path.empty()) {
@@ -78,7 +62,7 @@ void read_markers(const MarkerSet& set, const SessionSolveOptions& options, Mark
   try {
     const PointTracks tracks = formats::point_tracks(formats::read_c3d(t.path));
     t.frames = marker_frames(tracks, set, options.up, options.subject);
-    t.subject = subject_of(set, tracks, options.subject);
+    t.subject = t.frames->subject;
   } catch (const Error& e) {
     t.note = t.markers.file_name + ": " + e.message() +
              (e.hint().empty() ? std::string() : " (" + e.hint() + ")");
@@ -94,23 +78,6 @@ nlohmann::json calibration_details(const Calibration& c) {
   return {{"segments", segments}, {"markers", markers}};
 }
 
-// The BVH text stored as an object of the store, by way of a file beside nothing else.
-store::StoredObject put_text(store::Store& store, const std::string& text,
-                             const std::string& name) {
-  const fs::path scratch =
-      fs::temp_directory_path() / ("swh-solve-" + std::to_string(::getpid()) + "-" + name + ".bvh");
-  write_file(scratch.string(), text);
-  try {
-    const store::StoredObject object = store.put(scratch.string());
-    fs::remove(scratch);
-    return object;
-  } catch (...) {
-    std::error_code ignored;
-    fs::remove(scratch, ignored);
-    throw;
-  }
-}
-
 }  // namespace
 
 SessionSolve solve_session(store::Store& store, const std::string& session_name,
@@ -122,11 +89,7 @@ SessionSolve solve_session(store::Store& store, const std::string& session_name,
     if (progress) progress(line);
   };
   store::Catalog& catalog = store.catalog();
-  const std::optional<store::SessionRecord> session = catalog.sessions().find(session_name);
-  if (!session) {
-    throw Error(Errc::not_found, "no session " + session_name, ErrorPosition::of(store.root()),
-                "`swh session list` lists the store's sessions");
-  }
+  const store::SessionRecord session = store::require_session(store, session_name);
   const MarkerSet set =
       options.marker_set.empty() ? plug_in_gait_full_body() : read_marker_set(options.marker_set);
   const formats::BvhMotion skeleton = formats::read_bvh(options.skeleton);
@@ -136,7 +99,7 @@ SessionSolve solve_session(store::Store& store, const std::string& session_name,
 
   // Every markers-only take: a take with a delivered skeleton plays that one.
   std::vector<MarkersTake> takes;
-  for (const store::TakeRecord& take : catalog.takes().latest_versions(session->id)) {
+  for (const store::TakeRecord& take : catalog.takes().latest_versions(session.id)) {
     const std::vector<store::StreamRecord> streams = catalog.streams().of_take(take.id);
     const store::StreamRecord* markers = nullptr;
     bool skeleton_delivered = false;
@@ -193,8 +156,12 @@ SessionSolve solve_session(store::Store& store, const std::string& session_name,
   };
 
   SessionSolve out;
-  std::vector<std::size_t> to_solve;
-  std::set<std::string> subjects_needed;
+  struct ToSolve {
+    std::size_t result;  // in out.takes
+    const MarkersTake* take;
+  };
+  std::vector<ToSolve> to_solve;
+  std::map<std::string, Calibration> calibrations;  // of the performers with a take to solve
   for (std::size_t i = 0; i < takes.size(); ++i) {
     const MarkersTake& t = takes[i];
     if (options.take && t.take.name != *options.take) continue;
@@ -219,34 +186,27 @@ SessionSolve solve_session(store::Store& store, const std::string& session_name,
         result.lowest_confidence = before->lowest_confidence;
         result.sha256 = before->sha256;
       } else {
-        to_solve.push_back(out.takes.size());
-        subjects_needed.insert(t.subject);
+        to_solve.push_back({out.takes.size(), &t});
+        calibrations[t.subject];
       }
     }
     out.takes.push_back(std::move(result));
   }
-  std::vector<std::size_t> take_of_result;  // out.takes index -> takes index
-  for (std::size_t i = 0; i < takes.size(); ++i)
-    if (!options.take || takes[i].take.name == *options.take) take_of_result.push_back(i);
-
-  const std::vector<std::string> subjects(subjects_needed.begin(), subjects_needed.end());
-  std::vector<Calibration> calibrations(subjects.size());
-  parallel_for(subjects.size(), options.threads, [&](std::size_t k) {
-    const MarkersTake& t = takes[calibration_take.at(subjects[k])];
-    say("calibrating " + (subjects[k].empty() ? std::string("the performer") : subjects[k]) +
-        " on " + t.take.name);
-    calibrations[k] = calibrate_subject(skeleton, set, *t.frames);
+  std::vector<std::pair<const std::string, Calibration>*> to_calibrate;
+  for (auto& performer : calibrations) to_calibrate.push_back(&performer);
+  parallel_for(to_calibrate.size(), options.threads, [&](std::size_t k) {
+    auto& [subject, calibration] = *to_calibrate[k];
+    const MarkersTake& t = takes[calibration_take.at(subject)];
+    say("calibrating " + (subject.empty() ? std::string("the performer") : subject) + " on " +
+        t.take.name);
+    calibration = calibrate_subject(skeleton, set, *t.frames);
   });
-  auto calibration_of = [&](const std::string& subject) -> const Calibration& {
-    return calibrations[static_cast<std::size_t>(
-        std::find(subjects.begin(), subjects.end(), subject) - subjects.begin())];
-  };
 
   std::vector<SolvedTake> solved(to_solve.size());
   std::atomic<std::size_t> done{0};
   parallel_for(to_solve.size(), options.threads, [&](std::size_t k) {
-    const MarkersTake& t = takes[take_of_result[to_solve[k]]];
-    const Calibration& c = calibration_of(t.subject);
+    const MarkersTake& t = *to_solve[k].take;
+    const Calibration& c = calibrations.at(t.subject);
     solved[k] = solve_take(c.subject, skeleton, *t.frames, {}, c.poses);
     say("solved " + t.take.name + ": markers " + std::to_string(solved[k].rms_mm).substr(0, 5) +
         " mm RMS (" + std::to_string(++done) + " of " + std::to_string(to_solve.size()) + ")");
@@ -254,17 +214,14 @@ SessionSolve solve_session(store::Store& store, const std::string& session_name,
 
   // Stored in the session's order, whatever order the threads finished in.
   std::vector<store::StoredObject> objects;
-  for (std::size_t k = 0; k < to_solve.size(); ++k)
-    objects.push_back(put_text(store, formats::write_bvh(solved[k].bvh),
-                               std::to_string(takes[take_of_result[to_solve[k]]].take.id)));
+  for (const SolvedTake& s : solved) objects.push_back(store.put_bytes(formats::write_bvh(s.bvh)));
   sqlite::Transaction change(catalog.database());
   std::map<std::string, std::int64_t> calibration_ids;
-  for (std::size_t k = 0; k < subjects.size(); ++k) {
-    const std::size_t i = calibration_take.at(subjects[k]);
-    const Calibration& c = calibrations[k];
+  for (const auto& [subject, c] : calibrations) {
+    const std::size_t i = calibration_take.at(subject);
     store::CalibrationRecord record;
-    record.session_id = session->id;
-    record.subject = subjects[k];
+    record.session_id = session.id;
+    record.subject = subject;
     record.marker_set = set.name;
     record.take_id = takes[i].take.id;
     record.inputs = calibration_inputs(i);
@@ -273,12 +230,12 @@ SessionSolve solve_session(store::Store& store, const std::string& session_name,
     record.rms_mm = c.rms_mm;
     record.frames_used = c.frames_used;
     record.details = json_text(calibration_details(c));
-    calibration_ids[subjects[k]] = catalog.solves().add_calibration(record);
+    calibration_ids[subject] = catalog.solves().add_calibration(record);
     out.calibrations.push_back(
-        {subjects[k], takes[i].take.name, c.frames_used, c.rms_mm, c.subject.mm_per_unit});
+        {subject, takes[i].take.name, c.frames_used, c.rms_mm, c.subject.mm_per_unit});
   }
   for (std::size_t k = 0; k < to_solve.size(); ++k) {
-    const std::size_t i = take_of_result[to_solve[k]];
+    const MarkersTake& t = *to_solve[k].take;
     const SolvedTake& s = solved[k];
     catalog.files().add_object({objects[k].sha256, objects[k].size, objects[k].path});
     double lowest = 1;
@@ -287,11 +244,11 @@ SessionSolve solve_session(store::Store& store, const std::string& session_name,
     for (const MovedMarker& m : s.moved)
       moved.push_back({{"label", m.label}, {"rms_mm", m.rms_mm}, {"moved_mm", m.moved_mm}});
     store::SolvedMotionRecord record;
-    record.take_id = takes[i].take.id;
-    record.markers_stream_id = takes[i].markers.id;
-    record.calibration_id = calibration_ids.at(takes[i].subject);
+    record.take_id = t.take.id;
+    record.markers_stream_id = t.markers.id;
+    record.calibration_id = calibration_ids.at(t.subject);
     record.sha256 = objects[k].sha256;
-    record.inputs = take_inputs(takes[i]);
+    record.inputs = take_inputs(t);
     record.solver = kSolverVersion;
     record.mm_per_unit = s.mm_per_unit;
     record.rms_mm = s.rms_mm;
@@ -299,7 +256,7 @@ SessionSolve solve_session(store::Store& store, const std::string& session_name,
     record.lowest_confidence = lowest;
     record.details = json_text({{"moved", moved}});
     catalog.solves().add_motion(record);
-    TakeSolve& result = out.takes[to_solve[k]];
+    TakeSolve& result = out.takes[to_solve[k].result];
     result.solved = true;
     result.frames = s.frames.size();
     result.rms_mm = s.rms_mm;

@@ -7,6 +7,7 @@
 #include <map>
 #include <set>
 #include <tuple>
+#include <utility>
 
 #include "store/session.hpp"
 #include "swh/error.hpp"
@@ -33,32 +34,39 @@ bool places(store::AnnotationAction action) {
          action == store::AnnotationAction::added;
 }
 
-// What `analyst` last did to each item of a take.
-Decisions decisions_of(store::Catalog& catalog, const std::vector<store::AnnotationState>& items,
-                       const std::string& analyst) {
-  Decisions out;
+// A decision of an analyst's, in the phrase of the item it was made on.
+void record(PhraseDecisions& d, const store::AnnotationState& s,
+            const store::AnnotationChangeRecord& latest) {
+  switch (s.item.kind) {
+    case store::AnnotationKind::pitch_accent:
+      d.accents_decided = true;
+      if (places(latest.action)) d.accents.push_back({latest.time_s, ""});
+      break;
+    case store::AnnotationKind::stroke:
+      d.strokes_decided = true;
+      if (places(latest.action)) d.strokes.push_back({latest.time_s, s.item.side});
+      break;
+    case store::AnnotationKind::gesture_class:
+      if (!latest.label.empty()) d.gesture_class = latest.label;
+      break;
+    default:
+      break;
+  }
+}
+
+// What each of the two analysts last did to each item of a take, each item's history read once.
+std::pair<Decisions, Decisions> decisions_of(store::Catalog& catalog,
+                                             const std::vector<store::AnnotationState>& items,
+                                             const std::string& first, const std::string& second) {
+  std::pair<Decisions, Decisions> out;
   for (const store::AnnotationState& s : items) {
     if (s.item.id == 0 || s.item.phrase < 0) continue;
     const std::vector<store::AnnotationChangeRecord> changes =
         catalog.annotations().changes(s.item.id);
-    const auto latest = std::find_if(changes.rbegin(), changes.rend(),
-                                     [&](const auto& c) { return c.analyst == analyst; });
-    if (latest == changes.rend()) continue;
-    PhraseDecisions& d = out[s.item.phrase];
-    switch (s.item.kind) {
-      case store::AnnotationKind::pitch_accent:
-        d.accents_decided = true;
-        if (places(latest->action)) d.accents.push_back({latest->time_s, ""});
-        break;
-      case store::AnnotationKind::stroke:
-        d.strokes_decided = true;
-        if (places(latest->action)) d.strokes.push_back({latest->time_s, s.item.side});
-        break;
-      case store::AnnotationKind::gesture_class:
-        if (!latest->label.empty()) d.gesture_class = latest->label;
-        break;
-      default:
-        break;
+    for (auto [analyst, decisions] : {std::pair{&first, &out.first}, {&second, &out.second}}) {
+      const auto latest = std::find_if(changes.rbegin(), changes.rend(),
+                                       [&](const auto& c) { return c.analyst == *analyst; });
+      if (latest != changes.rend()) record((*decisions)[s.item.phrase], s, *latest);
     }
   }
   return out;
@@ -106,9 +114,8 @@ Agreement review_agreement(store::Store& store, const std::string& session_name,
   out.tolerance_s = tolerance_s;
   std::map<std::string, std::size_t> first_classes, second_classes;
   for (const store::TakeRecord& take : catalog.takes().latest_versions(session.id)) {
-    const std::vector<store::AnnotationState> items = catalog.annotations().of_take(take.id);
-    const Decisions a = decisions_of(catalog, items, first);
-    const Decisions b = decisions_of(catalog, items, second);
+    const auto [a, b] =
+        decisions_of(catalog, catalog.annotations().of_take(take.id), first, second);
     for (const auto& [phrase, mine] : a) {
       const auto theirs_at = b.find(phrase);
       if (theirs_at == b.end()) continue;

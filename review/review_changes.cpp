@@ -324,6 +324,7 @@ AppliedChanges apply_changes(store::Catalog& catalog, const store::TakeRecord& t
     record.source = source;
     done.conflicts += catalog.annotations().add_change(record).conflict;
     ++done.changes;
+    done.items.push_back(item);
   }
   change.commit();
   return done;

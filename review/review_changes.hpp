@@ -43,6 +43,7 @@ std::string describe(const PlannedChange& change);
 
 struct AppliedChanges {
   std::size_t changes = 0, conflicts = 0;
+  std::vector<std::int64_t> items;  // per change, the item it was stored on (made when new)
 };
 
 // The source an import's changes are stored with (`apply_changes`): "textgrid PATH" or

@@ -215,6 +215,59 @@ std::string Store::hash_file(const std::string& path) {
   return to_hex(hasher.finish());
 }
 
+namespace {
+
+// Appends all of `bytes` to the partial copy, removing it when the disk refuses them.
+void write_all(const FileHandle& out, const fs::path& partial,
+               std::span<const std::uint8_t> bytes) {
+  for (std::size_t written = 0; written < bytes.size();) {
+    ssize_t put_now = ::write(out.fd(), bytes.data() + written, bytes.size() - written);
+    if (put_now < 0) {
+      if (errno == EINTR) continue;
+      int error = errno;
+      fs::remove(partial);
+      io_failure(partial.string(), "cannot write the copy", error);
+    }
+    written += static_cast<std::size_t>(put_now);
+  }
+}
+
+void flush_partial(FileHandle& out, const fs::path& partial) {
+  if (::fsync(out.fd()) != 0) {
+    int error = errno;
+    fs::remove(partial);
+    io_failure(partial.string(), "cannot flush the copy to disk", error);
+  }
+  out.close_checked();
+}
+
+}  // namespace
+
+StoredObject Store::finish_partial(const std::string& partial_path, const std::string& sha256,
+                                   std::int64_t size) {
+  const fs::path partial(partial_path);
+  StoredObject object;
+  object.sha256 = sha256;
+  object.size = size;
+  object.path = object_relative_path(object.sha256);
+  const fs::path final_path = fs::path(root_) / object.path;
+  std::error_code ec;
+  if (fs::exists(final_path, ec) &&
+      static_cast<std::int64_t>(fs::file_size(final_path, ec)) == size) {
+    fs::remove(partial);
+    object.already_stored = true;
+    return object;
+  }
+  fs::create_directories(final_path.parent_path(), ec);
+  if (::chmod(partial.c_str(), 0444) != 0 || ::rename(partial.c_str(), final_path.c_str()) != 0) {
+    int error = errno;
+    fs::remove(partial);
+    io_failure(final_path.string(), "cannot store the copy", error);
+  }
+  sync_folder(final_path.parent_path().string());
+  return object;
+}
+
 StoredObject Store::put(const std::string& source,
                         const std::function<void(std::int64_t)>& progress) {
   FileHandle in(source, O_RDONLY);
@@ -233,26 +286,12 @@ StoredObject Store::put(const std::string& source,
     FileHandle out(partial.string(), O_WRONLY | O_CREAT | O_EXCL, 0644);
     read_blocks(in, source, [&](std::span<const std::uint8_t> bytes) {
       hasher.update(bytes);
-      for (std::size_t written = 0; written < bytes.size();) {
-        ssize_t put_now = ::write(out.fd(), bytes.data() + written, bytes.size() - written);
-        if (put_now < 0) {
-          if (errno == EINTR) continue;
-          int error = errno;
-          fs::remove(partial);
-          io_failure(partial.string(), "cannot write the copy", error);
-        }
-        written += static_cast<std::size_t>(put_now);
-      }
+      write_all(out, partial, bytes);
       copied += static_cast<std::int64_t>(bytes.size());
       if (progress) progress(copied);
       crash_point("ingest.copying");
     });
-    if (::fsync(out.fd()) != 0) {
-      int error = errno;
-      fs::remove(partial);
-      io_failure(partial.string(), "cannot flush the copy to disk", error);
-    }
-    out.close_checked();
+    flush_partial(out, partial);
   }
   struct stat after {};
   if (::fstat(in.fd(), &after) != 0 || after.st_size != before.st_size || after.st_size != copied ||
@@ -264,26 +303,22 @@ StoredObject Store::put(const std::string& source,
     throw Error(Errc::conflict, "the file changed while it was being copied", where,
                 "wait until the recorder has finished writing it, then ingest again");
   }
-  StoredObject object;
-  object.sha256 = to_hex(hasher.finish());
-  object.size = copied;
-  object.path = object_relative_path(object.sha256);
-  const fs::path final_path = fs::path(root_) / object.path;
-  std::error_code ec;
-  if (fs::exists(final_path, ec) &&
-      static_cast<std::int64_t>(fs::file_size(final_path, ec)) == copied) {
-    fs::remove(partial);
-    object.already_stored = true;
-    return object;
+  return finish_partial(partial.string(), to_hex(hasher.finish()), copied);
+}
+
+StoredObject Store::put_bytes(std::string_view bytes) {
+  const fs::path partial = fs::path(root_) / "partial" / unique_partial_name();
+  const std::span<const std::uint8_t> data(reinterpret_cast<const std::uint8_t*>(bytes.data()),
+                                           bytes.size());
+  MediaHasher hasher;
+  hasher.update(data);
+  {
+    FileHandle out(partial.string(), O_WRONLY | O_CREAT | O_EXCL, 0644);
+    write_all(out, partial, data);
+    flush_partial(out, partial);
   }
-  fs::create_directories(final_path.parent_path(), ec);
-  if (::chmod(partial.c_str(), 0444) != 0 || ::rename(partial.c_str(), final_path.c_str()) != 0) {
-    int error = errno;
-    fs::remove(partial);
-    io_failure(final_path.string(), "cannot store the copy", error);
-  }
-  sync_folder(final_path.parent_path().string());
-  return object;
+  return finish_partial(partial.string(), to_hex(hasher.finish()),
+                        static_cast<std::int64_t>(bytes.size()));
 }
 
 std::size_t Store::clear_partial_copies() {

@@ -74,6 +74,9 @@ class Store {
   // changed while it was copied: still being written).
   StoredObject put(const std::string& source,
                    const std::function<void(std::int64_t)>& progress = {});
+  // Stores bytes swh made itself (a skeleton solved from markers) as put() stores a file.
+  // Throws swh::Error (io_error).
+  StoredObject put_bytes(std::string_view bytes);
   // What put() would name the file, without copying it.
   static std::string hash_file(const std::string& path);
 
@@ -85,6 +88,10 @@ class Store {
   StoreCheck check(bool rehash);
 
  private:
+  // The partial copy, complete and flushed, renamed to its object's place (or removed when
+  // that object is already there).
+  StoredObject finish_partial(const std::string& partial, const std::string& sha256,
+                              std::int64_t size);
   Store(std::string root, store::Catalog catalog)
       : root_(std::move(root)), catalog_(std::move(catalog)) {}
   std::string root_;

@@ -99,8 +99,14 @@ void undo(store::Catalog& catalog, const store::AnnotationState& state, int seen
 }  // namespace
 
 review::PlannedChange parse_decision(store::Catalog& catalog, const store::TakeRecord& take,
-                                     double duration_s, const nlohmann::json& body,
-                                     std::string& analyst) {
+                                     const nlohmann::json& body, std::string& analyst) {
+  const std::optional<store::AlignmentRecord> alignment = catalog.alignments().latest(take.id);
+  if (!alignment) {
+    throw Error(Errc::conflict, "take " + take.name + " is not aligned", {},
+                "`swh align --session` first");
+  }
+  const double duration_s = alignment->duration_s;
+  const std::vector<store::AlignedPhraseRecord> phrases = catalog.alignments().phrases(alignment->id);
   if (!body.is_object()) refuse("body", "is not a JSON object");
   analyst = text_field(body, "analyst", 64);
   if (analyst.empty()) refuse("analyst", "is missing: name yourself first");
@@ -150,12 +156,9 @@ review::PlannedChange parse_decision(store::Catalog& catalog, const store::TakeR
     const nlohmann::json& phrase = field(body, "phrase");
     if (!phrase.is_number_integer()) refuse("phrase", "is not a phrase's number");
     change.phrase = phrase.get<int>();
-    const std::optional<store::AlignmentRecord> alignment = catalog.alignments().latest(take.id);
-    const int phrases =
-        alignment ? static_cast<int>(catalog.alignments().phrases(alignment->id).size()) : 0;
-    if (change.phrase < 0 || change.phrase >= phrases)
+    if (change.phrase < 0 || change.phrase >= static_cast<int>(phrases.size()))
       refuse("phrase", std::to_string(change.phrase) + " is not one of the take's " +
-                           std::to_string(phrases) + " phrases");
+                           std::to_string(phrases.size()) + " phrases");
     change.side = text_field(body, "side", 8);
     if (change.side != "" && change.side != "left" && change.side != "right")
       refuse("side", "is not left or right");
@@ -171,9 +174,6 @@ review::PlannedChange parse_decision(store::Catalog& catalog, const store::TakeR
     const std::optional<GestureClass> gesture_class = review::gesture_class_of(label);
     if (!gesture_class) refuse("label", "\"" + label + "\" is not a gesture class (d, e)");
     change.label = std::string(gesture_class_name(gesture_class));
-    const std::optional<store::AlignmentRecord> alignment = catalog.alignments().latest(take.id);
-    const std::vector<store::AlignedPhraseRecord> phrases =
-        catalog.alignments().phrases(alignment->id);
     change.time_s = phrases[static_cast<std::size_t>(change.phrase)].start_s;
     change.end_s = phrases[static_cast<std::size_t>(change.phrase)].end_s;
     return change;
@@ -187,19 +187,9 @@ review::PlannedChange parse_decision(store::Catalog& catalog, const store::TakeR
 
 nlohmann::json store_decision(store::Catalog& catalog, const store::TakeRecord& take,
                               const review::PlannedChange& change, const std::string& analyst) {
-  review::apply_changes(catalog, take, {change}, analyst, "studio");
-  // The item changed: the proposal's, the one named, or the newest of its kind and phrase that
-  // this analyst added (decisions are stored one at a time).
-  std::optional<store::AnnotationState> found;
-  for (const store::AnnotationState& s : catalog.annotations().of_take(take.id)) {
-    const bool same = change.proposal_id != 0 ? s.item.proposal_id == change.proposal_id
-                      : change.item_id != 0
-                          ? s.item.id == change.item_id
-                          : s.item.proposal_id == 0 && s.item.kind == change.kind &&
-                                s.item.phrase == change.phrase && s.analyst == analyst;
-    if (same && (!found || s.item.id > found->item.id)) found = s;
-  }
-  return found ? item_json(*found) : nlohmann::json();
+  const review::AppliedChanges stored =
+      review::apply_changes(catalog, take, {change}, analyst, "studio");
+  return item_json(*catalog.annotations().state(stored.items.front()));
 }
 
 }  // namespace swh::studio

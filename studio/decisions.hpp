@@ -18,10 +18,10 @@ namespace swh::studio {
 // version (the one the analyst saw), action (confirmed, moved, rejected, classified, added),
 // time_s, end_s, label; a new point's kind, phrase and side}.
 //
-// Throws swh::Error (invalid_argument) naming the field and what is wrong.
+// Throws swh::Error: invalid_argument naming the field and what is wrong; conflict for a take
+// not aligned yet (no phrases, no length to check a time against).
 review::PlannedChange parse_decision(store::Catalog& catalog, const store::TakeRecord& take,
-                                     double duration_s, const nlohmann::json& body,
-                                     std::string& analyst);
+                                     const nlohmann::json& body, std::string& analyst);
 
 // Stores it; returns the item as it now stands ({key, version, state, conflict, ...}, as
 // items_view lists items).

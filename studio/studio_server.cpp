@@ -247,16 +247,9 @@ void StudioServer::routes() {
   server_->Post(R"(/api/take/([A-Za-z0-9_]+)/decisions)",
                 guarded([this, take_named](const httplib::Request& request, httplib::Response& r) {
                   const store::TakeRecord take = take_named(request);
-                  const std::optional<store::AlignmentRecord> alignment =
-                      store_.catalog().alignments().latest(take.id);
-                  if (!alignment) {
-                    throw Error(Errc::conflict, "take " + take.name + " is not aligned", {},
-                                "`swh align --session " + options_.session + "` first");
-                  }
                   std::string analyst;
-                  const review::PlannedChange change =
-                      parse_decision(store_.catalog(), take, alignment->duration_s,
-                                     nlohmann::json::parse(request.body), analyst);
+                  const review::PlannedChange change = parse_decision(
+                      store_.catalog(), take, nlohmann::json::parse(request.body), analyst);
                   const nlohmann::json item = store_decision(store_.catalog(), take, change, analyst);
                   ++own_changes_;
                   send_json(r, {{"item", item}});

@@ -28,7 +28,7 @@ add_custom_command(
           --log-level=warning --outfile=${SWH_STUDIO_PAGES}/operator.js
   COMMAND ${CMAKE_COMMAND} -E copy ${studio}/review.html ${studio}/operator.html
           ${SWH_STUDIO_PAGES}/
-  DEPENDS ${studio}/review.js ${studio}/decisions.js ${studio}/review.html ${studio}/operator.js
+  DEPENDS ${studio}/api.js ${studio}/review.js ${studio}/decisions.js ${studio}/review.html ${studio}/operator.js
           ${studio}/operator.html ${CMAKE_CURRENT_SOURCE_DIR}/package-lock.json
   COMMENT "Bundling the studio's pages with esbuild")
 add_custom_target(swh_studio_pages ALL DEPENDS ${SWH_STUDIO_PAGES}/review.js

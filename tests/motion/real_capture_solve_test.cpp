@@ -1,9 +1,9 @@
 // The marker solver on real captures, each with the marker set its lab taped: Debian dart-doc's
 // Vicon takes (53 markers), A.R.T.'s bodies (segments written as three points, or as their
 // origins only), c3d.org's gait clusters (lower body, full body). No truth: what must hold is
-// what a studio checks — the markers met (residual RMS within 10 mm), bones that keep their
-// length, no joint flipping between frames, and hands carried smoothly through their markers'
-// gaps.
+// what a studio checks — the markers met (residual RMS within 10 mm), bones that keep the
+// length the calibration found, no joint flipping between frames, and hands carried smoothly
+// through their markers' gaps.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -52,9 +52,14 @@ TEST_P(RealCapture, SolvesWithinTenMillimetresOnABodyThatKeepsItsShape) {
   EXPECT_LE(solved.rms_mm, 10) << take.name;
   ASSERT_EQ(solved.bvh.frame_count, static_cast<std::int64_t>(frames.frames));
 
-  // Every bone keeps its length through the take, frame by frame, in the written skeleton.
+  // Every bone keeps its length through the take, frame by frame in the written skeleton, and
+  // that length is the one the calibration found: the BVH carries the performer's body.
   std::vector<double> sum(skeleton.joints.size()), sum_squares(skeleton.joints.size());
+  std::vector<double> calibrated(skeleton.joints.size(), -1);
+  for (const SegmentLength& s : calibration.segments)
+    calibrated[static_cast<std::size_t>(skeleton.joint_index(s.to))] = s.length_mm;
   BvhPose previous, pose;
+  double farthest_from_calibration = 0;
   for (std::size_t f = 0; f < frames.frames; ++f) {
     forward_kinematics(solved.bvh, f, pose);
     for (std::size_t j = 1; j < skeleton.joints.size(); ++j) {
@@ -63,12 +68,17 @@ TEST_P(RealCapture, SolvesWithinTenMillimetresOnABodyThatKeepsItsShape) {
           (pose.positions[j] - pose.positions[parent]).norm() * solved.mm_per_unit;
       sum[j] += length;
       sum_squares[j] += length * length;
+      if (calibrated[j] >= 0)
+        farthest_from_calibration =
+            std::max(farthest_from_calibration, std::fabs(length - calibrated[j]));
     }
   }
   const auto n = static_cast<double>(frames.frames);
   for (std::size_t j = 1; j < skeleton.joints.size(); ++j)
     EXPECT_LE(std::sqrt(std::max(0.0, sum_squares[j] / n - sum[j] * sum[j] / (n * n))), 2.0)
         << take.name << ": " << skeleton.joints[j].name;
+  ASSERT_FALSE(calibration.segments.empty());
+  EXPECT_LE(farthest_from_calibration, 2.0) << take.name;
 
   // No joint turns by more than 90° from one frame to the next.
   forward_kinematics(solved.bvh, 0, previous);

@@ -15,25 +15,19 @@ import { mkdtempSync, rmSync } from "node:fs";
 import { tmpdir } from "node:os";
 import { join } from "node:path";
 import { chromium } from "playwright-core";
+import { checks, chromiumOptions } from "./headless.mjs";
 
 const [url, analyst, catalog] = process.argv.slice(2);
 if (!url || !analyst) {
   console.error("usage: node web/test/studio.test.mjs TAKE_URL ANALYST");
   process.exit(2);
 }
-const failures = [];
-const check = (ok, what) => {
-  console.log(`${ok ? "ok" : "FAILED"}: ${what}`);
-  if (!ok) failures.push(what);
-};
+const { failures, check } = checks();
 
 const profile = mkdtempSync(join(tmpdir(), "swh-studio-profile-"));
 const browser = await chromium.launchPersistentContext(profile, {
-  executablePath: "/usr/bin/chromium",
-  headless: true,
+  ...chromiumOptions,
   viewport: { width: 1400, height: 800 },
-  args: ["--no-sandbox", "--disable-gpu", "--no-first-run", "--disable-background-networking",
-         "--disable-component-update", "--disable-sync"],
 });
 const made = [];
 let measured = {};

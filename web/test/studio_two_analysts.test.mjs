@@ -7,28 +7,19 @@
 // to come back (FILE removed) and checks that the decision was stored.
 //
 //   node web/test/studio_two_analysts.test.mjs TAKE_URL [--restart-file FILE]
-import { existsSync, mkdtempSync, rmSync, writeFileSync } from "node:fs";
+import { existsSync, writeFileSync } from "node:fs";
 import { tmpdir } from "node:os";
 import { join } from "node:path";
 import { chromium } from "playwright-core";
+import { checks, chromiumOptions } from "./headless.mjs";
 
 const args = process.argv.slice(2);
 const url = args[0];
 const restartFile = args.includes("--restart-file") ? args[args.indexOf("--restart-file") + 1] : "";
-const failures = [];
-const check = (ok, what) => {
-  console.log(`${ok ? "ok" : "FAILED"}: ${what}`);
-  if (!ok) failures.push(what);
-};
+const { failures, check } = checks();
 const sleep = (ms) => new Promise((done) => setTimeout(done, ms));
 
-const profile = mkdtempSync(join(tmpdir(), "swh-studio-two-"));
-const browser = await chromium.launch({
-  executablePath: "/usr/bin/chromium",
-  headless: true,
-  args: ["--no-sandbox", "--disable-gpu", "--no-first-run", "--disable-background-networking",
-         "--disable-component-update", "--disable-sync"],
-});
+const browser = await chromium.launch(chromiumOptions);
 try {
   async function analyst(name) {
     const context = await browser.newContext({ viewport: { width: 1300, height: 700 } });
@@ -100,6 +91,5 @@ try {
   }
 } finally {
   await browser.close();
-  rmSync(profile, { recursive: true, force: true });
 }
 process.exit(failures.length ? 1 : 0);

@@ -3,11 +3,9 @@
 // confidence, flags), the live capture's cameras (fps, losses) and the ingests in progress. It
 // follows the catalog: when anything changes (an ingest by swh-ingestd, a decision), it fetches
 // the session again, so the page is under a second behind.
-const token = document.querySelector('meta[name="swh-token"]').content;
+import { api } from "./api.js";
 
-function api(path) {
-  return fetch(path, { headers: { "X-Swh-Token": token }, cache: "no-store" }).then((r) => r.json());
-}
+const json = (path) => api(path).then((r) => r.json());
 
 function cell(row, text, className) {
   const td = document.createElement("td");
@@ -93,9 +91,9 @@ function show(view) {
 let version = null;
 async function follow() {
   try {
-    const now = (await api("/api/version")).version;
+    const now = (await json("/api/version")).version;
     if (now !== version) {
-      show(await api("/api/session"));
+      show(await json("/api/session"));
       version = now;
     }
     document.getElementById("offline").textContent = "";

@@ -8,6 +8,7 @@
 // arrows moved it: moved); x rejects; ← → move it by 5 ms (with Shift 1 ms); d / e set the
 // phrase's gesture class; a adds an accent at the cursor; u undoes this page's last decision
 // (as a change); space plays the phrase.
+import { api } from "./api.js";
 import { DecisionQueue } from "./decisions.js";
 
 const ROWS = [
@@ -32,13 +33,7 @@ const STATE_COLOURS = {
 };
 const REVIEWED_KINDS = new Set(["pitch_accent", "stroke"]);
 
-const token = document.querySelector('meta[name="swh-token"]').content;
 const takeName = document.querySelector('meta[name="swh-take"]').content;
-
-function api(path, options = {}) {
-  const headers = Object.assign({ "X-Swh-Token": token }, options.headers || {});
-  return fetch(path, Object.assign({}, options, { headers, cache: "no-store" }));
-}
 
 class ReviewPage {
   constructor(take) {
