@@ -26,6 +26,7 @@ swh_add_library(swh_formats SOURCES
 )
 
 swh_add_library(swh_formats_video SOURCES
+  browser_video.cpp
   camera_file_writer.cpp
   video.cpp
   video_writer.cpp

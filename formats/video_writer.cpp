@@ -108,6 +108,11 @@ VideoWriter VideoWriter::open(const std::string& path, const VideoWriterOptions&
   if (o.video_codec == "libx264") {
     av_opt_set(v->priv_data, "preset", "veryfast", 0);
     av_opt_set(v->priv_data, "crf", "23", 0);
+  } else if (o.video_codec == "libvpx") {
+    // A copy made while an analyst waits for it: libvpx's fastest settings.
+    av_opt_set(v->priv_data, "deadline", "realtime", 0);
+    av_opt_set(v->priv_data, "cpu-used", "8", 0);
+    v->bit_rate = o.bit_rate;
   } else {
     v->bit_rate = o.bit_rate;
   }

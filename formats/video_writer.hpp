@@ -17,8 +17,8 @@
 namespace swh::formats {
 
 struct VideoWriterOptions {
-  std::string container = "mov";          // an FFmpeg muxer: "mov", "mp4"
-  std::string video_codec = "mpeg4";      // an FFmpeg encoder: "mpeg4", "libx264"
+  std::string container = "mov";          // an FFmpeg muxer: "mov", "mp4", "webm"
+  std::string video_codec = "mpeg4";      // an FFmpeg encoder: "mpeg4", "libx264", "libvpx"
   std::string audio_codec = "pcm_s16le";  // "pcm_s16le", "aac"; empty: no audio
   int width = 320, height = 240;          // even
   int fps_num = 25, fps_den = 1;

@@ -9,6 +9,8 @@
 #include <tuple>
 #include <utility>
 
+#include <nlohmann/json.hpp>
+
 #include "store/session.hpp"
 #include "swh/error.hpp"
 
@@ -159,6 +161,27 @@ Agreement review_agreement(store::Store& store, const std::string& session_name,
     out.classes.kappa = chance < 1 ? (observed - chance) / (1 - chance) : 1;
   }
   return out;
+}
+
+void to_json(nlohmann::json& json, const Agreement& a) {
+  auto tier = [](const TierAgreement& t) {
+    return nlohmann::json{{"phrases", t.phrases}, {"agreed", t.agreed}, {"share", t.share()}};
+  };
+  nlohmann::json listed = nlohmann::json::array();
+  for (const Disagreement& d : a.disagreements)
+    listed.push_back({{"take", d.take},
+                      {"phrase", d.phrase},
+                      {"tier", d.tier},
+                      {"first", d.first},
+                      {"second", d.second}});
+  json = {
+      {"analysts", {a.first, a.second}},
+      {"tolerance_ms", a.tolerance_s * 1000},
+      {"accents", tier(a.accents)},
+      {"strokes", tier(a.strokes)},
+      {"classes",
+       {{"phrases", a.classes.phrases}, {"agreed", a.classes.agreed}, {"kappa", a.classes.kappa}}},
+      {"disagreements", listed}};
 }
 
 }  // namespace swh::review

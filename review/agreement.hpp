@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json_fwd.hpp>
+
 #include "store/store.hpp"
 
 namespace swh::review {
@@ -54,5 +56,10 @@ struct Agreement {
 Agreement review_agreement(store::Store& store, const std::string& session,
                            const std::string& first, const std::string& second,
                            double tolerance_s = 0.050);
+
+// What `swh review agreement --json` prints and the studio's overview shows: {analysts,
+// tolerance_ms, accents{phrases, agreed, share}, strokes{...}, classes{phrases, agreed, kappa},
+// disagreements[{take, phrase, tier, first, second}]}.
+void to_json(nlohmann::json& json, const Agreement& agreement);
 
 }  // namespace swh::review

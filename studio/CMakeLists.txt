@@ -6,5 +6,5 @@ swh_add_library(swh_studio SOURCES
   studio_server.cpp
   take_view.cpp
   PUBLIC_DEPS swh_core swh_store swh_review nlohmann_json::nlohmann_json
-  PRIVATE_DEPS swh_capture_devices PkgConfig::HTTPLIB
+  PRIVATE_DEPS swh_capture_devices swh_formats_video PkgConfig::HTTPLIB
 )

@@ -106,7 +106,8 @@ review::PlannedChange parse_decision(store::Catalog& catalog, const store::TakeR
                 "`swh align --session` first");
   }
   const double duration_s = alignment->duration_s;
-  const std::vector<store::AlignedPhraseRecord> phrases = catalog.alignments().phrases(alignment->id);
+  const std::vector<store::AlignedPhraseRecord> phrases =
+      catalog.alignments().phrases(alignment->id);
   if (!body.is_object()) refuse("body", "is not a JSON object");
   analyst = text_field(body, "analyst", 64);
   if (analyst.empty()) refuse("analyst", "is missing: name yourself first");
@@ -166,7 +167,8 @@ review::PlannedChange parse_decision(store::Catalog& catalog, const store::TakeR
       refuse("side", "is missing: a stroke is of a hand");
   }
   if (!allowed(change.kind, change.action))
-    refuse("action", std::string(store::kAnnotationActionNames[change.action]) + " cannot change a " +
+    refuse("action", std::string(store::kAnnotationActionNames[change.action]) +
+                         " cannot change a " +
                          std::string(store::kAnnotationKindNames[change.kind]));
   if (change.kind == AnnotationKind::gesture_class) {
     // A class spans its phrase; only its label is the analyst's.

@@ -2,6 +2,7 @@
 #include "studio/studio_server.hpp"
 
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -12,6 +13,8 @@
 #include "capture/session_capture.hpp"
 #include "core/file.hpp"
 #include "core/json_text.hpp"
+#include "formats/browser_video.hpp"
+#include "review/agreement.hpp"
 #include "review/review_status_json.hpp"
 #include "review/take_analysis.hpp"
 #include "store/session.hpp"
@@ -73,23 +76,40 @@ int status_for(Errc code) {
 }
 
 void send_error(httplib::Response& response, const Error& e) {
-  send_json(response,
-            {{"error", e.message()}, {"where", e.where().source}, {"hint", e.hint()}},
+  send_json(response, {{"error", e.message()}, {"where", e.where().source}, {"hint", e.hint()}},
             status_for(e.code()));
 }
 
 std::string media_type(const std::string& file_name) {
   const std::string extension = file_name.substr(std::min(file_name.rfind('.'), file_name.size()));
   static const std::map<std::string, std::string> types = {
-      {".wav", "audio/wav"},  {".WAV", "audio/wav"},     {".bwf", "audio/wav"},
-      {".mp4", "video/mp4"},  {".MP4", "video/mp4"},     {".mov", "video/quicktime"},
-      {".mkv", "video/x-matroska"}, {".bvh", "text/plain"}, {".c3d", "application/octet-stream"}};
+      {".wav", "audio/wav"},        {".WAV", "audio/wav"},
+      {".bwf", "audio/wav"},        {".mp4", "video/mp4"},
+      {".MP4", "video/mp4"},        {".mov", "video/quicktime"},
+      {".mkv", "video/x-matroska"}, {".webm", "video/webm"},
+      {".bvh", "text/plain"},       {".c3d", "application/octet-stream"}};
   const auto found = types.find(extension);
   return found == types.end() ? "application/octet-stream" : found->second;
 }
 
+// The file at `path` with byte ranges (cpp-httplib answers a Range request from the provider).
+void serve_file(httplib::Response& r, const std::string& path, const std::string& type) {
+  const auto size = static_cast<std::size_t>(std::filesystem::file_size(path));
+  r.set_content_provider(size, type,
+                         [path](std::size_t offset, std::size_t length, httplib::DataSink& sink) {
+                           std::ifstream in(path, std::ios::binary);
+                           in.seekg(static_cast<std::streamoff>(offset));
+                           std::string chunk(std::min<std::size_t>(length, 1 << 16), '\0');
+                           in.read(chunk.data(), static_cast<std::streamsize>(chunk.size()));
+                           if (in.gcount() <= 0) return false;
+                           sink.write(chunk.data(), static_cast<std::size_t>(in.gcount()));
+                           return true;
+                         });
+}
+
 void replace_all(std::string& text, const std::string& from, const std::string& to) {
-  for (std::size_t at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size()))
+  for (std::size_t at = text.find(from); at != std::string::npos;
+       at = text.find(from, at + to.size()))
     text.replace(at, from.size(), to);
 }
 
@@ -120,15 +140,15 @@ StudioServer::~StudioServer() = default;
 std::string StudioServer::version() {
   const std::lock_guard<std::mutex> hold(store_mutex_);
   sqlite::Statement query = store_.catalog().database().prepare("PRAGMA data_version");
-  std::string version = std::to_string(query.step() ? query.column_int(0) : 0) + "." +
-                        std::to_string(own_changes_);
+  std::string version =
+      std::to_string(query.step() ? query.column_int(0) : 0) + "." + std::to_string(own_changes_);
   for (const std::string& status :
        {capture::capture_status_path(store_, options_.session),
         store_.root() + "/logs/ingestd-" + options_.session + ".status"}) {
     std::error_code missing;
     const auto written = std::filesystem::last_write_time(status, missing);
-    version += "." + (missing ? std::string("0")
-                              : std::to_string(written.time_since_epoch().count()));
+    version +=
+        "." + (missing ? std::string("0") : std::to_string(written.time_since_epoch().count()));
   }
   return version;
 }
@@ -147,11 +167,17 @@ int StudioServer::bind() {
   return port;
 }
 
-void StudioServer::run() { server_->listen_after_bind(); }
+void StudioServer::run() {
+  server_->listen_after_bind();
+}
 
-void StudioServer::stop() { server_->stop(); }
+void StudioServer::stop() {
+  server_->stop();
+}
 
-bool StudioServer::running() const { return server_->is_running(); }
+bool StudioServer::running() const {
+  return server_->is_running();
+}
 
 void StudioServer::routes() {
   const bool open = open_without_token(options_.bind);
@@ -164,8 +190,9 @@ void StudioServer::routes() {
     const bool reads = request.method == "GET" || request.method == "HEAD";
     if ((!reads && !by_header) || (!open && !by_header && !by_link && !by_cookie)) {
       send_json(response,
-                {{"error", reads ? "this studio needs its token" : "a change needs the token in "
-                                                                   "its X-Swh-Token header"},
+                {{"error", reads ? "this studio needs its token"
+                                 : "a change needs the token in "
+                                   "its X-Swh-Token header"},
                  {"hint", "open the address `swh studio` printed, with its ?token="}},
                 401);
       return httplib::Server::HandlerResponse::Handled;
@@ -213,23 +240,44 @@ void StudioServer::routes() {
                  r.set_header("Cache-Control", "no-store");
                  r.set_content(page, "text/html; charset=utf-8");
                }));
-  server_->Get(R"(/studio/(review|operator)\.js)", [this](const httplib::Request& request,
-                                                  httplib::Response& r) {
-    try {
-      r.set_content(read_file(options_.pages + "/" + request.matches[1].str() + ".js"),
-                    "application/javascript");
-    } catch (const Error& e) {
-      send_error(r, e);
-    }
-  });
+  server_->Get(R"(/studio/(review|operator)\.js)",
+               [this](const httplib::Request& request, httplib::Response& r) {
+                 try {
+                   r.set_content(read_file(options_.pages + "/" + request.matches[1].str() + ".js"),
+                                 "application/javascript");
+                 } catch (const Error& e) {
+                   send_error(r, e);
+                 }
+               });
   server_->Get("/api/version", [this](const httplib::Request&, httplib::Response& response) {
     send_json(response, {{"version", version()}});
   });
   server_->Get("/api/session", guarded([this](const httplib::Request&, httplib::Response& r) {
-                 send_json(r, {{"session", store::session_status(store_, options_.session)},
-                               {"review", review::review_status(store_, options_.session)},
-                               {"capture", capture::read_capture_status(store_, options_.session)}});
+                 send_json(r,
+                           {{"session", store::session_status(store_, options_.session)},
+                            {"review", review::review_status(store_, options_.session)},
+                            {"capture", capture::read_capture_status(store_, options_.session)}});
                }));
+  // ?analysts=A,B[&tolerance_ms=50]
+  server_->Get(
+      "/api/agreement", guarded([this](const httplib::Request& request, httplib::Response& r) {
+        const std::string names = request.get_param_value("analysts");
+        const std::size_t comma = names.find(',');
+        if (comma == std::string::npos || names.find(',', comma + 1) != std::string::npos)
+          throw Error(Errc::invalid_argument,
+                      "?analysts= names two analysts, A,B, not '" + names + "'");
+        double tolerance_ms = 50;
+        if (request.has_param("tolerance_ms")) {
+          const std::string text = request.get_param_value("tolerance_ms");
+          char* end = nullptr;
+          tolerance_ms = std::strtod(text.c_str(), &end);
+          if (text.empty() || *end != '\0') tolerance_ms = -1;
+        }
+        if (!(tolerance_ms >= 0 && tolerance_ms <= 1000))
+          throw Error(Errc::invalid_argument, "?tolerance_ms= is 0 to 1000");
+        send_json(r, review::review_agreement(store_, options_.session, names.substr(0, comma),
+                                              names.substr(comma + 1), tolerance_ms / 1000));
+      }));
   server_->Get(R"(/api/take/([A-Za-z0-9_]+))",
                guarded([this, take_named](const httplib::Request& request, httplib::Response& r) {
                  const store::TakeRecord take = take_named(request);
@@ -241,8 +289,8 @@ void StudioServer::routes() {
                }));
   server_->Get(R"(/api/take/([A-Za-z0-9_]+)/items/([pi][0-9]+)/changes)",
                guarded([this, take_named](const httplib::Request& request, httplib::Response& r) {
-                 send_json(r, item_changes(store_.catalog(), take_named(request),
-                                           request.matches[2]));
+                 send_json(r,
+                           item_changes(store_.catalog(), take_named(request), request.matches[2]));
                }));
   server_->Post(R"(/api/take/([A-Za-z0-9_]+)/decisions)",
                 guarded([this, take_named](const httplib::Request& request, httplib::Response& r) {
@@ -250,39 +298,62 @@ void StudioServer::routes() {
                   std::string analyst;
                   const review::PlannedChange change = parse_decision(
                       store_.catalog(), take, nlohmann::json::parse(request.body), analyst);
-                  const nlohmann::json item = store_decision(store_.catalog(), take, change, analyst);
+                  const nlohmann::json item =
+                      store_decision(store_.catalog(), take, change, analyst);
                   ++own_changes_;
                   send_json(r, {{"item", item}});
                 }));
-  server_->Get(R"(/media/([0-9a-f]{64}))", guarded([this](const httplib::Request& request,
-                                                          httplib::Response& r) {
-    const std::string sha = request.matches[1];
-    // Only the session's own objects: its takes' streams and the skeletons solved from them.
+  // A medium: one of the session's own objects, its takes' streams and the skeletons solved from
+  // them. Returns its path and file name, or answers 404 and returns nothing.
+  auto session_medium = [this](const std::string& sha, httplib::Response& r,
+                               const char* only_kind =
+                                   nullptr) -> std::optional<std::pair<std::string, std::string>> {
     sqlite::Statement owned = store_.catalog().database().prepare(
-        "SELECT s.file_name FROM streams s JOIN takes t ON t.id = s.take_id JOIN sessions n ON "
-        "n.id = t.session_id WHERE n.name = ?1 AND s.sha256 = ?2 UNION ALL SELECT 'solved.bvh' "
-        "FROM solved_motions m JOIN takes t ON t.id = m.take_id JOIN sessions n ON n.id = "
-        "t.session_id WHERE n.name = ?1 AND m.sha256 = ?2 LIMIT 1");
+        "SELECT s.file_name, s.kind FROM streams s JOIN takes t ON t.id = s.take_id JOIN sessions "
+        "n ON n.id = t.session_id WHERE n.name = ?1 AND s.sha256 = ?2 UNION ALL SELECT "
+        "'solved.bvh', 'motion' FROM solved_motions m JOIN takes t ON t.id = m.take_id JOIN "
+        "sessions n ON n.id = t.session_id WHERE n.name = ?1 AND m.sha256 = ?2 LIMIT 1");
     owned.bind(1, options_.session).bind(2, sha);
+    const bool found = owned.step() && (!only_kind || owned.column_text(1) == only_kind);
     const std::optional<store::ObjectRecord> object =
-        owned.step() ? store_.catalog().files().find_object(sha) : std::nullopt;
+        found ? store_.catalog().files().find_object(sha) : std::nullopt;
     if (!object) {
       send_json(r, {{"error", "no medium " + sha + " in session " + options_.session}}, 404);
-      return;
+      return std::nullopt;
     }
-    const std::string path = store_.absolute(object->path);
-    const std::string type = media_type(owned.column_text(0));
-    r.set_content_provider(static_cast<std::size_t>(object->size), type,
-                           [path](std::size_t offset, std::size_t length, httplib::DataSink& sink) {
-                             std::ifstream in(path, std::ios::binary);
-                             in.seekg(static_cast<std::streamoff>(offset));
-                             std::string chunk(std::min<std::size_t>(length, 1 << 16), '\0');
-                             in.read(chunk.data(), static_cast<std::streamsize>(chunk.size()));
-                             if (in.gcount() <= 0) return false;
-                             sink.write(chunk.data(), static_cast<std::size_t>(in.gcount()));
-                             return true;
-                           });
-  }));
+    return std::pair{store_.absolute(object->path), owned.column_text(0)};
+  };
+  server_->Get(R"(/media/([0-9a-f]{64}))",
+               guarded([session_medium](const httplib::Request& request, httplib::Response& r) {
+                 if (const auto medium = session_medium(request.matches[1], r))
+                   serve_file(r, medium->first, media_type(medium->second));
+               }));
+  // A video as the browser plays it (VP8 in WebM), made on first asking and kept in the store's
+  // cache; made outside the store's lock, so that the pages go on meanwhile.
+  server_->Get(R"(/media/([0-9a-f]{64})/browser\.webm)",
+               [this, session_medium](const httplib::Request& request, httplib::Response& r) {
+                 const std::string sha = request.matches[1];
+                 std::optional<std::pair<std::string, std::string>> medium;
+                 {
+                   const std::lock_guard<std::mutex> hold(store_mutex_);
+                   medium = session_medium(sha, r, "video");
+                 }
+                 if (!medium) return;
+                 const std::string copy = store_.root() + "/cache/browser/" + sha + ".webm";
+                 try {
+                   const std::lock_guard<std::mutex> one_at_a_time(browser_video_mutex_);
+                   std::error_code missing;
+                   if (!std::filesystem::exists(copy, missing)) {
+                     std::filesystem::create_directories(std::filesystem::path(copy).parent_path());
+                     formats::write_browser_video(medium->first, copy);
+                   }
+                   serve_file(r, copy, "video/webm");
+                 } catch (const Error& e) {
+                   send_error(r, e);
+                 } catch (const std::filesystem::filesystem_error& e) {
+                   send_json(r, {{"error", std::string("the browser's copy: ") + e.what()}}, 500);
+                 }
+               });
 }
 
 }  // namespace swh::studio

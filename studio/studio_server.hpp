@@ -28,9 +28,9 @@ namespace swh::studio {
 struct StudioOptions {
   std::string session;
   std::string bind = "127.0.0.1";
-  int port = 8090;     // 0: any free port
-  std::string token;   // empty: a new one, random
-  std::string pages;   // the folder of the pages' files (index.html, review.html, studio.js)
+  int port = 8090;    // 0: any free port
+  std::string token;  // empty: a new one, random
+  std::string pages;  // the folder of the pages' files (index.html, review.html, studio.js)
 };
 
 // True for the addresses where the pages may be open without the token: this machine only.
@@ -49,7 +49,7 @@ class StudioServer {
   // Throws swh::Error: not_found (the session), io_error (the address cannot be bound).
   // Returns the port.
   int bind();
-  void run();   // serves until stop()
+  void run();  // serves until stop()
   void stop();
   bool running() const;
   const std::string& token() const { return options_.token; }
@@ -63,7 +63,8 @@ class StudioServer {
   store::Store& store_;
   StudioOptions options_;
   std::unique_ptr<httplib::Server> server_;
-  std::mutex store_mutex_;  // the catalog is one connection: one request at a time uses it
+  std::mutex store_mutex_;          // the catalog is one connection: one request at a time uses it
+  std::mutex browser_video_mutex_;  // one browser's copy of a video made at a time
   std::atomic<std::uint64_t> own_changes_{0};
 };
 

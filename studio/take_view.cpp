@@ -11,11 +11,13 @@ namespace swh::studio {
 namespace {
 
 // Floats rounded so that a 60 s take's arrays stay small on the wire.
-double rounded(double value, double unit) { return std::round(value / unit) * unit; }
+double rounded(double value, double unit) {
+  return std::round(value / unit) * unit;
+}
 
 nlohmann::json waveform(const review::TakeAnalysis& a) {
-  const std::size_t per_bucket = static_cast<std::size_t>(
-      std::max(1, a.sample_rate / kWaveformBucketsPerSecond));
+  const std::size_t per_bucket =
+      static_cast<std::size_t>(std::max(1, a.sample_rate / kWaveformBucketsPerSecond));
   nlohmann::json low = nlohmann::json::array(), high = nlohmann::json::array();
   for (std::size_t start = 0; start < a.speech.size(); start += per_bucket) {
     const auto end = std::min(a.speech.size(), start + per_bucket);
@@ -49,7 +51,11 @@ nlohmann::json media(store::Store& store, const review::TakeAnalysis& a) {
     if (s.kind != StreamKind::video || out.contains("video")) continue;
     const std::optional<store::SyncRecord> placed = catalog.streams().sync(s.id);
     if (!placed || placed->flagged) continue;
-    out["video"] = {{"sha256", s.sha256}, {"file", s.file_name}, {"offset_s", placed->offset_s}};
+    out["video"] = {{"sha256", s.sha256},
+                    {"file", s.file_name},
+                    {"browser", "/media/" + s.sha256 + "/browser.webm"},
+                    {"offset_s", placed->offset_s},
+                    {"drift", placed->drift}};
   }
   if (a.skeleton && a.motion) {
     out["skeleton"] = {{"sha256", a.solved ? a.solved->sha256 : a.motion->sha256},
@@ -120,13 +126,16 @@ nlohmann::json take_view(store::Store& store, const review::TakeAnalysis& a) {
   nlohmann::json words = nlohmann::json::array(), phones = nlohmann::json::array(),
                  phrases = nlohmann::json::array();
   for (const store::AlignedWordRecord& w : a.words)
-    words.push_back({{"text", w.display}, {"start_s", w.start_s}, {"end_s", w.end_s},
-                     {"phrase", w.phrase}});
+    words.push_back(
+        {{"text", w.display}, {"start_s", w.start_s}, {"end_s", w.end_s}, {"phrase", w.phrase}});
   for (const store::AlignedPhoneRecord& p : a.phones)
     phones.push_back({{"text", p.phone}, {"start_s", p.start_s}, {"end_s", p.end_s}});
   for (const store::AlignedPhraseRecord& p : a.phrases)
-    phrases.push_back({{"position", p.position}, {"text", p.text}, {"edge", p.edge_id},
-                       {"start_s", p.start_s}, {"end_s", p.end_s}});
+    phrases.push_back({{"position", p.position},
+                       {"text", p.text},
+                       {"edge", p.edge_id},
+                       {"start_s", p.start_s},
+                       {"end_s", p.end_s}});
   nlohmann::json f0 = nlohmann::json::array(), db = nlohmann::json::array();
   for (const prosody::PitchFrame& f : a.pitch.frames) f0.push_back(rounded(f.f0_hz, 0.1));
   for (const prosody::IntensityFrame& f : a.intensity.frames)

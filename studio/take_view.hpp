@@ -18,7 +18,9 @@ inline constexpr int kWaveformBucketsPerSecond = 200;
 //  pitch{step_s, start_s, f0_hz[]}, intensity{step_s, start_s, db[]}, words[], phones[],
 //  phrases[], effort{rate_hz, hands[{side, start_s, energy[]}]}, media{audio, video, skeleton},
 //  items[{key, kind, phrase, side, state, version, time_s, end_s, label, analyst, conflict,
-//  score, rank}], notes[]}. Media are named by their object's SHA-256 (GET /media/SHA).
+//  score, rank}], notes[]}. Media are named by their object's SHA-256 (GET /media/SHA); the
+//  video's `browser` is its copy a browser plays. A medium's time is (take time − offset_s) ×
+//  (1 + drift).
 nlohmann::json take_view(store::Store& store, const review::TakeAnalysis& analysis);
 
 // How the page names an item: "p12" (proposal 12, whether or not an analyst changed it yet),

@@ -50,6 +50,7 @@ swh_add_test(formats_tests LIBS swh_formats swh_formats_media swh_formats_video 
   formats/ltc_test.cpp
   formats/probe_test.cpp
   formats/textgrid_test.cpp
+  formats/browser_video_test.cpp
   formats/camera_file_writer_test.cpp
   formats/video_test.cpp
 )
@@ -220,6 +221,11 @@ set_tests_properties(web.viewer PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 add_test(NAME studio.review_page COMMAND ${SWH_SOURCE_ROOT}/tests/studio/review_page_test.sh
          ${CMAKE_BINARY_DIR})
 set_tests_properties(studio.review_page PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+# The operator's page following swh-ingestd, and the token on 127.0.0.2
+# (web/test/studio_operator.test.mjs).
+add_test(NAME studio.operator_page COMMAND ${SWH_SOURCE_ROOT}/tests/studio/operator_page_test.sh
+         ${CMAKE_BINARY_DIR})
+set_tests_properties(studio.operator_page PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 
 # The installed SDK and the stand-alone example game built against it (examples/game).
 add_test(NAME sdk.example_game COMMAND ${SWH_SOURCE_ROOT}/tests/sdk/example_game_test.sh ${CMAKE_BINARY_DIR}

@@ -12,7 +12,8 @@ add_custom_command(
   OUTPUT ${SWH_VIEWER_JS}
   COMMAND ${esbuild} ${CMAKE_CURRENT_SOURCE_DIR}/src/viewer.js --bundle --format=iife --minify
           --target=es2020 --log-level=warning --outfile=${SWH_VIEWER_JS}
-  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/viewer.js ${CMAKE_CURRENT_SOURCE_DIR}/package-lock.json
+  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/viewer.js ${CMAKE_CURRENT_SOURCE_DIR}/src/skeleton_view.js
+          ${CMAKE_CURRENT_SOURCE_DIR}/package-lock.json
   COMMENT "Bundling the utterance viewer (three.js) with esbuild")
 add_custom_target(swh_viewer ALL DEPENDS ${SWH_VIEWER_JS})
 
@@ -28,8 +29,10 @@ add_custom_command(
           --log-level=warning --outfile=${SWH_STUDIO_PAGES}/operator.js
   COMMAND ${CMAKE_COMMAND} -E copy ${studio}/review.html ${studio}/operator.html
           ${SWH_STUDIO_PAGES}/
-  DEPENDS ${studio}/api.js ${studio}/review.js ${studio}/decisions.js ${studio}/review.html ${studio}/operator.js
-          ${studio}/operator.html ${CMAKE_CURRENT_SOURCE_DIR}/package-lock.json
+  DEPENDS ${studio}/api.js ${studio}/review.js ${studio}/decisions.js ${studio}/media_panel.js
+          ${studio}/spectrogram.js ${CMAKE_CURRENT_SOURCE_DIR}/src/skeleton_view.js
+          ${studio}/review.html ${studio}/operator.js ${studio}/operator.html
+          ${CMAKE_CURRENT_SOURCE_DIR}/package-lock.json
   COMMENT "Bundling the studio's pages with esbuild")
 add_custom_target(swh_studio_pages ALL DEPENDS ${SWH_STUDIO_PAGES}/review.js
                   ${SWH_STUDIO_PAGES}/operator.js)

@@ -336,27 +336,10 @@ void add_review_agreement(CLI::App* review, GlobalOptions& options) {
       throw CLI::ValidationError("--analysts", "name two different analysts");
     const review::Agreement a = review::review_agreement(
         store, args->session, args->analysts[0], args->analysts[1], args->tolerance_ms / 1000);
-    auto tier = [](const review::TierAgreement& t) {
-      return nlohmann::json{{"phrases", t.phrases}, {"agreed", t.agreed}, {"share", t.share()}};
-    };
     if (options.json) {
-      nlohmann::json listed = nlohmann::json::array();
-      for (const review::Disagreement& d : a.disagreements)
-        listed.push_back({{"take", d.take},
-                          {"phrase", d.phrase},
-                          {"tier", d.tier},
-                          {"first", d.first},
-                          {"second", d.second}});
-      print_json({{"session", args->session},
-                  {"analysts", {a.first, a.second}},
-                  {"tolerance_ms", args->tolerance_ms},
-                  {"accents", tier(a.accents)},
-                  {"strokes", tier(a.strokes)},
-                  {"classes",
-                   {{"phrases", a.classes.phrases},
-                    {"agreed", a.classes.agreed},
-                    {"kappa", a.classes.kappa}}},
-                  {"disagreements", listed}});
+      nlohmann::json out = a;
+      out["session"] = args->session;
+      print_json(out);
       return;
     }
     std::printf("%s and %s, within %.0f ms:\n", a.first.c_str(), a.second.c_str(),

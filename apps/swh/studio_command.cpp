@@ -71,6 +71,7 @@ void add_studio_command(CLI::App& app, GlobalOptions&) {
         "studio for session %s: review a take at http://%s:%d/take/TAKE%s (Ctrl-C "
         "stops)\n",
         args->session.c_str(), host.c_str(), port, link.c_str());
+    std::printf("  the operator's page: http://%s:%d/%s\n", host.c_str(), port, link.c_str());
     for (const store::TakeRecord& take :
          store.catalog().takes().latest_versions(store::require_session(store, args->session).id))
       std::printf("  http://%s:%d/take/%s%s\n", host.c_str(), port, take.name.c_str(),

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <thread>
 
 #include <nlohmann/json.hpp>
@@ -14,6 +15,7 @@
 #include "align/aligner.hpp"
 #include "align/session_alignment.hpp"
 #include "ingest/take_ingest.hpp"
+#include "review/agreement.hpp"
 #include "review/session_proposals.hpp"
 #include "store/session.hpp"
 #include "support/proposed_session.hpp"
@@ -301,6 +303,65 @@ TEST_F(Studio, AnyOtherAddressNeedsTheTokenAndNothingOutsideTheSessionIsServed) 
     const httplib::Result r = client.Get(path.c_str(), tokened);
     ASSERT_TRUE(r) << path;
     EXPECT_EQ(r->status, 404) << path;
+  }
+}
+
+// The take's video as the page plays it, made once and kept; agreement as `swh review agreement
+// --json` prints it, its parameters checked.
+TEST_F(Studio, TheVideoAsABrowserPlaysItAndTheAnalystsAgreement) {
+  httplib::Client client = start("127.0.0.1");
+  const nlohmann::json view = json_of(client.Get("/api/take/L001_T01"));
+  ASSERT_TRUE(view["media"].contains("video")) << view["media"].dump();
+  const std::string browser = view["media"]["video"]["browser"];
+  const httplib::Result copy = client.Get(browser.c_str());
+  ASSERT_TRUE(copy);
+  ASSERT_EQ(copy->status, 200) << copy->body;
+  EXPECT_EQ(copy->get_header_value("Content-Type"), "video/webm");
+  EXPECT_EQ(copy->body.substr(0, 4), "\x1a\x45\xdf\xa3") << "an EBML (WebM) file";
+  const std::string cached = store_->root() + "/cache/browser/" +
+                             view["media"]["video"]["sha256"].get<std::string>() + ".webm";
+  ASSERT_TRUE(std::filesystem::exists(cached));
+  const auto made = std::filesystem::last_write_time(cached);
+  const httplib::Result again = client.Get(browser.c_str(), {{"Range", "bytes=0-3"}});
+  ASSERT_TRUE(again);
+  EXPECT_EQ(again->status, 206);
+  EXPECT_EQ(std::filesystem::last_write_time(cached), made) << "made once";
+  const std::string audio = view["media"]["audio"]["sha256"];
+  const httplib::Result not_video = client.Get(("/media/" + audio + "/browser.webm").c_str());
+  ASSERT_TRUE(not_video);
+  EXPECT_EQ(not_video->status, 404) << "the sound has no picture";
+
+  const httplib::Headers tokened = {{"X-Swh-Token", server_->token()}};
+  nlohmann::json accent;
+  for (const nlohmann::json& item : view["items"])
+    if (item["kind"] == "pitch_accent" && accent.is_null()) accent = item;
+  ASSERT_FALSE(accent.is_null());
+  for (const char* analyst : {"ana", "ben"}) {
+    const httplib::Result r =
+        client.Post("/api/take/L001_T01/decisions", tokened,
+                    nlohmann::json{{"analyst", analyst},
+                                   {"key", accent["key"]},
+                                   {"version", std::string(analyst) == "ana" ? 0 : 1},
+                                   {"action", "moved"},
+                                   {"time_s", accent["time_s"].get<double>() +
+                                                  (std::string(analyst) == "ana" ? 0.0 : 0.080)}}
+                        .dump(),
+                    "application/json");
+    ASSERT_TRUE(r && r->status == 200) << (r ? r->body : "no answer");
+  }
+  const nlohmann::json agreement = json_of(client.Get("/api/agreement?analysts=ana,ben"));
+  nlohmann::json expected = review::review_agreement(*store_, "day1", "ana", "ben");
+  EXPECT_EQ(agreement, expected);
+  EXPECT_EQ(agreement["disagreements"].size(), 1u) << agreement.dump();
+  EXPECT_EQ(json_of(client.Get("/api/agreement?analysts=ana,ben&tolerance_ms=100")),
+            nlohmann::json(review::review_agreement(*store_, "day1", "ana", "ben", 0.1)));
+  for (const char* bad :
+       {"/api/agreement", "/api/agreement?analysts=ana", "/api/agreement?analysts=ana,ben,cleo",
+        "/api/agreement?analysts=ana,ana", "/api/agreement?analysts=ana,ben&tolerance_ms=abc",
+        "/api/agreement?analysts=ana,ben&tolerance_ms=5000"}) {
+    const httplib::Result r = client.Get(bad);
+    ASSERT_TRUE(r) << bad;
+    EXPECT_EQ(r->status, 400) << bad << ": " << r->body;
   }
 }
 

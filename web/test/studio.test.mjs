@@ -4,7 +4,10 @@
 // the first stroke and confirms the rest, sets two phrases' gesture classes, undoes the last
 // decision — and the page has stored every decision when it says so. It prints, as JSON on its
 // last line, the decisions it made in order ({key, action, time_s}) and what it measured: the
-// first paint of the take, the page's bytes, the time from a key to the stored change.
+// first paint of the take, the page's bytes, the time from a key to the stored change. Before
+// the review it checks the media beside the tiers: the spectrogram drawn, the camcorder's video
+// at the cursor's time (by its placement), the skeleton drawn and moving with the cursor. With
+// SWH_SCREENSHOTS=FOLDER it leaves studio-review.png there.
 //
 // With CATALOG (the store's catalog.sqlite), it then reads the catalog's changes (sqlite3) and
 // checks that they are exactly those decisions, in that order, under the analyst's name.
@@ -40,6 +43,84 @@ try {
   await page.goto(url);
   await page.waitForFunction(() => document.body.dataset.ready === "yes");
   const firstPaint = Date.now() - started;
+
+  // The spectrogram, from the sound the page decoded: its row neither blank nor black.
+  await page.waitForFunction(() => window.swhReview.samples !== null, null, { timeout: 60000 });
+  const dark = await page.evaluate(() => {
+    const review = window.swhReview;
+    const canvas = document.getElementById("timeline");
+    const data = canvas.getContext("2d")
+      .getImageData(72, review.rowTop("spectrum") + 2, canvas.width - 72, 86).data;
+    let count = 0;
+    for (let i = 0; i < data.length; i += 4) if (data[i] < 160) ++count;
+    return count / (data.length / 4);
+  });
+  check(dark > 0.02 && dark < 0.9, `the spectrogram is drawn (${(100 * dark).toFixed(0)}% of it dark)`);
+
+  // The video at the cursor's time on the take's clock, showing a picture.
+  const placement = await page.evaluate(() => window.swhReview.take.media.video || null);
+  check(placement !== null, "the take's video is placed");
+  if (placement) {
+    await page.waitForFunction(() => document.getElementById("video").readyState >= 2, null,
+                               { timeout: 120000 });
+    for (const share of [0.3, 0.7]) {
+      const shown = await page.evaluate(async (share) => {
+        const review = window.swhReview;
+        review.cursor = review.take.duration_s * share;
+        review.draw();
+        const video = document.getElementById("video");
+        await new Promise((done) => setTimeout(done, 400));
+        const p = review.take.media.video;
+        const canvas = document.createElement("canvas");
+        canvas.width = 64;
+        canvas.height = 48;
+        const g = canvas.getContext("2d");
+        g.drawImage(video, 0, 0, 64, 48);
+        const pixels = g.getImageData(0, 0, 64, 48).data;
+        let low = 255, high = 0;
+        for (let i = 0; i < pixels.length; i += 4) {
+          low = Math.min(low, pixels[i + 1]);
+          high = Math.max(high, pixels[i + 1]);
+        }
+        return { at: video.currentTime, expected: (review.cursor - p.offset_s) * (1 + p.drift),
+                 contrast: high - low };
+      }, share);
+      check(Math.abs(shown.at - shown.expected) < 0.03,
+            `the video at ${shown.at.toFixed(3)} s for the cursor's ${shown.expected.toFixed(3)} s`);
+      check(shown.contrast > 40, `the video shows a picture (contrast ${shown.contrast})`);
+    }
+  }
+
+  // The skeleton, drawn, in another pose at another time.
+  const poses = await page.evaluate(async () => {
+    const review = window.swhReview;
+    for (let i = 0; i < 200 && !review.media.loaded; ++i) await new Promise((d) => setTimeout(d, 50));
+    if (!review.media.loaded) return null;
+    const drawn = [];
+    for (const share of [0.2, 0.6]) {
+      review.cursor = review.take.duration_s * share;
+      await new Promise((done) => setTimeout(done, 200));
+      drawn.push(document.getElementById("skeleton").toDataURL());
+    }
+    const image = new Image();
+    image.src = drawn[1];
+    await image.decode();
+    const canvas = document.createElement("canvas");
+    canvas.width = image.width;
+    canvas.height = image.height;
+    const g = canvas.getContext("2d");
+    g.drawImage(image, 0, 0);
+    const pixels = g.getImageData(0, 0, canvas.width, canvas.height).data;
+    let limb = 0;
+    for (let i = 0; i < pixels.length; i += 4)
+      if (pixels[i + 2] > pixels[i] + 40) ++limb;  // the body's blue against the grey floor
+    return { moved: drawn[0] !== drawn[1], limb: limb / (pixels.length / 4) };
+  });
+  check(poses !== null, "the skeleton is loaded");
+  if (poses) {
+    check(poses.limb > 0.002, `the skeleton is drawn (${(100 * poses.limb).toFixed(1)}% of its view)`);
+    check(poses.moved, "the skeleton moves with the cursor");
+  }
 
   await page.fill("#analyst", analyst);
   await page.press("#analyst", "Enter");
@@ -103,7 +184,10 @@ try {
     key_to_stored_ms_median: latencies[Math.floor(latencies.length / 2)],
     key_to_stored_ms_max: latencies[latencies.length - 1],
   };
-  await page.screenshot({ path: join(tmpdir(), "swh-studio-review.png") });
+  if (process.env.SWH_SCREENSHOTS) {
+    await page.evaluate(() => window.swhReview.select(1));
+    await page.screenshot({ path: join(process.env.SWH_SCREENSHOTS, "studio-review.png") });
+  }
 } finally {
   await browser.close();
   rmSync(profile, { recursive: true, force: true });

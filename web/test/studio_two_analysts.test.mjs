@@ -4,11 +4,12 @@
 // back, it is sent on the version he saw: a conflict, which both pages show with both changes.
 // Ana settles it from her page and both pages clear it. With --restart-file FILE the test then
 // asks (by writing FILE) for the studio to be stopped, decides while it is away, waits for it
-// to come back (FILE removed) and checks that the decision was stored.
+// to come back (FILE removed) and checks that the decision was stored. The session's overview
+// (the operator's page) shows the two analysts' agreement. With SWH_SCREENSHOTS=FOLDER it leaves
+// studio-conflict.png and studio-overview.png there.
 //
 //   node web/test/studio_two_analysts.test.mjs TAKE_URL [--restart-file FILE]
 import { existsSync, writeFileSync } from "node:fs";
-import { tmpdir } from "node:os";
 import { join } from "node:path";
 import { chromium } from "playwright-core";
 import { checks, chromiumOptions } from "./headless.mjs";
@@ -17,6 +18,7 @@ const args = process.argv.slice(2);
 const url = args[0];
 const restartFile = args.includes("--restart-file") ? args[args.indexOf("--restart-file") + 1] : "";
 const { failures, check } = checks();
+const screenshots = process.env.SWH_SCREENSHOTS || "";
 const sleep = (ms) => new Promise((done) => setTimeout(done, ms));
 
 const browser = await chromium.launch(chromiumOptions);
@@ -60,6 +62,8 @@ try {
   check(told.includes("ana moved") && told.includes("ben rejected"), `Ana's page shows both: ${told}`);
   check((await ben.page.locator("#conflict").textContent()).includes("CONFLICT"), "so does Ben's");
 
+  if (screenshots) await ana.page.screenshot({ path: join(screenshots, "studio-conflict.png") });
+
   // Ana settles it on the latest version: both pages clear it within a second or two.
   await ana.page.keyboard.press("Enter");
   await ana.page.waitForFunction(() => window.swhReview.queue.pending.length === 0);
@@ -70,7 +74,21 @@ try {
                                null, { timeout: 5000 });
   }
   check(true, "the conflict, settled, is gone from both pages");
-  await ana.page.screenshot({ path: join(tmpdir(), "swh-studio-conflict.png") });
+
+  // The session's overview: how far the two agree, and the phrase they differ on listed.
+  const overview = await ben.context.newPage();
+  await overview.goto(new URL("/", url).href);
+  await overview.waitForFunction(() => document.getElementById("agreement").textContent.includes("ana and ben"),
+                                 null, { timeout: 10000 });
+  const agreement = await overview.locator("#agreement").textContent();
+  check(/accents \d+\/\d+ phrases/.test(agreement) && agreement.includes("kappa"),
+        `the overview shows the two analysts' agreement: ${agreement.split("\n")[0]}`);
+  const listed = await overview.locator("#agreement .disagreement").count();
+  check(listed >= 1, `and lists the ${listed} phrases they differ on`);
+  if (screenshots) {
+    await overview.screenshot({ path: join(screenshots, "studio-overview.png"), fullPage: true });
+  }
+  await overview.close();
 
   if (restartFile) {
     writeFileSync(restartFile, "stop");

@@ -2,7 +2,8 @@
 // lines that still need one, each take's streams with how they were synced (method, offset,
 // confidence, flags), the live capture's cameras (fps, losses) and the ingests in progress. It
 // follows the catalog: when anything changes (an ingest by swh-ingestd, a decision), it fetches
-// the session again, so the page is under a second behind.
+// the session again, so the page is under a second behind. With two analysts or more, how far
+// each two agree (`swh review agreement`) and the phrases they differ on.
 import { api } from "./api.js";
 
 const json = (path) => api(path).then((r) => r.json());
@@ -61,7 +62,7 @@ function show(view) {
   const reviewOf = {};
   for (const r of (view.review && view.review.takes) || []) reviewOf[r.take] = r;
   document.getElementById("analysts").textContent = Object.entries((view.review || {}).analysts || {})
-    .map(([name, changes]) => `${name}: ${changes} changes`).join(", ");
+    .map(([name, changes]) => `${name}: ${changes} change${changes === 1 ? "" : "s"}`).join(", ");
   const body = document.getElementById("lines");
   body.replaceChildren();
   for (const line of status.lines) {
@@ -88,12 +89,50 @@ function show(view) {
   document.body.dataset.ready = "yes";
 }
 
+function percent(share) {
+  return `${Math.round(100 * share)}%`;
+}
+
+async function showAgreement(analysts) {
+  const box = document.getElementById("agreement");
+  const pairs = [];
+  for (let i = 0; i < analysts.length; ++i)
+    for (let j = i + 1; j < analysts.length; ++j) pairs.push([analysts[i], analysts[j]]);
+  const shown = [];
+  for (const [a, b] of pairs) {
+    const agreement = await json(`/api/agreement?analysts=${encodeURIComponent(a)},${encodeURIComponent(b)}`);
+    const part = document.createElement("div");
+    part.className = "pair";
+    const head = document.createElement("div");
+    head.textContent = `${a} and ${b} (within ${agreement.tolerance_ms} ms): ` +
+      `accents ${agreement.accents.agreed}/${agreement.accents.phrases} phrases (${percent(agreement.accents.share)}), ` +
+      `strokes ${agreement.strokes.agreed}/${agreement.strokes.phrases} (${percent(agreement.strokes.share)}), ` +
+      `classes ${agreement.classes.agreed}/${agreement.classes.phrases}, Cohen's kappa ${agreement.classes.kappa.toFixed(2)}`;
+    part.appendChild(head);
+    const list = document.createElement("ul");
+    for (const d of agreement.disagreements) {
+      const li = document.createElement("li");
+      li.className = "disagreement";
+      const link = document.createElement("a");
+      link.href = `/take/${d.take}`;
+      link.textContent = `${d.take} phrase ${d.phrase}`;
+      li.append(link, ` ${d.tier}: ${a} ${d.first.join(", ") || "none"}; ${b} ${d.second.join(", ") || "none"}`);
+      list.appendChild(li);
+    }
+    part.appendChild(list);
+    shown.push(part);
+  }
+  box.replaceChildren(...shown);
+}
+
 let version = null;
 async function follow() {
   try {
     const now = (await json("/api/version")).version;
     if (now !== version) {
-      show(await json("/api/session"));
+      const view = await json("/api/session");
+      show(view);
+      await showAgreement(Object.keys((view.review || {}).analysts || {}));
       version = now;
     }
     document.getElementById("offline").textContent = "";

@@ -10,9 +10,12 @@
 // (as a change); space plays the phrase.
 import { api } from "./api.js";
 import { DecisionQueue } from "./decisions.js";
+import { MediaPanel } from "./media_panel.js";
+import { spectrogram } from "./spectrogram.js";
 
 const ROWS = [
   { id: "wave", height: 90 },
+  { id: "spectrum", height: 90 },
   { id: "pitch", height: 90 },
   { id: "words", height: 22 },
   { id: "phones", height: 18 },
@@ -46,7 +49,10 @@ class ReviewPage {
     this.analyst = window.localStorage.getItem("swh-analyst") || "";
     this.canvas = document.getElementById("timeline");
     this.audio = document.getElementById("audio");
-    this.audio.src = `/media/${take.media.audio.sha256}`;
+    this.samples = null;
+    this.spectrum = null;
+    this.loadSound(take.media.audio.sha256);
+    this.media = new MediaPanel(take.media);
     this.status = document.getElementById("status");
     this.queue = new DecisionQueue({
       post: (decision) => this.post(decision),
@@ -73,6 +79,26 @@ class ReviewPage {
     this.version = null;
     this.follow();
     this.select(0);
+    const frame = () => {
+      requestAnimationFrame(frame);
+      const playing = !this.audio.paused;
+      if (playing && this.audio.currentTime !== this.cursor) {
+        this.cursor = this.audio.currentTime;
+        this.draw();
+      }
+      this.media.show(this.cursor, playing);
+    };
+    requestAnimationFrame(frame);
+  }
+
+  // The sound fetched once: played from memory, and decoded for the spectrogram.
+  async loadSound(sha256) {
+    const bytes = await (await api(`/media/${sha256}`)).arrayBuffer();
+    this.audio.src = URL.createObjectURL(new Blob([bytes], { type: "audio/wav" }));
+    const decoder = new OfflineAudioContext(1, 1, this.take.sample_rate);
+    const decoded = await decoder.decodeAudioData(bytes);
+    this.samples = decoded.getChannelData(0);
+    this.draw();
   }
 
   say(text) {
@@ -233,6 +259,16 @@ class ReviewPage {
     this.stopAt = setTimeout(() => this.audio.pause(), (phrase.end_s - phrase.start_s) * 1000);
   }
 
+  // Where a row begins on the canvas, in pixels from its top.
+  rowTop(id) {
+    let y = 0;
+    for (const row of ROWS) {
+      if (row.id === id) return y;
+      y += row.height;
+    }
+    return -1;
+  }
+
   timeAt(x) {
     return ((x - LABEL_WIDTH) / (this.canvas.width - LABEL_WIDTH)) * this.take.duration_s;
   }
@@ -376,7 +412,18 @@ class ReviewPage {
 
   drawRow(g, id, y, h) {
     const take = this.take;
-    if (id === "wave") {
+    if (id === "spectrum") {
+      if (!this.samples) return;
+      const width = Math.max(1, this.canvas.width - LABEL_WIDTH);
+      if (!this.spectrum || this.spectrum.width !== width) {
+        this.spectrum = document.createElement("canvas");
+        this.spectrum.width = width;
+        this.spectrum.height = h;
+        this.spectrum.getContext("2d").putImageData(
+          spectrogram(this.samples, this.take.sample_rate, take.duration_s, width, h), 0, 0);
+      }
+      g.drawImage(this.spectrum, LABEL_WIDTH, y);
+    } else if (id === "wave") {
       const w = take.waveform;
       g.strokeStyle = "#4a6785";
       g.beginPath();
