@@ -75,28 +75,43 @@ void measure_motion(store::Store& store, const store::StreamRecord& stream,
 
 }  // namespace
 
-TakeAnalysis analyse_take(store::Store& store, const store::TakeRecord& take) {
-  store::Catalog& catalog = store.catalog();
-  TakeAnalysis out;
-  out.take = take;
-  const std::vector<store::StreamRecord> streams = catalog.streams().of_take(take.id);
-  const store::StreamRecord* audio = store::reference_audio(catalog, streams);
+TakeSound read_take_sound(store::Store& store, const store::TakeRecord& take,
+                          const std::vector<store::StreamRecord>& streams) {
+  const store::StreamRecord* audio = store::reference_audio(store.catalog(), streams);
   if (!audio) {
     ErrorPosition where;
     where.source = take.name;
     throw Error(Errc::not_found, "take " + take.name + " has no audio stream", where,
                 "ingest the take's recorder audio with `swh ingest`");
   }
+  TakeSound out;
   out.audio = *audio;
-  out.audio_path = stored_path(store, *audio);
-  formats::TakeStream sound = formats::read_take_stream(out.audio_path, audio->file_name, {});
+  out.path = stored_path(store, *audio);
+  formats::TakeStream sound = formats::read_take_stream(out.path, audio->file_name, {});
   out.speech = std::move(sound.sound);
   out.sample_rate = sound.sound_rate;
+  return out;
+}
+
+TakeSound read_take_sound(store::Store& store, const store::TakeRecord& take) {
+  return read_take_sound(store, take, store.catalog().streams().of_take(take.id));
+}
+
+TakeAnalysis analyse_take(store::Store& store, const store::TakeRecord& take) {
+  store::Catalog& catalog = store.catalog();
+  TakeAnalysis out;
+  out.take = take;
+  const std::vector<store::StreamRecord> streams = catalog.streams().of_take(take.id);
+  TakeSound sound = read_take_sound(store, take, streams);
+  out.audio = std::move(sound.audio);
+  out.audio_path = std::move(sound.path);
+  out.speech = std::move(sound.speech);
+  out.sample_rate = sound.sample_rate;
   out.pitch = prosody::track_pitch(out.speech, out.sample_rate);
   out.intensity = prosody::track_intensity(out.speech, out.sample_rate);
 
   out.alignment = catalog.alignments().latest(take.id);
-  if (out.alignment && out.alignment->stream_id == audio->id) {
+  if (out.alignment && out.alignment->stream_id == out.audio.id) {
     out.words = catalog.alignments().words(out.alignment->id);
     out.phones = catalog.alignments().phones(out.alignment->id);
     out.phrases = catalog.alignments().phrases(out.alignment->id);

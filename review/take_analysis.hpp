@@ -64,6 +64,19 @@ struct TakeAnalysis {
   }
 };
 
+// A take's speech alone: its reference audio stream, the stored object, and the recorder's first
+// channel that is not LTC. Throws swh::Error: not_found (no audio stream, its object missing),
+// format_error.
+struct TakeSound {
+  store::StreamRecord audio;
+  std::string path;
+  std::vector<float> speech;
+  int sample_rate = 0;
+};
+TakeSound read_take_sound(store::Store& store, const store::TakeRecord& take);
+TakeSound read_take_sound(store::Store& store, const store::TakeRecord& take,
+                          const std::vector<store::StreamRecord>& streams);
+
 // Throws swh::Error: not_found when the catalog lists a stream whose object is missing,
 // format_error for damaged media, and as prosody's analyses do.
 TakeAnalysis analyse_take(store::Store& store, const store::TakeRecord& take);

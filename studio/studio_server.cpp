@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <memory>
 #include <random>
 
 #include <nlohmann/json.hpp>
@@ -54,10 +55,23 @@ std::string cookie_value(const httplib::Request& request, const std::string& nam
   return {};
 }
 
+// A body as it is: cpp-httplib as Debian builds it would compress text with brotli at its
+// highest quality, which costs a second for the review page's script and a 60 s take's JSON —
+// far more than sending them whole takes on any network the studio is meant for.
+void send_whole(httplib::Response& response, std::string body, const std::string& type) {
+  auto shared = std::make_shared<const std::string>(std::move(body));
+  response.set_content_provider(
+      shared->size(), type,
+      [shared](std::size_t offset, std::size_t length, httplib::DataSink& sink) {
+        sink.write(shared->data() + offset, std::min(length, shared->size() - offset));
+        return true;
+      });
+}
+
 void send_json(httplib::Response& response, const nlohmann::json& body, int status = 200) {
   response.status = status;
   response.set_header("Cache-Control", "no-store");
-  response.set_content(json_text(body), "application/json");
+  send_whole(response, json_text(body), "application/json");
 }
 
 int status_for(Errc code) {
@@ -231,20 +245,20 @@ void StudioServer::routes() {
                  replace_all(page, "{{token}}", options_.token);
                  replace_all(page, "{{take}}", take.name);
                  r.set_header("Cache-Control", "no-store");
-                 r.set_content(page, "text/html; charset=utf-8");
+                 send_whole(r, page, "text/html; charset=utf-8");
                }));
   server_->Get("/", guarded([this](const httplib::Request&, httplib::Response& r) {
                  std::string page = read_file(options_.pages + "/operator.html");
                  replace_all(page, "{{token}}", options_.token);
                  replace_all(page, "{{session}}", options_.session);
                  r.set_header("Cache-Control", "no-store");
-                 r.set_content(page, "text/html; charset=utf-8");
+                 send_whole(r, page, "text/html; charset=utf-8");
                }));
   server_->Get(R"(/studio/(review|operator)\.js)",
                [this](const httplib::Request& request, httplib::Response& r) {
                  try {
-                   r.set_content(read_file(options_.pages + "/" + request.matches[1].str() + ".js"),
-                                 "application/javascript");
+                   send_whole(r, read_file(options_.pages + "/" + request.matches[1].str() + ".js"),
+                              "application/javascript");
                  } catch (const Error& e) {
                    send_error(r, e);
                  }
@@ -282,6 +296,13 @@ void StudioServer::routes() {
                guarded([this, take_named](const httplib::Request& request, httplib::Response& r) {
                  const store::TakeRecord take = take_named(request);
                  send_json(r, take_view(store_, review::analyse_take(store_, take)));
+               }));
+  server_->Get(R"(/api/take/([A-Za-z0-9_]+)/speech\.wav)",
+               guarded([this, take_named](const httplib::Request& request, httplib::Response& r) {
+                 const std::string wav =
+                     speech_wav(review::read_take_sound(store_, take_named(request)));
+                 r.set_header("Cache-Control", "no-store");
+                 send_whole(r, wav, "audio/wav");
                }));
   server_->Get(R"(/api/take/([A-Za-z0-9_]+)/items)",
                guarded([this, take_named](const httplib::Request& request, httplib::Response& r) {

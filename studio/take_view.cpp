@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 #include "store/session.hpp"
 #include "swh/error.hpp"
@@ -45,7 +46,10 @@ nlohmann::json effort(const review::TakeAnalysis& a) {
 }
 
 nlohmann::json media(store::Store& store, const review::TakeAnalysis& a) {
-  nlohmann::json out = {{"audio", {{"sha256", a.audio.sha256}, {"file", a.audio.file_name}}}};
+  nlohmann::json out = {{"audio",
+                         {{"sha256", a.audio.sha256},
+                          {"file", a.audio.file_name},
+                          {"speech", "/api/take/" + a.take.name + "/speech.wav"}}}};
   store::Catalog& catalog = store.catalog();
   for (const store::StreamRecord& s : catalog.streams().of_take(a.take.id)) {
     if (s.kind != StreamKind::video || out.contains("video")) continue;
@@ -68,6 +72,33 @@ nlohmann::json media(store::Store& store, const review::TakeAnalysis& a) {
 }
 
 }  // namespace
+
+std::string speech_wav(const review::TakeSound& sound) {
+  std::string wav;
+  const auto put = [&wav](std::uint32_t value, int bytes) {
+    for (int i = 0; i < bytes; ++i) wav.push_back(static_cast<char>((value >> (8 * i)) & 0xff));
+  };
+  const auto data_bytes = static_cast<std::uint32_t>(sound.speech.size() * 2);
+  const auto rate = static_cast<std::uint32_t>(sound.sample_rate);
+  wav += "RIFF";
+  put(36 + data_bytes, 4);
+  wav += "WAVEfmt ";
+  put(16, 4);
+  put(1, 2);  // PCM
+  put(1, 2);  // mono
+  put(rate, 4);
+  put(rate * 2, 4);
+  put(2, 2);
+  put(16, 2);
+  wav += "data";
+  put(data_bytes, 4);
+  for (float x : sound.speech) {
+    const long sample = std::lround(std::clamp(x, -1.0f, 1.0f) * 32767.0f);
+    put(static_cast<std::uint32_t>(static_cast<std::uint16_t>(static_cast<std::int16_t>(sample))),
+        2);
+  }
+  return wav;
+}
 
 std::string item_key(const store::AnnotationState& s) {
   return s.item.proposal_id != 0 ? "p" + std::to_string(s.item.proposal_id)

@@ -16,12 +16,18 @@ inline constexpr int kWaveformBucketsPerSecond = 200;
 
 // {take, line, text, duration_s, sample_rate, waveform{buckets_per_s, min[], max[]},
 //  pitch{step_s, start_s, f0_hz[]}, intensity{step_s, start_s, db[]}, words[], phones[],
-//  phrases[], effort{rate_hz, hands[{side, start_s, energy[]}]}, media{audio, video, skeleton},
+//  phrases[], effort{rate_hz, hands[{side, start_s, energy[]}]}, media{audio{sha256, file,
+//  speech}, video, skeleton},
 //  items[{key, kind, phrase, side, state, version, time_s, end_s, label, analyst, conflict,
 //  score, rank}], notes[]}. Media are named by their object's SHA-256 (GET /media/SHA); the
 //  video's `browser` is its copy a browser plays. A medium's time is (take time − offset_s) ×
 //  (1 + drift).
 nlohmann::json take_view(store::Store& store, const review::TakeAnalysis& analysis);
+
+// The take's speech as the page plays it and draws its spectrogram from: the recorder's speech
+// channel alone (no LTC in the analyst's ear), mono 16-bit PCM WAV at its own rate — a third of
+// a 24-bit stereo recorder file.
+std::string speech_wav(const review::TakeSound& sound);
 
 // How the page names an item: "p12" (proposal 12, whether or not an analyst changed it yet),
 // "i7" (item 7, added by an analyst).

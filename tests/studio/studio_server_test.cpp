@@ -17,6 +17,7 @@
 #include "ingest/take_ingest.hpp"
 #include "review/agreement.hpp"
 #include "review/session_proposals.hpp"
+#include "review/take_analysis.hpp"
 #include "store/session.hpp"
 #include "support/proposed_session.hpp"
 #include "support/simulated_session.hpp"
@@ -326,6 +327,24 @@ TEST_F(Studio, TheVideoAsABrowserPlaysItAndTheAnalystsAgreement) {
   ASSERT_TRUE(again);
   EXPECT_EQ(again->status, 206);
   EXPECT_EQ(std::filesystem::last_write_time(cached), made) << "made once";
+  // The speech alone, mono 16-bit, every sample the analysis has.
+  const httplib::Result speech =
+      client.Get(view["media"]["audio"]["speech"].get<std::string>().c_str());
+  ASSERT_TRUE(speech);
+  ASSERT_EQ(speech->status, 200) << speech->body;
+  EXPECT_EQ(speech->body.substr(0, 4), "RIFF");
+  const auto u16 = [&](std::size_t at) {
+    return static_cast<unsigned>(static_cast<unsigned char>(speech->body[at])) |
+           static_cast<unsigned>(static_cast<unsigned char>(speech->body[at + 1])) << 8;
+  };
+  EXPECT_EQ(u16(22), 1u) << "one channel";
+  EXPECT_EQ(u16(34), 16u) << "16 bits";
+  const review::TakeSound sound = review::read_take_sound(
+      *store_,
+      store::require_take(store_->catalog(), store::require_session(*store_, "day1"), "L001_T01"));
+  EXPECT_EQ(speech->body.size(), 44 + 2 * sound.speech.size());
+  EXPECT_EQ(u16(24) | u16(26) << 16, static_cast<unsigned>(sound.sample_rate));
+
   const std::string audio = view["media"]["audio"]["sha256"];
   const httplib::Result not_video = client.Get(("/media/" + audio + "/browser.webm").c_str());
   ASSERT_TRUE(not_video);

@@ -94,8 +94,8 @@ try {
   // The skeleton, drawn, in another pose at another time.
   const poses = await page.evaluate(async () => {
     const review = window.swhReview;
-    for (let i = 0; i < 200 && !review.media.loaded; ++i) await new Promise((d) => setTimeout(d, 50));
-    if (!review.media.loaded) return null;
+    for (let i = 0; i < 200 && !review.media?.loaded; ++i) await new Promise((d) => setTimeout(d, 50));
+    if (!review.media?.loaded) return null;
     const drawn = [];
     for (const share of [0.2, 0.6]) {
       review.cursor = review.take.duration_s * share;

@@ -42,6 +42,7 @@ class ReviewPage {
   constructor(take) {
     this.take = take;
     this.items = take.items;
+    this.reviewTime = new Map(take.items.map((item) => [item.key, item.time_s]));
     this.selected = -1; // index into this.reviewable()
     this.offset = 0; // seconds the arrows moved the selection, not yet decided
     this.cursor = 0;
@@ -51,8 +52,11 @@ class ReviewPage {
     this.audio = document.getElementById("audio");
     this.samples = null;
     this.spectrum = null;
-    this.loadSound(take.media.audio.sha256);
-    this.media = new MediaPanel(take.media);
+    this.loadSound(take.media.audio.speech);
+    // The video and the skeleton (WebGL) after the tiers' first paint: the analyst starts on
+    // the tiers while they load.
+    this.media = null;
+    setTimeout(() => (this.media = new MediaPanel(take.media)), 0);
     this.status = document.getElementById("status");
     this.queue = new DecisionQueue({
       post: (decision) => this.post(decision),
@@ -86,14 +90,14 @@ class ReviewPage {
         this.cursor = this.audio.currentTime;
         this.draw();
       }
-      this.media.show(this.cursor, playing);
+      if (this.media) this.media.show(this.cursor, playing);
     };
     requestAnimationFrame(frame);
   }
 
-  // The sound fetched once: played from memory, and decoded for the spectrogram.
-  async loadSound(sha256) {
-    const bytes = await (await api(`/media/${sha256}`)).arrayBuffer();
+  // The speech channel fetched once: played from memory, and decoded for the spectrogram.
+  async loadSound(path) {
+    const bytes = await (await api(path)).arrayBuffer();
     this.audio.src = URL.createObjectURL(new Blob([bytes], { type: "audio/wav" }));
     const decoder = new OfflineAudioContext(1, 1, this.take.sample_rate);
     const decoded = await decoder.decodeAudioData(bytes);
@@ -105,10 +109,11 @@ class ReviewPage {
     this.status.textContent = text;
   }
 
+  // The proposals in the order of review: by their time when the page opened, so that a point
+  // moved past its neighbour keeps its place in the list (a point added since, by its own time).
   reviewable() {
-    return this.items
-      .filter((item) => REVIEWED_KINDS.has(item.kind))
-      .sort((a, b) => a.time_s - b.time_s);
+    const at = (item) => this.reviewTime.get(item.key) ?? item.time_s;
+    return this.items.filter((item) => REVIEWED_KINDS.has(item.kind)).sort((a, b) => at(a) - at(b));
   }
 
   current() {
@@ -122,6 +127,16 @@ class ReviewPage {
     this.offset = 0;
     this.cursor = this.current().time_s;
     this.draw();
+  }
+
+  // The proposal after `item` as the list stood before the decision (a point added by another
+  // analyst meanwhile does not make the page go back).
+  decideAndGoOn(item, decision) {
+    const before = this.reviewable();
+    const next = before[before.findIndex((i) => i.key === item.key) + 1];
+    decision();
+    const at = next ? this.reviewable().findIndex((i) => i.key === next.key) : -1;
+    this.select(at >= 0 ? at : this.selected);
   }
 
   phraseAt(time) {
@@ -204,22 +219,23 @@ class ReviewPage {
         break;
       case "Enter":
         if (!item) return;
-        if (Math.abs(this.offset) > 1e-9) {
-          this.decide({
-            key: item.key,
-            version: item.version,
-            action: "moved",
-            time_s: Math.max(0, item.time_s + this.offset),
-          });
-        } else {
-          this.decide({ key: item.key, version: item.version, action: "confirmed", time_s: item.time_s });
-        }
-        this.select(this.selected + 1);
+        this.decideAndGoOn(item, () => {
+          if (Math.abs(this.offset) > 1e-9) {
+            this.decide({
+              key: item.key,
+              version: item.version,
+              action: "moved",
+              time_s: Math.max(0, item.time_s + this.offset),
+            });
+          } else {
+            this.decide({ key: item.key, version: item.version, action: "confirmed", time_s: item.time_s });
+          }
+        });
         break;
       case "x":
         if (!item) return;
-        this.decide({ key: item.key, version: item.version, action: "rejected", time_s: item.time_s });
-        this.select(this.selected + 1);
+        this.decideAndGoOn(item, () =>
+          this.decide({ key: item.key, version: item.version, action: "rejected", time_s: item.time_s }));
         break;
       case "d":
         this.classify("descriptive");
