@@ -6,28 +6,8 @@
 # refuses every request without its token, and serves nothing outside the session with it.
 #   tests/studio/operator_page_test.sh BUILD_DIR
 set -euo pipefail
-build=$(readlink -f "$1")
-root=$(readlink -f "$(dirname "$0")/../..")
-swh="$build/apps/swh"
+source "$(dirname "$0")/studio_test_setup.sh" "$1"
 ingestd="$build/apps/swh-ingestd"
-if [ ! -x /usr/bin/chromium ] || [ ! -d "$root/web/node_modules/playwright-core" ] ||
-   [ ! -f /usr/share/assimp/models/BVH/01_01.bvh ]; then
-  echo "chromium, web/node_modules or assimp-testmodels is absent: skipped"
-  exit 77
-fi
-work=$(mktemp -d)
-pids=()
-cleanup() {
-  local status=$?
-  for pid in "${pids[@]}"; do kill "$pid" 2>/dev/null || true; done
-  for pid in "${pids[@]}"; do wait "$pid" 2>/dev/null || true; done
-  rm -rf "$work"
-  exit "$status"
-}
-trap cleanup EXIT
-export SWH_STORE="$work/store"
-grammar="$root/fixtures/grammars/tutor.grammar"
-"$swh" simulate --grammar "$grammar" --out "$work/sim" --renditions 1 >/dev/null 2>&1
 mkdir -p "$work/drop"
 "$swh" session create day1 --grammar "$grammar" --mocap-origin 00:00:00:00 \
   --drop-folder "$work/drop" >/dev/null

@@ -6,35 +6,14 @@
 # started again mid-review without a decision lost (web/test/studio_two_analysts.test.mjs).
 #   tests/studio/review_page_test.sh BUILD_DIR
 set -euo pipefail
-build=$(readlink -f "$1")
-root=$(readlink -f "$(dirname "$0")/../..")
-swh="$build/apps/swh"
-if [ ! -x /usr/bin/chromium ] || [ ! -d "$root/web/node_modules/playwright-core" ] ||
-   [ ! -f /usr/share/assimp/models/BVH/01_01.bvh ]; then
-  echo "chromium, web/node_modules or assimp-testmodels is absent: skipped"
-  exit 77
-fi
-work=$(mktemp -d)
-studio=""
-cleanup() {
-  local status=$?
-  if [ -n "$studio" ]; then
-    kill "$studio" 2>/dev/null || true
-    wait "$studio" 2>/dev/null || true  # the restarted studio is not this shell's child
-  fi
-  rm -rf "$work"
-  exit "$status"
-}
-trap cleanup EXIT
-export SWH_STORE="$work/store"
-grammar="$root/fixtures/grammars/tutor.grammar"
-"$swh" simulate --grammar "$grammar" --out "$work/sim" --renditions 1 >/dev/null 2>&1
+source "$(dirname "$0")/studio_test_setup.sh" "$1"
 "$swh" session create day1 --grammar "$grammar" --mocap-origin 00:00:00:00 >/dev/null
 "$swh" ingest "$work/sim/S01_L001_T01" --session day1 >/dev/null
 "$swh" align --session day1 >/dev/null
 "$swh" propose --session day1 >/dev/null
 "$swh" studio -s day1 --port 0 --token-file "$work/token" > "$work/studio.txt" &
 studio=$!
+pids+=("$studio")
 for _ in $(seq 1 100); do
   grep -q "take/L001_T01" "$work/studio.txt" 2>/dev/null && break
   sleep 0.1
@@ -68,4 +47,3 @@ restart="$work/restart"
 watcher=$!
 node "$root/web/test/studio_two_analysts.test.mjs" "$address" --restart-file "$restart"
 wait "$watcher"
-[ -f "$work/studio2.pid" ] && studio=$(cat "$work/studio2.pid")

@@ -102,14 +102,13 @@ try {
       await new Promise((done) => setTimeout(done, 200));
       drawn.push(document.getElementById("skeleton").toDataURL());
     }
-    const image = new Image();
-    image.src = drawn[1];
-    await image.decode();
+    // The skeleton's WebGL canvas keeps its drawing (preserveDrawingBuffer): read through a 2D one.
+    const view = document.getElementById("skeleton");
     const canvas = document.createElement("canvas");
-    canvas.width = image.width;
-    canvas.height = image.height;
+    canvas.width = view.width;
+    canvas.height = view.height;
     const g = canvas.getContext("2d");
-    g.drawImage(image, 0, 0);
+    g.drawImage(view, 0, 0);
     const pixels = g.getImageData(0, 0, canvas.width, canvas.height).data;
     let limb = 0;
     for (let i = 0; i < pixels.length; i += 4)
