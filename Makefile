@@ -30,10 +30,12 @@ test: build
 	ctest --test-dir build -j $(JOBS) --output-on-failure
 
 # Under the sanitizers a program runs 3 to 5 times slower. Left to the release build: the
-# real-capture accuracy tests (label accuracy), the capture days whose claim is real time (live
-# cameras recorded at their rate by the daemons; the recorder itself runs here in-process, in
-# Recorder.*), and the kill -9 loop (the store code it runs is here in the store's own tests).
-ASAN_EXCLUDE = ^(CaptureDay\.|StoreCli\.KillNineAnywhere)
+# real-capture accuracy tests (label accuracy), the tests whose claim is real time (live cameras
+# recorded at their rate by the daemons, the recorder itself being here in-process in
+# Recorder.*; the operator's page within a second of an ingest, the studio being here in
+# Studio.* and studio.review_page), and the kill -9 loop (the store code it runs is here in the
+# store's own tests).
+ASAN_EXCLUDE = ^(CaptureDay\.|StoreCli\.KillNineAnywhere|studio\.operator_page$$)
 test-asan: bootstrap build-asan/build.ninja
 	cmake --build build-asan -j $(JOBS)
 	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
