@@ -78,6 +78,7 @@ add_subdirectory(synth)
 add_subdirectory(preview)
 add_subdirectory(simulate)
 add_subdirectory(studio)
+add_subdirectory(nightly)
 add_subdirectory(apps)
 add_subdirectory(web)
 

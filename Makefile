@@ -63,7 +63,7 @@ fuzz-campaign: build
 	build/tests/mutation/swh-mutation-campaign --work build/mutation-campaign --hours $(HOURS) \
 	  --seed $$(date +%s) --jobs $(JOBS) --failures fixtures/mutants
 
-SOURCE_DIRS = core author formats sqlite store unitdb motion ingest capture align prosody review studio units \
+SOURCE_DIRS = core author formats sqlite store unitdb motion ingest capture align prosody review studio nightly units \
   synth preview simulate apps tests bench examples include
 SOURCES = $(shell find $(SOURCE_DIRS) -name '*.[ch]pp' 2>/dev/null)
 format:

@@ -16,6 +16,7 @@ add_library(swh_commands STATIC
   swh/capture_command.cpp
   swh/db_command.cpp
   swh/grammar_command.cpp
+  swh/nightly_command.cpp
   swh/preview_command.cpp
   swh/prosody_command.cpp
   swh/review_command.cpp
@@ -27,7 +28,7 @@ add_library(swh_commands STATIC
   swh/solve_command.cpp
   swh/synth_command.cpp
 )
-target_link_libraries(swh_commands PUBLIC swh_cli_common swh_author swh_formats_media swh_store swh_unitdb swh_motion swh_marker_solve swh_session_solve swh_align swh_ingest swh_prosody swh_review swh_simulate swh_simulate_score swh_synth swh_units swh_preview swh_capture_devices swh_studio PkgConfig::HTTPLIB)
+target_link_libraries(swh_commands PUBLIC swh_cli_common swh_author swh_formats_media swh_store swh_unitdb swh_motion swh_marker_solve swh_session_solve swh_align swh_ingest swh_prosody swh_review swh_simulate swh_simulate_score swh_synth swh_units swh_preview swh_capture_devices swh_studio swh_nightly PkgConfig::HTTPLIB)
 target_compile_definitions(swh_commands PRIVATE SWH_STUDIO_PAGES="${CMAKE_BINARY_DIR}/web/studio")
 add_executable(swh-commands swh/commands_main.cpp)
 target_link_libraries(swh-commands PRIVATE swh_commands)
@@ -52,14 +53,18 @@ install(TARGETS swh-commands RUNTIME DESTINATION libexec/swh)
 include(GNUInstallDirs)
 set(SWH_SYSCONFDIR ${CMAKE_INSTALL_FULL_SYSCONFDIR})
 set(SWH_DOCDIR ${CMAKE_INSTALL_FULL_DOCDIR})
-function(swh_daemon_unit daemon placeholder)
-  set(${placeholder} ${CMAKE_INSTALL_FULL_BINDIR}/${daemon})
-  configure_file(${daemon}/${daemon}@.service.in ${daemon}@.service @ONLY)
-  set(${placeholder} $<TARGET_FILE:${daemon}>)
-  configure_file(${daemon}/${daemon}@.service.in ${daemon}-build@.service.in @ONLY)
-  file(GENERATE OUTPUT ${CMAKE_BINARY_DIR}/systemd/${daemon}@.service
-       INPUT ${CMAKE_CURRENT_BINARY_DIR}/${daemon}-build@.service.in)
-  install(FILES ${CMAKE_CURRENT_BINARY_DIR}/${daemon}@.service DESTINATION lib/systemd/system)
+function(swh_systemd_unit source unit placeholder program)
+  set(${placeholder} ${CMAKE_INSTALL_FULL_BINDIR}/${program})
+  configure_file(${source} ${unit} @ONLY)
+  set(${placeholder} $<TARGET_FILE:${program}>)
+  configure_file(${source} build-${unit}.in @ONLY)
+  file(GENERATE OUTPUT ${CMAKE_BINARY_DIR}/systemd/${unit}
+       INPUT ${CMAKE_CURRENT_BINARY_DIR}/build-${unit}.in)
+  install(FILES ${CMAKE_CURRENT_BINARY_DIR}/${unit} DESTINATION lib/systemd/system)
 endfunction()
-swh_daemon_unit(swh-ingestd SWH_INGESTD)
-swh_daemon_unit(swh-captured SWH_CAPTURED)
+swh_systemd_unit(swh-ingestd/swh-ingestd@.service.in swh-ingestd@.service SWH_INGESTD swh-ingestd)
+swh_systemd_unit(swh-captured/swh-captured@.service.in swh-captured@.service SWH_CAPTURED
+                 swh-captured)
+swh_systemd_unit(swh/swh-nightly.service.in swh-nightly.service SWH swh)
+configure_file(swh/swh-nightly.timer ${CMAKE_BINARY_DIR}/systemd/swh-nightly.timer COPYONLY)
+install(FILES swh/swh-nightly.timer DESTINATION lib/systemd/system)

@@ -11,19 +11,6 @@
 namespace swh::author {
 namespace {
 
-// Line and column (1-based) of byte `offset` in `text`.
-ErrorPosition position_of(std::string_view text, std::size_t offset, std::string_view source) {
-  ErrorPosition where;
-  where.source = std::string(source);
-  where.byte_offset = offset;
-  std::string_view before = text.substr(0, std::min(offset, text.size()));
-  std::size_t line_start = before.rfind('\n');
-  line_start = line_start == std::string_view::npos ? 0 : line_start + 1;
-  where.line = 1 + static_cast<int>(std::count(before.begin(), before.end(), '\n'));
-  where.column = column_after(before.substr(line_start));
-  return where;
-}
-
 std::optional<double> as_number(std::string_view literal) {
   double value = 0;
   auto [end, ec] = std::from_chars(literal.data(), literal.data() + literal.size(), value);
@@ -41,7 +28,7 @@ Context Context::parse(std::string_view json_text, std::string_view source) {
     // nlohmann reports the byte just past the offending one.
     std::size_t offset = e.byte > 0 ? e.byte - 1 : 0;
     throw Error(Errc::parse_error, "the context is not valid JSON",
-                position_of(json_text, offset, source),
+                position_in_text(json_text, offset, source),
                 "write a JSON object of features, e.g. {\"type\": \"action-error\"}");
   }
   return from_json(std::move(value), source);
@@ -119,7 +106,7 @@ std::vector<Context> parse_contexts(std::string_view text, std::string_view sour
           // bad first line: report the whole document's error then.
           if (contexts.empty()) Context::parse(text, source);
           ErrorPosition where =
-              position_of(text, line_start + e.where().byte_offset.value_or(0), source);
+              position_in_text(text, line_start + e.where().byte_offset.value_or(0), source);
           throw Error(e.code(), e.message(), where, e.hint());
         }
       }

@@ -114,6 +114,7 @@ SessionCapture::~SessionCapture() {
 void SessionCapture::run(const std::atomic<bool>& stop) {
   auto last_status = Clock::now() - std::chrono::seconds(10);
   while (!stop) {
+    const bool was_recording = recording_ != nullptr;
     std::optional<store::CaptureTakeRecord> open =
         store_.catalog().capture().open_take(session_id_);
     if (open && !recording_) {
@@ -132,7 +133,10 @@ void SessionCapture::run(const std::atomic<bool>& stop) {
         }
       }
     }
-    if (Clock::now() - last_status >= std::chrono::seconds(1)) {
+    // Once a second, and at once when a take starts or stops: the operator's page and `swh
+    // session status` say so without waiting for the next second.
+    if (was_recording != (recording_ != nullptr) ||
+        Clock::now() - last_status >= std::chrono::seconds(1)) {
       write_status();
       last_status = Clock::now();
     }

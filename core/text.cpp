@@ -1,6 +1,8 @@
 // Spoken forms of written words.
 #include "core/text.hpp"
 
+#include <algorithm>
+
 #include "core/text_encoding.hpp"
 
 namespace swh {
@@ -114,6 +116,18 @@ int column_after(std::string_view line_prefix) {
     if ((static_cast<unsigned char>(c) & 0xc0) != 0x80) ++column;
   }
   return column;
+}
+
+ErrorPosition position_in_text(std::string_view text, std::size_t offset, std::string_view source) {
+  ErrorPosition where;
+  where.source = std::string(source);
+  where.byte_offset = offset;
+  const std::string_view before = text.substr(0, std::min(offset, text.size()));
+  std::size_t line_start = before.rfind('\n');
+  line_start = line_start == std::string_view::npos ? 0 : line_start + 1;
+  where.line = 1 + static_cast<int>(std::count(before.begin(), before.end(), '\n'));
+  where.column = column_after(before.substr(line_start));
+  return where;
 }
 
 }  // namespace swh

@@ -2,8 +2,11 @@
 // alignment (dictionary look-up): "Ow," and "ow" say the same thing.
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <string_view>
+
+#include "swh/error.hpp"
 
 namespace swh {
 
@@ -25,5 +28,9 @@ std::string escape_markup(std::string_view text);
 // The 1-based column, in characters (UTF-8 code points), just after `line_prefix`: where an
 // editor puts the cursor for an error found at the end of that prefix.
 int column_after(std::string_view line_prefix);
+
+// Where byte `offset` of `text` lies, for an error found there: the source, the byte, its line
+// and column (1-based).
+ErrorPosition position_in_text(std::string_view text, std::size_t offset, std::string_view source);
 
 }  // namespace swh

@@ -39,12 +39,19 @@ void write_browser_video(const std::string& source, const std::string& out,
   const std::string partial = out + ".partial";
   VideoWriter writer = VideoWriter::open(partial, o);
   VideoFrameReader reader(source);
+  // A damaged timestamp far past the stream's end must not fill the copy with repeats: no slot
+  // lies more than a second past what the file says it holds.
+  const std::int64_t last_slot =
+      std::max<std::int64_t>(info.video->frames,
+                             std::llround(std::max(0.0, info.video->duration_s) * fps)) +
+      std::llround(fps);
   cv::Mat frame, scaled, last;
   double time_s = 0;
   std::int64_t written = 0;  // the copy's frame k is shown at k / fps
   while (reader.next(frame, time_s)) {
     cv::resize(frame, scaled, cv::Size(o.width, o.height), 0, 0, cv::INTER_AREA);
-    const auto slot = static_cast<std::int64_t>(std::floor(time_s * fps + 0.5));
+    auto slot = static_cast<std::int64_t>(std::floor(time_s * fps + 0.5));
+    if (!std::isfinite(time_s) || slot > last_slot) slot = written;
     // A gap (frames the camera dropped) shows the frame before it; a frame whose slot is
     // already written is only kept for the next gap.
     for (; written < slot; ++written) writer.write_frame(last.empty() ? scaled : last);

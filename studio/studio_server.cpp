@@ -371,7 +371,7 @@ void StudioServer::routes() {
                    serve_file(r, copy, "video/webm");
                  } catch (const Error& e) {
                    send_error(r, e);
-                 } catch (const std::filesystem::filesystem_error& e) {
+                 } catch (const std::exception& e) {  // the file system's or OpenCV's
                    send_json(r, {{"error", std::string("the browser's copy: ") + e.what()}}, 500);
                  }
                });

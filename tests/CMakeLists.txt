@@ -110,6 +110,11 @@ swh_add_test(review_tests LIBS swh_review swh_align swh_ingest swh_store swh_sim
 swh_add_test(studio_tests LIBS swh_studio swh_review swh_align swh_ingest swh_store swh_simulate PkgConfig::HTTPLIB nlohmann_json::nlohmann_json SOURCES
   studio/studio_server_test.cpp
 )
+swh_add_test(nightly_tests LIBS swh_nightly swh_review swh_align swh_ingest swh_store swh_simulate swh_simulate_score nlohmann_json::nlohmann_json SOURCES
+  nightly/night_test.cpp
+  nightly/nightly_config_test.cpp
+)
+target_compile_definitions(nightly_tests PRIVATE SWH_BINARY="$<TARGET_FILE:swh>")
 swh_add_test(units_tests LIBS swh_units swh_review swh_align swh_ingest swh_store swh_unitdb swh_motion swh_simulate swh_simulate_score nlohmann_json::nlohmann_json SOURCES
   units/unit_build_test.cpp
 )
@@ -210,6 +215,12 @@ add_test(NAME systemd.captured_unit
          COMMAND ${SWH_SOURCE_ROOT}/tests/systemd/unit_test.sh
                  ${CMAKE_BINARY_DIR}/systemd/swh-captured@.service 20)
 set_tests_properties(systemd.captured_unit PROPERTIES SKIP_RETURN_CODE 77)
+# The nightly job's service and the timer that starts it.
+add_test(NAME systemd.nightly_units
+         COMMAND ${SWH_SOURCE_ROOT}/tests/systemd/unit_test.sh
+                 ${CMAKE_BINARY_DIR}/systemd/swh-nightly.service 10
+                 ${CMAKE_BINARY_DIR}/systemd/swh-nightly.timer)
+set_tests_properties(systemd.nightly_units PROPERTIES SKIP_RETURN_CODE 77)
 
 # The utterance viewer in headless Chromium (web/test/viewer.test.mjs), from file:// and from
 # `swh serve`; skipped (77) without the simulator's skeleton.

@@ -28,6 +28,7 @@ enum ExitCode {
   kIoError = 4,
   kConflict = 5,
   kUnsupported = 6,
+  kRejected = 8,   // swh nightly: tonight's database is worse than the last accepted one
   kInternal = 70,  // a bug in swh (sysexits EX_SOFTWARE)
 };
 
@@ -66,6 +67,7 @@ void add_db_commands(CLI::App& app, GlobalOptions& options);       // swh_units:
 void add_synth_commands(CLI::App& app, GlobalOptions& options);    // swh_synth: plan, batch
 void add_serve_command(CLI::App& app, GlobalOptions& options);     // cpp-httplib
 void add_studio_command(CLI::App& app, GlobalOptions& options);    // swh_studio
+void add_nightly_command(CLI::App& app, GlobalOptions& options);   // swh_nightly
 void add_preview_command(CLI::App& app, GlobalOptions& options);   // swh_preview
 // session, ingest, sync, take, store: the session store (swh_ingest)
 void add_store_commands(CLI::App& app, GlobalOptions& options);

@@ -21,5 +21,6 @@ int swh::cli::run_every_command(int argc, char** argv) {
   add_preview_command(app, options);
   add_serve_command(app, options);
   add_studio_command(app, options);
+  add_nightly_command(app, options);
   return run_swh(app, options, argc, argv);
 }

@@ -100,12 +100,13 @@ TEST_F(CaptureDay, TwoCamerasRecordedIntoTakesThatAreIngestedAndPlacedByTheirClo
   }
   EXPECT_EQ(swh({"capture", "stop", "-s", "day1"}).exit_code, 3) << "nothing is recording";
 
-  // swh-ingestd ingests each take once its files are finished.
+  // swh-ingestd ingests each take once its files are finished; swh-captured says it is idle
+  // once it has written the take's report, which on a loaded machine may come after the ingest.
   nlohmann::json status;
   for (auto until = std::chrono::steady_clock::now() + 60s;
        std::chrono::steady_clock::now() < until; std::this_thread::sleep_for(500ms)) {
     status = json_of({"session", "status", "day1"});
-    if (status.value("takes", 0) == 2) break;
+    if (status.value("takes", 0) == 2 && status["capture"].value("state", "") == "idle") break;
   }
   ASSERT_EQ(status["takes"], 2) << status.dump(1);
   for (const nlohmann::json& t : status["lines"][0]["takes"]) {

@@ -100,9 +100,15 @@ async function showAgreement(analysts) {
     for (let j = i + 1; j < analysts.length; ++j) pairs.push([analysts[i], analysts[j]]);
   const shown = [];
   for (const [a, b] of pairs) {
-    const agreement = await json(`/api/agreement?analysts=${encodeURIComponent(a)},${encodeURIComponent(b)}`);
     const part = document.createElement("div");
     part.className = "pair";
+    const response = await api(`/api/agreement?analysts=${encodeURIComponent(a)},${encodeURIComponent(b)}`);
+    const agreement = await response.json();
+    if (!response.ok) {
+      part.textContent = `${a} and ${b}: ${agreement.error}`;
+      shown.push(part);
+      continue;
+    }
     const head = document.createElement("div");
     head.textContent = `${a} and ${b} (within ${agreement.tolerance_ms} ms): ` +
       `accents ${agreement.accents.agreed}/${agreement.accents.phrases} phrases (${percent(agreement.accents.share)}), ` +

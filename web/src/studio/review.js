@@ -52,7 +52,8 @@ class ReviewPage {
     this.audio = document.getElementById("audio");
     this.samples = null;
     this.spectrum = null;
-    this.loadSound(take.media.audio.speech);
+    this.loadSound(take.media.audio.speech).catch((e) =>
+      this.say(`the take's sound could not be loaded: ${e.message}`));
     // The video and the skeleton (WebGL) after the tiers' first paint: the analyst starts on
     // the tiers while they load.
     this.media = null;
