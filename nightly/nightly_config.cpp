@@ -1,6 +1,7 @@
 // The nightly job's configuration file.
 #include "nightly/nightly_config.hpp"
 
+#include <cstdint>
 #include <filesystem>
 #include <functional>
 #include <map>
@@ -30,7 +31,10 @@ std::string resolved(const std::string& path, const std::string& folder) {
 }  // namespace
 
 NightlyConfig read_nightly_config(const std::string& path) {
-  const std::string contents = read_file(path);
+  return parse_nightly_config(read_file(path), path);
+}
+
+NightlyConfig parse_nightly_config(std::string_view contents, const std::string& path) {
   nlohmann::json file;
   try {
     file = nlohmann::json::parse(contents);
@@ -53,9 +57,9 @@ NightlyConfig read_nightly_config(const std::string& path) {
     return out;
   };
   const auto count_of = [&](const std::string& key, const nlohmann::json& v) {
-    if (!v.is_number_integer() || v.get<long long>() < 0)
-      refuse(path, "\"" + key + "\" is a whole number, 0 or more");
-    return static_cast<std::size_t>(v.get<long long>());
+    // nlohmann keeps a whole number that is not negative as unsigned.
+    if (!v.is_number_unsigned()) refuse(path, "\"" + key + "\" is a whole number, 0 or more");
+    return static_cast<std::size_t>(v.get<std::uint64_t>());
   };
   const auto amount_of = [&](const std::string& key, const nlohmann::json& v) {
     if (!v.is_number() || v.get<double>() < 0)

@@ -9,6 +9,7 @@
 
 #include <cstddef>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace swh::nightly {
@@ -43,5 +44,7 @@ struct NightlyConfig {
 // invalid_argument (a field of the wrong type or out of range, or an unknown one: a misspelt
 // threshold must not be ignored).
 NightlyConfig read_nightly_config(const std::string& path);
+// The same from the file's text; `path` names it in errors and is where relative paths start.
+NightlyConfig parse_nightly_config(std::string_view contents, const std::string& path);
 
 }  // namespace swh::nightly
