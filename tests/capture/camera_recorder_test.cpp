@@ -150,10 +150,20 @@ TEST_F(Recorder, EveryFrameIncompleteStillMakesAFramesFile) {
   ASSERT_GE(done.frames, 3u) << done.error;
   EXPECT_EQ(done.frames_incomplete, done.frames);
   EXPECT_TRUE(done.lost_frames());
-  const SidecarRead sidecar = parse_sidecar(slurp(path("cam1.frames.csv")), "cam1.frames.csv");
-  EXPECT_EQ(sidecar.sidecar.frames.size(), done.frames);
-  for (const FrameRecord& f : sidecar.sidecar.frames) EXPECT_TRUE(f.incomplete);
-  EXPECT_EQ(frames_in(path("cam1.mkv")), static_cast<int>(done.frames));
+  // A frame that waited out its packets for longer than the camera's `gone_after` (a loaded
+  // machine, a sanitizer build) ends the file, and the camera is recorded again into a part:
+  // every part has its frames file, and together they hold every frame.
+  ASSERT_GE(done.files.size(), 1u);
+  EXPECT_EQ(done.files[0], path("cam1.mkv"));
+  std::size_t in_files = 0;
+  for (const std::string& video : done.files) {
+    const std::string frames = video.substr(0, video.size() - 4) + ".frames.csv";
+    const SidecarRead sidecar = parse_sidecar(slurp(frames), frames);
+    for (const FrameRecord& f : sidecar.sidecar.frames) EXPECT_TRUE(f.incomplete);
+    EXPECT_EQ(frames_in(video), static_cast<int>(sidecar.sidecar.frames.size())) << video;
+    in_files += sidecar.sidecar.frames.size();
+  }
+  EXPECT_EQ(in_files, done.frames);
 }
 
 TEST_F(Recorder, AFullDiskStopsTheRecordingAndSaysSo) {
