@@ -37,22 +37,14 @@ std::string listed(const std::vector<std::string>& items, std::size_t at_most = 
 
 }  // namespace
 
+// Every field, by its own name; reading needs every one (a report from another version of the
+// job is refused rather than half read).
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(UtteranceFigures, session, take, joint_error_m,
+                                   spectral_distance_db, stroke_offset_s, worst_phrase, note)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(StrategyFigures, strategy, plans, failed, median_total,
+                                   worst_total)
+
 void to_json(nlohmann::json& json, const NightReport& r) {
-  nlohmann::json utterances = nlohmann::json::array(), strategies = nlohmann::json::array();
-  for (const UtteranceFigures& u : r.utterances)
-    utterances.push_back({{"session", u.session},
-                          {"take", u.take},
-                          {"joint_error_m", u.joint_error_m},
-                          {"spectral_distance_db", u.spectral_distance_db},
-                          {"stroke_offset_s", u.stroke_offset_s},
-                          {"worst_phrase", u.worst_phrase},
-                          {"note", u.note}});
-  for (const StrategyFigures& s : r.strategies)
-    strategies.push_back({{"strategy", s.strategy},
-                          {"plans", s.plans},
-                          {"failed", s.failed},
-                          {"median_total", s.median_total},
-                          {"worst_total", s.worst_total}});
   json = {{"night", r.night},
           {"verdict", r.verdict},
           {"database", r.database},
@@ -68,8 +60,8 @@ void to_json(nlohmann::json& json, const NightReport& r) {
           {"edges_without_sound", r.edges_without_sound},
           {"edges_without_motion", r.edges_without_motion},
           {"edges_newly_uncovered", r.edges_newly_uncovered},
-          {"utterances", utterances},
-          {"strategies", strategies},
+          {"utterances", r.utterances},
+          {"strategies", r.strategies},
           {"build_s", r.build_s},
           {"validate_s", r.validate_s},
           {"synthesis_s", r.synthesis_s}};
@@ -77,36 +69,26 @@ void to_json(nlohmann::json& json, const NightReport& r) {
 
 void from_json(const nlohmann::json& json, NightReport& r) {
   try {
-    r.night = json.at("night").get<std::string>();
-    r.verdict = json.at("verdict").get<std::string>();
-    r.database = json.at("database").get<std::string>();
-    r.file = json.at("file").get<std::string>();
-    r.compared_with = json.at("compared_with").get<std::string>();
-    r.failures = json.at("failures").get<std::vector<std::string>>();
-    r.sound_units = json.at("sound_units").get<std::size_t>();
-    r.motion_units = json.at("motion_units").get<std::size_t>();
-    r.edges = json.at("edges").get<std::size_t>();
-    r.units = json.at("units").get<std::vector<std::string>>();
-    r.units_added = json.at("units_added").get<std::vector<std::string>>();
-    r.units_lost = json.at("units_lost").get<std::vector<std::string>>();
-    r.edges_without_sound = json.at("edges_without_sound").get<std::vector<std::string>>();
-    r.edges_without_motion = json.at("edges_without_motion").get<std::vector<std::string>>();
-    r.edges_newly_uncovered = json.at("edges_newly_uncovered").get<std::vector<std::string>>();
-    r.utterances.clear();
-    for (const nlohmann::json& u : json.at("utterances"))
-      r.utterances.push_back(
-          {u.at("session").get<std::string>(), u.at("take").get<std::string>(),
-           u.at("joint_error_m").get<double>(), u.at("spectral_distance_db").get<double>(),
-           u.at("stroke_offset_s").get<double>(), u.at("worst_phrase").get<std::string>(),
-           u.at("note").get<std::string>()});
-    r.strategies.clear();
-    for (const nlohmann::json& s : json.at("strategies"))
-      r.strategies.push_back({s.at("strategy").get<std::string>(), s.at("plans").get<std::size_t>(),
-                              s.at("failed").get<std::size_t>(), s.at("median_total").get<double>(),
-                              s.at("worst_total").get<double>()});
-    r.build_s = json.at("build_s").get<double>();
-    r.validate_s = json.at("validate_s").get<double>();
-    r.synthesis_s = json.at("synthesis_s").get<double>();
+    json.at("night").get_to(r.night);
+    json.at("verdict").get_to(r.verdict);
+    json.at("database").get_to(r.database);
+    json.at("file").get_to(r.file);
+    json.at("compared_with").get_to(r.compared_with);
+    json.at("failures").get_to(r.failures);
+    json.at("sound_units").get_to(r.sound_units);
+    json.at("motion_units").get_to(r.motion_units);
+    json.at("edges").get_to(r.edges);
+    json.at("units").get_to(r.units);
+    json.at("units_added").get_to(r.units_added);
+    json.at("units_lost").get_to(r.units_lost);
+    json.at("edges_without_sound").get_to(r.edges_without_sound);
+    json.at("edges_without_motion").get_to(r.edges_without_motion);
+    json.at("edges_newly_uncovered").get_to(r.edges_newly_uncovered);
+    json.at("utterances").get_to(r.utterances);
+    json.at("strategies").get_to(r.strategies);
+    json.at("build_s").get_to(r.build_s);
+    json.at("validate_s").get_to(r.validate_s);
+    json.at("synthesis_s").get_to(r.synthesis_s);
   } catch (const nlohmann::json::exception& e) {
     throw Error(Errc::format_error, std::string("not a night's report: ") + e.what(), {},
                 "the reports folder holds what `swh nightly` wrote; move other files out");
@@ -164,13 +146,11 @@ std::vector<std::string> compare_nights(NightReport& tonight, const NightReport&
           figure("%.0f", 1000 * was.stroke_offset_s) + " ms (+" + figure("%.0f", stroke_ms) +
           " ms, at most +" + figure("%.0f", t.stroke_offset_increase_ms) + ")");
   }
-  for (const UtteranceFigures& was : last.utterances) {
-    const bool still = std::any_of(
-        tonight.utterances.begin(), tonight.utterances.end(),
-        [&](const UtteranceFigures& u) { return u.session == was.session && u.take == was.take; });
-    if (!still && was.note.empty())
+  std::set<std::pair<std::string, std::string>> tonights;
+  for (const UtteranceFigures& u : tonight.utterances) tonights.insert({u.session, u.take});
+  for (const UtteranceFigures& was : last.utterances)
+    if (was.note.empty() && !tonights.count({was.session, was.take}))
       failures.push_back(was.session + "/" + was.take + " is no longer in the database");
-  }
 
   for (const StrategyFigures& now : tonight.strategies) {
     for (const StrategyFigures& was : last.strategies) {

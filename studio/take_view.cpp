@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdint>
 
+#include "formats/byte_order.hpp"
 #include "store/session.hpp"
 #include "swh/error.hpp"
 
@@ -74,30 +75,35 @@ nlohmann::json media(store::Store& store, const review::TakeAnalysis& a) {
 }  // namespace
 
 std::string speech_wav(const review::TakeSound& sound) {
-  std::string wav;
-  const auto put = [&wav](std::uint32_t value, int bytes) {
-    for (int i = 0; i < bytes; ++i) wav.push_back(static_cast<char>((value >> (8 * i)) & 0xff));
-  };
-  const auto data_bytes = static_cast<std::uint32_t>(sound.speech.size() * 2);
+  const auto samples = static_cast<std::uint32_t>(sound.speech.size());
   const auto rate = static_cast<std::uint32_t>(sound.sample_rate);
-  wav += "RIFF";
-  put(36 + data_bytes, 4);
-  wav += "WAVEfmt ";
-  put(16, 4);
-  put(1, 2);  // PCM
-  put(1, 2);  // mono
-  put(rate, 4);
-  put(rate * 2, 4);
-  put(2, 2);
-  put(16, 2);
-  wav += "data";
-  put(data_bytes, 4);
-  for (float x : sound.speech) {
-    const long sample = std::lround(std::clamp(x, -1.0f, 1.0f) * 32767.0f);
-    put(static_cast<std::uint32_t>(static_cast<std::uint16_t>(static_cast<std::int16_t>(sample))),
-        2);
-  }
-  return wav;
+  std::vector<std::uint8_t> wav(44 + 2 * static_cast<std::size_t>(samples));
+  std::uint8_t* p = wav.data();
+  const auto put = [&p](auto value) {
+    formats::store(value, p, formats::ByteOrder::little);
+    p += sizeof value;
+  };
+  const auto tag = [&p](const char(&four)[5]) {
+    std::copy(four, four + 4, p);
+    p += 4;
+  };
+  tag("RIFF");
+  put(std::uint32_t{36 + 2 * samples});
+  tag("WAVE");
+  tag("fmt ");
+  put(std::uint32_t{16});
+  put(std::uint16_t{1});  // PCM
+  put(std::uint16_t{1});  // mono
+  put(rate);
+  put(std::uint32_t{rate * 2});
+  put(std::uint16_t{2});
+  put(std::uint16_t{16});
+  tag("data");
+  put(std::uint32_t{2 * samples});
+  for (float x : sound.speech)
+    put(static_cast<std::uint16_t>(
+        static_cast<std::int16_t>(std::lround(std::clamp(x, -1.0f, 1.0f) * 32767.0f))));
+  return std::string(wav.begin(), wav.end());
 }
 
 std::string item_key(const store::AnnotationState& s) {
