@@ -20,6 +20,7 @@ swh_add_library(swh_align SOURCES
   normalise.cpp
   pronouncer.cpp
   script_words.cpp
+  senone_scores.cpp
   session_alignment.cpp
   sphinx_features.cpp
   PUBLIC_DEPS swh_core swh_formats swh_store
