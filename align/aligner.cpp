@@ -54,10 +54,9 @@ struct Segment {
   int ascr = 0;
 };
 
-// 16-bit samples with triangular dither of one step, from a fixed seed so that an alignment
-// repeats exactly: stretches of digital silence (exact zeros, as synthetic or gated audio has)
-// give the cepstra -inf energy, and the FSG search then loses its final state.
-std::vector<std::int16_t> to_int16(std::span<const float> x) {
+}  // namespace
+
+std::vector<std::int16_t> dithered_pcm16(std::span<const float> x) {
   std::vector<std::int16_t> out(x.size());
   std::uint32_t state = 0x9e3779b9u;
   auto uniform = [&] {
@@ -72,6 +71,8 @@ std::vector<std::int16_t> to_int16(std::span<const float> x) {
   }
   return out;
 }
+
+namespace {
 
 std::vector<std::string> split_phones(const std::string& text) {
   std::vector<std::string> phones;
@@ -88,8 +89,8 @@ std::vector<std::string> split_phones(const std::string& text) {
   return phones;
 }
 
-// Word edges next to a pause moved, within ±30 ms, to where the level crosses halfway (in dB)
-// between the pause and the word: below the 10 ms frame.
+}  // namespace
+
 void refine_pause_edges(std::span<const std::int16_t> audio, Alignment& out,
                         const std::vector<bool>& after_pause,
                         const std::vector<bool>& before_pause) {
@@ -130,7 +131,17 @@ void refine_pause_edges(std::span<const std::int16_t> audio, Alignment& out,
   }
 }
 
-}  // namespace
+const char* misread_kind_name(Misread::Kind kind) {
+  switch (kind) {
+    case Misread::Kind::substituted:
+      return "substituted";
+    case Misread::Kind::inserted:
+      return "inserted";
+    case Misread::Kind::deleted:
+      return "deleted";
+  }
+  return "?";
+}
 
 // One search over one utterance: whether it reached the grammar's end, and its segments.
 struct Aligner::Decode {
@@ -463,7 +474,7 @@ std::vector<std::optional<double>> Aligner::fit(
   // One evaluation of the audio by the fast decoder, never the careful one (scores of
   // decoders with different Gaussians do not compare); each text is then searched over it.
   Decoder& fast = decoder(DecoderKind::fast);
-  fast.run(to_int16(resample_to_16k(samples, sample_rate)), "loop");
+  fast.run(dithered_pcm16(resample_to_16k(samples, sample_rate)), "loop");
   const ScoreFile scores{fast.last_scores()};
   Decoder& replay = decoder(DecoderKind::replay);
   std::vector<std::optional<double>> fits;
@@ -540,7 +551,7 @@ Alignment Aligner::align(std::span<const float> samples, int sample_rate,
                          const std::vector<std::string>& words, const AlignOptions& options) {
   if (words.empty()) throw Error(Errc::invalid_argument, "there are no words to align");
   if (samples.empty()) throw Error(Errc::invalid_argument, "there is no audio to align");
-  const std::vector<std::int16_t> audio = to_int16(resample_to_16k(samples, sample_rate));
+  const std::vector<std::int16_t> audio = dithered_pcm16(resample_to_16k(samples, sample_rate));
   const double duration_s = static_cast<double>(audio.size()) / kRate;
   if (duration_s < 2 * options.piece_s) return align_piece(audio, words, options);
 

@@ -14,6 +14,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -67,6 +68,19 @@ struct AlignedWord {
   std::vector<AlignedPhone> phones;
 };
 
+// A place where the speech is not the text (found by align/viterbi_aligner.hpp).
+struct Misread {
+  enum class Kind { substituted, inserted, deleted };
+  Kind kind = Kind::substituted;
+  // The text's word said otherwise (substituted) or not said (deleted); for speech the text
+  // lacks, the word it came before (the number of words: after the last).
+  std::size_t word = 0;
+  double start_s = 0, end_s = 0;  // the speech in question (deleted: where the word would be)
+  std::string heard;              // the phones a free loop hears there ("" for a deleted word)
+};
+
+const char* misread_kind_name(Misread::Kind kind);  // "substituted", "inserted", "deleted"
+
 struct Alignment {
   std::vector<AlignedWord> words;
   double duration_s = 0;
@@ -76,6 +90,7 @@ struct Alignment {
   double mismatch = 0;    // loop_score − score: ≥ 0, small when the speech is the text
   bool suspect = false;   // mismatch above AlignOptions::suspect_mismatch, or a word misread
   std::vector<std::size_t> suspect_words;  // indexes of the words most likely wrong, worst first
+  std::vector<Misread> misreads;           // in the order they were said
   std::vector<std::string> generated;      // "word: PH ON ES" pronounced by espeak-ng
   std::vector<double> cuts_s;  // where a long take was cut into pieces; empty: aligned whole
 };
@@ -128,5 +143,18 @@ class Aligner {
 
 // Mono audio at any rate to 16 kHz (soxr, high quality, linear phase: no delay).
 std::vector<float> resample_to_16k(std::span<const float> samples, int sample_rate);
+
+// 16-bit samples with triangular dither of one step, from a fixed seed so that an alignment
+// repeats exactly: stretches of digital silence (exact zeros, as synthetic or gated audio has)
+// give the cepstra an energy no speech has, and pocketsphinx's FSG search then loses its final
+// state.
+std::vector<std::int16_t> dithered_pcm16(std::span<const float> samples);
+
+// Word edges next to a pause (`after_pause[i]`: word i's start; `before_pause[i]`: its end)
+// moved, within ±30 ms, to where the level of the 16 kHz `audio` (5 ms windows every 1 ms)
+// crosses halfway in dB between the pause and the word, when the two differ by 10 dB or more.
+void refine_pause_edges(std::span<const std::int16_t> audio, Alignment& alignment,
+                        const std::vector<bool>& after_pause,
+                        const std::vector<bool>& before_pause);
 
 }  // namespace swh::align

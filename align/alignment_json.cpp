@@ -25,11 +25,24 @@ nlohmann::json alignment_json(const Alignment& alignment, const std::vector<Alig
   }
   nlohmann::json suspect = nlohmann::json::array();
   for (std::size_t i : alignment.suspect_words) suspect.push_back(alignment.words[i].token);
-  return {{"aligner", kAlignerVersion},     {"duration_s", alignment.duration_s},
-          {"score", alignment.score},       {"loop_score", alignment.loop_score},
-          {"mismatch", alignment.mismatch}, {"suspect", alignment.suspect},
-          {"suspect_words", suspect},       {"generated_pronunciations", alignment.generated},
-          {"cuts_s", alignment.cuts_s},     {"words", words}};
+  nlohmann::json misreads = nlohmann::json::array();
+  for (const Misread& r : alignment.misreads)
+    misreads.push_back({{"kind", misread_kind_name(r.kind)},
+                        {"word", r.word},
+                        {"start_s", r.start_s},
+                        {"end_s", r.end_s},
+                        {"heard", r.heard}});
+  return {{"aligner", kAlignerVersion},
+          {"duration_s", alignment.duration_s},
+          {"score", alignment.score},
+          {"loop_score", alignment.loop_score},
+          {"mismatch", alignment.mismatch},
+          {"suspect", alignment.suspect},
+          {"suspect_words", suspect},
+          {"misreads", misreads},
+          {"generated_pronunciations", alignment.generated},
+          {"cuts_s", alignment.cuts_s},
+          {"words", words}};
 }
 
 std::vector<TimedLabel> alignment_json_labels(const std::string& path) {
