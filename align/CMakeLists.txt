@@ -17,16 +17,17 @@ swh_add_library(swh_align SOURCES
   alignment_json.cpp
   alignment_textgrid.cpp
   evaluate.cpp
-  normalise.cpp
   hmm_network.cpp
+  normalise.cpp
   pronouncer.cpp
   pronouncing_dictionary.cpp
   script_words.cpp
   senone_scores.cpp
   session_alignment.cpp
+  speaker_adaptation.cpp
   sphinx_features.cpp
   viterbi.cpp
-  viterbi_aligner.cpp
+  word_prior.cpp
   PUBLIC_DEPS swh_core swh_formats swh_store
   PRIVATE_DEPS swh_author swh_formats_media nlohmann_json::nlohmann_json swh_pocketsphinx PkgConfig::SOXR ${ESPEAK_NG}
 )

@@ -1,57 +1,73 @@
-// Forced alignment of speech to its text with pocketsphinx (Debian's pocketsphinx 5prealpha,
-// the en-us acoustic model and CMU dictionary): the words as a finite-state grammar with an
-// optional pause between any two, alternate pronunciations, `-remove_silence no` (its voice
-// activity detection drops frames and shifts every time), the audio resampled to 16 kHz by
-// soxr. Phone times come from a second pass over the chosen pronunciations with one phone per
-// "word". A free phone-loop decode of the same audio gives the score the best phones would
-// have: how far the forced score falls below it tells speech that is not the text. Words the
-// dictionary lacks are pronounced by espeak-ng and reported. A long take is cut at pauses and
-// aligned piece by piece, so that a misreading or a lost path stays in its piece.
+// Forced alignment of speech to its text by swh's own decoder over the acoustic model
+// pocketsphinx-en-us ships (align/acoustic_model.hpp): the features it was trained on computed
+// by swh (align/sphinx_features.hpp), its senones scored as pocketsphinx scores them
+// (align/senone_scores.hpp), and a Viterbi search (align/viterbi.hpp) over a network of the
+// words in order (align/hmm_network.hpp): each by any of its pronunciations in the CMU
+// dictionary (align/pronouncing_dictionary.hpp; espeak-ng for a word it lacks, reported),
+// cross-word triphones, an optional pause around every word. The model's means are moved to
+// the voice (align/speaker_adaptation.hpp): from the take's own first alignment, or from a
+// session's takes. Misreadings are paths of the network too: a loop of phones in place of a
+// word (substituted), between two words (speech the text lacks: inserted), a word skipped
+// (deleted). A free phone loop over the same frames says how much better context-free phones
+// fit the voice anyway, and the misreadings' loops are charged that much a frame, so that
+// only a word far worse than the voice's usual is taken for another; what was said there is
+// the dictionary word that fits those frames best. How the weights were calibrated:
+// docs/align.md.
 //
-//   Aligner aligner;                       // loads the model once (about half a second)
+//   Aligner aligner;                       // loads the model and dictionary (about 0.3 s)
 //   Alignment a = aligner.align(samples, 48000, {"she", "had", "your", "dark", "suit"});
 //   a.words[1].start_s                     // seconds from the first sample
+//   a.misreads                             // what was not read as written
 #pragma once
 
 #include <cstddef>
 #include <cstdint>
-#include <filesystem>
 #include <memory>
 #include <optional>
 #include <span>
 #include <string>
 #include <vector>
 
+#include "align/senone_scores.hpp"
+#include "align/speaker_adaptation.hpp"
+
 namespace swh::align {
+
+class WordPrior;
 
 // Written into every stored alignment, so that results of another aligner are told apart.
 inline constexpr const char* kAlignerVersion =
-    "swh-align 1 (pocketsphinx 5prealpha, en-us, soxr HQ)";
+    "swh-align 2 (own Viterbi over pocketsphinx-en-us, speaker-adapted, soxr HQ)";
 
 struct AlignerModel {
   std::string acoustic_model = "/usr/share/pocketsphinx/model/en-us/en-us";
   std::string dictionary = "/usr/share/pocketsphinx/model/en-us/cmudict-en-us.dict";
+  std::string language_model = "/usr/share/pocketsphinx/model/en-us/en-us.lm.bin";  // its unigrams
 };
 
 struct AlignOptions {
   double pause_probability = 0.1;  // of a pause between two words
-  bool phones = true;              // the phone pass
-  bool check = true;               // the free phone-loop pass (mismatch and suspect words)
-  // Word edges next to a pause moved below the 10 ms frame, to where the level crosses
-  // halfway between pause and word (±30 ms): on the simulated kitchen session 58% → 72% of
-  // boundaries within 25 ms, median 19 → 13 ms; on TIMIT sa1 59% → 64% within 10 ms.
-  bool refine = true;
-  // Mean shortfall of the forced score below the free loop's, per 10 ms frame in pocketsphinx
-  // log units (1.0001 base, >> 10), above which the speech is taken not to be the text: read
-  // speech that matches falls 5–15 below, a wrong line 40 and more.
+  bool phones = true;              // phone times in every word
+  // Misreadings looked for, and the free phone loop that gives `mismatch`.
+  bool check = true;
+  bool refine = true;  // word edges next to a pause below the frame (refine_pause_edges)
+  // The model's means moved to the voice (align/speaker_adaptation.hpp) from a first
+  // alignment, then aligned again; as if the identity had `adaptation_prior` frames of evidence.
+  bool adapt = true;
+  // What was said where a misreading is found: the dictionary words nearest the phones heard
+  // tried there, with the text's word, which must fit worse by `spoken_margin` (nats) for a
+  // substitution to stand.
+  std::size_t spoken_candidates = 200;
+  double spoken_margin = 40;
+  double spoken_prior_weight = 5;
+  double adaptation_prior = 50;
+  // Mean shortfall of the text's path below the free loop's, per 10 ms frame in pocketsphinx
+  // log units (1.0001 base, >> 10), above which the speech is taken not to be the text.
   double suspect_mismatch = 25;
-  // A word whose own mismatch exceeds the take's median word by more than this is taken to be
-  // misread (a substituted word in read speech scores 70–80 above, a correct one under 25;
-  // espeak-ng's synthetic voice spreads up to 60).
-  double suspect_word_excess = 60;
-  // Takes at least twice this long are cut at pauses into pieces of at least this length and
-  // aligned piece by piece.
-  double piece_s = 15;
+  // The misreadings' weights (ln), from the calibration docs/align.md describes.
+  double substitution_log = -60, insertion_log = -80, deletion_log = -80, misread_phone_log = -12;
+  // Speech before the first word or after the last, which a pause would otherwise absorb.
+  double edge_insertion_log = -20;
 };
 
 struct AlignedPhone {
@@ -61,14 +77,14 @@ struct AlignedPhone {
 
 struct AlignedWord {
   std::string token;          // as given
-  std::string variant;        // the dictionary entry the decoder chose: "was(2)"
+  std::string variant;        // the pronunciation chosen: "was(2)" for the dictionary's second
   std::string pronunciation;  // its CMU phones
   double start_s = 0, end_s = 0;
   double mismatch = 0;  // as Alignment::mismatch, over this word's frames
   std::vector<AlignedPhone> phones;
 };
 
-// A place where the speech is not the text (found by align/viterbi_aligner.hpp).
+// A place where the speech is not the text.
 struct Misread {
   enum class Kind { substituted, inserted, deleted };
   Kind kind = Kind::substituted;
@@ -77,6 +93,7 @@ struct Misread {
   std::size_t word = 0;
   double start_s = 0, end_s = 0;  // the speech in question (deleted: where the word would be)
   std::string heard;              // the phones a free loop hears there ("" for a deleted word)
+  std::string spoken;             // the word most likely said there ("" for a deleted word)
 };
 
 const char* misread_kind_name(Misread::Kind kind);  // "substituted", "inserted", "deleted"
@@ -85,29 +102,36 @@ struct Alignment {
   std::vector<AlignedWord> words;
   double duration_s = 0;
   int frames = 0;
-  double score = 0;       // forced acoustic score per frame
+  double score = 0;       // the text's path (no misreadings) per frame, pocketsphinx's units
   double loop_score = 0;  // free phone-loop score per frame
   double mismatch = 0;    // loop_score − score: ≥ 0, small when the speech is the text
   bool suspect = false;   // mismatch above AlignOptions::suspect_mismatch, or a word misread
-  std::vector<std::size_t> suspect_words;  // indexes of the words most likely wrong, worst first
+  std::vector<std::size_t> suspect_words;  // the misread words, or next to speech the text lacks
   std::vector<Misread> misreads;           // in the order they were said
   std::vector<std::string> generated;      // "word: PH ON ES" pronounced by espeak-ng
-  std::vector<double> cuts_s;  // where a long take was cut into pieces; empty: aligned whole
 };
 
 class Aligner {
  public:
-  // Throws swh::Error (not_found: the model; unsupported: pocketsphinx refused it).
+  // Throws swh::Error (not_found: the model or dictionary; format_error: a damaged model file).
   explicit Aligner(const AlignerModel& model = {});
   ~Aligner();
   Aligner(const Aligner&) = delete;
   Aligner& operator=(const Aligner&) = delete;
 
   // `samples`: mono at `sample_rate`; `words`: lower-case tokens (align/normalise.hpp spells
-  // out numbers). Throws swh::Error (invalid_argument: no words or no audio; format_error: the
-  // speech could not be fitted to the words at all).
+  // out numbers). Misreadings are in Alignment::misreads, their words in suspect_words.
+  // Throws swh::Error (invalid_argument: no words or no audio; format_error: the speech could
+  // not be fitted to the words at all). `voice`: the model scored with a speaker's transform
+  // (voice()), instead of adapting to this take alone; `learn`: where the take's frames go, with
+  // their senones (but not those of misreadings), for a speaker's transform over a session's takes.
   Alignment align(std::span<const float> samples, int sample_rate,
-                  const std::vector<std::string>& words, const AlignOptions& options = {});
+                  const std::vector<std::string>& words, const AlignOptions& options = {},
+                  const SenoneScorer* voice = nullptr, SpeakerFrames* learn = nullptr);
+
+  const AcousticModel& model() const;
+  // The model's senones scored with a speaker's means.
+  std::unique_ptr<SenoneScorer> voice(const MeanTransform& speaker) const;
 
   // The forced score per frame of each candidate text over the audio, without phones or
   // checks: for choosing which script line a take holds. Lower (more negative) fits worse;
@@ -115,30 +139,16 @@ class Aligner {
   std::vector<std::optional<double>> fit(std::span<const float> samples, int sample_rate,
                                          const std::vector<std::vector<std::string>>& candidates);
 
-  // The pronunciation the dictionary (or espeak-ng, then added) gives a word.
+  // The pronunciation the dictionary (or espeak-ng, then added) gives a word: "DH AH".
   std::string pronunciation(const std::string& word);
 
  private:
-  struct Decoder;
-  struct Decode;
-  enum class DecoderKind { fast, careful, phones, replay };
-  // Made on first need.
-  Decoder& decoder(DecoderKind kind);
-  // The word pass, by the `first` decoder or, when it cannot fit the words, the careful one;
-  // returns the decoder that ran it (its dictionary holds the words' pronunciations).
-  Decoder& word_pass(std::span<const std::int16_t> audio, const std::vector<std::string>& words,
-                     double pause_probability, Decode& pass, DecoderKind first);
-  // Every pass over one stretch of audio that is aligned as a whole.
-  Alignment align_piece(std::span<const std::int16_t> audio, const std::vector<std::string>& words,
-                        const AlignOptions& options);
-  std::unique_ptr<Decoder> make_decoder(DecoderKind kind) const;
-  AlignerModel model_;
-  // fast: the word pass, every senone scored and written down; careful: wider beams for what
-  // the fast one cannot fit; phones: scores only what it searches (a long take's first pass);
-  // replay: the phone pass and the free loop over the scores the word pass wrote, so that the
-  // loop's score compares with the word pass's and no Gaussian is evaluated twice.
-  std::unique_ptr<Decoder> decoders_[4];
-  std::filesystem::path scores_dir_;  // the decoders' senone scores, removed with the aligner
+  struct Models;
+  const std::vector<std::vector<std::string>>& pronunciations(const std::string& word,
+                                                              std::vector<std::string>* generated);
+  // The words' priors, read on first need (the language model takes 0.1 s).
+  const WordPrior& word_prior();
+  std::unique_ptr<Models> models_;
 };
 
 // Mono audio at any rate to 16 kHz (soxr, high quality, linear phase: no delay).

@@ -31,7 +31,8 @@ nlohmann::json alignment_json(const Alignment& alignment, const std::vector<Alig
                         {"word", r.word},
                         {"start_s", r.start_s},
                         {"end_s", r.end_s},
-                        {"heard", r.heard}});
+                        {"heard", r.heard},
+                        {"spoken", r.spoken}});
   return {{"aligner", kAlignerVersion},
           {"duration_s", alignment.duration_s},
           {"score", alignment.score},
@@ -41,7 +42,6 @@ nlohmann::json alignment_json(const Alignment& alignment, const std::vector<Alig
           {"suspect_words", suspect},
           {"misreads", misreads},
           {"generated_pronunciations", alignment.generated},
-          {"cuts_s", alignment.cuts_s},
           {"words", words}};
 }
 

@@ -248,7 +248,8 @@ HmmNetwork forced_network(const AcousticModel& model,
       std::vector<int> from = sources(j), after = targets(j);
       from.push_back(gaps[j]);
       after.push_back(gaps[j]);
-      add_loop(static_cast<int>(j), HmmNodeKind::inserted, from, options.insertion_log, after);
+      add_loop(static_cast<int>(j), HmmNodeKind::inserted, from,
+               j == 0 || j == n ? options.edge_insertion_log : options.insertion_log, after);
       if (j == n) continue;
       std::vector<int> next = targets(j + 1);
       next.push_back(gaps[j + 1]);

@@ -55,6 +55,8 @@ struct ForcedNetworkOptions {
   // Added in every frame of a loop: how much better than the text's words the context-free
   // phones fit this voice anyway, so that only a word far worse than the voice's usual goes.
   double garbage_frame_log = 0;
+  // Speech before the first word or after the last (which a pause would otherwise absorb).
+  double edge_insertion_log = -10;
 };
 
 // Any sequence of the model's context-independent phones and pauses (SIL), each phone entered

@@ -1,7 +1,10 @@
 // Reading cmudict-en-us.dict.
 #include "align/pronouncing_dictionary.hpp"
 
+#include <algorithm>
 #include <filesystem>
+#include <limits>
+#include <map>
 #include <sstream>
 
 #include "core/file.hpp"
@@ -28,6 +31,58 @@ void PronouncingDictionary::add(const std::string& word, Phones phones) {
   for (const Phones& p : known)
     if (p == phones) return;
   known.push_back(std::move(phones));
+}
+
+namespace {
+
+// How alike two CMU phones sound, for finding words near what a phone loop heard (which
+// confuses phones of a kind far more often than others): the same 0; two vowels, or two
+// consonants made the same way, ½; else 1.
+int phone_class(const std::string& p) {
+  static const std::map<std::string, int> classes = {
+      {"P", 1},  {"B", 1}, {"T", 1},  {"D", 1},  {"K", 1}, {"G", 1}, {"CH", 2}, {"JH", 2},
+      {"F", 2},  {"V", 2}, {"TH", 2}, {"DH", 2}, {"S", 2}, {"Z", 2}, {"SH", 2}, {"ZH", 2},
+      {"HH", 2}, {"M", 3}, {"N", 3},  {"NG", 3}, {"L", 4}, {"R", 4}, {"W", 4},  {"Y", 4}};
+  const auto found = classes.find(p);
+  return found == classes.end() ? 0 : found->second;  // the vowels
+}
+
+double substitution_cost(const std::string& a, const std::string& b) {
+  if (a == b) return 0;
+  return phone_class(a) == phone_class(b) ? 0.5 : 1;
+}
+
+}  // namespace
+
+std::vector<std::string> PronouncingDictionary::nearest(const Phones& heard,
+                                                        std::size_t count) const {
+  std::vector<std::pair<double, const std::string*>> ranked;
+  std::vector<double> row(heard.size() + 1), next(heard.size() + 1);
+  for (const auto& [word, pronunciations] : entries_) {
+    double best = std::numeric_limits<double>::infinity();
+    for (const Phones& p : pronunciations) {
+      // Too different in length to be near: not worth the table.
+      if (p.size() + 3 < heard.size() || heard.size() + 3 < p.size()) continue;
+      for (std::size_t j = 0; j <= heard.size(); ++j) row[j] = static_cast<double>(j);
+      for (std::size_t i = 1; i <= p.size(); ++i) {
+        next[0] = static_cast<double>(i);
+        for (std::size_t j = 1; j <= heard.size(); ++j)
+          next[j] = std::min({row[j] + 1, next[j - 1] + 1,
+                              row[j - 1] + substitution_cost(p[i - 1], heard[j - 1])});
+        row.swap(next);
+      }
+      best = std::min(best, row[heard.size()]);
+    }
+    if (best < std::numeric_limits<double>::infinity()) ranked.push_back({best, &word});
+  }
+  const std::size_t kept = std::min(count, ranked.size());
+  std::partial_sort(ranked.begin(), ranked.begin() + static_cast<std::ptrdiff_t>(kept),
+                    ranked.end(), [](const auto& a, const auto& b) {
+                      return a.first < b.first || (a.first == b.first && *a.second < *b.second);
+                    });
+  std::vector<std::string> out;
+  for (std::size_t k = 0; k < kept; ++k) out.push_back(*ranked[k].second);
+  return out;
 }
 
 PronouncingDictionary read_pronouncing_dictionary(const std::string& path) {

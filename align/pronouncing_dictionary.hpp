@@ -24,6 +24,9 @@ class PronouncingDictionary {
   const std::vector<Phones>& pronunciations(const std::string& word) const;
   std::size_t words() const { return entries_.size(); }
   void add(const std::string& word, Phones phones);
+  // The `count` words a pronunciation of which is nearest `heard` (phone edit distance, a
+  // phone for another of its kind costing half; ties by the word), nearest first.
+  std::vector<std::string> nearest(const Phones& heard, std::size_t count) const;
 
  private:
   std::unordered_map<std::string, std::vector<Phones>> entries_;

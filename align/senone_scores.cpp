@@ -62,7 +62,7 @@ class LogAdd {
 
 }  // namespace
 
-SenoneScorer::SenoneScorer(const AcousticModel& model, int top)
+SenoneScorer::SenoneScorer(const AcousticModel& model, int top, const MeanTransform& speaker)
     : streams_(model.means.streams),
       densities_(model.means.densities),
       top_(static_cast<std::size_t>(std::clamp(top, 1, static_cast<int>(model.means.densities)))),
@@ -91,12 +91,13 @@ SenoneScorer::SenoneScorer(const AcousticModel& model, int top)
       book.means.resize(first + dims * densities_);
       book.half_precisions.resize(first + dims * densities_);
       for (std::size_t d = 0; d < densities_; ++d) {
-        const float* mean = model.means.density(c, f, d);
         const float* variance = model.variances.density(c, f, d);
+        std::array<float, 16> adapted{};
+        speaker.apply(c, f, model.means.density(c, f, d), adapted.data());
         double norm = 0;
         for (std::size_t i = 0; i < dims; ++i) {
           const float v = std::max(variance[i], kVarianceFloor);
-          book.means[first + i * densities_ + d] = mean[i];
+          book.means[first + i * densities_ + d] = adapted[i];
           book.half_precisions[first + i * densities_ + d] = 0.5f / v;
           norm -= 0.5 * std::log(2 * std::numbers::pi * v);
         }

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "align/acoustic_model.hpp"
+#include "align/speaker_adaptation.hpp"
 #include "align/sphinx_features.hpp"
 
 namespace swh::align {
@@ -36,8 +37,9 @@ struct SenoneScores {
 
 class SenoneScorer {
  public:
-  // `top`: the densities of each codebook kept per frame and stream (pocketsphinx's -topn).
-  explicit SenoneScorer(const AcousticModel& model, int top = 4);
+  // `top`: the densities of each codebook kept per frame and stream (pocketsphinx's -topn);
+  // `speaker`: a transform of the means to one speaker's voice (align/speaker_adaptation.hpp).
+  explicit SenoneScorer(const AcousticModel& model, int top = 4, const MeanTransform& speaker = {});
 
   // The listed senones' scores in every frame; the same senone listed twice is scored once.
   // Safe to call from several threads at once.

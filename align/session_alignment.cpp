@@ -101,7 +101,17 @@ std::vector<TakeAlignment> align_session(store::Store& store, Aligner& aligner,
   formats::TakeStreamContext context;
   context.session_rate = FrameRate::parse(session.timecode_rate);
 
+  // Each take to align, with what it needs; the others' results are final already.
+  struct Job {
+    std::size_t result = 0;  // its place among the results
+    store::TakeRecord take;
+    store::StreamRecord audio;
+    std::string object_path, text;
+    LinePhrases line_phrases;
+    std::vector<std::string> words;
+  };
   std::vector<TakeAlignment> results;
+  std::vector<Job> jobs;
   bool found_take = !options.take;
   for (const store::TakeRecord& take : catalog.takes().latest_versions(session.id)) {
     if (options.take && take.name != *options.take) continue;
@@ -138,16 +148,51 @@ std::vector<TakeAlignment> align_session(store::Store& store, Aligner& aligner,
       results.push_back(std::move(result));
       continue;
     }
-    if (progress) progress("aligning " + take.name);
     std::optional<store::ObjectRecord> object = catalog.files().find_object(audio->sha256);
     if (!object) {
       throw Error(Errc::not_found, "the catalog lists no stored object for " + audio->file_name,
                   ErrorPosition::of(store.root()), "run `swh store check`");
     }
-    formats::TakeStream sound =
-        formats::read_take_stream(store.absolute(object->path), audio->file_name, context);
-    std::vector<std::string> words;
-    for (const AlignedToken& t : line_phrases.tokens) words.push_back(t.token);
+    Job job{results.size(),          take, *audio, store.absolute(object->path), text,
+            std::move(line_phrases), {}};
+    for (const AlignedToken& t : job.line_phrases.tokens) job.words.push_back(t.token);
+    jobs.push_back(std::move(job));
+    results.push_back(std::move(result));
+  }
+  const auto sound_of = [&](const Job& job) {
+    return formats::read_take_stream(job.object_path, job.audio.file_name, context);
+  };
+
+  // The performer's voice, from every take aligned now: a first alignment of each gives its
+  // frames' senones, and the model's means are moved to them (a transform and a shift of each
+  // base phone, which one take alone is too short for).
+  std::unique_ptr<SenoneScorer> voice;
+  if (options.adapt_to_session && jobs.size() >= 2) {
+    SpeakerFrames frames(aligner.model());
+    AlignOptions first = options.align;
+    first.check = false;
+    first.phones = false;
+    for (const Job& job : jobs) {
+      if (progress) progress("learning the voice from " + job.take.name);
+      const formats::TakeStream sound = sound_of(job);
+      try {
+        aligner.align(sound.sound, sound.sound_rate, job.words, first, nullptr, &frames);
+      } catch (const Error& e) {
+        if (e.code() != Errc::format_error) throw;  // not fitted: it teaches nothing
+      }
+    }
+    voice = aligner.voice(frames.solve());
+  }
+
+  for (const Job& job : jobs) {
+    const store::TakeRecord& take = job.take;
+    const store::StreamRecord* audio = &job.audio;
+    const LinePhrases& line_phrases = job.line_phrases;
+    const std::vector<std::string>& words = job.words;
+    const std::string& text = job.text;
+    TakeAlignment& result = results[job.result];
+    if (progress) progress("aligning " + take.name);
+    const formats::TakeStream sound = sound_of(job);
 
     store::AlignmentRecord record;
     record.take_id = take.id;
@@ -158,7 +203,7 @@ std::vector<TakeAlignment> align_session(store::Store& store, Aligner& aligner,
     std::vector<store::AlignedPhoneRecord> phone_rows;
     std::vector<store::AlignedPhraseRecord> phrase_rows;
     try {
-      Alignment a = aligner.align(sound.sound, sound.sound_rate, words, options.align);
+      Alignment a = aligner.align(sound.sound, sound.sound_rate, words, options.align, voice.get());
       result.fitted = true;
       result.suspect = a.suspect;
       result.mismatch = a.mismatch;
@@ -213,7 +258,6 @@ std::vector<TakeAlignment> align_session(store::Store& store, Aligner& aligner,
     sqlite::Transaction change(catalog.database());
     catalog.alignments().add(record, word_rows, phone_rows, phrase_rows);
     change.commit();
-    results.push_back(std::move(result));
   }
   if (!found_take) {
     ErrorPosition where;

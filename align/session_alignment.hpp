@@ -21,6 +21,9 @@ namespace swh::align {
 struct SessionAlignOptions {
   std::optional<std::string> take;  // one take ("L003_T02"), else all
   bool force = false;               // align again what this aligner already aligned
+  // The model moved to the performer's voice from all the takes aligned at once (two or
+  // more), before each is aligned; otherwise each take adapts to itself alone.
+  bool adapt_to_session = true;
   AlignOptions align;
 };
 

@@ -1,6 +1,8 @@
 // Forced alignment on real speech: TIMIT's hand-labelled sentence, the pocketsphinx test
-// utterances, the simulator's espeak-ng takes against their exact phone times; misreadings
-// flagged; words missing from the dictionary pronounced by espeak-ng.
+// utterances, the simulator's espeak-ng takes against their exact phone times (with the voice
+// learnt from the session's takes); misreadings flagged at their word with what was said; the
+// calibration set of real read speech with one word changed, removed or added; words missing
+// from the dictionary pronounced by espeak-ng.
 #include "align/aligner.hpp"
 
 #include <gtest/gtest.h>
@@ -9,10 +11,10 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <memory>
 #include <set>
 #include <sstream>
-
-#include <unistd.h>
 
 #include <nlohmann/json.hpp>
 
@@ -30,6 +32,7 @@ namespace {
 namespace fs = std::filesystem;
 
 const std::string kLibrivox = "/usr/share/pocketsphinx/test/data/librivox";
+const char* const kTimit = SWH_SHARED_FIXTURES "/speech/timit-fvmh0";
 
 Aligner& aligner() {
   static Aligner shared;  // the model loads once per test program
@@ -76,10 +79,13 @@ TEST(Aligner, TimitSentenceAgainstHandLabels) {
   EXPECT_FALSE(a.suspect) << a.mismatch;
   BoundaryErrors e = compare_boundaries(read_timit_labels(dir + "/sa1.wrd"), labels(a));
   EXPECT_EQ(e.words, 11u);
-  // This sentence's figures (bench/align_bench.cpp reports them): 72.7% within 25 ms, median
-  // 6.9 ms; the reduced "your" (Y ER) is what brings "had your dark" within 10 ms.
-  EXPECT_GE(e.within_25ms, 0.7);
-  EXPECT_LE(e.median_ms, 15);
+  // This sentence's figures (bench/align_bench.cpp reports them): 63.6% within 25 ms, median
+  // 7.9 ms (68.2%, 6.9 ms adapted as if by 200 frames, which the simulated takes and the
+  // misreadings like less); the reduced "your" (Y ER) brings "had your dark" within 10 ms.
+  std::printf("TIMIT sa1: %.1f%% within 25 ms, median %.1f ms, mean %.1f ms\n", 100 * e.within_25ms,
+              e.median_ms, e.mean_ms);
+  EXPECT_GE(e.within_25ms, 0.6);
+  EXPECT_LE(e.median_ms, 10);
   EXPECT_EQ(a.words[2].pronunciation, "Y ER");
   // Every word has its phones, in order and inside it.
   for (const AlignedWord& w : a.words) {
@@ -109,8 +115,13 @@ TEST(Aligner, MisreadingsAreFlaggedWithTheWord) {
   EXPECT_FALSE(right.suspect);
   Alignment one_word = align_file(file, "he was not an ill disposed old man");
   ASSERT_TRUE(one_word.suspect);
-  ASSERT_FALSE(one_word.suspect_words.empty());
-  EXPECT_EQ(one_word.words[one_word.suspect_words.front()].token, "old");
+  ASSERT_EQ(one_word.misreads.size(), 1u);
+  EXPECT_EQ(one_word.misreads[0].kind, Misread::Kind::substituted);
+  EXPECT_EQ(one_word.words[one_word.misreads[0].word].token, "old");
+  // What was said: a word of the dictionary fitted to those frames, not the text's.
+  EXPECT_FALSE(one_word.misreads[0].spoken.empty());
+  EXPECT_NE(one_word.misreads[0].spoken, "old") << "heard " << one_word.misreads[0].heard;
+  EXPECT_EQ(one_word.suspect_words, std::vector<std::size_t>{6});
   // Another utterance's text altogether: refused or flagged, never taken.
   try {
     Alignment other = align_file(file, "ten of clubs");
@@ -120,13 +131,34 @@ TEST(Aligner, MisreadingsAreFlaggedWithTheWord) {
   }
 }
 
+// The simulated performer's voice, learnt from the session's takes as align_session does.
+const SenoneScorer& simulated_voice() {
+  static const std::unique_ptr<SenoneScorer> voice = [] {
+    SpeakerFrames frames(aligner().model());
+    AlignOptions first;
+    first.check = false;
+    for (const auto& entry : fs::directory_iterator(swh::testing::simulated_session())) {
+      if (!entry.is_directory()) continue;
+      nlohmann::json truth =
+          nlohmann::json::parse(read_file((entry.path() / "truth.json").string()));
+      const std::string wav =
+          (entry.path() / truth["streams"]["audio"]["file"].get<std::string>()).string();
+      aligner().align(formats::read_audio_channel(wav, 0),
+                      formats::read_audio_info(wav).sample_rate,
+                      tokens_of(truth["text"].get<std::string>()), first, nullptr, &frames);
+    }
+    return aligner().voice(frames.solve());
+  }();
+  return *voice;
+}
+
 TEST(Aligner, SimulatedTakesAgainstTheirPhoneTimes) {
   if (!swh::testing::skeleton_available()) GTEST_SKIP() << "assimp-testmodels is absent: skipped";
-  const std::string& session = swh::testing::simulated_session();
   std::vector<BoundaryErrors> refined_parts, frame_parts;
   AlignOptions unrefined;
   unrefined.refine = false;
-  for (const auto& entry : fs::directory_iterator(session)) {
+  const SenoneScorer& voice = simulated_voice();
+  for (const auto& entry : fs::directory_iterator(swh::testing::simulated_session())) {
     if (!entry.is_directory()) continue;
     nlohmann::json truth = nlohmann::json::parse(read_file((entry.path() / "truth.json").string()));
     std::string text;
@@ -137,22 +169,27 @@ TEST(Aligner, SimulatedTakesAgainstTheirPhoneTimes) {
     }
     const std::string wav =
         (entry.path() / truth["streams"]["audio"]["file"].get<std::string>()).string();
-    Alignment a = align_file(wav, text);
+    const int rate = formats::read_audio_info(wav).sample_rate;
+    const std::vector<float> samples = formats::read_audio_channel(wav, 0);
+    Alignment a = aligner().align(samples, rate, tokens_of(text), {}, &voice);
     EXPECT_FALSE(a.suspect) << entry.path() << " mismatch " << a.mismatch;
     for (const AlignedWord& w : a.words)
       EXPECT_FALSE(w.phones.empty()) << entry.path() << " " << w.token;
     refined_parts.push_back(compare_boundaries(gold, labels(a)));
-    const int rate = formats::read_audio_info(wav).sample_rate;
-    frame_parts.push_back(
-        compare_boundaries(gold, labels(aligner().align(formats::read_audio_channel(wav, 0), rate,
-                                                        tokens_of(text), unrefined))));
+    frame_parts.push_back(compare_boundaries(
+        gold, labels(aligner().align(samples, rate, tokens_of(text), unrefined, &voice))));
   }
   BoundaryErrors refined = pool(refined_parts), frames = pool(frame_parts);
   ASSERT_GT(refined.words, 30u);
   EXPECT_EQ(refined.unmatched, 0u);
-  // espeak-ng is far from the voices the model was trained on; see bench/align_bench.cpp.
-  EXPECT_GE(refined.within_50ms, 0.7);
-  EXPECT_LE(refined.median_ms, 25);
+  // The voice learnt from the session's takes: 79.5% within 25 ms, median 13.0 ms (the
+  // kitchen grammar's session: 84.0%, 9 ms against the pocketsphinx aligner's 73.9%, 13 ms;
+  // bench/align_bench.cpp).
+  std::printf("simulated takes: %.1f%% within 25 ms, median %.1f ms (%.1f%%, %.1f ms unrefined)\n",
+              100 * refined.within_25ms, refined.median_ms, 100 * frames.within_25ms,
+              frames.median_ms);
+  EXPECT_GE(refined.within_25ms, 0.75);
+  EXPECT_LE(refined.median_ms, 15);
   // The refinement of edges next to pauses is kept because it helps.
   EXPECT_GT(refined.within_25ms, frames.within_25ms);
   EXPECT_LT(refined.median_ms, frames.median_ms);
@@ -195,9 +232,8 @@ Recording session_takes_in_a_row(int copies, float gain_per_copy = 1) {
 TEST(Aligner, SeveralTakesInOneRecordingAlignAsOne) {
   if (!swh::testing::skeleton_available()) GTEST_SKIP() << "assimp-testmodels is absent: skipped";
   const Recording r = session_takes_in_a_row(1);
-  Alignment a = aligner().align(r.samples, r.rate, tokens_of(r.text));
+  Alignment a = aligner().align(r.samples, r.rate, tokens_of(r.text), {}, &simulated_voice());
   ASSERT_EQ(a.words.size(), r.gold.size());
-  EXPECT_TRUE(a.cuts_s.empty()) << "under 30 s: aligned whole";
   EXPECT_FALSE(a.suspect) << a.mismatch;
   BoundaryErrors e = compare_boundaries(r.gold, labels(a));
   EXPECT_GE(e.within_50ms, 0.7);
@@ -208,7 +244,7 @@ double worst_ms(const BoundaryErrors& e) {
   return 1000 * *std::max_element(e.errors_s.begin(), e.errors_s.end());
 }
 
-TEST(Aligner, LongTakeIsAlignedPieceByPieceBetweenPauses) {
+TEST(Aligner, LongTakeWithMisreadWordsIsAlignedWhole) {
   if (!swh::testing::skeleton_available()) GTEST_SKIP() << "assimp-testmodels is absent: skipped";
   // 50 s whose level falls by 3 dB after 25 s, as when a performer turns from the microphone,
   // and in whose middle the performer said three words other than the script's.
@@ -219,35 +255,24 @@ TEST(Aligner, LongTakeIsAlignedPieceByPieceBetweenPauses) {
     words[i] = "elephant";
     misread.insert(i);
   }
-  Alignment pieces = aligner().align(r.samples, r.rate, words);
-  ASSERT_EQ(pieces.words.size(), r.gold.size());
-  ASSERT_GE(pieces.cuts_s.size(), 2u);
-  for (double cut : pieces.cuts_s) {
-    // Every cut falls in a pause: no word of the truth spans it.
-    for (const TimedLabel& g : r.gold)
-      EXPECT_FALSE(g.start_s < cut && cut < g.end_s) << "cut at " << cut << " inside " << g.label;
+  const Alignment a = aligner().align(r.samples, r.rate, words, {}, &simulated_voice());
+  ASSERT_EQ(a.words.size(), r.gold.size());
+  for (std::size_t i = 0; i < words.size(); ++i) EXPECT_EQ(a.words[i].token, words[i]);
+  EXPECT_TRUE(a.suspect);
+  std::set<std::size_t> flagged;
+  for (const Misread& m : a.misreads) {
+    EXPECT_EQ(m.kind, Misread::Kind::substituted) << words[m.word];
+    EXPECT_NE(m.spoken, "elephant");
+    flagged.insert(m.word);
   }
-  for (std::size_t i = 0; i < words.size(); ++i) EXPECT_EQ(pieces.words[i].token, words[i]);
-  EXPECT_TRUE(pieces.suspect);
-  ASSERT_FALSE(pieces.suspect_words.empty());
-  for (std::size_t i : pieces.suspect_words) EXPECT_TRUE(misread.count(i)) << words[i];
-
-  AlignOptions whole_take;
-  whole_take.piece_s = 1000;
-  Alignment whole = aligner().align(r.samples, r.rate, words, whole_take);
-  ASSERT_TRUE(whole.cuts_s.empty());
-  const BoundaryErrors by_piece = compare_boundaries(r.gold, labels(pieces));
-  const BoundaryErrors at_once = compare_boundaries(r.gold, labels(whole));
-  std::printf(
-      "long take: by piece %.1f%% within 25 ms, median %.1f ms, worst %.0f ms; "
-      "whole %.1f%%, %.1f ms, worst %.0f ms\n",
-      100 * by_piece.within_25ms, by_piece.median_ms, worst_ms(by_piece), 100 * at_once.within_25ms,
-      at_once.median_ms, worst_ms(at_once));
-  EXPECT_GE(by_piece.within_50ms, 0.8);
-  EXPECT_LE(by_piece.median_ms, 20);
-  // The misreading disturbs its own piece only, and the pieces are as good as one pass.
-  EXPECT_LT(worst_ms(by_piece), 250);
-  EXPECT_GE(by_piece.within_25ms, at_once.within_25ms - 0.03);
+  EXPECT_EQ(flagged, misread);
+  const BoundaryErrors e = compare_boundaries(r.gold, labels(a));
+  std::printf("long take: %.1f%% within 25 ms, median %.1f ms, worst %.0f ms\n",
+              100 * e.within_25ms, e.median_ms, worst_ms(e));
+  EXPECT_GE(e.within_50ms, 0.85);
+  EXPECT_LE(e.median_ms, 15);
+  // The misreadings disturb their own words only.
+  EXPECT_LT(worst_ms(e), 250);
 }
 
 TEST(Aligner, UnknownWordsArePronouncedByEspeak) {
@@ -271,59 +296,137 @@ TEST(Aligner, LexicalStressOfAWord) {
   EXPECT_FALSE(is_cmu_vowel("T"));
 }
 
-// The folders of senone scores this process's aligners have (in /dev/shm or TMPDIR).
-std::vector<fs::path> score_folders() {
-  const std::string prefix = "swh-align-" + std::to_string(::getpid()) + "-";
-  std::vector<fs::path> out;
-  for (const fs::path& dir : {fs::path("/dev/shm"), fs::temp_directory_path()}) {
-    if (!fs::is_directory(dir)) continue;
-    for (const auto& entry : fs::directory_iterator(dir))
-      if (entry.path().filename().string().starts_with(prefix)) out.push_back(entry.path());
+// A real recording with its right text; `speaker`: readings by one speaker share it.
+struct Reading {
+  std::string name, speaker;
+  std::vector<float> samples;
+  int rate = 0;
+  std::vector<std::string> words;
+};
+
+Reading reading(const std::string& wav, const std::string& text) {
+  return {fs::path(wav).stem().string(), fs::path(wav).parent_path().filename().string(),
+          formats::read_audio_channel(wav, 0), formats::read_audio_info(wav).sample_rate,
+          tokens_of(text)};
+}
+
+std::vector<Reading> readings() {
+  std::vector<Reading> out;
+  if (fs::exists(kTimit))
+    out.push_back(reading(std::string(kTimit) + "/sa1.wav",
+                          "she had your dark suit in greasy wash water all year"));
+  if (fs::exists(kLibrivox)) {
+    std::istringstream in(read_file(kLibrivox + "/transcription"));
+    for (std::string line; std::getline(in, line);) {
+      const std::size_t open = line.rfind('('), close = line.rfind(')');
+      std::string text = line.substr(0, open);
+      text = text.substr(text.find("<s>") + 3);
+      text = text.substr(0, text.find("</s>"));
+      out.push_back(
+          reading(kLibrivox + "/" + line.substr(open + 1, close - open - 1) + ".wav", text));
+    }
   }
   return out;
 }
 
-TEST(Aligner, SenoneScoresAreTemporary) {
-  if (!fs::exists(kLibrivox)) GTEST_SKIP() << "pocketsphinx-testdata is absent: skipped";
-  const std::vector<fs::path> before = score_folders();
-  {
-    Aligner own;
-    const std::string wav = kLibrivox + "/sense_and_sensibility_01_austen_64kb-0870.wav";
-    formats::AudioInfo info = formats::read_audio_info(wav);
-    const std::vector<float> samples = formats::read_audio_channel(wav, 0);
-    const std::vector<std::string> words =
-        tokens_of(librivox_transcripts()["sense_and_sensibility_01_austen_64kb-0870"]);
-    for (int take = 0; take < 3; ++take)
-      EXPECT_FALSE(own.align(samples, info.sample_rate, words).suspect);
-    EXPECT_TRUE(own.fit(samples, info.sample_rate, {words}).front().has_value());
-    std::vector<fs::path> now = score_folders();
-    ASSERT_EQ(now.size(), before.size() + 1);
-    std::size_t files = 0;
-    for (const fs::path& folder : now) {
-      if (std::find(before.begin(), before.end(), folder) != before.end()) continue;
-      for (const auto& entry : fs::recursive_directory_iterator(folder))
-        files += entry.is_regular_file();
-    }
-    EXPECT_LE(files, 2u) << "scores of earlier takes are left behind";
-  }
-  EXPECT_EQ(score_folders().size(), before.size()) << "the aligner leaves its scores behind";
+// Whether a misreading was flagged at one of `at` (text word indexes).
+bool flagged_at(const Alignment& a, std::initializer_list<std::size_t> at) {
+  for (const Misread& m : a.misreads)
+    for (const std::size_t i : at)
+      if (m.word == i) return true;
+  return false;
 }
 
-TEST(Aligner, NeedsAWritableTemporaryFolder) {
-  const char* saved = std::getenv("TMPDIR");
-  const std::string restore = saved ? saved : "";
-  ::setenv("TMPDIR", "/proc/version/not-a-folder", 1);
-  try {
-    Aligner refused;
-    ADD_FAILURE() << "made an aligner without a temporary folder";
-  } catch (const Error& e) {
-    EXPECT_EQ(e.code(), Errc::io_error);
-    EXPECT_NE(e.hint().find("TMPDIR"), std::string::npos) << e.hint();
+TEST(Aligner, MisreadingsOfRealReadSpeechAreFlaggedAtTheirWord) {
+  const std::vector<Reading> all = readings();
+  if (all.empty())
+    GTEST_SKIP() << "no real read speech here (../shared, pocketsphinx-testdata): skipped";
+  // A speaker of several readings is aligned with the voice learnt from their right texts, as a
+  // session's performer is; a speaker of one, with the take's own adaptation.
+  std::map<std::string, std::unique_ptr<SenoneScorer>> voices;
+  std::map<std::string, std::unique_ptr<SpeakerFrames>> frames;
+  std::map<std::string, int> readings_by;
+  for (const Reading& r : all) ++readings_by[r.speaker];
+  AlignOptions first;
+  first.check = false;
+  for (const Reading& r : all) {
+    if (readings_by[r.speaker] < 2) continue;
+    auto& f = frames[r.speaker];
+    if (!f) f = std::make_unique<SpeakerFrames>(aligner().model());
+    aligner().align(r.samples, r.rate, r.words, first, nullptr, f.get());
   }
-  if (saved)
-    ::setenv("TMPDIR", restore.c_str(), 1);
-  else
-    ::unsetenv("TMPDIR");
+  for (const auto& [speaker, f] : frames) voices[speaker] = aligner().voice(f->solve());
+  const auto align = [&](const Reading& r, const std::vector<std::string>& words) {
+    const auto v = voices.find(r.speaker);
+    return aligner().align(r.samples, r.rate, words, {},
+                           v == voices.end() ? nullptr : v->second.get());
+  };
+  const std::vector<std::string> others = {"table", "green", "river", "seven", "morning", "yellow"};
+  std::size_t right_flagged = 0, tries = 0, substituted = 0, said_not_written = 0,
+              written_not_said = 0, heard_right = 0;
+  for (std::size_t n = 0; n < all.size(); ++n) {
+    const Reading& r = all[n];
+    const Alignment right = align(r, r.words);
+    if (!right.misreads.empty()) {
+      ++right_flagged;
+      ADD_FAILURE() << r.name << ": its right text flagged at word " << right.misreads[0].word;
+    }
+    const std::size_t last = r.words.size() - 1;
+    for (const std::size_t k : {std::size_t{0}, last / 2, last}) {
+      const std::string& other = others[(n + k) % others.size()];
+      ++tries;
+      std::vector<std::string> words = r.words;
+      words[k] = other;
+      const Alignment a = align(r, words);
+      const bool s = flagged_at(a, {k});
+      substituted += s;
+      for (const Misread& m : a.misreads) heard_right += m.word == k && m.spoken == r.words[k];
+      words = r.words;
+      words.erase(words.begin() + static_cast<std::ptrdiff_t>(k));
+      const bool i = flagged_at(align(r, words), {k, k - 1});
+      said_not_written += i;
+      words = r.words;
+      words.insert(words.begin() + static_cast<std::ptrdiff_t>(k), other);
+      const bool d = flagged_at(align(r, words), {k});
+      written_not_said += d;
+      if (!s || !i || !d)
+        std::printf("%s word %zu: %s%s%s\n", r.name.c_str(), k, s ? "" : "substitution missed ",
+                    i ? "" : "spoken word missed ", d ? "" : "unspoken word missed");
+    }
+  }
+  std::printf(
+      "%zu readings: right texts flagged %zu; at the right word: substitutions %zu/%zu, "
+      "words said the text lacks %zu/%zu, words in the text not said %zu/%zu; the word said "
+      "found for %zu of the substitutions\n",
+      all.size(), right_flagged, substituted, tries, said_not_written, tries, written_not_said,
+      tries, heard_right);
+  EXPECT_EQ(right_flagged, 0u);
+  // Measured 18 of 18 for each kind (issue 25's target: 95%), and the word said found for 7
+  // of the 18 substitutions (the others mostly a word that sounds alike: "see" for "she").
+  EXPECT_GE(heard_right * 100, tries * 30);
+  EXPECT_GE(substituted * 100, tries * 95);
+  EXPECT_GE(said_not_written * 100, tries * 95);
+  EXPECT_GE(written_not_said * 100, tries * 95);
+}
+
+TEST(Aligner, AlignsTheSameEveryTimeAndFitsItsText) {
+  const std::vector<Reading> all = readings();
+  if (all.empty()) GTEST_SKIP() << "no real read speech here: skipped";
+  const Reading& r = all.back();
+  const Alignment first = aligner().align(r.samples, r.rate, r.words);
+  const Alignment again = aligner().align(r.samples, r.rate, r.words);
+  ASSERT_EQ(again.words.size(), first.words.size());
+  for (std::size_t i = 0; i < first.words.size(); ++i) {
+    EXPECT_EQ(again.words[i].start_s, first.words[i].start_s);
+    EXPECT_EQ(again.words[i].end_s, first.words[i].end_s);
+  }
+  EXPECT_EQ(again.score, first.score);
+  const std::vector<std::string> other = {"seven", "green", "tables"};
+  const auto fits = aligner().fit(r.samples, r.rate, {r.words, other});
+  ASSERT_TRUE(fits[0].has_value());
+  if (fits[1]) {
+    EXPECT_LT(*fits[1], *fits[0]) << "another text fits worse";
+  }
 }
 
 TEST(Aligner, RefusesEmptyInput) {
