@@ -104,7 +104,7 @@ struct Alignment {
   int frames = 0;
   double score = 0;       // the text's path (no misreadings) per frame, pocketsphinx's units
   double loop_score = 0;  // free phone-loop score per frame
-  double mismatch = 0;    // loop_score − score: ≥ 0, small when the speech is the text
+  double mismatch = 0;    // loop_score − score: small (or below 0) when the speech is the text
   bool suspect = false;   // mismatch above AlignOptions::suspect_mismatch, or a word misread
   std::vector<std::size_t> suspect_words;  // the misread words, or next to speech the text lacks
   std::vector<Misread> misreads;           // in the order they were said

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <limits>
 #include <map>
+#include <mutex>
 #include <sstream>
 
 #include "core/file.hpp"
@@ -18,67 +19,76 @@ namespace {
 const std::pair<const char*, const char*> kReducedForms[] = {
     {"your", "Y ER"}, {"you", "Y AH"}, {"and", "AH N"}, {"them", "AH M"}, {"hmm", "HH AH M"}};
 
+// How alike two CMU phones sound, for finding words near what a phone loop heard (which
+// confuses phones of a kind far more often than others): the same 0; two vowels, or two
+// consonants made the same way, ½; else 1. Each phone is coded as its class (0: a vowel) times
+// 64 plus its own number, so that the distance needs no string compared.
+std::uint16_t phone_code(const std::string& p) {
+  static const std::map<std::string, int> classes = {
+      {"P", 1},  {"B", 1}, {"T", 1},  {"D", 1},  {"K", 1}, {"G", 1}, {"CH", 2}, {"JH", 2},
+      {"F", 2},  {"V", 2}, {"TH", 2}, {"DH", 2}, {"S", 2}, {"Z", 2}, {"SH", 2}, {"ZH", 2},
+      {"HH", 2}, {"M", 3}, {"N", 3},  {"NG", 3}, {"L", 4}, {"R", 4}, {"W", 4},  {"Y", 4}};
+  static std::map<std::string, std::uint16_t> codes;
+  static std::mutex lock;
+  const std::lock_guard held(lock);
+  if (const auto found = codes.find(p); found != codes.end()) return found->second;
+  const auto c = classes.find(p);
+  const auto code = static_cast<std::uint16_t>((c == classes.end() ? 0 : c->second) * 64 +
+                                               static_cast<int>(codes.size() % 64));
+  codes.emplace(p, code);
+  return code;
+}
+
+double substitution_cost(std::uint16_t a, std::uint16_t b) {
+  if (a == b) return 0;
+  return a / 64 == b / 64 ? 0.5 : 1;
+}
+
 }  // namespace
 
 const std::vector<Phones>& PronouncingDictionary::pronunciations(const std::string& word) const {
   static const std::vector<Phones> none;
   const auto found = entries_.find(word);
-  return found == entries_.end() ? none : found->second;
+  return found == entries_.end() ? none : found->second.phones;
 }
 
 void PronouncingDictionary::add(const std::string& word, Phones phones) {
-  std::vector<Phones>& known = entries_[word];
-  for (const Phones& p : known)
+  Entry& known = entries_[word];
+  for (const Phones& p : known.phones)
     if (p == phones) return;
-  known.push_back(std::move(phones));
+  std::vector<std::uint16_t> codes;
+  for (const std::string& p : phones) codes.push_back(phone_code(p));
+  known.codes.push_back(std::move(codes));
+  known.phones.push_back(std::move(phones));
 }
-
-namespace {
-
-// How alike two CMU phones sound, for finding words near what a phone loop heard (which
-// confuses phones of a kind far more often than others): the same 0; two vowels, or two
-// consonants made the same way, ½; else 1.
-int phone_class(const std::string& p) {
-  static const std::map<std::string, int> classes = {
-      {"P", 1},  {"B", 1}, {"T", 1},  {"D", 1},  {"K", 1}, {"G", 1}, {"CH", 2}, {"JH", 2},
-      {"F", 2},  {"V", 2}, {"TH", 2}, {"DH", 2}, {"S", 2}, {"Z", 2}, {"SH", 2}, {"ZH", 2},
-      {"HH", 2}, {"M", 3}, {"N", 3},  {"NG", 3}, {"L", 4}, {"R", 4}, {"W", 4},  {"Y", 4}};
-  const auto found = classes.find(p);
-  return found == classes.end() ? 0 : found->second;  // the vowels
-}
-
-double substitution_cost(const std::string& a, const std::string& b) {
-  if (a == b) return 0;
-  return phone_class(a) == phone_class(b) ? 0.5 : 1;
-}
-
-}  // namespace
 
 std::vector<std::string> PronouncingDictionary::nearest(const Phones& heard,
                                                         std::size_t count) const {
+  std::vector<std::uint16_t> target;
+  for (const std::string& p : heard) target.push_back(phone_code(p));
   std::vector<std::pair<double, const std::string*>> ranked;
-  std::vector<double> row(heard.size() + 1), next(heard.size() + 1);
-  for (const auto& [word, pronunciations] : entries_) {
+  std::vector<double> row(target.size() + 1), next(target.size() + 1);
+  for (const auto& [word, entry] : entries_) {
     double best = std::numeric_limits<double>::infinity();
-    for (const Phones& p : pronunciations) {
+    for (const std::vector<std::uint16_t>& p : entry.codes) {
       // Too different in length to be near: not worth the table.
-      if (p.size() + 3 < heard.size() || heard.size() + 3 < p.size()) continue;
-      for (std::size_t j = 0; j <= heard.size(); ++j) row[j] = static_cast<double>(j);
+      if (p.size() + 3 < target.size() || target.size() + 3 < p.size()) continue;
+      for (std::size_t j = 0; j <= target.size(); ++j) row[j] = static_cast<double>(j);
       for (std::size_t i = 1; i <= p.size(); ++i) {
         next[0] = static_cast<double>(i);
-        for (std::size_t j = 1; j <= heard.size(); ++j)
+        for (std::size_t j = 1; j <= target.size(); ++j)
           next[j] = std::min({row[j] + 1, next[j - 1] + 1,
-                              row[j - 1] + substitution_cost(p[i - 1], heard[j - 1])});
+                              row[j - 1] + substitution_cost(p[i - 1], target[j - 1])});
         row.swap(next);
       }
-      best = std::min(best, row[heard.size()]);
+      best = std::min(best, row[target.size()]);
     }
     if (best < std::numeric_limits<double>::infinity()) ranked.push_back({best, &word});
   }
   const std::size_t kept = std::min(count, ranked.size());
   std::partial_sort(ranked.begin(), ranked.begin() + static_cast<std::ptrdiff_t>(kept),
-                    ranked.end(), [](const auto& a, const auto& b) {
-                      return a.first < b.first || (a.first == b.first && *a.second < *b.second);
+                    ranked.end(), [](const auto& x, const auto& y) {
+                      return x.first < y.first || (x.first == y.first && *x.second < *y.second);
                     });
   std::vector<std::string> out;
   for (std::size_t k = 0; k < kept; ++k) out.push_back(*ranked[k].second);

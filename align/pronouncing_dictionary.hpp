@@ -7,6 +7,7 @@
 //   d.pronunciations("the")     // {{"DH", "AH"}, {"DH", "IY"}}
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -29,7 +30,11 @@ class PronouncingDictionary {
   std::vector<std::string> nearest(const Phones& heard, std::size_t count) const;
 
  private:
-  std::unordered_map<std::string, std::vector<Phones>> entries_;
+  struct Entry {
+    std::vector<Phones> phones;
+    std::vector<std::vector<std::uint16_t>> codes;  // the same, coded for `nearest`
+  };
+  std::unordered_map<std::string, Entry> entries_;
 };
 
 // Throws swh::Error: not_found (the file), format_error naming the line of an entry without

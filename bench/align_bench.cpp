@@ -1,13 +1,16 @@
-// Forced alignment (issue 7): speed as a fraction of real time on one core (target ≤ 0.05, the
-// counter `rtf`), and accuracy against gold word boundaries (`within_25ms`, `median_ms`): the
-// TIMIT sentence of ../shared/fixtures (hand labels), the pocketsphinx test utterances (speed
-// only: they have transcripts, not times), the simulator's espeak-ng takes (exact phone times).
-// The model is loaded once, outside the timing, as the session aligner does.
+// Forced alignment (issues 7 and 25): speed as a fraction of real time on one core (issue 25's
+// target ≤ 0.02 for a 60 s take, the counter `rtf`), and accuracy against gold word boundaries
+// (`within_20ms`, `within_25ms`, `median_ms`, `mean_ms`): the TIMIT sentence of
+// ../shared/fixtures (hand labels), the pocketsphinx test utterances (speed only: they have
+// transcripts, not times), the simulator's espeak-ng takes (exact phone times), aligned alone
+// or, as a session's are, with the voice learnt from all of them. The model is loaded once,
+// outside the timing, as the session aligner does; learning the voice is timed.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <sstream>
 
 #include "align/aligner.hpp"
@@ -45,7 +48,8 @@ Utterance load(const std::string& path, const std::string& text,
   return u;
 }
 
-void run(benchmark::State& state, const std::vector<Utterance>& utterances) {
+void run(benchmark::State& state, const std::vector<Utterance>& utterances,
+         bool session_voice = false) {
   if (utterances.empty()) {
     state.SkipWithError("no recordings");
     return;
@@ -54,11 +58,23 @@ void run(benchmark::State& state, const std::vector<Utterance>& utterances) {
   aligner().align(utterances.front().samples, utterances.front().rate, utterances.front().words);
   double audio_s = 0;
   std::vector<swh::align::BoundaryErrors> parts;
+  std::size_t flagged = 0;
   for (auto _ : state) {
     parts.clear();
     audio_s = 0;
+    flagged = 0;
+    std::unique_ptr<swh::align::SenoneScorer> voice;
+    if (session_voice) {
+      swh::align::SpeakerFrames frames(aligner().model());
+      swh::align::AlignOptions first;
+      first.check = false;
+      for (const Utterance& u : utterances)
+        aligner().align(u.samples, u.rate, u.words, first, nullptr, &frames);
+      voice = aligner().voice(frames.solve());
+    }
     for (const Utterance& u : utterances) {
-      swh::align::Alignment a = aligner().align(u.samples, u.rate, u.words);
+      swh::align::Alignment a = aligner().align(u.samples, u.rate, u.words, {}, voice.get());
+      flagged += !a.misreads.empty();
       audio_s += a.duration_s;
       if (!u.gold.empty()) {
         std::vector<swh::align::TimedLabel> test;
@@ -69,6 +85,7 @@ void run(benchmark::State& state, const std::vector<Utterance>& utterances) {
     }
   }
   state.counters["audio_s"] = audio_s;
+  state.counters["flagged"] = static_cast<double>(flagged);
   // Seconds of work per second of audio.
   state.counters["rtf"] = benchmark::Counter(
       audio_s, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
@@ -76,6 +93,11 @@ void run(benchmark::State& state, const std::vector<Utterance>& utterances) {
     swh::align::BoundaryErrors all = swh::align::pool(parts);
     state.counters["boundaries"] = static_cast<double>(all.errors_s.size());
     state.counters["within_10ms"] = all.within_10ms;
+    state.counters["within_20ms"] =
+        static_cast<double>(std::count_if(all.errors_s.begin(), all.errors_s.end(),
+                                          [](double e) { return e <= 0.020; })) /
+        static_cast<double>(all.errors_s.size());
+    state.counters["mean_ms"] = all.mean_ms;
     state.counters["within_25ms"] = all.within_25ms;
     state.counters["within_50ms"] = all.within_50ms;
     state.counters["median_ms"] = all.median_ms;
@@ -146,6 +168,14 @@ BENCHMARK(BM_AlignSimulatedKitchenTakes)
     ->UseRealTime()
     ->Iterations(1);
 
+void BM_AlignSimulatedKitchenSession(benchmark::State& state) {
+  run(state, kitchen_takes(), true);
+}
+BENCHMARK(BM_AlignSimulatedKitchenSession)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(1);
+
 // The same takes as one long recording (about 200 s), aligned piece by piece between pauses.
 void BM_AlignLongTake(benchmark::State& state) {
   std::vector<Utterance> long_take;
@@ -158,7 +188,7 @@ void BM_AlignLongTake(benchmark::State& state) {
     for (swh::align::TimedLabel& g : u.gold)
       all.gold.push_back({g.label, g.start_s + offset_s, g.end_s + offset_s});
   }
-  run(state, long_take);
+  run(state, long_take, true);
 }
 BENCHMARK(BM_AlignLongTake)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 

@@ -169,9 +169,24 @@ void add_align_command(CLI::App& app, GlobalOptions& options) {
       }
       std::printf("fit: %.1f below the free phone loop per frame%s\n", a.mismatch,
                   a.suspect ? " — SUSPECT: the speech may not be this text" : "");
-      for (std::size_t i : a.suspect_words)
-        std::printf("  most likely wrong: %s at %.3f s\n", a.words[i].token.c_str(),
-                    a.words[i].start_s);
+      for (const align::Misread& m : a.misreads) {
+        const std::string word = m.word < tokens.size() ? tokens[m.word].display : "the end";
+        switch (m.kind) {
+          case align::Misread::Kind::substituted:
+            std::printf("  %.3f–%.3f s: \"%s\" said otherwise, most likely \"%s\" (heard %s)\n",
+                        m.start_s, m.end_s, word.c_str(), m.spoken.c_str(), m.heard.c_str());
+            break;
+          case align::Misread::Kind::inserted:
+            std::printf(
+                "  %.3f–%.3f s: speech the text lacks before \"%s\", most likely \"%s\" "
+                "(heard %s)\n",
+                m.start_s, m.end_s, word.c_str(), m.spoken.c_str(), m.heard.c_str());
+            break;
+          case align::Misread::Kind::deleted:
+            std::printf("  %.3f s: \"%s\" not said\n", m.start_s, word.c_str());
+            break;
+        }
+      }
       for (const std::string& g : a.generated)
         std::printf("  pronounced by espeak-ng: %s\n", g.c_str());
     }
