@@ -283,7 +283,8 @@ TEST(Cli, AlignFileAsJsonAndExitCodes) {
   EXPECT_LT(j["words"][0]["start_s"].get<double>(), j["words"][0]["end_s"].get<double>());
   CommandResult misread = swh({"align", file, "--text", "he was not an ill disposed old man"});
   EXPECT_EQ(misread.exit_code, 5) << misread.out;
-  EXPECT_NE(misread.out.find("most likely wrong: old"), std::string::npos) << misread.out;
+  EXPECT_NE(misread.out.find("\"old\" said otherwise, most likely"), std::string::npos)
+      << misread.out;
   EXPECT_EQ(swh({"align", "/nonexistent.wav", "--text", "hello"}).exit_code, 3);
   EXPECT_EQ(swh({"align", file}).exit_code, 2) << "no text and no session is a usage error";
 }
