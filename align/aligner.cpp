@@ -399,8 +399,8 @@ Alignment Aligner::align(std::span<const float> samples, int sample_rate,
   }
   // What was said where the loop won: the dictionary's words nearest the phones it heard, and
   // the text's own word, each fitted to those frames alone. A text word that fits within
-  // `spoken_margin` of the best after all was said, if unlike the model's speakers (the loop's
-  // phones are looser than a word's); otherwise the word said is the one that fits best with
+  // `spoken_margin` a frame of the best after all was said, if unlike the model's speakers (the
+  // loop's phones are looser than a word's); otherwise the word said is the one that fits best with
   // how common it is counted in (spoken_prior_weight × ln P, the language model's unigram).
   const SenoneScorer& heard_by = voice ? *voice : speaker ? *speaker : m.scorer;
   for (auto r = out.misreads.begin(); r != out.misreads.end();) {
@@ -440,7 +440,8 @@ Alignment Aligner::align(std::span<const float> samples, int sample_rate,
       if (!p) continue;
       const bool text_word = substitution && c + 1 == candidates.size();
       if (text_word) {
-        if (p->score + options.spoken_margin >= best_fit) said_word = words[r->word];
+        if (p->score + options.spoken_margin * (end - first) >= best_fit)
+          said_word = words[r->word];
         break;
       }
       best_fit = std::max(best_fit, p->score);

@@ -55,10 +55,10 @@ struct AlignOptions {
   // alignment, then aligned again; as if the identity had `adaptation_prior` frames of evidence.
   bool adapt = true;
   // What was said where a misreading is found: the dictionary words nearest the phones heard
-  // tried there, with the text's word, which must fit worse by `spoken_margin` (nats) for a
+  // tried there, with the text's word, which must fit worse by `spoken_margin` (nats a frame) for a
   // substitution to stand.
   std::size_t spoken_candidates = 200;
-  double spoken_margin = 40;
+  double spoken_margin = 1;
   double spoken_prior_weight = 5;
   double adaptation_prior = 50;
   // Mean shortfall of the text's path below the free loop's, per 10 ms frame in pocketsphinx

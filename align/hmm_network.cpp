@@ -168,29 +168,24 @@ HmmNetwork forced_network(const AcousticModel& model,
       slots[i].push_back(
           b.add_word(static_cast<int>(i), static_cast<int>(v), phones[i][v], lefts, rights));
   }
-  // The ways into word i with left context `left`, and out of it with right context `right`,
-  // of the pronunciations that begin with `first` (or end with `last`; -1: any).
-  const auto entries = [&](std::size_t i, int left, int first) {
+  // The ways into word i made for left context `context` (`into`), or out of it made for right
+  // context `context`, of the pronunciations whose first (last) phone is `edge` (-1: any).
+  const auto copies = [&](std::size_t i, bool into, int context, int edge) {
     std::vector<int> out;
     for (const WordCopies& w : slots[i]) {
-      if (first >= 0 && w.first_phone != first) continue;
-      if (const auto e = w.entry_by_left.find(left); e != w.entry_by_left.end())
-        out.push_back(e->second);
+      if (edge >= 0 && (into ? w.first_phone : w.last_phone) != edge) continue;
+      const std::map<int, int>& by_context = into ? w.entry_by_left : w.exit_by_right;
+      if (const auto e = by_context.find(context); e != by_context.end()) out.push_back(e->second);
       for (const WordCopies::OnePhone& c : w.one_phone)
-        if (c.left == left) out.push_back(c.node);
+        if ((into ? c.left : c.right) == context) out.push_back(c.node);
     }
     return out;
   };
+  const auto entries = [&](std::size_t i, int left, int first) {
+    return copies(i, true, left, first);
+  };
   const auto exits = [&](std::size_t i, int right, int last) {
-    std::vector<int> out;
-    for (const WordCopies& w : slots[i]) {
-      if (last >= 0 && w.last_phone != last) continue;
-      if (const auto e = w.exit_by_right.find(right); e != w.exit_by_right.end())
-        out.push_back(e->second);
-      for (const WordCopies::OnePhone& c : w.one_phone)
-        if (c.right == right) out.push_back(c.node);
-    }
-    return out;
+    return copies(i, false, right, last);
   };
 
   // At junction j (before word j; j = n after the last): where a path arrives with a pause

@@ -121,6 +121,7 @@ swh_add_test(align_tests LIBS swh_align swh_pocketsphinx swh_ingest swh_store sw
   align/session_alignment_test.cpp
   align/script_words_test.cpp
   align/senone_scores_test.cpp
+  align/speaker_adaptation_test.cpp
   align/sphinx_features_test.cpp
 )
 swh_add_test(prosody_tests LIBS swh_prosody swh_formats swh_motion swh_simulate nlohmann_json::nlohmann_json SOURCES

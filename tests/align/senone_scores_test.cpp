@@ -14,6 +14,7 @@
 
 #include "core/file.hpp"
 #include "formats/audio.hpp"
+#include "support/real_speech.hpp"
 #include "support/temp_folder.hpp"
 
 namespace swh::align {
@@ -21,13 +22,6 @@ namespace {
 
 namespace fs = std::filesystem;
 const char* kReadings = "/usr/share/pocketsphinx/test/data/librivox";
-
-std::vector<std::int16_t> pcm_of(const std::string& path) {
-  std::vector<std::int16_t> out;
-  for (const float s : formats::read_audio_channel(path, 0))
-    out.push_back(static_cast<std::int16_t>(std::lround(s * 32768.0f)));
-  return out;
-}
 
 // pocketsphinx's scores of every senone in every frame: [frame][senone], best 0, worse higher.
 // The search (spotting one keyword) is there only because a decoder needs one: the cheapest.
@@ -75,7 +69,7 @@ TEST_F(SenoneScoring, TheScoresArePocketsphinxs) {
   std::size_t readings = 0;
   for (const auto& entry : fs::directory_iterator(kReadings)) {
     if (entry.path().extension() != ".wav") continue;
-    const std::vector<std::int16_t> x = pcm_of(entry.path().string());
+    const std::vector<std::int16_t> x = swh::testing::pcm16_of(entry.path().string());
     const auto theirs = pocketsphinx_scores(x, path(""));
     const SenoneScores ours = scorer.score(sphinx_features(sphinx_cepstra(x)), all);
     ASSERT_EQ(ours.frames, theirs.size()) << entry.path();

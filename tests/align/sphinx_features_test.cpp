@@ -13,18 +13,12 @@
 #include <filesystem>
 
 #include "formats/audio.hpp"
+#include "support/real_speech.hpp"
 
 namespace swh::align {
 namespace {
 
 const char* kReadings = "/usr/share/pocketsphinx/test/data/librivox";
-
-std::vector<std::int16_t> pcm_of(const std::string& path) {
-  std::vector<std::int16_t> out;
-  for (const float s : formats::read_audio_channel(path, 0))
-    out.push_back(static_cast<std::int16_t>(std::lround(s * 32768.0f)));
-  return out;
-}
 
 // sphinxbase's cepstra, its last frame the zero-padded one fe_end_utt gives.
 std::vector<Cepstrum> sphinxbase_cepstra(const std::vector<std::int16_t>& x) {
@@ -59,7 +53,7 @@ TEST(SphinxFeatures, TheCepstraAreSphinxbases) {
   std::size_t readings = 0;
   for (const auto& entry : std::filesystem::directory_iterator(kReadings)) {
     if (entry.path().extension() != ".wav") continue;
-    const std::vector<std::int16_t> x = pcm_of(entry.path().string());
+    const std::vector<std::int16_t> x = swh::testing::pcm16_of(entry.path().string());
     const std::vector<Cepstrum> ours = sphinx_cepstra(x), theirs = sphinxbase_cepstra(x);
     ASSERT_EQ(ours.size(), theirs.size()) << entry.path();
     double worst = 0;

@@ -3,9 +3,13 @@
 // that are present.
 #pragma once
 
+#include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <vector>
+
+#include "formats/audio.hpp"
 
 namespace swh::testing {
 
@@ -21,6 +25,14 @@ inline std::vector<std::string> real_speech_recordings() {
     for (const auto& entry : std::filesystem::directory_iterator(librivox))
       if (entry.path().extension() == ".wav") files.push_back(entry.path().string());
   return files;
+}
+
+// A recording's first channel as the 16-bit values sphinxbase reads.
+inline std::vector<std::int16_t> pcm16_of(const std::string& path) {
+  std::vector<std::int16_t> out;
+  for (const float s : formats::read_audio_channel(path, 0))
+    out.push_back(static_cast<std::int16_t>(std::lround(s * 32768.0f)));
+  return out;
 }
 
 }  // namespace swh::testing
