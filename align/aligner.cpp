@@ -123,15 +123,33 @@ std::string joined(const std::vector<std::string>& phones) {
   return out;
 }
 
-ForcedNetworkOptions plain_network_options(const AlignOptions& options) {
-  ForcedNetworkOptions o;
-  o.pause_probability = options.pause_probability;
-  return o;
-}
-
 [[noreturn]] void throw_unfitted() {
   throw Error(Errc::format_error, "the speech could not be fitted to the words at all", {},
               "check that the take holds this line, or align it against the right text");
+}
+
+// A run of a path's nodes of one kind and word: a word, a pause, a misreading's loop.
+struct PathSpan {
+  HmmNodeKind kind = HmmNodeKind::word;
+  int word = 0;
+  std::size_t first_node = 0, end_node = 0;  // of the path's nodes
+  int first = 0, end = 0;                    // frames
+  double score = 0;
+};
+
+std::vector<PathSpan> path_spans(const HmmNetwork& network, const ViterbiPath& path) {
+  std::vector<PathSpan> out;
+  for (std::size_t k = 0; k < path.nodes.size(); ++k) {
+    const PathNode& step = path.nodes[k];
+    const HmmNode& node = network.nodes[static_cast<std::size_t>(step.node)];
+    if (out.empty() || out.back().kind != node.kind || out.back().word != node.word)
+      out.push_back({node.kind, node.word, k, k, step.states[0], step.end, 0});
+    PathSpan& span = out.back();
+    span.end_node = k + 1;
+    span.end = step.end;
+    span.score += step.score;
+  }
+  return out;
 }
 
 // The score of a path over frames [first, last): its nodes' scores, a node that straddles an
@@ -172,7 +190,7 @@ const AcousticModel& Aligner::model() const {
 }
 
 std::unique_ptr<SenoneScorer> Aligner::voice(const MeanTransform& speaker) const {
-  return std::make_unique<SenoneScorer>(models_->acoustic, 4, speaker);
+  return std::make_unique<SenoneScorer>(models_->acoustic, speaker);
 }
 
 const std::vector<std::vector<std::string>>& Aligner::pronunciations(
@@ -212,6 +230,63 @@ const std::vector<std::vector<std::string>>& Aligner::pronunciations(
 const WordPrior& Aligner::word_prior() {
   if (!models_->prior) models_->prior = std::make_unique<WordPrior>(models_->files.language_model);
   return *models_->prior;
+}
+
+Aligner::SaidThere Aligner::said_there(const SenoneScorer& voice,
+                                       std::span<const SphinxFeature> frames,
+                                       const std::vector<std::string>& heard,
+                                       const std::string* text_word,
+                                       const ForcedNetworkOptions& network,
+                                       const AlignOptions& options) {
+  const Models& m = *models_;
+  std::vector<std::string> candidates;
+  std::vector<double> priors;
+  for (std::string& c : m.dictionary.nearest(heard, options.spoken_candidates))
+    if (const std::optional<double> p = word_prior().log_probability(c)) {
+      candidates.push_back(std::move(c));
+      priors.push_back(*p);
+    }
+  if (text_word) candidates.push_back(*text_word);  // last, and without a prior
+  std::vector<HmmNetwork> fits;
+  std::vector<int> used;
+  for (const std::string& c : candidates) {
+    fits.push_back(forced_network(m.acoustic, {m.dictionary.pronunciations(c)}, network));
+    const std::vector<int> u = network_senones(m.acoustic, fits.back());
+    used.insert(used.end(), u.begin(), u.end());
+  }
+  const SenoneScores scores = voice.score(frames, used);
+  SaidThere out;
+  double best_fit = -std::numeric_limits<double>::infinity(), best_said = best_fit;
+  for (std::size_t c = 0; c < candidates.size(); ++c) {
+    const std::optional<ViterbiPath> p = viterbi(m.acoustic, fits[c], scores, {kBeam});
+    if (!p) continue;
+    if (c == priors.size()) {  // the text's word
+      if (p->score + options.spoken_margin * static_cast<double>(frames.size()) < best_fit) break;
+      const std::vector<Phones>& pronunciations = m.dictionary.pronunciations(candidates[c]);
+      AlignedWord w;
+      for (const PathNode& step : p->nodes) {
+        const HmmNode& node = fits[c].nodes[static_cast<std::size_t>(step.node)];
+        if (node.kind != HmmNodeKind::word) continue;
+        const Phones& chosen = pronunciations[static_cast<std::size_t>(node.variant)];
+        if (w.phones.empty()) {
+          w.pronunciation = joined(chosen);
+          w.variant = node.variant == 0
+                          ? candidates[c]
+                          : candidates[c] + "(" + std::to_string(node.variant + 1) + ")";
+        }
+        w.phones.push_back({chosen[static_cast<std::size_t>(node.position)],
+                            step.states[0] * kFrame_s, step.end * kFrame_s});
+      }
+      out.text_word = std::move(w);
+      break;
+    }
+    best_fit = std::max(best_fit, p->score);
+    if (const double fit = p->score + options.spoken_prior_weight * priors[c]; fit > best_said) {
+      best_said = fit;
+      out.word = candidates[c];
+    }
+  }
+  return out;
 }
 
 std::string Aligner::pronunciation(const std::string& word) {
@@ -263,9 +338,9 @@ Alignment Aligner::align(std::span<const float> samples, int sample_rate,
   out.frames = frames;
   std::vector<std::vector<Phones>> said;
   for (const std::string& w : words) said.push_back(pronunciations(w, &out.generated));
-  ForcedNetworkOptions network_options;
-  network_options.pause_probability = options.pause_probability;
-  const HmmNetwork forced = forced_network(m.acoustic, said, network_options);
+  ForcedNetworkOptions plain;
+  plain.pause_probability = options.pause_probability;
+  const HmmNetwork forced = forced_network(m.acoustic, said, plain);
   std::vector<int> senones = network_senones(m.acoustic, forced);
   if (options.check) {
     // The misreadings' loops are of context-independent phones, as the free loop is.
@@ -282,7 +357,7 @@ Alignment Aligner::align(std::span<const float> samples, int sample_rate,
     const std::vector<int> labels =
         frame_senones(m.acoustic, forced, *forced_path, features.size());
     for (std::size_t t = 0; t < features.size(); ++t) take.add(features[t], labels[t]);
-    speaker.emplace(m.acoustic, 4, take.solve(options.adaptation_prior, 0));
+    speaker.emplace(m.acoustic, take.solve(options.adaptation_prior, 0));
     SenoneScores adapted = speaker->score(features, senones);
     if (std::optional<ViterbiPath> again = viterbi(m.acoustic, forced, adapted, {kBeam})) {
       scores = std::move(adapted);
@@ -304,192 +379,115 @@ Alignment Aligner::align(std::span<const float> samples, int sample_rate,
       out.loop_score = loop_path->score / std::max(1, frames) / kSphinxUnit;
       out.mismatch = out.loop_score - out.score;
       std::vector<double> gaps;
-      for (std::size_t k = 0; k < forced_path->nodes.size();) {
-        const HmmNode& node = forced.nodes[static_cast<std::size_t>(forced_path->nodes[k].node)];
-        std::size_t last = k;
-        double score = forced_path->nodes[k].score;
-        while (last + 1 < forced_path->nodes.size() &&
-               forced.nodes[static_cast<std::size_t>(forced_path->nodes[last + 1].node)].word ==
-                   node.word &&
-               forced.nodes[static_cast<std::size_t>(forced_path->nodes[last + 1].node)].kind ==
-                   node.kind)
-          score += forced_path->nodes[++last].score;
-        const int first = forced_path->nodes[k].states[0], end = forced_path->nodes[last].end;
-        if (node.kind == HmmNodeKind::word && end > first)
-          gaps.push_back((path_score_between(*loop_path, first, end) - score) / (end - first));
-        k = last + 1;
-      }
+      for (const PathSpan& span : path_spans(forced, *forced_path))
+        if (span.kind == HmmNodeKind::word && span.end > span.first)
+          gaps.push_back((path_score_between(*loop_path, span.first, span.end) - span.score) /
+                         (span.end - span.first));
       std::nth_element(gaps.begin(), gaps.begin() + static_cast<std::ptrdiff_t>(gaps.size() / 2),
                        gaps.end());
-      network_options.misreads = true;
-      network_options.substitution_log = options.substitution_log;
-      network_options.insertion_log = options.insertion_log;
-      network_options.edge_insertion_log = options.edge_insertion_log;
-      network_options.deletion_log = options.deletion_log;
-      network_options.garbage_phone_log = options.misread_phone_log;
-      const double charge = gaps.empty() ? 0 : std::max(0.0, gaps[gaps.size() / 2]);
-      network_options.garbage_frame_log = -charge;
-      misreads = forced_network(m.acoustic, said, network_options);
+      ForcedNetworkOptions with_misreads = plain;
+      with_misreads.misreads = options.misread_weights;
+      with_misreads.loop_frame_log = gaps.empty() ? 0 : -std::max(0.0, gaps[gaps.size() / 2]);
+      misreads = forced_network(m.acoustic, said, with_misreads);
       misread_path = viterbi(m.acoustic, misreads, scores, {kBeam});
     }
   }
   const HmmNetwork& network = misread_path ? misreads : forced;
-  const ViterbiPath* path = misread_path ? &*misread_path : &*forced_path;
+  const ViterbiPath& path = misread_path ? *misread_path : *forced_path;
 
   // The path, word by word: each word's frames and phones, the pauses around it, and what was
-  // said instead or besides.
-  struct Span {
-    int first = -1, end = -1;
-    double score = 0;
-    std::vector<const PathNode*> nodes;
-  };
-  std::vector<Span> word_spans(words.size());
-  std::vector<bool> after_pause(words.size(), false), before_pause(words.size(), false),
-      substituted(words.size(), false);
-  const auto heard = [&](const std::vector<const PathNode*>& nodes) {
-    std::vector<std::string> phones;
-    for (const PathNode* n : nodes)
-      phones.push_back(m.acoustic.ci_phones[static_cast<std::size_t>(
-          network.nodes[static_cast<std::size_t>(n->node)].phone)]);
-    return joined(phones);
-  };
-  const std::vector<PathNode>& steps = path->nodes;
-  for (std::size_t k = 0; k < steps.size();) {
-    const HmmNode& node = network.nodes[static_cast<std::size_t>(steps[k].node)];
-    std::size_t last = k;
-    while (last + 1 < steps.size()) {
-      const HmmNode& next = network.nodes[static_cast<std::size_t>(steps[last + 1].node)];
-      if (next.kind != node.kind || next.word != node.word) break;
-      ++last;
+  // said instead or besides (with the phones the loop heard, in `heard`, beside each).
+  const std::vector<PathSpan> spans = path_spans(network, path);
+  std::vector<const PathSpan*> word_spans(words.size(), nullptr);
+  std::vector<bool> after_pause(words.size(), false), before_pause(words.size(), false);
+  std::vector<Phones> heard;
+  for (std::size_t k = 0; k < spans.size(); ++k) {
+    const PathSpan& span = spans[k];
+    const auto at = static_cast<std::size_t>(span.word);
+    if (span.kind == HmmNodeKind::word) {
+      word_spans[at] = &span;
+      after_pause[at] = k == 0 || spans[k - 1].kind == HmmNodeKind::pause;
+      before_pause[at] = k + 1 == spans.size() || spans[k + 1].kind == HmmNodeKind::pause;
+    } else if (span.kind != HmmNodeKind::pause) {
+      Phones phones;
+      for (std::size_t n = span.first_node; n < span.end_node; ++n)
+        phones.push_back(m.acoustic.ci_phones[static_cast<std::size_t>(
+            network.nodes[static_cast<std::size_t>(path.nodes[n].node)].phone)]);
+      const auto kind = span.kind == HmmNodeKind::substituted ? Misread::Kind::substituted
+                                                              : Misread::Kind::inserted;
+      out.misreads.push_back(
+          {kind, at, span.first * kFrame_s, span.end * kFrame_s, joined(phones), ""});
+      heard.push_back(std::move(phones));
     }
-    Span span;
-    span.first = steps[k].states[0];
-    span.end = steps[last].end;
-    for (std::size_t j = k; j <= last; ++j) {
-      span.score += steps[j].score;
-      span.nodes.push_back(&steps[j]);
-    }
-    const auto at = static_cast<std::size_t>(node.word);
-    const bool pause_before =
-        k == 0 ||
-        network.nodes[static_cast<std::size_t>(steps[k - 1].node)].kind == HmmNodeKind::pause;
-    const bool pause_after =
-        last + 1 == steps.size() ||
-        network.nodes[static_cast<std::size_t>(steps[last + 1].node)].kind == HmmNodeKind::pause;
-    switch (node.kind) {
-      case HmmNodeKind::word:
-        word_spans[at] = span;
-        after_pause[at] = pause_before;
-        before_pause[at] = pause_after;
-        break;
-      case HmmNodeKind::substituted:
-        word_spans[at] = span;
-        substituted[at] = true;
-        out.misreads.push_back({Misread::Kind::substituted, at, span.first * kFrame_s,
-                                span.end * kFrame_s, heard(span.nodes), ""});
-        break;
-      case HmmNodeKind::inserted:
-        out.misreads.push_back({Misread::Kind::inserted, at, span.first * kFrame_s,
-                                span.end * kFrame_s, heard(span.nodes), ""});
-        break;
-      case HmmNodeKind::pause:
-        break;
-    }
-    k = last + 1;
   }
-  // What was said where the loop won: the dictionary's words nearest the phones it heard, and
-  // the text's own word, each fitted to those frames alone. A text word that fits within
-  // `spoken_margin` a frame of the best after all was said, if unlike the model's speakers (the
-  // loop's phones are looser than a word's); otherwise the word said is the one that fits best with
-  // how common it is counted in (spoken_prior_weight × ln P, the language model's unigram).
+  // What was said where a loop won (said_there): a substituted word said after all keeps its
+  // own phones, fitted to those frames.
   const SenoneScorer& heard_by = voice ? *voice : speaker ? *speaker : m.scorer;
-  for (auto r = out.misreads.begin(); r != out.misreads.end();) {
-    const int first = static_cast<int>(std::lround(r->start_s / kFrame_s)),
-              end = static_cast<int>(std::lround(r->end_s / kFrame_s));
-    Phones heard_phones;
-    std::istringstream in(r->heard);
-    for (std::string p; in >> p;) heard_phones.push_back(p);
-    const bool substitution = r->kind == Misread::Kind::substituted;
-    std::vector<std::string> candidates;
-    std::vector<double> priors;
-    for (std::string& c : m.dictionary.nearest(heard_phones, options.spoken_candidates))
-      if (const std::optional<double> p = word_prior().log_probability(c)) {
-        candidates.push_back(std::move(c));
-        priors.push_back(*p);
+  std::vector<std::optional<AlignedWord>> said_after_all(words.size());
+  for (std::size_t r = 0; r < out.misreads.size();) {
+    Misread& misread = out.misreads[r];
+    const int first = static_cast<int>(std::lround(misread.start_s / kFrame_s)),
+              end = static_cast<int>(std::lround(misread.end_s / kFrame_s));
+    const std::span<const SphinxFeature> there = std::span(features).subspan(
+        static_cast<std::size_t>(first), static_cast<std::size_t>(end - first));
+    const bool substitution = misread.kind == Misread::Kind::substituted;
+    SaidThere found = said_there(heard_by, there, heard[r],
+                                 substitution ? &words[misread.word] : nullptr, plain, options);
+    if (found.text_word) {
+      for (AlignedPhone& phone : found.text_word->phones) {
+        phone.start_s += first * kFrame_s;
+        phone.end_s += first * kFrame_s;
       }
-    if (substitution) {
-      candidates.push_back(words[r->word]);
-      priors.push_back(0);
-    }
-    std::vector<HmmNetwork> fits;
-    std::vector<int> used;
-    for (const std::string& c : candidates) {
-      fits.push_back(forced_network(m.acoustic, {m.dictionary.pronunciations(c)},
-                                    plain_network_options(options)));
-      const std::vector<int> u = network_senones(m.acoustic, fits.back());
-      used.insert(used.end(), u.begin(), u.end());
-    }
-    const SenoneScores local =
-        heard_by.score(std::span(features).subspan(static_cast<std::size_t>(first),
-                                                   static_cast<std::size_t>(end - first)),
-                       used);
-    double best_fit = -std::numeric_limits<double>::infinity(), best_said = best_fit;
-    std::string said_word;
-    for (std::size_t c = 0; c < candidates.size(); ++c) {
-      const std::optional<ViterbiPath> p = viterbi(m.acoustic, fits[c], local, {kBeam});
-      if (!p) continue;
-      const bool text_word = substitution && c + 1 == candidates.size();
-      if (text_word) {
-        if (p->score + options.spoken_margin * (end - first) >= best_fit)
-          said_word = words[r->word];
-        break;
-      }
-      best_fit = std::max(best_fit, p->score);
-      if (const double fit = p->score + options.spoken_prior_weight * priors[c]; fit > best_said) {
-        best_said = fit;
-        said_word = candidates[c];
-      }
-    }
-    if (substitution && said_word == words[r->word]) {
-      r = out.misreads.erase(r);
+      said_after_all[misread.word] = std::move(found.text_word);
+      out.misreads.erase(out.misreads.begin() + static_cast<std::ptrdiff_t>(r));
+      heard.erase(heard.begin() + static_cast<std::ptrdiff_t>(r));
       continue;
     }
-    r->spoken = said_word;
+    misread.spoken = std::move(found.word);
     ++r;
   }
   // A word the path skipped was not said: it has no time, at the place it would have had.
+  std::vector<std::pair<int, int>> frames_of(words.size(), {-1, -1});
   for (std::size_t i = 0; i < words.size(); ++i) {
-    if (word_spans[i].first >= 0) continue;
-    int at = 0;
-    for (std::size_t j = i; j-- > 0;)
-      if (word_spans[j].first >= 0) {
-        at = word_spans[j].end;
-        break;
-      }
-    word_spans[i].first = word_spans[i].end = at;
+    if (word_spans[i]) {
+      frames_of[i] = {word_spans[i]->first, word_spans[i]->end};
+      continue;
+    }
+    const auto substituted = std::find_if(spans.begin(), spans.end(), [&](const PathSpan& span) {
+      return span.kind == HmmNodeKind::substituted && span.word == static_cast<int>(i);
+    });
+    if (substituted != spans.end()) {
+      frames_of[i] = {substituted->first, substituted->end};
+      continue;
+    }
+    const int at = i == 0 ? 0 : frames_of[i - 1].second;
+    frames_of[i] = {at, at};
     Misread deleted{Misread::Kind::deleted, i, at * kFrame_s, at * kFrame_s, "", ""};
     const auto later = std::find_if(out.misreads.begin(), out.misreads.end(),
                                     [&](const Misread& r) { return r.start_s > deleted.start_s; });
     out.misreads.insert(later, deleted);
   }
   for (std::size_t i = 0; i < words.size(); ++i) {
-    const Span& span = word_spans[i];
     AlignedWord w;
+    if (said_after_all[i]) w = std::move(*said_after_all[i]);
     w.token = words[i];
-    w.start_s = span.first * kFrame_s;
-    w.end_s = span.end * kFrame_s;
-    if (!span.nodes.empty() && !substituted[i]) {
-      const HmmNode& first = network.nodes[static_cast<std::size_t>(span.nodes.front()->node)];
+    w.start_s = frames_of[i].first * kFrame_s;
+    w.end_s = frames_of[i].second * kFrame_s;
+    if (const PathSpan* span = word_spans[i]) {
+      const HmmNode& first =
+          network.nodes[static_cast<std::size_t>(path.nodes[span->first_node].node)];
       const Phones& chosen = said[i][static_cast<std::size_t>(first.variant)];
       w.pronunciation = joined(chosen);
       w.variant =
           first.variant == 0 ? words[i] : words[i] + "(" + std::to_string(first.variant + 1) + ")";
       if (options.phones)
-        for (const PathNode* n : span.nodes)
-          w.phones.push_back({chosen[static_cast<std::size_t>(
-                                  network.nodes[static_cast<std::size_t>(n->node)].position)],
-                              n->states[0] * kFrame_s, n->end * kFrame_s});
+        for (std::size_t n = span->first_node; n < span->end_node; ++n)
+          w.phones.push_back(
+              {chosen[static_cast<std::size_t>(
+                   network.nodes[static_cast<std::size_t>(path.nodes[n].node)].position)],
+               path.nodes[n].states[0] * kFrame_s, path.nodes[n].end * kFrame_s});
     }
+    if (!options.phones) w.phones.clear();
     out.words.push_back(std::move(w));
   }
   if (options.refine) refine_pause_edges(audio, out, after_pause, before_pause);
@@ -504,10 +502,11 @@ Alignment Aligner::align(std::span<const float> samples, int sample_rate,
   }
   if (loop_path) {
     for (std::size_t i = 0; i < words.size(); ++i) {
-      const Span& span = word_spans[i];
-      if (span.end <= span.first) continue;
-      out.words[i].mismatch = (path_score_between(*loop_path, span.first, span.end) - span.score) /
-                              (span.end - span.first) / kSphinxUnit;
+      const PathSpan* span = word_spans[i];
+      if (!span || span->end <= span->first) continue;
+      out.words[i].mismatch =
+          (path_score_between(*loop_path, span->first, span->end) - span->score) /
+          (span->end - span->first) / kSphinxUnit;
     }
   }
   std::set<std::size_t> listed;

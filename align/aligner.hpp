@@ -28,8 +28,10 @@
 #include <string>
 #include <vector>
 
+#include "align/hmm_network.hpp"
 #include "align/senone_scores.hpp"
 #include "align/speaker_adaptation.hpp"
+#include "align/sphinx_features.hpp"
 
 namespace swh::align {
 
@@ -64,10 +66,7 @@ struct AlignOptions {
   // Mean shortfall of the text's path below the free loop's, per 10 ms frame in pocketsphinx
   // log units (1.0001 base, >> 10), above which the speech is taken not to be the text.
   double suspect_mismatch = 25;
-  // The misreadings' weights (ln), from the calibration docs/align.md describes.
-  double substitution_log = -60, insertion_log = -80, deletion_log = -80, misread_phone_log = -12;
-  // Speech before the first word or after the last, which a pause would otherwise absorb.
-  double edge_insertion_log = -20;
+  MisreadWeights misread_weights;  // with `check`
 };
 
 struct AlignedPhone {
@@ -148,6 +147,19 @@ class Aligner {
                                                               std::vector<std::string>* generated);
   // The words' priors, read on first need (the language model takes 0.1 s).
   const WordPrior& word_prior();
+  // What was said over `frames`, where a loop heard `heard`: the dictionary's words nearest
+  // those phones, each fitted to the frames alone, the one that fits best with how common it is
+  // counted in (spoken_prior_weight × ln P, the language model's unigram). With `text_word`
+  // (a substitution), that word is tried too: fitting within `spoken_margin` a frame of the
+  // best, it was said after all (by a voice unlike the model's speakers: the loop's phones are
+  // looser than a word's), and comes back aligned to the frames.
+  struct SaidThere {
+    std::string word;
+    std::optional<AlignedWord> text_word;
+  };
+  SaidThere said_there(const SenoneScorer& voice, std::span<const SphinxFeature> frames,
+                       const std::vector<std::string>& heard, const std::string* text_word,
+                       const ForcedNetworkOptions& network, const AlignOptions& options);
   std::unique_ptr<Models> models_;
 };
 

@@ -227,15 +227,16 @@ HmmNetwork forced_network(const AcousticModel& model,
           for (const int e : entries(j, before.back(), after.front())) b.arc(x, e, no_pause);
   }
   if (options.misreads) {
+    const MisreadWeights& weight = *options.misreads;
     // A loop of the model's speech phones, context-independent: what the speaker said instead
     // of a word, or besides the words.
     const std::vector<int> loop_phones = speech_phones(model);
     const auto add_loop = [&](int word, HmmNodeKind kind, const std::vector<int>& from,
                               double entry_log, const std::vector<int>& to) {
-      for (const int g : add_phone_loop(b, loop_phones, word, kind, options.garbage_phone_log)) {
+      for (const int g : add_phone_loop(b, loop_phones, word, kind, weight.phone_log)) {
         b.network.nodes[static_cast<std::size_t>(g)].frame_log =
-            static_cast<float>(options.garbage_frame_log);
-        for (const int f : from) link(f, g, entry_log + options.garbage_phone_log);
+            static_cast<float>(options.loop_frame_log);
+        for (const int f : from) link(f, g, entry_log + weight.phone_log);
         for (const int t : to) link(g, t, 0);
       }
     };
@@ -244,14 +245,14 @@ HmmNetwork forced_network(const AcousticModel& model,
       from.push_back(gaps[j]);
       after.push_back(gaps[j]);
       add_loop(static_cast<int>(j), HmmNodeKind::inserted, from,
-               j == 0 || j == n ? options.edge_insertion_log : options.insertion_log, after);
+               j == 0 || j == n ? weight.edge_insertion_log : weight.insertion_log, after);
       if (j == n) continue;
       std::vector<int> next = targets(j + 1);
       next.push_back(gaps[j + 1]);
-      add_loop(static_cast<int>(j), HmmNodeKind::substituted, from, options.substitution_log, next);
+      add_loop(static_cast<int>(j), HmmNodeKind::substituted, from, weight.substitution_log, next);
       // A word not said: from before it straight to after it.
       for (const int f : from)
-        for (const int t : next) link(f, t, options.deletion_log);
+        for (const int t : next) link(f, t, weight.deletion_log);
     }
   }
   // Arcs found twice (two pronunciations sharing edge phones) are kept once.

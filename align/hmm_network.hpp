@@ -10,6 +10,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -45,18 +46,22 @@ struct HmmNetwork {
   std::vector<HmmArc> ends;    // nodes whose exit may end the utterance, with their weights
 };
 
+// The weights (ln) of misreadings as paths of their own: instead of a word, or between two, a
+// loop of context-independent phones (what was said instead, or besides); a word skipped. The
+// defaults are calibrated on real read speech and simulated sessions (docs/align.md).
+struct MisreadWeights {
+  double substitution_log = -60, insertion_log = -80, deletion_log = -80;
+  // Speech before the first word or after the last, which a pause would otherwise absorb.
+  double edge_insertion_log = -20;
+  double phone_log = -12;  // every phone of a loop
+};
+
 struct ForcedNetworkOptions {
   double pause_probability = 0.1;  // of a pause between two words, before the first, after the last
-  // Misreads as paths of their own: instead of a word, or between two, a loop of
-  // context-independent phones (what was said instead, or besides); a word skipped. Each has
-  // its weight (ln), and every phone of a loop another.
-  bool misreads = false;
-  double substitution_log = -10, insertion_log = -10, deletion_log = -10, garbage_phone_log = -5;
+  std::optional<MisreadWeights> misreads;  // none: the text's words only
   // Added in every frame of a loop: how much better than the text's words the context-free
   // phones fit this voice anyway, so that only a word far worse than the voice's usual goes.
-  double garbage_frame_log = 0;
-  // Speech before the first word or after the last (which a pause would otherwise absorb).
-  double edge_insertion_log = -10;
+  double loop_frame_log = 0;
 };
 
 // Any sequence of the model's context-independent phones and pauses (SIL), each phone entered

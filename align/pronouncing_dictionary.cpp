@@ -3,9 +3,8 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <iterator>
 #include <limits>
-#include <map>
-#include <mutex>
 #include <sstream>
 
 #include "core/file.hpp"
@@ -21,27 +20,30 @@ const std::pair<const char*, const char*> kReducedForms[] = {
 
 // How alike two CMU phones sound, for finding words near what a phone loop heard (which
 // confuses phones of a kind far more often than others): the same 0; two vowels, or two
-// consonants made the same way, ½; else 1. Each phone is coded as its class (0: a vowel) times
-// 64 plus its own number, so that the distance needs no string compared.
+// consonants made the same way, ½; else 1. A phone is coded as its place in the CMU set, and
+// its kind found from the code, so that the distance compares no strings.
+struct PhoneKind {
+  const char* phone;
+  int kind;  // 0 vowels, 1 stops, 2 fricatives and affricates, 3 nasals, 4 liquids and glides
+};
+constexpr PhoneKind kPhoneKinds[] = {
+    {"AA", 0}, {"AE", 0}, {"AH", 0}, {"AO", 0}, {"AW", 0}, {"AY", 0}, {"EH", 0}, {"ER", 0},
+    {"EY", 0}, {"IH", 0}, {"IY", 0}, {"OW", 0}, {"OY", 0}, {"UH", 0}, {"UW", 0}, {"P", 1},
+    {"B", 1},  {"T", 1},  {"D", 1},  {"K", 1},  {"G", 1},  {"CH", 2}, {"JH", 2}, {"F", 2},
+    {"V", 2},  {"TH", 2}, {"DH", 2}, {"S", 2},  {"Z", 2},  {"SH", 2}, {"ZH", 2}, {"HH", 2},
+    {"M", 3},  {"N", 3},  {"NG", 3}, {"L", 4},  {"R", 4},  {"W", 4},  {"Y", 4}};
+constexpr std::uint16_t kOtherPhone = std::size(kPhoneKinds);  // a phone outside the CMU set
+
 std::uint16_t phone_code(const std::string& p) {
-  static const std::map<std::string, int> classes = {
-      {"P", 1},  {"B", 1}, {"T", 1},  {"D", 1},  {"K", 1}, {"G", 1}, {"CH", 2}, {"JH", 2},
-      {"F", 2},  {"V", 2}, {"TH", 2}, {"DH", 2}, {"S", 2}, {"Z", 2}, {"SH", 2}, {"ZH", 2},
-      {"HH", 2}, {"M", 3}, {"N", 3},  {"NG", 3}, {"L", 4}, {"R", 4}, {"W", 4},  {"Y", 4}};
-  static std::map<std::string, std::uint16_t> codes;
-  static std::mutex lock;
-  const std::lock_guard held(lock);
-  if (const auto found = codes.find(p); found != codes.end()) return found->second;
-  const auto c = classes.find(p);
-  const auto code = static_cast<std::uint16_t>((c == classes.end() ? 0 : c->second) * 64 +
-                                               static_cast<int>(codes.size() % 64));
-  codes.emplace(p, code);
-  return code;
+  for (std::uint16_t code = 0; code < kOtherPhone; ++code)
+    if (p == kPhoneKinds[code].phone) return code;
+  return kOtherPhone;
 }
 
 double substitution_cost(std::uint16_t a, std::uint16_t b) {
-  if (a == b) return 0;
-  return a / 64 == b / 64 ? 0.5 : 1;
+  if (a == b && a != kOtherPhone) return 0;
+  if (a == kOtherPhone || b == kOtherPhone) return 1;
+  return kPhoneKinds[a].kind == kPhoneKinds[b].kind ? 0.5 : 1;
 }
 
 }  // namespace

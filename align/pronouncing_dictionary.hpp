@@ -23,7 +23,6 @@ class PronouncingDictionary {
  public:
   // A word's pronunciations in the dictionary's order (lower-case word); empty when it has none.
   const std::vector<Phones>& pronunciations(const std::string& word) const;
-  std::size_t words() const { return entries_.size(); }
   void add(const std::string& word, Phones phones);
   // The `count` words a pronunciation of which is nearest `heard` (phone edit distance, a
   // phone for another of its kind costing half; ties by the word), nearest first.
@@ -32,7 +31,7 @@ class PronouncingDictionary {
  private:
   struct Entry {
     std::vector<Phones> phones;
-    std::vector<std::vector<std::uint16_t>> codes;  // the same, coded for `nearest`
+    std::vector<std::vector<std::uint16_t>> codes;  // the same, coded for `nearest` (phone_code)
   };
   std::unordered_map<std::string, Entry> entries_;
 };

@@ -13,8 +13,7 @@
 namespace swh::align {
 namespace {
 
-// pocketsphinx's -varfloor and its floor of a density below the stream's best (MAX_NEG_ASCR).
-constexpr float kVarianceFloor = 1e-4f;
+// pocketsphinx's floor of a density below the stream's best (MAX_NEG_ASCR).
 constexpr double kDensityFloor = 96 * kSphinxUnit;
 
 // out[d] = norm[d] − Σ_i (x_i − mean[i][d])² · half_precision[i][d], for every density d at
@@ -62,7 +61,7 @@ class LogAdd {
 
 }  // namespace
 
-SenoneScorer::SenoneScorer(const AcousticModel& model, int top, const MeanTransform& speaker)
+SenoneScorer::SenoneScorer(const AcousticModel& model, const MeanTransform& speaker, int top)
     : streams_(model.means.streams),
       densities_(model.means.densities),
       top_(static_cast<std::size_t>(std::clamp(top, 1, static_cast<int>(model.means.densities)))),
@@ -143,10 +142,11 @@ SenoneScores SenoneScorer::score(std::span<const SphinxFeature> features,
     t.densities.resize(top_);
   }
   static const LogAdd log_add;
+  std::vector<float> best;  // each stream's best density in the frame
   std::vector<float> all(densities_);
   for (std::size_t t = 0; t < out.frames; ++t) {
     const float* x = features[t].data();
-    std::vector<float> best(streams_, -std::numeric_limits<float>::infinity());
+    best.assign(streams_, -std::numeric_limits<float>::infinity());
     for (std::size_t c = 0; c < codebooks_.size(); ++c) {
       const Codebook& book = codebooks_[c];
       std::size_t first = 0;

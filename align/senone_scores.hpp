@@ -23,6 +23,8 @@ namespace swh::align {
 
 // pocketsphinx's log unit in nats: its scores are log base 1.0001, shifted right by 10.
 inline constexpr double kSphinxUnit = 0.10239488;
+// pocketsphinx's -varfloor: no density is narrower.
+inline constexpr float kVarianceFloor = 1e-4f;
 
 struct SenoneScores {
   std::size_t frames = 0, columns = 0;
@@ -39,13 +41,11 @@ class SenoneScorer {
  public:
   // `top`: the densities of each codebook kept per frame and stream (pocketsphinx's -topn);
   // `speaker`: a transform of the means to one speaker's voice (align/speaker_adaptation.hpp).
-  explicit SenoneScorer(const AcousticModel& model, int top = 4, const MeanTransform& speaker = {});
+  explicit SenoneScorer(const AcousticModel& model, const MeanTransform& speaker = {}, int top = 4);
 
   // The listed senones' scores in every frame; the same senone listed twice is scored once.
   // Safe to call from several threads at once.
   SenoneScores score(std::span<const SphinxFeature> features, std::span<const int> senones) const;
-
-  std::size_t senones() const { return codebook_of_.size(); }
 
  private:
   struct Codebook {

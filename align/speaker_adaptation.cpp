@@ -7,13 +7,11 @@
 #include <cmath>
 #include <limits>
 
-#include "align/hmm_network.hpp"
-#include "align/viterbi.hpp"
+#include "align/senone_scores.hpp"
 
 namespace swh::align {
 namespace {
 
-constexpr float kVarianceFloor = 1e-4f;  // as the scorer's
 constexpr std::size_t kTop = 4;
 constexpr std::size_t kDims = 13;
 
@@ -33,19 +31,20 @@ void SpeakerFrames::add(const SphinxFeature& frame, int senone) {
 namespace {
 
 // The senone's best four densities of codebook c in stream f for frame values x (13), with
-// their posteriors, by mixture weight × likelihood under `means` (the model's, or transformed).
+// their posteriors, by mixture weight × likelihood under `means` ([density][dimension]: the
+// model's own, or transformed).
 std::array<std::pair<double, std::size_t>, kTop> posteriors(const AcousticModel& model,
                                                             std::size_t c, std::size_t f,
                                                             const float* x, int senone,
-                                                            const std::vector<float>& means) {
+                                                            const float* means) {
   std::array<std::pair<double, std::size_t>, kTop> best;
   best.fill({-std::numeric_limits<double>::infinity(), 0});
   for (std::size_t d = 0; d < model.means.densities; ++d) {
-    const float* mu = means.data() + d * kDims;
+    const float* mu = means + d * kDims;
     const float* var = model.variances.density(c, f, d);
     double log_p =
         -static_cast<double>(model.mixture_weight(f, d, static_cast<std::size_t>(senone))) *
-        0.10239488;
+        kSphinxUnit;
     for (std::size_t i = 0; i < kDims; ++i) {
       const double v = std::max(var[i], kVarianceFloor), diff = x[i] - mu[i];
       log_p -= 0.5 * (std::log(v) + diff * diff / v);
@@ -102,7 +101,7 @@ MeanTransform SpeakerFrames::solve(double matrix_prior, double shift_prior) cons
     for (std::size_t f = 0; f < streams; ++f) {
       const float* x = frame.data() + f * kDims;
       for (const auto& [gamma, d] :
-           posteriors(model_, c, f, x, senone, stream_means(model_, c, f, {}))) {
+           posteriors(model_, c, f, x, senone, model_.means.density(c, f, 0))) {
         const float* mu = model_.means.density(c, f, d);
         const float* var = model_.variances.density(c, f, d);
         Eigen::Matrix<double, 14, 1> xi;
@@ -154,7 +153,7 @@ void SpeakerFrames::add_shifts(MeanTransform& transform, double prior) const {
       std::vector<float>& means = transformed[c * streams + f];
       if (means.empty()) means = stream_means(model_, c, f, transform);
       const float* x = frame.data() + f * kDims;
-      for (const auto& [gamma, d] : posteriors(model_, c, f, x, s, means)) {
+      for (const auto& [gamma, d] : posteriors(model_, c, f, x, s, means.data())) {
         const float* var = model_.variances.density(c, f, d);
         for (std::size_t i = 0; i < kDims; ++i) {
           const double w = gamma / std::max(var[i], kVarianceFloor);
@@ -173,21 +172,6 @@ void SpeakerFrames::add_shifts(MeanTransform& transform, double prior) const {
       transform.codebook_shifts[c][i] = numerator[c][i] / (denominator[c][i] + prior * per_frame);
     }
   }
-}
-
-std::vector<int> frame_senones(const AcousticModel& model, const HmmNetwork& network,
-                               const ViterbiPath& path, std::size_t frames) {
-  std::vector<int> out(frames, -1);
-  for (const PathNode& n : path.nodes) {
-    const PhoneHmm& phone = model.phones[static_cast<std::size_t>(
-        network.nodes[static_cast<std::size_t>(n.node)].phone)];
-    for (std::size_t s = 0; s < 3; ++s) {
-      const int begin = n.states[s], end = s < 2 ? n.states[s + 1] : n.end;
-      for (int t = std::max(begin, 0); t < end && static_cast<std::size_t>(t) < frames; ++t)
-        out[static_cast<std::size_t>(t)] = phone.senones[s];
-    }
-  }
-  return out;
 }
 
 }  // namespace swh::align

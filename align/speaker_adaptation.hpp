@@ -51,10 +51,4 @@ class SpeakerFrames {
   std::vector<std::pair<SphinxFeature, int>> frames_;
 };
 
-// Which senone each frame of a path spends in (its nodes' states, by their entry frames).
-struct ViterbiPath;
-struct HmmNetwork;
-std::vector<int> frame_senones(const AcousticModel& model, const HmmNetwork& network,
-                               const ViterbiPath& path, std::size_t frames);
-
 }  // namespace swh::align

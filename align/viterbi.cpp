@@ -213,4 +213,19 @@ std::optional<ViterbiPath> viterbi(const AcousticModel& model, const HmmNetwork&
   return path;
 }
 
+std::vector<int> frame_senones(const AcousticModel& model, const HmmNetwork& network,
+                               const ViterbiPath& path, std::size_t frames) {
+  std::vector<int> out(frames, -1);
+  for (const PathNode& n : path.nodes) {
+    const PhoneHmm& phone = model.phones[static_cast<std::size_t>(
+        network.nodes[static_cast<std::size_t>(n.node)].phone)];
+    for (std::size_t s = 0; s < 3; ++s) {
+      const int begin = n.states[s], end = s < 2 ? n.states[s + 1] : n.end;
+      for (int t = std::max(begin, 0); t < end && static_cast<std::size_t>(t) < frames; ++t)
+        out[static_cast<std::size_t>(t)] = phone.senones[s];
+    }
+  }
+  return out;
+}
+
 }  // namespace swh::align

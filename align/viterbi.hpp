@@ -39,6 +39,11 @@ struct ViterbiOptions {
 // Every senone the network's phones are scored by.
 std::vector<int> network_senones(const AcousticModel& model, const HmmNetwork& network);
 
+// Which senone each of `frames` frames spends in along the path (by its nodes' state entry
+// frames); -1 for a frame the path does not cover.
+std::vector<int> frame_senones(const AcousticModel& model, const HmmNetwork& network,
+                               const ViterbiPath& path, std::size_t frames);
+
 // nullopt when no path reaches an end (the utterance is shorter than the network allows, or
 // the beam lost every path).
 std::optional<ViterbiPath> viterbi(const AcousticModel& model, const HmmNetwork& network,
